@@ -1,0 +1,256 @@
+// gridnav bench scen: run Moving AI scenario files and compare with their optimal lengths.
+#include <fmt/core.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "commands.hpp"
+#include "common.hpp"
+#include "gridnav/io/error.hpp"
+#include "gridnav/io/movingai.hpp"
+
+namespace gridnav::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct ScenArgs {
+  std::string path;
+  std::string map;
+  std::string planners = "dijkstra,astar,jps,jps-improved,bijps";
+  bool json = false;
+  int64_t every = 1;
+  PlannerFlags flags;
+};
+
+/// Per planner figures over a set of queries.
+struct Tally {
+  std::string planner;
+  int64_t queries = 0, optimal = 0, suboptimal = 0, failed = 0, invalid = 0, fallbacks = 0;
+  double max_ratio = 0.0, ratio_sum = 0.0, expanded_sum = 0.0;
+  std::vector<double> times_us;
+
+  void add(const Tally& o) {
+    queries += o.queries;
+    optimal += o.optimal;
+    suboptimal += o.suboptimal;
+    failed += o.failed;
+    invalid += o.invalid;
+    fallbacks += o.fallbacks;
+    max_ratio = std::max(max_ratio, o.max_ratio);
+    ratio_sum += o.ratio_sum;
+    expanded_sum += o.expanded_sum;
+    times_us.insert(times_us.end(), o.times_us.begin(), o.times_us.end());
+  }
+  int64_t answered() const { return queries - failed; }
+  double mean_ratio() const { return answered() > 0 ? ratio_sum / double(answered()) : 0.0; }
+  double mean_us() const {
+    double s = 0.0;
+    for (const double t : times_us) s += t;
+    return times_us.empty() ? 0.0 : s / double(times_us.size());
+  }
+  double p95_us() const {
+    if (times_us.empty()) return 0.0;
+    std::vector<double> t = times_us;
+    const size_t k = size_t(std::ceil(0.95 * double(t.size()))) - 1;
+    std::nth_element(t.begin(), t.begin() + std::ptrdiff_t(k), t.end());
+    return t[k];
+  }
+  double mean_expanded() const { return queries > 0 ? expanded_sum / double(queries) : 0.0; }
+};
+
+std::vector<std::string> split_list(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream in(s);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    if (!item.empty()) out.push_back(item);
+  }
+  return out;
+}
+
+std::string find_map(const std::string& scen, const std::vector<io::ScenQuery>& queries) {
+  const fs::path dir = fs::path(scen).parent_path();
+  std::vector<fs::path> tried;
+  if (!queries.empty()) {
+    const std::string base = fs::path(queries.front().map).filename().string();
+    tried.push_back(dir / base);
+  }
+  std::string stem = fs::path(scen).filename().string();
+  if (stem.size() > 5 && stem.ends_with(".scen")) tried.push_back(dir / stem.substr(0, stem.size() - 5));
+  for (const auto& p : tried) {
+    if (fs::is_regular_file(p)) return p.string();
+  }
+  std::string list;
+  for (const auto& p : tried) list += " " + p.string();
+  throw io::ParseError(scen, 0, "cannot find its map (looked for" + list + "); pass --map");
+}
+
+Tally run_planner(const std::string& name, const Grid& grid, const ScenArgs& a,
+                  const std::vector<io::ScenQuery>& queries) {
+  auto planner = plan::make_planner(name, grid, a.flags.options());
+  Tally t;
+  t.planner = name;
+  t.times_us.reserve(queries.size());
+  for (size_t i = 0; i < queries.size(); i += size_t(a.every)) {
+    const io::ScenQuery& q = queries[i];
+    plan::PlanQuery query;
+    query.start = io::from_movingai(q.start, grid.height());
+    query.goal = io::from_movingai(q.goal, grid.height());
+    query.time_budget = std::chrono::microseconds(int64_t(a.flags.timeout_ms * 1000.0));
+    const plan::PlanResult r = planner->plan(query);
+    ++t.queries;
+    t.times_us.push_back(r.stats.search_us);
+    t.expanded_sum += double(r.stats.expanded);
+    t.fallbacks += r.stats.fallback ? 1 : 0;
+    if (!r.ok()) {
+      ++t.failed;
+      continue;
+    }
+    const double tol = std::max(1e-4, 1e-4 * q.optimal);
+    if (!plan::path_is_valid(grid, r.cells, query.start, query.goal) ||
+        r.stats.length < q.optimal - tol) {
+      ++t.invalid;
+    } else if (r.stats.length > q.optimal + tol) {
+      ++t.suboptimal;
+    } else {
+      ++t.optimal;
+    }
+    const double ratio = q.optimal > 0.0 ? r.stats.length / q.optimal : 1.0;
+    t.max_ratio = std::max(t.max_ratio, ratio);
+    t.ratio_sum += ratio;
+  }
+  return t;
+}
+
+void print_json(const std::string& scen, const Tally& t) {
+  nlohmann::json j;
+  j["scen"] = scen;
+  j["planner"] = t.planner;
+  j["queries"] = t.queries;
+  j["optimal"] = t.optimal;
+  j["suboptimal"] = t.suboptimal;
+  j["failed"] = t.failed;
+  j["invalid"] = t.invalid;
+  j["fallbacks"] = t.fallbacks;
+  j["max_ratio"] = t.max_ratio;
+  j["mean_ratio"] = t.mean_ratio();
+  j["mean_us"] = t.mean_us();
+  j["p95_us"] = t.p95_us();
+  j["mean_expanded"] = t.mean_expanded();
+  fmt::print("{}\n", j.dump());
+}
+
+void print_table(const std::string& title, const std::vector<Tally>& tallies) {
+  fmt::print("\n{}\n", title);
+  fmt::print("{:<13} {:>7} {:>7} {:>6} {:>6} {:>5} {:>9} {:>10} {:>10} {:>10} {:>9} {:>12}\n",
+             "planner", "queries", "optimal", "subopt", "failed", "inval", "fallbacks",
+             "max_ratio", "mean_ratio", "mean_us", "p95_us", "mean_expand");
+  for (const Tally& t : tallies) {
+    fmt::print("{:<13} {:>7} {:>7} {:>6} {:>6} {:>5} {:>9} {:>10.5f} {:>10.5f} {:>10.2f} {:>9.2f} "
+               "{:>12.1f}\n",
+               t.planner, t.queries, t.optimal, t.suboptimal, t.failed, t.invalid, t.fallbacks,
+               t.max_ratio, t.mean_ratio(), t.mean_us(), t.p95_us(), t.mean_expanded());
+  }
+  const Tally* astar = nullptr;
+  const Tally* jps = nullptr;
+  const Tally* improved = nullptr;
+  for (const Tally& t : tallies) {
+    if (t.planner == "astar") astar = &t;
+    if (t.planner == "jps") jps = &t;
+    if (t.planner == "jps-improved") improved = &t;
+  }
+  if (astar != nullptr && jps != nullptr && jps->mean_us() > 0.0) {
+    fmt::print("jps vs astar: {:.1f}x faster in mean search time\n",
+               astar->mean_us() / jps->mean_us());
+  }
+  if (jps != nullptr && improved != nullptr && jps->mean_expanded() > 0.0 && jps->mean_us() > 0.0) {
+    fmt::print("jps-improved vs jps: {:+.1f}% expanded nodes, {:+.1f}% mean search time, mean "
+               "length ratio {:.5f} (paper: -60.9% nodes, -36.7% time)\n",
+               100.0 * (improved->mean_expanded() / jps->mean_expanded() - 1.0),
+               100.0 * (improved->mean_us() / jps->mean_us() - 1.0), improved->mean_ratio());
+  }
+}
+
+int run_scen(const ScenArgs& a) {
+  if (a.every < 1) throw std::invalid_argument("--every must be >= 1");
+  std::vector<std::string> files;
+  if (fs::is_directory(a.path)) {
+    for (const auto& e : fs::recursive_directory_iterator(a.path)) {
+      if (e.is_regular_file() && e.path().extension() == ".scen") files.push_back(e.path().string());
+    }
+    std::sort(files.begin(), files.end());
+    if (files.empty()) throw std::invalid_argument("no .scen file under " + a.path);
+    if (!a.map.empty()) throw std::invalid_argument("--map needs a single .scen file");
+  } else {
+    files.push_back(a.path);
+  }
+  const std::vector<std::string> planners = split_list(a.planners);
+  for (const auto& p : planners) {
+    const auto& known = plan::planner_names();
+    if (std::find(known.begin(), known.end(), p) == known.end()) {
+      throw std::invalid_argument("--planners: unknown planner '" + p + "'");
+    }
+  }
+  std::vector<Tally> totals(planners.size());
+  for (size_t i = 0; i < planners.size(); ++i) totals[i].planner = planners[i];
+  bool bad = false;
+  for (const std::string& file : files) {
+    const std::vector<io::ScenQuery> queries = io::read_scen(file);
+    const std::string map_path = a.map.empty() ? find_map(file, queries) : a.map;
+    const Grid grid = io::read_movingai_map(map_path).grid;
+    for (const io::ScenQuery& q : queries) {
+      if (q.map_width != grid.width() || q.map_height != grid.height()) {
+        throw io::ParseError(file, q.line, fmt::format("query is for a {} x {} map, {} is {} x {}",
+                                                       q.map_width, q.map_height, map_path,
+                                                       grid.width(), grid.height()));
+      }
+    }
+    std::vector<Tally> tallies;
+    for (size_t i = 0; i < planners.size(); ++i) {
+      tallies.push_back(run_planner(planners[i], grid, a, queries));
+      totals[i].add(tallies.back());
+      bad = bad || tallies.back().invalid > 0;
+    }
+    const std::string name = fs::path(file).filename().string();
+    if (a.json) {
+      for (const Tally& t : tallies) print_json(name, t);
+    } else {
+      print_table(fmt::format("{} ({} x {}, {} queries)", name, grid.width(), grid.height(),
+                              queries.size()),
+                  tallies);
+    }
+  }
+  if (files.size() > 1) {
+    if (a.json) {
+      for (const Tally& t : totals) print_json("all", t);
+    } else {
+      print_table(fmt::format("all {} scenario files", files.size()), totals);
+    }
+  }
+  if (!a.json) fmt::print("\npeak memory: {:.1f} MiB\n", peak_rss_mib());
+  return bad ? kExitNoAnswer : kExitOk;
+}
+
+}  // namespace
+
+void add_bench_command(CLI::App& root, Action& run) {
+  CLI::App* bench = root.add_subcommand("bench", "Benchmark suites");
+  bench->require_subcommand(1);
+  auto args = std::make_shared<ScenArgs>();
+  CLI::App* scen = bench->add_subcommand(
+      "scen", "Run Moving AI .scen queries (a file, or every .scen under a directory)");
+  scen->add_option("path", args->path, "A .scen file or a directory")->required();
+  scen->add_option("--map", args->map, "The map (default: found by the .scen's map column)");
+  scen->add_option("--planners", args->planners, "Comma-separated planners")->capture_default_str();
+  scen->add_option("--every", args->every, "Run every Nth query only (1 = all)")
+      ->capture_default_str();
+  scen->add_flag("--json", args->json, "One JSON object per planner per file per line");
+  args->flags.add_to(*scen, false);
+  scen->callback([args, &run] { run = [args] { return run_scen(*args); }; });
+}
+
+}  // namespace gridnav::app

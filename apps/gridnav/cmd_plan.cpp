@@ -1,0 +1,142 @@
+// gridnav plan: one query on one map.
+#include <fmt/core.h>
+
+#include <chrono>
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "common.hpp"
+#include "gridnav/core/distance_field.hpp"
+#include "gridnav/io/map.hpp"
+#include "gridnav/io/movingai.hpp"
+
+namespace gridnav::app {
+namespace {
+
+struct PlanArgs {
+  std::string map;
+  std::string start, goal;
+  double radius = 0.0;  // [m]
+  bool json = false;
+  PlannerFlags flags;
+};
+
+std::string describe(plan::PlanStatus s, Cell start, Cell goal, double radius) {
+  const std::string inflated = radius > 0.0 ? fmt::format(" (after inflating by {} m)", radius) : "";
+  switch (s) {
+    case plan::PlanStatus::StartOutOfBounds:
+      return fmt::format("start ({},{}) is outside the map", start.x, start.y);
+    case plan::PlanStatus::GoalOutOfBounds:
+      return fmt::format("goal ({},{}) is outside the map", goal.x, goal.y);
+    case plan::PlanStatus::StartOccupied:
+      return fmt::format("start ({},{}) is inside an obstacle{}", start.x, start.y, inflated);
+    case plan::PlanStatus::GoalOccupied:
+      return fmt::format("goal ({},{}) is inside an obstacle{}", goal.x, goal.y, inflated);
+    case plan::PlanStatus::NoPath: return "no path between start and goal";
+    case plan::PlanStatus::Timeout: return "the search ran out of its time budget";
+    case plan::PlanStatus::Cancelled: return "the search was cancelled";
+    case plan::PlanStatus::Ok: break;
+  }
+  return "ok";
+}
+
+int run_plan(const PlanArgs& a) {
+  const io::MapData map = io::load_map(a.map);
+  if (!std::isfinite(a.radius) || a.radius < 0.0) {
+    throw std::invalid_argument("--radius must be a finite number >= 0 [m]");
+  }
+  // Moving AI queries are written as .scen files write them: y counted down from the top row.
+  const bool y_down = map.format == io::MapFormat::MovingAi;
+  const int32_t h = map.grid.height();
+  auto to_grid = [&](Cell c) { return y_down ? io::from_movingai(c, h) : c; };
+  auto to_user = [&](Cell c) { return y_down ? io::to_movingai(c, h) : c; };
+
+  Cell start, goal;
+  if (!a.start.empty()) {
+    start = parse_cell(a.start, "--start");
+  } else if (map.start) {
+    start = to_user(*map.start);
+  } else {
+    throw std::invalid_argument("--start X,Y is required (the map has no 'S' marker)");
+  }
+  if (!a.goal.empty()) {
+    goal = parse_cell(a.goal, "--goal");
+  } else if (map.goal) {
+    goal = to_user(*map.goal);
+  } else {
+    throw std::invalid_argument("--goal X,Y is required (the map has no 'G' marker)");
+  }
+
+  const Grid planning = inflate(map.grid, a.radius / map.resolution);
+  auto planner = plan::make_planner(a.flags.planner, planning, a.flags.options());
+  plan::PlanQuery query;
+  query.start = to_grid(start);
+  query.goal = to_grid(goal);
+  query.time_budget = std::chrono::microseconds(int64_t(a.flags.timeout_ms * 1000.0));
+  const plan::PlanResult r = planner->plan(query);
+
+  if (a.json) {
+    nlohmann::json j;
+    j["status"] = std::string(plan::to_string(r.status));
+    j["planner"] = std::string(planner->name());
+    j["length"] = r.stats.length;
+    j["expanded"] = r.stats.expanded;
+    j["generated"] = r.stats.generated;
+    j["scanned"] = r.stats.scanned;
+    j["turns"] = r.stats.turns;
+    j["time_us"] = r.stats.search_us;
+    j["fallback"] = r.stats.fallback;
+    j["searches"] = r.stats.searches;
+    j["resolution"] = map.resolution;
+    j["length_m"] = r.stats.length * map.resolution;
+    auto cells = [&](const std::vector<Cell>& v) {
+      nlohmann::json out = nlohmann::json::array();
+      for (const Cell c : v) {
+        const Cell u = to_user(c);
+        out.push_back({u.x, u.y});
+      }
+      return out;
+    };
+    j["waypoints"] = cells(r.waypoints);
+    j["path"] = cells(r.cells);
+    if (!r.ok()) j["message"] = describe(r.status, start, goal, a.radius);
+    fmt::print("{}\n", j.dump());
+  } else if (r.ok()) {
+    fmt::print("planner   {}\nstatus    ok\nlength    {:.5f} cells ({:.3f} m)\n", planner->name(),
+               r.stats.length, r.stats.length * map.resolution);
+    fmt::print("expanded  {}\ngenerated {}\nscanned   {}\nturns     {}\ntime      {:.1f} us\n",
+               r.stats.expanded, r.stats.generated, r.stats.scanned, r.stats.turns,
+               r.stats.search_us);
+    if (r.stats.fallback) fmt::print("fallback  yes ({} searches)\n", r.stats.searches);
+    std::string pts;
+    for (const Cell c : r.waypoints) {
+      const Cell u = to_user(c);
+      pts += fmt::format(" ({},{})", u.x, u.y);
+    }
+    fmt::print("waypoints{}\n", pts);
+  } else {
+    fmt::print(stderr, "gridnav plan: {}: {}\n", plan::to_string(r.status),
+               describe(r.status, start, goal, a.radius));
+  }
+  return r.ok() ? kExitOk : kExitNoAnswer;
+}
+
+}  // namespace
+
+void add_plan_command(CLI::App& root, Action& run) {
+  auto args = std::make_shared<PlanArgs>();
+  CLI::App* sub = root.add_subcommand("plan", "Plan one path on a map");
+  sub->add_option("--map", args->map, "Map file: .map (Moving AI), .yaml (ROS), .npy, ASCII")
+      ->required();
+  sub->add_option("--start", args->start,
+                  "Start cell X,Y (Moving AI maps: as a .scen line writes it, y down; others: y up)");
+  sub->add_option("--goal", args->goal, "Goal cell X,Y (same convention as --start)");
+  sub->add_option("--radius", args->radius, "Robot radius [m]; the map is inflated by it")
+      ->capture_default_str();
+  sub->add_flag("--json", args->json, "Print one JSON object");
+  args->flags.add_to(*sub, true);
+  sub->callback([args, &run] { run = [args] { return run_plan(*args); }; });
+}
+
+}  // namespace gridnav::app

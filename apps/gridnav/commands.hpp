@@ -1,0 +1,13 @@
+#pragma once
+// Each subcommand registers itself and sets `run` when it is chosen.
+#include <CLI/CLI.hpp>
+#include <functional>
+
+namespace gridnav::app {
+
+using Action = std::function<int()>;
+
+void add_plan_command(CLI::App& root, Action& run);
+void add_bench_command(CLI::App& root, Action& run);
+
+}  // namespace gridnav::app

@@ -1,0 +1,84 @@
+#include "common.hpp"
+
+#include <sys/resource.h>
+
+#include <charconv>
+#include <stdexcept>
+
+namespace gridnav::app {
+
+Cell parse_cell(const std::string& text, const std::string& what) {
+  const size_t comma = text.find(',');
+  auto parse = [&](std::string_view s, int32_t& out) {
+    const auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), out);
+    return !s.empty() && ec == std::errc() && p == s.data() + s.size();
+  };
+  Cell c;
+  if (comma == std::string::npos || !parse(std::string_view(text).substr(0, comma), c.x) ||
+      !parse(std::string_view(text).substr(comma + 1), c.y)) {
+    throw std::invalid_argument(what + " must be two integers X,Y (cells), got '" + text + "'");
+  }
+  return c;
+}
+
+void PlannerFlags::add_to(CLI::App& app, bool planner_flag) {
+  if (planner_flag) {
+    std::string names;
+    for (const auto& n : plan::planner_names()) names += (names.empty() ? "" : ", ") + n;
+    app.add_option("--planner", planner, "Global planner: " + names)
+        ->capture_default_str()
+        ->check(CLI::IsMember(plan::planner_names()));
+  }
+  app.add_flag("--no-pruning", no_pruning, "jps-improved: no quadrant pruning (ablation)");
+  app.add_option("--weight", weight, "jps-improved heuristic weight")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"one-plus-sine", "sine", "linear", "none"}));
+  app.add_option("--heuristic", heuristic, "jps-improved base heuristic")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"euclidean", "octile"}));
+  app.add_flag("--no-reopen", no_reopen, "jps-improved: never reopen closed nodes");
+  app.add_flag("--no-fallback", no_fallback,
+               "jps-improved/bijps: no complete fallback search (report the failure)");
+  app.add_option("--turn-penalty", turn_penalty, "bijps turn penalty [cells]")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--timeout-ms", timeout_ms, "Time budget per search [ms], 0 = none")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+}
+
+plan::PlannerOptions PlannerFlags::options() const {
+  plan::PlannerOptions o;
+  o.improved.quadrant_pruning = !no_pruning;
+  if (weight == "one-plus-sine") {
+    o.improved.weight = plan::WeightForm::OnePlusSine;
+  } else if (weight == "sine") {
+    o.improved.weight = plan::WeightForm::Sine;
+  } else if (weight == "linear") {
+    o.improved.weight = plan::WeightForm::Linear;
+  } else if (weight == "none") {
+    o.improved.weight = plan::WeightForm::None;
+  } else {
+    throw std::invalid_argument("unknown --weight '" + weight + "'");
+  }
+  if (heuristic == "euclidean") {
+    o.improved.heuristic = plan::BaseHeuristic::Euclidean;
+  } else if (heuristic == "octile") {
+    o.improved.heuristic = plan::BaseHeuristic::Octile;
+  } else {
+    throw std::invalid_argument("unknown --heuristic '" + heuristic + "'");
+  }
+  o.improved.reopen = !no_reopen;
+  o.improved.fallback = !no_fallback;
+  o.bijps.fallback = !no_fallback;
+  o.bijps.turn_penalty = turn_penalty;
+  return o;
+}
+
+double peak_rss_mib() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return double(usage.ru_maxrss) / 1024.0;
+}
+
+}  // namespace gridnav::app

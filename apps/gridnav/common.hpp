@@ -1,0 +1,38 @@
+#pragma once
+// Pieces the subcommands share.
+#include <CLI/CLI.hpp>
+#include <string>
+
+#include "gridnav/core/types.hpp"
+#include "gridnav/plan/planner.hpp"
+
+namespace gridnav::app {
+
+/// Exit codes: 0 done, 1 the query has no answer (no path, blocked start, ...), 2 bad input.
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitNoAnswer = 1;
+inline constexpr int kExitBadInput = 2;
+
+/// Parses "X,Y" (integers); throws std::invalid_argument naming `what`.
+Cell parse_cell(const std::string& text, const std::string& what);
+
+/// Planner options as the command line sets them.
+struct PlannerFlags {
+  std::string planner = "jps-improved";
+  bool no_pruning = false;
+  std::string weight = "one-plus-sine";
+  std::string heuristic = "euclidean";
+  bool no_reopen = false;
+  bool no_fallback = false;
+  double turn_penalty = 0.5;
+  double timeout_ms = 0.0;
+
+  void add_to(CLI::App& app, bool planner_flag);
+  /// Throws std::invalid_argument for an unknown weight or heuristic name.
+  plan::PlannerOptions options() const;
+};
+
+/// Peak resident memory of this process [MiB].
+double peak_rss_mib();
+
+}  // namespace gridnav::app

@@ -1,0 +1,29 @@
+// gridnav: grid navigation from the command line.
+#include <fmt/core.h>
+
+#include <CLI/CLI.hpp>
+#include <exception>
+
+#include "commands.hpp"
+#include "common.hpp"
+#include "gridnav/io/error.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"gridnav: global planning (A*, JPS, the paper's improved JPS) on occupancy grids"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "gridnav 0.1.0");
+  gridnav::app::Action run;
+  gridnav::app::add_plan_command(app, run);
+  gridnav::app::add_bench_command(app, run);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : gridnav::app::kExitBadInput;
+  }
+  try {
+    return run ? run() : gridnav::app::kExitBadInput;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "gridnav: error: {}\n", e.what());
+    return gridnav::app::kExitBadInput;
+  }
+}

@@ -1,0 +1,49 @@
+#pragma once
+// Exact Euclidean distance transform and robot-radius inflation.
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include "gridnav/core/grid.hpp"
+
+namespace gridnav {
+
+/// Exact Euclidean distance, in cells, from every cell centre to the nearest blocked cell centre
+/// (Felzenszwalb-Huttenlocher, two separable passes, O(cells)).
+///
+/// Guarantees: distance(c) == 0 on blocked cells; +infinity everywhere when the grid has no
+/// blocked cell; the value is exact (the square root of an integer). The map border is not an
+/// obstacle unless `border_is_obstacle` is set, in which case the cells just outside the map count.
+class DistanceField {
+ public:
+  static constexpr float kInfinity = std::numeric_limits<float>::infinity();
+
+  DistanceField() = default;
+  explicit DistanceField(const Grid& grid, bool border_is_obstacle = false);
+
+  int32_t width() const { return width_; }
+  int32_t height() const { return height_; }
+  /// Distance [cells] from the centre of (x, y); 0 outside the map.
+  float distance(int32_t x, int32_t y) const {
+    if (x < 0 || y < 0 || x >= width_ || y >= height_) return 0.0f;
+    return dist_[size_t(y) * size_t(width_) + size_t(x)];
+  }
+  float distance(Cell c) const { return distance(c.x, c.y); }
+  /// Squared distance [cells^2] as an exact integer (or a huge value when no obstacle exists).
+  int64_t squared(int32_t x, int32_t y) const {
+    return sq_[size_t(y) * size_t(width_) + size_t(x)];
+  }
+
+ private:
+  int32_t width_ = 0;
+  int32_t height_ = 0;
+  std::vector<int64_t> sq_;
+  std::vector<float> dist_;
+};
+
+/// The planning grid for a disc robot: a cell is blocked when an obstacle cell centre lies within
+/// `radius_cells` of its centre (distance <= radius). radius 0 returns the grid unchanged.
+/// Throws std::invalid_argument for a negative or non-finite radius.
+Grid inflate(const Grid& grid, double radius_cells, bool border_is_obstacle = false);
+
+}  // namespace gridnav

@@ -1,0 +1,29 @@
+#pragma once
+// A map as read from a file: the grid and what the file says about it.
+#include <optional>
+#include <string>
+
+#include "gridnav/core/grid.hpp"
+#include "gridnav/core/types.hpp"
+
+namespace gridnav::io {
+
+/// Map file formats load_map() knows.
+enum class MapFormat { MovingAi, Ascii, RosYaml, Npy };
+
+/// A loaded map. `grid` has y up (row 0 at the bottom) whatever the file's row order.
+struct MapData {
+  Grid grid;
+  MapFormat format = MapFormat::Ascii;
+  double resolution = 1.0;  // [m / cell]
+  Pose2D origin;            // pose of cell (0, 0)'s lower-left corner in the map frame [m, rad]
+  std::string source;       // the file it came from
+  std::optional<Cell> start;  // markers some formats carry (ASCII 'S' and 'G')
+  std::optional<Cell> goal;
+};
+
+/// Reads a map by its extension: .map (Moving AI), .yaml/.yml (ROS map_server), .npy (NumPy),
+/// anything else as an ASCII grid. Throws ParseError naming the file, line and what was expected.
+MapData load_map(const std::string& path);
+
+}  // namespace gridnav::io

@@ -1,0 +1,20 @@
+#pragma once
+// NumPy .npy occupancy arrays (as the BARN dataset ships them): any nonzero value is blocked.
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "gridnav/io/map.hpp"
+
+namespace gridnav::io {
+
+/// Parses a .npy file's bytes holding a 2-D (H, W) array, or a 3-D (N, H, W) stack, of bool,
+/// signed or unsigned integers of 1, 2, 4 or 8 bytes, either byte order, C or Fortran order.
+/// Row 0 of each array becomes y = H - 1. Throws ParseError for anything else.
+std::vector<Grid> parse_npy_grids(std::string_view bytes, const std::string& name);
+/// A single 2-D array as a map.
+MapData read_npy_map(const std::string& path);
+/// Every grid of a 2-D or 3-D file.
+std::vector<Grid> read_npy_grids(const std::string& path);
+
+}  // namespace gridnav::io

@@ -1,0 +1,120 @@
+#pragma once
+// One interface for every global planner, and one result type.
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "gridnav/core/grid.hpp"
+#include "gridnav/core/types.hpp"
+
+namespace gridnav::plan {
+
+/// How a search ended. Names follow nav2's planner exceptions.
+enum class PlanStatus {
+  Ok,
+  StartOutOfBounds,
+  GoalOutOfBounds,
+  StartOccupied,
+  GoalOccupied,
+  NoPath,
+  Timeout,
+  Cancelled,
+};
+
+/// "ok", "start_out_of_bounds", ... (stable: scripts read it from --json output).
+std::string_view to_string(PlanStatus status);
+
+/// One planning request on the planner's grid.
+struct PlanQuery {
+  Cell start;
+  Cell goal;
+  /// Wall-time budget for the search; zero means none.
+  std::chrono::microseconds time_budget{0};
+  /// Polled every few expansions; returning true ends the search with Cancelled.
+  std::function<bool()> cancel;
+};
+
+/// Search statistics, as SPEC section 2 defines them.
+struct PlanStats {
+  int64_t expanded = 0;   // nodes popped from the open list (stale duplicates not counted)
+  int64_t generated = 0;  // nodes pushed onto the open list
+  int64_t scanned = 0;    // cells touched by jump scans (JPS family; 0 for A*/Dijkstra)
+  double length = 0.0;    // path length [cells], exact: straight + sqrt(2) * diagonal moves
+  int32_t turns = 0;      // direction changes along the path
+  double search_us = 0.0; // wall time of the search alone [us]
+  bool fallback = false;  // a fallback search ran (jps-improved: pruning off; bijps: plain JPS)
+  int32_t searches = 1;   // searches run, fallbacks included
+};
+
+/// The answer: a status, the path (jump points and every cell) and statistics.
+struct PlanResult {
+  PlanStatus status = PlanStatus::NoPath;
+  /// Turning points from start to goal (for JPS: the jump points on the path). Consecutive
+  /// waypoints are joined by a straight or a 45-degree line of free cells.
+  std::vector<Cell> waypoints;
+  /// Every cell from start to goal, 8-connected, no corner cut.
+  std::vector<Cell> cells;
+  PlanStats stats;
+  bool ok() const { return status == PlanStatus::Ok; }
+};
+
+/// A global planner bound to one grid; its working memory is reused across queries.
+/// plan() never throws for a query: every expected outcome is a status.
+class GlobalPlanner {
+ public:
+  virtual ~GlobalPlanner() = default;
+  virtual std::string_view name() const = 0;
+  virtual PlanResult plan(const PlanQuery& query) = 0;
+};
+
+/// Heuristic weight of SPEC 2.2: w = 1 + sin(min(alpha/beta, pi/2)) and its variants.
+enum class WeightForm { OnePlusSine, Sine, Linear, None };
+enum class BaseHeuristic { Euclidean, Octile };
+
+/// Options of jps-improved; each improvement can be switched alone for an ablation.
+struct ImprovedJpsOptions {
+  bool quadrant_pruning = true;                         // SPEC 2.3
+  WeightForm weight = WeightForm::OnePlusSine;          // SPEC 2.2
+  BaseHeuristic heuristic = BaseHeuristic::Euclidean;   // SPEC 2.2: the paper's Euclidean h
+  /// Reopen a closed node when a cheaper route to it is found (the weighted heuristic is not
+  /// consistent, so this can happen).
+  bool reopen = true;
+  /// Complete through the fallback: when the pruned search fails, search again with pruning off,
+  /// then with plain JPS. Off: answer NoPath where the pruned search failed.
+  bool fallback = true;
+};
+
+/// Options of the bidirectional JPS baseline (SPEC 2.4).
+struct BiJpsOptions {
+  double turn_penalty = 0.5;  // [cells] added per direction change
+  /// When one open list empties before the fronts meet (a convergence failure), run plain JPS.
+  bool fallback = true;
+};
+
+/// Every planner's options in one place, for make_planner().
+struct PlannerOptions {
+  ImprovedJpsOptions improved;
+  BiJpsOptions bijps;
+};
+
+/// The names make_planner() accepts: dijkstra, astar, jps, jps-improved, bijps.
+const std::vector<std::string>& planner_names();
+
+/// Throws std::invalid_argument naming the accepted planners for an unknown name. The grid must
+/// outlive the planner; after changing it, make a new planner.
+std::unique_ptr<GlobalPlanner> make_planner(std::string_view name, const Grid& grid,
+                                            const PlannerOptions& options = {});
+
+/// Length of a cell path [cells]: straight moves + sqrt(2) * diagonal moves, counted exactly.
+double path_length(const std::vector<Cell>& cells);
+
+/// True when the path starts at `start`, ends at `goal`, and every move is to one of the 8
+/// neighbours, onto a free cell, without cutting a corner. `why` (optional) receives the reason.
+bool path_is_valid(const Grid& grid, const std::vector<Cell>& cells, Cell start, Cell goal,
+                   std::string* why = nullptr);
+
+}  // namespace gridnav::plan

@@ -1,0 +1,108 @@
+// A* with the octile heuristic, and Dijkstra (the same search with h = 0).
+#include <algorithm>
+#include <chrono>
+
+#include "planners.hpp"
+#include "search_common.hpp"
+
+namespace gridnav::plan::detail {
+namespace {
+
+class AStarPlanner final : public GlobalPlanner {
+ public:
+  AStarPlanner(const Grid& grid, bool heuristic) : grid_(grid), heuristic_(heuristic) {
+    table_.resize(grid.padded_size());
+    const auto s = int64_t(grid.stride());
+    // E, N, W, S, then NE, NW, SW, SE; diagonal i uses orthogonals kSide[i].
+    const int64_t off[8] = {1, s, -1, -s, s + 1, s - 1, -s - 1, -s + 1};
+    for (int i = 0; i < 8; ++i) offset_[i] = off[i];
+  }
+
+  std::string_view name() const override { return heuristic_ ? "astar" : "dijkstra"; }
+
+  PlanResult plan(const PlanQuery& query) override {
+    const auto t0 = std::chrono::steady_clock::now();
+    PlanResult result;
+    result.status = check_endpoints(grid_, query);
+    if (result.status == PlanStatus::Ok) result.status = search(query, result);
+    result.stats.search_us =
+        std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
+    return result;
+  }
+
+ private:
+  static constexpr int kDx[8] = {1, 0, -1, 0, 1, -1, -1, 1};
+  static constexpr int kDy[8] = {0, 1, 0, -1, 1, 1, -1, -1};
+  static constexpr int kSideA[8] = {0, 0, 0, 0, 0, 2, 2, 0};  // the x-move orthogonal
+  static constexpr int kSideB[8] = {0, 0, 0, 0, 1, 1, 3, 3};  // the y-move orthogonal
+
+  double h(int32_t x, int32_t y, Cell goal) const {
+    return heuristic_ ? octile(goal.x - x, goal.y - y) : 0.0;
+  }
+
+  PlanStatus search(const PlanQuery& query, PlanResult& result) {
+    const Deadline deadline(query);
+    const uint8_t* blocked = grid_.bytes();
+    const auto start = uint32_t(grid_.index(query.start.x, query.start.y));
+    const auto goal = uint32_t(grid_.index(query.goal.x, query.goal.y));
+    const auto stride = uint32_t(grid_.stride());
+    PlanStats& st = result.stats;
+    table_.new_search();
+    open_.clear();
+    table_.open(start, 0.0, kNoParent);
+    open_.push({h(query.start.x, query.start.y, query.goal), 0.0, start});
+    st.generated = 1;
+    while (!open_.empty()) {
+      const OpenList::Entry e = open_.pop();
+      if (table_.closed(e.node) || e.g > table_.g(e.node)) continue;
+      table_.close(e.node);
+      ++st.expanded;
+      if (e.node == goal) {
+        std::vector<Cell> cells;
+        for (uint32_t n = goal; n != kNoParent; n = table_.parent(n)) {
+          cells.push_back(grid_.cell_of(n));
+        }
+        std::reverse(cells.begin(), cells.end());
+        result.waypoints = turning_points(cells);
+        complete_path(result);
+        return PlanStatus::Ok;
+      }
+      if (st.expanded % Deadline::kPollEvery == 0) {
+        if (const PlanStatus s = deadline.poll(); s != PlanStatus::Ok) return s;
+      }
+      const int32_t x = int32_t(e.node % stride) - 1;
+      const int32_t y = int32_t(e.node / stride) - 1;
+      bool free_dir[4];
+      for (int i = 0; i < 8; ++i) {
+        const auto n = uint32_t(int64_t(e.node) + offset_[i]);
+        const bool is_free = blocked[n] == 0;
+        if (i < 4) free_dir[i] = is_free;
+        if (!is_free) continue;
+        if (i >= 4 && !(free_dir[kSideA[i]] && free_dir[kSideB[i]])) continue;  // corner cut
+        const double g = e.g + (i < 4 ? 1.0 : kSqrt2);
+        if (table_.seen(n) && (table_.closed(n) || g >= table_.g(n))) continue;
+        table_.open(n, g, e.node);
+        open_.push({g + h(x + kDx[i], y + kDy[i], query.goal), g, n});
+        ++st.generated;
+      }
+    }
+    return PlanStatus::NoPath;
+  }
+
+  const Grid& grid_;
+  bool heuristic_;
+  int64_t offset_[8];
+  NodeTable table_;
+  OpenList open_;
+};
+
+}  // namespace
+
+std::unique_ptr<GlobalPlanner> make_astar(const Grid& grid) {
+  return std::make_unique<AStarPlanner>(grid, true);
+}
+std::unique_ptr<GlobalPlanner> make_dijkstra(const Grid& grid) {
+  return std::make_unique<AStarPlanner>(grid, false);
+}
+
+}  // namespace gridnav::plan::detail

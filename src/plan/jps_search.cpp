@@ -1,0 +1,179 @@
+#include "jps_search.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace gridnav::plan::detail {
+namespace {
+
+int sign(int v) { return (v > 0) - (v < 0); }
+
+// The eight directions in a fixed order (E, NE, N, NW, W, SW, S, SE): the start's successors.
+constexpr int kAll[8][2] = {{1, 0}, {1, 1}, {0, 1}, {-1, 1}, {-1, 0}, {-1, -1}, {0, -1}, {1, -1}};
+
+}  // namespace
+
+JpsSearch::JpsSearch(const Grid& grid) : grid_(grid), scanner_(grid) {
+  table_.resize(grid.padded_size());
+}
+
+void JpsSearch::begin(Cell source, Cell target, const JpsConfig& config) {
+  config_ = config;
+  source_ = source;
+  target_ = target;
+  aim_ = target;
+  last_ = source;
+  beta_ = euclidean(target.x - source.x, target.y - source.y);
+  expanded = generated = scanned = 0;
+  table_.new_search();
+  open_.clear();
+  const auto node = uint32_t(grid_.index(source.x, source.y));
+  table_.open(node, 0.0, kNoParent);
+  open_.push({key(source, 0.0), 0.0, node});
+  ++generated;
+}
+
+double JpsSearch::key(Cell c, double g) const {
+  const int32_t dx = aim_.x - c.x, dy = aim_.y - c.y;
+  const double h = config_.heuristic == BaseHeuristic::Octile ? octile(dx, dy) : euclidean(dx, dy);
+  if (config_.weight == WeightForm::None || beta_ == 0.0) return g + h;
+  // alpha: Euclidean distance to the goal, beta: from the start to the goal (SPEC 2.2).
+  const double ratio = euclidean(target_.x - c.x, target_.y - c.y) / beta_;
+  double w = 1.0;
+  switch (config_.weight) {
+    case WeightForm::OnePlusSine:
+      w = 1.0 + std::sin(std::min(ratio, std::numbers::pi / 2));
+      break;
+    case WeightForm::Sine:
+      w = std::sin(std::min(ratio, std::numbers::pi / 2));
+      break;
+    case WeightForm::Linear:
+      w = 1.0 + ratio;
+      break;
+    case WeightForm::None:
+      break;
+  }
+  return g + w * h;
+}
+
+int JpsSearch::successor_directions(Cell n, uint32_t node, int (&dirs)[8][2]) const {
+  int count = 0;
+  const uint32_t parent = table_.parent(node);
+  // Quadrant filter (SPEC 2.3): keep d when d . s >= 0, s the sign vector towards the target.
+  const int sx = sign(target_.x - n.x), sy = sign(target_.y - n.y);
+  const bool prune = config_.quadrant_pruning;
+  auto add = [&](int dx, int dy, bool natural) {
+    if (prune && !natural && dx * sx + dy * sy < 0) return;
+    dirs[count][0] = dx;
+    dirs[count][1] = dy;
+    ++count;
+  };
+  if (parent == kNoParent) {
+    for (const auto& d : kAll) add(d[0], d[1], false);
+    return count;
+  }
+  const Cell p = grid_.cell_of(parent);
+  const int dx = sign(n.x - p.x), dy = sign(n.y - p.y);
+  if (dx != 0 && dy != 0) {  // diagonal: natural successors only
+    add(dx, 0, true);
+    add(0, dy, true);
+    add(dx, dy, true);
+    return count;
+  }
+  add(dx, dy, true);
+  // Straight: a side cell that is free while the side cell one step back is blocked is forced,
+  // and so is the diagonal beyond it.
+  const int ox = dy, oy = dx;  // one side is (ox, oy), the other (-ox, -oy)
+  for (int side = 1; side >= -1; side -= 2) {
+    const int sx2 = side * ox, sy2 = side * oy;
+    if (!grid_.blocked(n.x + sx2, n.y + sy2) && grid_.blocked(n.x + sx2 - dx, n.y + sy2 - dy)) {
+      add(sx2, sy2, false);
+      add(sx2 + dx, sy2 + dy, false);
+    }
+  }
+  return count;
+}
+
+void JpsSearch::relax(uint32_t from_node, Cell from, Cell to, double g_new) {
+  const auto node = uint32_t(grid_.index(to.x, to.y));
+  if (table_.seen(node)) {
+    if (g_new >= table_.g(node)) return;
+    if (table_.closed(node) && !config_.reopen) return;
+  }
+  table_.open(node, g_new, from_node);
+  open_.push({key(to, g_new), g_new, node});
+  ++generated;
+  (void)from;
+}
+
+JpsSearch::Step JpsSearch::step() {
+  while (!open_.empty()) {
+    const OpenList::Entry e = open_.pop();
+    if (table_.closed(e.node) || e.g > table_.g(e.node)) continue;  // stale
+    table_.close(e.node);
+    ++expanded;
+    const Cell n = grid_.cell_of(e.node);
+    last_ = n;
+    if (n == target_) return Step::ReachedTarget;
+
+    int dirs[8][2];
+    const int count = successor_directions(n, e.node, dirs);
+    // Turn penalty: a successor whose direction differs from the one n was reached by.
+    int in_dx = 0, in_dy = 0;
+    const uint32_t parent = table_.parent(e.node);
+    if (parent != kNoParent && config_.turn_penalty > 0.0) {
+      const Cell p = grid_.cell_of(parent);
+      in_dx = sign(n.x - p.x);
+      in_dy = sign(n.y - p.y);
+    }
+    for (int i = 0; i < count; ++i) {
+      const int dx = dirs[i][0], dy = dirs[i][1];
+      Cell j;
+      if (!scanner_.jump(n, dx, dy, target_, j, scanned)) continue;
+      const int32_t steps = std::max(std::abs(j.x - n.x), std::abs(j.y - n.y));
+      double g = e.g + (dx != 0 && dy != 0 ? kSqrt2 * steps : double(steps));
+      if ((in_dx != 0 || in_dy != 0) && (dx != in_dx || dy != in_dy)) g += config_.turn_penalty;
+      relax(e.node, n, j, g);
+    }
+    return Step::Expanded;
+  }
+  return Step::Exhausted;
+}
+
+std::vector<Cell> JpsSearch::chain(Cell c) const {
+  std::vector<Cell> out;
+  for (auto node = uint32_t(grid_.index(c.x, c.y)); node != kNoParent; node = table_.parent(node)) {
+    out.push_back(grid_.cell_of(node));
+  }
+  std::reverse(out.begin(), out.end());
+  return out;
+}
+
+/// Runs one search to its end and, on success, fills the path. Statistics add up over calls.
+PlanStatus run_search(JpsSearch& search, const PlanQuery& query, const JpsConfig& config,
+                      const Deadline& deadline, PlanResult& result) {
+  search.begin(query.start, query.goal, config);
+  PlanStatus status = PlanStatus::NoPath;
+  for (int64_t steps = 1;; ++steps) {
+    const JpsSearch::Step s = search.step();
+    if (s == JpsSearch::Step::ReachedTarget) {
+      result.waypoints = search.chain(query.goal);
+      complete_path(result);
+      status = PlanStatus::Ok;
+      break;
+    }
+    if (s == JpsSearch::Step::Exhausted) break;
+    if (steps % Deadline::kPollEvery == 0) {
+      status = deadline.poll();
+      if (status != PlanStatus::Ok) break;
+      status = PlanStatus::NoPath;
+    }
+  }
+  result.stats.expanded += search.expanded;
+  result.stats.generated += search.generated;
+  result.stats.scanned += search.scanned;
+  return status;
+}
+
+}  // namespace gridnav::plan::detail

@@ -1,0 +1,66 @@
+#pragma once
+// One Jump Point Search, steppable, shared by jps, jps-improved and bijps (internal header).
+#include <cstdint>
+#include <vector>
+
+#include "gridnav/plan/planner.hpp"
+#include "jump_scanner.hpp"
+#include "search_common.hpp"
+
+namespace gridnav::plan::detail {
+
+/// What varies between the JPS family's searches.
+struct JpsConfig {
+  bool quadrant_pruning = false;             // SPEC 2.3 filter on forced and start successors
+  WeightForm weight = WeightForm::None;      // SPEC 2.2 weight on h
+  BaseHeuristic heuristic = BaseHeuristic::Octile;
+  bool reopen = false;                       // reopen closed nodes reached more cheaply
+  double turn_penalty = 0.0;                 // [cells] per direction change (bijps)
+};
+
+class JpsSearch {
+ public:
+  enum class Step { Expanded, ReachedTarget, Exhausted };
+
+  explicit JpsSearch(const Grid& grid);
+
+  /// Starts a search from `source` to `target`; the heuristic aims at `target` until aim() moves it.
+  void begin(Cell source, Cell target, const JpsConfig& config);
+  /// Pops and expands one node.
+  Step step();
+  /// Moves the heuristic's aim (bijps aims at the other search's latest node); entries already on
+  /// the open list keep their keys.
+  void aim(Cell c) { aim_ = c; }
+
+  /// The node expanded by the last step().
+  Cell last() const { return last_; }
+  bool closed(Cell c) const { return table_.closed(uint32_t(grid_.index(c.x, c.y))); }
+  /// The jump points from the source to c (c must have been reached).
+  std::vector<Cell> chain(Cell c) const;
+  /// Cost to come of a reached cell, turn penalties included.
+  double cost(Cell c) const { return table_.g(uint32_t(grid_.index(c.x, c.y))); }
+
+  int64_t expanded = 0;
+  int64_t generated = 0;
+  int64_t scanned = 0;
+
+ private:
+  double key(Cell c, double g) const;
+  void relax(uint32_t from_node, Cell from, Cell to, double g_new);
+  int successor_directions(Cell n, uint32_t node, int (&dirs)[8][2]) const;
+
+  const Grid& grid_;
+  JumpScanner scanner_;
+  NodeTable table_;
+  OpenList open_;
+  JpsConfig config_;
+  Cell source_, target_, aim_, last_;
+  double beta_ = 0.0;  // |source - target|, for the weight
+};
+
+/// Runs `search` from query.start to query.goal to its end, polling `deadline`; on success fills
+/// result's path. The search's statistics are added to result.stats.
+PlanStatus run_search(JpsSearch& search, const PlanQuery& query, const JpsConfig& config,
+                      const Deadline& deadline, PlanResult& result);
+
+}  // namespace gridnav::plan::detail

@@ -1,0 +1,39 @@
+#pragma once
+// Block-based jumps of Jump Point Search without corner cutting (internal header).
+#include <cstdint>
+
+#include "gridnav/core/grid.hpp"
+
+namespace gridnav::plan::detail {
+
+/// The jump function of SPEC 2.1 on a Grid's bit-packed rows and columns: a straight jump tests
+/// 64 cells per step (blocked cell, or a forced neighbour on either side) with word operations,
+/// as the JPS authors' block-based jumping does.
+class JumpScanner {
+ public:
+  explicit JumpScanner(const Grid& grid) : grid_(grid) {}
+
+  /// Jumps from `from` (not tested itself) in direction (dx, dy). Returns true with the jump
+  /// point in `out` when one exists before the scan is stopped by an obstacle. `target` is
+  /// always a jump point. `scanned` is increased by the cells the scan passed over.
+  bool jump(Cell from, int dx, int dy, Cell target, Cell& out, int64_t& scanned) const {
+    if (dx == 0 || dy == 0) return jump_straight(from, dx, dy, target, out, scanned);
+    return jump_diagonal(from, dx, dy, target, out, scanned);
+  }
+
+  /// A straight jump (exactly one of dx, dy nonzero).
+  bool jump_straight(Cell from, int dx, int dy, Cell target, Cell& out, int64_t& scanned) const;
+  bool jump_diagonal(Cell from, int dx, int dy, Cell target, Cell& out, int64_t& scanned) const;
+
+  /// A diagonal step from c is legal when both orthogonal cells beside it and the cell itself
+  /// are free (no corner cutting).
+  bool diagonal_step_legal(Cell c, int dx, int dy) const {
+    return !grid_.blocked(c.x + dx, c.y) && !grid_.blocked(c.x, c.y + dy) &&
+           !grid_.blocked(c.x + dx, c.y + dy);
+  }
+
+ private:
+  const Grid& grid_;
+};
+
+}  // namespace gridnav::plan::detail
