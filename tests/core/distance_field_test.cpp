@@ -1,0 +1,94 @@
+#include "gridnav/core/distance_field.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "../support/test_maps.hpp"
+
+namespace gridnav {
+namespace {
+
+// Brute force: the least squared centre distance to a blocked cell (or the border ring).
+int64_t brute_squared(const Grid& g, int32_t x, int32_t y, bool border) {
+  int64_t best = INT64_MAX;
+  const int32_t lo = border ? -1 : 0;
+  for (int32_t oy = lo; oy < g.height() - lo; ++oy) {
+    for (int32_t ox = lo; ox < g.width() - lo; ++ox) {
+      if (!g.blocked(ox, oy)) continue;
+      const int64_t d = int64_t(ox - x) * (ox - x) + int64_t(oy - y) * (oy - y);
+      best = std::min(best, d);
+    }
+  }
+  return best;
+}
+
+TEST(DistanceField, MatchesBruteForceOnRandomGrids) {
+  std::mt19937_64 rng(11);
+  for (int trial = 0; trial < 60; ++trial) {
+    std::uniform_int_distribution<int32_t> side(1, 40);
+    std::uniform_real_distribution<double> dens(0.0, 0.4);
+    const Grid g = test::random_grid(rng, side(rng), side(rng), dens(rng));
+    for (const bool border : {false, true}) {
+      const DistanceField f(g, border);
+      for (int32_t y = 0; y < g.height(); ++y) {
+        for (int32_t x = 0; x < g.width(); ++x) {
+          const int64_t b = brute_squared(g, x, y, border);
+          if (b == INT64_MAX) {
+            ASSERT_TRUE(std::isinf(f.distance(x, y)));
+          } else {
+            ASSERT_EQ(f.squared(x, y), b) << "trial " << trial << " at " << x << "," << y;
+            ASSERT_FLOAT_EQ(f.distance(x, y), float(std::sqrt(double(b))));
+          }
+        }
+      }
+    }
+  }
+}
+
+TEST(DistanceField, ZeroOnObstaclesAndOutside) {
+  const Grid g = test::grid_from_rows({"...", ".#.", "..."});
+  const DistanceField f(g);
+  EXPECT_EQ(f.distance(1, 1), 0.0f);
+  EXPECT_EQ(f.distance(0, 1), 1.0f);
+  EXPECT_FLOAT_EQ(f.distance(0, 0), std::sqrt(2.0f));
+  EXPECT_EQ(f.distance(-1, 0), 0.0f);
+}
+
+TEST(Inflate, BlocksCellsWithinTheRadius) {
+  std::mt19937_64 rng(5);
+  for (int trial = 0; trial < 40; ++trial) {
+    const Grid g = test::random_grid(rng, 25, 20, 0.05);
+    for (const double r : {0.0, 1.0, 1.5, 2.0, 2.9}) {
+      const Grid inflated = inflate(g, r);
+      for (int32_t y = 0; y < g.height(); ++y) {
+        for (int32_t x = 0; x < g.width(); ++x) {
+          const int64_t b = brute_squared(g, x, y, false);
+          ASSERT_EQ(inflated.blocked(x, y), b != INT64_MAX && double(b) <= r * r)
+              << "r " << r << " at " << x << "," << y;
+        }
+      }
+    }
+  }
+}
+
+TEST(Inflate, RejectsBadRadius) {
+  const Grid g{4, 4};
+  EXPECT_THROW(inflate(g, -1.0), std::invalid_argument);
+  EXPECT_THROW(inflate(g, std::nan("")), std::invalid_argument);
+  EXPECT_THROW(inflate(g, INFINITY), std::invalid_argument);
+}
+
+TEST(Inflate, DiscOfRadiusTwo) {
+  Grid g{7, 7};
+  g.set_blocked(3, 3, true);
+  const Grid i = inflate(g, 2.0);
+  EXPECT_TRUE(i.blocked(3, 1));
+  EXPECT_TRUE(i.blocked(4, 4));   // sqrt 2
+  EXPECT_FALSE(i.blocked(5, 4));  // sqrt 5 > 2
+  EXPECT_EQ(i.count_blocked(), 13);
+}
+
+}  // namespace
+}  // namespace gridnav

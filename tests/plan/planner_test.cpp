@@ -1,0 +1,213 @@
+#include "gridnav/plan/planner.hpp"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cmath>
+
+#include "../support/test_maps.hpp"
+
+namespace gridnav::plan {
+namespace {
+
+const double kSqrt2 = std::sqrt(2.0);
+
+PlanResult run(const std::string& name, const Grid& g, Cell s, Cell t,
+               const PlannerOptions& o = {}) {
+  auto p = make_planner(name, g, o);
+  return p->plan({s, t, {}, {}});
+}
+
+class EveryPlanner : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(EveryPlanner, ReportsBadEndpoints) {
+  const Grid g = test::grid_from_rows({"....", ".#..", "...."});
+  EXPECT_EQ(run(GetParam(), g, {-1, 0}, {3, 0}).status, PlanStatus::StartOutOfBounds);
+  EXPECT_EQ(run(GetParam(), g, {0, 0}, {4, 0}).status, PlanStatus::GoalOutOfBounds);
+  EXPECT_EQ(run(GetParam(), g, {1, 1}, {3, 0}).status, PlanStatus::StartOccupied);
+  EXPECT_EQ(run(GetParam(), g, {0, 0}, {1, 1}).status, PlanStatus::GoalOccupied);
+}
+
+TEST_P(EveryPlanner, StartEqualsGoal) {
+  const Grid g{5, 5};
+  const PlanResult r = run(GetParam(), g, {2, 2}, {2, 2});
+  ASSERT_TRUE(r.ok());
+  EXPECT_EQ(r.cells, (std::vector<Cell>{{2, 2}}));
+  EXPECT_EQ(r.stats.length, 0.0);
+}
+
+TEST_P(EveryPlanner, NoPathAcrossAWall) {
+  const Grid g = test::grid_from_rows({"..#..", "..#..", "..#.."});
+  const PlanResult r = run(GetParam(), g, {0, 0}, {4, 2});
+  EXPECT_EQ(r.status, PlanStatus::NoPath);
+  EXPECT_TRUE(r.cells.empty());
+}
+
+TEST_P(EveryPlanner, NeverCutsACorner) {
+  // The only diagonal gap is a corner pinch: the path must go around.
+  const Grid g = test::grid_from_rows({
+      "...#",
+      "..#.",
+      "....",
+  });
+  const PlanResult r = run(GetParam(), g, {1, 2}, {3, 1});
+  ASSERT_TRUE(r.ok());
+  std::string why;
+  EXPECT_TRUE(path_is_valid(g, r.cells, {1, 2}, {3, 1}, &why)) << why;
+  // Cutting (2,2)->(3,1) would cost 1 + sqrt 2; the legal route is 2 + 2 sqrt 2 at best.
+  EXPECT_GE(r.stats.length, 2.0 + kSqrt2 - 1e-9);
+}
+
+TEST_P(EveryPlanner, OpenFieldOctileLength) {
+  const Grid g{20, 12};
+  const PlanResult r = run(GetParam(), g, {1, 1}, {18, 7});
+  ASSERT_TRUE(r.ok());
+  EXPECT_NEAR(r.stats.length, 11.0 + 6.0 * kSqrt2, 1e-9);  // optimal in open space for all
+  EXPECT_TRUE(path_is_valid(g, r.cells, {1, 1}, {18, 7}));
+  EXPECT_EQ(r.waypoints.front(), (Cell{1, 1}));
+  EXPECT_EQ(r.waypoints.back(), (Cell{18, 7}));
+}
+
+TEST_P(EveryPlanner, SameQuerySameAnswer) {
+  std::mt19937_64 rng(3);
+  const Grid g = test::random_grid(rng, 60, 60, 0.3);
+  auto p = make_planner(GetParam(), g);
+  const Cell s = test::random_free_cell(rng, g), t = test::random_free_cell(rng, g);
+  const PlanResult a = p->plan({s, t, {}, {}});
+  for (int i = 0; i < 3; ++i) {
+    const PlanResult b = p->plan({s, t, {}, {}});  // reused working memory
+    EXPECT_EQ(a.status, b.status);
+    EXPECT_EQ(a.cells, b.cells);
+    EXPECT_EQ(a.stats.expanded, b.stats.expanded);
+  }
+  const PlanResult c = make_planner(GetParam(), g)->plan({s, t, {}, {}});
+  EXPECT_EQ(a.cells, c.cells);
+}
+
+TEST_P(EveryPlanner, CancelStopsTheSearch) {
+  // A long maze-like map so the search runs past the first poll.
+  std::mt19937_64 rng(9);
+  Grid g{400, 400};
+  for (int32_t x = 2; x < 400; x += 4) {
+    for (int32_t y = 0; y < 399; ++y) g.set_blocked(x, (x / 4) % 2 == 0 ? y : y + 1, true);
+  }
+  auto p = make_planner(GetParam(), g);
+  std::atomic<int> polls{0};
+  PlanQuery q{{0, 0}, {399, 0}, {}, [&] { return ++polls > 1; }};
+  const PlanResult r = p->plan(q);
+  EXPECT_EQ(r.status, PlanStatus::Cancelled);
+  EXPECT_GE(polls.load(), 2);
+  q.cancel = {};
+  q.time_budget = std::chrono::microseconds(1);
+  EXPECT_EQ(p->plan(q).status, PlanStatus::Timeout);
+  q.time_budget = std::chrono::microseconds(0);
+  EXPECT_TRUE(p->plan(q).ok());  // and the planner still works afterwards
+}
+
+INSTANTIATE_TEST_SUITE_P(Planners, EveryPlanner, ::testing::ValuesIn(planner_names()),
+                         [](const auto& info) {
+                           std::string n = info.param;
+                           for (char& c : n) c = c == '-' ? '_' : c;
+                           return n;
+                         });
+
+TEST(MakePlanner, UnknownNameListsTheKnownOnes) {
+  const Grid g{3, 3};
+  try {
+    make_planner("rrt", g);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("jps-improved"), std::string::npos);
+  }
+}
+
+TEST(Statistics, JpsExpandsOnlyJumpPoints) {
+  const Grid g{50, 50};
+  const PlanResult a = run("astar", g, {0, 0}, {49, 30});
+  const PlanResult j = run("jps", g, {0, 0}, {49, 30});
+  ASSERT_TRUE(a.ok() && j.ok());
+  EXPECT_NEAR(a.stats.length, j.stats.length, 1e-9);
+  EXPECT_LT(j.stats.expanded, 5);
+  EXPECT_GT(a.stats.expanded, 30);
+  EXPECT_GT(j.stats.scanned, 0);
+  EXPECT_EQ(a.stats.scanned, 0);
+  EXPECT_EQ(j.stats.turns, 1);
+}
+
+TEST(ImprovedJps, QuadrantPruningGeneratesFewerNodes) {
+  // Scattered obstacles give every direction jump points to find; pruning skips those behind.
+  std::mt19937_64 rng(23);
+  const Grid g = test::random_grid(rng, 120, 120, 0.08);
+  PlannerOptions pruned_opts, full_opts;
+  pruned_opts.improved.weight = full_opts.improved.weight = WeightForm::None;
+  full_opts.improved.quadrant_pruning = false;
+  auto pruned = make_planner("jps-improved", g, pruned_opts);
+  auto full = make_planner("jps-improved", g, full_opts);
+  int64_t gen_pruned = 0, gen_full = 0;
+  for (int q = 0; q < 50; ++q) {
+    const Cell s = test::random_free_cell(rng, g), t = test::random_free_cell(rng, g);
+    const PlanResult a = pruned->plan({s, t, {}, {}});
+    const PlanResult b = full->plan({s, t, {}, {}});
+    ASSERT_EQ(a.ok(), b.ok());
+    gen_pruned += a.stats.generated;
+    gen_full += b.stats.generated;
+  }
+  EXPECT_LT(gen_pruned, gen_full);
+}
+
+TEST(ImprovedJps, FallsBackWhenPruningBlocksTheOnlyRoute) {
+  // A corridor open to the west only; the goal lies east, behind its end wall. Pruning removes
+  // W at the start, so the pruned search dies out and only the fallback finds the route.
+  const Grid g = test::grid_from_rows({
+      "..........",
+      ".#######..",
+      "...S...#G.",
+      ".#######..",
+      "..........",
+  });
+  PlannerOptions o;
+  const PlanResult r = run("jps-improved", g, {3, 2}, {8, 2}, o);
+  ASSERT_TRUE(r.ok());
+  EXPECT_TRUE(r.stats.fallback);
+  EXPECT_EQ(r.stats.searches, 2);
+  EXPECT_TRUE(path_is_valid(g, r.cells, {3, 2}, {8, 2}));
+  o.improved.fallback = false;
+  EXPECT_EQ(run("jps-improved", g, {3, 2}, {8, 2}, o).status, PlanStatus::NoPath);
+}
+
+TEST(ImprovedJps, AllWeightFormsFindValidPaths) {
+  std::mt19937_64 rng(17);
+  const Grid g = test::random_grid(rng, 80, 80, 0.25);
+  for (const WeightForm w : {WeightForm::OnePlusSine, WeightForm::Sine, WeightForm::Linear,
+                             WeightForm::None}) {
+    for (const BaseHeuristic h : {BaseHeuristic::Euclidean, BaseHeuristic::Octile}) {
+      PlannerOptions o;
+      o.improved.weight = w;
+      o.improved.heuristic = h;
+      for (int q = 0; q < 20; ++q) {
+        const Cell s = test::random_free_cell(rng, g), t = test::random_free_cell(rng, g);
+        const PlanResult d = run("dijkstra", g, s, t);
+        const PlanResult r = run("jps-improved", g, s, t, o);
+        ASSERT_EQ(d.ok(), r.ok());
+        if (!r.ok()) continue;
+        EXPECT_TRUE(path_is_valid(g, r.cells, s, t));
+        EXPECT_GE(r.stats.length, d.stats.length - 1e-9);
+      }
+    }
+  }
+}
+
+TEST(PathHelpers, LengthAndValidity) {
+  const Grid g = test::grid_from_rows({"...", ".#.", "..."});
+  const std::vector<Cell> p{{0, 0}, {1, 0}, {2, 1}, {2, 2}};
+  EXPECT_NEAR(path_length(p), 2.0 + kSqrt2, 1e-12);
+  std::string why;
+  EXPECT_FALSE(path_is_valid(g, p, {0, 0}, {2, 2}, &why));  // (1,0)->(2,1) passes (1,1)
+  EXPECT_NE(why.find("corner"), std::string::npos);
+  EXPECT_FALSE(path_is_valid(g, {{0, 0}, {2, 0}}, {0, 0}, {2, 0}, &why));
+  EXPECT_TRUE(path_is_valid(g, {{0, 0}, {1, 0}, {2, 0}}, {0, 0}, {2, 0}, &why));
+  EXPECT_FALSE(path_is_valid(g, {{0, 0}, {1, 1}}, {0, 0}, {1, 1}, &why));  // blocked cell
+}
+
+}  // namespace
+}  // namespace gridnav::plan

@@ -1,0 +1,88 @@
+// Invariants on thousands of random maps: every path valid, the optimal planners equal Dijkstra,
+// the others complete (they answer whenever Dijkstra does) and never shorter than optimal.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "../support/test_maps.hpp"
+#include "gridnav/plan/planner.hpp"
+
+namespace gridnav::plan {
+namespace {
+
+struct Variant {
+  std::string name;
+  std::string planner;
+  PlannerOptions options;
+  bool optimal;
+};
+
+std::vector<Variant> variants() {
+  std::vector<Variant> v;
+  v.push_back({"astar", "astar", {}, true});
+  v.push_back({"jps", "jps", {}, true});
+  v.push_back({"jps-improved", "jps-improved", {}, false});
+  PlannerOptions pruning_only;
+  pruning_only.improved.weight = WeightForm::None;
+  v.push_back({"jps-improved pruning only", "jps-improved", pruning_only, false});
+  PlannerOptions heuristic_only;
+  heuristic_only.improved.quadrant_pruning = false;
+  v.push_back({"jps-improved heuristic only", "jps-improved", heuristic_only, false});
+  PlannerOptions neither;
+  neither.improved.quadrant_pruning = false;
+  neither.improved.weight = WeightForm::None;
+  neither.improved.heuristic = BaseHeuristic::Octile;
+  v.push_back({"jps-improved neither", "jps-improved", neither, true});
+  PlannerOptions no_reopen;
+  no_reopen.improved.reopen = false;
+  v.push_back({"jps-improved no reopen", "jps-improved", no_reopen, false});
+  v.push_back({"bijps", "bijps", {}, false});
+  return v;
+}
+
+TEST(Property, RandomMapsAgreeWithDijkstra) {
+  std::mt19937_64 rng(20261213);
+  const auto vs = variants();
+  int64_t queries = 0, with_path = 0;
+  for (int map = 0; map < 3000; ++map) {
+    std::uniform_int_distribution<int32_t> side(2, 48);
+    const double density = 0.45 * double(map % 10) / 9.0;  // 0 .. 0.45
+    const Grid g = test::random_grid(rng, side(rng), side(rng), density, map % 3 == 0);
+    if (g.count_blocked() == g.cell_count()) continue;
+    auto dijkstra = make_planner("dijkstra", g);
+    std::vector<std::unique_ptr<GlobalPlanner>> planners;
+    for (const auto& v : vs) planners.push_back(make_planner(v.planner, g, v.options));
+    for (int q = 0; q < 3; ++q) {
+      const Cell s = test::random_free_cell(rng, g), t = test::random_free_cell(rng, g);
+      const PlanResult ref = dijkstra->plan({s, t, {}, {}});
+      ++queries;
+      ASSERT_TRUE(ref.ok() || ref.status == PlanStatus::NoPath);
+      std::string why;
+      if (ref.ok()) {
+        ++with_path;
+        ASSERT_TRUE(path_is_valid(g, ref.cells, s, t, &why)) << why;
+      }
+      for (size_t i = 0; i < vs.size(); ++i) {
+        const PlanResult r = planners[i]->plan({s, t, {}, {}});
+        const auto where = [&] {
+          return vs[i].name + " on map " + std::to_string(map) + " from (" + std::to_string(s.x) +
+                 "," + std::to_string(s.y) + ") to (" + std::to_string(t.x) + "," +
+                 std::to_string(t.y) + ")";
+        };
+        ASSERT_EQ(r.status, ref.status) << where();
+        if (!ref.ok()) continue;
+        ASSERT_TRUE(path_is_valid(g, r.cells, s, t, &why)) << where() << ": " << why;
+        ASSERT_NEAR(r.stats.length, path_length(r.cells), 1e-9) << where();
+        ASSERT_GE(r.stats.length, ref.stats.length - 1e-9) << where();
+        if (vs[i].optimal) {
+          ASSERT_NEAR(r.stats.length, ref.stats.length, 1e-9) << where();
+        }
+      }
+    }
+  }
+  EXPECT_GT(queries, 8000);
+  EXPECT_GT(with_path, queries / 2);
+}
+
+}  // namespace
+}  // namespace gridnav::plan
