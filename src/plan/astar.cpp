@@ -12,6 +12,7 @@ class AStarPlanner final : public GlobalPlanner {
  public:
   AStarPlanner(const Grid& grid, bool heuristic) : grid_(grid), heuristic_(heuristic) {
     table_.resize(grid.padded_size());
+    open_.resize(grid.padded_size());
     const auto s = int64_t(grid.stride());
     // E, N, W, S, then NE, NW, SW, SE; diagonal i uses orthogonals kSide[i].
     const int64_t off[8] = {1, s, -1, -s, s + 1, s - 1, -s - 1, -s + 1};
@@ -80,7 +81,7 @@ class AStarPlanner final : public GlobalPlanner {
         if (!is_free) continue;
         if (i >= 4 && !(free_dir[kSideA[i]] && free_dir[kSideB[i]])) continue;  // corner cut
         const double g = e.g + (i < 4 ? 1.0 : kSqrt2);
-        if (table_.seen(n) && (table_.closed(n) || g >= table_.g(n))) continue;
+        if (table_.seen(n) && (table_.closed(n) || g >= table_.g(n) - kCostEpsilon)) continue;
         table_.open(n, g, e.node);
         open_.push({g + h(x + kDx[i], y + kDy[i], query.goal), g, n});
         ++st.generated;

@@ -16,6 +16,7 @@ constexpr int kAll[8][2] = {{1, 0}, {1, 1}, {0, 1}, {-1, 1}, {-1, 0}, {-1, -1}, 
 
 JpsSearch::JpsSearch(const Grid& grid) : grid_(grid), scanner_(grid) {
   table_.resize(grid.padded_size());
+  open_.resize(grid.padded_size());
 }
 
 void JpsSearch::begin(Cell source, Cell target, const JpsConfig& config) {
@@ -98,7 +99,7 @@ int JpsSearch::successor_directions(Cell n, uint32_t node, int (&dirs)[8][2]) co
 void JpsSearch::relax(uint32_t from_node, Cell from, Cell to, double g_new) {
   const auto node = uint32_t(grid_.index(to.x, to.y));
   if (table_.seen(node)) {
-    if (g_new >= table_.g(node)) return;
+    if (g_new >= table_.g(node) - kCostEpsilon) return;
     if (table_.closed(node) && !config_.reopen) return;
   }
   table_.open(node, g_new, from_node);

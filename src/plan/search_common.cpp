@@ -5,15 +5,20 @@
 namespace gridnav::plan::detail {
 
 void OpenList::push(Entry e) {
-  heap_.push_back(e);
-  size_t i = heap_.size() - 1;
+  size_t i = 0;
+  if (contains(e.node)) {
+    i = pos_[e.node];  // decrease-key: the new key is never worse, so only sift up
+  } else {
+    i = heap_.size();
+    heap_.push_back(e);
+  }
   while (i > 0) {
     const size_t parent = (i - 1) / 2;
     if (!before(e, heap_[parent])) break;
-    heap_[i] = heap_[parent];
+    place(i, heap_[parent]);
     i = parent;
   }
-  heap_[i] = e;
+  place(i, e);
 }
 
 OpenList::Entry OpenList::pop() {
@@ -28,10 +33,10 @@ OpenList::Entry OpenList::pop() {
     if (child >= n) break;
     if (child + 1 < n && before(heap_[child + 1], heap_[child])) ++child;
     if (!before(heap_[child], last)) break;
-    heap_[i] = heap_[child];
+    place(i, heap_[child]);
     i = child;
   }
-  heap_[i] = last;
+  place(i, last);
   return top;
 }
 

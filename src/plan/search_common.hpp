@@ -11,6 +11,10 @@ namespace gridnav::plan::detail {
 
 inline constexpr double kSqrt2 = 1.4142135623730951;
 inline constexpr uint32_t kNoParent = UINT32_MAX;
+/// Costs are sums of 1 and sqrt(2); equal-cost routes can differ in the last bits by the order
+/// of additions. A route counts as cheaper only by more than this, far below the least real
+/// difference |a + b sqrt 2| of paths on the largest grids (about 1e-5).
+inline constexpr double kCostEpsilon = 1e-9;
 
 /// Per-cell search records indexed by the grid's padded index. A search stamp makes clearing
 /// O(1) between queries: a record whose stamp is not this search's is "never seen".
@@ -46,8 +50,9 @@ class NodeTable {
   uint32_t search_ = 0;
 };
 
-/// Binary min-heap on (f, -g, node): equal f prefers the larger g, then the smaller index, so
-/// every search is deterministic. Stale entries are skipped by the caller (lazy deletion).
+/// Binary min-heap on (f, -g, node) with decrease-key: equal f prefers the larger g, then the
+/// smaller index, so every search is deterministic. A node is in the heap at most once, so a
+/// search never pops stale duplicates (A* on game maps re-reaches half its nodes more cheaply).
 class OpenList {
  public:
   struct Entry {
@@ -55,9 +60,16 @@ class OpenList {
     double g;
     uint32_t node;
   };
+  /// `nodes`: the number of node indices (the grid's padded size).
+  void resize(size_t nodes) { pos_.assign(nodes, 0); }
   void clear() { heap_.clear(); }
   bool empty() const { return heap_.empty(); }
   size_t size() const { return heap_.size(); }
+  bool contains(uint32_t node) const {
+    const uint32_t p = pos_[node];
+    return p < heap_.size() && heap_[p].node == node;
+  }
+  /// Inserts the node, or lowers its key when it is already in the heap.
   void push(Entry e);
   Entry pop();
 
@@ -67,7 +79,12 @@ class OpenList {
     if (a.g != b.g) return a.g > b.g;
     return a.node < b.node;
   }
+  void place(size_t i, const Entry& e) {
+    heap_[i] = e;
+    pos_[e.node] = uint32_t(i);
+  }
   std::vector<Entry> heap_;
+  std::vector<uint32_t> pos_;
 };
 
 inline double octile(int32_t dx, int32_t dy) {
