@@ -6,7 +6,9 @@ add_executable(gridnav_tests
   core/distance_field_test.cpp
   plan/jump_scanner_test.cpp
   plan/planner_test.cpp
-  plan/property_test.cpp)
+  plan/property_test.cpp
+  io/movingai_test.cpp
+  io/formats_test.cpp)
 # White-box tests of internal pieces (the jump scanner) see src/plan.
 target_include_directories(gridnav_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/plan)
 target_link_libraries(gridnav_tests PRIVATE gridnav_plan gridnav_io GTest::gtest_main

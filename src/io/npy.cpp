@@ -56,7 +56,7 @@ Header parse_header(std::string_view dict, const std::string& name) {
       (h.kind != 'b' && h.kind != 'u' && h.kind != 'i') ||
       !detail::parse_int(descr.substr(3, descr.size() - 4), item) ||
       (item != 1 && item != 2 && item != 4 && item != 8) || (h.kind == 'b' && item != 1)) {
-    throw ParseError(name, 0, "npy dtype " + detail::quote(descr) +
+    throw ParseError(name, 0, "npy dtype " + std::string(descr) +
                                   " is not supported (expected bool, or a signed or unsigned "
                                   "integer of 1, 2, 4 or 8 bytes)");
   }
