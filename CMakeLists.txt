@@ -25,6 +25,11 @@ target_compile_options(gridnav_warnings INTERFACE -Wall -Wextra -Wpedantic)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
   target_compile_options(gridnav_warnings INTERFACE -Wno-restrict)
 endif()
+if(GRIDNAV_FUZZ)
+  # Instrument the library code the fuzzers reach, not only the fuzz targets.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 if(GRIDNAV_SANITIZE)
   target_compile_options(gridnav_warnings INTERFACE -fsanitize=address,undefined
                                                     -fno-omit-frame-pointer)

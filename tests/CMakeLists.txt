@@ -7,6 +7,7 @@ add_executable(gridnav_tests
   plan/jump_scanner_test.cpp
   plan/planner_test.cpp
   plan/property_test.cpp
+  plan/movingai_suite_test.cpp
   io/movingai_test.cpp
   io/formats_test.cpp)
 # White-box tests of internal pieces (the jump scanner) see src/plan.
@@ -17,3 +18,18 @@ target_compile_definitions(gridnav_tests PRIVATE
   GRIDNAV_SHARED_DATA="${GRIDNAV_SHARED_DATA}"
   GRIDNAV_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(gridnav_tests DISCOVERY_TIMEOUT 60)
+
+if(GRIDNAV_BUILD_APPS)
+  find_package(Python3 REQUIRED COMPONENTS Interpreter)
+  add_test(NAME cli COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.py
+                            $<TARGET_FILE:gridnav> ${CMAKE_CURRENT_SOURCE_DIR}/data)
+endif()
+
+# The parser fuzzers, built by the 'fuzz' preset (clang); scripts/test.sh passes its build dir.
+set(GRIDNAV_FUZZ_DIR "" CACHE PATH "Build directory of the 'fuzz' preset, to run its fuzzers")
+set(GRIDNAV_FUZZ_SECONDS 20 CACHE STRING "Seconds each fuzzer runs in the fuzz test")
+if(GRIDNAV_FUZZ_DIR)
+  add_test(NAME fuzz COMMAND ${PROJECT_SOURCE_DIR}/scripts/run_fuzzers.sh ${GRIDNAV_FUZZ_DIR}
+                             ${GRIDNAV_FUZZ_SECONDS})
+  set_tests_properties(fuzz PROPERTIES TIMEOUT 900)
+endif()

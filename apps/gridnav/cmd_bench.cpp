@@ -22,6 +22,7 @@ struct ScenArgs {
   std::string map;
   std::string planners = "dijkstra,astar,jps,jps-improved,bijps";
   bool json = false;
+  std::string jsonl;  // also write the JSON lines to this file
   int64_t every = 1;
   PlannerFlags flags;
 };
@@ -126,7 +127,7 @@ Tally run_planner(const std::string& name, const Grid& grid, const ScenArgs& a,
   return t;
 }
 
-void print_json(const std::string& scen, const Tally& t) {
+std::string json_line(const std::string& scen, const Tally& t) {
   nlohmann::json j;
   j["scen"] = scen;
   j["planner"] = t.planner;
@@ -141,7 +142,7 @@ void print_json(const std::string& scen, const Tally& t) {
   j["mean_us"] = t.mean_us();
   j["p95_us"] = t.p95_us();
   j["mean_expanded"] = t.mean_expanded();
-  fmt::print("{}\n", j.dump());
+  return j.dump();
 }
 
 void print_table(const std::string& title, const std::vector<Tally>& tallies) {
@@ -195,6 +196,16 @@ int run_scen(const ScenArgs& a) {
       throw std::invalid_argument("--planners: unknown planner '" + p + "'");
     }
   }
+  std::FILE* jsonl = nullptr;
+  if (!a.jsonl.empty()) {
+    jsonl = std::fopen(a.jsonl.c_str(), "w");
+    if (jsonl == nullptr) throw std::invalid_argument("--jsonl: cannot write " + a.jsonl);
+  }
+  auto emit = [&](const std::string& scen, const Tally& t) {
+    const std::string line = json_line(scen, t);
+    if (a.json) fmt::print("{}\n", line);
+    if (jsonl != nullptr) fmt::print(jsonl, "{}\n", line);
+  };
   std::vector<Tally> totals(planners.size());
   for (size_t i = 0; i < planners.size(); ++i) totals[i].planner = planners[i];
   bool bad = false;
@@ -216,21 +227,19 @@ int run_scen(const ScenArgs& a) {
       bad = bad || tallies.back().invalid > 0;
     }
     const std::string name = fs::path(file).filename().string();
-    if (a.json) {
-      for (const Tally& t : tallies) print_json(name, t);
-    } else {
+    for (const Tally& t : tallies) emit(name, t);
+    if (!a.json) {
       print_table(fmt::format("{} ({} x {}, {} queries)", name, grid.width(), grid.height(),
                               queries.size()),
                   tallies);
     }
+    std::fflush(stdout);
   }
   if (files.size() > 1) {
-    if (a.json) {
-      for (const Tally& t : totals) print_json("all", t);
-    } else {
-      print_table(fmt::format("all {} scenario files", files.size()), totals);
-    }
+    for (const Tally& t : totals) emit("all", t);
+    if (!a.json) print_table(fmt::format("all {} scenario files", files.size()), totals);
   }
+  if (jsonl != nullptr) std::fclose(jsonl);
   if (!a.json) fmt::print("\npeak memory: {:.1f} MiB\n", peak_rss_mib());
   return bad ? kExitNoAnswer : kExitOk;
 }
@@ -249,6 +258,7 @@ void add_bench_command(CLI::App& root, Action& run) {
   scen->add_option("--every", args->every, "Run every Nth query only (1 = all)")
       ->capture_default_str();
   scen->add_flag("--json", args->json, "One JSON object per planner per file per line");
+  scen->add_option("--jsonl", args->jsonl, "Also write those JSON lines to this file");
   args->flags.add_to(*scen, false);
   scen->callback([args, &run] { run = [args] { return run_scen(*args); }; });
 }

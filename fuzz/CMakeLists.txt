@@ -1,0 +1,15 @@
+# One libFuzzer binary per parser (clang only): cmake --preset fuzz && cmake --build --preset fuzz
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "GRIDNAV_FUZZ needs clang (use the 'fuzz' preset)")
+endif()
+set(GRIDNAV_FUZZERS movingai_map scen ascii npy pgm ros_yaml)
+set(index 1)
+foreach(name IN LISTS GRIDNAV_FUZZERS)
+  add_executable(fuzz_${name} fuzz_parsers.cpp)
+  target_compile_definitions(fuzz_${name} PRIVATE GRIDNAV_FUZZ_TARGET=${index})
+  target_compile_options(fuzz_${name} PRIVATE -fsanitize=fuzzer,address,undefined
+                         -fno-sanitize-recover=undefined)
+  target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_libraries(fuzz_${name} PRIVATE gridnav_io)
+  math(EXPR index "${index} + 1")
+endforeach()

@@ -1,0 +1,42 @@
+// libFuzzer targets, one per parser, chosen at compile time by GRIDNAV_FUZZ_TARGET.
+// A ParseError is the expected answer to bad input; anything else (another exception, a crash,
+// a leak, a sanitizer report) is a bug.
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <string_view>
+
+#include "gridnav/io/ascii.hpp"
+#include "gridnav/io/error.hpp"
+#include "gridnav/io/movingai.hpp"
+#include "gridnav/io/npy.hpp"
+#include "gridnav/io/pgm.hpp"
+#include "gridnav/io/rosmap.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  const std::string_view text(reinterpret_cast<const char*>(data), size);
+  using namespace gridnav::io;
+  try {
+#if GRIDNAV_FUZZ_TARGET == 1
+    const gridnav::Grid g = parse_movingai_map(text, "fuzz.map");
+    (void)g.count_blocked();
+#elif GRIDNAV_FUZZ_TARGET == 2
+    (void)parse_scen(text, "fuzz.scen");
+#elif GRIDNAV_FUZZ_TARGET == 3
+    const MapData m = parse_ascii_map(text, "fuzz.txt");
+    (void)format_ascii_grid(m.grid);
+#elif GRIDNAV_FUZZ_TARGET == 4
+    (void)parse_npy_grids(text, "fuzz.npy");
+#elif GRIDNAV_FUZZ_TARGET == 5
+    const GreyImage img = parse_pgm(text, "fuzz.pgm");
+    RosMapMeta meta;
+    (void)to_occupancy(img, meta, "fuzz.pgm");
+#elif GRIDNAV_FUZZ_TARGET == 6
+    (void)parse_ros_map_yaml(text, "fuzz.yaml");
+#else
+#error "GRIDNAV_FUZZ_TARGET must be 1..6"
+#endif
+  } catch (const ParseError&) {
+  }
+  return 0;
+}

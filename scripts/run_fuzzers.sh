@@ -1,0 +1,46 @@
+#!/usr/bin/env bash
+# Runs every parser fuzzer for a bounded time, seeded from the real data.
+# usage: scripts/run_fuzzers.sh FUZZ_BUILD_DIR [SECONDS_EACH]
+set -euo pipefail
+build=$(cd "$1" && pwd)
+seconds=${2:-20}
+here=$(cd "$(dirname "$0")/.." && pwd)
+shared="$here/../shared/data"
+fixtures="$here/tests/data"
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+
+seed() {  # seed NAME FILE...: copy the files that exist into NAME's corpus
+  local name=$1; shift
+  mkdir -p "$work/$name"
+  for f in "$@"; do [ -f "$f" ] && cp "$f" "$work/$name/" || true; done
+}
+seed movingai_map "$fixtures/movingai/arena.map" "$shared/movingai/dao/den312d.map"
+mkdir -p "$work/scen"
+head -c 4000 "$fixtures/movingai/arena.map.scen" > "$work/scen/arena.scen"
+[ -f "$shared/movingai/street/Berlin_0_256.map.scen" ] &&
+  head -c 4000 "$shared/movingai/street/Berlin_0_256.map.scen" > "$work/scen/berlin.scen"
+mkdir -p "$work/ascii"
+printf '; paper-style map\n..#..\n.S#G.\n.....\n' > "$work/ascii/small.txt"
+seed npy "$fixtures/barn/grid_0.npy" "$fixtures/barn/cspace_0.npy"
+seed pgm "$shared/barn/map_pgm/grid_0.pgm" "$shared/barn/map_pgm/grid_6.pgm"
+printf 'P2\n3 2\n255\n0 16 255\n1 2 3\n' > "$work/pgm/plain.pgm"
+seed ros_yaml "$shared/mrpb/move_base_benchmark/map10cm/room02/map.yaml"
+printf 'image: m.pgm\nresolution: 0.05\norigin: [0, 0, 0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\nmode: scale\n' > "$work/ros_yaml/scale.yaml"
+
+status=0
+for name in movingai_map scen ascii npy pgm ros_yaml; do
+  bin="$build/fuzz/fuzz_$name"
+  mkdir -p "$work/$name" "$work/$name-artifacts"
+  if "$bin" -max_total_time="$seconds" -max_len=65536 -timeout=10 -rss_limit_mb=2048 \
+      -print_final_stats=1 -artifact_prefix="$work/$name-artifacts/" "$work/$name" \
+      > "$work/$name.log" 2>&1; then
+    echo "fuzz_$name: ok ($(grep -m1 -o 'stat::number_of_executed_units: *[0-9]*' "$work/$name.log" | grep -o '[0-9]*$') runs in ${seconds}s)"
+  else
+    echo "fuzz_$name: FAILED"
+    tail -40 "$work/$name.log"
+    for a in "$work/$name-artifacts"/*; do [ -f "$a" ] && { echo "input:"; xxd "$a" | head -20; }; done
+    status=1
+  fi
+done
+exit $status

@@ -1,0 +1,137 @@
+"""The gridnav command line as a script would use it: exit codes, --json keys, error messages."""
+import json
+import os
+import subprocess
+import sys
+import tempfile
+import unittest
+
+GRIDNAV = sys.argv.pop(1)
+DATA = sys.argv.pop(1)  # tests/data
+ARENA = os.path.join(DATA, "movingai", "arena.map")
+ARENA_SCEN = ARENA + ".scen"
+
+
+def run(*args):
+    p = subprocess.run([GRIDNAV, *args], capture_output=True, text=True, timeout=300)
+    return p.returncode, p.stdout, p.stderr
+
+
+def scen_queries(path):
+    with open(path) as f:
+        lines = f.read().split("\n")[1:]
+    return [l.split() for l in lines if l.strip()]
+
+
+class Plan(unittest.TestCase):
+    def test_json_matches_the_scen_optimum(self):
+        q = scen_queries(ARENA_SCEN)[-1]
+        for planner in ["dijkstra", "astar", "jps"]:
+            code, out, err = run("plan", "--map", ARENA, "--start", f"{q[4]},{q[5]}",
+                                 "--goal", f"{q[6]},{q[7]}", "--planner", planner, "--json")
+            self.assertEqual(code, 0, err)
+            j = json.loads(out)
+            for key in ["status", "length", "expanded", "time_us", "fallback", "path"]:
+                self.assertIn(key, j)
+            self.assertEqual(j["status"], "ok")
+            self.assertAlmostEqual(j["length"], float(q[8]), delta=1e-4)
+            # Coordinates come back as the .scen writes them.
+            self.assertEqual(j["path"][0], [int(q[4]), int(q[5])])
+            self.assertEqual(j["path"][-1], [int(q[6]), int(q[7])])
+
+    def test_start_in_a_wall(self):
+        code, out, err = run("plan", "--map", ARENA, "--start", "0,0", "--goal", "5,5")
+        self.assertEqual(code, 1)
+        self.assertIn("start (0,0) is inside an obstacle", err)
+        code, out, _ = run("plan", "--map", ARENA, "--start", "0,0", "--goal", "5,5", "--json")
+        self.assertEqual(code, 1)
+        self.assertEqual(json.loads(out)["status"], "start_occupied")
+
+    def test_out_of_bounds_and_bad_arguments(self):
+        code, _, err = run("plan", "--map", ARENA, "--start", "3,3", "--goal", "60,1")
+        self.assertEqual(code, 1)
+        self.assertIn("outside the map", err)
+        code, _, err = run("plan", "--map", ARENA, "--start", "3;3", "--goal", "4,4")
+        self.assertEqual(code, 2)
+        self.assertIn("--start must be two integers", err)
+        code, _, err = run("plan", "--map", ARENA, "--start", "3,3", "--goal", "4,4",
+                           "--planner", "rrt")
+        self.assertEqual(code, 2)
+        code, _, err = run("plan", "--map", ARENA, "--start", "3,3", "--goal", "4,4",
+                           "--radius", "nan")
+        self.assertEqual(code, 2)
+
+    def test_malformed_map_names_file_and_line(self):
+        with tempfile.TemporaryDirectory() as d:
+            bad = os.path.join(d, "bad.map")
+            with open(bad, "w") as f:
+                f.write("type octile\nheight 2\nwidth 3\nmap\n...\n.?.\n")
+            code, _, err = run("plan", "--map", bad, "--start", "0,0", "--goal", "2,0")
+            self.assertEqual(code, 2)
+            self.assertIn(f"{bad}:6: unknown terrain '?' at column 2", err)
+            code, _, err = run("plan", "--map", os.path.join(d, "missing.yaml"),
+                               "--start", "0,0", "--goal", "1,1")
+            self.assertEqual(code, 2)
+            self.assertIn("cannot open", err)
+
+    def test_ascii_markers_and_radius(self):
+        with tempfile.TemporaryDirectory() as d:
+            m = os.path.join(d, "m.txt")
+            with open(m, "w") as f:
+                f.write("..........\n.S......G.\n..........\n....#.....\n")
+            code, out, err = run("plan", "--map", m, "--json")
+            self.assertEqual(code, 0, err)
+            self.assertAlmostEqual(json.loads(out)["length"], 7.0)
+            # Inflating by 1 cell blocks the cells beside the obstacle at (4, 0).
+            code, out, err = run("plan", "--map", m, "--radius", "2.1", "--json")
+            self.assertEqual(code, 0, err)
+            self.assertGreater(json.loads(out)["length"], 7.0)
+
+
+class BenchScen(unittest.TestCase):
+    def test_json_lines_per_planner(self):
+        code, out, err = run("bench", "scen", ARENA_SCEN, "--json")
+        self.assertEqual(code, 0, err)
+        rows = [json.loads(l) for l in out.splitlines()]
+        self.assertEqual([r["planner"] for r in rows],
+                         ["dijkstra", "astar", "jps", "jps-improved", "bijps"])
+        for r in rows:
+            for key in ["planner", "queries", "optimal", "suboptimal", "failed", "max_ratio",
+                        "mean_ratio", "mean_us", "p95_us", "mean_expanded"]:
+                self.assertIn(key, r)
+            self.assertEqual(r["queries"], 160)
+            self.assertEqual(r["failed"], 0)
+            if r["planner"] in ("dijkstra", "astar", "jps"):
+                self.assertEqual(r["optimal"], 160)
+                self.assertAlmostEqual(r["max_ratio"], 1.0, delta=1e-4)
+            self.assertGreaterEqual(r["max_ratio"], r["mean_ratio"])
+            self.assertGreaterEqual(r["p95_us"], 0.0)
+
+    def test_directory_and_table(self):
+        code, out, err = run("bench", "scen", os.path.join(DATA, "movingai"), "--planners",
+                             "astar,jps", "--every", "4")
+        self.assertEqual(code, 0, err)
+        self.assertIn("arena.map.scen (49 x 49, 160 queries)", out)
+        self.assertIn("jps vs astar:", out)
+        self.assertIn("peak memory:", out)
+
+    def test_bad_scen(self):
+        with tempfile.TemporaryDirectory() as d:
+            s = os.path.join(d, "x.map.scen")
+            with open(s, "w") as f:
+                f.write("version 1\n0\tarena.map\t49\t49\t1\t11\t1\n")
+            code, _, err = run("bench", "scen", s, "--map", ARENA)
+            self.assertEqual(code, 2)
+            self.assertIn(f"{s}:2: expected 9 columns", err)
+            with open(s, "w") as f:
+                f.write("version 1\n0\tarena.map\t40\t49\t1\t11\t1\t12\t1\n")
+            code, _, err = run("bench", "scen", s, "--map", ARENA)
+            self.assertEqual(code, 2)
+            self.assertIn("query is for a 40 x 49 map", err)
+            code, _, err = run("bench", "scen", s)
+            self.assertEqual(code, 2)
+            self.assertIn("cannot find its map", err)
+
+
+if __name__ == "__main__":
+    unittest.main(verbosity=2)
