@@ -10,9 +10,9 @@ namespace {
 
 class AStarPlanner final : public GlobalPlanner {
  public:
-  AStarPlanner(const Grid& grid, bool heuristic) : grid_(grid), heuristic_(heuristic) {
+  AStarPlanner(const Grid& grid, bool heuristic)
+      : grid_(grid), heuristic_(heuristic), open_(table_) {
     table_.resize(grid.padded_size());
-    open_.resize(grid.padded_size());
     const auto s = int64_t(grid.stride());
     // E, N, W, S, then NE, NW, SW, SE; diagonal i uses orthogonals kSide[i].
     const int64_t off[8] = {1, s, -1, -s, s + 1, s - 1, -s - 1, -s + 1};
@@ -51,10 +51,10 @@ class AStarPlanner final : public GlobalPlanner {
     table_.new_search();
     open_.clear();
     table_.open(start, 0.0, kNoParent);
-    open_.push({h(query.start.x, query.start.y, query.goal), 0.0, start});
+    open_.push({h(query.start.x, query.start.y, query.goal), 0.0, start, start});
     st.generated = 1;
     while (!open_.empty()) {
-      const OpenList::Entry e = open_.pop();
+      const auto e = open_.pop();
       if (table_.closed(e.node) || e.g > table_.g(e.node)) continue;
       table_.close(e.node);
       ++st.expanded;
@@ -83,7 +83,7 @@ class AStarPlanner final : public GlobalPlanner {
         const double g = e.g + (i < 4 ? 1.0 : kSqrt2);
         if (table_.seen(n) && (table_.closed(n) || g >= table_.g(n) - kCostEpsilon)) continue;
         table_.open(n, g, e.node);
-        open_.push({g + h(x + kDx[i], y + kDy[i], query.goal), g, n});
+        open_.push({g + h(x + kDx[i], y + kDy[i], query.goal), g, n, n});
         ++st.generated;
       }
     }
@@ -94,7 +94,7 @@ class AStarPlanner final : public GlobalPlanner {
   bool heuristic_;
   int64_t offset_[8];
   NodeTable table_;
-  OpenList open_;
+  OpenList<NodeTable> open_;
 };
 
 }  // namespace

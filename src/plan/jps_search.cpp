@@ -14,10 +14,7 @@ constexpr int kAll[8][2] = {{1, 0}, {1, 1}, {0, 1}, {-1, 1}, {-1, 0}, {-1, -1}, 
 
 }  // namespace
 
-JpsSearch::JpsSearch(const Grid& grid) : grid_(grid), scanner_(grid) {
-  table_.resize(grid.padded_size());
-  open_.resize(grid.padded_size());
-}
+JpsSearch::JpsSearch(const Grid& grid) : grid_(grid), scanner_(grid), open_(table_) {}
 
 void JpsSearch::begin(Cell source, Cell target, const JpsConfig& config) {
   config_ = config;
@@ -29,10 +26,7 @@ void JpsSearch::begin(Cell source, Cell target, const JpsConfig& config) {
   expanded = generated = scanned = 0;
   table_.new_search();
   open_.clear();
-  const auto node = uint32_t(grid_.index(source.x, source.y));
-  table_.open(node, 0.0, kNoParent);
-  open_.push({key(source, 0.0), 0.0, node});
-  ++generated;
+  relax(kNoParent, source, 0.0);
 }
 
 double JpsSearch::key(Cell c, double g) const {
@@ -58,9 +52,8 @@ double JpsSearch::key(Cell c, double g) const {
   return g + w * h;
 }
 
-int JpsSearch::successor_directions(Cell n, uint32_t node, int (&dirs)[8][2]) const {
+int JpsSearch::successor_directions(Cell n, uint32_t parent, int (&dirs)[8][2]) const {
   int count = 0;
-  const uint32_t parent = table_.parent(node);
   // Quadrant filter (SPEC 2.3): keep d when d . s >= 0, s the sign vector towards the target.
   const int sx = sign(target_.x - n.x), sy = sign(target_.y - n.y);
   const bool prune = config_.quadrant_pruning;
@@ -96,33 +89,38 @@ int JpsSearch::successor_directions(Cell n, uint32_t node, int (&dirs)[8][2]) co
   return count;
 }
 
-void JpsSearch::relax(uint32_t from_node, Cell from, Cell to, double g_new) {
+void JpsSearch::relax(uint32_t from_node, Cell to, double g_new) {
   const auto node = uint32_t(grid_.index(to.x, to.y));
-  if (table_.seen(node)) {
-    if (g_new >= table_.g(node) - kCostEpsilon) return;
-    if (table_.closed(node) && !config_.reopen) return;
+  bool made = false;
+  const uint32_t slot = table_.find_or_make(node, made);
+  SparseNodeTable::Record& r = table_.at(slot);
+  if (!made) {
+    if (g_new >= r.g - kCostEpsilon) return;
+    if (r.closed && !config_.reopen) return;
   }
-  table_.open(node, g_new, from_node);
-  open_.push({key(to, g_new), g_new, node});
+  r.g = g_new;
+  r.parent = from_node;
+  r.closed = false;
+  open_.push({key(to, g_new), g_new, node, slot});
   ++generated;
-  (void)from;
 }
 
 JpsSearch::Step JpsSearch::step() {
   while (!open_.empty()) {
-    const OpenList::Entry e = open_.pop();
-    if (table_.closed(e.node) || e.g > table_.g(e.node)) continue;  // stale
-    table_.close(e.node);
+    const auto e = open_.pop();
+    SparseNodeTable::Record& r = table_.at(e.slot);
+    if (r.closed || e.g > r.g) continue;  // cannot happen with decrease-key; kept as a guard
+    r.closed = true;
     ++expanded;
     const Cell n = grid_.cell_of(e.node);
     last_ = n;
     if (n == target_) return Step::ReachedTarget;
 
+    const uint32_t parent = r.parent;  // r may move when relax() grows the table
     int dirs[8][2];
-    const int count = successor_directions(n, e.node, dirs);
+    const int count = successor_directions(n, parent, dirs);
     // Turn penalty: a successor whose direction differs from the one n was reached by.
     int in_dx = 0, in_dy = 0;
-    const uint32_t parent = table_.parent(e.node);
     if (parent != kNoParent && config_.turn_penalty > 0.0) {
       const Cell p = grid_.cell_of(parent);
       in_dx = sign(n.x - p.x);
@@ -135,7 +133,7 @@ JpsSearch::Step JpsSearch::step() {
       const int32_t steps = std::max(std::abs(j.x - n.x), std::abs(j.y - n.y));
       double g = e.g + (dx != 0 && dy != 0 ? kSqrt2 * steps : double(steps));
       if ((in_dx != 0 || in_dy != 0) && (dx != in_dx || dy != in_dy)) g += config_.turn_penalty;
-      relax(e.node, n, j, g);
+      relax(e.node, j, g);
     }
     return Step::Expanded;
   }
@@ -144,7 +142,8 @@ JpsSearch::Step JpsSearch::step() {
 
 std::vector<Cell> JpsSearch::chain(Cell c) const {
   std::vector<Cell> out;
-  for (auto node = uint32_t(grid_.index(c.x, c.y)); node != kNoParent; node = table_.parent(node)) {
+  for (auto node = uint32_t(grid_.index(c.x, c.y)); node != kNoParent;
+       node = table_.at(table_.find(node)).parent) {
     out.push_back(grid_.cell_of(node));
   }
   std::reverse(out.begin(), out.end());

@@ -34,11 +34,12 @@ class JpsSearch {
 
   /// The node expanded by the last step().
   Cell last() const { return last_; }
-  bool closed(Cell c) const { return table_.closed(uint32_t(grid_.index(c.x, c.y))); }
+  bool closed(Cell c) const {
+    const uint32_t slot = table_.find(uint32_t(grid_.index(c.x, c.y)));
+    return slot != SparseNodeTable::kNone && table_.at(slot).closed;
+  }
   /// The jump points from the source to c (c must have been reached).
   std::vector<Cell> chain(Cell c) const;
-  /// Cost to come of a reached cell, turn penalties included.
-  double cost(Cell c) const { return table_.g(uint32_t(grid_.index(c.x, c.y))); }
 
   int64_t expanded = 0;
   int64_t generated = 0;
@@ -46,13 +47,13 @@ class JpsSearch {
 
  private:
   double key(Cell c, double g) const;
-  void relax(uint32_t from_node, Cell from, Cell to, double g_new);
-  int successor_directions(Cell n, uint32_t node, int (&dirs)[8][2]) const;
+  void relax(uint32_t from_node, Cell to, double g_new);
+  int successor_directions(Cell n, uint32_t parent, int (&dirs)[8][2]) const;
 
   const Grid& grid_;
   JumpScanner scanner_;
-  NodeTable table_;
-  OpenList open_;
+  SparseNodeTable table_;
+  OpenList<SparseNodeTable> open_;
   JpsConfig config_;
   Cell source_, target_, aim_, last_;
   double beta_ = 0.0;  // |source - target|, for the weight

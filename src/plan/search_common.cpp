@@ -4,42 +4,6 @@
 
 namespace gridnav::plan::detail {
 
-void OpenList::push(Entry e) {
-  size_t i = 0;
-  if (contains(e.node)) {
-    i = pos_[e.node];  // decrease-key: the new key is never worse, so only sift up
-  } else {
-    i = heap_.size();
-    heap_.push_back(e);
-  }
-  while (i > 0) {
-    const size_t parent = (i - 1) / 2;
-    if (!before(e, heap_[parent])) break;
-    place(i, heap_[parent]);
-    i = parent;
-  }
-  place(i, e);
-}
-
-OpenList::Entry OpenList::pop() {
-  const Entry top = heap_.front();
-  const Entry last = heap_.back();
-  heap_.pop_back();
-  const size_t n = heap_.size();
-  if (n == 0) return top;
-  size_t i = 0;
-  for (;;) {
-    size_t child = 2 * i + 1;
-    if (child >= n) break;
-    if (child + 1 < n && before(heap_[child + 1], heap_[child])) ++child;
-    if (!before(heap_[child], last)) break;
-    place(i, heap_[child]);
-    i = child;
-  }
-  place(i, last);
-  return top;
-}
-
 PlanStatus check_endpoints(const Grid& grid, const PlanQuery& query) {
   if (!grid.in_bounds(query.start)) return PlanStatus::StartOutOfBounds;
   if (!grid.in_bounds(query.goal)) return PlanStatus::GoalOutOfBounds;
