@@ -1,5 +1,6 @@
 #pragma once
 // Block-based jumps of Jump Point Search without corner cutting (internal header).
+#include <cstddef>
 #include <cstdint>
 
 #include "gridnav/core/grid.hpp"
@@ -11,7 +12,15 @@ namespace gridnav::plan::detail {
 /// as the JPS authors' block-based jumping does.
 class JumpScanner {
  public:
-  explicit JumpScanner(const Grid& grid) : grid_(grid) {}
+  explicit JumpScanner(const Grid& grid);
+
+  /// Where the grid's bit rows and columns start (at row / column -1), and their lengths.
+  struct Lines {
+    const uint64_t* rows;
+    size_t row_words;
+    const uint64_t* cols;
+    size_t col_words;
+  };
 
   /// Jumps from `from` (not tested itself) in direction (dx, dy). Returns true with the jump
   /// point in `out` when one exists before the scan is stopped by an obstacle. `target` is
@@ -34,6 +43,7 @@ class JumpScanner {
 
  private:
   const Grid& grid_;
+  Lines lines_;
 };
 
 }  // namespace gridnav::plan::detail

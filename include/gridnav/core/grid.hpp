@@ -50,7 +50,9 @@ class Grid {
     return size_t(y + 1) * size_t(width_ + 2) + size_t(x + 1);
   }
   Cell cell_of(size_t index) const {
-    return {int32_t(index % size_t(width_ + 2)) - 1, int32_t(index / size_t(width_ + 2)) - 1};
+    // Padded indices fit in 32 bits (kMaxCells); a 32-bit division is several times cheaper.
+    const auto i = uint32_t(index), w = uint32_t(width_ + 2);
+    return {int32_t(i % w) - 1, int32_t(i / w) - 1};
   }
   size_t padded_size() const { return bytes_.size(); }
   const uint8_t* bytes() const { return bytes_.data(); }
