@@ -24,8 +24,52 @@ struct ScenArgs {
   bool json = false;
   std::string jsonl;  // also write the JSON lines to this file
   int64_t every = 1;
+  bool ablation = false;
   PlannerFlags flags;
 };
+
+std::vector<std::string> split_list(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream in(s);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    if (!item.empty()) out.push_back(item);
+  }
+  return out;
+}
+
+/// One row of the table: a planner with its options.
+struct Entry {
+  std::string label;
+  std::string planner;
+  plan::PlannerOptions options;
+};
+
+/// The planners to run: --planners, and with --ablation the improved JPS with each improvement
+/// alone and with neither (SPEC 2.2, 2.3).
+std::vector<Entry> entries(const ScenArgs& a) {
+  std::vector<Entry> out;
+  const plan::PlannerOptions base = a.flags.options();
+  const auto& known = plan::planner_names();
+  for (const std::string& p : split_list(a.planners)) {
+    if (std::find(known.begin(), known.end(), p) == known.end()) {
+      throw std::invalid_argument("--planners: unknown planner '" + p + "'");
+    }
+    out.push_back({p, p, base});
+  }
+  if (a.ablation) {
+    plan::PlannerOptions prune = base, weight = base, none = base;
+    prune.improved.weight = plan::WeightForm::None;
+    weight.improved.quadrant_pruning = false;
+    none.improved.weight = plan::WeightForm::None;
+    none.improved.quadrant_pruning = false;
+    out.push_back({"jps-imp:prune", "jps-improved", prune});
+    out.push_back({"jps-imp:weight", "jps-improved", weight});
+    out.push_back({"jps-imp:none", "jps-improved", none});
+  }
+  if (out.empty()) throw std::invalid_argument("--planners: no planner named");
+  return out;
+}
 
 /// Per planner figures over a set of queries.
 struct Tally {
@@ -63,16 +107,6 @@ struct Tally {
   double mean_expanded() const { return queries > 0 ? expanded_sum / double(queries) : 0.0; }
 };
 
-std::vector<std::string> split_list(const std::string& s) {
-  std::vector<std::string> out;
-  std::stringstream in(s);
-  std::string item;
-  while (std::getline(in, item, ',')) {
-    if (!item.empty()) out.push_back(item);
-  }
-  return out;
-}
-
 std::string find_map(const std::string& scen, const std::vector<io::ScenQuery>& queries) {
   const fs::path dir = fs::path(scen).parent_path();
   std::vector<fs::path> tried;
@@ -90,11 +124,11 @@ std::string find_map(const std::string& scen, const std::vector<io::ScenQuery>& 
   throw io::ParseError(scen, 0, "cannot find its map (looked for" + list + "); pass --map");
 }
 
-Tally run_planner(const std::string& name, const Grid& grid, const ScenArgs& a,
+Tally run_planner(const Entry& entry, const Grid& grid, const ScenArgs& a,
                   const std::vector<io::ScenQuery>& queries) {
-  auto planner = plan::make_planner(name, grid, a.flags.options());
+  auto planner = plan::make_planner(entry.planner, grid, entry.options);
   Tally t;
-  t.planner = name;
+  t.planner = entry.label;
   t.times_us.reserve(queries.size());
   for (size_t i = 0; i < queries.size(); i += size_t(a.every)) {
     const io::ScenQuery& q = queries[i];
@@ -147,11 +181,11 @@ std::string json_line(const std::string& scen, const Tally& t) {
 
 void print_table(const std::string& title, const std::vector<Tally>& tallies) {
   fmt::print("\n{}\n", title);
-  fmt::print("{:<13} {:>7} {:>7} {:>6} {:>6} {:>5} {:>9} {:>10} {:>10} {:>10} {:>9} {:>12}\n",
+  fmt::print("{:<15} {:>7} {:>7} {:>6} {:>6} {:>5} {:>9} {:>10} {:>10} {:>10} {:>9} {:>12}\n",
              "planner", "queries", "optimal", "subopt", "failed", "inval", "fallbacks",
              "max_ratio", "mean_ratio", "mean_us", "p95_us", "mean_expand");
   for (const Tally& t : tallies) {
-    fmt::print("{:<13} {:>7} {:>7} {:>6} {:>6} {:>5} {:>9} {:>10.5f} {:>10.5f} {:>10.2f} {:>9.2f} "
+    fmt::print("{:<15} {:>7} {:>7} {:>6} {:>6} {:>5} {:>9} {:>10.5f} {:>10.5f} {:>10.2f} {:>9.2f} "
                "{:>12.1f}\n",
                t.planner, t.queries, t.optimal, t.suboptimal, t.failed, t.invalid, t.fallbacks,
                t.max_ratio, t.mean_ratio(), t.mean_us(), t.p95_us(), t.mean_expanded());
@@ -189,13 +223,7 @@ int run_scen(const ScenArgs& a) {
   } else {
     files.push_back(a.path);
   }
-  const std::vector<std::string> planners = split_list(a.planners);
-  for (const auto& p : planners) {
-    const auto& known = plan::planner_names();
-    if (std::find(known.begin(), known.end(), p) == known.end()) {
-      throw std::invalid_argument("--planners: unknown planner '" + p + "'");
-    }
-  }
+  const std::vector<Entry> planners = entries(a);
   std::FILE* jsonl = nullptr;
   if (!a.jsonl.empty()) {
     jsonl = std::fopen(a.jsonl.c_str(), "w");
@@ -207,7 +235,7 @@ int run_scen(const ScenArgs& a) {
     if (jsonl != nullptr) fmt::print(jsonl, "{}\n", line);
   };
   std::vector<Tally> totals(planners.size());
-  for (size_t i = 0; i < planners.size(); ++i) totals[i].planner = planners[i];
+  for (size_t i = 0; i < planners.size(); ++i) totals[i].planner = planners[i].label;
   bool bad = false;
   for (const std::string& file : files) {
     const std::vector<io::ScenQuery> queries = io::read_scen(file);
@@ -257,6 +285,8 @@ void add_bench_command(CLI::App& root, Action& run) {
   scen->add_option("--planners", args->planners, "Comma-separated planners")->capture_default_str();
   scen->add_option("--every", args->every, "Run every Nth query only (1 = all)")
       ->capture_default_str();
+  scen->add_flag("--ablation", args->ablation,
+                 "Add jps-improved with pruning only, the weighted heuristic only, and neither");
   scen->add_flag("--json", args->json, "One JSON object per planner per file per line");
   scen->add_option("--jsonl", args->jsonl, "Also write those JSON lines to this file");
   args->flags.add_to(*scen, false);

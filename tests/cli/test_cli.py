@@ -107,6 +107,15 @@ class BenchScen(unittest.TestCase):
             self.assertGreaterEqual(r["max_ratio"], r["mean_ratio"])
             self.assertGreaterEqual(r["p95_us"], 0.0)
 
+    def test_ablation_rows(self):
+        code, out, err = run("bench", "scen", ARENA_SCEN, "--planners", "jps-improved",
+                             "--ablation", "--json")
+        self.assertEqual(code, 0, err)
+        rows = [json.loads(l) for l in out.splitlines()]
+        self.assertEqual([r["planner"] for r in rows],
+                         ["jps-improved", "jps-imp:prune", "jps-imp:weight", "jps-imp:none"])
+        self.assertTrue(all(r["failed"] == 0 for r in rows))
+
     def test_directory_and_table(self):
         code, out, err = run("bench", "scen", os.path.join(DATA, "movingai"), "--planners",
                              "astar,jps", "--every", "4")
