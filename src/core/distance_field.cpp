@@ -9,9 +9,9 @@ namespace {
 
 constexpr int64_t kFar = int64_t(1) << 60;
 
-// One-dimensional squared distance transform of f (lower envelope of parabolas), written to d.
-// v and z are scratch buffers of size n and n + 1.
-void edt_1d(const int64_t* f, int64_t* d, int32_t n, std::vector<int32_t>& v,
+// One-dimensional squared distance transform of f (lower envelope of parabolas), written to d,
+// with the index of the minimising parabola in arg. v and z are scratch buffers of size n, n + 1.
+void edt_1d(const int64_t* f, int64_t* d, int32_t* arg, int32_t n, std::vector<int32_t>& v,
             std::vector<double>& z) {
   int32_t k = -1;
   for (int32_t q = 0; q < n; ++q) {
@@ -29,7 +29,10 @@ void edt_1d(const int64_t* f, int64_t* d, int32_t n, std::vector<int32_t>& v,
     z[size_t(k) + 1] = 1e300;
   }
   if (k < 0) {
-    for (int32_t q = 0; q < n; ++q) d[q] = kFar;
+    for (int32_t q = 0; q < n; ++q) {
+      d[q] = kFar;
+      arg[q] = -1;
+    }
     return;
   }
   int32_t j = 0;
@@ -37,6 +40,7 @@ void edt_1d(const int64_t* f, int64_t* d, int32_t n, std::vector<int32_t>& v,
     while (z[size_t(j) + 1] < q) ++j;
     const int64_t p = v[size_t(j)];
     d[q] = (q - p) * (q - p) + f[p];
+    arg[q] = int32_t(p);
   }
 }
 
@@ -57,26 +61,35 @@ DistanceField::DistanceField(const Grid& grid, bool border_is_obstacle)
   }
   const int32_t n = std::max(w, h);
   std::vector<int64_t> line(static_cast<size_t>(n)), out(static_cast<size_t>(n));
+  std::vector<int32_t> arg(static_cast<size_t>(n));
+  std::vector<int32_t> site_y(f.size());  // after the column pass: the nearest obstacle's row
   std::vector<int32_t> v(static_cast<size_t>(n));
   std::vector<double> z(size_t(n) + 1);
   for (int32_t x = 0; x < w; ++x) {  // columns
     for (int32_t y = 0; y < h; ++y) line[size_t(y)] = f[size_t(y) * size_t(w) + size_t(x)];
-    edt_1d(line.data(), out.data(), h, v, z);
-    for (int32_t y = 0; y < h; ++y) f[size_t(y) * size_t(w) + size_t(x)] = out[size_t(y)];
-  }
-  for (int32_t y = 0; y < h; ++y) {  // rows
-    int64_t* row = f.data() + size_t(y) * size_t(w);
-    for (int32_t x = 0; x < w; ++x) line[size_t(x)] = row[x];
-    edt_1d(line.data(), row, w, v, z);
+    edt_1d(line.data(), out.data(), arg.data(), h, v, z);
+    for (int32_t y = 0; y < h; ++y) {
+      f[size_t(y) * size_t(w) + size_t(x)] = out[size_t(y)];
+      site_y[size_t(y) * size_t(w) + size_t(x)] = arg[size_t(y)];
+    }
   }
   sq_.resize(size_t(width_) * size_t(height_));
   dist_.resize(sq_.size());
-  for (int32_t y = 0; y < height_; ++y) {
-    for (int32_t x = 0; x < width_; ++x) {
-      const int64_t s = f[size_t(y + pad) * size_t(w) + size_t(x + pad)];
-      const size_t i = size_t(y) * size_t(width_) + size_t(x);
+  nearest_.resize(sq_.size());
+  for (int32_t y = 0; y < h; ++y) {  // rows
+    int64_t* row = f.data() + size_t(y) * size_t(w);
+    for (int32_t x = 0; x < w; ++x) line[size_t(x)] = row[x];
+    edt_1d(line.data(), row, arg.data(), w, v, z);
+    const int32_t cy = y - pad;
+    if (cy < 0 || cy >= height_) continue;
+    for (int32_t x = pad; x < width_ + pad; ++x) {
+      const int64_t s = row[x];
+      const size_t i = size_t(cy) * size_t(width_) + size_t(x - pad);
       sq_[i] = s;
       dist_[i] = s >= kFar ? kInfinity : float(std::sqrt(double(s)));
+      const int32_t sx = arg[size_t(x)];
+      nearest_[i] = s >= kFar ? Cell{-1, -1}
+                              : Cell{sx - pad, site_y[size_t(y) * size_t(w) + size_t(sx)] - pad};
     }
   }
 }

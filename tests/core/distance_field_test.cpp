@@ -39,6 +39,11 @@ TEST(DistanceField, MatchesBruteForceOnRandomGrids) {
             ASSERT_TRUE(std::isinf(f.distance(x, y)));
           } else {
             ASSERT_EQ(f.squared(x, y), b) << "trial " << trial << " at " << x << "," << y;
+            const Cell s = f.nearest(x, y);
+            ASSERT_TRUE(border ? (s.x >= -1 && s.y >= -1 && s.x <= g.width() && s.y <= g.height())
+                               : g.in_bounds(s));
+            ASSERT_TRUE(g.blocked(s));  // outside the map reads blocked
+            ASSERT_EQ(int64_t(s.x - x) * (s.x - x) + int64_t(s.y - y) * (s.y - y), b);
             ASSERT_FLOAT_EQ(f.distance(x, y), float(std::sqrt(double(b))));
           }
         }

@@ -1,5 +1,6 @@
 #pragma once
 // Exact Euclidean distance transform and robot-radius inflation.
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <vector>
@@ -33,12 +34,17 @@ class DistanceField {
   int64_t squared(int32_t x, int32_t y) const {
     return sq_[size_t(y) * size_t(width_) + size_t(x)];
   }
+  /// A nearest blocked cell of (x, y) inside the map (with `border_is_obstacle`, possibly one
+  /// just outside it, x or y = -1 or the side); has_obstacle() tells whether there is one.
+  Cell nearest(int32_t x, int32_t y) const { return nearest_[size_t(y) * size_t(width_) + size_t(x)]; }
+  bool has_obstacle() const { return !sq_.empty() && std::isfinite(dist_.front()); }
 
  private:
   int32_t width_ = 0;
   int32_t height_ = 0;
   std::vector<int64_t> sq_;
   std::vector<float> dist_;
+  std::vector<Cell> nearest_;
 };
 
 /// The planning grid for a disc robot: a cell is blocked when an obstacle cell centre lies within
