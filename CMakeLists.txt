@@ -40,7 +40,8 @@ endif()
 add_library(gridnav_core
   src/core/grid.cpp
   src/core/distance_field.cpp
-  src/core/occupancy.cpp)
+  src/core/occupancy.cpp
+  src/core/clearance.cpp)
 target_include_directories(gridnav_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(gridnav_core PRIVATE gridnav_warnings)

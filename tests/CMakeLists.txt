@@ -4,6 +4,7 @@ include(GoogleTest)
 add_executable(gridnav_tests
   core/grid_test.cpp
   core/distance_field_test.cpp
+  core/clearance_test.cpp
   plan/jump_scanner_test.cpp
   plan/planner_test.cpp
   plan/property_test.cpp

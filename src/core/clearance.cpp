@@ -1,0 +1,79 @@
+#include "gridnav/core/clearance.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace gridnav {
+
+ClearanceMap::ClearanceMap(const Grid& grid, double resolution, Point2D origin,
+                           bool border_is_obstacle)
+    : grid_(grid), field_(grid, border_is_obstacle), resolution_(resolution), origin_(origin),
+      border_(border_is_obstacle) {
+  if (!std::isfinite(resolution) || resolution <= 0.0) {
+    throw std::invalid_argument("ClearanceMap: resolution must be > 0 [m/cell], got " +
+                                std::to_string(resolution));
+  }
+}
+
+Cell ClearanceMap::cell_at(Point2D p) const {
+  return {int32_t(std::floor((p.x - origin_.x) / resolution_)),
+          int32_t(std::floor((p.y - origin_.y) / resolution_))};
+}
+
+void ClearanceMap::bounds(Point2D p, double& lower, double& upper) const {
+  // Lattice coordinates: cell centres at integers.
+  const double ux = (p.x - origin_.x) / resolution_ - 0.5;
+  const double uy = (p.y - origin_.y) / resolution_ - 0.5;
+  const double inside_x = (p.x - origin_.x) / resolution_, inside_y = (p.y - origin_.y) / resolution_;
+  if (!(inside_x >= 0.0 && inside_y >= 0.0 && inside_x <= grid_.width() &&
+        inside_y <= grid_.height()) ||
+      !field_.has_obstacle()) {
+    lower = upper = field_.has_obstacle() ? 0.0 : kNoCap;
+    return;
+  }
+  const auto x0 = int32_t(std::floor(ux)), y0 = int32_t(std::floor(uy));
+  lower = 0.0;
+  upper = kNoCap;
+  for (int32_t dy = 0; dy <= 1; ++dy) {
+    for (int32_t dx = 0; dx <= 1; ++dx) {
+      const int32_t cx = std::clamp(x0 + dx, 0, grid_.width() - 1);
+      const int32_t cy = std::clamp(y0 + dy, 0, grid_.height() - 1);
+      const double to_centre = std::hypot(ux - cx, uy - cy);
+      lower = std::max(lower, std::sqrt(double(field_.squared(cx, cy))) - to_centre);  // Lipschitz
+      const Cell s = field_.nearest(cx, cy);
+      upper = std::min(upper, std::hypot(ux - s.x, uy - s.y));
+    }
+  }
+  lower *= resolution_;
+  upper *= resolution_;
+}
+
+double ClearanceMap::clearance(Point2D p, double cap) const {
+  double lower = 0.0, upper = 0.0;
+  bounds(p, lower, upper);
+  if (lower >= cap) return lower;
+  if (upper - lower <= 1e-12) return upper;
+  // The nearest obstacle lies within `upper` of p: look at every cell that close.
+  const double ux = (p.x - origin_.x) / resolution_ - 0.5;
+  const double uy = (p.y - origin_.y) / resolution_ - 0.5;
+  const double r = upper / resolution_;
+  double best2 = r * r;
+  const int32_t lo = border_ ? -1 : 0;
+  const int32_t xa = std::max(lo, int32_t(std::floor(ux - r)));
+  const int32_t xb = std::min(grid_.width() - 1 - lo, int32_t(std::ceil(ux + r)));
+  const int32_t ya = std::max(lo, int32_t(std::floor(uy - r)));
+  const int32_t yb = std::min(grid_.height() - 1 - lo, int32_t(std::ceil(uy + r)));
+  for (int32_t y = ya; y <= yb; ++y) {
+    const double ddy = (uy - y) * (uy - y);
+    if (ddy >= best2) continue;
+    for (int32_t x = xa; x <= xb; ++x) {
+      if (!grid_.blocked(x, y)) continue;
+      best2 = std::min(best2, (ux - x) * (ux - x) + ddy);
+    }
+  }
+  return std::sqrt(best2) * resolution_;
+}
+
+}  // namespace gridnav

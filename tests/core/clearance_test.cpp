@@ -1,0 +1,61 @@
+#include "gridnav/core/clearance.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "../support/test_maps.hpp"
+
+namespace gridnav {
+namespace {
+
+double brute(const Grid& g, double res, Point2D origin, Point2D p) {
+  double best = 1e300;
+  for (int32_t y = 0; y < g.height(); ++y) {
+    for (int32_t x = 0; x < g.width(); ++x) {
+      if (!g.blocked(x, y)) continue;
+      best = std::min(best, std::hypot(p.x - (origin.x + (x + 0.5) * res),
+                                       p.y - (origin.y + (y + 0.5) * res)));
+    }
+  }
+  return best;
+}
+
+TEST(ClearanceMap, ExactAtContinuousPoints) {
+  std::mt19937_64 rng(8);
+  for (int trial = 0; trial < 40; ++trial) {
+    const Grid g = test::random_grid(rng, 5 + trial, 4 + trial / 2, 0.02 + 0.01 * (trial % 10));
+    if (g.count_blocked() == 0) continue;
+    const double res = trial % 2 ? 0.15 : 1.0;
+    const Point2D origin{trial % 3 ? -1.5 : 0.0, 2.0};
+    const ClearanceMap m(g, res, origin);
+    std::uniform_real_distribution<double> ux(0.0, g.width() * res), uy(0.0, g.height() * res);
+    for (int k = 0; k < 200; ++k) {
+      const Point2D p{origin.x + ux(rng), origin.y + uy(rng)};
+      const double want = brute(g, res, origin, p);
+      ASSERT_NEAR(m.clearance(p), want, 1e-9) << "trial " << trial;
+      double lo = 0, hi = 0;
+      m.bounds(p, lo, hi);
+      ASSERT_LE(lo, want + 1e-9);
+      ASSERT_GE(hi, want - 1e-9);
+      const double capped = m.clearance(p, 0.5 * res);
+      ASSERT_TRUE(std::abs(capped - want) < 1e-9 || (capped >= 0.5 * res && want >= capped - 1e-9));
+    }
+  }
+}
+
+TEST(ClearanceMap, OutsideIsZeroAndEmptyIsFar) {
+  Grid g{4, 4};
+  EXPECT_GT(ClearanceMap(g, 1.0).clearance({2.0, 2.0}), 1e100);
+  g.set_blocked(0, 0, true);
+  const ClearanceMap m(g, 0.5, {1.0, 1.0});
+  EXPECT_EQ(m.clearance({0.0, 0.0}), 0.0);
+  EXPECT_NEAR(m.clearance({1.25, 1.25}), 0.0, 1e-12);  // the centre of (0, 0)
+  EXPECT_NEAR(m.clearance({1.25, 2.25}), 1.0, 1e-12);
+  EXPECT_EQ(m.cell_at({1.6, 1.1}), (Cell{1, 0}));
+  EXPECT_THROW(ClearanceMap(g, 0.0), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace gridnav
