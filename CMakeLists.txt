@@ -57,6 +57,12 @@ add_library(gridnav_plan
   src/plan/bijps.cpp)
 target_link_libraries(gridnav_plan PUBLIC gridnav_core PRIVATE gridnav_warnings)
 
+# smooth: B-splines and the collision-aware path smoother.
+add_library(gridnav_smooth
+  src/smooth/bspline.cpp
+  src/smooth/smoother.cpp)
+target_link_libraries(gridnav_smooth PUBLIC gridnav_core PRIVATE gridnav_warnings)
+
 # io: map readers and writers.
 find_package(yaml-cpp REQUIRED)
 add_library(gridnav_io
@@ -79,7 +85,7 @@ if(GRIDNAV_BUILD_APPS)
     apps/gridnav/cmd_plan.cpp
     apps/gridnav/cmd_bench.cpp
     apps/gridnav/common.cpp)
-  target_link_libraries(gridnav PRIVATE gridnav_plan gridnav_io CLI11::CLI11
+  target_link_libraries(gridnav PRIVATE gridnav_plan gridnav_smooth gridnav_io CLI11::CLI11
                         nlohmann_json::nlohmann_json fmt::fmt gridnav_warnings)
 endif()
 

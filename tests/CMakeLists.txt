@@ -9,11 +9,13 @@ add_executable(gridnav_tests
   plan/planner_test.cpp
   plan/property_test.cpp
   plan/movingai_suite_test.cpp
+  smooth/bspline_test.cpp
+  smooth/smoother_test.cpp
   io/movingai_test.cpp
   io/formats_test.cpp)
 # White-box tests of internal pieces (the jump scanner) see src/plan.
 target_include_directories(gridnav_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/plan)
-target_link_libraries(gridnav_tests PRIVATE gridnav_plan gridnav_io GTest::gtest_main
+target_link_libraries(gridnav_tests PRIVATE gridnav_plan gridnav_smooth gridnav_io GTest::gtest_main
                       gridnav_warnings)
 target_compile_definitions(gridnav_tests PRIVATE
   GRIDNAV_SHARED_DATA="${GRIDNAV_SHARED_DATA}"

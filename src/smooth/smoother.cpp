@@ -1,0 +1,246 @@
+#include "gridnav/smooth/smoother.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+#include "gridnav/smooth/bspline.hpp"
+
+namespace gridnav::smooth {
+namespace {
+
+double dist(Point2D a, Point2D b) { return std::hypot(b.x - a.x, b.y - a.y); }
+
+// The control polygon: every vertex, points at most `spacing` apart along each segment, and for
+// a vertex with tightness t > 0 two more points spacing / 2^t from it on its two segments.
+std::vector<Point2D> control_polygon(const std::vector<Point2D>& v, double spacing,
+                                     const std::vector<int>& tightness) {
+  std::vector<Point2D> out;
+  out.push_back(v.front());
+  for (size_t i = 0; i + 1 < v.size(); ++i) {
+    const Point2D a = v[i], b = v[i + 1];
+    const double len = dist(a, b);
+    // Arc positions (in [0, len]) of the points strictly inside the segment.
+    std::vector<double> at;
+    const auto pieces = size_t(std::ceil(len / spacing - 1e-9));
+    for (size_t j = 1; j < pieces; ++j) at.push_back(len * double(j) / double(pieces));
+    if (tightness[i] > 0) at.push_back(std::min(0.45 * len, spacing / std::ldexp(1.0, tightness[i])));
+    if (tightness[i + 1] > 0) {
+      at.push_back(len - std::min(0.45 * len, spacing / std::ldexp(1.0, tightness[i + 1])));
+    }
+    std::sort(at.begin(), at.end());
+    for (const double t : at) {
+      if (t <= 1e-9 || t >= len - 1e-9) continue;
+      out.push_back({a.x + (b.x - a.x) * t / len, a.y + (b.y - a.y) * t / len});
+    }
+    out.push_back(b);
+  }
+  return out;
+}
+
+// Upper bound of |C'(u)| on knot span s: the largest control point of the derivative curve that
+// influences the span (convex hull property of the degree p - 1 derivative spline).
+double speed_bound(const BSpline& c, size_t s) {
+  const int p = c.degree();
+  const auto& k = c.knots();
+  const auto& q = c.control();
+  double v = 0.0;
+  for (size_t i = s - size_t(p); i < s; ++i) {
+    const double du = k[i + size_t(p) + 1] - k[i + 1];
+    if (du <= 0.0) continue;
+    v = std::max(v, p * dist(q[i], q[i + 1]) / du);
+  }
+  return v;
+}
+
+struct Check {
+  bool ok = true;
+  double violation_u = 0.0;
+  double min_clearance = std::numeric_limits<double>::infinity();
+};
+
+class Certifier {
+ public:
+  Certifier(const BSpline& c, const ClearanceMap& map, double radius)
+      : c_(c), map_(map), r_(radius), cap_(radius + 3.0 * map.resolution()) {}
+
+  Check run() {
+    const auto& k = c_.knots();
+    const size_t first = size_t(c_.degree()), last = c_.control().size() - 1;
+    double u0 = 0.0, c0 = at(0.0);
+    for (size_t s = first; s <= last && check_.ok; ++s) {
+      const double a = k[s], b = k[s + 1];
+      if (b <= a) continue;
+      const double v = speed_bound(c_, s);
+      constexpr int kPieces = 4;
+      for (int j = 1; j <= kPieces && check_.ok; ++j) {
+        const double u1 = a + (b - a) * j / kPieces;
+        const double c1 = at(u1);
+        interval(u0, u1, c0, c1, v, 0);
+        u0 = u1;
+        c0 = c1;
+      }
+    }
+    return check_;
+  }
+
+ private:
+  double at(double u) {
+    const double c = map_.clearance(c_.point(u), cap_);
+    check_.min_clearance = std::min(check_.min_clearance, c);
+    if (c < r_ && check_.ok) {
+      check_.ok = false;
+      check_.violation_u = u;
+    }
+    return c;
+  }
+  // [u0, u1] holds no point closer than r when (c0 + c1 - L) / 2 >= r, L >= its arc length.
+  void interval(double u0, double u1, double c0, double c1, double speed, int depth) {
+    if (!check_.ok) return;
+    const double length = speed * (u1 - u0);
+    if ((c0 + c1 - length) / 2.0 >= r_ || depth > 40) return;
+    const double um = 0.5 * (u0 + u1);
+    const double cm = at(um);
+    interval(u0, um, c0, cm, speed, depth + 1);
+    interval(um, u1, cm, c1, speed, depth + 1);
+  }
+
+  const BSpline& c_;
+  const ClearanceMap& map_;
+  double r_, cap_;
+  Check check_;
+};
+
+void polyline_samples(const std::vector<Point2D>& v, double spacing, SmoothResult& out) {
+  out.samples.clear();
+  double s0 = 0.0;  // arc length at the start of segment i
+  for (size_t i = 0; i + 1 < v.size(); ++i) {
+    const double len = dist(v[i], v[i + 1]);
+    const double yaw = std::atan2(v[i + 1].y - v[i].y, v[i + 1].x - v[i].x);
+    double s = out.samples.empty() ? 0.0 : out.samples.back().s + spacing;
+    for (; s < s0 + len - 1e-9; s += spacing) {
+      const double t = (s - s0) / len;
+      out.samples.push_back({{v[i].x + t * (v[i + 1].x - v[i].x),
+                              v[i].y + t * (v[i + 1].y - v[i].y), yaw}, s, 0.0});
+    }
+    s0 += len;
+    if (out.samples.empty()) out.samples.push_back({{v[i].x, v[i].y, yaw}, 0.0, 0.0});
+  }
+  const double yaw = out.samples.back().pose.yaw;
+  out.samples.push_back({{v.back().x, v.back().y, yaw}, s0, 0.0});
+  out.length = s0;
+}
+
+// Arc length of c over [a, b]: 5-point Gauss-Legendre quadrature of the speed |C'(u)|.
+double arc(const BSpline& c, double a, double b) {
+  static constexpr double x[5] = {0.0, -0.5384693101056831, 0.5384693101056831,
+                                  -0.9061798459386640, 0.9061798459386640};
+  static constexpr double w[5] = {0.5688888888888889, 0.4786286704993665, 0.4786286704993665,
+                                  0.2369268850561891, 0.2369268850561891};
+  const double h = 0.5 * (b - a), m = 0.5 * (a + b);
+  double sum = 0.0;
+  for (int i = 0; i < 5; ++i) {
+    const Point2D d = c.derivative(m + h * x[i]);
+    sum += w[i] * std::hypot(d.x, d.y);
+  }
+  return sum * h;
+}
+
+void curve_samples(const BSpline& c, double spacing, SmoothResult& out) {
+  // Arc length table: 16 pieces a knot span, each integrated by quadrature.
+  const size_t spans = c.control().size() - size_t(c.degree());
+  const size_t n = 16 * spans;
+  std::vector<double> us(n + 1), ss(n + 1);
+  out.max_curvature = 0.0;
+  for (size_t i = 0; i <= n; ++i) {
+    us[i] = double(i) / double(n);
+    ss[i] = i == 0 ? 0.0 : ss[i - 1] + arc(c, us[i - 1], us[i]);
+    out.max_curvature = std::max(out.max_curvature, std::abs(c.curvature(us[i])));
+  }
+  out.length = ss[n];
+  out.samples.clear();
+  auto sample_at = [&](double u, double s) {
+    const Point2D p = c.point(u);
+    out.samples.push_back({{p.x, p.y, c.heading(u)}, s, c.curvature(u)});
+  };
+  size_t j = 0;
+  for (double s = 0.0; s < out.length - 1e-9; s += spacing) {
+    while (j + 1 < n && ss[j + 1] < s) ++j;
+    // Linear guess in the table, then Newton steps on S(u) = s.
+    double u = us[j] + (ss[j + 1] > ss[j] ? (s - ss[j]) / (ss[j + 1] - ss[j]) : 0.0) *
+                           (us[j + 1] - us[j]);
+    for (int it = 0; it < 3; ++it) {
+      const Point2D d = c.derivative(u);
+      const double speed = std::hypot(d.x, d.y);
+      if (speed < 1e-12) break;
+      u = std::clamp(u - (ss[j] + arc(c, us[j], u) - s) / speed, us[j], us[j + 1]);
+    }
+    sample_at(u, s);
+  }
+  sample_at(1.0, out.length);
+}
+
+}  // namespace
+
+SmoothResult smooth_path(const std::vector<Cell>& waypoints, const ClearanceMap& map,
+                         const SmoothOptions& o) {
+  if (waypoints.empty()) throw std::invalid_argument("smooth_path: the path is empty");
+  if (!(o.densify > 0.0) || !std::isfinite(o.densify) || !(o.sample_spacing > 0.0) ||
+      !std::isfinite(o.sample_spacing) || !(o.radius >= 0.0) || !std::isfinite(o.radius) ||
+      o.max_repairs < 0) {
+    throw std::invalid_argument(
+        "smooth_path: densify and sample_spacing must be finite and > 0, radius finite and >= 0, "
+        "max_repairs >= 0");
+  }
+  std::vector<Point2D> v;
+  for (const Cell c : waypoints) {
+    const Point2D p = map.centre(c);
+    if (v.empty() || dist(v.back(), p) > 1e-12) v.push_back(p);
+  }
+  SmoothResult out;
+  for (size_t i = 0; i + 1 < v.size(); ++i) out.polyline_length += dist(v[i], v[i + 1]);
+  if (v.size() == 1) {
+    out.samples.push_back({{v[0].x, v[0].y, 0.0}, 0.0, 0.0});
+    out.control = v;
+    out.min_clearance = map.clearance(v[0]);
+    return out;
+  }
+  std::vector<int> tightness(v.size(), 0);
+  const double spacing = o.densify * map.resolution();
+  for (;;) {
+    out.control = control_polygon(v, spacing, tightness);
+    const BSpline curve(out.control);
+    const Check check = Certifier(curve, map, o.radius).run();
+    if (check.ok) {
+      out.min_clearance = check.min_clearance;
+      curve_samples(curve, o.sample_spacing, out);
+      break;
+    }
+    // Tighten the vertex nearest the violation (the corner the curve cut).
+    const Point2D bad = curve.point(check.violation_u);
+    size_t nearest = 0;
+    for (size_t i = 1; i < v.size(); ++i) {
+      if (dist(v[i], bad) < dist(v[nearest], bad)) nearest = i;
+    }
+    if (tightness[nearest] >= o.max_repairs) {
+      out.fallback = true;
+      out.control = v;
+      polyline_samples(v, o.sample_spacing, out);
+      out.max_curvature = std::numeric_limits<double>::infinity();  // corners
+      out.min_clearance = std::numeric_limits<double>::infinity();
+      for (size_t i = 0; i + 1 < v.size(); ++i) {
+        out.min_clearance = std::min(out.min_clearance, map.clearance(v[i]));
+      }
+      out.min_clearance = std::min(out.min_clearance, map.clearance(v.back()));
+      break;
+    }
+    ++tightness[nearest];
+  }
+  out.repaired = int(std::count_if(tightness.begin(), tightness.end(), [](int t) { return t > 0; }));
+  out.length_increase = out.polyline_length > 0.0 ? out.length / out.polyline_length - 1.0 : 0.0;
+  return out;
+}
+
+}  // namespace gridnav::smooth

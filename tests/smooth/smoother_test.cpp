@@ -1,0 +1,137 @@
+#include "gridnav/smooth/smoother.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <random>
+
+#include "../support/test_maps.hpp"
+#include "gridnav/core/distance_field.hpp"
+#include "gridnav/plan/planner.hpp"
+#include "gridnav/smooth/bspline.hpp"
+
+namespace gridnav::smooth {
+namespace {
+
+// The least clearance of the curve (or, on fallback, the polyline) at 20000 dense points.
+double dense_min_clearance(const SmoothResult& r, const ClearanceMap& m) {
+  double least = 1e300;
+  if (r.fallback) {
+    for (size_t i = 0; i + 1 < r.control.size(); ++i) {
+      for (int k = 0; k <= 200; ++k) {
+        const double t = k / 200.0;
+        const Point2D a = r.control[i], b = r.control[i + 1];
+        least = std::min(least, m.clearance({a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)}));
+      }
+    }
+    return least;
+  }
+  if (r.control.size() < 2) return m.clearance(r.control.front());
+  const BSpline c(r.control);
+  for (int k = 0; k <= 20000; ++k) least = std::min(least, m.clearance(c.point(k / 20000.0)));
+  return least;
+}
+
+TEST(Smoother, KeepsEndpointsAndSpacing) {
+  const Grid g{40, 30};
+  const ClearanceMap m(g, 0.5, {-2.0, 1.0});
+  const std::vector<Cell> wp{{1, 1}, {20, 1}, {20, 25}, {35, 28}};
+  SmoothOptions o;
+  o.sample_spacing = 0.5;
+  const SmoothResult r = smooth_path(wp, m, o);
+  ASSERT_FALSE(r.fallback);
+  const Point2D s = m.centre(wp.front()), t = m.centre(wp.back());
+  EXPECT_NEAR(r.samples.front().pose.x, s.x, 1e-12);
+  EXPECT_NEAR(r.samples.front().pose.y, s.y, 1e-12);
+  EXPECT_NEAR(r.samples.back().pose.x, t.x, 1e-12);
+  EXPECT_NEAR(r.samples.back().pose.y, t.y, 1e-12);
+  for (size_t i = 1; i + 1 < r.samples.size(); ++i) {
+    EXPECT_NEAR(r.samples[i].s - r.samples[i - 1].s, 0.5, 1e-9);
+    const double chord = std::hypot(r.samples[i].pose.x - r.samples[i - 1].pose.x,
+                                    r.samples[i].pose.y - r.samples[i - 1].pose.y);
+    EXPECT_LE(chord, 0.5 + 1e-9);  // a chord is never longer than its arc
+    EXPECT_GE(chord, 0.45);
+  }
+  EXPECT_LE(r.length, r.polyline_length + 1e-9);  // corners cut: shorter in open space
+  EXPECT_GT(r.max_curvature, 0.0);
+  EXPECT_EQ(r.repaired, 0);
+}
+
+TEST(Smoother, StraightPathStaysStraight) {
+  const Grid g{30, 5};
+  const ClearanceMap m(g, 1.0);
+  const SmoothResult r = smooth_path({{0, 2}, {29, 2}}, m);
+  for (const auto& s : r.samples) {
+    EXPECT_NEAR(s.pose.y, 2.5, 1e-12);
+    EXPECT_NEAR(s.pose.yaw, 0.0, 1e-12);
+  }
+  EXPECT_NEAR(r.length, 29.0, 1e-9);
+  EXPECT_NEAR(r.length_increase, 0.0, 1e-9);
+}
+
+TEST(Smoother, RepairsATightCorner) {
+  // An L corridor one cell wide at radius 0: the cut corner would pass the wall's centre
+  // region; with radius 0.9 the curve must hug the corner.
+  const Grid g = test::grid_from_rows({
+      "#########",
+      "#.......#",
+      "#######.#",
+      "#######.#",
+      "#######.#",
+      "#########",
+  });
+  const ClearanceMap m(g, 1.0);
+  SmoothOptions o;
+  o.radius = 0.99;  // free cells here have clearance exactly 1
+  const SmoothResult r = smooth_path({{1, 4}, {7, 4}, {7, 1}}, m, o);
+  EXPECT_GE(dense_min_clearance(r, m), o.radius - 1e-9);
+  EXPECT_GE(r.min_clearance, o.radius - 1e-9);
+  EXPECT_TRUE(r.fallback || r.repaired > 0);
+}
+
+TEST(Smoother, RandomMapsStayClearOfInflatedObstacles) {
+  std::mt19937_64 rng(12);
+  int paths = 0, fallbacks = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const Grid raw = test::random_grid(rng, 40, 40, 0.04 + 0.01 * (trial % 5), trial % 2 == 0);
+    const double radius = 1.0 + 0.5 * (trial % 3);  // cells
+    const Grid g = inflate(raw, radius);
+    if (g.count_blocked() == g.cell_count()) continue;
+    auto planner = plan::make_planner("jps-improved", g);
+    const Cell s = test::random_free_cell(rng, g), t = test::random_free_cell(rng, g);
+    const plan::PlanResult p = planner->plan({s, t, {}, {}});
+    if (!p.ok()) continue;
+    const double res = 0.1;
+    const ClearanceMap m(raw, res);
+    SmoothOptions o;
+    o.radius = radius * res;
+    const SmoothResult r = smooth_path(p.waypoints, m, o);
+    ++paths;
+    fallbacks += r.fallback;
+    ASSERT_GE(r.min_clearance, o.radius - 1e-12) << "trial " << trial;
+    ASSERT_GE(dense_min_clearance(r, m), o.radius - 1e-12) << "trial " << trial;
+    ASSERT_NEAR(r.samples.front().pose.x, m.centre(s).x, 1e-12);
+    ASSERT_NEAR(r.samples.back().pose.y, m.centre(t).y, 1e-12);
+  }
+  EXPECT_GT(paths, 150);
+  EXPECT_LT(fallbacks, paths / 10);
+  std::printf("%d paths, %d polyline fallbacks\n", paths, fallbacks);
+}
+
+TEST(Smoother, RejectsBadInput) {
+  const Grid g{5, 5};
+  const ClearanceMap m(g, 1.0);
+  EXPECT_THROW(smooth_path({}, m), std::invalid_argument);
+  SmoothOptions o;
+  o.sample_spacing = 0.0;
+  EXPECT_THROW(smooth_path({{0, 0}, {4, 4}}, m, o), std::invalid_argument);
+  o = {};
+  o.radius = NAN;
+  EXPECT_THROW(smooth_path({{0, 0}, {4, 4}}, m, o), std::invalid_argument);
+  const SmoothResult one = smooth_path({{2, 2}}, m);
+  EXPECT_EQ(one.samples.size(), 1u);
+}
+
+}  // namespace
+}  // namespace gridnav::smooth
