@@ -40,10 +40,10 @@ void ClearanceMap::bounds(Point2D p, double& lower, double& upper) const {
     for (int32_t dx = 0; dx <= 1; ++dx) {
       const int32_t cx = std::clamp(x0 + dx, 0, grid_.width() - 1);
       const int32_t cy = std::clamp(y0 + dy, 0, grid_.height() - 1);
-      const double to_centre = std::hypot(ux - cx, uy - cy);
+      const double to_centre = std::sqrt((ux - cx) * (ux - cx) + (uy - cy) * (uy - cy));
       lower = std::max(lower, std::sqrt(double(field_.squared(cx, cy))) - to_centre);  // Lipschitz
       const Cell s = field_.nearest(cx, cy);
-      upper = std::min(upper, std::hypot(ux - s.x, uy - s.y));
+      upper = std::min(upper, std::sqrt((ux - s.x) * (ux - s.x) + (uy - s.y) * (uy - s.y)));
     }
   }
   lower *= resolution_;
@@ -74,6 +74,37 @@ double ClearanceMap::clearance(Point2D p, double cap) const {
     }
   }
   return std::sqrt(best2) * resolution_;
+}
+
+double ClearanceMap::segment_clearance(Point2D a, Point2D b, double cap) const {
+  if (!field_.has_obstacle()) return cap;
+  const double w = grid_.width() * resolution_, h = grid_.height() * resolution_;
+  auto outside = [&](Point2D p) {
+    return !(p.x - origin_.x >= 0.0 && p.y - origin_.y >= 0.0 && p.x - origin_.x <= w &&
+             p.y - origin_.y <= h);
+  };
+  if (outside(a) || outside(b)) return 0.0;
+  // Lattice coordinates (cell centres at integers).
+  const double ax = (a.x - origin_.x) / resolution_ - 0.5, ay = (a.y - origin_.y) / resolution_ - 0.5;
+  const double bx = (b.x - origin_.x) / resolution_ - 0.5, by = (b.y - origin_.y) / resolution_ - 0.5;
+  const double r = cap / resolution_;
+  const double dx = bx - ax, dy = by - ay, len2 = dx * dx + dy * dy;
+  const int32_t lo = border_ ? -1 : 0;
+  const int32_t xa = std::max(lo, int32_t(std::floor(std::min(ax, bx) - r)));
+  const int32_t xb = std::min(grid_.width() - 1 - lo, int32_t(std::ceil(std::max(ax, bx) + r)));
+  const int32_t ya = std::max(lo, int32_t(std::floor(std::min(ay, by) - r)));
+  const int32_t yb = std::min(grid_.height() - 1 - lo, int32_t(std::ceil(std::max(ay, by) + r)));
+  double best2 = r * r;
+  for (int32_t y = ya; y <= yb; ++y) {
+    for (int32_t x = xa; x <= xb; ++x) {
+      if (!grid_.blocked(x, y)) continue;
+      double t = len2 > 0.0 ? ((x - ax) * dx + (y - ay) * dy) / len2 : 0.0;
+      t = std::clamp(t, 0.0, 1.0);
+      const double ex = ax + t * dx - x, ey = ay + t * dy - y;
+      best2 = std::min(best2, ex * ex + ey * ey);
+    }
+  }
+  return std::min(cap, std::sqrt(best2) * resolution_);
 }
 
 }  // namespace gridnav

@@ -100,9 +100,27 @@ Point2D BSpline::eval(double u, int order) const {
   return c;
 }
 
+void BSpline::evaluate(double u, Point2D& c, Point2D& d1, Point2D& d2) const {
+  u = std::clamp(u, 0.0, 1.0);
+  const size_t s = span(u);
+  double n[3][4];
+  basis(s, u, 2, n);
+  Point2D* out[3] = {&c, &d1, &d2};
+  for (int k = 0; k < 3; ++k) {
+    Point2D v{0.0, 0.0};
+    for (int j = 0; j <= p_; ++j) {
+      const Point2D& q = control_[s - size_t(p_) + size_t(j)];
+      v.x += n[k][j] * q.x;
+      v.y += n[k][j] * q.y;
+    }
+    *out[k] = v;
+  }
+}
+
 double BSpline::curvature(double u) const {
-  const Point2D d1 = derivative(u), d2 = second_derivative(u);
-  const double speed = std::hypot(d1.x, d1.y);
+  Point2D c, d1, d2;
+  evaluate(u, c, d1, d2);
+  const double speed = std::sqrt(d1.x * d1.x + d1.y * d1.y);
   if (speed < 1e-12) return 0.0;
   return (d1.x * d2.y - d1.y * d2.x) / (speed * speed * speed);
 }

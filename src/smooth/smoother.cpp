@@ -11,7 +11,10 @@
 namespace gridnav::smooth {
 namespace {
 
-double dist(Point2D a, Point2D b) { return std::hypot(b.x - a.x, b.y - a.y); }
+double dist(Point2D a, Point2D b) {
+  const double dx = b.x - a.x, dy = b.y - a.y;
+  return std::sqrt(dx * dx + dy * dy);
+}
 
 // The control polygon: every vertex, points at most `spacing` apart along each segment, and for
 // a vertex with tightness t > 0 two more points spacing / 2^t from it on its two segments.
@@ -40,17 +43,24 @@ std::vector<Point2D> control_polygon(const std::vector<Point2D>& v, double spaci
   return out;
 }
 
-// Upper bound of |C'(u)| on knot span s: the largest control point of the derivative curve that
-// influences the span (convex hull property of the degree p - 1 derivative spline).
-double speed_bound(const BSpline& c, size_t s) {
+// Upper bound of |C''(u)| on knot span s: the largest control point of the second-derivative
+// curve acting on the span (convex hull property); 0 for a degree-1 curve.
+double curvature_bound(const BSpline& c, size_t s) {
   const int p = c.degree();
+  if (p < 2) return 0.0;
   const auto& k = c.knots();
-  const auto& q = c.control();
-  double v = 0.0;
-  for (size_t i = s - size_t(p); i < s; ++i) {
+  const auto& P = c.control();
+  auto q = [&](size_t i) {  // first-derivative control point Q_i
     const double du = k[i + size_t(p) + 1] - k[i + 1];
+    const double f = du > 0.0 ? p / du : 0.0;
+    return Point2D{f * (P[i + 1].x - P[i].x), f * (P[i + 1].y - P[i].y)};
+  };
+  double v = 0.0;
+  for (size_t i = s - size_t(p); i + 2 <= s; ++i) {  // R_i acts on span s for i in [s-p, s-2]
+    const double du = k[i + size_t(p) + 1] - k[i + 2];
     if (du <= 0.0) continue;
-    v = std::max(v, p * dist(q[i], q[i + 1]) / du);
+    const Point2D a = q(i), b = q(i + 1);
+    v = std::max(v, (p - 1) * dist(a, b) / du);
   }
   return v;
 }
@@ -58,53 +68,64 @@ double speed_bound(const BSpline& c, size_t s) {
 struct Check {
   bool ok = true;
   double violation_u = 0.0;
-  double min_clearance = std::numeric_limits<double>::infinity();
+  double min_clearance = std::numeric_limits<double>::infinity();  // certified lower bound
 };
 
+// Proves that the curve keeps clearance >= r: on a parameter interval the curve stays within
+// sqrt(2) * du^2 / 8 * max|C''| of its chord, so the chord's exact clearance less that deviation
+// bounds the curve's. Intervals that do not prove it are halved; one whose chord comes closer
+// than r (less the deviation) at its finest is a violation.
 class Certifier {
  public:
   Certifier(const BSpline& c, const ClearanceMap& map, double radius)
-      : c_(c), map_(map), r_(radius), cap_(radius + 3.0 * map.resolution()) {}
+      : c_(c), map_(map), r_(radius), cap_(radius + 2.0 * map.resolution()) {}
 
   Check run() {
     const auto& k = c_.knots();
     const size_t first = size_t(c_.degree()), last = c_.control().size() - 1;
-    double u0 = 0.0, c0 = at(0.0);
     for (size_t s = first; s <= last && check_.ok; ++s) {
       const double a = k[s], b = k[s + 1];
       if (b <= a) continue;
-      const double v = speed_bound(c_, s);
+      const double bound = curvature_bound(c_, s);
       constexpr int kPieces = 4;
+      Point2D p0 = c_.point(a);
       for (int j = 1; j <= kPieces && check_.ok; ++j) {
-        const double u1 = a + (b - a) * j / kPieces;
-        const double c1 = at(u1);
-        interval(u0, u1, c0, c1, v, 0);
-        u0 = u1;
-        c0 = c1;
+        const double u0 = a + (b - a) * (j - 1) / kPieces, u1 = a + (b - a) * j / kPieces;
+        const Point2D p1 = c_.point(u1);
+        interval(u0, u1, p0, p1, bound, 0);
+        p0 = p1;
       }
     }
     return check_;
   }
 
  private:
-  double at(double u) {
-    const double c = map_.clearance(c_.point(u), cap_);
-    check_.min_clearance = std::min(check_.min_clearance, c);
-    if (c < r_ && check_.ok) {
-      check_.ok = false;
-      check_.violation_u = u;
-    }
-    return c;
-  }
-  // [u0, u1] holds no point closer than r when (c0 + c1 - L) / 2 >= r, L >= its arc length.
-  void interval(double u0, double u1, double c0, double c1, double speed, int depth) {
+  void interval(double u0, double u1, Point2D p0, Point2D p1, double bound, int depth) {
     if (!check_.ok) return;
-    const double length = speed * (u1 - u0);
-    if ((c0 + c1 - length) / 2.0 >= r_ || depth > 40) return;
+    const double du = u1 - u0;
+    const double deviation = std::sqrt(2.0) * du * du / 8.0 * bound;
+    // O(1) first: the endpoints' lower bounds and the 1-Lipschitz clearance.
+    double lo0 = 0, hi0 = 0, lo1 = 0, hi1 = 0;
+    map_.bounds(p0, lo0, hi0);
+    map_.bounds(p1, lo1, hi1);
+    const double chord = dist(p0, p1);
+    double lower = std::min(lo0, lo1) - chord / 2.0 - deviation;
+    if (lower < cap_) {
+      lower = map_.segment_clearance(p0, p1, cap_) - deviation;
+    }
+    if (lower >= r_) {
+      check_.min_clearance = std::min(check_.min_clearance, lower);
+      return;
+    }
+    if (depth >= 24 || deviation <= 1e-12) {  // the chord itself comes too close
+      check_.ok = false;
+      check_.violation_u = 0.5 * (u0 + u1);
+      return;
+    }
     const double um = 0.5 * (u0 + u1);
-    const double cm = at(um);
-    interval(u0, um, c0, cm, speed, depth + 1);
-    interval(um, u1, cm, c1, speed, depth + 1);
+    const Point2D pm = c_.point(um);
+    interval(u0, um, p0, pm, bound, depth + 1);
+    interval(um, u1, pm, p1, bound, depth + 1);
   }
 
   const BSpline& c_;
@@ -133,17 +154,16 @@ void polyline_samples(const std::vector<Point2D>& v, double spacing, SmoothResul
   out.length = s0;
 }
 
-// Arc length of c over [a, b]: 5-point Gauss-Legendre quadrature of the speed |C'(u)|.
+// Arc length of c over [a, b]: 3-point Gauss-Legendre quadrature of the speed |C'(u)| (the
+// pieces are a sixteenth of a knot span, where the speed is nearly polynomial).
 double arc(const BSpline& c, double a, double b) {
-  static constexpr double x[5] = {0.0, -0.5384693101056831, 0.5384693101056831,
-                                  -0.9061798459386640, 0.9061798459386640};
-  static constexpr double w[5] = {0.5688888888888889, 0.4786286704993665, 0.4786286704993665,
-                                  0.2369268850561891, 0.2369268850561891};
+  static constexpr double x[3] = {0.0, -0.7745966692414834, 0.7745966692414834};
+  static constexpr double w[3] = {0.8888888888888888, 0.5555555555555556, 0.5555555555555556};
   const double h = 0.5 * (b - a), m = 0.5 * (a + b);
   double sum = 0.0;
-  for (int i = 0; i < 5; ++i) {
+  for (int i = 0; i < 3; ++i) {
     const Point2D d = c.derivative(m + h * x[i]);
-    sum += w[i] * std::hypot(d.x, d.y);
+    sum += w[i] * std::sqrt(d.x * d.x + d.y * d.y);
   }
   return sum * h;
 }
@@ -162,8 +182,11 @@ void curve_samples(const BSpline& c, double spacing, SmoothResult& out) {
   out.length = ss[n];
   out.samples.clear();
   auto sample_at = [&](double u, double s) {
-    const Point2D p = c.point(u);
-    out.samples.push_back({{p.x, p.y, c.heading(u)}, s, c.curvature(u)});
+    Point2D p, d1, d2;
+    c.evaluate(u, p, d1, d2);
+    const double speed = std::sqrt(d1.x * d1.x + d1.y * d1.y);
+    const double k = speed > 1e-12 ? (d1.x * d2.y - d1.y * d2.x) / (speed * speed * speed) : 0.0;
+    out.samples.push_back({{p.x, p.y, std::atan2(d1.y, d1.x)}, s, k});
   };
   size_t j = 0;
   for (double s = 0.0; s < out.length - 1e-9; s += spacing) {
@@ -171,9 +194,9 @@ void curve_samples(const BSpline& c, double spacing, SmoothResult& out) {
     // Linear guess in the table, then Newton steps on S(u) = s.
     double u = us[j] + (ss[j + 1] > ss[j] ? (s - ss[j]) / (ss[j + 1] - ss[j]) : 0.0) *
                            (us[j + 1] - us[j]);
-    for (int it = 0; it < 3; ++it) {
+    for (int it = 0; it < 2; ++it) {
       const Point2D d = c.derivative(u);
-      const double speed = std::hypot(d.x, d.y);
+      const double speed = std::sqrt(d.x * d.x + d.y * d.y);
       if (speed < 1e-12) break;
       u = std::clamp(u - (ss[j] + arc(c, us[j], u) - s) / speed, us[j], us[j + 1]);
     }

@@ -33,6 +33,9 @@ class ClearanceMap {
   /// Distance [m] from p to the nearest blocked cell centre; a value >= cap is returned as soon
   /// as the clearance is known to be at least cap (cheaper far from obstacles).
   double clearance(Point2D p, double cap = kNoCap) const;
+  /// The least clearance [m] of the segment a-b, exact below `cap` (>= cap returned as cap).
+  /// Costs one look at every cell within cap of the segment.
+  double segment_clearance(Point2D a, Point2D b, double cap) const;
   /// Lower and upper bounds [m] from the four surrounding cell centres, in O(1).
   void bounds(Point2D p, double& lower, double& upper) const;
 

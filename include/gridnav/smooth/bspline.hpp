@@ -25,6 +25,8 @@ class BSpline {
   /// dC/du and d2C/du2.
   Point2D derivative(double u) const { return eval(u, 1); }
   Point2D second_derivative(double u) const { return eval(u, 2); }
+  /// C(u), C'(u) and C''(u) from one basis evaluation.
+  void evaluate(double u, Point2D& c, Point2D& d1, Point2D& d2) const;
   /// Signed curvature [1/unit] (positive turning left); 0 where the tangent vanishes.
   double curvature(double u) const;
   /// Direction of the tangent [rad].
