@@ -50,6 +50,26 @@ void ClearanceMap::bounds(Point2D p, double& lower, double& upper) const {
   upper *= resolution_;
 }
 
+double ClearanceMap::estimate(Point2D p) const {
+  const double fx = (p.x - origin_.x) / resolution_, fy = (p.y - origin_.y) / resolution_;
+  if (!(fx >= 0.0 && fy >= 0.0 && fx <= grid_.width() && fy <= grid_.height())) return 0.0;
+  if (!field_.has_obstacle()) return kNoCap;
+  const double ux = fx - 0.5, uy = fy - 0.5;
+  const auto x0 = int32_t(std::floor(ux)), y0 = int32_t(std::floor(uy));
+  // The 4 x 4 cells around p (the 2 x 2 surrounding centres and their neighbours).
+  const int32_t xa = std::max(x0 - 1, 0), xb = std::min(x0 + 2, grid_.width() - 1);
+  const int32_t ya = std::max(y0 - 1, 0), yb = std::min(y0 + 2, grid_.height() - 1);
+  double best = 1e300;
+  for (int32_t y = ya; y <= yb; ++y) {
+    for (int32_t x = xa; x <= xb; ++x) {
+      const Cell s = field_.nearest(x, y);
+      const double dx = ux - s.x, dy = uy - s.y;
+      best = std::min(best, dx * dx + dy * dy);
+    }
+  }
+  return std::sqrt(best) * resolution_;
+}
+
 double ClearanceMap::clearance(Point2D p, double cap) const {
   double lower = 0.0, upper = 0.0;
   bounds(p, lower, upper);

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 #include "../support/test_maps.hpp"
@@ -43,6 +44,25 @@ TEST(ClearanceMap, ExactAtContinuousPoints) {
       ASSERT_TRUE(std::abs(capped - want) < 1e-9 || (capped >= 0.5 * res && want >= capped - 1e-9));
     }
   }
+}
+
+TEST(ClearanceMap, EstimateIsCloseAndNeverBelow) {
+  std::mt19937_64 rng(21);
+  double worst = 0.0;
+  for (int trial = 0; trial < 60; ++trial) {
+    const Grid g = test::random_grid(rng, 30, 30, 0.02 + 0.02 * (trial % 8), trial % 2 == 0);
+    if (g.count_blocked() == 0) continue;
+    const ClearanceMap m(g, 1.0);
+    std::uniform_real_distribution<double> u(0.0, 30.0);
+    for (int k = 0; k < 2000; ++k) {
+      const Point2D p{u(rng), u(rng)};
+      const double exact = m.clearance(p), est = m.estimate(p);
+      ASSERT_GE(est, exact - 1e-12);
+      worst = std::max(worst, est - exact);
+    }
+  }
+  std::printf("estimate - exact: at most %.5f cell\n", worst);
+  EXPECT_LT(worst, 1e-9);
 }
 
 TEST(ClearanceMap, OutsideIsZeroAndEmptyIsFar) {

@@ -36,6 +36,11 @@ class ClearanceMap {
   /// The least clearance [m] of the segment a-b, exact below `cap` (>= cap returned as cap).
   /// Costs one look at every cell within cap of the segment.
   double segment_clearance(Point2D a, Point2D b, double cap) const;
+  /// O(1) estimate [m]: the distance to the nearest of the nearest obstacles of the 4 x 4 cells
+  /// around p. Never below the true clearance; equal to it on all of 120,000 random test points
+  /// (the 2 x 2 surrounding cells alone err by up to 0.43 cell), though not proven exact. For
+  /// controllers that score thousands of poses a cycle; 0 outside the map.
+  double estimate(Point2D p) const;
   /// Lower and upper bounds [m] from the four surrounding cell centres, in O(1).
   void bounds(Point2D p, double& lower, double& upper) const;
 
