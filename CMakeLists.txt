@@ -63,6 +63,12 @@ add_library(gridnav_smooth
   src/smooth/smoother.cpp)
 target_link_libraries(gridnav_smooth PUBLIC gridnav_core PRIVATE gridnav_warnings)
 
+# control: the robot model and DWA.
+add_library(gridnav_control
+  src/control/diff_drive.cpp
+  src/control/dwa.cpp)
+target_link_libraries(gridnav_control PUBLIC gridnav_core PRIVATE gridnav_warnings)
+
 # io: map readers and writers.
 find_package(yaml-cpp REQUIRED)
 add_library(gridnav_io
@@ -85,7 +91,7 @@ if(GRIDNAV_BUILD_APPS)
     apps/gridnav/cmd_plan.cpp
     apps/gridnav/cmd_bench.cpp
     apps/gridnav/common.cpp)
-  target_link_libraries(gridnav PRIVATE gridnav_plan gridnav_smooth gridnav_io CLI11::CLI11
+  target_link_libraries(gridnav PRIVATE gridnav_plan gridnav_smooth gridnav_control gridnav_io CLI11::CLI11
                         nlohmann_json::nlohmann_json fmt::fmt gridnav_warnings)
 endif()
 

@@ -1,0 +1,249 @@
+#include "gridnav/control/dwa.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <stdexcept>
+
+namespace gridnav::control {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+void require(bool ok, const char* key, const char* what, double value) {
+  if (!ok) {
+    throw std::invalid_argument(std::string("DWA parameter '") + key + "' must be " + what +
+                                ", got " + std::to_string(value));
+  }
+}
+
+// Scales each admissible entry of raw into out by the chosen normalization.
+void normalize(const std::vector<double>& raw, const std::vector<uint8_t>& ok, Normalization n,
+               std::vector<double>& out) {
+  out.assign(raw.size(), 0.0);
+  double sum = 0.0, lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (size_t i = 0; i < raw.size(); ++i) {
+    if (!ok[i]) continue;
+    sum += std::abs(raw[i]);  // |.|: a term with both signs (reversing speeds) cannot sum to ~0
+    lo = std::min(lo, raw[i]);
+    hi = std::max(hi, raw[i]);
+  }
+  for (size_t i = 0; i < raw.size(); ++i) {
+    if (!ok[i]) continue;
+    switch (n) {
+      case Normalization::None: out[i] = raw[i]; break;
+      case Normalization::Sum: out[i] = sum != 0.0 ? raw[i] / sum : 0.0; break;
+      case Normalization::MinMax: out[i] = hi > lo ? (raw[i] - lo) / (hi - lo) : 0.0; break;
+    }
+  }
+}
+
+}  // namespace
+
+DwaParams DwaParams::improved() {
+  DwaParams p;
+  p.subgoal_heading = true;
+  p.safety_penalty = true;
+  p.dynamic_velocity_weight = true;
+  return p;
+}
+
+DwaParams DwaParams::paper() {
+  DwaParams p = improved();
+  p.robot.v_max = 0.3;
+  p.robot.omega_max = 0.3;
+  return p;
+}
+
+void DwaParams::validate() const {
+  auto finite = [](double v) { return std::isfinite(v); };
+  require(finite(robot.radius) && robot.radius >= 0.0, "robot.radius", ">= 0 [m]", robot.radius);
+  require(finite(robot.wheel_base) && robot.wheel_base > 0.0, "robot.wheel_base", "> 0 [m]",
+          robot.wheel_base);
+  require(finite(robot.v_max) && robot.v_max > 0.0, "robot.v_max", "> 0 [m/s]", robot.v_max);
+  require(finite(robot.v_min) && robot.v_min <= robot.v_max, "robot.v_min", "<= v_max [m/s]",
+          robot.v_min);
+  require(finite(robot.omega_max) && robot.omega_max > 0.0, "robot.omega_max", "> 0 [rad/s]",
+          robot.omega_max);
+  require(finite(robot.accel) && robot.accel > 0.0, "robot.accel", "> 0 [m/s^2]", robot.accel);
+  require(finite(robot.alpha) && robot.alpha > 0.0, "robot.alpha", "> 0 [rad/s^2]", robot.alpha);
+  require(finite(v_res) && v_res > 0.0, "v_res", "> 0 [m/s]", v_res);
+  require(finite(omega_res) && omega_res > 0.0, "omega_res", "> 0 [rad/s]", omega_res);
+  require(v_samples >= 0 && v_samples <= 10000, "v_samples", "in 0..10000", v_samples);
+  require(omega_samples >= 0 && omega_samples <= 10000, "omega_samples", "in 0..10000",
+          omega_samples);
+  require(finite(dt) && dt > 0.0 && dt <= 10.0, "dt", "in (0, 10] [s]", dt);
+  require(finite(predict_time) && predict_time >= dt && predict_time <= 100.0, "predict_time",
+          "in [dt, 100] [s]", predict_time);
+  require(finite(heading_weight) && heading_weight >= 0.0, "heading_weight", ">= 0",
+          heading_weight);
+  require(finite(clearance_weight) && clearance_weight >= 0.0, "clearance_weight", ">= 0",
+          clearance_weight);
+  require(finite(velocity_weight) && velocity_weight >= 0.0, "velocity_weight", ">= 0",
+          velocity_weight);
+  require(finite(clearance_cap) && clearance_cap > 0.0, "clearance_cap", "> 0 [m]",
+          clearance_cap);
+  require(finite(obstacle_cell_radius), "obstacle_cell_radius", "finite [m]",
+          obstacle_cell_radius);
+  require(finite(penalty_weight) && penalty_weight >= 0.0, "penalty_weight", ">= 0",
+          penalty_weight);
+  require(finite(d_safe) && d_safe >= 0.0, "d_safe", ">= 0 [m]", d_safe);
+  require(finite(lambda_min) && lambda_min >= 0.0, "lambda_min", ">= 0", lambda_min);
+  require(finite(lambda_max) && lambda_max >= lambda_min, "lambda_max", ">= lambda_min",
+          lambda_max);
+  require(finite(d_far) && (d_far <= 0.0 || d_far > d_safe), "d_far",
+          "> d_safe [m] (or <= 0 for 2 d_safe)", d_far);
+}
+
+double gap(const MovingObstacle& o, Point2D p, double t, double robot_radius) {
+  const double cx = o.position.x + o.velocity.x * t, cy = o.position.y + o.velocity.y * t;
+  const double dx = p.x - cx, dy = p.y - cy;
+  if (!o.box) return std::sqrt(dx * dx + dy * dy) - o.radius - robot_radius;
+  const double ex = std::abs(dx) - o.half_extent.x, ey = std::abs(dy) - o.half_extent.y;
+  if (ex <= 0.0 && ey <= 0.0) return std::max(ex, ey) - robot_radius;  // inside: penetration
+  const double ox = std::max(ex, 0.0), oy = std::max(ey, 0.0);
+  return std::sqrt(ox * ox + oy * oy) - robot_radius;
+}
+
+DwaPlanner::DwaPlanner(const ClearanceMap& map, const DwaParams& params)
+    : map_(map), params_(params) {
+  params_.validate();
+  cell_radius_ = params_.obstacle_cell_radius < 0.0 ? 0.5 * map.resolution()
+                                                    : params_.obstacle_cell_radius;
+  steps_ = std::max(1, int(std::lround(params_.predict_time / params_.dt)));
+}
+
+double DwaPlanner::static_gap(Point2D p) const {
+  return map_.estimate(p) - cell_radius_ - params_.robot.radius;
+}
+
+std::vector<Pose2D> DwaPlanner::rollout(Pose2D start, Twist2D command) const {
+  std::vector<Pose2D> out;
+  out.reserve(size_t(steps_));
+  Pose2D p = start;
+  for (int k = 0; k < steps_; ++k) {
+    p = step_pose(p, command, params_.dt);
+    out.push_back(p);
+  }
+  return out;
+}
+
+DwaResult DwaPlanner::plan(const DwaInput& in) {
+  const DwaParams& P = params_;
+  const RobotParams& R = P.robot;
+  DwaResult out;
+  // The dynamic window: Vs intersected with Vd (Va is checked per rollout below).
+  double vlo = std::max(R.v_min, in.velocity.v - R.accel * P.dt);
+  const double vhi = std::min(R.v_max, in.velocity.v + R.accel * P.dt);
+  double wlo = std::max(-R.omega_max, in.velocity.omega - R.alpha * P.dt);
+  const double whi = std::min(R.omega_max, in.velocity.omega + R.alpha * P.dt);
+  vlo = std::min(vlo, vhi);  // a current speed beyond the limits: the nearest edge
+  wlo = std::min(wlo, whi);
+  auto count = [](double lo, double hi, double res, int fixed) {
+    if (fixed > 0) return fixed;
+    return int(std::floor((hi - lo) / res + 1e-9)) + 1;
+  };
+  const int nv = count(vlo, vhi, P.v_res, P.v_samples);
+  const int nw = count(wlo, whi, P.omega_res, P.omega_samples);
+  auto value = [](double lo, double hi, double res, int n, int fixed, int i) {
+    if (fixed > 0) return n > 1 ? lo + (hi - lo) * i / (n - 1) : 0.5 * (lo + hi);
+    return lo + res * i;
+  };
+  const size_t n = size_t(nv) * size_t(nw);
+  out.samples.resize(n);
+  out.admissible.assign(n, 0);
+  out.min_gap.assign(n, 0.0);
+  out.score.assign(n, -std::numeric_limits<double>::infinity());
+  std::vector<double> heading(n, 0.0), clearance(n, 0.0), velocity(n, 0.0), penalty(n, 0.0);
+  const Point2D target = P.subgoal_heading ? in.subgoal : in.goal;
+
+  // Free distance now, for lambda.
+  const Point2D here{in.pose.x, in.pose.y};
+  out.d_near = static_gap(here);
+  for (const MovingObstacle& o : in.movers) out.d_near = std::min(out.d_near, gap(o, here, 0.0, R.radius));
+
+  for (int iv = 0; iv < nv; ++iv) {
+    const double v = value(vlo, vhi, P.v_res, nv, P.v_samples, iv);
+    for (int iw = 0; iw < nw; ++iw) {
+      const double w = value(wlo, whi, P.omega_res, nw, P.omega_samples, iw);
+      const size_t i = size_t(iv) * size_t(nw) + size_t(iw);
+      out.samples[i] = {v, w};
+      // Roll out with the SPEC model; cos and sin advance by a fixed rotation each step.
+      const double c_step = std::cos(w * P.dt), s_step = std::sin(w * P.dt);
+      double c = std::cos(in.pose.yaw), s = std::sin(in.pose.yaw);
+      double x = in.pose.x, y = in.pose.y;
+      double least = std::numeric_limits<double>::infinity();
+      for (int k = 1; k <= steps_; ++k) {
+        const double c2 = c * c_step - s * s_step;
+        s = s * c_step + c * s_step;
+        c = c2;
+        x += v * P.dt * c;
+        y += v * P.dt * s;
+        double g = static_gap({x, y});
+        for (const MovingObstacle& o : in.movers) g = std::min(g, gap(o, {x, y}, k * P.dt, R.radius));
+        least = std::min(least, g);
+        if (least <= 0.0) break;  // collides: inadmissible
+      }
+      out.min_gap[i] = least;
+      bool ok = least > 0.0;
+      if (ok && P.braking_constraint) {
+        ok = std::abs(v) <= std::sqrt(2.0 * least * R.accel) &&
+             std::abs(w) <= std::sqrt(2.0 * least * R.alpha);
+      }
+      out.admissible[i] = ok ? 1 : 0;
+      if (!ok) continue;
+      ++out.admissible_count;
+      const double end_yaw = in.pose.yaw + w * P.dt * steps_;
+      const double to_target = std::atan2(target.y - y, target.x - x);
+      heading[i] = kPi - std::abs(wrap_angle(to_target - end_yaw));
+      clearance[i] = std::min(least, P.clearance_cap);
+      velocity[i] = v;
+      penalty[i] = 1.2 * std::max(0.0, P.d_safe - least);
+    }
+  }
+
+  out.lambda = 1.0;
+  if (P.dynamic_velocity_weight) {
+    const double far = P.d_far > 0.0 ? P.d_far : 2.0 * P.d_safe;
+    if (out.d_near <= P.d_safe) {
+      out.lambda = P.lambda_min;
+    } else if (out.d_near >= far) {
+      out.lambda = P.lambda_max;
+    } else {
+      out.lambda = P.lambda_min + (P.lambda_max - P.lambda_min) * (out.d_near - P.d_safe) /
+                                      (far - P.d_safe);
+    }
+  }
+  out.critics.push_back({"heading", P.heading_weight, std::move(heading), {}});
+  out.critics.push_back({"clearance", P.clearance_weight, std::move(clearance), {}});
+  out.critics.push_back({"velocity", P.velocity_weight * out.lambda, std::move(velocity), {}});
+  for (CriticScores& c : out.critics) normalize(c.raw, out.admissible, P.normalization, c.normalized);
+  if (P.safety_penalty) {
+    // Scaled by the same sigma as the other terms: under Sum they are O(1 / rollouts), and a
+    // raw penalty would swamp them next to any obstacle (the robot then only backs away).
+    out.critics.push_back({"safety_penalty", -P.penalty_weight, std::move(penalty), {}});
+    normalize(out.critics.back().raw, out.admissible, P.normalization, out.critics.back().normalized);
+  }
+  for (size_t i = 0; i < n; ++i) {
+    if (!out.admissible[i]) continue;
+    double g = 0.0;
+    for (const CriticScores& c : out.critics) g += c.weight * c.normalized[i];
+    out.score[i] = g;
+    if (out.best < 0 || g > out.score[size_t(out.best)]) out.best = int(i);
+  }
+  if (out.best >= 0) {
+    out.status = DwaResult::Status::Ok;
+    out.command = out.samples[size_t(out.best)];
+  } else {
+    // No admissible velocity: brake as hard as the limits allow.
+    out.status = DwaResult::Status::NoAdmissible;
+    const double v = in.velocity.v, w = in.velocity.omega;
+    out.command.v = v > 0.0 ? std::max(0.0, v - R.accel * P.dt) : std::min(0.0, v + R.accel * P.dt);
+    out.command.omega = w > 0.0 ? std::max(0.0, w - R.alpha * P.dt)
+                                : std::min(0.0, w + R.alpha * P.dt);
+  }
+  return out;
+}
+
+}  // namespace gridnav::control
