@@ -109,13 +109,14 @@ double gap(const MovingObstacle& o, Point2D p, double t, double robot_radius) {
 DwaPlanner::DwaPlanner(const ClearanceMap& map, const DwaParams& params)
     : map_(map), params_(params) {
   params_.validate();
+  clearance_ = ClearanceEstimator(map);
   cell_radius_ = params_.obstacle_cell_radius < 0.0 ? 0.5 * map.resolution()
                                                     : params_.obstacle_cell_radius;
   steps_ = std::max(1, int(std::lround(params_.predict_time / params_.dt)));
 }
 
 double DwaPlanner::static_gap(Point2D p) const {
-  return map_.estimate(p) - cell_radius_ - params_.robot.radius;
+  return clearance_(p) - cell_radius_ - params_.robot.radius;
 }
 
 std::vector<Pose2D> DwaPlanner::rollout(Pose2D start, Twist2D command) const {

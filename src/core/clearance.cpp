@@ -127,4 +127,31 @@ double ClearanceMap::segment_clearance(Point2D a, Point2D b, double cap) const {
   return std::min(cap, std::sqrt(best2) * resolution_);
 }
 
+ClearanceEstimator::ClearanceEstimator(const ClearanceMap& map)
+    : ox_(map.origin_.x), oy_(map.origin_.y), res_(map.resolution_),
+      inv_res_(1.0 / map.resolution_), w_(map.grid_.width()), h_(map.grid_.height()),
+      empty_(!map.field_.has_obstacle()) {
+  offset_.reserve(size_t(w_ + 1) * size_t(h_ + 1) + 1);
+  offset_.push_back(0);
+  std::vector<Cell> local;
+  for (int32_t y0 = -1; y0 < h_; ++y0) {
+    for (int32_t x0 = -1; x0 < w_; ++x0) {
+      local.clear();
+      if (!empty_) {
+        // As ClearanceMap::estimate: the 4 x 4 cells around base (x0, y0), clamped to the map.
+        const int32_t xa = std::max(x0 - 1, 0), xb = std::min(x0 + 2, w_ - 1);
+        const int32_t ya = std::max(y0 - 1, 0), yb = std::min(y0 + 2, h_ - 1);
+        for (int32_t y = ya; y <= yb; ++y) {
+          for (int32_t x = xa; x <= xb; ++x) {
+            const Cell s = map.field_.nearest(x, y);
+            if (std::find(local.begin(), local.end(), s) == local.end()) local.push_back(s);
+          }
+        }
+      }
+      sites_.insert(sites_.end(), local.begin(), local.end());
+      offset_.push_back(uint32_t(sites_.size()));
+    }
+  }
+}
+
 }  // namespace gridnav

@@ -53,10 +53,12 @@ TEST(ClearanceMap, EstimateIsCloseAndNeverBelow) {
     const Grid g = test::random_grid(rng, 30, 30, 0.02 + 0.02 * (trial % 8), trial % 2 == 0);
     if (g.count_blocked() == 0) continue;
     const ClearanceMap m(g, 1.0);
+    const ClearanceEstimator fast(m);
     std::uniform_real_distribution<double> u(0.0, 30.0);
     for (int k = 0; k < 2000; ++k) {
       const Point2D p{u(rng), u(rng)};
       const double exact = m.clearance(p), est = m.estimate(p);
+      ASSERT_EQ(fast(p), est);
       ASSERT_GE(est, exact - 1e-12);
       worst = std::max(worst, est - exact);
     }

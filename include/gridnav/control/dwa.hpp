@@ -124,6 +124,7 @@ class DwaPlanner {
 
  private:
   const ClearanceMap& map_;
+  ClearanceEstimator clearance_;
   DwaParams params_;
   double cell_radius_;
   int steps_;

@@ -1,5 +1,9 @@
 #pragma once
 // Clearance of continuous points: the distance to the nearest blocked cell centre, in metres.
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
 #include "gridnav/core/distance_field.hpp"
 #include "gridnav/core/grid.hpp"
 #include "gridnav/core/types.hpp"
@@ -47,11 +51,44 @@ class ClearanceMap {
   static constexpr double kNoCap = 1e300;
 
  private:
+  friend class ClearanceEstimator;
   Grid grid_;
   DistanceField field_;
   double resolution_ = 1.0;
   Point2D origin_;
   bool border_ = false;
+};
+
+/// ClearanceMap::estimate() with its candidates precomputed: for every cell, the distinct nearest
+/// obstacles of the 4 x 4 cells around it, stored contiguously, so a query reads one short list
+/// (typically one to three obstacles). Same values as estimate(); for controllers.
+class ClearanceEstimator {
+ public:
+  ClearanceEstimator() = default;
+  explicit ClearanceEstimator(const ClearanceMap& map);
+  double operator()(Point2D p) const {
+    const double fx = (p.x - ox_) * inv_res_, fy = (p.y - oy_) * inv_res_;
+    if (!(fx >= 0.0 && fy >= 0.0 && fx <= w_ && fy <= h_)) return 0.0;
+    if (empty_) return ClearanceMap::kNoCap;
+    const double ux = fx - 0.5, uy = fy - 0.5;
+    int32_t x0 = int32_t(std::floor(ux)), y0 = int32_t(std::floor(uy));
+    x0 = x0 < -1 ? -1 : x0;  // the lists are kept for base cells -1 .. side - 1
+    y0 = y0 < -1 ? -1 : y0;
+    const size_t b = size_t(y0 + 1) * size_t(w_ + 1) + size_t(x0 + 1);
+    double best = 1e300;
+    for (uint32_t k = offset_[b]; k < offset_[b + 1]; ++k) {
+      const double dx = ux - sites_[k].x, dy = uy - sites_[k].y;
+      best = std::min(best, dx * dx + dy * dy);
+    }
+    return std::sqrt(best) * res_;
+  }
+
+ private:
+  std::vector<uint32_t> offset_;  // per base cell (x0, y0) in [-1, w) x [-1, h)
+  std::vector<Cell> sites_;
+  double ox_ = 0, oy_ = 0, res_ = 1, inv_res_ = 1;
+  int32_t w_ = 0, h_ = 0;
+  bool empty_ = true;
 };
 
 }  // namespace gridnav
