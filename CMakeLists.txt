@@ -79,8 +79,9 @@ add_library(gridnav_io
   src/io/npy.cpp
   src/io/pgm.cpp
   src/io/rosmap.cpp
-  src/io/map_loader.cpp)
-target_link_libraries(gridnav_io PUBLIC gridnav_core PRIVATE yaml-cpp gridnav_warnings)
+  src/io/map_loader.cpp
+  src/io/dwa_params.cpp)
+target_link_libraries(gridnav_io PUBLIC gridnav_core gridnav_control PRIVATE yaml-cpp gridnav_warnings)
 
 if(GRIDNAV_BUILD_APPS)
   find_package(CLI11 REQUIRED)

@@ -7,6 +7,7 @@
 #include <string_view>
 
 #include "gridnav/io/ascii.hpp"
+#include "gridnav/io/dwa_params.hpp"
 #include "gridnav/io/error.hpp"
 #include "gridnav/io/movingai.hpp"
 #include "gridnav/io/npy.hpp"
@@ -33,8 +34,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     (void)to_occupancy(img, meta, "fuzz.pgm");
 #elif GRIDNAV_FUZZ_TARGET == 6
     (void)parse_ros_map_yaml(text, "fuzz.yaml");
+#elif GRIDNAV_FUZZ_TARGET == 7
+    (void)parse_dwa_params(text, "fuzz.yaml");
 #else
-#error "GRIDNAV_FUZZ_TARGET must be 1..6"
+#error "GRIDNAV_FUZZ_TARGET must be 1..7"
 #endif
   } catch (const ParseError&) {
   }

@@ -28,8 +28,11 @@ printf 'P2\n3 2\n255\n0 16 255\n1 2 3\n' > "$work/pgm/plain.pgm"
 seed ros_yaml "$shared/mrpb/move_base_benchmark/map10cm/room02/map.yaml"
 printf 'image: m.pgm\nresolution: 0.05\norigin: [0, 0, 0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\nmode: scale\n' > "$work/ros_yaml/scale.yaml"
 
+mkdir -p "$work/dwa_yaml"
+printf 'preset: paper\nrobot:\n  radius: 0.25\n  accel: 0.5\npredict_time: 2.0\nnormalization: minmax\nv_samples: 20\n' > "$work/dwa_yaml/paper.yaml"
+
 status=0
-for name in movingai_map scen ascii npy pgm ros_yaml; do
+for name in movingai_map scen ascii npy pgm ros_yaml dwa_yaml; do
   bin="$build/fuzz/fuzz_$name"
   mkdir -p "$work/$name" "$work/$name-artifacts"
   if "$bin" -max_total_time="$seconds" -max_len=65536 -timeout=10 -rss_limit_mb=2048 \

@@ -15,7 +15,8 @@ add_executable(gridnav_tests
   control/diff_drive_test.cpp
   control/dwa_test.cpp
   io/movingai_test.cpp
-  io/formats_test.cpp)
+  io/formats_test.cpp
+  io/dwa_params_test.cpp)
 # White-box tests of internal pieces (the jump scanner) see src/plan.
 target_include_directories(gridnav_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/plan)
 find_package(nlohmann_json REQUIRED)

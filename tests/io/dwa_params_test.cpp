@@ -1,0 +1,47 @@
+#include "gridnav/io/dwa_params.hpp"
+
+#include <gtest/gtest.h>
+
+#include "error_of.hpp"
+
+namespace gridnav::io {
+namespace {
+
+TEST(DwaParamsYaml, PresetsAndOverrides) {
+  const control::DwaParams p = parse_dwa_params(
+      "preset: paper\nrobot:\n  radius: 0.25\n  accel: 0.5\npredict_time: 2.0\n"
+      "normalization: minmax\nsafety_penalty: false\nv_samples: 20\n",
+      "p.yaml");
+  EXPECT_DOUBLE_EQ(p.robot.v_max, 0.3);  // from the preset
+  EXPECT_DOUBLE_EQ(p.robot.omega_max, 0.3);
+  EXPECT_TRUE(p.subgoal_heading);
+  EXPECT_DOUBLE_EQ(p.robot.radius, 0.25);
+  EXPECT_DOUBLE_EQ(p.robot.accel, 0.5);
+  EXPECT_DOUBLE_EQ(p.predict_time, 2.0);
+  EXPECT_EQ(p.normalization, control::Normalization::MinMax);
+  EXPECT_FALSE(p.safety_penalty);
+  EXPECT_EQ(p.v_samples, 20);
+  const control::DwaParams c = parse_dwa_params("", "empty.yaml");
+  EXPECT_FALSE(c.subgoal_heading);
+  EXPECT_THROW(dwa_preset("fancy"), std::invalid_argument);
+}
+
+TEST(DwaParamsYaml, ClearErrors) {
+  auto err = [](const std::string& y) { return error_of([&] { parse_dwa_params(y, "p.yaml"); }); };
+  EXPECT_NE(err("dt: 0.1\nrobot:\n  accel: -0.2\n").find("p.yaml:3: DWA parameter 'robot.accel' must be > 0"),
+            std::string::npos);
+  EXPECT_NE(err("v_res: .nan\n").find("p.yaml:1: 'v_res' must be a finite number"), std::string::npos);
+  EXPECT_NE(err("v_res: 0\n").find("p.yaml:1: DWA parameter 'v_res' must be > 0"), std::string::npos);
+  EXPECT_NE(err("dtt: 0.1\n").find("p.yaml:1: unknown key 'dtt'"), std::string::npos);
+  EXPECT_NE(err("robot:\n  speed: 1\n").find("p.yaml:2: unknown key 'robot.speed'"), std::string::npos);
+  EXPECT_NE(err("preset: fast\n").find("p.yaml:1: unknown DWA preset 'fast'"), std::string::npos);
+  EXPECT_NE(err("safety_penalty: maybe\n").find("'safety_penalty' must be true or false"),
+            std::string::npos);
+  EXPECT_NE(err("v_samples: 2.5\n").find("'v_samples' must be an integer"), std::string::npos);
+  EXPECT_NE(err("[1, 2]\n").find("expected a YAML mapping"), std::string::npos);
+  EXPECT_NE(err("dt: [\n").find("invalid YAML"), std::string::npos);
+  EXPECT_NE(err("predict_time: 0.05\n").find("'predict_time' must be in [dt, 100]"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace gridnav::io
