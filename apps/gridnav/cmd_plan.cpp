@@ -2,6 +2,7 @@
 #include <fmt/core.h>
 
 #include <chrono>
+#include <optional>
 #include <cmath>
 #include <nlohmann/json.hpp>
 
@@ -10,6 +11,7 @@
 #include "gridnav/core/distance_field.hpp"
 #include "gridnav/io/map.hpp"
 #include "gridnav/io/movingai.hpp"
+#include "gridnav/smooth/smoother.hpp"
 
 namespace gridnav::app {
 namespace {
@@ -19,6 +21,8 @@ struct PlanArgs {
   std::string start, goal;
   double radius = 0.0;  // [m]
   bool json = false;
+  bool smooth = false;
+  smooth::SmoothOptions smoothing;
   PlannerFlags flags;
 };
 
@@ -75,6 +79,22 @@ int run_plan(const PlanArgs& a) {
   query.goal = to_grid(goal);
   query.time_budget = std::chrono::microseconds(int64_t(a.flags.timeout_ms * 1000.0));
   const plan::PlanResult r = planner->plan(query);
+  std::optional<smooth::SmoothResult> curve;
+  if (a.smooth && r.ok()) {
+    // Clearance is measured on the map itself, the robot radius being what it must keep.
+    const ClearanceMap clearance(map.grid, map.resolution, {map.origin.x, map.origin.y});
+    smooth::SmoothOptions o = a.smoothing;
+    o.radius = a.radius;
+    curve = smooth::smooth_path(r.waypoints, clearance, o);
+  }
+  // Smoothed samples in the user's frame: metres in the map frame, or for Moving AI maps cell
+  // units with y counted down from the top edge (the continuous form of the .scen convention).
+  const double height_m = map.grid.height() * map.resolution;
+  auto user_sample = [&](const smooth::PathSample& p) {
+    if (!y_down) return nlohmann::json{p.pose.x, p.pose.y, p.pose.yaw, p.s, p.curvature};
+    return nlohmann::json{p.pose.x, height_m - p.pose.y, -p.pose.yaw, p.s, -p.curvature};
+  };
+  auto finite_or_null = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); };
 
   if (a.json) {
     nlohmann::json j;
@@ -101,6 +121,22 @@ int run_plan(const PlanArgs& a) {
     j["waypoints"] = cells(r.waypoints);
     j["path"] = cells(r.cells);
     if (!r.ok()) j["message"] = describe(r.status, start, goal, a.radius);
+    if (curve) {
+      nlohmann::json c;
+      c["fallback"] = curve->fallback;
+      c["length"] = curve->length;
+      c["polyline_length"] = curve->polyline_length;
+      c["length_increase"] = curve->length_increase;
+      c["max_curvature"] = finite_or_null(curve->max_curvature);
+      c["min_clearance"] = finite_or_null(curve->min_clearance);
+      c["repaired"] = curve->repaired;
+      c["radius"] = a.radius;
+      c["fields"] = {"x", "y", "yaw", "s", "curvature"};
+      nlohmann::json samples = nlohmann::json::array();
+      for (const auto& p : curve->samples) samples.push_back(user_sample(p));
+      c["samples"] = std::move(samples);
+      j["smooth"] = std::move(c);
+    }
     fmt::print("{}\n", j.dump());
   } else if (r.ok()) {
     fmt::print("planner   {}\nstatus    ok\nlength    {:.5f} cells ({:.3f} m)\n", planner->name(),
@@ -115,6 +151,14 @@ int run_plan(const PlanArgs& a) {
       pts += fmt::format(" ({},{})", u.x, u.y);
     }
     fmt::print("waypoints{}\n", pts);
+    if (curve) {
+      fmt::print("smoothed  {:.3f} m ({:+.2f}% over the polyline), {} samples, max curvature {:.3f} "
+                 "1/m, min clearance {:.3f} m{}{}\n",
+                 curve->length, 100.0 * curve->length_increase, curve->samples.size(),
+                 curve->max_curvature, curve->min_clearance,
+                 curve->repaired > 0 ? fmt::format(", {} corners repaired", curve->repaired) : "",
+                 curve->fallback ? ", FALLBACK to the polyline" : "");
+    }
   } else {
     fmt::print(stderr, "gridnav plan: {}: {}\n", plan::to_string(r.status),
                describe(r.status, start, goal, a.radius));
@@ -135,6 +179,16 @@ void add_plan_command(CLI::App& root, Action& run) {
   sub->add_option("--radius", args->radius, "Robot radius [m]; the map is inflated by it")
       ->capture_default_str();
   sub->add_flag("--json", args->json, "Print one JSON object");
+  sub->add_flag("--smooth", args->smooth,
+                "Smooth the path with a cubic B-spline kept --radius from obstacles");
+  sub->add_option("--smooth-spacing", args->smoothing.sample_spacing,
+                  "Arc-length spacing of the smoothed samples [m]")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  sub->add_option("--densify", args->smoothing.densify,
+                  "A control point at least every this many cells")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   args->flags.add_to(*sub, true);
   sub->callback([args, &run] { run = [args] { return run_plan(*args); }; });
 }

@@ -74,6 +74,27 @@ class Plan(unittest.TestCase):
             self.assertEqual(code, 2)
             self.assertIn("cannot open", err)
 
+    def test_smooth_adds_the_curve(self):
+        q = scen_queries(ARENA_SCEN)[-1]
+        code, out, err = run("plan", "--map", ARENA, "--start", f"{q[4]},{q[5]}",
+                             "--goal", f"{q[6]},{q[7]}", "--smooth", "--radius", "0.7072",
+                             "--json")
+        self.assertEqual(code, 0, err)
+        j = json.loads(out)
+        s = j["smooth"]
+        for key in ["fallback", "length", "polyline_length", "length_increase", "max_curvature",
+                    "min_clearance", "repaired", "samples"]:
+            self.assertIn(key, s)
+        self.assertGreaterEqual(s["min_clearance"], 0.7072)
+        self.assertAlmostEqual(s["polyline_length"], j["length"], delta=1e-9)
+        # Start and goal exact, at the cell centres, in the .scen's y-down convention.
+        self.assertEqual(s["samples"][0][:2], [int(q[4]) + 0.5, int(q[5]) + 0.5])
+        self.assertAlmostEqual(s["samples"][-1][0], int(q[6]) + 0.5, delta=1e-9)
+        self.assertAlmostEqual(s["samples"][-1][1], int(q[7]) + 0.5, delta=1e-9)
+        code, out, err = run("plan", "--map", ARENA, "--start", f"{q[4]},{q[5]}",
+                             "--goal", f"{q[6]},{q[7]}", "--smooth", "--smooth-spacing", "0")
+        self.assertEqual(code, 2)
+
     def test_ascii_markers_and_radius(self):
         with tempfile.TemporaryDirectory() as d:
             m = os.path.join(d, "m.txt")
