@@ -91,6 +91,7 @@ if(GRIDNAV_BUILD_APPS)
     apps/gridnav/main.cpp
     apps/gridnav/cmd_plan.cpp
     apps/gridnav/cmd_bench.cpp
+    apps/gridnav/cmd_bench_smooth.cpp
     apps/gridnav/common.cpp)
   target_link_libraries(gridnav PRIVATE gridnav_plan gridnav_smooth gridnav_control gridnav_io CLI11::CLI11
                         nlohmann_json::nlohmann_json fmt::fmt gridnav_warnings)

@@ -291,6 +291,7 @@ void add_bench_command(CLI::App& root, Action& run) {
   scen->add_option("--jsonl", args->jsonl, "Also write those JSON lines to this file");
   args->flags.add_to(*scen, false);
   scen->callback([args, &run] { run = [args] { return run_scen(*args); }; });
+  add_bench_smooth_command(*bench, run);
 }
 
 }  // namespace gridnav::app

@@ -109,6 +109,23 @@ class Plan(unittest.TestCase):
             self.assertGreater(json.loads(out)["length"], 7.0)
 
 
+class BenchSmooth(unittest.TestCase):
+    def test_fixture_data(self):
+        # tests/data holds movingai/arena.* and no BARN stack: only the Moving AI suite runs.
+        code, out, err = run("bench", "smooth", "--data", DATA, "--json")
+        self.assertEqual(code, 0, err)
+        rows = [json.loads(l) for l in out.splitlines()]
+        self.assertEqual(rows[-1]["suite"], "movingai (all files)")
+        self.assertEqual(rows[-1]["paths"], 160)
+        self.assertEqual(rows[-1]["violations"], 0)
+        self.assertLess(rows[-1]["median_increase"], 0.02)
+
+    def test_no_data(self):
+        code, _, err = run("bench", "smooth", "--data", "/nonexistent")
+        self.assertEqual(code, 2)
+        self.assertIn("no movingai/ or barn/", err)
+
+
 class BenchScen(unittest.TestCase):
     def test_json_lines_per_planner(self):
         code, out, err = run("bench", "scen", ARENA_SCEN, "--json")
