@@ -1,6 +1,5 @@
 // A* with the octile heuristic, and Dijkstra (the same search with h = 0).
 #include <algorithm>
-#include <chrono>
 
 #include "planners.hpp"
 #include "search_common.hpp"
@@ -22,13 +21,7 @@ class AStarPlanner final : public GlobalPlanner {
   std::string_view name() const override { return heuristic_ ? "astar" : "dijkstra"; }
 
   PlanResult plan(const PlanQuery& query) override {
-    const auto t0 = std::chrono::steady_clock::now();
-    PlanResult result;
-    result.status = check_endpoints(grid_, query);
-    if (result.status == PlanStatus::Ok) result.status = search(query, result);
-    result.stats.search_us =
-        std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
-    return result;
+    return timed_plan(grid_, query, [&](PlanResult& r) { return search(query, r); });
   }
 
  private:

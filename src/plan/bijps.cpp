@@ -1,6 +1,5 @@
 // Bidirectional JPS, the paper's "Wang et al." baseline (SPEC 2.4).
 #include <algorithm>
-#include <chrono>
 
 #include "jps_search.hpp"
 #include "planners.hpp"
@@ -18,13 +17,7 @@ class BiJpsPlanner final : public GlobalPlanner {
   std::string_view name() const override { return "bijps"; }
 
   PlanResult plan(const PlanQuery& query) override {
-    const auto t0 = std::chrono::steady_clock::now();
-    PlanResult result;
-    result.status = check_endpoints(grid_, query);
-    if (result.status == PlanStatus::Ok) result.status = search(query, result);
-    result.stats.search_us =
-        std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
-    return result;
+    return timed_plan(grid_, query, [&](PlanResult& r) { return search(query, r); });
   }
 
  private:

@@ -1,5 +1,5 @@
 // Jump Point Search (SoCS 2012 rules without corner cutting) and the paper's improved JPS.
-#include <chrono>
+#include <vector>
 
 #include "jps_search.hpp"
 #include "planners.hpp"
@@ -7,25 +7,15 @@
 namespace gridnav::plan::detail {
 namespace {
 
-double elapsed_us(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
-}
-
 class JpsPlanner final : public GlobalPlanner {
  public:
   explicit JpsPlanner(const Grid& grid) : grid_(grid), search_(grid) {}
   std::string_view name() const override { return "jps"; }
 
   PlanResult plan(const PlanQuery& query) override {
-    const auto t0 = std::chrono::steady_clock::now();
-    PlanResult result;
-    result.status = check_endpoints(grid_, query);
-    if (result.status == PlanStatus::Ok) {
-      const Deadline deadline(query);
-      result.status = run_search(search_, query, JpsConfig{}, deadline, result);
-    }
-    result.stats.search_us = elapsed_us(t0);
-    return result;
+    return timed_plan(grid_, query, [&](PlanResult& r) {
+      return run_search(search_, query, JpsConfig{}, Deadline(query), r);
+    });
   }
 
  private:
@@ -40,42 +30,42 @@ class ImprovedJpsPlanner final : public GlobalPlanner {
   std::string_view name() const override { return "jps-improved"; }
 
   PlanResult plan(const PlanQuery& query) override {
-    const auto t0 = std::chrono::steady_clock::now();
-    PlanResult result;
-    result.status = check_endpoints(grid_, query);
-    if (result.status == PlanStatus::Ok) {
-      const Deadline deadline(query);
-      JpsConfig config;
-      config.quadrant_pruning = options_.quadrant_pruning;
-      config.weight = options_.weight;
-      config.heuristic = options_.heuristic;
-      config.reopen = options_.reopen;
-      result.stats.searches = 0;
-      // Pruned search, then unpruned with the same heuristic, then plain JPS: the last is
-      // complete, so the planner never answers NoPath while a path exists.
-      std::vector<JpsConfig> attempts{config};
-      if (options_.fallback) {
-        if (config.quadrant_pruning) {
-          JpsConfig unpruned = config;
-          unpruned.quadrant_pruning = false;
-          attempts.push_back(unpruned);
-        }
-        if (config.weight != WeightForm::None || config.heuristic != BaseHeuristic::Octile) {
-          attempts.push_back(JpsConfig{});
-        }
-      }
-      for (size_t i = 0; i < attempts.size(); ++i) {
-        ++result.stats.searches;
-        result.stats.fallback = i > 0;
-        result.status = run_search(search_, query, attempts[i], deadline, result);
-        if (result.status != PlanStatus::NoPath) break;
-      }
-    }
-    result.stats.search_us = elapsed_us(t0);
-    return result;
+    return timed_plan(grid_, query, [&](PlanResult& r) { return search(query, r); });
   }
 
  private:
+  PlanStatus search(const PlanQuery& query, PlanResult& result) {
+    const Deadline deadline(query);
+    JpsConfig config;
+    config.quadrant_pruning = options_.quadrant_pruning;
+    config.weight = options_.weight;
+    config.heuristic = options_.heuristic;
+    config.reopen = options_.reopen;
+    result.stats.searches = 0;
+    // Pruned search, then unpruned with the same heuristic, then plain JPS: the last is
+    // complete, so the planner never answers NoPath while a path exists.
+    std::vector<JpsConfig> attempts{config};
+    if (options_.fallback) {
+      if (config.quadrant_pruning) {
+        JpsConfig unpruned = config;
+        unpruned.quadrant_pruning = false;
+        attempts.push_back(unpruned);
+      }
+      if (config.weight != WeightForm::None || config.heuristic != BaseHeuristic::Octile) {
+        attempts.push_back(JpsConfig{});
+      }
+    }
+    PlanStatus status = PlanStatus::NoPath;
+    for (size_t i = 0; i < attempts.size(); ++i) {
+      ++result.stats.searches;
+      result.stats.fallback = i > 0;
+      status = run_search(search_, query, attempts[i], deadline, result);
+      if (status != PlanStatus::NoPath) break;
+    }
+    return status;
+  }
+
+
   const Grid& grid_;
   JpsSearch search_;
   ImprovedJpsOptions options_;

@@ -232,6 +232,19 @@ class Deadline {
   bool timed_;
 };
 
+/// What every planner's plan() does around its search: check the endpoints, run
+/// `search(result) -> PlanStatus` when they pass, and time the whole.
+template <class Search>
+PlanResult timed_plan(const Grid& grid, const PlanQuery& query, Search&& search) {
+  const auto t0 = std::chrono::steady_clock::now();
+  PlanResult result;
+  result.status = check_endpoints(grid, query);
+  if (result.status == PlanStatus::Ok) result.status = search(result);
+  result.stats.search_us =
+      std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
+  return result;
+}
+
 /// Fills result.cells (every cell between consecutive waypoints), stats.length and stats.turns
 /// from result.waypoints; waypoints must be joined by straight or 45-degree lines.
 void complete_path(PlanResult& result);
