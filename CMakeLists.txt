@@ -69,6 +69,14 @@ add_library(gridnav_control
   src/control/dwa.cpp)
 target_link_libraries(gridnav_control PUBLIC gridnav_core PRIVATE gridnav_warnings)
 
+# sim: the world, the navigator (Algorithm 1) and episodes.
+add_library(gridnav_sim
+  src/sim/world.cpp
+  src/sim/navigator.cpp
+  src/sim/episode.cpp)
+target_link_libraries(gridnav_sim PUBLIC gridnav_plan gridnav_smooth gridnav_control
+                      PRIVATE gridnav_warnings)
+
 # io: map readers and writers.
 find_package(yaml-cpp REQUIRED)
 add_library(gridnav_io

@@ -135,8 +135,9 @@ DwaResult DwaPlanner::plan(const DwaInput& in) {
   const RobotParams& R = P.robot;
   DwaResult out;
   // The dynamic window: Vs intersected with Vd (Va is checked per rollout below).
+  const double v_cap = std::min(R.v_max, in.v_limit);
   double vlo = std::max(R.v_min, in.velocity.v - R.accel * P.dt);
-  const double vhi = std::min(R.v_max, in.velocity.v + R.accel * P.dt);
+  const double vhi = std::max(std::min(v_cap, in.velocity.v + R.accel * P.dt), R.v_min);
   double wlo = std::max(-R.omega_max, in.velocity.omega - R.alpha * P.dt);
   const double whi = std::min(R.omega_max, in.velocity.omega + R.alpha * P.dt);
   vlo = std::min(vlo, vhi);  // a current speed beyond the limits: the nearest edge
@@ -162,7 +163,11 @@ DwaResult DwaPlanner::plan(const DwaInput& in) {
   // Free distance now, for lambda.
   const Point2D here{in.pose.x, in.pose.y};
   out.d_near = static_gap(here);
-  for (const MovingObstacle& o : in.movers) out.d_near = std::min(out.d_near, gap(o, here, 0.0, R.radius));
+  double max_mover_speed = 0.0;
+  for (const MovingObstacle& o : in.movers) {
+    out.d_near = std::min(out.d_near, gap(o, here, 0.0, R.radius));
+    max_mover_speed = std::max(max_mover_speed, std::hypot(o.velocity.x, o.velocity.y));
+  }
 
   for (int iv = 0; iv < nv; ++iv) {
     const double v = value(vlo, vhi, P.v_res, nv, P.v_samples, iv);
@@ -175,6 +180,11 @@ DwaResult DwaPlanner::plan(const DwaInput& in) {
       double c = std::cos(in.pose.yaw), s = std::sin(in.pose.yaw);
       double x = in.pose.x, y = in.pose.y;
       double least = std::numeric_limits<double>::infinity();
+      // Between two poses the free distance cannot dip below (g_prev + g - travel) / 2 (it is
+      // 1-Lipschitz in the robot's position and in the movers' positions): the rollout's
+      // least gap counts that too, so no obstacle corner hides between samples.
+      double previous = out.d_near;
+      const double travel = (std::abs(v) + max_mover_speed) * P.dt;
       for (int k = 1; k <= steps_; ++k) {
         const double c2 = c * c_step - s * s_step;
         s = s * c_step + c * s_step;
@@ -183,7 +193,8 @@ DwaResult DwaPlanner::plan(const DwaInput& in) {
         y += v * P.dt * s;
         double g = static_gap({x, y});
         for (const MovingObstacle& o : in.movers) g = std::min(g, gap(o, {x, y}, k * P.dt, R.radius));
-        least = std::min(least, g);
+        least = std::min({least, g, (previous + g - travel) / 2.0});
+        previous = g;
         if (least <= 0.0) break;  // collides: inadmissible
       }
       out.min_gap[i] = least;
@@ -191,8 +202,7 @@ DwaResult DwaPlanner::plan(const DwaInput& in) {
       if (ok && P.braking_constraint) {
         ok = std::abs(v) <= std::sqrt(2.0 * least * R.accel) &&
              std::abs(w) <= std::sqrt(2.0 * least * R.alpha);
-      }
-      out.admissible[i] = ok ? 1 : 0;
+      }      out.admissible[i] = ok ? 1 : 0;
       if (!ok) continue;
       ++out.admissible_count;
       const double end_yaw = in.pose.yaw + w * P.dt * steps_;
@@ -237,12 +247,17 @@ DwaResult DwaPlanner::plan(const DwaInput& in) {
     out.status = DwaResult::Status::Ok;
     out.command = out.samples[size_t(out.best)];
   } else {
-    // No admissible velocity: brake as hard as the limits allow.
+    // No admissible velocity: brake as hard as the limits allow, on the same arc (the curvature
+    // the last cycle chose and checked), turning in place slows down on its own.
     out.status = DwaResult::Status::NoAdmissible;
     const double v = in.velocity.v, w = in.velocity.omega;
     out.command.v = v > 0.0 ? std::max(0.0, v - R.accel * P.dt) : std::min(0.0, v + R.accel * P.dt);
-    out.command.omega = w > 0.0 ? std::max(0.0, w - R.alpha * P.dt)
-                                : std::min(0.0, w + R.alpha * P.dt);
+    if (std::abs(v) > 1e-9) {
+      out.command.omega = w * out.command.v / v;
+    } else {
+      out.command.omega = w > 0.0 ? std::max(0.0, w - R.alpha * P.dt)
+                                  : std::min(0.0, w + R.alpha * P.dt);
+    }
   }
   return out;
 }

@@ -217,19 +217,7 @@ TEST(DwaClosedLoop, PythonRoboticsDemoReachesTheGoal) {
                 improved ? "improved" : "classic", r.reached, r.steps, r.steps * p.dt,
                 r.least_gap);
     EXPECT_FALSE(r.collided);
-    // The classic evaluation reaches the goal as in PythonRobotics. The improved one, with the
-    // SPEC's defaults (d_safe 0.5 m, lambda up to 1.5) on this 1 m robot, overshoots past the
-    // goal and is held by the penalty between the obstacles at (12..15, 12..15): a DWA local
-    // minimum, which the navigator's replanning exists for. With lambda_max 1.2 it arrives.
-    if (!improved) {
-      EXPECT_TRUE(r.reached);
-    } else {
-      p.lambda_max = 1.2;
-      DwaPlanner tuned(map, p);
-      const test::LoopResult t = test::drive(tuned, map, {0, 0, kPi / 8}, {10, 10}, 1.0, 1000, 0.0);
-      EXPECT_TRUE(t.reached);
-      EXPECT_FALSE(t.collided);
-    }
+    EXPECT_TRUE(r.reached);
   }
 }
 

@@ -2,6 +2,7 @@
 // The Dynamic Window Approach for a differential-drive robot: the classic evaluation and the
 // paper's improved one (SPEC section 4), each improvement a switch.
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -39,7 +40,8 @@ struct DwaParams {
   double clearance_weight = 0.2;    // b
   double velocity_weight = 0.1;     // c
   double clearance_cap = 3.0;       // [m] the clearance term saturates here
-  bool braking_constraint = true;   // Va: v <= sqrt(2 d a), |omega| <= sqrt(2 d alpha)
+  bool braking_constraint = true;   // Va: v <= sqrt(2 d a), |omega| <= sqrt(2 d alpha), d the
+                                    // rollout's least free distance (the MATLAB form)
   double obstacle_cell_radius = -1; // [m] blocked cells are discs of this radius at their
                                     // centres; < 0: half a cell (BARN's cylinders exactly)
   // --- the paper's improvements ---
@@ -83,6 +85,8 @@ struct DwaInput {
   Point2D goal;                 // [m] the final goal
   Point2D subgoal;              // [m] the current sub-goal (the goal when there is none)
   std::vector<MovingObstacle> movers;
+  /// [m/s] a speed limit for this cycle below v_max (e.g. to stop at the goal); +inf: none.
+  double v_limit = std::numeric_limits<double>::infinity();
 };
 
 /// The raw scores of one critic over the cycle's rollouts (kept for plotting).

@@ -1,0 +1,53 @@
+#pragma once
+// One navigation episode in a simulated world, and its result and trace.
+#include <string>
+#include <vector>
+
+#include "gridnav/control/diff_drive.hpp"
+#include "gridnav/sim/navigator.hpp"
+#include "gridnav/sim/world.hpp"
+
+namespace gridnav::sim {
+
+struct EpisodeSpec {
+  Pose2D start;
+  Point2D goal;
+  double time_limit = 200.0;  // [s]
+  double d_safe = 0.5;        // [m] time closer than this is reported
+  bool record_trace = true;
+};
+
+/// One control cycle of the trace.
+struct TraceStep {
+  double t = 0.0;
+  Pose2D pose;
+  control::Twist2D command;
+  control::WheelSpeeds wheels;
+  Point2D subgoal;
+  double gap = 0.0;              // [m] free distance to everything after the step
+  bool replanned = false;
+  std::string replan_reason;
+  int new_cells = 0;
+  std::vector<Point2D> movers;   // mover positions at t
+};
+
+struct EpisodeResult {
+  bool success = false, collision = false, timeout = false, no_path = false;
+  double time_s = 0.0;
+  double path_length = 0.0;      // [m] driven
+  double min_clearance = 0.0;    // [m] least free distance over the run
+  double time_below_safe = 0.0;  // [s] with free distance < d_safe
+  int replans = 0;
+  int steps = 0;
+  double mean_cycle_us = 0.0, p95_cycle_us = 0.0, max_cycle_us = 0.0;  // navigator step compute
+  std::vector<TraceStep> trace;
+};
+
+/// Runs the navigator from spec.start until it is within goal_tolerance of the goal, collides,
+/// or runs out of time. The robot moves on exact arcs; collision is checked between steps by
+/// certified subdivision (free distance is 1-Lipschitz in time with the robot's and the
+/// movers' speeds). Deterministic: the same world and spec give the same trace.
+EpisodeResult run_episode(const World& world, const EpisodeSpec& spec,
+                          const NavigatorParams& params);
+
+}  // namespace gridnav::sim

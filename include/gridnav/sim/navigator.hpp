@@ -1,0 +1,85 @@
+#pragma once
+// The hybrid navigator of the paper's Algorithm 1 (SPEC section 5): improved JPS on the known,
+// inflated grid -> cubic B-spline -> a sub-goal ahead on the curve -> DWA each cycle -> replan
+// when a newly seen obstacle blocks the path, the robot deviates, no velocity is admissible, or
+// progress stalls.
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "gridnav/control/dwa.hpp"
+#include "gridnav/core/clearance.hpp"
+#include "gridnav/plan/planner.hpp"
+#include "gridnav/sim/world.hpp"
+#include "gridnav/smooth/smoother.hpp"
+
+namespace gridnav::sim {
+
+struct NavigatorParams {
+  std::string planner = "jps-improved";
+  plan::PlannerOptions planner_options;
+  control::DwaParams dwa = control::DwaParams::improved();
+  double inflation = -1.0;       // [m] planning inflation; < 0: robot radius + half a cell
+  double sample_spacing = 0.5;   // [m] of the smoothed reference path
+  double lookahead = 1.5;        // [m] the sub-goal is this far along the reference path
+  double goal_tolerance = 0.3;   // [m]
+  double deviation = 1.0;        // [m] replan when the robot is farther from the path
+  double stall_time = 10.0;      // [s] replan when the distance to the goal has not shrunk by
+  double stall_progress = 0.3;   // [m] this much over stall_time
+  double sensor_range = 3.0;     // [m] unknown cells and movers are seen within this range
+  bool line_of_sight = false;    // sensing needs a free line to the cell
+  bool replan = true;            // false: plan once (the ablation "DWA follows a fixed path")
+  /// Throws std::invalid_argument naming a bad value.
+  void validate() const;
+};
+
+/// What one control cycle decided.
+struct NavigatorStep {
+  control::Twist2D command;
+  Point2D subgoal;
+  bool replanned = false;
+  std::string replan_reason;     // blocked, deviation, no_admissible, stall, or empty
+  int new_cells = 0;             // static cells newly seen this cycle
+  bool no_admissible = false;
+  bool no_path = false;          // a replan found no path (the robot brakes)
+};
+
+class Navigator {
+ public:
+  /// The navigator knows the world's geometry and its initial known map, never the truth.
+  Navigator(const World& world, const NavigatorParams& params);
+
+  /// Plans the first path from the start; false when none exists.
+  bool start(Pose2D pose, Point2D goal);
+  /// One cycle at time t: sense, decide, maybe replan.
+  NavigatorStep step(const World& world, Pose2D pose, control::Twist2D velocity, double t);
+
+  const std::vector<smooth::PathSample>& reference() const { return reference_; }
+  const std::vector<Cell>& jump_points() const { return jump_points_; }
+  const Grid& belief() const { return belief_; }
+  int replans() const { return replans_; }
+
+ private:
+  bool replan_from(Pose2D pose);
+  void rebuild_maps();
+  Cell free_cell_near(Cell c) const;
+
+  NavigatorParams params_;
+  double resolution_;
+  Point2D origin_;
+  CellShape shape_;
+  Grid belief_;
+  Grid planning_;
+  std::unique_ptr<ClearanceMap> clearance_;
+  std::unique_ptr<control::DwaPlanner> dwa_;
+  Point2D goal_;
+  std::vector<smooth::PathSample> reference_;
+  std::vector<Cell> jump_points_;
+  size_t progress_ = 0;          // index of the reference sample the robot has reached
+  int replans_ = 0;
+  double stall_since_ = 0.0;
+  double stall_best_ = 1e300;
+};
+
+}  // namespace gridnav::sim

@@ -1,0 +1,122 @@
+#include "gridnav/sim/episode.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+namespace gridnav::sim {
+namespace {
+
+// The least free distance over a step from pose a with command u for dt, certified: between
+// sub-times with gaps g0, g1 the gap cannot dip below (g0 + g1 - speed * span) / 2.
+double swept_gap(const World& w, Pose2D a, control::Twist2D u, double t0, double dt, double r,
+                 double speed, double cap) {
+  struct Probe {
+    double s, g;
+  };
+  auto gap_at = [&](double s) {
+    const Pose2D p = control::arc_pose(a, u, s);
+    return w.gap({p.x, p.y}, r, t0 + s, cap);
+  };
+  double least = cap;
+  std::vector<Probe> stack{{0.0, gap_at(0.0)}, {dt, gap_at(dt)}};
+  least = std::min(stack[0].g, stack[1].g);
+  // Depth-first over intervals (s0, s1).
+  std::vector<std::pair<Probe, Probe>> todo{{stack[0], stack[1]}};
+  int budget = 64;
+  while (!todo.empty() && least > 0.0) {
+    auto [p0, p1] = todo.back();
+    todo.pop_back();
+    if ((p0.g + p1.g - speed * (p1.s - p0.s)) / 2.0 > 0.0) continue;
+    if (--budget < 0) break;  // the endpoints already decided: a near-miss below resolution
+    const double sm = 0.5 * (p0.s + p1.s);
+    const Probe m{sm, gap_at(sm)};
+    least = std::min(least, m.g);
+    todo.push_back({p0, m});
+    todo.push_back({m, p1});
+  }
+  return least;
+}
+
+}  // namespace
+
+EpisodeResult run_episode(const World& world, const EpisodeSpec& spec,
+                          const NavigatorParams& params) {
+  world.validate();
+  EpisodeResult out;
+  Navigator nav(world, params);
+  const double dt = params.dwa.dt, r = params.dwa.robot.radius;
+  double mover_speed = 0.0;
+  for (const Mover& m : world.movers) mover_speed = std::max(mover_speed, m.speed);
+  const double cap = 10.0;
+  Pose2D pose = spec.start;
+  control::Twist2D velocity;
+  out.min_clearance = world.gap({pose.x, pose.y}, r, 0.0, cap);
+  if (out.min_clearance <= 0.0) {
+    out.collision = true;  // starts in collision
+    return out;
+  }
+  if (!nav.start(pose, spec.goal)) {
+    out.no_path = true;
+    return out;
+  }
+  std::vector<double> cycle_us;
+  double t = 0.0;
+  while (true) {
+    if (std::hypot(spec.goal.x - pose.x, spec.goal.y - pose.y) <= params.goal_tolerance) {
+      out.success = true;
+      break;
+    }
+    if (t >= spec.time_limit - 1e-9) {
+      out.timeout = true;
+      break;
+    }
+    const auto c0 = std::chrono::steady_clock::now();
+    const NavigatorStep s = nav.step(world, pose, velocity, t);
+    cycle_us.push_back(
+        std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - c0).count());
+    const double g = swept_gap(world, pose, s.command, t, dt, r,
+                               std::abs(s.command.v) + mover_speed, cap);
+    const Pose2D next = control::arc_pose(pose, s.command, dt);
+    out.path_length += std::abs(s.command.v) * dt;
+    out.min_clearance = std::min(out.min_clearance, g);
+    if (g < spec.d_safe) out.time_below_safe += dt;
+    pose = next;
+    velocity = s.command;
+    t += dt;
+    ++out.steps;
+    if (spec.record_trace) {
+      TraceStep step;
+      step.t = t;
+      step.pose = pose;
+      step.command = s.command;
+      step.wheels = control::to_wheels(s.command, params.dwa.robot.wheel_base);
+      step.subgoal = s.subgoal;
+      step.gap = g;
+      step.replanned = s.replanned;
+      step.replan_reason = s.replan_reason;
+      step.new_cells = s.new_cells;
+      for (const Mover& m : world.movers) step.movers.push_back(m.position(t));
+      out.trace.push_back(std::move(step));
+    }
+    if (g <= 0.0) {
+      out.collision = true;
+      break;
+    }
+  }
+  out.time_s = t;
+  out.replans = nav.replans();
+  if (!cycle_us.empty()) {
+    double sum = 0.0;
+    for (const double c : cycle_us) sum += c;
+    out.mean_cycle_us = sum / double(cycle_us.size());
+    out.max_cycle_us = *std::max_element(cycle_us.begin(), cycle_us.end());
+    std::vector<double> sorted = cycle_us;
+    const size_t k = size_t(std::ceil(0.95 * double(sorted.size()))) - 1;
+    std::nth_element(sorted.begin(), sorted.begin() + std::ptrdiff_t(k), sorted.end());
+    out.p95_cycle_us = sorted[k];
+  }
+  return out;
+}
+
+}  // namespace gridnav::sim

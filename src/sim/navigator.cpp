@@ -1,0 +1,187 @@
+#include "gridnav/sim/navigator.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <queue>
+#include <stdexcept>
+
+#include "gridnav/core/distance_field.hpp"
+
+namespace gridnav::sim {
+namespace {
+double dist(Point2D a, Point2D b) { return std::hypot(b.x - a.x, b.y - a.y); }
+Point2D xy(const Pose2D& p) { return {p.x, p.y}; }
+}  // namespace
+
+void NavigatorParams::validate() const {
+  auto check = [](bool ok, const char* key) {
+    if (!ok) throw std::invalid_argument(std::string("navigator parameter '") + key + "' is out of range");
+  };
+  check(std::isfinite(inflation), "inflation");
+  check(std::isfinite(sample_spacing) && sample_spacing > 0.0, "sample_spacing");
+  check(std::isfinite(lookahead) && lookahead > 0.0, "lookahead");
+  check(std::isfinite(goal_tolerance) && goal_tolerance > 0.0, "goal_tolerance");
+  check(std::isfinite(deviation) && deviation > 0.0, "deviation");
+  check(std::isfinite(stall_time) && stall_time > 0.0, "stall_time");
+  check(std::isfinite(stall_progress) && stall_progress >= 0.0, "stall_progress");
+  check(std::isfinite(sensor_range) && sensor_range >= 0.0, "sensor_range");
+  dwa.validate();
+}
+
+Navigator::Navigator(const World& world, const NavigatorParams& params)
+    : params_(params), resolution_(world.resolution), origin_(world.origin),
+      shape_(world.cell_shape), belief_(world.known) {
+  params_.validate();
+  // DWA sees blocked cells as discs: for squares, the circumscribed disc (never optimistic).
+  params_.dwa.obstacle_cell_radius =
+      resolution_ * (shape_ == CellShape::Square ? std::sqrt(0.5) : 0.5);
+  rebuild_maps();
+}
+
+void Navigator::rebuild_maps() {
+  const double inflation = params_.inflation >= 0.0
+                               ? params_.inflation
+                               : params_.dwa.robot.radius + 0.5 * resolution_;
+  planning_ = inflate(belief_, inflation / resolution_);
+  // The map edge is an obstacle for the robot (leaving the map is a collision).
+  clearance_ = std::make_unique<ClearanceMap>(belief_, resolution_, origin_, true);
+  dwa_ = std::make_unique<control::DwaPlanner>(*clearance_, params_.dwa);
+}
+
+Cell Navigator::free_cell_near(Cell c) const {
+  // The nearest free cell of the planning grid (breadth first, 8-connected), for a robot that
+  // sits inside the inflation after a replan near obstacles.
+  if (planning_.passable(c)) return c;
+  std::vector<uint8_t> seen(size_t(planning_.cell_count()), 0);
+  std::queue<Cell> q;
+  auto idx = [&](Cell k) { return size_t(k.y) * size_t(planning_.width()) + size_t(k.x); };
+  if (!planning_.in_bounds(c)) return c;
+  q.push(c);
+  seen[idx(c)] = 1;
+  while (!q.empty()) {
+    const Cell k = q.front();
+    q.pop();
+    if (planning_.passable(k)) return k;
+    for (int dy = -1; dy <= 1; ++dy) {
+      for (int dx = -1; dx <= 1; ++dx) {
+        const Cell n{k.x + dx, k.y + dy};
+        if (!planning_.in_bounds(n) || seen[idx(n)]) continue;
+        seen[idx(n)] = 1;
+        q.push(n);
+      }
+    }
+  }
+  return c;
+}
+
+bool Navigator::replan_from(Pose2D pose) {
+  const Cell here{int32_t(std::floor((pose.x - origin_.x) / resolution_)),
+                  int32_t(std::floor((pose.y - origin_.y) / resolution_))};
+  const Cell goal{int32_t(std::floor((goal_.x - origin_.x) / resolution_)),
+                  int32_t(std::floor((goal_.y - origin_.y) / resolution_))};
+  auto planner = plan::make_planner(params_.planner, planning_, params_.planner_options);
+  const plan::PlanResult r = planner->plan({free_cell_near(here), free_cell_near(goal), {}, {}});
+  if (!r.ok()) return false;
+  jump_points_ = r.waypoints;
+  smooth::SmoothOptions o;
+  o.sample_spacing = params_.sample_spacing;
+  o.radius = 0.0;  // the inflated grid already keeps the robot clear; DWA checks the rest
+  reference_ = smooth::smooth_path(r.waypoints, *clearance_, o).samples;
+  // The reference starts at the cell centre; the last sample is the goal itself.
+  reference_.back().pose.x = goal_.x;
+  reference_.back().pose.y = goal_.y;
+  progress_ = 0;
+  return true;
+}
+
+bool Navigator::start(Pose2D pose, Point2D goal) {
+  goal_ = goal;
+  replans_ = 0;
+  stall_best_ = dist(xy(pose), goal);
+  stall_since_ = 0.0;
+  return replan_from(pose);
+}
+
+NavigatorStep Navigator::step(const World& world, Pose2D pose, control::Twist2D velocity, double t) {
+  NavigatorStep out;
+  const Point2D p = xy(pose);
+  // 1. Sense: unknown static cells in range become known; movers in range are seen.
+  const std::vector<Cell> fresh = sense_static(world, belief_, p, params_.sensor_range,
+                                               params_.line_of_sight);
+  out.new_cells = int(fresh.size());
+  std::string reason;
+  if (!fresh.empty()) {
+    rebuild_maps();
+    // Does a new cell block the path ahead (within the inflation of a remaining sample)?
+    for (size_t i = progress_; i < reference_.size() && reason.empty(); ++i) {
+      const Cell c{int32_t(std::floor((reference_[i].pose.x - origin_.x) / resolution_)),
+                   int32_t(std::floor((reference_[i].pose.y - origin_.y) / resolution_))};
+      if (planning_.in_bounds(c) && planning_.blocked(c)) reason = "blocked";
+    }
+  }
+  std::vector<control::MovingObstacle> movers;
+  for (const Mover& m : world.movers) {
+    const Point2D c = m.position(t);
+    if (dist(c, p) > params_.sensor_range + std::max(m.radius, std::hypot(m.half_extent.x, m.half_extent.y))) continue;
+    movers.push_back({c, m.velocity(t), m.radius, m.box, m.half_extent});
+  }
+  // 2. Progress along the reference, and the deviation from it.
+  if (!reference_.empty()) {
+    size_t best = progress_;
+    double best_d = 1e300;
+    const size_t end = std::min(reference_.size(), progress_ + size_t(4.0 * params_.lookahead / params_.sample_spacing) + 8);
+    for (size_t i = progress_; i < end; ++i) {
+      const double d = dist(xy(reference_[i].pose), p);
+      if (d < best_d) {
+        best_d = d;
+        best = i;
+      }
+    }
+    progress_ = best;
+    if (reason.empty() && best_d > params_.deviation) reason = "deviation";
+  }
+  // 3. Stall: the distance to the goal has not shrunk enough for stall_time.
+  const double to_goal = dist(p, goal_);
+  if (to_goal < stall_best_ - params_.stall_progress) {
+    stall_best_ = to_goal;
+    stall_since_ = t;
+  } else if (reason.empty() && t - stall_since_ > params_.stall_time) {
+    reason = "stall";
+  }
+  auto do_replan = [&](const std::string& why) {
+    if (!params_.replan) return;
+    ++replans_;
+    out.replanned = true;
+    out.replan_reason = why;
+    out.no_path = !replan_from(pose);
+    stall_best_ = to_goal;
+    stall_since_ = t;
+  };
+  if (!reason.empty()) do_replan(reason);
+  // 4. The sub-goal: lookahead metres along the reference from the robot's sample.
+  Point2D subgoal = goal_;
+  if (!reference_.empty()) {
+    const double s = reference_[progress_].s + params_.lookahead;
+    for (size_t i = progress_; i < reference_.size(); ++i) {
+      if (reference_[i].s >= s) {
+        subgoal = xy(reference_[i].pose);
+        break;
+      }
+    }
+  }
+  out.subgoal = subgoal;
+  // 5. DWA towards the sub-goal.
+  // Slow down to stop at the goal: v <= sqrt(2 a d) with d the distance left.
+  control::DwaInput input{pose, velocity, goal_, subgoal, movers};
+  input.v_limit = std::max(0.05, std::sqrt(2.0 * params_.dwa.robot.accel *
+                                           std::max(0.0, to_goal - 0.5 * params_.goal_tolerance)));
+  control::DwaResult r = dwa_->plan(input);
+  if (r.status != control::DwaResult::Status::Ok) {
+    out.no_admissible = true;
+    if (!out.replanned) do_replan("no_admissible");
+  }
+  out.command = r.command;
+  return out;
+}
+
+}  // namespace gridnav::sim

@@ -1,0 +1,176 @@
+#include "gridnav/sim/world.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace gridnav::sim {
+namespace {
+
+double dist(Point2D a, Point2D b) { return std::hypot(b.x - a.x, b.y - a.y); }
+
+// The route as a closed walk: for back and forth, there and back again.
+std::vector<Point2D> route(const Mover& m) {
+  std::vector<Point2D> r = m.waypoints;
+  if (m.loop) {
+    r.push_back(m.waypoints.front());
+  } else {
+    for (size_t i = m.waypoints.size() - 1; i-- > 0;) r.push_back(m.waypoints[i]);
+  }
+  return r;
+}
+
+// Position and direction of travel at distance s along the closed walk.
+void locate(const std::vector<Point2D>& r, double s, Point2D& at, Point2D& dir) {
+  double total = 0.0;
+  for (size_t i = 0; i + 1 < r.size(); ++i) total += dist(r[i], r[i + 1]);
+  s = std::fmod(s, total);
+  if (s < 0) s += total;
+  for (size_t i = 0; i + 1 < r.size(); ++i) {
+    const double len = dist(r[i], r[i + 1]);
+    if (len <= 0.0) continue;
+    if (s <= len || i + 2 == r.size()) {
+      const double t = std::min(s / len, 1.0);
+      at = {r[i].x + t * (r[i + 1].x - r[i].x), r[i].y + t * (r[i + 1].y - r[i].y)};
+      dir = {(r[i + 1].x - r[i].x) / len, (r[i + 1].y - r[i].y) / len};
+      return;
+    }
+    s -= len;
+  }
+}
+
+}  // namespace
+
+void Mover::validate() const {
+  if (waypoints.size() < 2) throw std::invalid_argument("a mover needs at least two waypoints");
+  double length = 0.0;
+  for (size_t i = 0; i < waypoints.size(); ++i) {
+    if (!std::isfinite(waypoints[i].x) || !std::isfinite(waypoints[i].y)) {
+      throw std::invalid_argument("a mover waypoint is not finite");
+    }
+    if (i > 0) length += dist(waypoints[i - 1], waypoints[i]);
+  }
+  if (!(length > 0.0)) throw std::invalid_argument("a mover's route has zero length");
+  if (!std::isfinite(speed) || speed < 0.0) throw std::invalid_argument("mover speed must be >= 0");
+  if (!std::isfinite(phase)) throw std::invalid_argument("mover phase must be finite");
+  if (box ? !(half_extent.x > 0.0 && half_extent.y > 0.0 && std::isfinite(half_extent.x) &&
+              std::isfinite(half_extent.y))
+          : !(radius > 0.0 && std::isfinite(radius))) {
+    throw std::invalid_argument("a mover's size must be finite and > 0");
+  }
+}
+
+Point2D Mover::position(double t) const {
+  Point2D at, dir;
+  locate(route(*this), phase + speed * t, at, dir);
+  return at;
+}
+
+Point2D Mover::velocity(double t) const {
+  Point2D at, dir;
+  locate(route(*this), phase + speed * t, at, dir);
+  return {dir.x * speed, dir.y * speed};
+}
+
+double mover_gap(const Mover& m, Point2D p, double r, double t) {
+  const Point2D c = m.position(t);
+  const double dx = p.x - c.x, dy = p.y - c.y;
+  if (!m.box) return std::sqrt(dx * dx + dy * dy) - m.radius - r;
+  const double ex = std::abs(dx) - m.half_extent.x, ey = std::abs(dy) - m.half_extent.y;
+  if (ex <= 0.0 && ey <= 0.0) return std::max(ex, ey) - r;
+  const double ox = std::max(ex, 0.0), oy = std::max(ey, 0.0);
+  return std::sqrt(ox * ox + oy * oy) - r;
+}
+
+Cell World::cell_at(Point2D p) const {
+  return {int32_t(std::floor((p.x - origin.x) / resolution)),
+          int32_t(std::floor((p.y - origin.y) / resolution))};
+}
+
+double World::static_gap(Point2D p, double r, double cap) const {
+  // The map edge: the robot must stay inside.
+  const double w = truth.width() * resolution, h = truth.height() * resolution;
+  const double lx = p.x - origin.x, ly = p.y - origin.y;
+  double best = std::min({lx, ly, w - lx, h - ly}) - r;
+  if (best <= 0.0) return best;
+  // Every blocked cell within reach of the disc plus cap.
+  const double reach = r + std::min(cap, best) + resolution;
+  const auto x0 = int32_t(std::floor((lx - reach) / resolution));
+  const auto x1 = int32_t(std::floor((lx + reach) / resolution));
+  const auto y0 = int32_t(std::floor((ly - reach) / resolution));
+  const auto y1 = int32_t(std::floor((ly + reach) / resolution));
+  const double half = 0.5 * resolution;
+  for (int32_t y = std::max(0, y0); y <= std::min(truth.height() - 1, y1); ++y) {
+    for (int32_t x = std::max(0, x0); x <= std::min(truth.width() - 1, x1); ++x) {
+      if (!truth.blocked(x, y)) continue;
+      const double cx = (x + 0.5) * resolution, cy = (y + 0.5) * resolution;
+      double d = 0.0;
+      if (cell_shape == CellShape::Disc) {
+        d = std::hypot(lx - cx, ly - cy) - half;
+      } else {
+        const double ex = std::abs(lx - cx) - half, ey = std::abs(ly - cy) - half;
+        d = ex <= 0.0 && ey <= 0.0 ? std::max(ex, ey)
+                                   : std::hypot(std::max(ex, 0.0), std::max(ey, 0.0));
+      }
+      best = std::min(best, d - r);
+    }
+  }
+  return std::min(best, cap);
+}
+
+double World::gap(Point2D p, double r, double t, double cap) const {
+  double g = static_gap(p, r, cap);
+  for (const Mover& m : movers) g = std::min(g, mover_gap(m, p, r, t));
+  return g;
+}
+
+void World::validate() const {
+  if (truth.empty() || known.width() != truth.width() || known.height() != truth.height()) {
+    throw std::invalid_argument("world: the known and true grids must have the same size");
+  }
+  for (int32_t y = 0; y < truth.height(); ++y) {
+    for (int32_t x = 0; x < truth.width(); ++x) {
+      if (known.blocked(x, y) && !truth.blocked(x, y)) {
+        throw std::invalid_argument("world: known obstacle at cell (" + std::to_string(x) + ", " +
+                                    std::to_string(y) + ") is not in the true map");
+      }
+    }
+  }
+  if (!(resolution > 0.0) || !std::isfinite(resolution)) {
+    throw std::invalid_argument("world: resolution must be > 0");
+  }
+  for (const Mover& m : movers) m.validate();
+}
+
+std::vector<Cell> sense_static(const World& world, Grid& belief, Point2D p, double range,
+                               bool line_of_sight) {
+  std::vector<Cell> found;
+  const Cell c = world.cell_at(p);
+  const auto reach = int32_t(std::ceil(range / world.resolution)) + 1;
+  for (int32_t y = std::max(0, c.y - reach); y <= std::min(world.truth.height() - 1, c.y + reach); ++y) {
+    for (int32_t x = std::max(0, c.x - reach); x <= std::min(world.truth.width() - 1, c.x + reach); ++x) {
+      if (!world.truth.blocked(x, y) || belief.blocked(x, y)) continue;
+      const Point2D q = world.centre({x, y});
+      if (std::hypot(q.x - p.x, q.y - p.y) > range) continue;
+      if (line_of_sight) {
+        // Sample the ray at a quarter cell; a blocked cell before the target hides it.
+        const double len = std::hypot(q.x - p.x, q.y - p.y);
+        const int n = int(std::ceil(4.0 * len / world.resolution));
+        bool hidden = false;
+        for (int k = 1; k < n && !hidden; ++k) {
+          const double t = double(k) / n;
+          const Cell on = world.cell_at({p.x + t * (q.x - p.x), p.y + t * (q.y - p.y)});
+          hidden = !(on == Cell{x, y}) && world.truth.passable(on) == false &&
+                   world.truth.in_bounds(on);
+        }
+        if (hidden) continue;
+      }
+      belief.set_blocked(x, y, true);
+      found.push_back({x, y});
+    }
+  }
+  return found;
+}
+
+}  // namespace gridnav::sim

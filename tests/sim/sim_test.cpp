@@ -1,0 +1,143 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "gridnav/sim/episode.hpp"
+#include "gridnav/sim/world.hpp"
+
+namespace gridnav::sim {
+namespace {
+
+World open_world(int32_t w, int32_t h, double res) {
+  World world;
+  world.truth = Grid{w, h};
+  world.known = Grid{w, h};
+  world.resolution = res;
+  return world;
+}
+
+TEST(Mover, BackAndForthAndLoops) {
+  Mover m;
+  m.waypoints = {{0, 0}, {4, 0}};
+  m.speed = 1.0;
+  EXPECT_NEAR(m.position(1.0).x, 1.0, 1e-12);
+  EXPECT_NEAR(m.position(5.0).x, 3.0, 1e-12);  // on the way back
+  EXPECT_NEAR(m.velocity(5.0).x, -1.0, 1e-12);
+  EXPECT_NEAR(m.position(8.0).x, 0.0, 1e-12);
+  Mover loop;
+  loop.waypoints = {{0, 0}, {2, 0}, {2, 2}};
+  loop.loop = true;
+  loop.speed = 1.0;
+  EXPECT_NEAR(loop.position(3.0).y, 1.0, 1e-12);
+  EXPECT_NEAR(loop.position(3.0).x, 2.0, 1e-12);
+  Mover bad;
+  bad.waypoints = {{1, 1}};
+  EXPECT_THROW(bad.validate(), std::invalid_argument);
+}
+
+TEST(World, ExactGapToSquaresDiscsAndEdges) {
+  World w = open_world(10, 10, 1.0);
+  w.truth.set_blocked(5, 5, true);  // the square [5, 6] x [5, 6]
+  EXPECT_NEAR(w.static_gap({3.0, 5.5}, 0.5, 10.0), 1.5, 1e-12);  // to the left face
+  EXPECT_NEAR(w.static_gap({4.0, 4.0}, 0.0, 10.0), std::sqrt(2.0), 1e-12);  // to the corner
+  w.cell_shape = CellShape::Disc;
+  EXPECT_NEAR(w.static_gap({4.0, 4.0}, 0.0, 10.0), std::hypot(1.5, 1.5) - 0.5, 1e-12);
+  EXPECT_NEAR(w.static_gap({0.2, 8.0}, 0.1, 10.0), 0.1, 1e-12);  // the map edge
+  EXPECT_LT(w.static_gap({-1.0, 8.0}, 0.1, 10.0), 0.0);
+  Mover m;
+  m.waypoints = {{8, 2}, {8, 8}};
+  m.speed = 1.0;
+  m.radius = 0.5;
+  w.movers.push_back(m);
+  EXPECT_NEAR(w.gap({8.0, 4.5}, 0.5, 1.0, 10.0), 0.5, 1e-12);  // mover at (8, 3)
+}
+
+TEST(World, SensorRevealsInRangeAndBehindWalls) {
+  World w = open_world(20, 5, 1.0);
+  for (int32_t x = 10; x < 13; ++x) w.truth.set_blocked(x, 2, true);
+  w.truth.set_blocked(14, 2, true);
+  Grid belief = w.known;
+  EXPECT_TRUE(sense_static(w, belief, {5.5, 2.5}, 3.0, false).empty());  // out of range
+  auto seen = sense_static(w, belief, {8.5, 2.5}, 3.0, false);
+  EXPECT_EQ(seen.size(), 2u);  // (10, 2) and (11, 2) within 3 m
+  Grid los = w.known;
+  seen = sense_static(w, los, {9.5, 2.5}, 6.0, true);
+  for (const Cell c : seen) EXPECT_EQ(c, (Cell{10, 2}));  // the wall hides what is behind
+  EXPECT_EQ(seen.size(), 1u);
+}
+
+// The U-trap of the DWA tests (DWA alone stays inside): the navigator plans round it.
+World u_trap() {
+  World w = open_world(40, 40, 0.5);
+  for (int32_t x = 8; x <= 24; ++x) {
+    w.truth.set_blocked(x, 12, true);
+    w.truth.set_blocked(x, 27, true);
+  }
+  for (int32_t y = 12; y <= 27; ++y) w.truth.set_blocked(24, y, true);
+  w.known = w.truth;
+  return w;
+}
+
+TEST(Navigator, EscapesTheUTrap) {
+  const World w = u_trap();
+  NavigatorParams p;
+  EpisodeSpec spec{{6.0, 10.0, 0.0}, {17.0, 10.0}, 200.0, 0.5, true};
+  const EpisodeResult r = run_episode(w, spec, p);
+  std::printf("U-trap with the navigator: success %d in %.1f s, %.1f m, %d replans, least gap "
+              "%.3f m, cycle %.0f us mean\n",
+              r.success, r.time_s, r.path_length, r.replans, r.min_clearance, r.mean_cycle_us);
+  EXPECT_TRUE(r.success);
+  EXPECT_FALSE(r.collision);
+  EXPECT_GT(r.min_clearance, 0.0);
+}
+
+TEST(Navigator, ReplansAroundAnUnknownWall) {
+  // A wall across the straight route, unknown at the start, with a gap at the top.
+  World w = open_world(40, 30, 0.5);
+  for (int32_t y = 0; y < 24; ++y) w.truth.set_blocked(20, y, true);
+  NavigatorParams p;
+  EpisodeSpec spec{{2.0, 5.0, 0.0}, {18.0, 5.0}, 200.0, 0.5, true};
+  const EpisodeResult r = run_episode(w, spec, p);
+  int blocked = 0;
+  for (const TraceStep& s : r.trace) blocked += s.replan_reason == "blocked";
+  std::printf("unknown wall: success %d in %.1f s, %d replans (%d for a blocked path)\n",
+              r.success, r.time_s, r.replans, blocked);
+  EXPECT_TRUE(r.success);
+  EXPECT_FALSE(r.collision);
+  EXPECT_GE(blocked, 1);
+}
+
+TEST(Navigator, AvoidsACrossingMover) {
+  World w = open_world(40, 30, 0.5);
+  Mover m;
+  m.waypoints = {{10.0, 1.0}, {10.0, 14.0}};
+  m.speed = 0.4;
+  m.radius = 0.4;
+  m.phase = 3.0;
+  w.movers.push_back(m);
+  NavigatorParams p;
+  EpisodeSpec spec{{2.0, 7.5, 0.0}, {18.0, 7.5}, 200.0, 0.5, true};
+  const EpisodeResult r = run_episode(w, spec, p);
+  std::printf("crossing mover: success %d in %.1f s, least gap %.3f m, %.1f s below d_safe\n",
+              r.success, r.time_s, r.min_clearance, r.time_below_safe);
+  EXPECT_TRUE(r.success);
+  EXPECT_FALSE(r.collision);
+}
+
+TEST(Episode, SameWorldSameTrace) {
+  const World w = u_trap();
+  NavigatorParams p;
+  EpisodeSpec spec{{6.0, 10.0, 0.0}, {17.0, 10.0}, 60.0, 0.5, true};
+  const EpisodeResult a = run_episode(w, spec, p);
+  const EpisodeResult b = run_episode(w, spec, p);
+  ASSERT_EQ(a.trace.size(), b.trace.size());
+  for (size_t i = 0; i < a.trace.size(); ++i) {
+    ASSERT_EQ(a.trace[i].pose.x, b.trace[i].pose.x);
+    ASSERT_EQ(a.trace[i].pose.y, b.trace[i].pose.y);
+    ASSERT_EQ(a.trace[i].command.omega, b.trace[i].command.omega);
+  }
+}
+
+}  // namespace
+}  // namespace gridnav::sim
