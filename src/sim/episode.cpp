@@ -8,29 +8,26 @@ namespace gridnav::sim {
 namespace {
 
 // The least free distance over a step from pose a with command u for dt, certified: between
-// sub-times with gaps g0, g1 the gap cannot dip below (g0 + g1 - speed * span) / 2.
+// sub-times with gaps g0, g1 the gap cannot dip below (g0 + g1 - speed * span) / 2 (speed bounds
+// how fast the robot and the movers close in). Intervals that do not prove a positive gap are
+// halved, at most 64 times a step.
 double swept_gap(const World& w, Pose2D a, control::Twist2D u, double t0, double dt, double r,
                  double speed, double cap) {
   struct Probe {
     double s, g;
   };
-  auto gap_at = [&](double s) {
+  auto probe = [&](double s) {
     const Pose2D p = control::arc_pose(a, u, s);
-    return w.gap({p.x, p.y}, r, t0 + s, cap);
+    return Probe{s, w.gap({p.x, p.y}, r, t0 + s, cap)};
   };
-  double least = cap;
-  std::vector<Probe> stack{{0.0, gap_at(0.0)}, {dt, gap_at(dt)}};
-  least = std::min(stack[0].g, stack[1].g);
-  // Depth-first over intervals (s0, s1).
-  std::vector<std::pair<Probe, Probe>> todo{{stack[0], stack[1]}};
-  int budget = 64;
-  while (!todo.empty() && least > 0.0) {
-    auto [p0, p1] = todo.back();
+  const Probe start = probe(0.0), end = probe(dt);
+  double least = std::min(start.g, end.g);
+  std::vector<std::pair<Probe, Probe>> todo{{start, end}};
+  for (int budget = 64; !todo.empty() && least > 0.0 && budget > 0; --budget) {
+    const auto [p0, p1] = todo.back();
     todo.pop_back();
     if ((p0.g + p1.g - speed * (p1.s - p0.s)) / 2.0 > 0.0) continue;
-    if (--budget < 0) break;  // the endpoints already decided: a near-miss below resolution
-    const double sm = 0.5 * (p0.s + p1.s);
-    const Probe m{sm, gap_at(sm)};
+    const Probe m = probe(0.5 * (p0.s + p1.s));
     least = std::min(least, m.g);
     todo.push_back({p0, m});
     todo.push_back({m, p1});
