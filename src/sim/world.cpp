@@ -1,5 +1,7 @@
 #include "gridnav/sim/world.hpp"
 
+#include "gridnav/control/dwa.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -74,13 +76,9 @@ Point2D Mover::velocity(double t) const {
 }
 
 double mover_gap(const Mover& m, Point2D p, double r, double t) {
-  const Point2D c = m.position(t);
-  const double dx = p.x - c.x, dy = p.y - c.y;
-  if (!m.box) return std::sqrt(dx * dx + dy * dy) - m.radius - r;
-  const double ex = std::abs(dx) - m.half_extent.x, ey = std::abs(dy) - m.half_extent.y;
-  if (ex <= 0.0 && ey <= 0.0) return std::max(ex, ey) - r;
-  const double ox = std::max(ex, 0.0), oy = std::max(ey, 0.0);
-  return std::sqrt(ox * ox + oy * oy) - r;
+  // The same disc and box geometry the DWA predicts with.
+  const control::MovingObstacle o{m.position(t), {0.0, 0.0}, m.radius, m.box, m.half_extent};
+  return control::gap(o, p, 0.0, r);
 }
 
 Cell World::cell_at(Point2D p) const {
