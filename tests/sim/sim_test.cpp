@@ -109,20 +109,32 @@ TEST(Navigator, ReplansAroundAnUnknownWall) {
 }
 
 TEST(Navigator, AvoidsACrossingMover) {
-  World w = open_world(40, 30, 0.5);
-  Mover m;
-  m.waypoints = {{10.0, 1.0}, {10.0, 14.0}};
-  m.speed = 0.4;
-  m.radius = 0.4;
-  m.phase = 3.0;
-  w.movers.push_back(m);
-  NavigatorParams p;
-  EpisodeSpec spec{{2.0, 7.5, 0.0}, {18.0, 7.5}, 200.0, 0.5, true};
-  const EpisodeResult r = run_episode(w, spec, p);
-  std::printf("crossing mover: success %d in %.1f s, least gap %.3f m, %.1f s below d_safe\n",
-              r.success, r.time_s, r.min_clearance, r.time_below_safe);
-  EXPECT_TRUE(r.success);
-  EXPECT_FALSE(r.collision);
+  // A disc crossing the straight route at x = 10, at 26 different timings: every run arrives
+  // without collision, and in several the mover comes close enough to force an avoidance.
+  int encounters = 0;
+  for (int phase = 0; phase < 26; ++phase) {
+    World w = open_world(40, 30, 0.5);
+    Mover m;
+    m.waypoints = {{10.0, 1.0}, {10.0, 14.0}};
+    m.speed = 0.4;
+    m.radius = 0.4;
+    m.phase = phase;
+    w.movers.push_back(m);
+    NavigatorParams p;
+    EpisodeSpec spec{{2.0, 7.5, 0.0}, {18.0, 7.5}, 200.0, 0.5, true};
+    const EpisodeResult r = run_episode(w, spec, p);
+    double closest = 1e300;
+    for (const TraceStep& t : r.trace) {
+      closest = std::min(closest, std::hypot(t.pose.x - t.movers[0].x, t.pose.y - t.movers[0].y) -
+                                      m.radius - p.dwa.robot.radius);
+    }
+    encounters += closest < 1.5;
+    EXPECT_TRUE(r.success) << "phase " << phase;
+    EXPECT_FALSE(r.collision) << "phase " << phase;
+  }
+  std::printf("crossing mover: 26 timings, %d close encounters (< 1.5 m), no collision\n",
+              encounters);
+  EXPECT_GE(encounters, 5);
 }
 
 TEST(Episode, SameWorldSameTrace) {
