@@ -88,20 +88,27 @@ add_library(gridnav_io
   src/io/pgm.cpp
   src/io/rosmap.cpp
   src/io/map_loader.cpp
-  src/io/dwa_params.cpp)
-target_link_libraries(gridnav_io PUBLIC gridnav_core gridnav_control PRIVATE yaml-cpp gridnav_warnings)
+  src/io/dwa_params.cpp
+  src/io/scenario.cpp)
+target_link_libraries(gridnav_io PUBLIC gridnav_core gridnav_control gridnav_sim PRIVATE yaml-cpp gridnav_warnings)
+
+find_package(nlohmann_json REQUIRED)
+# report: results and traces as JSON.
+add_library(gridnav_report src/report/trace.cpp)
+target_link_libraries(gridnav_report PUBLIC gridnav_io gridnav_sim
+                      PRIVATE nlohmann_json::nlohmann_json gridnav_warnings)
 
 if(GRIDNAV_BUILD_APPS)
   find_package(CLI11 REQUIRED)
-  find_package(nlohmann_json REQUIRED)
   find_package(fmt REQUIRED)
   add_executable(gridnav
     apps/gridnav/main.cpp
     apps/gridnav/cmd_plan.cpp
     apps/gridnav/cmd_bench.cpp
     apps/gridnav/cmd_bench_smooth.cpp
+    apps/gridnav/cmd_simulate.cpp
     apps/gridnav/common.cpp)
-  target_link_libraries(gridnav PRIVATE gridnav_plan gridnav_smooth gridnav_control gridnav_io CLI11::CLI11
+  target_link_libraries(gridnav PRIVATE gridnav_report gridnav_plan gridnav_smooth gridnav_control gridnav_io CLI11::CLI11
                         nlohmann_json::nlohmann_json fmt::fmt gridnav_warnings)
 endif()
 

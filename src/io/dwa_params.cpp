@@ -8,6 +8,7 @@
 
 #include "gridnav/io/error.hpp"
 #include "text.hpp"
+#include "yaml_nodes.hpp"
 
 namespace gridnav::io {
 namespace {
@@ -109,6 +110,10 @@ control::DwaParams parse_dwa_params(std::string_view yaml, const std::string& na
   } catch (const YAML::Exception& e) {
     throw ParseError(name, e.mark.line >= 0 ? e.mark.line + 1 : 0, "invalid YAML: " + e.msg);
   }
+  return detail::parse_dwa_node(root, name);
+}
+
+control::DwaParams detail::parse_dwa_node(const YAML::Node& root, const std::string& name) {
   if (root.IsNull()) return control::DwaParams::classic();
   if (!root.IsMap()) throw ParseError(name, 0, "expected a YAML mapping of DWA parameters");
   control::DwaParams p;

@@ -109,6 +109,65 @@ class Plan(unittest.TestCase):
             self.assertGreater(json.loads(out)["length"], 7.0)
 
 
+EXPERIMENTS = os.path.join(os.path.dirname(os.path.dirname(DATA)), "experiments")
+
+
+class Simulate(unittest.TestCase):
+    U_TRAP = os.path.join(EXPERIMENTS, "scenarios", "u_trap.yaml")
+
+    def test_json_and_a_byte_identical_trace(self):
+        with tempfile.TemporaryDirectory() as d:
+            a, b = os.path.join(d, "a.json"), os.path.join(d, "b.json")
+            code, out, err = run("simulate", self.U_TRAP, "--json", "--trace", a)
+            self.assertEqual(code, 0, err)
+            j = json.loads(out)
+            for key in ["success", "collision", "timeout", "time_s", "path_length",
+                        "min_clearance", "replans", "mean_cycle_us", "p95_cycle_us"]:
+                self.assertIn(key, j)
+            self.assertTrue(j["success"])
+            self.assertFalse(j["collision"])
+            self.assertGreater(j["replans"], 0)
+            run("simulate", self.U_TRAP, "--trace", b)
+            with open(a, "rb") as fa, open(b, "rb") as fb:
+                self.assertEqual(fa.read(), fb.read())
+            with open(a) as f:
+                trace = json.load(f)
+            self.assertEqual(trace["format"], "gridnav-trace-1")
+            self.assertEqual(len(trace["trace"]), j["steps"])
+            for key in ["t", "x", "y", "yaw", "v", "omega", "left", "right", "subgoal", "gap"]:
+                self.assertIn(key, trace["trace"][0])
+
+    def test_bad_scenarios_name_file_line_and_key(self):
+        with tempfile.TemporaryDirectory() as d:
+            mp = os.path.join(d, "m.txt")
+            with open(mp, "w") as f:
+                f.write("..........\n..........\n....##....\n..........\n")
+            cases = [
+                ("map: m.txt\nstart: [0.5, 0.5, 0]\n", "missing key 'goal'"),
+                ("map: m.txt\nstart: [0.5, 0.5, 0]\ngoal: [9.5, 3.5]\nspeed: 3\n",
+                 ":4: unknown key 'speed'"),
+                ("map: none.txt\nstart: [0.5, 0.5, 0]\ngoal: [9.5, 3.5]\n", "cannot open"),
+                ("map: m.txt\nstart: [4.5, 1.5, 0]\ngoal: [9.5, 3.5]\n",
+                 ":2: the start is inside an obstacle"),
+                ("map: m.txt\nstart: [0.5, .nan, 0]\ngoal: [9.5, 3.5]\n",
+                 ":2: 'start' must be a finite number"),
+                ("map: m.txt\nstart: [1.5, 0.5, 0]\ngoal: [9.5, 3.5]\ndwa:\n  robot:\n    accel: -1\n",
+                 ":6: DWA parameter 'robot.accel' must be > 0"),
+                ("map: m.txt\nstart: [1.5, 0.5, 0]\ngoal: [9.5, 3.5]\nmovers:\n  - {waypoints: [[1, 1]]}\n",
+                 "'movers.waypoints' must list at least two"),
+                ("map: m.txt\nstart: [1.5, 0.5, 0]\ngoal: [9.5, 3.5]\nunknown: {rects: [[0, 0, 20, 1]]}\n",
+                 "unknown obstacle outside the 10 x 4 map"),
+            ]
+            for i, (text, expected) in enumerate(cases):
+                sc = os.path.join(d, f"s{i}.yaml")
+                with open(sc, "w") as f:
+                    f.write(text)
+                code, _, err = run("simulate", sc)
+                self.assertEqual(code, 2, text)
+                self.assertIn(expected, err, text)
+                self.assertIn(sc, err)
+
+
 class BenchSmooth(unittest.TestCase):
     def test_fixture_data(self):
         # tests/data holds movingai/arena.* and no BARN stack: only the Moving AI suite runs.

@@ -1,0 +1,58 @@
+// gridnav simulate: one scenario, one episode.
+#include <fmt/core.h>
+
+#include <fstream>
+#include <stdexcept>
+
+#include "commands.hpp"
+#include "common.hpp"
+#include "gridnav/io/scenario.hpp"
+#include "gridnav/report/trace.hpp"
+#include "gridnav/sim/episode.hpp"
+
+namespace gridnav::app {
+namespace {
+
+struct SimulateArgs {
+  std::string scenario;
+  std::string trace;
+  bool json = false;
+};
+
+int run_simulate(const SimulateArgs& a) {
+  const io::Scenario s = io::read_scenario(a.scenario);
+  sim::EpisodeSpec spec = s.episode;
+  spec.record_trace = !a.trace.empty();
+  const sim::EpisodeResult r = sim::run_episode(s.world, spec, s.navigator);
+  if (!a.trace.empty()) {
+    std::ofstream out(a.trace, std::ios::binary | std::ios::trunc);
+    out << report::trace_json(s, r) << "\n";
+    if (!out) throw std::runtime_error(a.trace + ": cannot write the trace");
+  }
+  if (a.json) {
+    fmt::print("{}\n", report::summary_json(r));
+  } else {
+    const char* outcome = r.success ? "reached the goal"
+                          : r.collision ? "COLLIDED"
+                          : r.no_path  ? "found no path"
+                                       : "timed out";
+    fmt::print("{}: {} after {:.1f} s, {:.2f} m driven, least clearance {:.3f} m, {:.1f} s closer "
+               "than {} m, {} replans, control cycle {:.0f} us mean / {:.0f} us p95\n",
+               s.name, outcome, r.time_s, r.path_length, r.min_clearance, r.time_below_safe,
+               spec.d_safe, r.replans, r.mean_cycle_us, r.p95_cycle_us);
+  }
+  return r.success ? kExitOk : kExitNoAnswer;
+}
+
+}  // namespace
+
+void add_simulate_command(CLI::App& root, Action& run) {
+  auto args = std::make_shared<SimulateArgs>();
+  CLI::App* sub = root.add_subcommand("simulate", "Run one navigation episode of a scenario");
+  sub->add_option("scenario", args->scenario, "Scenario YAML file")->required();
+  sub->add_option("--trace", args->trace, "Write the episode's trace as JSON to this file");
+  sub->add_flag("--json", args->json, "Print one JSON object");
+  sub->callback([args, &run] { run = [args] { return run_simulate(*args); }; });
+}
+
+}  // namespace gridnav::app

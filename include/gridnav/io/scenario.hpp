@@ -1,0 +1,47 @@
+#pragma once
+// Simulation scenarios from YAML: the world, the start and goal, the robot and planner settings.
+#include <cstdint>
+#include <string>
+#include <string_view>
+
+#include "gridnav/sim/episode.hpp"
+#include "gridnav/sim/navigator.hpp"
+#include "gridnav/sim/world.hpp"
+
+namespace gridnav::io {
+
+struct Scenario {
+  std::string name;
+  sim::World world;
+  sim::EpisodeSpec episode;
+  sim::NavigatorParams navigator;
+  uint64_t seed = 0;
+};
+
+/// Reads a scenario:
+///
+///     map: maps/standard.txt        # relative to the scenario file; any load_map format
+///     resolution: 1.0               # [m/cell], overrides the map's
+///     origin: [0, 0]                # [m]
+///     cell_shape: square            # or disc
+///     start: [2.5, 2.5, 0.0]        # [m, m, rad]
+///     goal: [45.5, 45.5]            # [m]
+///     time_limit: 300               # [s]
+///     d_safe: 0.5                   # [m]
+///     seed: 1
+///     dwa: {preset: paper, ...}     # as read_dwa_params (robot: under it)
+///     planner: {name: jps-improved, pruning: true, weight: one-plus-sine, heuristic: euclidean}
+///     navigator: {lookahead: 1.5, goal_tolerance: 0.3, deviation: 1.0, stall_time: 10,
+///                 stall_progress: 0.3, sensor_range: 3, line_of_sight: false, replan: true,
+///                 inflation: -1}
+///     unknown: {cells: [[x, y], ...], rects: [[x0, y0, x1, y1], ...]}   # cells, y up
+///     movers:
+///       - {shape: disc, radius: 0.5, speed: 0.5, waypoints: [[18.5, 40.5], [10.5, 40.5]]}
+///       - {shape: box, half_extent: [0.5, 0.5], speed: 0.4, waypoints: [...], loop: true}
+///
+/// Unknown keys, missing required keys (map, start, goal), bad values, a start or goal outside
+/// the map or inside an obstacle: a ParseError naming the file, the line and the key.
+Scenario parse_scenario(std::string_view yaml, const std::string& name);
+Scenario read_scenario(const std::string& path);
+
+}  // namespace gridnav::io

@@ -1,0 +1,20 @@
+#pragma once
+// Episode results and traces as JSON (the renderer and the replay page read these).
+#include <string>
+
+#include "gridnav/io/scenario.hpp"
+#include "gridnav/sim/episode.hpp"
+
+namespace gridnav::report {
+
+/// One object: success, collision, timeout, no_path, time_s, path_length, min_clearance,
+/// time_below_safe_s, replans, steps, mean_cycle_us, p95_cycle_us, max_cycle_us.
+std::string summary_json(const sim::EpisodeResult& r);
+
+/// The summary with the scenario (map size, resolution, origin, start, goal, movers) and the
+/// trace: one entry per step with t, x, y, yaw, v, omega, left, right (wheel speeds), subgoal,
+/// gap, replan reason, new cells, mover positions. Wall-clock fields (cycle times) are left out,
+/// so the same scenario gives the same bytes.
+std::string trace_json(const io::Scenario& s, const sim::EpisodeResult& r);
+
+}  // namespace gridnav::report

@@ -1,0 +1,254 @@
+#include "gridnav/io/scenario.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <set>
+
+#include "gridnav/io/error.hpp"
+#include "gridnav/io/map.hpp"
+#include "text.hpp"
+#include "yaml_nodes.hpp"
+
+namespace gridnav::io {
+namespace {
+
+int64_t line_of(const YAML::Node& n) { return n.Mark().line >= 0 ? n.Mark().line + 1 : 0; }
+
+struct Reader {
+  std::string file;
+
+  [[noreturn]] void fail(const YAML::Node& n, const std::string& what) const {
+    throw ParseError(file, line_of(n), what);
+  }
+  double number(const YAML::Node& n, const std::string& key) const {
+    double v = 0.0;
+    if (!n.IsScalar() || !detail::parse_double(n.Scalar(), v)) fail(n, "'" + key + "' must be a finite number");
+    return v;
+  }
+  double positive(const YAML::Node& n, const std::string& key) const {
+    const double v = number(n, key);
+    if (!(v > 0.0)) fail(n, "'" + key + "' must be > 0");
+    return v;
+  }
+  bool boolean(const YAML::Node& n, const std::string& key) const {
+    const std::string s = n.IsScalar() ? n.Scalar() : "";
+    if (s == "true" || s == "True" || s == "1") return true;
+    if (s == "false" || s == "False" || s == "0") return false;
+    fail(n, "'" + key + "' must be true or false");
+  }
+  std::string text(const YAML::Node& n, const std::string& key) const {
+    if (!n.IsScalar() || n.Scalar().empty()) fail(n, "'" + key + "' must be a string");
+    return n.Scalar();
+  }
+  std::vector<double> numbers(const YAML::Node& n, const std::string& key, size_t count) const {
+    if (!n.IsSequence() || n.size() != count) {
+      fail(n, "'" + key + "' must be a list of " + std::to_string(count) + " numbers");
+    }
+    std::vector<double> out;
+    for (size_t i = 0; i < count; ++i) out.push_back(number(n[i], key));
+    return out;
+  }
+  void only(const YAML::Node& map, const std::set<std::string>& keys, const std::string& where) const {
+    if (!map.IsMap()) fail(map, "'" + where + "' must be a mapping");
+    for (const auto& kv : map) {
+      if (!keys.count(kv.first.Scalar())) {
+        fail(kv.first, "unknown key '" + (where.empty() ? "" : where + ".") + kv.first.Scalar() + "'");
+      }
+    }
+  }
+};
+
+}  // namespace
+
+Scenario parse_scenario(std::string_view yaml, const std::string& name) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(std::string(yaml));
+  } catch (const YAML::Exception& e) {
+    throw ParseError(name, e.mark.line >= 0 ? e.mark.line + 1 : 0, "invalid YAML: " + e.msg);
+  }
+  const Reader r{name};
+  if (!root.IsMap()) throw ParseError(name, 0, "expected a YAML mapping (map, start, goal, ...)");
+  r.only(root, {"map", "resolution", "origin", "cell_shape", "start", "goal", "time_limit", "d_safe",
+                "seed", "dwa", "planner", "navigator", "unknown", "movers", "name"}, "");
+  for (const char* key : {"map", "start", "goal"}) {
+    if (!root[key]) throw ParseError(name, 0, std::string("missing key '") + key + "'");
+  }
+  Scenario s;
+  s.name = root["name"] ? r.text(root["name"], "name") : detail::basename(name);
+  // The map, relative to the scenario file.
+  std::string map_path = r.text(root["map"], "map");
+  if (map_path.front() != '/' && !detail::dirname(name).empty()) map_path = detail::dirname(name) + "/" + map_path;
+  MapData map;
+  try {
+    map = load_map(map_path);
+  } catch (const ParseError& e) {
+    r.fail(root["map"], std::string("cannot read the map: ") + e.what());
+  }
+  s.world.truth = map.grid;
+  s.world.resolution = root["resolution"] ? r.positive(root["resolution"], "resolution") : map.resolution;
+  s.world.origin = {map.origin.x, map.origin.y};
+  if (root["origin"]) {
+    const auto o = r.numbers(root["origin"], "origin", 2);
+    s.world.origin = {o[0], o[1]};
+  }
+  if (root["cell_shape"]) {
+    const std::string shape = r.text(root["cell_shape"], "cell_shape");
+    if (shape == "square") {
+      s.world.cell_shape = sim::CellShape::Square;
+    } else if (shape == "disc") {
+      s.world.cell_shape = sim::CellShape::Disc;
+    } else {
+      r.fail(root["cell_shape"], "'cell_shape' must be square or disc");
+    }
+  }
+  s.world.known = s.world.truth;
+  // Unknown obstacles: blocked in the truth only.
+  if (const YAML::Node u = root["unknown"]) {
+    r.only(u, {"cells", "rects"}, "unknown");
+    auto mark = [&](const YAML::Node& at, int64_t x0, int64_t y0, int64_t x1, int64_t y1) {
+      if (x0 > x1 || y0 > y1 || x0 < 0 || y0 < 0 || x1 >= s.world.truth.width() || y1 >= s.world.truth.height()) {
+        r.fail(at, "unknown obstacle outside the " + std::to_string(s.world.truth.width()) + " x " +
+                       std::to_string(s.world.truth.height()) + " map (or x0 > x1, y0 > y1)");
+      }
+      for (int64_t y = y0; y <= y1; ++y) {
+        for (int64_t x = x0; x <= x1; ++x) s.world.truth.set_blocked(int32_t(x), int32_t(y), true);
+      }
+    };
+    auto integer = [&](const YAML::Node& n) {
+      const double v = r.number(n, "unknown");
+      if (v != std::floor(v)) r.fail(n, "'unknown' cells are integers");
+      return int64_t(v);
+    };
+    if (const YAML::Node cells = u["cells"]) {
+      if (!cells.IsSequence()) r.fail(cells, "'unknown.cells' must be a list of [x, y]");
+      for (const auto& c : cells) {
+        if (!c.IsSequence() || c.size() != 2) r.fail(c, "'unknown.cells' entries are [x, y]");
+        mark(c, integer(c[0]), integer(c[1]), integer(c[0]), integer(c[1]));
+      }
+    }
+    if (const YAML::Node rects = u["rects"]) {
+      if (!rects.IsSequence()) r.fail(rects, "'unknown.rects' must be a list of [x0, y0, x1, y1]");
+      for (const auto& c : rects) {
+        if (!c.IsSequence() || c.size() != 4) r.fail(c, "'unknown.rects' entries are [x0, y0, x1, y1]");
+        mark(c, integer(c[0]), integer(c[1]), integer(c[2]), integer(c[3]));
+      }
+    }
+  }
+  if (const YAML::Node movers = root["movers"]) {
+    if (!movers.IsSequence()) r.fail(movers, "'movers' must be a list");
+    for (const auto& m : movers) {
+      r.only(m, {"shape", "radius", "half_extent", "speed", "waypoints", "loop", "phase"}, "movers");
+      sim::Mover mv;
+      if (m["shape"]) {
+        const std::string shape = r.text(m["shape"], "movers.shape");
+        if (shape != "disc" && shape != "box") r.fail(m["shape"], "'movers.shape' must be disc or box");
+        mv.box = shape == "box";
+      }
+      if (m["radius"]) mv.radius = r.positive(m["radius"], "movers.radius");
+      if (m["half_extent"]) {
+        const auto h = r.numbers(m["half_extent"], "movers.half_extent", 2);
+        if (!(h[0] > 0 && h[1] > 0)) r.fail(m["half_extent"], "'movers.half_extent' must be > 0");
+        mv.half_extent = {h[0], h[1]};
+      }
+      if (m["speed"]) {
+        mv.speed = r.number(m["speed"], "movers.speed");
+        if (mv.speed < 0.0) r.fail(m["speed"], "'movers.speed' must be >= 0");
+      }
+      if (m["loop"]) mv.loop = r.boolean(m["loop"], "movers.loop");
+      if (m["phase"]) mv.phase = r.number(m["phase"], "movers.phase");
+      if (!m["waypoints"] || !m["waypoints"].IsSequence() || m["waypoints"].size() < 2) {
+        r.fail(m, "'movers.waypoints' must list at least two [x, y]");
+      }
+      for (const auto& w : m["waypoints"]) {
+        const auto xy = r.numbers(w, "movers.waypoints", 2);
+        mv.waypoints.push_back({xy[0], xy[1]});
+      }
+      try {
+        mv.validate();
+      } catch (const std::invalid_argument& e) {
+        r.fail(m, e.what());
+      }
+      s.world.movers.push_back(mv);
+    }
+  }
+  // Robot, DWA and navigator.
+  if (root["dwa"]) s.navigator.dwa = detail::parse_dwa_node(root["dwa"], name);
+  if (const YAML::Node pl = root["planner"]) {
+    r.only(pl, {"name", "pruning", "weight", "heuristic", "reopen", "fallback"}, "planner");
+    if (pl["name"]) {
+      s.navigator.planner = r.text(pl["name"], "planner.name");
+      const auto& known = plan::planner_names();
+      if (std::find(known.begin(), known.end(), s.navigator.planner) == known.end()) {
+        r.fail(pl["name"], "unknown planner '" + s.navigator.planner + "'");
+      }
+    }
+    auto& o = s.navigator.planner_options.improved;
+    if (pl["pruning"]) o.quadrant_pruning = r.boolean(pl["pruning"], "planner.pruning");
+    if (pl["reopen"]) o.reopen = r.boolean(pl["reopen"], "planner.reopen");
+    if (pl["fallback"]) o.fallback = s.navigator.planner_options.bijps.fallback = r.boolean(pl["fallback"], "planner.fallback");
+    if (pl["weight"]) {
+      const std::string w = r.text(pl["weight"], "planner.weight");
+      if (w == "one-plus-sine") o.weight = plan::WeightForm::OnePlusSine;
+      else if (w == "sine") o.weight = plan::WeightForm::Sine;
+      else if (w == "linear") o.weight = plan::WeightForm::Linear;
+      else if (w == "none") o.weight = plan::WeightForm::None;
+      else r.fail(pl["weight"], "'planner.weight' must be one-plus-sine, sine, linear or none");
+    }
+    if (pl["heuristic"]) {
+      const std::string h = r.text(pl["heuristic"], "planner.heuristic");
+      if (h == "euclidean") o.heuristic = plan::BaseHeuristic::Euclidean;
+      else if (h == "octile") o.heuristic = plan::BaseHeuristic::Octile;
+      else r.fail(pl["heuristic"], "'planner.heuristic' must be euclidean or octile");
+    }
+  }
+  if (const YAML::Node nv = root["navigator"]) {
+    r.only(nv, {"lookahead", "goal_tolerance", "deviation", "stall_time", "stall_progress",
+                "sensor_range", "line_of_sight", "replan", "inflation", "sample_spacing"},
+           "navigator");
+    auto& n = s.navigator;
+    if (nv["lookahead"]) n.lookahead = r.positive(nv["lookahead"], "navigator.lookahead");
+    if (nv["goal_tolerance"]) n.goal_tolerance = r.positive(nv["goal_tolerance"], "navigator.goal_tolerance");
+    if (nv["deviation"]) n.deviation = r.positive(nv["deviation"], "navigator.deviation");
+    if (nv["stall_time"]) n.stall_time = r.positive(nv["stall_time"], "navigator.stall_time");
+    if (nv["stall_progress"]) n.stall_progress = r.number(nv["stall_progress"], "navigator.stall_progress");
+    if (nv["sensor_range"]) n.sensor_range = r.number(nv["sensor_range"], "navigator.sensor_range");
+    if (nv["line_of_sight"]) n.line_of_sight = r.boolean(nv["line_of_sight"], "navigator.line_of_sight");
+    if (nv["replan"]) n.replan = r.boolean(nv["replan"], "navigator.replan");
+    if (nv["inflation"]) n.inflation = r.number(nv["inflation"], "navigator.inflation");
+    if (nv["sample_spacing"]) n.sample_spacing = r.positive(nv["sample_spacing"], "navigator.sample_spacing");
+    try {
+      n.validate();
+    } catch (const std::invalid_argument& e) {
+      r.fail(nv, e.what());
+    }
+  }
+  const auto st = r.numbers(root["start"], "start", 3);
+  const auto gl = r.numbers(root["goal"], "goal", 2);
+  s.episode.start = {st[0], st[1], st[2]};
+  s.episode.goal = {gl[0], gl[1]};
+  if (root["time_limit"]) s.episode.time_limit = r.positive(root["time_limit"], "time_limit");
+  if (root["d_safe"]) s.episode.d_safe = r.number(root["d_safe"], "d_safe");
+  if (root["seed"]) {
+    const double v = r.number(root["seed"], "seed");
+    if (v < 0 || v != std::floor(v)) r.fail(root["seed"], "'seed' must be a non-negative integer");
+    s.seed = uint64_t(v);
+  }
+  // The start and the goal must be free for the robot disc.
+  const double radius = s.navigator.dwa.robot.radius;
+  if (s.world.gap({st[0], st[1]}, radius, 0.0, 1.0) <= 0.0) {
+    r.fail(root["start"], "the start is inside an obstacle or the map edge for a robot of radius " +
+                              std::to_string(radius) + " m");
+  }
+  if (s.world.static_gap({gl[0], gl[1]}, 0.0, 1.0) <= 0.0) {
+    r.fail(root["goal"], "the goal is inside an obstacle or outside the map");
+  }
+  return s;
+}
+
+Scenario read_scenario(const std::string& path) {
+  return parse_scenario(detail::read_file(path, 1 << 20), path);
+}
+
+}  // namespace gridnav::io

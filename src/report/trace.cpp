@@ -1,0 +1,97 @@
+#include "gridnav/report/trace.hpp"
+
+#include <nlohmann/json.hpp>
+
+namespace gridnav::report {
+namespace {
+
+nlohmann::json outcome(const sim::EpisodeResult& r) {
+  nlohmann::json j;
+  j["success"] = r.success;
+  j["collision"] = r.collision;
+  j["timeout"] = r.timeout;
+  j["no_path"] = r.no_path;
+  j["time_s"] = r.time_s;
+  j["path_length"] = r.path_length;
+  j["min_clearance"] = r.min_clearance;
+  j["time_below_safe_s"] = r.time_below_safe;
+  j["replans"] = r.replans;
+  j["steps"] = r.steps;
+  return j;
+}
+
+}  // namespace
+
+std::string summary_json(const sim::EpisodeResult& r) {
+  nlohmann::json j = outcome(r);
+  j["mean_cycle_us"] = r.mean_cycle_us;
+  j["p95_cycle_us"] = r.p95_cycle_us;
+  j["max_cycle_us"] = r.max_cycle_us;
+  return j.dump();
+}
+
+std::string trace_json(const io::Scenario& s, const sim::EpisodeResult& r) {
+  nlohmann::json j;
+  j["format"] = "gridnav-trace-1";
+  j["scenario"] = s.name;
+  j["seed"] = s.seed;
+  j["result"] = outcome(r);
+  nlohmann::json world;
+  world["width"] = s.world.truth.width();
+  world["height"] = s.world.truth.height();
+  world["resolution"] = s.world.resolution;
+  world["origin"] = {s.world.origin.x, s.world.origin.y};
+  world["cell_shape"] = s.world.cell_shape == sim::CellShape::Square ? "square" : "disc";
+  nlohmann::json known = nlohmann::json::array(), unknown = nlohmann::json::array();
+  for (int32_t y = 0; y < s.world.truth.height(); ++y) {
+    for (int32_t x = 0; x < s.world.truth.width(); ++x) {
+      if (s.world.known.blocked(x, y)) {
+        known.push_back({x, y});
+      } else if (s.world.truth.blocked(x, y)) {
+        unknown.push_back({x, y});
+      }
+    }
+  }
+  world["known_cells"] = std::move(known);
+  world["unknown_cells"] = std::move(unknown);
+  nlohmann::json movers = nlohmann::json::array();
+  for (const sim::Mover& m : s.world.movers) {
+    nlohmann::json mj;
+    mj["shape"] = m.box ? "box" : "disc";
+    mj["radius"] = m.radius;
+    mj["half_extent"] = {m.half_extent.x, m.half_extent.y};
+    nlohmann::json wps = nlohmann::json::array();
+    for (const Point2D& w : m.waypoints) wps.push_back({w.x, w.y});
+    mj["waypoints"] = std::move(wps);
+    movers.push_back(std::move(mj));
+  }
+  world["movers"] = std::move(movers);
+  j["world"] = std::move(world);
+  j["start"] = {s.episode.start.x, s.episode.start.y, s.episode.start.yaw};
+  j["goal"] = {s.episode.goal.x, s.episode.goal.y};
+  j["robot_radius"] = s.navigator.dwa.robot.radius;
+  nlohmann::json steps = nlohmann::json::array();
+  for (const sim::TraceStep& t : r.trace) {
+    nlohmann::json e;
+    e["t"] = t.t;
+    e["x"] = t.pose.x;
+    e["y"] = t.pose.y;
+    e["yaw"] = t.pose.yaw;
+    e["v"] = t.command.v;
+    e["omega"] = t.command.omega;
+    e["left"] = t.wheels.left;
+    e["right"] = t.wheels.right;
+    e["subgoal"] = {t.subgoal.x, t.subgoal.y};
+    e["gap"] = t.gap;
+    if (t.replanned) e["replan"] = t.replan_reason;
+    if (t.new_cells > 0) e["new_cells"] = t.new_cells;
+    nlohmann::json ms = nlohmann::json::array();
+    for (const Point2D& m : t.movers) ms.push_back({m.x, m.y});
+    e["movers"] = std::move(ms);
+    steps.push_back(std::move(e));
+  }
+  j["trace"] = std::move(steps);
+  return j.dump();
+}
+
+}  // namespace gridnav::report
