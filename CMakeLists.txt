@@ -101,15 +101,17 @@ target_link_libraries(gridnav_report PUBLIC gridnav_io gridnav_sim
 if(GRIDNAV_BUILD_APPS)
   find_package(CLI11 REQUIRED)
   find_package(fmt REQUIRED)
+  find_package(Threads REQUIRED)
   add_executable(gridnav
     apps/gridnav/main.cpp
     apps/gridnav/cmd_plan.cpp
     apps/gridnav/cmd_bench.cpp
     apps/gridnav/cmd_bench_smooth.cpp
     apps/gridnav/cmd_simulate.cpp
+    apps/gridnav/cmd_bench_barn.cpp
     apps/gridnav/common.cpp)
   target_link_libraries(gridnav PRIVATE gridnav_report gridnav_plan gridnav_smooth gridnav_control gridnav_io CLI11::CLI11
-                        nlohmann_json::nlohmann_json fmt::fmt gridnav_warnings)
+                        nlohmann_json::nlohmann_json fmt::fmt Threads::Threads gridnav_warnings)
 endif()
 
 if(GRIDNAV_BUILD_TESTS)

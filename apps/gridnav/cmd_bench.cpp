@@ -292,6 +292,7 @@ void add_bench_command(CLI::App& root, Action& run) {
   args->flags.add_to(*scen, false);
   scen->callback([args, &run] { run = [args] { return run_scen(*args); }; });
   add_bench_smooth_command(*bench, run);
+  add_bench_barn_command(*bench, run);
 }
 
 }  // namespace gridnav::app

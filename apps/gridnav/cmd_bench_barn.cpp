@@ -1,0 +1,193 @@
+// gridnav bench barn: the BARN protocol (SPEC 6) on the 300 reconstructed worlds.
+#include <fmt/core.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "commands.hpp"
+#include "common.hpp"
+#include "gridnav/io/error.hpp"
+#include "gridnav/io/npy.hpp"
+#include "gridnav/sim/episode.hpp"
+
+namespace gridnav::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct BarnArgs {
+  std::string data = "../shared/data/barn";
+  std::string worlds = "all";  // all | eval (the 50 evaluation worlds 0, 6, ..., 294)
+  std::string evaluation = "both";  // classic | improved | both
+  bool known = false;               // the field's obstacles known from the start
+  int jobs = 0;
+  bool json = false;
+};
+
+// The BARN world in our frame: x = Gazebo y (forward), y = -Gazebo x, origin (0, 0), 0.15 m
+// cells. The 30 x 30 field is columns 34..63; behind it the containment U (side walls on rows 0
+// and 29, back wall at Gazebo y = 0.075); in front, open space to the goal.
+sim::World barn_world(const Grid& field, bool known) {
+  sim::World w;
+  w.truth = Grid{94, 30};
+  w.resolution = 0.15;
+  w.cell_shape = sim::CellShape::Disc;  // cylinders of radius 0.075 m
+  for (int32_t y = 0; y < 30; ++y) {
+    for (int32_t x = 0; x < 30; ++x) {
+      if (field.blocked(x, y)) w.truth.set_blocked(34 + x, y, true);
+    }
+  }
+  w.known = known ? w.truth : Grid{94, 30};
+  for (int32_t x = 0; x < 34; ++x) {
+    for (const int32_t y : {0, 29}) {
+      w.truth.set_blocked(x, y, true);
+      w.known.set_blocked(x, y, true);
+    }
+  }
+  for (int32_t y = 0; y < 30; ++y) {
+    w.truth.set_blocked(0, y, true);
+    w.known.set_blocked(0, y, true);
+  }
+  return w;
+}
+
+sim::NavigatorParams barn_navigator(bool improved) {
+  sim::NavigatorParams p;
+  p.dwa = improved ? control::DwaParams::improved() : control::DwaParams::classic();
+  auto& r = p.dwa.robot;
+  r.radius = 0.225;  // with the 0.075 m cylinders: the data's 2-cell (0.30 m) c-space
+  r.v_max = 1.0;
+  r.accel = 1.0;
+  r.omega_max = 1.5;
+  r.alpha = 3.0;
+  p.dwa.v_res = 0.05;
+  p.dwa.omega_res = 0.1;
+  p.dwa.predict_time = 2.0;
+  p.dwa.clearance_cap = 1.0;
+  p.dwa.d_safe = 0.1;
+  p.inflation = 0.3;
+  p.sensor_range = 4.0;
+  p.line_of_sight = true;
+  p.goal_tolerance = 1.0;  // BARN: success within 1 m
+  p.lookahead = 1.0;
+  p.deviation = 0.6;
+  p.stall_time = 6.0;
+  return p;
+}
+
+struct Row {
+  int world = 0;
+  sim::EpisodeResult result;
+  double optimal_time = 0.0;
+  double score = 0.0;
+};
+
+int run_barn(const BarnArgs& a) {
+  const auto grids = io::read_npy_grids((fs::path(a.data) / "all_300_grids.npy").string());
+  const std::string meta_path = (fs::path(a.data) / "metadata.json").string();
+  std::ifstream in(meta_path);
+  if (!in) throw io::ParseError(meta_path, 0, "cannot open");
+  const nlohmann::json meta = nlohmann::json::parse(in);
+  if (a.worlds != "all" && a.worlds != "eval") throw std::invalid_argument("--worlds must be all or eval");
+  std::vector<int> worlds;
+  for (int w = 0; w < int(grids.size()) && w < int(meta.size()); w += a.worlds == "eval" ? 6 : 1) worlds.push_back(w);
+  std::vector<bool> evaluations;
+  if (a.evaluation == "classic" || a.evaluation == "both") evaluations.push_back(false);
+  if (a.evaluation == "improved" || a.evaluation == "both") evaluations.push_back(true);
+  if (evaluations.empty()) throw std::invalid_argument("--dwa must be classic, improved or both");
+  const unsigned jobs = a.jobs > 0 ? unsigned(a.jobs) : std::max(1u, std::thread::hardware_concurrency());
+  const bool bar = isatty(fileno(stderr)) != 0 && !a.json;
+  int status = kExitOk;
+  for (const bool improved : evaluations) {
+    const sim::NavigatorParams params = barn_navigator(improved);
+    std::vector<Row> rows(worlds.size());
+    std::atomic<size_t> next{0}, done{0};
+    std::mutex print;
+    const auto t0 = std::chrono::steady_clock::now();
+    auto worker = [&] {
+      for (size_t i; (i = next++) < worlds.size();) {
+        Row& row = rows[i];
+        row.world = worlds[i];
+        const sim::World world = barn_world(grids[size_t(row.world)], a.known);
+        sim::EpisodeSpec spec{{3.0, 2.25, 0.0}, {13.0, 2.25}, 100.0, 0.1, false};
+        row.result = sim::run_episode(world, spec, params);
+        row.optimal_time = meta[size_t(row.world)]["path_len_m"].get<double>() / 2.0;
+        const double t = std::clamp(row.result.time_s, 2.0 * row.optimal_time, 8.0 * row.optimal_time);
+        row.score = row.result.success ? row.optimal_time / t : 0.0;
+        const size_t n = ++done;
+        if (bar) {
+          std::lock_guard<std::mutex> lock(print);
+          fmt::print(stderr, "\r{} DWA: {}/{} worlds", improved ? "improved" : "classic", n, worlds.size());
+        }
+      }
+    };
+    std::vector<std::thread> pool;
+    for (unsigned k = 0; k < jobs; ++k) pool.emplace_back(worker);
+    for (auto& th : pool) th.join();
+    if (bar) fmt::print(stderr, "\n");
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    int success = 0, collision = 0, timeout = 0;
+    double score = 0.0, cycle = 0.0, time = 0.0;
+    std::string failures;
+    for (const Row& r : rows) {
+      success += r.result.success;
+      collision += r.result.collision;
+      timeout += r.result.timeout || r.result.no_path;
+      score += r.score;
+      cycle += r.result.mean_cycle_us;
+      time += r.result.time_s;
+      if (!r.result.success) failures += fmt::format(" {}{}", r.world, r.result.collision ? "(c)" : "(t)");
+    }
+    const double n = double(rows.size());
+    if (a.json) {
+      nlohmann::json j;
+      j["dwa"] = improved ? "improved" : "classic";
+      j["worlds"] = rows.size();
+      j["success_rate"] = success / n;
+      j["collision_rate"] = collision / n;
+      j["timeout_rate"] = timeout / n;
+      j["score"] = score / n;
+      j["mean_time_s"] = time / n;
+      j["mean_cycle_us"] = cycle / n;
+      j["wall_s"] = wall;
+      fmt::print("{}\n", j.dump());
+    } else {
+      fmt::print("BARN, {} DWA, {} worlds ({} field): success {:.1f}%, collision {:.1f}%, timeout "
+                 "{:.1f}%, score {:.4f}, mean time {:.1f} s, control cycle {:.0f} us, wall {:.1f} s "
+                 "on {} threads\n",
+                 improved ? "improved" : "classic", rows.size(), a.known ? "known" : "unknown",
+                 100.0 * success / n, 100.0 * collision / n, 100.0 * timeout / n, score / n,
+                 time / n, cycle / n, wall, jobs);
+      if (!failures.empty()) fmt::print("  not reached (c = collision, t = timeout):{}\n", failures);
+    }
+    if (collision > 0) status = kExitNoAnswer;
+  }
+  if (!a.json) {
+    fmt::print("(published move_base DWA baseline in Gazebo: about 85% success, 5.6% collisions; "
+               "this simulator is kinematic)\n");
+  }
+  return status;
+}
+
+}  // namespace
+
+void add_bench_barn_command(CLI::App& bench, Action& run) {
+  auto args = std::make_shared<BarnArgs>();
+  CLI::App* sub = bench.add_subcommand("barn", "The BARN protocol on the 300 reconstructed worlds");
+  sub->add_option("--data", args->data, "The BARN data directory")->capture_default_str();
+  sub->add_option("--worlds", args->worlds, "all, or eval (the 50 evaluation worlds)")->capture_default_str();
+  sub->add_option("--dwa", args->evaluation, "classic, improved or both")->capture_default_str();
+  sub->add_flag("--known", args->known, "The field's obstacles are known from the start");
+  sub->add_option("--jobs", args->jobs, "Threads (0: all cores)")->capture_default_str();
+  sub->add_flag("--json", args->json, "One JSON object per evaluation");
+  sub->callback([args, &run] { run = [args] { return run_barn(*args); }; });
+}
+
+}  // namespace gridnav::app
