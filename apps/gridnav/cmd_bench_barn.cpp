@@ -64,6 +64,7 @@ sim::NavigatorParams barn_navigator(bool improved) {
   auto& r = p.dwa.robot;
   r.radius = 0.225;  // with the 0.075 m cylinders: the data's 2-cell (0.30 m) c-space
   r.v_max = 1.0;
+  r.v_min = -0.3;  // the Jackal reverses: the way out of a dead end the sensor showed late
   r.accel = 1.0;
   r.omega_max = 1.5;
   r.alpha = 3.0;
@@ -73,6 +74,7 @@ sim::NavigatorParams barn_navigator(bool improved) {
   p.dwa.clearance_cap = 1.0;
   p.dwa.d_safe = 0.1;
   p.inflation = 0.3;
+  p.square_inflation = true;  // the data's c-space: a 5 x 5 window
   p.sensor_range = 4.0;
   p.line_of_sight = true;
   p.goal_tolerance = 1.0;  // BARN: success within 1 m

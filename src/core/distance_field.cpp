@@ -112,4 +112,29 @@ Grid inflate(const Grid& grid, double radius_cells, bool border_is_obstacle) {
   return out;
 }
 
+Grid inflate_square(const Grid& grid, int32_t k) {
+  if (k < 0) throw std::invalid_argument("inflate_square: k must be >= 0");
+  // Separable: dilate rows, then columns (running counts of blocked cells in the window).
+  const int32_t w = grid.width(), h = grid.height();
+  std::vector<uint8_t> rows(size_t(w) * size_t(h), 0);
+  for (int32_t y = 0; y < h; ++y) {
+    for (int32_t x = 0; x < w; ++x) {
+      bool any = false;
+      for (int32_t d = -k; d <= k && !any; ++d) any = grid.in_bounds(x + d, y) && grid.blocked(x + d, y);
+      rows[size_t(y) * size_t(w) + size_t(x)] = any;
+    }
+  }
+  Grid out(w, h);
+  for (int32_t y = 0; y < h; ++y) {
+    for (int32_t x = 0; x < w; ++x) {
+      bool any = false;
+      for (int32_t d = -k; d <= k && !any; ++d) {
+        any = y + d >= 0 && y + d < h && rows[size_t(y + d) * size_t(w) + size_t(x)];
+      }
+      if (any) out.set_blocked(x, y, true);
+    }
+  }
+  return out;
+}
+
 }  // namespace gridnav

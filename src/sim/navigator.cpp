@@ -42,7 +42,9 @@ void Navigator::rebuild_maps() {
   const double inflation = params_.inflation >= 0.0
                                ? params_.inflation
                                : params_.dwa.robot.radius + 0.5 * resolution_;
-  planning_ = inflate(belief_, inflation / resolution_);
+  planning_ = params_.square_inflation
+                  ? inflate_square(belief_, int32_t(std::floor(inflation / resolution_ + 1e-9)))
+                  : inflate(belief_, inflation / resolution_);
   // The map edge is an obstacle for the robot (leaving the map is a collision).
   clearance_ = std::make_unique<ClearanceMap>(belief_, resolution_, origin_, true);
   dwa_ = std::make_unique<control::DwaPlanner>(*clearance_, params_.dwa);

@@ -78,6 +78,21 @@ TEST(Inflate, BlocksCellsWithinTheRadius) {
   }
 }
 
+TEST(Inflate, SquareWindowMatchesTheBarnCspace) {
+  std::mt19937_64 rng(6);
+  const Grid g = test::random_grid(rng, 30, 30, 0.1);
+  const Grid s = inflate_square(g, 2);
+  for (int32_t y = 0; y < 30; ++y) {
+    for (int32_t x = 0; x < 30; ++x) {
+      bool any = false;
+      for (int32_t dy = -2; dy <= 2; ++dy) {
+        for (int32_t dx = -2; dx <= 2; ++dx) any = any || (g.in_bounds(x + dx, y + dy) && g.blocked(x + dx, y + dy));
+      }
+      ASSERT_EQ(s.blocked(x, y), any);
+    }
+  }
+}
+
 TEST(Inflate, RejectsBadRadius) {
   const Grid g{4, 4};
   EXPECT_THROW(inflate(g, -1.0), std::invalid_argument);

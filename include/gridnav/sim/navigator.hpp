@@ -21,6 +21,7 @@ struct NavigatorParams {
   plan::PlannerOptions planner_options;
   control::DwaParams dwa = control::DwaParams::improved();
   double inflation = -1.0;       // [m] planning inflation; < 0: robot radius + half a cell
+  bool square_inflation = false; // inflate by a square window of that half-size (BARN's c-space)
   double sample_spacing = 0.5;   // [m] of the smoothed reference path
   double lookahead = 1.5;        // [m] the sub-goal is this far along the reference path
   double goal_tolerance = 0.3;   // [m]
