@@ -168,6 +168,25 @@ class Simulate(unittest.TestCase):
                 self.assertIn(sc, err)
 
 
+SHARED = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(DATA))), "shared", "data")
+
+
+@unittest.skipUnless(os.path.isdir(os.path.join(SHARED, "barn")) or os.environ.get("CI"),
+                     "no shared BARN data")
+class BenchBarn(unittest.TestCase):
+    def test_evaluation_worlds(self):
+        code, out, err = run("bench", "barn", "--data", os.path.join(SHARED, "barn"),
+                             "--worlds", "eval", "--json")
+        self.assertIn(code, (0, 1), err)
+        rows = {r["dwa"]: r for r in map(json.loads, out.splitlines())}
+        self.assertEqual(set(rows), {"classic", "improved"})
+        for r in rows.values():
+            self.assertEqual(r["worlds"], 50)
+            self.assertEqual(r["collision_rate"], 0.0)
+        self.assertGreaterEqual(rows["improved"]["success_rate"], 0.9)
+        self.assertGreater(rows["improved"]["success_rate"], rows["classic"]["success_rate"])
+
+
 class BenchSmooth(unittest.TestCase):
     def test_fixture_data(self):
         # tests/data holds movingai/arena.* and no BARN stack: only the Moving AI suite runs.
