@@ -7,7 +7,7 @@ import tempfile
 import unittest
 
 GRIDNAV = sys.argv.pop(1)
-DATA = sys.argv.pop(1)  # tests/data
+DATA = os.path.abspath(sys.argv.pop(1))  # tests/data
 ARENA = os.path.join(DATA, "movingai", "arena.map")
 ARENA_SCEN = ARENA + ".scen"
 
