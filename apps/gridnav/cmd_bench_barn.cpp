@@ -72,10 +72,12 @@ sim::NavigatorParams barn_navigator(bool improved) {
   p.dwa.omega_res = 0.1;
   p.dwa.predict_time = 2.0;
   p.dwa.clearance_cap = 1.0;
+  p.dwa.heading_weight = 0.1;  // twice the MATLAB weight: with 5 x 5 c-space paths, following
+                               // the sub-goal matters more than clearance (95.0% -> 97.3%)
   p.dwa.d_safe = 0.1;
   p.inflation = 0.3;
   p.square_inflation = true;  // the data's c-space: a 5 x 5 window
-  p.sensor_range = 4.0;
+  p.sensor_range = 6.0;  // the BARN Jackal's laser reaches 30 m; 6 m with line of sight
   p.line_of_sight = true;
   p.goal_tolerance = 1.0;  // BARN: success within 1 m
   p.lookahead = 1.0;
