@@ -76,11 +76,14 @@ Cell Navigator::free_cell_near(Cell c) const {
   return c;
 }
 
+Cell Navigator::cell_of(Point2D p) const {
+  return {int32_t(std::floor((p.x - origin_.x) / resolution_)),
+          int32_t(std::floor((p.y - origin_.y) / resolution_))};
+}
+
 bool Navigator::replan_from(Pose2D pose) {
-  const Cell here{int32_t(std::floor((pose.x - origin_.x) / resolution_)),
-                  int32_t(std::floor((pose.y - origin_.y) / resolution_))};
-  const Cell goal{int32_t(std::floor((goal_.x - origin_.x) / resolution_)),
-                  int32_t(std::floor((goal_.y - origin_.y) / resolution_))};
+  const Cell here = cell_of(xy(pose));
+  const Cell goal = cell_of(goal_);
   auto planner = plan::make_planner(params_.planner, planning_, params_.planner_options);
   const plan::PlanResult r = planner->plan({free_cell_near(here), free_cell_near(goal), {}, {}});
   if (!r.ok()) return false;
@@ -116,8 +119,7 @@ NavigatorStep Navigator::step(const World& world, Pose2D pose, control::Twist2D 
     rebuild_maps();
     // Does a new cell block the path ahead (within the inflation of a remaining sample)?
     for (size_t i = progress_; i < reference_.size() && reason.empty(); ++i) {
-      const Cell c{int32_t(std::floor((reference_[i].pose.x - origin_.x) / resolution_)),
-                   int32_t(std::floor((reference_[i].pose.y - origin_.y) / resolution_))};
+      const Cell c = cell_of(xy(reference_[i].pose));
       if (planning_.in_bounds(c) && planning_.blocked(c)) reason = "blocked";
     }
   }

@@ -65,6 +65,7 @@ class Navigator {
   bool replan_from(Pose2D pose);
   void rebuild_maps();
   Cell free_cell_near(Cell c) const;
+  Cell cell_of(Point2D p) const;
 
   NavigatorParams params_;
   double resolution_;
