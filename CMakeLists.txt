@@ -109,6 +109,7 @@ if(GRIDNAV_BUILD_APPS)
     apps/gridnav/cmd_bench_smooth.cpp
     apps/gridnav/cmd_simulate.cpp
     apps/gridnav/cmd_bench_barn.cpp
+    apps/gridnav/cmd_bench_mrpb.cpp
     apps/gridnav/common.cpp)
   target_link_libraries(gridnav PRIVATE gridnav_report gridnav_plan gridnav_smooth gridnav_control gridnav_io CLI11::CLI11
                         nlohmann_json::nlohmann_json fmt::fmt Threads::Threads gridnav_warnings)

@@ -293,6 +293,7 @@ void add_bench_command(CLI::App& root, Action& run) {
   scen->callback([args, &run] { run = [args] { return run_scen(*args); }; });
   add_bench_smooth_command(*bench, run);
   add_bench_barn_command(*bench, run);
+  add_bench_mrpb_command(*bench, run);
 }
 
 }  // namespace gridnav::app

@@ -1,15 +1,11 @@
 // gridnav bench barn: the BARN protocol (SPEC 6) on the 300 reconstructed worlds.
 #include <fmt/core.h>
-#include <unistd.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <mutex>
 #include <nlohmann/json.hpp>
-#include <thread>
 
 #include "commands.hpp"
 #include "common.hpp"
@@ -106,36 +102,24 @@ int run_barn(const BarnArgs& a) {
   if (a.evaluation == "classic" || a.evaluation == "both") evaluations.push_back(false);
   if (a.evaluation == "improved" || a.evaluation == "both") evaluations.push_back(true);
   if (evaluations.empty()) throw std::invalid_argument("--dwa must be classic, improved or both");
-  const unsigned jobs = a.jobs > 0 ? unsigned(a.jobs) : std::max(1u, std::thread::hardware_concurrency());
-  const bool bar = isatty(fileno(stderr)) != 0 && !a.json;
+  const unsigned jobs = thread_count(a.jobs);
   int status = kExitOk;
   for (const bool improved : evaluations) {
     const sim::NavigatorParams params = barn_navigator(improved);
     std::vector<Row> rows(worlds.size());
-    std::atomic<size_t> next{0}, done{0};
-    std::mutex print;
     const auto t0 = std::chrono::steady_clock::now();
-    auto worker = [&] {
-      for (size_t i; (i = next++) < worlds.size();) {
-        Row& row = rows[i];
-        row.world = worlds[i];
-        const sim::World world = barn_world(grids[size_t(row.world)], a.known);
-        sim::EpisodeSpec spec{{3.0, 2.25, 0.0}, {13.0, 2.25}, 100.0, 0.1, false};
-        row.result = sim::run_episode(world, spec, params);
-        row.optimal_time = meta[size_t(row.world)]["path_len_m"].get<double>() / 2.0;
-        const double t = std::clamp(row.result.time_s, 2.0 * row.optimal_time, 8.0 * row.optimal_time);
-        row.score = row.result.success ? row.optimal_time / t : 0.0;
-        const size_t n = ++done;
-        if (bar) {
-          std::lock_guard<std::mutex> lock(print);
-          fmt::print(stderr, "\r{} DWA: {}/{} worlds", improved ? "improved" : "classic", n, worlds.size());
-        }
-      }
-    };
-    std::vector<std::thread> pool;
-    for (unsigned k = 0; k < jobs; ++k) pool.emplace_back(worker);
-    for (auto& th : pool) th.join();
-    if (bar) fmt::print(stderr, "\n");
+    parallel_for(worlds.size(), a.jobs, std::string(improved ? "improved" : "classic") + " DWA",
+                 [&](size_t i) {
+                   Row& row = rows[i];
+                   row.world = worlds[i];
+                   const sim::World world = barn_world(grids[size_t(row.world)], a.known);
+                   const sim::EpisodeSpec spec{{3.0, 2.25, 0.0}, {13.0, 2.25}, 100.0, 0.1, false};
+                   row.result = sim::run_episode(world, spec, params);
+                   row.optimal_time = meta[size_t(row.world)]["path_len_m"].get<double>() / 2.0;
+                   const double t = std::clamp(row.result.time_s, 2.0 * row.optimal_time,
+                                               8.0 * row.optimal_time);
+                   row.score = row.result.success ? row.optimal_time / t : 0.0;
+                 });
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     int success = 0, collision = 0, timeout = 0;
     double score = 0.0, cycle = 0.0, time = 0.0;

@@ -1,9 +1,15 @@
 #include "common.hpp"
 
+#include <fmt/core.h>
 #include <sys/resource.h>
+#include <unistd.h>
 
 #include <charconv>
+#include <atomic>
+#include <mutex>
 #include <stdexcept>
+#include <thread>
+#include <vector>
 
 namespace gridnav::app {
 
@@ -79,6 +85,31 @@ double peak_rss_mib() {
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
   return double(usage.ru_maxrss) / 1024.0;
+}
+
+unsigned thread_count(int jobs) {
+  return jobs > 0 ? unsigned(jobs) : std::max(1u, std::thread::hardware_concurrency());
+}
+
+void parallel_for(size_t n, int jobs, const std::string& label,
+                  const std::function<void(size_t)>& task) {
+  const bool bar = isatty(fileno(stderr)) != 0;
+  std::atomic<size_t> next{0}, done{0};
+  std::mutex print;
+  auto worker = [&] {
+    for (size_t i; (i = next++) < n;) {
+      task(i);
+      const size_t k = ++done;
+      if (bar) {
+        std::lock_guard<std::mutex> lock(print);
+        fmt::print(stderr, "\r{}: {}/{}", label, k, n);
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (unsigned k = 0; k < thread_count(jobs); ++k) pool.emplace_back(worker);
+  for (auto& t : pool) t.join();
+  if (bar) fmt::print(stderr, "\n");
 }
 
 }  // namespace gridnav::app

@@ -1,6 +1,7 @@
 #pragma once
 // Pieces the subcommands share.
 #include <CLI/CLI.hpp>
+#include <functional>
 #include <string>
 
 #include "gridnav/core/types.hpp"
@@ -34,5 +35,11 @@ struct PlannerFlags {
 
 /// Peak resident memory of this process [MiB].
 double peak_rss_mib();
+
+/// Runs task(i) for i in [0, n) on `jobs` threads (0: all cores), drawing a progress line on
+/// stderr when it is a terminal. Tasks must not share mutable state.
+void parallel_for(size_t n, int jobs, const std::string& label, const std::function<void(size_t)>& task);
+/// The number of threads parallel_for uses for `jobs`.
+unsigned thread_count(int jobs);
 
 }  // namespace gridnav::app

@@ -1,0 +1,191 @@
+// gridnav bench mrpb: every start and goal of the MRPB sample maps; the partially unknown maps
+// with the full maps as the hidden truth.
+#include <fmt/core.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <regex>
+
+#include "commands.hpp"
+#include "common.hpp"
+#include "gridnav/core/occupancy.hpp"
+#include "gridnav/io/error.hpp"
+#include "gridnav/io/rosmap.hpp"
+#include "gridnav/sim/episode.hpp"
+#include "../../src/io/text.hpp"
+
+namespace gridnav::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct MrpbArgs {
+  std::string data = "../shared/data/mrpb";
+  std::string evaluation = "both";
+  int jobs = 0;
+  bool json = false;
+};
+
+struct Case {
+  std::string scene;
+  int test = 0;
+  Pose2D start;
+  Point2D goal;
+  sim::World world;
+};
+
+// The test cases of a config.txt: roslaunch <arg name="initial_pose_x" default="3.395"/> lines.
+std::vector<std::pair<Pose2D, Point2D>> read_config(const std::string& path) {
+  const std::string text = io::detail::read_file(path, 1 << 20);
+  const std::regex arg(R"re(<arg\s+name="(initial_pose_[xya]|goal_pose_[xya])"\s+default="([^"]+)"\s*/>)re");
+  std::vector<std::pair<Pose2D, Point2D>> out;
+  std::map<std::string, double> v;
+  int64_t line = 0;
+  io::detail::Lines lines(text);
+  std::string_view l;
+  auto flush = [&] {
+    if (v.empty()) return;
+    for (const char* k : {"initial_pose_x", "initial_pose_y", "initial_pose_a", "goal_pose_x", "goal_pose_y"}) {
+      if (!v.count(k)) throw io::ParseError(path, line, std::string("test case without ") + k);
+    }
+    out.push_back({{v["initial_pose_x"], v["initial_pose_y"], v["initial_pose_a"]},
+                   {v["goal_pose_x"], v["goal_pose_y"]}});
+    v.clear();
+  };
+  while (lines.next(l)) {
+    line = lines.number();
+    const std::string s(l);
+    if (s.rfind("# Test", 0) == 0) flush();
+    std::smatch m;
+    if (std::regex_search(s, m, arg)) {
+      double d = 0.0;
+      if (!io::detail::parse_double(m[2].str(), d)) {
+        throw io::ParseError(path, line, "'" + m[1].str() + "' must be a number");
+      }
+      v[m[1].str()] = d;
+    }
+  }
+  flush();
+  return out;
+}
+
+sim::NavigatorParams mrpb_navigator(bool improved) {
+  sim::NavigatorParams p;
+  p.dwa = improved ? control::DwaParams::improved() : control::DwaParams::classic();
+  auto& r = p.dwa.robot;  // MRPB's Pioneer 3-DX: radius 0.25 m, 0.55 m/s (params/)
+  r.radius = 0.25;
+  r.v_max = 0.55;
+  r.v_min = -0.2;
+  r.accel = 1.0;
+  r.omega_max = 1.5;
+  r.alpha = 3.0;
+  p.dwa.v_res = 0.05;
+  p.dwa.omega_res = 0.1;
+  p.dwa.predict_time = 2.0;
+  p.dwa.clearance_cap = 1.0;
+  p.dwa.heading_weight = 0.1;
+  p.dwa.d_safe = 0.2;
+  p.sensor_range = 6.0;
+  p.line_of_sight = true;
+  p.goal_tolerance = 0.3;
+  p.lookahead = 1.0;
+  p.deviation = 0.6;
+  p.stall_time = 8.0;
+  return p;
+}
+
+int run_mrpb(const MrpbArgs& a) {
+  const fs::path root = fs::path(a.data) / "move_base_benchmark" / "map10cm";
+  if (!fs::is_directory(root)) throw std::invalid_argument("no move_base_benchmark/map10cm under " + a.data);
+  std::vector<Case> cases;
+  std::vector<std::string> scenes;
+  for (const auto& e : fs::directory_iterator(root)) {
+    if (fs::exists(e.path() / "map.yaml") && fs::exists(e.path() / "config.txt")) {
+      scenes.push_back(e.path().filename().string());
+    }
+  }
+  std::sort(scenes.begin(), scenes.end());
+  for (const std::string& scene : scenes) {
+    const OccupancyGrid known = io::read_ros_map((root / scene / "map.yaml").string());
+    sim::World w;
+    w.known = to_grid(known);
+    w.truth = w.known;
+    w.resolution = known.resolution;
+    w.origin = {known.origin.x, known.origin.y};
+    const std::string suffix = "_partially_unknown";
+    if (scene.size() > suffix.size() && scene.ends_with(suffix)) {
+      // The hidden truth: the full map of the same scene.
+      const std::string full = scene.substr(0, scene.size() - suffix.size());
+      const Grid truth = to_grid(io::read_ros_map((root / full / "map.yaml").string()));
+      if (truth.width() != w.known.width() || truth.height() != w.known.height()) {
+        throw io::ParseError((root / full / "map.yaml").string(), 0, "differs in size from " + scene);
+      }
+      for (int32_t y = 0; y < truth.height(); ++y) {
+        for (int32_t x = 0; x < truth.width(); ++x) {
+          if (truth.blocked(x, y)) w.truth.set_blocked(x, y, true);
+        }
+      }
+    }
+    const auto tests = read_config((root / scene / "config.txt").string());
+    for (size_t k = 0; k < tests.size(); ++k) cases.push_back({scene, int(k + 1), tests[k].first, tests[k].second, w});
+  }
+  std::vector<bool> evaluations;
+  if (a.evaluation == "classic" || a.evaluation == "both") evaluations.push_back(false);
+  if (a.evaluation == "improved" || a.evaluation == "both") evaluations.push_back(true);
+  if (evaluations.empty()) throw std::invalid_argument("--dwa must be classic, improved or both");
+  int status = kExitOk;
+  for (const bool improved : evaluations) {
+    const sim::NavigatorParams params = mrpb_navigator(improved);
+    std::vector<sim::EpisodeResult> results(cases.size());
+    parallel_for(cases.size(), a.jobs, std::string(improved ? "improved" : "classic") + " DWA",
+                 [&](size_t i) {
+                   const sim::EpisodeSpec spec{cases[i].start, cases[i].goal, 300.0, 0.2, false};
+                   results[i] = sim::run_episode(cases[i].world, spec, params);
+                 });
+    int success = 0, collision = 0;
+    for (size_t i = 0; i < cases.size(); ++i) {
+      const sim::EpisodeResult& r = results[i];
+      success += r.success;
+      collision += r.collision;
+      if (a.json) {
+        nlohmann::json j;
+        j["dwa"] = improved ? "improved" : "classic";
+        j["scene"] = cases[i].scene;
+        j["test"] = cases[i].test;
+        j["success"] = r.success;
+        j["collision"] = r.collision;
+        j["time_s"] = r.time_s;
+        j["path_length"] = r.path_length;
+        j["time_below_safe_s"] = r.time_below_safe;
+        j["replans"] = r.replans;
+        j["mean_cycle_us"] = r.mean_cycle_us;
+        fmt::print("{}\n", j.dump());
+      } else {
+        fmt::print("{:<9} {:<34} {:>2}  {:<9} {:>6.1f} s {:>6.1f} m  {:>5.1f} s < 0.2 m  {:>3} replans  {:>5.0f} us\n",
+                   improved ? "improved" : "classic", cases[i].scene, cases[i].test,
+                   r.success ? "reached" : r.collision ? "COLLISION" : "timeout", r.time_s,
+                   r.path_length, r.time_below_safe, r.replans, r.mean_cycle_us);
+      }
+    }
+    if (!a.json) {
+      fmt::print("MRPB, {} DWA: {} of {} cases reached, {} collisions\n\n", improved ? "improved" : "classic",
+                 success, cases.size(), collision);
+    }
+    if (collision > 0) status = kExitNoAnswer;
+  }
+  return status;
+}
+
+}  // namespace
+
+void add_bench_mrpb_command(CLI::App& bench, Action& run) {
+  auto args = std::make_shared<MrpbArgs>();
+  CLI::App* sub = bench.add_subcommand("mrpb", "Every MRPB start and goal (partially unknown maps too)");
+  sub->add_option("--data", args->data, "The MRPB data directory")->capture_default_str();
+  sub->add_option("--dwa", args->evaluation, "classic, improved or both")->capture_default_str();
+  sub->add_option("--jobs", args->jobs, "Threads (0: all cores)")->capture_default_str();
+  sub->add_flag("--json", args->json, "One JSON object per case");
+  sub->callback([args, &run] { run = [args] { return run_mrpb(*args); }; });
+}
+
+}  // namespace gridnav::app
