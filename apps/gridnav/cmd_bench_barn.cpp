@@ -55,29 +55,15 @@ sim::World barn_world(const Grid& field, bool known) {
 }
 
 sim::NavigatorParams barn_navigator(bool improved) {
-  sim::NavigatorParams p;
-  p.dwa = improved ? control::DwaParams::improved() : control::DwaParams::classic();
+  sim::NavigatorParams p = suite_navigator(improved);
   auto& r = p.dwa.robot;
   r.radius = 0.225;  // with the 0.075 m cylinders: the data's 2-cell (0.30 m) c-space
   r.v_max = 1.0;
   r.v_min = -0.3;  // the Jackal reverses: the way out of a dead end the sensor showed late
-  r.accel = 1.0;
-  r.omega_max = 1.5;
-  r.alpha = 3.0;
-  p.dwa.v_res = 0.05;
-  p.dwa.omega_res = 0.1;
-  p.dwa.predict_time = 2.0;
-  p.dwa.clearance_cap = 1.0;
-  p.dwa.heading_weight = 0.1;  // twice the MATLAB weight: with 5 x 5 c-space paths, following
-                               // the sub-goal matters more than clearance (95.0% -> 97.3%)
   p.dwa.d_safe = 0.1;
   p.inflation = 0.3;
   p.square_inflation = true;  // the data's c-space: a 5 x 5 window
-  p.sensor_range = 6.0;  // the BARN Jackal's laser reaches 30 m; 6 m with line of sight
-  p.line_of_sight = true;
   p.goal_tolerance = 1.0;  // BARN: success within 1 m
-  p.lookahead = 1.0;
-  p.deviation = 0.6;
   p.stall_time = 6.0;
   return p;
 }
@@ -98,10 +84,7 @@ int run_barn(const BarnArgs& a) {
   if (a.worlds != "all" && a.worlds != "eval") throw std::invalid_argument("--worlds must be all or eval");
   std::vector<int> worlds;
   for (int w = 0; w < int(grids.size()) && w < int(meta.size()); w += a.worlds == "eval" ? 6 : 1) worlds.push_back(w);
-  std::vector<bool> evaluations;
-  if (a.evaluation == "classic" || a.evaluation == "both") evaluations.push_back(false);
-  if (a.evaluation == "improved" || a.evaluation == "both") evaluations.push_back(true);
-  if (evaluations.empty()) throw std::invalid_argument("--dwa must be classic, improved or both");
+  const std::vector<bool> evaluations = dwa_evaluations(a.evaluation);
   const unsigned jobs = thread_count(a.jobs);
   int status = kExitOk;
   for (const bool improved : evaluations) {

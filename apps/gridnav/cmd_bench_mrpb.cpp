@@ -70,26 +70,13 @@ std::vector<std::pair<Pose2D, Point2D>> read_config(const std::string& path) {
 }
 
 sim::NavigatorParams mrpb_navigator(bool improved) {
-  sim::NavigatorParams p;
-  p.dwa = improved ? control::DwaParams::improved() : control::DwaParams::classic();
+  sim::NavigatorParams p = suite_navigator(improved);
   auto& r = p.dwa.robot;  // MRPB's Pioneer 3-DX: radius 0.25 m, 0.55 m/s (params/)
   r.radius = 0.25;
   r.v_max = 0.55;
   r.v_min = -0.2;
-  r.accel = 1.0;
-  r.omega_max = 1.5;
-  r.alpha = 3.0;
-  p.dwa.v_res = 0.05;
-  p.dwa.omega_res = 0.1;
-  p.dwa.predict_time = 2.0;
-  p.dwa.clearance_cap = 1.0;
-  p.dwa.heading_weight = 0.1;
   p.dwa.d_safe = 0.2;
-  p.sensor_range = 6.0;
-  p.line_of_sight = true;
   p.goal_tolerance = 0.3;
-  p.lookahead = 1.0;
-  p.deviation = 0.6;
   p.stall_time = 8.0;
   return p;
 }
@@ -129,10 +116,7 @@ int run_mrpb(const MrpbArgs& a) {
     const auto tests = read_config((root / scene / "config.txt").string());
     for (size_t k = 0; k < tests.size(); ++k) cases.push_back({scene, int(k + 1), tests[k].first, tests[k].second, w});
   }
-  std::vector<bool> evaluations;
-  if (a.evaluation == "classic" || a.evaluation == "both") evaluations.push_back(false);
-  if (a.evaluation == "improved" || a.evaluation == "both") evaluations.push_back(true);
-  if (evaluations.empty()) throw std::invalid_argument("--dwa must be classic, improved or both");
+  const std::vector<bool> evaluations = dwa_evaluations(a.evaluation);
   int status = kExitOk;
   for (const bool improved : evaluations) {
     const sim::NavigatorParams params = mrpb_navigator(improved);

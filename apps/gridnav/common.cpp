@@ -112,4 +112,31 @@ void parallel_for(size_t n, int jobs, const std::string& label,
   if (bar) fmt::print(stderr, "\n");
 }
 
+std::vector<bool> dwa_evaluations(const std::string& which) {
+  std::vector<bool> out;
+  if (which == "classic" || which == "both") out.push_back(false);
+  if (which == "improved" || which == "both") out.push_back(true);
+  if (out.empty()) throw std::invalid_argument("--dwa must be classic, improved or both");
+  return out;
+}
+
+sim::NavigatorParams suite_navigator(bool improved) {
+  sim::NavigatorParams p;
+  p.dwa = improved ? control::DwaParams::improved() : control::DwaParams::classic();
+  auto& r = p.dwa.robot;
+  r.accel = 1.0;
+  r.omega_max = 1.5;
+  r.alpha = 3.0;
+  p.dwa.v_res = 0.05;
+  p.dwa.omega_res = 0.1;
+  p.dwa.predict_time = 2.0;
+  p.dwa.clearance_cap = 1.0;
+  p.dwa.heading_weight = 0.1;
+  p.sensor_range = 6.0;  // BARN's Jackal laser reaches 30 m; 6 m with line of sight
+  p.line_of_sight = true;
+  p.lookahead = 1.0;
+  p.deviation = 0.6;
+  return p;
+}
+
 }  // namespace gridnav::app

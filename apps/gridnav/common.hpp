@@ -3,9 +3,11 @@
 #include <CLI/CLI.hpp>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "gridnav/core/types.hpp"
 #include "gridnav/plan/planner.hpp"
+#include "gridnav/sim/navigator.hpp"
 
 namespace gridnav::app {
 
@@ -39,6 +41,17 @@ double peak_rss_mib();
 /// Runs task(i) for i in [0, n) on `jobs` threads (0: all cores), drawing a progress line on
 /// stderr when it is a terminal. Tasks must not share mutable state.
 void parallel_for(size_t n, int jobs, const std::string& label, const std::function<void(size_t)>& task);
+/// --dwa classic|improved|both as the evaluations to run (false: classic, true: improved);
+/// throws std::invalid_argument for anything else.
+std::vector<bool> dwa_evaluations(const std::string& which);
+
+/// The navigator settings the benchmark suites (BARN, MRPB) share: the classic or improved
+/// evaluation, a window sampled at 0.05 m/s x 0.1 rad/s over 2 s, accelerations of 1 m/s^2 and
+/// 3 rad/s^2, omega up to 1.5 rad/s, heading weight 0.1 (twice the MATLAB weight: following the
+/// sub-goal matters more than clearance on these narrow paths; BARN 95.0% -> 97.3%), a 6 m
+/// line-of-sight sensor, a 1 m look-ahead and 0.6 m deviation. Each suite sets its robot.
+sim::NavigatorParams suite_navigator(bool improved);
+
 /// The number of threads parallel_for uses for `jobs`.
 unsigned thread_count(int jobs);
 
