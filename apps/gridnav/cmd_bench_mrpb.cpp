@@ -4,7 +4,6 @@
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
-#include <regex>
 
 #include "commands.hpp"
 #include "common.hpp"
@@ -12,7 +11,7 @@
 #include "gridnav/io/error.hpp"
 #include "gridnav/io/rosmap.hpp"
 #include "gridnav/sim/episode.hpp"
-#include "../../src/io/text.hpp"
+#include "gridnav/io/mrpb.hpp"
 
 namespace gridnav::app {
 namespace {
@@ -33,41 +32,6 @@ struct Case {
   Point2D goal;
   sim::World world;
 };
-
-// The test cases of a config.txt: roslaunch <arg name="initial_pose_x" default="3.395"/> lines.
-std::vector<std::pair<Pose2D, Point2D>> read_config(const std::string& path) {
-  const std::string text = io::detail::read_file(path, 1 << 20);
-  const std::regex arg(R"re(<arg\s+name="(initial_pose_[xya]|goal_pose_[xya])"\s+default="([^"]+)"\s*/>)re");
-  std::vector<std::pair<Pose2D, Point2D>> out;
-  std::map<std::string, double> v;
-  int64_t line = 0;
-  io::detail::Lines lines(text);
-  std::string_view l;
-  auto flush = [&] {
-    if (v.empty()) return;
-    for (const char* k : {"initial_pose_x", "initial_pose_y", "initial_pose_a", "goal_pose_x", "goal_pose_y"}) {
-      if (!v.count(k)) throw io::ParseError(path, line, std::string("test case without ") + k);
-    }
-    out.push_back({{v["initial_pose_x"], v["initial_pose_y"], v["initial_pose_a"]},
-                   {v["goal_pose_x"], v["goal_pose_y"]}});
-    v.clear();
-  };
-  while (lines.next(l)) {
-    line = lines.number();
-    const std::string s(l);
-    if (s.rfind("# Test", 0) == 0) flush();
-    std::smatch m;
-    if (std::regex_search(s, m, arg)) {
-      double d = 0.0;
-      if (!io::detail::parse_double(m[2].str(), d)) {
-        throw io::ParseError(path, line, "'" + m[1].str() + "' must be a number");
-      }
-      v[m[1].str()] = d;
-    }
-  }
-  flush();
-  return out;
-}
 
 sim::NavigatorParams mrpb_navigator(bool improved) {
   sim::NavigatorParams p = suite_navigator(improved);
@@ -113,8 +77,8 @@ int run_mrpb(const MrpbArgs& a) {
         }
       }
     }
-    const auto tests = read_config((root / scene / "config.txt").string());
-    for (size_t k = 0; k < tests.size(); ++k) cases.push_back({scene, int(k + 1), tests[k].first, tests[k].second, w});
+    const auto tests = io::read_mrpb_config((root / scene / "config.txt").string());
+    for (size_t k = 0; k < tests.size(); ++k) cases.push_back({scene, int(k + 1), tests[k].start, tests[k].goal, w});
   }
   const std::vector<bool> evaluations = dwa_evaluations(a.evaluation);
   int status = kExitOk;
