@@ -102,6 +102,7 @@ int run_mrpb(const MrpbArgs& a) {
         j["test"] = cases[i].test;
         j["success"] = r.success;
         j["collision"] = r.collision;
+        j["no_path"] = r.no_path;
         j["time_s"] = r.time_s;
         j["path_length"] = r.path_length;
         j["time_below_safe_s"] = r.time_below_safe;
@@ -111,7 +112,7 @@ int run_mrpb(const MrpbArgs& a) {
       } else {
         fmt::print("{:<9} {:<34} {:>2}  {:<9} {:>6.1f} s {:>6.1f} m  {:>5.1f} s < 0.2 m  {:>3} replans  {:>5.0f} us\n",
                    improved ? "improved" : "classic", cases[i].scene, cases[i].test,
-                   r.success ? "reached" : r.collision ? "COLLISION" : "timeout", r.time_s,
+                   r.success ? "reached" : r.collision ? "COLLISION" : r.no_path ? "no path" : "timeout", r.time_s,
                    r.path_length, r.time_below_safe, r.replans, r.mean_cycle_us);
       }
     }
