@@ -90,7 +90,8 @@ add_library(gridnav_io
   src/io/map_loader.cpp
   src/io/dwa_params.cpp
   src/io/scenario.cpp
-  src/io/mrpb.cpp)
+  src/io/mrpb.cpp
+  src/io/yaml_nodes.cpp)
 target_link_libraries(gridnav_io PUBLIC gridnav_core gridnav_control gridnav_sim PRIVATE yaml-cpp gridnav_warnings)
 
 find_package(nlohmann_json REQUIRED)

@@ -13,22 +13,14 @@
 namespace gridnav::io {
 namespace {
 
-int64_t line_of(const YAML::Node& n) { return n.Mark().line >= 0 ? n.Mark().line + 1 : 0; }
-
+using detail::line_of;
 
 // Readers of one scalar, with the key in their errors.
 double number(const YAML::Node& n, const std::string& key, const std::string& file) {
-  double v = 0.0;
-  if (!n.IsScalar() || !detail::parse_double(n.Scalar(), v)) {
-    throw ParseError(file, line_of(n), "'" + key + "' must be a finite number");
-  }
-  return v;
+  return detail::yaml_number(n, key, file);
 }
 bool boolean(const YAML::Node& n, const std::string& key, const std::string& file) {
-  const std::string s = n.IsScalar() ? n.Scalar() : "";
-  if (s == "true" || s == "True" || s == "1") return true;
-  if (s == "false" || s == "False" || s == "0") return false;
-  throw ParseError(file, line_of(n), "'" + key + "' must be true or false");
+  return detail::yaml_bool(n, key, file);
 }
 
 std::map<std::string, std::function<void(control::DwaParams&, const YAML::Node&,
@@ -104,13 +96,7 @@ control::DwaParams dwa_preset(std::string_view preset) {
 }
 
 control::DwaParams parse_dwa_params(std::string_view yaml, const std::string& name) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(std::string(yaml));
-  } catch (const YAML::Exception& e) {
-    throw ParseError(name, e.mark.line >= 0 ? e.mark.line + 1 : 0, "invalid YAML: " + e.msg);
-  }
-  return detail::parse_dwa_node(root, name);
+  return detail::parse_dwa_node(detail::load_yaml(yaml, name), name);
 }
 
 control::DwaParams detail::parse_dwa_node(const YAML::Node& root, const std::string& name) {

@@ -9,14 +9,12 @@
 #include "gridnav/io/error.hpp"
 #include "gridnav/io/pgm.hpp"
 #include "text.hpp"
+#include "yaml_nodes.hpp"
 
 namespace gridnav::io {
 namespace {
 
-int64_t line_of(const YAML::Node& node) {
-  const YAML::Mark m = node.Mark();
-  return m.line >= 0 ? m.line + 1 : 0;
-}
+using detail::line_of;
 
 double number(const YAML::Node& root, const char* key, const std::string& name, bool required,
               double fallback) {
@@ -25,22 +23,13 @@ double number(const YAML::Node& root, const char* key, const std::string& name, 
     if (!required) return fallback;
     throw ParseError(name, 0, std::string("missing key '") + key + "'");
   }
-  double v = 0.0;
-  if (!n.IsScalar() || !detail::parse_double(n.Scalar(), v)) {
-    throw ParseError(name, line_of(n), std::string("'") + key + "' must be a finite number");
-  }
-  return v;
+  return detail::yaml_number(n, key, name);
 }
 
 }  // namespace
 
 RosMapMeta parse_ros_map_yaml(std::string_view text, const std::string& name) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(std::string(text));
-  } catch (const YAML::Exception& e) {
-    throw ParseError(name, e.mark.line >= 0 ? e.mark.line + 1 : 0, "invalid YAML: " + e.msg);
-  }
+  const YAML::Node root = detail::load_yaml(text, name);
   if (!root.IsMap()) throw ParseError(name, 0, "expected a YAML mapping of map_server keys");
   RosMapMeta meta;
   const YAML::Node image = root["image"];

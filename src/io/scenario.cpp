@@ -13,7 +13,7 @@
 namespace gridnav::io {
 namespace {
 
-int64_t line_of(const YAML::Node& n) { return n.Mark().line >= 0 ? n.Mark().line + 1 : 0; }
+using detail::line_of;
 
 struct Reader {
   std::string file;
@@ -22,9 +22,7 @@ struct Reader {
     throw ParseError(file, line_of(n), what);
   }
   double number(const YAML::Node& n, const std::string& key) const {
-    double v = 0.0;
-    if (!n.IsScalar() || !detail::parse_double(n.Scalar(), v)) fail(n, "'" + key + "' must be a finite number");
-    return v;
+    return detail::yaml_number(n, key, file);
   }
   double positive(const YAML::Node& n, const std::string& key) const {
     const double v = number(n, key);
@@ -32,10 +30,7 @@ struct Reader {
     return v;
   }
   bool boolean(const YAML::Node& n, const std::string& key) const {
-    const std::string s = n.IsScalar() ? n.Scalar() : "";
-    if (s == "true" || s == "True" || s == "1") return true;
-    if (s == "false" || s == "False" || s == "0") return false;
-    fail(n, "'" + key + "' must be true or false");
+    return detail::yaml_bool(n, key, file);
   }
   std::string text(const YAML::Node& n, const std::string& key) const {
     if (!n.IsScalar() || n.Scalar().empty()) fail(n, "'" + key + "' must be a string");
@@ -62,12 +57,7 @@ struct Reader {
 }  // namespace
 
 Scenario parse_scenario(std::string_view yaml, const std::string& name) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(std::string(yaml));
-  } catch (const YAML::Exception& e) {
-    throw ParseError(name, e.mark.line >= 0 ? e.mark.line + 1 : 0, "invalid YAML: " + e.msg);
-  }
+  const YAML::Node root = detail::load_yaml(yaml, name);
   const Reader r{name};
   if (!root.IsMap()) throw ParseError(name, 0, "expected a YAML mapping (map, start, goal, ...)");
   r.only(root, {"map", "resolution", "origin", "cell_shape", "start", "goal", "time_limit", "d_safe",
