@@ -112,7 +112,7 @@ Grid inflate(const Grid& grid, double radius_cells, bool border_is_obstacle) {
   return out;
 }
 
-Grid inflate_square(const Grid& grid, int32_t k) {
+Grid inflate_square(const Grid& grid, int32_t k, bool border_is_obstacle) {
   if (k < 0) throw std::invalid_argument("inflate_square: k must be >= 0");
   // Separable: dilate rows, then columns (running counts of blocked cells in the window).
   const int32_t w = grid.width(), h = grid.height();
@@ -131,7 +131,8 @@ Grid inflate_square(const Grid& grid, int32_t k) {
       for (int32_t d = -k; d <= k && !any; ++d) {
         any = y + d >= 0 && y + d < h && rows[size_t(y + d) * size_t(w) + size_t(x)];
       }
-      if (any) out.set_blocked(x, y, true);
+      const bool edge = border_is_obstacle && (x < k || y < k || x >= w - k || y >= h - k);
+      if (any || edge) out.set_blocked(x, y, true);
     }
   }
   return out;

@@ -60,6 +60,9 @@ std::string trace_json(const io::Scenario& s, const sim::EpisodeResult& r) {
     mj["shape"] = m.box ? "box" : "disc";
     mj["radius"] = m.radius;
     mj["half_extent"] = {m.half_extent.x, m.half_extent.y};
+    mj["speed"] = m.speed;
+    mj["loop"] = m.loop;
+    mj["phase"] = m.phase;
     nlohmann::json wps = nlohmann::json::array();
     for (const Point2D& w : m.waypoints) wps.push_back({w.x, w.y});
     mj["waypoints"] = std::move(wps);
@@ -84,13 +87,31 @@ std::string trace_json(const io::Scenario& s, const sim::EpisodeResult& r) {
     e["subgoal"] = {t.subgoal.x, t.subgoal.y};
     e["gap"] = t.gap;
     if (t.replanned) e["replan"] = t.replan_reason;
-    if (t.new_cells > 0) e["new_cells"] = t.new_cells;
+    if (!t.revealed.empty()) {
+      nlohmann::json cells = nlohmann::json::array();
+      for (const Cell& c : t.revealed) cells.push_back({c.x, c.y});
+      e["revealed"] = std::move(cells);
+    }
     nlohmann::json ms = nlohmann::json::array();
     for (const Point2D& m : t.movers) ms.push_back({m.x, m.y});
     e["movers"] = std::move(ms);
     steps.push_back(std::move(e));
   }
   j["trace"] = std::move(steps);
+  nlohmann::json plans = nlohmann::json::array();
+  for (const sim::PlanRecord& p : r.plans) {
+    nlohmann::json e;
+    e["t"] = p.t;
+    e["reason"] = p.reason;
+    e["found"] = p.found;
+    nlohmann::json jp = nlohmann::json::array(), ref = nlohmann::json::array();
+    for (const Cell& c : p.jump_points) jp.push_back({c.x, c.y});
+    for (const Point2D& q : p.reference) ref.push_back({q.x, q.y});
+    e["jump_points"] = std::move(jp);
+    e["reference"] = std::move(ref);
+    plans.push_back(std::move(e));
+  }
+  j["plans"] = std::move(plans);
   return j.dump();
 }
 

@@ -53,10 +53,24 @@ EpisodeResult run_episode(const World& world, const EpisodeSpec& spec,
     out.collision = true;  // starts in collision
     return out;
   }
+  auto record_plan = [&](double t, const std::string& reason, bool found) {
+    if (!spec.record_trace) return;
+    PlanRecord p;
+    p.t = t;
+    p.reason = reason;
+    p.found = found;
+    if (found) {
+      p.jump_points = nav.jump_points();
+      for (const smooth::PathSample& s : nav.reference()) p.reference.push_back({s.pose.x, s.pose.y});
+    }
+    out.plans.push_back(std::move(p));
+  };
   if (!nav.start(pose, spec.goal)) {
     out.no_path = true;
+    record_plan(0.0, "start", false);
     return out;
   }
+  record_plan(0.0, "start", true);
   std::vector<double> cycle_us;
   double t = 0.0;
   while (true) {
@@ -69,9 +83,10 @@ EpisodeResult run_episode(const World& world, const EpisodeSpec& spec,
       break;
     }
     const auto c0 = std::chrono::steady_clock::now();
-    const NavigatorStep s = nav.step(world, pose, velocity, t);
+    NavigatorStep s = nav.step(world, pose, velocity, t);
     cycle_us.push_back(
         std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - c0).count());
+    if (s.replanned) record_plan(t, s.replan_reason, !s.no_path);
     const double g = swept_gap(world, pose, s.command, t, dt, r,
                                std::abs(s.command.v) + mover_speed, cap);
     const Pose2D next = control::arc_pose(pose, s.command, dt);
@@ -92,7 +107,7 @@ EpisodeResult run_episode(const World& world, const EpisodeSpec& spec,
       step.gap = g;
       step.replanned = s.replanned;
       step.replan_reason = s.replan_reason;
-      step.new_cells = s.new_cells;
+      step.revealed = std::move(s.revealed);
       for (const Mover& m : world.movers) step.movers.push_back(m.position(t));
       out.trace.push_back(std::move(step));
     }
@@ -103,6 +118,8 @@ EpisodeResult run_episode(const World& world, const EpisodeSpec& spec,
   }
   out.time_s = t;
   out.replans = nav.replans();
+  // Ran out of time with no path to the goal on the map the robot knows.
+  out.no_path = !out.success && !out.collision && !nav.has_path();
   if (!cycle_us.empty()) {
     double sum = 0.0;
     for (const double c : cycle_us) sum += c;

@@ -42,9 +42,10 @@ void Navigator::rebuild_maps() {
   const double inflation = params_.inflation >= 0.0
                                ? params_.inflation
                                : params_.dwa.robot.radius + 0.5 * resolution_;
+  // The map edge is an obstacle for planning as it is for DWA below.
   planning_ = params_.square_inflation
-                  ? inflate_square(belief_, int32_t(std::floor(inflation / resolution_ + 1e-9)))
-                  : inflate(belief_, inflation / resolution_);
+                  ? inflate_square(belief_, int32_t(std::floor(inflation / resolution_ + 1e-9)), true)
+                  : inflate(belief_, inflation / resolution_, true);
   // The map edge is an obstacle for the robot (leaving the map is a collision).
   clearance_ = std::make_unique<ClearanceMap>(belief_, resolution_, origin_, true);
   dwa_ = std::make_unique<control::DwaPlanner>(*clearance_, params_.dwa);
@@ -86,6 +87,7 @@ bool Navigator::replan_from(Pose2D pose) {
   const Cell goal = cell_of(goal_);
   auto planner = plan::make_planner(params_.planner, planning_, params_.planner_options);
   const plan::PlanResult r = planner->plan({free_cell_near(here), free_cell_near(goal), {}, {}});
+  has_path_ = r.ok();
   if (!r.ok()) return false;
   jump_points_ = r.waypoints;
   smooth::SmoothOptions o;
@@ -99,23 +101,29 @@ bool Navigator::replan_from(Pose2D pose) {
   return true;
 }
 
+double Navigator::remaining(Point2D p) const {
+  // The path left to drive: to the reference sample reached, then along the reference. On a
+  // detour the distance to the goal may grow while this shrinks.
+  if (reference_.empty()) return dist(p, goal_);
+  return dist(p, xy(reference_[progress_].pose)) + reference_.back().s - reference_[progress_].s;
+}
+
 bool Navigator::start(Pose2D pose, Point2D goal) {
   goal_ = goal;
   replans_ = 0;
-  stall_best_ = dist(xy(pose), goal);
+  const bool ok = replan_from(pose);
+  stall_best_ = remaining(xy(pose));
   stall_since_ = 0.0;
-  return replan_from(pose);
+  return ok;
 }
 
 NavigatorStep Navigator::step(const World& world, Pose2D pose, control::Twist2D velocity, double t) {
   NavigatorStep out;
   const Point2D p = xy(pose);
   // 1. Sense: unknown static cells in range become known; movers in range are seen.
-  const std::vector<Cell> fresh = sense_static(world, belief_, p, params_.sensor_range,
-                                               params_.line_of_sight);
-  out.new_cells = int(fresh.size());
+  out.revealed = sense_static(world, belief_, p, params_.sensor_range, params_.line_of_sight);
   std::string reason;
-  if (!fresh.empty()) {
+  if (!out.revealed.empty()) {
     rebuild_maps();
     // Does a new cell block the path ahead (within the inflation of a remaining sample)?
     for (size_t i = progress_; i < reference_.size() && reason.empty(); ++i) {
@@ -144,10 +152,11 @@ NavigatorStep Navigator::step(const World& world, Pose2D pose, control::Twist2D 
     progress_ = best;
     if (reason.empty() && best_d > params_.deviation) reason = "deviation";
   }
-  // 3. Stall: the distance to the goal has not shrunk enough for stall_time.
+  // 3. Stall: the path left has not shrunk enough for stall_time.
   const double to_goal = dist(p, goal_);
-  if (to_goal < stall_best_ - params_.stall_progress) {
-    stall_best_ = to_goal;
+  const double left = remaining(p);
+  if (left < stall_best_ - params_.stall_progress) {
+    stall_best_ = left;
     stall_since_ = t;
   } else if (reason.empty() && t - stall_since_ > params_.stall_time) {
     reason = "stall";
@@ -158,7 +167,7 @@ NavigatorStep Navigator::step(const World& world, Pose2D pose, control::Twist2D 
     out.replanned = true;
     out.replan_reason = why;
     out.no_path = !replan_from(pose);
-    stall_best_ = to_goal;
+    stall_best_ = remaining(p);
     stall_since_ = t;
   };
   if (!reason.empty()) do_replan(reason);

@@ -1,5 +1,6 @@
 """The gridnav command line as a script would use it: exit codes, --json keys, error messages."""
 import json
+import math
 import os
 import subprocess
 import sys
@@ -166,6 +167,58 @@ class Simulate(unittest.TestCase):
                 self.assertEqual(code, 2, text)
                 self.assertIn(expected, err, text)
                 self.assertIn(sc, err)
+
+
+class PaperScenarios(unittest.TestCase):
+    """The paper's three maps, known (static) and with unknown cells and four movers (dynamic)."""
+
+    def simulate(self, name, d):
+        path = os.path.join(EXPERIMENTS, "scenarios", name + ".yaml")
+        trace = os.path.join(d, name + ".json")
+        code, out, err = run("simulate", path, "--json", "--trace", trace)
+        self.assertEqual(code, 0, name + ": " + err)
+        with open(trace) as f:
+            return json.loads(out), json.load(f), trace
+
+    def test_static_runs_arrive(self):
+        with tempfile.TemporaryDirectory() as d:
+            for m in ["simple", "standard", "complex"]:
+                j, _, _ = self.simulate(m + "_static", d)
+                self.assertTrue(j["success"], m)
+                self.assertFalse(j["collision"], m)
+                self.assertGreater(j["min_clearance"], 0.3, m)
+
+    def test_dynamic_runs_replan_and_pass_every_mover(self):
+        with tempfile.TemporaryDirectory() as d:
+            for m in ["simple", "standard", "complex"]:
+                j, t, _ = self.simulate(m + "_dynamic", d)
+                self.assertTrue(j["success"], m)
+                self.assertFalse(j["collision"], m)
+                self.assertGreater(j["min_clearance"], 0.0, m)
+                # unknown cells are seen (not those hidden behind others), one blocks the path
+                revealed = {tuple(c) for s in t["trace"] for c in s.get("revealed", [])}
+                unknown = {tuple(c) for c in t["world"]["unknown_cells"]}
+                self.assertTrue(revealed and revealed <= unknown, m)
+                self.assertIn("blocked", [p["reason"] for p in t["plans"]], m)
+                self.assertEqual(t["plans"][0]["reason"], "start")
+                self.assertTrue(all(p["found"] and p["reference"] for p in t["plans"]), m)
+                # every mover is met (centres within 3 m) and the robot slows or turns then
+                self.assertEqual(len(t["world"]["movers"]), 4)
+                for k in range(4):
+                    near = [s for s in t["trace"]
+                            if math.hypot(s["x"] - s["movers"][k][0], s["y"] - s["movers"][k][1]) < 3.0]
+                    self.assertTrue(near, f"{m}: mover {k} never within 3 m")
+                    self.assertTrue(any(s["v"] < 0.29 or abs(s["omega"]) > 0.05 for s in near),
+                                    f"{m}: no reaction to mover {k}")
+
+    def test_same_scenario_same_trace_bytes(self):
+        with tempfile.TemporaryDirectory() as d:
+            _, _, a = self.simulate("standard_dynamic", d)
+            with open(a, "rb") as f:
+                first = f.read()
+            _, _, b = self.simulate("standard_dynamic", d)
+            with open(b, "rb") as f:
+                self.assertEqual(first, f.read())
 
 
 SHARED = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(DATA))), "shared", "data")

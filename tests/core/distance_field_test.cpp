@@ -93,6 +93,23 @@ TEST(Inflate, SquareWindowMatchesTheBarnCspace) {
   }
 }
 
+TEST(Inflate, SquareWindowWithTheBorderAsObstacle) {
+  std::mt19937_64 rng(7);
+  const Grid g = test::random_grid(rng, 17, 11, 0.05);
+  for (int32_t k = 0; k <= 3; ++k) {
+    const Grid s = inflate_square(g, k, true);
+    for (int32_t y = 0; y < g.height(); ++y) {
+      for (int32_t x = 0; x < g.width(); ++x) {
+        bool any = false;  // outside the grid reads blocked
+        for (int32_t dy = -k; dy <= k; ++dy) {
+          for (int32_t dx = -k; dx <= k; ++dx) any = any || !g.in_bounds(x + dx, y + dy) || g.blocked(x + dx, y + dy);
+        }
+        ASSERT_EQ(s.blocked(x, y), any) << "k " << k << " at " << x << "," << y;
+      }
+    }
+  }
+}
+
 TEST(Inflate, RejectsBadRadius) {
   const Grid g{4, 4};
   EXPECT_THROW(inflate(g, -1.0), std::invalid_argument);

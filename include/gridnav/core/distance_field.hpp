@@ -53,7 +53,8 @@ class DistanceField {
 Grid inflate(const Grid& grid, double radius_cells, bool border_is_obstacle = false);
 
 /// Dilation by a (2 k + 1) x (2 k + 1) window: a cell is blocked when an obstacle lies within k
-/// cells in both x and y (the BARN data's c-space is k = 2). Throws for k < 0.
-Grid inflate_square(const Grid& grid, int32_t k);
+/// cells in both x and y (the BARN data's c-space is k = 2). With border_is_obstacle the cells
+/// outside the grid count as obstacles (the k cells along each edge are blocked). Throws for k < 0.
+Grid inflate_square(const Grid& grid, int32_t k, bool border_is_obstacle = false);
 
 }  // namespace gridnav

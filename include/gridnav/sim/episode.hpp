@@ -27,12 +27,22 @@ struct TraceStep {
   double gap = 0.0;              // [m] free distance to everything after the step
   bool replanned = false;
   std::string replan_reason;
-  int new_cells = 0;
+  std::vector<Cell> revealed;    // static cells first seen this cycle
   std::vector<Point2D> movers;   // mover positions at t
 };
 
+/// A global plan the navigator made: the first one (t = 0, reason "start") and every replan.
+struct PlanRecord {
+  double t = 0.0;
+  std::string reason;
+  bool found = false;            // false: no path (the robot brakes)
+  std::vector<Cell> jump_points;
+  std::vector<Point2D> reference;  // the smoothed path's samples [m]
+};
+
 struct EpisodeResult {
-  bool success = false, collision = false, timeout = false, no_path = false;
+  bool success = false, collision = false, timeout = false;
+  bool no_path = false;  // no path on the known map: at the start, or still at the end
   double time_s = 0.0;
   double path_length = 0.0;      // [m] driven
   double min_clearance = 0.0;    // [m] least free distance over the run
@@ -41,6 +51,7 @@ struct EpisodeResult {
   int steps = 0;
   double mean_cycle_us = 0.0, p95_cycle_us = 0.0, max_cycle_us = 0.0;  // navigator step compute
   std::vector<TraceStep> trace;
+  std::vector<PlanRecord> plans;  // recorded with the trace
 };
 
 /// Runs the navigator from spec.start until it is within goal_tolerance of the goal, collides,

@@ -26,8 +26,8 @@ struct NavigatorParams {
   double lookahead = 1.5;        // [m] the sub-goal is this far along the reference path
   double goal_tolerance = 0.3;   // [m]
   double deviation = 1.0;        // [m] replan when the robot is farther from the path
-  double stall_time = 10.0;      // [s] replan when the distance to the goal has not shrunk by
-  double stall_progress = 0.3;   // [m] this much over stall_time
+  double stall_time = 10.0;      // [s] replan when the path left to drive (along the reference,
+  double stall_progress = 0.3;   // [m] from the robot) has not shrunk by this much for stall_time
   double sensor_range = 3.0;     // [m] unknown cells and movers are seen within this range
   bool line_of_sight = false;    // sensing needs a free line to the cell
   bool replan = true;            // false: plan once (the ablation "DWA follows a fixed path")
@@ -41,7 +41,7 @@ struct NavigatorStep {
   Point2D subgoal;
   bool replanned = false;
   std::string replan_reason;     // blocked, deviation, no_admissible, stall, or empty
-  int new_cells = 0;             // static cells newly seen this cycle
+  std::vector<Cell> revealed;    // static cells newly seen this cycle
   bool no_admissible = false;
   bool no_path = false;          // a replan found no path (the robot brakes)
 };
@@ -60,12 +60,15 @@ class Navigator {
   const std::vector<Cell>& jump_points() const { return jump_points_; }
   const Grid& belief() const { return belief_; }
   int replans() const { return replans_; }
+  /// False after the last (re)plan found no path on the known map.
+  bool has_path() const { return has_path_; }
 
  private:
   bool replan_from(Pose2D pose);
   void rebuild_maps();
   Cell free_cell_near(Cell c) const;
   Cell cell_of(Point2D p) const;
+  double remaining(Point2D p) const;
 
   NavigatorParams params_;
   double resolution_;
@@ -80,6 +83,7 @@ class Navigator {
   std::vector<Cell> jump_points_;
   size_t progress_ = 0;          // index of the reference sample the robot has reached
   int replans_ = 0;
+  bool has_path_ = false;
   double stall_since_ = 0.0;
   double stall_best_ = 1e300;
 };
