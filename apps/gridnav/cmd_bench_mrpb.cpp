@@ -40,6 +40,9 @@ sim::NavigatorParams mrpb_navigator(bool improved) {
   r.v_max = 0.55;
   r.v_min = -0.2;
   p.dwa.d_safe = 0.2;
+  // Doors and aisles of a few cells: the clearance term asks no more than the path keeps
+  // (3 -> 15 of 25 reached; on BARN's clutter it costs 1% and stays off there).
+  if (improved) p.dwa.clearance_to_path = true;
   p.goal_tolerance = 0.3;
   p.stall_time = 8.0;
   return p;

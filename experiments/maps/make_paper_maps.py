@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Writes the paper's three maps (simple 30x30, standard 50x50, complex 50x50; 1 cell = 1 m).
+"""Writes the paper's three maps and the classic trap maps (simple 30x30, standard 50x50, complex 50x50; 1 cell = 1 m).
 
 The paper does not give its layouts; these are ours, drawn from its description (a sparse
 simple map, a standard map of scattered blocks, a complex map of dense blocks and walls) and
@@ -69,6 +69,28 @@ MAPS = {
     },
 }
 
+# Classic traps for a local planner (cells of 0.2 m; the scenarios set the resolution).
+TRAPS = {
+    "narrow_corridor": {
+        "size": (100, 30),
+        "note": "narrow corridor, 100 x 30 cells of 0.2 m: two rooms joined by a corridor "
+                "1.2 m wide and 8 m long",
+        "rects": [(30, 0, 69, 11), (30, 18, 69, 29)],
+    },
+    "doorway": {
+        "size": (60, 60),
+        "note": "doorway, 60 x 60 cells of 0.2 m: a wall across the room with a 1.0 m door "
+                "near one end",
+        "rects": [(0, 29, 44, 30), (50, 29, 59, 30)],
+    },
+    "open": {
+        "size": (60, 40),
+        "note": "open floor, 60 x 40 cells of 0.2 m, walls only at the edges of the map",
+        "rects": [],
+    },
+}
+
+
 
 def lattice_rects(spec):
     rects = []
@@ -96,7 +118,7 @@ def render(size, rects):
 
 def main():
     here = os.path.dirname(os.path.abspath(__file__))
-    for name, m in MAPS.items():
+    for name, m in list(MAPS.items()) + list(TRAPS.items()):
         rects = m["rects"] + (lattice_rects(m["lattice"]) if "lattice" in m else [])
         lines = render(m["size"], rects)
         with open(os.path.join(here, name + ".txt"), "w") as f:

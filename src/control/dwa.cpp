@@ -45,6 +45,7 @@ DwaParams DwaParams::improved() {
   DwaParams p;
   p.subgoal_heading = true;
   p.safety_penalty = true;
+  p.penalty_to_path = true;
   p.dynamic_velocity_weight = true;
   return p;
 }
@@ -159,6 +160,10 @@ DwaResult DwaPlanner::plan(const DwaInput& in) {
   out.score.assign(n, -std::numeric_limits<double>::infinity());
   std::vector<double> heading(n, 0.0), clearance(n, 0.0), velocity(n, 0.0), penalty(n, 0.0);
   const Point2D target = P.subgoal_heading ? in.subgoal : in.goal;
+  // What the path ahead allows: no more clearance is asked for than it keeps.
+  const double path = in.path_clearance > 0.0 ? in.path_clearance : std::numeric_limits<double>::infinity();
+  const double cap = P.clearance_to_path ? std::min(P.clearance_cap, path) : P.clearance_cap;
+  const double d_safe = P.penalty_to_path ? std::min(P.d_safe, path) : P.d_safe;
 
   // Free distance now, for lambda.
   const Point2D here{in.pose.x, in.pose.y};
@@ -208,9 +213,13 @@ DwaResult DwaPlanner::plan(const DwaInput& in) {
       const double end_yaw = in.pose.yaw + w * P.dt * steps_;
       const double to_target = std::atan2(target.y - y, target.x - x);
       heading[i] = kPi - std::abs(wrap_angle(to_target - end_yaw));
-      clearance[i] = std::min(least, P.clearance_cap);
+      clearance[i] = std::min(least, cap);
       velocity[i] = v;
-      penalty[i] = 1.2 * std::max(0.0, P.d_safe - least);
+    }
+  }
+  if (P.safety_penalty) {
+    for (size_t i = 0; i < n; ++i) {
+      if (out.admissible[i]) penalty[i] = 1.2 * std::max(0.0, d_safe - out.min_gap[i]);
     }
   }
 

@@ -56,6 +56,8 @@ fields() {
   GRIDNAV_BOOL(braking_constraint, "braking_constraint");
   GRIDNAV_BOOL(subgoal_heading, "subgoal_heading");
   GRIDNAV_BOOL(safety_penalty, "safety_penalty");
+  GRIDNAV_BOOL(penalty_to_path, "penalty_to_path");
+  GRIDNAV_BOOL(clearance_to_path, "clearance_to_path");
   GRIDNAV_BOOL(dynamic_velocity_weight, "dynamic_velocity_weight");
 #undef GRIDNAV_NUMBER
 #undef GRIDNAV_BOOL

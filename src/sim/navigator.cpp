@@ -188,6 +188,16 @@ NavigatorStep Navigator::step(const World& world, Pose2D pose, control::Twist2D 
   control::DwaInput input{pose, velocity, goal_, subgoal, movers};
   input.v_limit = std::max(0.05, std::sqrt(2.0 * params_.dwa.robot.accel *
                                            std::max(0.0, to_goal - 0.5 * params_.goal_tolerance)));
+  // The least free distance the reference keeps within the rollouts' reach.
+  if (!reference_.empty()) {
+    const double reach = reference_[progress_].s +
+                         params_.dwa.robot.v_max * params_.dwa.predict_time + params_.lookahead;
+    double least = std::numeric_limits<double>::infinity();
+    for (size_t i = progress_; i < reference_.size() && reference_[i].s <= reach; ++i) {
+      least = std::min(least, dwa_->static_gap(xy(reference_[i].pose)));
+    }
+    input.path_clearance = std::max(0.05, least);
+  }
   control::DwaResult r = dwa_->plan(input);
   if (r.status != control::DwaResult::Status::Ok) {
     out.no_admissible = true;

@@ -221,6 +221,48 @@ class PaperScenarios(unittest.TestCase):
                 self.assertEqual(first, f.read())
 
 
+class Traps(unittest.TestCase):
+    """The classic local-planner traps as scenario files, run by the navigator."""
+
+    def simulate(self, path, d, code_expected=0):
+        trace = os.path.join(d, "t.json")
+        code, out, err = run("simulate", path, "--json", "--trace", trace)
+        self.assertEqual(code, code_expected, err)
+        with open(trace) as f:
+            return json.loads(out), json.load(f)
+
+    def test_every_trap_is_passed(self):
+        with tempfile.TemporaryDirectory() as d:
+            for name in ["u_trap", "narrow_corridor", "doorway", "goal_behind", "crossing_mover"]:
+                j, t = self.simulate(os.path.join(EXPERIMENTS, "scenarios", name + ".yaml"), d)
+                self.assertTrue(j["success"], name)
+                self.assertFalse(j["collision"], name)
+                tr = t["trace"]
+                if name == "goal_behind":  # it turns round first
+                    self.assertTrue(any(abs(math.remainder(s["yaw"], 2 * math.pi)) > 2.5 for s in tr))
+                if name == "crossing_mover":  # it gives way: slower and turning near the mover
+                    near = [s for s in tr if math.hypot(s["x"] - s["movers"][0][0],
+                                                        s["y"] - s["movers"][0][1]) < 3.0]
+                    self.assertTrue(near)
+                    self.assertLess(min(s["v"] for s in near), 0.5 * max(s["v"] for s in tr))
+
+    def test_the_penalty_asks_no_more_than_the_path_keeps(self):
+        # Without penalty_to_path the improved DWA stops at the corridor's mouth: every rollout
+        # into it gives up clearance below d_safe, standing still gives up none.
+        with tempfile.TemporaryDirectory() as d:
+            src = os.path.join(EXPERIMENTS, "scenarios", "narrow_corridor.yaml")
+            with open(src) as f:
+                text = f.read()
+            text = text.replace("../maps/", os.path.join(EXPERIMENTS, "maps") + "/")
+            off = os.path.join(d, "off.yaml")
+            with open(off, "w") as f:
+                f.write(text.replace("{preset: improved}", "{preset: improved, penalty_to_path: false}"))
+            j, _ = self.simulate(off, d, 1)  # exit code 1: not reached
+            self.assertFalse(j["success"])
+            self.assertFalse(j["collision"])
+            self.assertLess(j["path_length"], 6.0)  # it never got through the 8 m corridor
+
+
 SHARED = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(DATA))), "shared", "data")
 
 

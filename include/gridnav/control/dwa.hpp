@@ -49,6 +49,10 @@ struct DwaParams {
   Normalization normalization = Normalization::Sum;  // sigma, in both evaluations (SPEC 4)
   bool safety_penalty = false;          // - eps * 1.2 * max(0, d_safe - d_min)
   double penalty_weight = 0.1;          // eps
+  // [ours] Ask no more clearance than the global path keeps ahead (DwaInput::path_clearance),
+  // so that a narrow passage on the path does not make stopping (or crawling) score best:
+  bool penalty_to_path = false;         // d_safe of the penalty becomes at most that
+  bool clearance_to_path = false;       // the clearance cap becomes at most that
   double d_safe = 0.5;                  // [m]
   bool dynamic_velocity_weight = false; // lambda on the velocity term from the nearest obstacle
   double lambda_min = 0.5;
@@ -87,6 +91,9 @@ struct DwaInput {
   std::vector<MovingObstacle> movers;
   /// [m/s] a speed limit for this cycle below v_max (e.g. to stop at the goal); +inf: none.
   double v_limit = std::numeric_limits<double>::infinity();
+  /// [m] the least free distance along the global path ahead (within the rollouts' reach);
+  /// +inf: unknown. Used with DwaParams::penalty_to_path and clearance_to_path.
+  double path_clearance = std::numeric_limits<double>::infinity();
 };
 
 /// The raw scores of one critic over the cycle's rollouts (kept for plotting).
