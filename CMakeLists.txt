@@ -73,7 +73,8 @@ target_link_libraries(gridnav_control PUBLIC gridnav_core PRIVATE gridnav_warnin
 add_library(gridnav_sim
   src/sim/world.cpp
   src/sim/navigator.cpp
-  src/sim/episode.cpp)
+  src/sim/episode.cpp
+  src/sim/dynamic_worlds.cpp)
 target_link_libraries(gridnav_sim PUBLIC gridnav_plan gridnav_smooth gridnav_control
                       PRIVATE gridnav_warnings)
 
@@ -112,6 +113,7 @@ if(GRIDNAV_BUILD_APPS)
     apps/gridnav/cmd_simulate.cpp
     apps/gridnav/cmd_bench_barn.cpp
     apps/gridnav/cmd_bench_mrpb.cpp
+    apps/gridnav/cmd_bench_dynamic.cpp
     apps/gridnav/common.cpp)
   target_link_libraries(gridnav PRIVATE gridnav_report gridnav_plan gridnav_smooth gridnav_control gridnav_io CLI11::CLI11
                         nlohmann_json::nlohmann_json fmt::fmt Threads::Threads gridnav_warnings)

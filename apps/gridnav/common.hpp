@@ -49,7 +49,7 @@ std::vector<bool> dwa_evaluations(const std::string& which);
 /// evaluation, a window sampled at 0.05 m/s x 0.1 rad/s over 2 s, accelerations of 1 m/s^2 and
 /// 3 rad/s^2, omega up to 1.5 rad/s, heading weight 0.1 (twice the MATLAB weight: following the
 /// sub-goal matters more than clearance on these narrow paths; BARN 95.0% -> 97.3%), a 6 m
-/// line-of-sight sensor, a 1 m look-ahead and 0.6 m deviation. Each suite sets its robot.
+/// line-of-sight sensor, a fixed 1 m look-ahead and 0.6 m deviation. Each suite sets its robot.
 sim::NavigatorParams suite_navigator(bool improved);
 
 /// The number of threads parallel_for uses for `jobs`.

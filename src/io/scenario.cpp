@@ -194,17 +194,20 @@ Scenario parse_scenario(std::string_view yaml, const std::string& name) {
     }
   }
   if (const YAML::Node nv = root["navigator"]) {
-    r.only(nv, {"lookahead", "goal_tolerance", "deviation", "stall_time", "stall_progress",
-                "sensor_range", "line_of_sight", "replan", "inflation", "sample_spacing"},
+    r.only(nv, {"lookahead", "adaptive_lookahead", "goal_tolerance", "deviation", "stall_time", "stall_progress",
+                "sensor_range", "line_of_sight", "sensing_speed_limit", "replan", "inflation",
+                "sample_spacing"},
            "navigator");
     auto& n = s.navigator;
     if (nv["lookahead"]) n.lookahead = r.positive(nv["lookahead"], "navigator.lookahead");
+    if (nv["adaptive_lookahead"]) n.adaptive_lookahead = r.boolean(nv["adaptive_lookahead"], "navigator.adaptive_lookahead");
     if (nv["goal_tolerance"]) n.goal_tolerance = r.positive(nv["goal_tolerance"], "navigator.goal_tolerance");
     if (nv["deviation"]) n.deviation = r.positive(nv["deviation"], "navigator.deviation");
     if (nv["stall_time"]) n.stall_time = r.positive(nv["stall_time"], "navigator.stall_time");
     if (nv["stall_progress"]) n.stall_progress = r.number(nv["stall_progress"], "navigator.stall_progress");
     if (nv["sensor_range"]) n.sensor_range = r.number(nv["sensor_range"], "navigator.sensor_range");
     if (nv["line_of_sight"]) n.line_of_sight = r.boolean(nv["line_of_sight"], "navigator.line_of_sight");
+    if (nv["sensing_speed_limit"]) n.sensing_speed_limit = r.boolean(nv["sensing_speed_limit"], "navigator.sensing_speed_limit");
     if (nv["replan"]) n.replan = r.boolean(nv["replan"], "navigator.replan");
     if (nv["inflation"]) n.inflation = r.number(nv["inflation"], "navigator.inflation");
     if (nv["sample_spacing"]) n.sample_spacing = r.positive(nv["sample_spacing"], "navigator.sample_spacing");

@@ -174,7 +174,11 @@ NavigatorStep Navigator::step(const World& world, Pose2D pose, control::Twist2D 
   // 4. The sub-goal: lookahead metres along the reference from the robot's sample.
   Point2D subgoal = goal_;
   if (!reference_.empty()) {
-    const double s = reference_[progress_].s + params_.lookahead;
+    double ahead = params_.lookahead;
+    // Far enough that a rollout at the current speed does not pass it (past the sub-goal the
+    // heading term turns round and holds the robot back).
+    if (params_.adaptive_lookahead) ahead = std::max(ahead, std::abs(velocity.v) * params_.dwa.predict_time + 0.5);
+    const double s = reference_[progress_].s + ahead;
     for (size_t i = progress_; i < reference_.size(); ++i) {
       if (reference_[i].s >= s) {
         subgoal = xy(reference_[i].pose);
@@ -188,6 +192,13 @@ NavigatorStep Navigator::step(const World& world, Pose2D pose, control::Twist2D 
   control::DwaInput input{pose, velocity, goal_, subgoal, movers};
   input.v_limit = std::max(0.05, std::sqrt(2.0 * params_.dwa.robot.accel *
                                            std::max(0.0, to_goal - 0.5 * params_.goal_tolerance)));
+  // Never faster than it can stop within what the sensor sees: an unknown cell appears at
+  // sensor_range at the nearest, its edge half a cell closer.
+  if (params_.sensing_speed_limit) {
+    const double seen = params_.sensor_range - params_.dwa.robot.radius - resolution_;
+    input.v_limit = std::min(input.v_limit,
+                             std::max(0.05, std::sqrt(2.0 * params_.dwa.robot.accel * std::max(0.0, seen))));
+  }
   // The least free distance the reference keeps within the rollouts' reach.
   if (!reference_.empty()) {
     const double reach = reference_[progress_].s +

@@ -282,6 +282,26 @@ class BenchBarn(unittest.TestCase):
         self.assertGreater(rows["improved"]["success_rate"], rows["classic"]["success_rate"])
 
 
+class BenchDynamic(unittest.TestCase):
+    def test_levels_rates_and_determinism(self):
+        args = ("bench", "dynamic", "--count", "6", "--seed", "3", "--json")
+        code, out, err = run(*args)
+        self.assertIn(code, (0, 1), err)
+        rows = [json.loads(l) for l in out.splitlines()]
+        self.assertEqual([(r["dwa"], r["level"]) for r in rows],
+                         [(d, l) for d in ("classic", "improved") for l in ("easy", "medium", "hard")])
+        for r in rows:
+            self.assertEqual(r["worlds"], 6)
+            self.assertAlmostEqual(r["success_rate"] + r["collision_rate"] + r["timeout_rate"], 1.0)
+        self.assertEqual([r["movers"] for r in rows[:3]], [5, 10, 15])
+        # The same seed gives the same outcomes (wall-clock fields aside).
+        _, again, _ = run(*args)
+        strip = lambda rs: [{k: v for k, v in r.items() if k not in ("wall_s", "mean_cycle_us")} for r in rs]
+        self.assertEqual(strip(rows), strip([json.loads(l) for l in again.splitlines()]))
+        code, _, err = run("bench", "dynamic", "--count", "0")
+        self.assertEqual(code, 2)
+
+
 class BenchSmooth(unittest.TestCase):
     def test_fixture_data(self):
         # tests/data holds movingai/arena.* and no BARN stack: only the Moving AI suite runs.

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "gridnav/sim/dynamic_worlds.hpp"
 #include "gridnav/sim/episode.hpp"
 #include "gridnav/sim/world.hpp"
 
@@ -148,6 +149,39 @@ TEST(Episode, SameWorldSameTrace) {
     ASSERT_EQ(a.trace[i].pose.x, b.trace[i].pose.x);
     ASSERT_EQ(a.trace[i].pose.y, b.trace[i].pose.y);
     ASSERT_EQ(a.trace[i].command.omega, b.trace[i].command.omega);
+  }
+}
+
+TEST(DynamicWorlds, SameSeedSameWorldAndMoversKeepClearOfStartAndGoal) {
+  for (const DynamicLevel& level : dynamic_levels()) {
+    for (uint64_t seed = 0; seed < 40; ++seed) {
+      const DynamicCase a = make_dynamic_case(level, seed), b = make_dynamic_case(level, seed);
+      ASSERT_EQ(int(a.world.movers.size()), level.movers);
+      a.world.validate();
+      for (size_t k = 0; k < a.world.movers.size(); ++k) {
+        const Mover& m = a.world.movers[k];
+        ASSERT_EQ(m.waypoints.size(), b.world.movers[k].waypoints.size());
+        for (size_t i = 0; i < m.waypoints.size(); ++i) {
+          ASSERT_EQ(m.waypoints[i].x, b.world.movers[k].waypoints[i].x);
+          ASSERT_EQ(m.waypoints[i].y, b.world.movers[k].waypoints[i].y);
+        }
+        ASSERT_EQ(m.speed, b.world.movers[k].speed);
+        EXPECT_GE(m.speed, level.speed_min);
+        EXPECT_LE(m.speed, level.speed_max);
+        // Sampled along its whole route, the mover never comes within 1.5 m (centre) of the
+        // start or the goal, and its body stays on the floor.
+        for (double t = 0.0; t < 200.0; t += 0.05) {
+          const Point2D p = m.position(t);
+          EXPECT_GE(std::hypot(p.x - a.spec.start.x, p.y - a.spec.start.y), 1.5 - 1e-9);
+          EXPECT_GE(std::hypot(p.x - a.spec.goal.x, p.y - a.spec.goal.y), 1.5 - 1e-9);
+          EXPECT_GT(p.y, 0.4);
+          EXPECT_LT(p.y, 9.6);
+        }
+      }
+    }
+    // Different seeds, different worlds.
+    EXPECT_NE(make_dynamic_case(level, 1).world.movers[0].waypoints[0].x,
+              make_dynamic_case(level, 2).world.movers[0].waypoints[0].x);
   }
 }
 

@@ -31,8 +31,9 @@ struct Scenario {
 ///     seed: 1
 ///     dwa: {preset: paper, ...}     # as read_dwa_params (robot: under it)
 ///     planner: {name: jps-improved, pruning: true, weight: one-plus-sine, heuristic: euclidean}
-///     navigator: {lookahead: 1.5, goal_tolerance: 0.3, deviation: 1.0, stall_time: 10,
-///                 stall_progress: 0.3, sensor_range: 3, line_of_sight: false, replan: true,
+///     navigator: {lookahead: 1.5, adaptive_lookahead: false, goal_tolerance: 0.3,
+///                 deviation: 1.0, stall_time: 10, stall_progress: 0.3, sensor_range: 3,
+///                 line_of_sight: false, sensing_speed_limit: true, replan: true,
 ///                 inflation: -1}
 ///     unknown: {cells: [[x, y], ...], rects: [[x0, y0, x1, y1], ...]}   # cells, y up
 ///     movers:

@@ -24,12 +24,14 @@ struct NavigatorParams {
   bool square_inflation = false; // inflate by a square window of that half-size (BARN's c-space)
   double sample_spacing = 0.5;   // [m] of the smoothed reference path
   double lookahead = 1.5;        // [m] the sub-goal is this far along the reference path
+  bool adaptive_lookahead = false; // [ours] and at least |v| * predict_time + 0.5 m
   double goal_tolerance = 0.3;   // [m]
   double deviation = 1.0;        // [m] replan when the robot is farther from the path
   double stall_time = 10.0;      // [s] replan when the path left to drive (along the reference,
   double stall_progress = 0.3;   // [m] from the robot) has not shrunk by this much for stall_time
   double sensor_range = 3.0;     // [m] unknown cells and movers are seen within this range
   bool line_of_sight = false;    // sensing needs a free line to the cell
+  bool sensing_speed_limit = true; // v <= sqrt(2 a (sensor_range - radius - one cell))
   bool replan = true;            // false: plan once (the ablation "DWA follows a fixed path")
   /// Throws std::invalid_argument naming a bad value.
   void validate() const;
