@@ -3,6 +3,7 @@
 #include <fmt/core.h>
 
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
@@ -12,6 +13,7 @@
 #include "gridnav/io/rosmap.hpp"
 #include "gridnav/sim/episode.hpp"
 #include "gridnav/io/mrpb.hpp"
+#include "gridnav/report/trace.hpp"
 
 namespace gridnav::app {
 namespace {
@@ -23,6 +25,7 @@ struct MrpbArgs {
   std::string evaluation = "both";
   int jobs = 0;
   bool json = false;
+  std::string traces;  // a directory for one trace JSON per case, or empty
 };
 
 struct Case {
@@ -84,14 +87,24 @@ int run_mrpb(const MrpbArgs& a) {
     for (size_t k = 0; k < tests.size(); ++k) cases.push_back({scene, int(k + 1), tests[k].start, tests[k].goal, w});
   }
   const std::vector<bool> evaluations = dwa_evaluations(a.evaluation);
+  if (!a.traces.empty()) fs::create_directories(a.traces);
   int status = kExitOk;
   for (const bool improved : evaluations) {
     const sim::NavigatorParams params = mrpb_navigator(improved);
     std::vector<sim::EpisodeResult> results(cases.size());
     parallel_for(cases.size(), a.jobs, std::string(improved ? "improved" : "classic") + " DWA",
                  [&](size_t i) {
-                   const sim::EpisodeSpec spec{cases[i].start, cases[i].goal, 300.0, 0.2, false};
+                   const sim::EpisodeSpec spec{cases[i].start, cases[i].goal, 300.0, 0.2, !a.traces.empty()};
                    results[i] = sim::run_episode(cases[i].world, spec, params);
+                   if (a.traces.empty()) return;
+                   io::Scenario s;
+                   s.name = fmt::format("{}_{}_{}", cases[i].scene, cases[i].test, improved ? "improved" : "classic");
+                   s.world = cases[i].world;
+                   s.episode = spec;
+                   s.navigator = params;
+                   std::ofstream(fs::path(a.traces) / (s.name + ".json")) << report::trace_json(s, results[i]);
+                   results[i].trace.clear();
+                   results[i].plans.clear();
                  });
     int success = 0, collision = 0;
     for (size_t i = 0; i < cases.size(); ++i) {
@@ -137,6 +150,7 @@ void add_bench_mrpb_command(CLI::App& bench, Action& run) {
   sub->add_option("--dwa", args->evaluation, "classic, improved or both")->capture_default_str();
   sub->add_option("--jobs", args->jobs, "Threads (0: all cores)")->capture_default_str();
   sub->add_flag("--json", args->json, "One JSON object per case");
+  sub->add_option("--traces", args->traces, "Write each case's trace (JSON) into this directory");
   sub->callback([args, &run] { run = [args] { return run_mrpb(*args); }; });
 }
 

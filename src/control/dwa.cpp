@@ -19,22 +19,27 @@ void require(bool ok, const char* key, const char* what, double value) {
 }
 
 // Scales each admissible entry of raw into out by the chosen normalization.
-void normalize(const std::vector<double>& raw, const std::vector<uint8_t>& ok, Normalization n,
-               std::vector<double>& out) {
+// sigma of a term: out = (raw - offset) / scale over the admissible rollouts, with the scale
+// (and offset) taken from `basis` (the term itself, or a term in the same unit).
+void normalize(const std::vector<double>& raw, const std::vector<double>& basis,
+               const std::vector<uint8_t>& ok, Normalization n, std::vector<double>& out) {
   out.assign(raw.size(), 0.0);
   double sum = 0.0, lo = std::numeric_limits<double>::infinity(), hi = -lo;
-  for (size_t i = 0; i < raw.size(); ++i) {
+  for (size_t i = 0; i < basis.size(); ++i) {
     if (!ok[i]) continue;
-    sum += std::abs(raw[i]);  // |.|: a term with both signs (reversing speeds) cannot sum to ~0
-    lo = std::min(lo, raw[i]);
-    hi = std::max(hi, raw[i]);
+    sum += std::abs(basis[i]);  // |.|: a term with both signs (reversing speeds) cannot sum to ~0
+    lo = std::min(lo, basis[i]);
+    hi = std::max(hi, basis[i]);
   }
+  const bool self = &raw == &basis;
   for (size_t i = 0; i < raw.size(); ++i) {
     if (!ok[i]) continue;
     switch (n) {
       case Normalization::None: out[i] = raw[i]; break;
       case Normalization::Sum: out[i] = sum != 0.0 ? raw[i] / sum : 0.0; break;
-      case Normalization::MinMax: out[i] = hi > lo ? (raw[i] - lo) / (hi - lo) : 0.0; break;
+      case Normalization::MinMax:
+        out[i] = hi > lo ? (raw[i] - (self ? lo : 0.0)) / (hi - lo) : 0.0;
+        break;
     }
   }
 }
@@ -238,12 +243,14 @@ DwaResult DwaPlanner::plan(const DwaInput& in) {
   out.critics.push_back({"heading", P.heading_weight, std::move(heading), {}});
   out.critics.push_back({"clearance", P.clearance_weight, std::move(clearance), {}});
   out.critics.push_back({"velocity", P.velocity_weight * out.lambda, std::move(velocity), {}});
-  for (CriticScores& c : out.critics) normalize(c.raw, out.admissible, P.normalization, c.normalized);
+  for (CriticScores& c : out.critics) normalize(c.raw, c.raw, out.admissible, P.normalization, c.normalized);
   if (P.safety_penalty) {
-    // Scaled by the same sigma as the other terms: under Sum they are O(1 / rollouts), and a
-    // raw penalty would swamp them next to any obstacle (the robot then only backs away).
+    // Scaled by the clearance term's sigma (both are metres): under Sum the terms are
+    // O(1 / rollouts), and a raw penalty would swamp them next to any obstacle (the robot then
+    // only backs away); its own sum would blow millimetres up to the size of every other term.
     out.critics.push_back({"safety_penalty", -P.penalty_weight, std::move(penalty), {}});
-    normalize(out.critics.back().raw, out.admissible, P.normalization, out.critics.back().normalized);
+    normalize(out.critics.back().raw, out.critics[1].raw, out.admissible, P.normalization,
+              out.critics.back().normalized);
   }
   for (size_t i = 0; i < n; ++i) {
     if (!out.admissible[i]) continue;

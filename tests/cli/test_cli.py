@@ -224,10 +224,10 @@ class PaperScenarios(unittest.TestCase):
 class Traps(unittest.TestCase):
     """The classic local-planner traps as scenario files, run by the navigator."""
 
-    def simulate(self, path, d, code_expected=0):
+    def simulate(self, path, d):
         trace = os.path.join(d, "t.json")
         code, out, err = run("simulate", path, "--json", "--trace", trace)
-        self.assertEqual(code, code_expected, err)
+        self.assertEqual(code, 0, err)
         with open(trace) as f:
             return json.loads(out), json.load(f)
 
@@ -245,22 +245,6 @@ class Traps(unittest.TestCase):
                                                         s["y"] - s["movers"][0][1]) < 3.0]
                     self.assertTrue(near)
                     self.assertLess(min(s["v"] for s in near), 0.5 * max(s["v"] for s in tr))
-
-    def test_the_penalty_asks_no_more_than_the_path_keeps(self):
-        # Without penalty_to_path the improved DWA stops at the corridor's mouth: every rollout
-        # into it gives up clearance below d_safe, standing still gives up none.
-        with tempfile.TemporaryDirectory() as d:
-            src = os.path.join(EXPERIMENTS, "scenarios", "narrow_corridor.yaml")
-            with open(src) as f:
-                text = f.read()
-            text = text.replace("../maps/", os.path.join(EXPERIMENTS, "maps") + "/")
-            off = os.path.join(d, "off.yaml")
-            with open(off, "w") as f:
-                f.write(text.replace("{preset: improved}", "{preset: improved, penalty_to_path: false}"))
-            j, _ = self.simulate(off, d, 1)  # exit code 1: not reached
-            self.assertFalse(j["success"])
-            self.assertFalse(j["collision"])
-            self.assertLess(j["path_length"], 6.0)  # it never got through the 8 m corridor
 
 
 SHARED = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(DATA))), "shared", "data")

@@ -126,6 +126,58 @@ TEST(Dwa, SafetyPenaltyAndDynamicWeight) {
   EXPECT_NEAR(near.lambda, 0.5 + 1.0 * (0.7 - 0.5) / 0.5, 1e-9);
 }
 
+TEST(Dwa, PenaltyIsScaledLikeTheClearanceTerm) {
+  // Sum: penalty_i / sum of the clearance term's raw values (both metres), not its own sum.
+  Grid g{40, 40};
+  for (int32_t y = 0; y < 40; ++y) g.set_blocked(14, y, true);
+  const ClearanceMap map(g, 0.5, {-5.0, -5.0});
+  DwaPlanner dwa(map, DwaParams::improved());
+  const DwaResult r = dwa.plan({{1.0, 0.25, 0.0}, {0.1, 0.0}, {8, 0.25}, {8, 0.25}, {}});
+  double clearance_sum = 0.0;
+  for (size_t i = 0; i < r.samples.size(); ++i) clearance_sum += r.admissible[i] ? r.critics[1].raw[i] : 0.0;
+  int penalised = 0;
+  for (size_t i = 0; i < r.samples.size(); ++i) {
+    if (!r.admissible[i]) continue;
+    EXPECT_NEAR(r.critics[3].normalized[i], r.critics[3].raw[i] / clearance_sum, 1e-12);
+    penalised += r.critics[3].raw[i] > 0.0;
+  }
+  EXPECT_GT(penalised, 0);
+}
+
+TEST(Dwa, PenaltyAsksNoMoreThanThePathKeeps) {
+  // A corridor 0.7 m wide (0.1 m cells, walls at y <= 0 and y >= 0.8 m) for a robot of radius
+  // 0.25 m, 0.3 m before its mouth with the heading 4 degrees off: every rollout towards it
+  // keeps ~0.1 m, standing still keeps 0.2 m. With d_safe 0.2 m the penalty of every forward
+  // rollout makes standing still win; with d_safe capped at what the path keeps (0.08 m), it
+  // goes in. (Found on MRPB's track, where the robot stood at such a mouth for 240 s.)
+  Grid g{60, 9};
+  for (int32_t x = 0; x < 60; ++x) {
+    g.set_blocked(x, 0, true);
+    g.set_blocked(x, 8, true);
+  }
+  for (int32_t x = 0; x < 20; ++x) {  // an open hall before the mouth at x = 2 m
+    for (int32_t y : {0, 8}) g.set_blocked(x, y, false);
+  }
+  const ClearanceMap map(g, 0.1, {0.0, 0.0});
+  DwaParams p = DwaParams::improved();
+  p.robot.radius = 0.25;
+  p.robot.v_max = 0.55;
+  p.robot.accel = 1.0;
+  p.d_safe = 0.2;
+  p.obstacle_cell_radius = 0.1 * std::sqrt(0.5);
+  p.clearance_to_path = true;  // as the MRPB suite: the clearance term is capped the same way
+  DwaInput in{{1.7, 0.45, 4.0 * kDeg}, {0.0, 0.0}, {5.0, 0.45}, {3.0, 0.45}, {}};
+  in.path_clearance = 0.08;
+  DwaPlanner with(map, p);
+  const DwaResult a = with.plan(in);
+  p.penalty_to_path = false;
+  DwaPlanner without(map, p);
+  const DwaResult b = without.plan(in);
+  std::printf("corridor mouth: v = %.2f with penalty_to_path, %.2f without\n", a.command.v, b.command.v);
+  EXPECT_GT(a.command.v, 0.0);
+  EXPECT_LE(b.command.v, 0.0);
+}
+
 TEST(Dwa, CollidingRolloutsAreInadmissibleAndNoneMeansBrake) {
   // A wall right in front of a fast robot: the straight rollouts collide.
   Grid g{40, 40};
