@@ -44,7 +44,7 @@ sim::NavigatorParams mrpb_navigator(bool improved) {
   r.v_min = -0.2;
   p.dwa.d_safe = 0.2;
   // Doors and aisles of a few cells: the clearance term asks no more than the path keeps
-  // (3 -> 15 of 25 reached; on BARN's clutter it costs 1% and stays off there).
+  // (6 -> 19 of 25 reached when it came; on BARN's clutter it cost 1% and stays off there).
   if (improved) p.dwa.clearance_to_path = true;
   p.goal_tolerance = 0.3;
   p.stall_time = 8.0;
@@ -65,12 +65,15 @@ int run_mrpb(const MrpbArgs& a) {
   for (const std::string& scene : scenes) {
     const OccupancyGrid known = io::read_ros_map((root / scene / "map.yaml").string());
     sim::World w;
-    w.known = to_grid(known);
+    const std::string suffix = "_partially_unknown";
+    const bool partial = scene.size() > suffix.size() && scene.ends_with(suffix);
+    // A full map's unknown cells are outside the building: blocked. A partially unknown map's
+    // are what the robot has not seen yet: free to plan through until the sensor shows them.
+    w.known = to_grid(known, 65, !partial);
     w.truth = w.known;
     w.resolution = known.resolution;
     w.origin = {known.origin.x, known.origin.y};
-    const std::string suffix = "_partially_unknown";
-    if (scene.size() > suffix.size() && scene.ends_with(suffix)) {
+    if (partial) {
       // The hidden truth: the full map of the same scene.
       const std::string full = scene.substr(0, scene.size() - suffix.size());
       const Grid truth = to_grid(io::read_ros_map((root / full / "map.yaml").string()));

@@ -194,9 +194,9 @@ Scenario parse_scenario(std::string_view yaml, const std::string& name) {
     }
   }
   if (const YAML::Node nv = root["navigator"]) {
-    r.only(nv, {"lookahead", "adaptive_lookahead", "goal_tolerance", "deviation", "stall_time", "stall_progress",
-                "sensor_range", "line_of_sight", "sensing_speed_limit", "replan", "inflation",
-                "sample_spacing"},
+    r.only(nv, {"lookahead", "adaptive_lookahead", "goal_tolerance", "deviation", "stall_time",
+                "stall_progress", "recovery_time", "sensor_range", "line_of_sight",
+                "sensing_speed_limit", "replan", "inflation", "tight_fallback", "sample_spacing"},
            "navigator");
     auto& n = s.navigator;
     if (nv["lookahead"]) n.lookahead = r.positive(nv["lookahead"], "navigator.lookahead");
@@ -205,11 +205,13 @@ Scenario parse_scenario(std::string_view yaml, const std::string& name) {
     if (nv["deviation"]) n.deviation = r.positive(nv["deviation"], "navigator.deviation");
     if (nv["stall_time"]) n.stall_time = r.positive(nv["stall_time"], "navigator.stall_time");
     if (nv["stall_progress"]) n.stall_progress = r.number(nv["stall_progress"], "navigator.stall_progress");
+    if (nv["recovery_time"]) n.recovery_time = r.number(nv["recovery_time"], "navigator.recovery_time");
     if (nv["sensor_range"]) n.sensor_range = r.number(nv["sensor_range"], "navigator.sensor_range");
     if (nv["line_of_sight"]) n.line_of_sight = r.boolean(nv["line_of_sight"], "navigator.line_of_sight");
     if (nv["sensing_speed_limit"]) n.sensing_speed_limit = r.boolean(nv["sensing_speed_limit"], "navigator.sensing_speed_limit");
     if (nv["replan"]) n.replan = r.boolean(nv["replan"], "navigator.replan");
     if (nv["inflation"]) n.inflation = r.number(nv["inflation"], "navigator.inflation");
+    if (nv["tight_fallback"]) n.tight_fallback = r.boolean(nv["tight_fallback"], "navigator.tight_fallback");
     if (nv["sample_spacing"]) n.sample_spacing = r.positive(nv["sample_spacing"], "navigator.sample_spacing");
     try {
       n.validate();

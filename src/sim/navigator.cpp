@@ -24,6 +24,7 @@ void NavigatorParams::validate() const {
   check(std::isfinite(deviation) && deviation > 0.0, "deviation");
   check(std::isfinite(stall_time) && stall_time > 0.0, "stall_time");
   check(std::isfinite(stall_progress) && stall_progress >= 0.0, "stall_progress");
+  check(std::isfinite(recovery_time) && recovery_time >= 0.0, "recovery_time");
   check(std::isfinite(sensor_range) && sensor_range >= 0.0, "sensor_range");
   dwa.validate();
 }
@@ -38,14 +39,17 @@ Navigator::Navigator(const World& world, const NavigatorParams& params)
   rebuild_maps();
 }
 
+Grid Navigator::inflated(double radius) const {
+  // The map edge is an obstacle for planning as it is for DWA.
+  return params_.square_inflation
+             ? inflate_square(belief_, int32_t(std::floor(radius / resolution_ + 1e-9)), true)
+             : inflate(belief_, radius / resolution_, true);
+}
+
 void Navigator::rebuild_maps() {
-  const double inflation = params_.inflation >= 0.0
-                               ? params_.inflation
-                               : params_.dwa.robot.radius + 0.5 * resolution_;
-  // The map edge is an obstacle for planning as it is for DWA below.
-  planning_ = params_.square_inflation
-                  ? inflate_square(belief_, int32_t(std::floor(inflation / resolution_ + 1e-9)), true)
-                  : inflate(belief_, inflation / resolution_, true);
+  inflation_ = params_.inflation >= 0.0 ? params_.inflation
+                                        : params_.dwa.robot.radius + 0.5 * resolution_;
+  planning_ = inflated(inflation_);
   // The map edge is an obstacle for the robot (leaving the map is a collision).
   clearance_ = std::make_unique<ClearanceMap>(belief_, resolution_, origin_, true);
   dwa_ = std::make_unique<control::DwaPlanner>(*clearance_, params_.dwa);
@@ -86,7 +90,15 @@ bool Navigator::replan_from(Pose2D pose) {
   const Cell here = cell_of(xy(pose));
   const Cell goal = cell_of(goal_);
   auto planner = plan::make_planner(params_.planner, planning_, params_.planner_options);
-  const plan::PlanResult r = planner->plan({free_cell_near(here), free_cell_near(goal), {}, {}});
+  plan::PlanResult r = planner->plan({free_cell_near(here), free_cell_near(goal), {}, {}});
+  if (!r.ok() && params_.tight_fallback && params_.dwa.robot.radius < inflation_) {
+    // A passage only a little wider than the robot: closed at the full inflation (which keeps
+    // the robot's disc clear of whole cells from every cell centre), open for the body alone
+    // between cell centres. Plan through it on the tighter grid; DWA checks every rollout.
+    planning_ = inflated(params_.dwa.robot.radius);
+    planner = plan::make_planner(params_.planner, planning_, params_.planner_options);
+    r = planner->plan({free_cell_near(here), free_cell_near(goal), {}, {}});
+  }
   has_path_ = r.ok();
   if (!r.ok()) return false;
   jump_points_ = r.waypoints;
@@ -114,6 +126,7 @@ bool Navigator::start(Pose2D pose, Point2D goal) {
   const bool ok = replan_from(pose);
   stall_best_ = remaining(xy(pose));
   stall_since_ = 0.0;
+  recover_until_ = -1.0;
   return ok;
 }
 
@@ -171,10 +184,15 @@ NavigatorStep Navigator::step(const World& world, Pose2D pose, control::Twist2D 
     stall_since_ = t;
   };
   if (!reason.empty()) do_replan(reason);
+  // Stalled: for a while aim at the path just ahead, not at the look-ahead point, which may lie
+  // round a corner the robot faces (it then stands still, facing it, with every forward arc
+  // blocked); turning onto the path's own direction gets it moving.
+  if (reason == "stall") recover_until_ = t + params_.recovery_time;
   // 4. The sub-goal: lookahead metres along the reference from the robot's sample.
   Point2D subgoal = goal_;
   if (!reference_.empty()) {
     double ahead = params_.lookahead;
+    if (t < recover_until_) ahead = std::min(ahead, std::max(2.0 * resolution_, params_.dwa.robot.radius));
     // Far enough that a rollout at the current speed does not pass it (past the sub-goal the
     // heading term turns round and holds the robot back).
     if (params_.adaptive_lookahead) ahead = std::max(ahead, std::abs(velocity.v) * params_.dwa.predict_time + 0.5);
@@ -203,9 +221,18 @@ NavigatorStep Navigator::step(const World& world, Pose2D pose, control::Twist2D 
   if (!reference_.empty()) {
     const double reach = reference_[progress_].s +
                          params_.dwa.robot.v_max * params_.dwa.predict_time + params_.lookahead;
+    // Between samples too (they are sample_spacing apart; a corner can lie between two).
     double least = std::numeric_limits<double>::infinity();
     for (size_t i = progress_; i < reference_.size() && reference_[i].s <= reach; ++i) {
-      least = std::min(least, dwa_->static_gap(xy(reference_[i].pose)));
+      const Point2D a = xy(reference_[i].pose);
+      least = std::min(least, dwa_->static_gap(a));
+      if (i + 1 == reference_.size()) break;
+      const Point2D b = xy(reference_[i + 1].pose);
+      const int n = int(std::ceil(dist(a, b) / (0.5 * resolution_)));
+      for (int k = 1; k < n; ++k) {
+        const double f = double(k) / n;
+        least = std::min(least, dwa_->static_gap({a.x + f * (b.x - a.x), a.y + f * (b.y - a.y)}));
+      }
     }
     input.path_clearance = std::max(0.05, least);
   }

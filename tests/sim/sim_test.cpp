@@ -138,6 +138,43 @@ TEST(Navigator, AvoidsACrossingMover) {
   EXPECT_GE(encounters, 5);
 }
 
+TEST(Navigator, PlansThroughAPassageOnlyTheBodyFits) {
+  // A wall with a gap of 6 free cells (0.6 m) for a robot of radius 0.25 m on 0.1 m cells: the
+  // default inflation (0.30 m = 3 cells) closes it, the body alone (2.5 cells) does not.
+  World w = open_world(40, 30, 0.1);
+  for (int32_t x = 0; x < 40; ++x) {
+    if (x < 17 || x > 22) w.truth.set_blocked(x, 15, true);
+  }
+  w.known = w.truth;
+  NavigatorParams p;
+  p.dwa.robot.radius = 0.25;
+  Navigator with(w, p);
+  EXPECT_TRUE(with.start({2.0, 0.5, 0.0}, {2.0, 2.5}));
+  for (const Cell& c : with.jump_points()) EXPECT_FALSE(w.truth.blocked(c));
+  p.tight_fallback = false;
+  Navigator without(w, p);
+  EXPECT_FALSE(without.start({2.0, 0.5, 0.0}, {2.0, 2.5}));
+  EXPECT_FALSE(without.has_path());
+}
+
+TEST(Navigator, NeverFasterThanItCanStopWithinTheSensorRange) {
+  World w = open_world(40, 30, 0.5);
+  NavigatorParams p;
+  p.sensor_range = 1.5;  // v <= sqrt(2 * 0.2 * (1.5 - 0.3 - 0.5)) = 0.529 m/s
+  p.adaptive_lookahead = true;  // else the 1.5 m sub-goal alone holds it to about 0.5 m/s
+  const EpisodeResult r = run_episode(w, {{2.0, 7.5, 0.0}, {18.0, 7.5}, 200.0, 0.5, true}, p);
+  EXPECT_TRUE(r.success);
+  double fastest = 0.0;
+  for (const TraceStep& s : r.trace) fastest = std::max(fastest, s.command.v);
+  EXPECT_LE(fastest, std::sqrt(2.0 * 0.2 * 0.7) + 1e-9);
+  EXPECT_GT(fastest, 0.45);
+  p.sensing_speed_limit = false;
+  const EpisodeResult free = run_episode(w, {{2.0, 7.5, 0.0}, {18.0, 7.5}, 200.0, 0.5, true}, p);
+  double fastest_free = 0.0;
+  for (const TraceStep& s : free.trace) fastest_free = std::max(fastest_free, s.command.v);
+  EXPECT_GT(fastest_free, 0.6);
+}
+
 TEST(Episode, SameWorldSameTrace) {
   const World w = u_trap();
   NavigatorParams p;

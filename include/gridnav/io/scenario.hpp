@@ -34,7 +34,7 @@ struct Scenario {
 ///     navigator: {lookahead: 1.5, adaptive_lookahead: false, goal_tolerance: 0.3,
 ///                 deviation: 1.0, stall_time: 10, stall_progress: 0.3, sensor_range: 3,
 ///                 line_of_sight: false, sensing_speed_limit: true, replan: true,
-///                 inflation: -1}
+///                 inflation: -1, tight_fallback: true, recovery_time: 4}
 ///     unknown: {cells: [[x, y], ...], rects: [[x0, y0, x1, y1], ...]}   # cells, y up
 ///     movers:
 ///       - {shape: disc, radius: 0.5, speed: 0.5, waypoints: [[18.5, 40.5], [10.5, 40.5]]}

@@ -22,6 +22,7 @@ struct NavigatorParams {
   control::DwaParams dwa = control::DwaParams::improved();
   double inflation = -1.0;       // [m] planning inflation; < 0: robot radius + half a cell
   bool square_inflation = false; // inflate by a square window of that half-size (BARN's c-space)
+  bool tight_fallback = true;    // no path: plan again inflated by the robot radius alone
   double sample_spacing = 0.5;   // [m] of the smoothed reference path
   double lookahead = 1.5;        // [m] the sub-goal is this far along the reference path
   bool adaptive_lookahead = false; // [ours] and at least |v| * predict_time + 0.5 m
@@ -29,6 +30,8 @@ struct NavigatorParams {
   double deviation = 1.0;        // [m] replan when the robot is farther from the path
   double stall_time = 10.0;      // [s] replan when the path left to drive (along the reference,
   double stall_progress = 0.3;   // [m] from the robot) has not shrunk by this much for stall_time
+  double recovery_time = 4.0;    // [s] after a stall the sub-goal is only max(2 cells, radius)
+                                 // ahead for this long (0: no recovery)
   double sensor_range = 3.0;     // [m] unknown cells and movers are seen within this range
   bool line_of_sight = false;    // sensing needs a free line to the cell
   bool sensing_speed_limit = true; // v <= sqrt(2 a (sensor_range - radius - one cell))
@@ -68,6 +71,7 @@ class Navigator {
  private:
   bool replan_from(Pose2D pose);
   void rebuild_maps();
+  Grid inflated(double radius) const;
   Cell free_cell_near(Cell c) const;
   Cell cell_of(Point2D p) const;
   double remaining(Point2D p) const;
@@ -78,6 +82,7 @@ class Navigator {
   CellShape shape_;
   Grid belief_;
   Grid planning_;
+  double inflation_ = 0.0;
   std::unique_ptr<ClearanceMap> clearance_;
   std::unique_ptr<control::DwaPlanner> dwa_;
   Point2D goal_;
@@ -87,6 +92,7 @@ class Navigator {
   int replans_ = 0;
   bool has_path_ = false;
   double stall_since_ = 0.0;
+  double recover_until_ = -1.0;
   double stall_best_ = 1e300;
 };
 
