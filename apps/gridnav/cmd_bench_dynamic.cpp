@@ -20,6 +20,7 @@ struct DynamicArgs {
   std::string evaluation = "both";
   int jobs = 0;
   bool json = false;
+  bool ablation = false;  // also the improved evaluation without the sub-goal heading
 };
 
 sim::NavigatorParams dynamic_navigator(bool improved) {
@@ -38,13 +39,24 @@ sim::NavigatorParams dynamic_navigator(bool improved) {
 
 int run_dynamic(const DynamicArgs& a) {
   if (a.count < 1) throw std::invalid_argument("--count must be at least 1");
-  const std::vector<bool> evaluations = dwa_evaluations(a.evaluation);
+  struct Evaluation {
+    std::string name;
+    sim::NavigatorParams params;
+  };
+  std::vector<Evaluation> evaluations;
+  for (const bool improved : dwa_evaluations(a.evaluation)) {
+    evaluations.push_back({improved ? "improved" : "classic", dynamic_navigator(improved)});
+  }
+  if (a.ablation) {
+    evaluations.push_back({"improved-no-subgoal", dynamic_navigator(true)});
+    evaluations.back().params.dwa.subgoal_heading = false;
+  }
   const auto& levels = sim::dynamic_levels();
   const unsigned jobs = thread_count(a.jobs);
   int status = kExitOk;
-  for (const bool improved : evaluations) {
-    const sim::NavigatorParams params = dynamic_navigator(improved);
-    const char* dwa = improved ? "improved" : "classic";
+  for (const Evaluation& e : evaluations) {
+    const sim::NavigatorParams& params = e.params;
+    const char* dwa = e.name.c_str();
     for (size_t l = 0; l < levels.size(); ++l) {
       const sim::DynamicLevel& level = levels[l];
       std::vector<sim::EpisodeResult> results(size_t(a.count));
@@ -110,6 +122,8 @@ void add_bench_dynamic_command(CLI::App& bench, Action& run) {
   sub->add_option("--dwa", args->evaluation, "classic, improved or both")->capture_default_str();
   sub->add_option("--jobs", args->jobs, "Threads (0: all cores)")->capture_default_str();
   sub->add_flag("--json", args->json, "One JSON object per evaluation and level");
+  sub->add_flag("--ablation", args->ablation,
+                "Also run the improved evaluation without the sub-goal heading (improved-no-subgoal)");
   sub->callback([args, &run] { run = [args] { return run_dynamic(*args); }; });
 }
 
