@@ -286,6 +286,22 @@ class BenchDynamic(unittest.TestCase):
         self.assertEqual(code, 2)
 
 
+@unittest.skipUnless(os.path.isdir(os.path.join(SHARED, "mrpb")) or os.environ.get("CI"),
+                     "no shared MRPB data")
+class BenchMrpb(unittest.TestCase):
+    def test_every_case(self):
+        code, out, err = run("bench", "mrpb", "--data", os.path.join(SHARED, "mrpb"),
+                             "--dwa", "improved", "--json")
+        self.assertIn(code, (0, 1), err)
+        rows = [json.loads(l) for l in out.splitlines()]
+        self.assertEqual(len(rows), 25)
+        self.assertEqual(len({r["scene"] for r in rows}), 9)  # 7 full maps, 2 partially unknown
+        self.assertFalse(any(r["collision"] for r in rows))
+        reached = sum(r["success"] for r in rows)
+        # 24 of 25 today; office01add test 2 (a 0.6 m passage for the 0.5 m robot) is not.
+        self.assertGreaterEqual(reached, 24, [(r["scene"], r["test"]) for r in rows if not r["success"]])
+
+
 class BenchSmooth(unittest.TestCase):
     def test_fixture_data(self):
         # tests/data holds movingai/arena.* and no BARN stack: only the Moving AI suite runs.
