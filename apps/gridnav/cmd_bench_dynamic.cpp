@@ -31,8 +31,8 @@ sim::NavigatorParams dynamic_navigator(bool improved) {
   r.v_min = -0.3;  // backing off is the only answer to a mover coming straight on
   p.dwa.d_safe = 0.3;
   p.goal_tolerance = 0.5;
-  // In the open the sub-goal must stay ahead of the rollouts (improved, 50 worlds a level:
-  // easy 86% -> 94%, medium 44% -> 72%, hard 18% -> 36%).
+  // In the open the sub-goal must stay ahead of the rollouts (improved, 100 worlds a level:
+  // easy 82% -> 94%, medium 46% -> 78%, hard 22% -> 42%).
   p.adaptive_lookahead = true;
   return p;
 }
@@ -53,7 +53,6 @@ int run_dynamic(const DynamicArgs& a) {
   }
   const auto& levels = sim::dynamic_levels();
   const unsigned jobs = thread_count(a.jobs);
-  int status = kExitOk;
   for (const Evaluation& e : evaluations) {
     const sim::NavigatorParams& params = e.params;
     const char* dwa = e.name.c_str();
@@ -108,7 +107,7 @@ int run_dynamic(const DynamicArgs& a) {
     fmt::print("(the movers do not give way: a collision may be a mover running into a robot that "
                "has stopped or cannot back off fast enough)\n");
   }
-  return status;
+  return kExitOk;  // collisions are results here, not failures: the movers do not give way
 }
 
 }  // namespace

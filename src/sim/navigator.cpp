@@ -94,7 +94,8 @@ bool Navigator::replan_from(Pose2D pose) {
   if (!r.ok() && params_.tight_fallback && params_.dwa.robot.radius < inflation_) {
     // A passage only a little wider than the robot: closed at the full inflation (which keeps
     // the robot's disc clear of whole cells from every cell centre), open for the body alone
-    // between cell centres. Plan through it on the tighter grid; DWA checks every rollout.
+    // between cell centres. Plan through it on the tighter grid (kept until the known map
+    // changes); DWA checks every rollout.
     planning_ = inflated(params_.dwa.robot.radius);
     planner = plan::make_planner(params_.planner, planning_, params_.planner_options);
     r = planner->plan({free_cell_near(here), free_cell_near(goal), {}, {}});
@@ -210,8 +211,8 @@ NavigatorStep Navigator::step(const World& world, Pose2D pose, control::Twist2D 
   control::DwaInput input{pose, velocity, goal_, subgoal, movers};
   input.v_limit = std::max(0.05, std::sqrt(2.0 * params_.dwa.robot.accel *
                                            std::max(0.0, to_goal - 0.5 * params_.goal_tolerance)));
-  // Never faster than it can stop within what the sensor sees: an unknown cell appears at
-  // sensor_range at the nearest, its edge half a cell closer.
+  // Never faster than it can stop within what the sensor sees: an unknown cell's centre appears
+  // at sensor_range at the nearest, its body up to sqrt(1/2) cell closer (a cell of margin).
   if (params_.sensing_speed_limit) {
     const double seen = params_.sensor_range - params_.dwa.robot.radius - resolution_;
     input.v_limit = std::min(input.v_limit,
@@ -234,6 +235,9 @@ NavigatorStep Navigator::step(const World& world, Pose2D pose, control::Twist2D 
         least = std::min(least, dwa_->static_gap({a.x + f * (b.x - a.x), a.y + f * (b.y - a.y)}));
       }
     }
+    // At least 5 cm: the reference runs through cell centres and may pass a corner closer than
+    // the robot can; with a 1 cm floor the robot stood still in more MRPB cases (11 of 25
+    // reached instead of 24).
     input.path_clearance = std::max(0.05, least);
   }
   control::DwaResult r = dwa_->plan(input);
