@@ -252,8 +252,16 @@ DwaResult DwaPlanner::plan(const DwaInput& in) {
     normalize(out.critics.back().raw, out.critics[1].raw, out.admissible, P.normalization,
               out.critics.back().normalized);
   }
+  // Forward: faster than a thousandth of v_res (v samples are lo + i v_res, so "zero" may be a
+  // rounding error either side of it).
+  const double moving = 1e-3 * P.v_res;
+  bool any_forward = false;
+  for (size_t i = 0; i < n && in.require_motion; ++i) {
+    any_forward = any_forward || (out.admissible[i] && out.samples[i].v > moving);
+  }
   for (size_t i = 0; i < n; ++i) {
     if (!out.admissible[i]) continue;
+    if (any_forward && out.samples[i].v <= moving) continue;
     double g = 0.0;
     for (const CriticScores& c : out.critics) g += c.weight * c.normalized[i];
     out.score[i] = g;

@@ -91,12 +91,13 @@ bool Navigator::replan_from(Pose2D pose) {
   const Cell goal = cell_of(goal_);
   auto planner = plan::make_planner(params_.planner, planning_, params_.planner_options);
   plan::PlanResult r = planner->plan({free_cell_near(here), free_cell_near(goal), {}, {}});
-  if (!r.ok() && params_.tight_fallback && params_.dwa.robot.radius < inflation_) {
-    // A passage only a little wider than the robot: closed at the full inflation (which keeps
-    // the robot's disc clear of whole cells from every cell centre), open for the body alone
-    // between cell centres. Plan through it on the tighter grid (kept until the known map
-    // changes); DWA checks every rollout.
-    planning_ = inflated(params_.dwa.robot.radius);
+  if (!r.ok() && params_.tight_fallback && inflation_ > 0.0) {
+    // A passage exactly as wide as the inflation allows: its cells lie at exactly the inflation
+    // from the walls, so it is closed, though the robot fits through its middle (between cell
+    // centres). Plan again with the inflation a hundredth of a cell smaller: that opens such
+    // passages and nothing else. The tighter grid is kept until the known map changes; DWA
+    // checks every rollout.
+    planning_ = inflated(std::max(0.0, inflation_ - 0.01 * resolution_));
     planner = plan::make_planner(params_.planner, planning_, params_.planner_options);
     r = planner->plan({free_cell_near(here), free_cell_near(goal), {}, {}});
   }
@@ -240,6 +241,7 @@ NavigatorStep Navigator::step(const World& world, Pose2D pose, control::Twist2D 
     // reached instead of 24).
     input.path_clearance = std::max(0.05, least);
   }
+  input.require_motion = t < recover_until_;
   control::DwaResult r = dwa_->plan(input);
   if (r.status != control::DwaResult::Status::Ok) {
     out.no_admissible = true;

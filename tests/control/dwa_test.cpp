@@ -175,7 +175,12 @@ TEST(Dwa, PenaltyAsksNoMoreThanThePathKeeps) {
   const DwaResult b = without.plan(in);
   std::printf("corridor mouth: v = %.2f with penalty_to_path, %.2f without\n", a.command.v, b.command.v);
   EXPECT_GT(a.command.v, 0.0);
-  EXPECT_LE(b.command.v, 0.0);
+  EXPECT_LE(b.command.v, 1e-12);
+  // A navigator's stall recovery: among the admissible rollouts, only those that move forward.
+  in.require_motion = true;
+  const DwaResult c = without.plan(in);
+  EXPECT_GT(c.command.v, 1e-6);
+  EXPECT_TRUE(c.admissible[size_t(c.best)]);
 }
 
 TEST(Dwa, CollidingRolloutsAreInadmissibleAndNoneMeansBrake) {

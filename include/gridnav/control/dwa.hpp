@@ -94,6 +94,9 @@ struct DwaInput {
   /// [m] the least free distance along the global path ahead (within the rollouts' reach);
   /// +inf: unknown. Used with DwaParams::penalty_to_path and clearance_to_path.
   double path_clearance = std::numeric_limits<double>::infinity();
+  /// Choose among the rollouts that move forward (v > 0) when any of them is admissible: a
+  /// navigator's recovery from a stall, where standing still scores best and goes nowhere.
+  bool require_motion = false;
 };
 
 /// The raw scores of one critic over the cycle's rollouts (kept for plotting).
