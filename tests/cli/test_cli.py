@@ -253,17 +253,23 @@ SHARED = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(DATA))), "
 @unittest.skipUnless(os.path.isdir(os.path.join(SHARED, "barn")) or os.environ.get("CI"),
                      "no shared BARN data")
 class BenchBarn(unittest.TestCase):
-    def test_evaluation_worlds(self):
-        code, out, err = run("bench", "barn", "--data", os.path.join(SHARED, "barn"),
-                             "--worlds", "eval", "--json")
+    def test_all_300_worlds(self):
+        code, out, err = run("bench", "barn", "--data", os.path.join(SHARED, "barn"), "--json")
         self.assertIn(code, (0, 1), err)
         rows = {r["dwa"]: r for r in map(json.loads, out.splitlines())}
         self.assertEqual(set(rows), {"classic", "improved"})
         for r in rows.values():
-            self.assertEqual(r["worlds"], 50)
+            self.assertEqual(r["worlds"], 300)
             self.assertEqual(r["collision_rate"], 0.0)
-        self.assertGreaterEqual(rows["improved"]["success_rate"], 0.9)
+        self.assertGreaterEqual(rows["improved"]["success_rate"], 0.98)  # the issue's target
         self.assertGreater(rows["improved"]["success_rate"], rows["classic"]["success_rate"])
+
+    def test_evaluation_worlds(self):
+        code, out, err = run("bench", "barn", "--data", os.path.join(SHARED, "barn"),
+                             "--worlds", "eval", "--dwa", "improved", "--json")
+        self.assertIn(code, (0, 1), err)
+        rows = [json.loads(l) for l in out.splitlines()]
+        self.assertEqual([(r["dwa"], r["worlds"]) for r in rows], [("improved", 50)])
 
 
 class BenchDynamic(unittest.TestCase):
