@@ -248,6 +248,37 @@ NavigatorStep Navigator::step(const World& world, Pose2D pose, control::Twist2D 
     if (!out.replanned) do_replan("no_admissible");
   }
   out.command = r.command;
+  if (input.require_motion && r.status == control::DwaResult::Status::Ok &&
+      std::abs(r.command.v) < 1e-3 * params_.dwa.v_res) {
+    // Recovering and no forward arc is free: turn on the spot (always free of static obstacles
+    // for a disc) towards the heading, within 0.8 rad, with the most room straight ahead among
+    // those that still lead towards the sub-goal.
+    const Point2D to{subgoal.x - p.x, subgoal.y - p.y};
+    const double len = std::max(1e-9, std::hypot(to.x, to.y));
+    double best = 0.0, best_yaw = pose.yaw;
+    for (int k = -8; k <= 8; ++k) {
+      const double yaw = pose.yaw + 0.1 * k;
+      const double cx = std::cos(yaw), cy = std::sin(yaw);
+      if ((cx * to.x + cy * to.y) / len < 0.2) continue;
+      double room = std::numeric_limits<double>::infinity();
+      for (int i = 1; i <= 6; ++i) {
+        const double s = 0.05 * i;
+        room = std::min(room, dwa_->static_gap({p.x + s * cx, p.y + s * cy}));
+      }
+      if (room > best + 1e-9) {
+        best = room;
+        best_yaw = yaw;
+      }
+    }
+    if (best > 0.0 && std::abs(best_yaw - pose.yaw) > 1e-9) {
+      const auto& robot = params_.dwa.robot;
+      const double dt = params_.dwa.dt;
+      // Within the window: |omega| <= omega_max and omega changes by at most alpha dt.
+      const double lo = std::max(-robot.omega_max, velocity.omega - robot.alpha * dt);
+      const double hi = std::min(robot.omega_max, velocity.omega + robot.alpha * dt);
+      if (lo <= hi) out.command = {0.0, std::clamp((best_yaw - pose.yaw) / dt, lo, hi)};
+    }
+  }
   return out;
 }
 

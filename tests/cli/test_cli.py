@@ -303,9 +303,8 @@ class BenchMrpb(unittest.TestCase):
         self.assertEqual(len(rows), 25)
         self.assertEqual(len({r["scene"] for r in rows}), 9)  # 7 full maps, 2 partially unknown
         self.assertFalse(any(r["collision"] for r in rows))
-        reached = sum(r["success"] for r in rows)
-        # 24 of 25 today; office01add test 2 (a 0.6 m passage for the 0.5 m robot) is not.
-        self.assertGreaterEqual(reached, 24, [(r["scene"], r["test"]) for r in rows if not r["success"]])
+        # every case, on the full and on the partially unknown maps (the target)
+        self.assertEqual([(r["scene"], r["test"]) for r in rows if not r["success"]], [])
 
 
 class BenchSmooth(unittest.TestCase):

@@ -30,8 +30,9 @@ struct NavigatorParams {
   double deviation = 1.0;        // [m] replan when the robot is farther from the path
   double stall_time = 10.0;      // [s] replan when the path left to drive (along the reference,
   double stall_progress = 0.3;   // [m] from the robot) has not shrunk by this much for stall_time
-  double recovery_time = 4.0;    // [s] after a stall the sub-goal is only max(2 cells, radius)
-                                 // ahead for this long (0: no recovery)
+  double recovery_time = 4.0;    // [s] after a stall, for this long (0: no recovery): the
+                                 // sub-goal only max(2 cells, radius) ahead, forward rollouts
+                                 // first, and with none free a turn on the spot towards room
   double sensor_range = 3.0;     // [m] unknown cells and movers are seen within this range
   bool line_of_sight = false;    // sensing needs a free line to the cell
   bool sensing_speed_limit = true; // v <= sqrt(2 a (sensor_range - radius - one cell))
