@@ -97,9 +97,12 @@ target_link_libraries(gridnav_io PUBLIC gridnav_core gridnav_control gridnav_sim
 
 find_package(nlohmann_json REQUIRED)
 # report: results and traces as JSON.
-add_library(gridnav_report src/report/trace.cpp)
+# render: pictures with Cairo (PNG and SVG).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+add_library(gridnav_report src/report/trace.cpp src/report/render.cpp)
 target_link_libraries(gridnav_report PUBLIC gridnav_io gridnav_sim
-                      PRIVATE nlohmann_json::nlohmann_json gridnav_warnings)
+                      PRIVATE nlohmann_json::nlohmann_json PkgConfig::CAIRO gridnav_warnings)
 
 if(GRIDNAV_BUILD_APPS)
   find_package(CLI11 REQUIRED)
@@ -114,6 +117,7 @@ if(GRIDNAV_BUILD_APPS)
     apps/gridnav/cmd_bench_barn.cpp
     apps/gridnav/cmd_bench_mrpb.cpp
     apps/gridnav/cmd_bench_dynamic.cpp
+    apps/gridnav/cmd_render.cpp
     apps/gridnav/common.cpp)
   target_link_libraries(gridnav PRIVATE gridnav_report gridnav_plan gridnav_smooth gridnav_control gridnav_io CLI11::CLI11
                         nlohmann_json::nlohmann_json fmt::fmt Threads::Threads gridnav_warnings)

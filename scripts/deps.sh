@@ -4,7 +4,7 @@ set -euo pipefail
 packages=(
   cmake ninja-build g++ clang libclang-rt-14-dev python3
   libgtest-dev libbenchmark-dev librapidcheck-dev
-  libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libfmt-dev libeigen3-dev
+  libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libfmt-dev libeigen3-dev libcairo2-dev pkg-config
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -17,11 +17,13 @@ add_executable(gridnav_tests
   sim/sim_test.cpp
   io/movingai_test.cpp
   io/formats_test.cpp
-  io/dwa_params_test.cpp)
+  io/dwa_params_test.cpp
+  report/render_test.cpp)
 # White-box tests of internal pieces (the jump scanner) see src/plan.
 target_include_directories(gridnav_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/plan)
 find_package(nlohmann_json REQUIRED)
-target_link_libraries(gridnav_tests PRIVATE gridnav_sim gridnav_plan gridnav_smooth gridnav_control gridnav_io GTest::gtest_main
+target_link_libraries(gridnav_tests PRIVATE gridnav_report gridnav_sim gridnav_plan gridnav_smooth gridnav_control gridnav_io GTest::gtest_main
+                      PkgConfig::CAIRO
                       nlohmann_json::nlohmann_json
                       gridnav_warnings)
 target_compile_definitions(gridnav_tests PRIVATE

@@ -7,6 +7,7 @@
 #include "commands.hpp"
 #include "common.hpp"
 #include "gridnav/io/scenario.hpp"
+#include "gridnav/report/render.hpp"
 #include "gridnav/report/trace.hpp"
 #include "gridnav/sim/episode.hpp"
 
@@ -16,18 +17,23 @@ namespace {
 struct SimulateArgs {
   std::string scenario;
   std::string trace;
+  std::string picture;
   bool json = false;
 };
 
 int run_simulate(const SimulateArgs& a) {
   const io::Scenario s = io::read_scenario(a.scenario);
   sim::EpisodeSpec spec = s.episode;
-  spec.record_trace = !a.trace.empty();
+  spec.record_trace = !a.trace.empty() || !a.picture.empty();
   const sim::EpisodeResult r = sim::run_episode(s.world, spec, s.navigator);
-  if (!a.trace.empty()) {
-    std::ofstream out(a.trace, std::ios::binary | std::ios::trunc);
-    out << report::trace_json(s, r) << "\n";
-    if (!out) throw std::runtime_error(a.trace + ": cannot write the trace");
+  if (spec.record_trace) {
+    const std::string trace = report::trace_json(s, r);
+    if (!a.trace.empty()) {
+      std::ofstream out(a.trace, std::ios::binary | std::ios::trunc);
+      out << trace << "\n";
+      if (!out) throw std::runtime_error(a.trace + ": cannot write the trace");
+    }
+    if (!a.picture.empty()) report::render_trace(trace, a.picture);
   }
   if (a.json) {
     fmt::print("{}\n", report::summary_json(r));
@@ -52,6 +58,7 @@ void add_simulate_command(CLI::App& root, Action& run) {
   sub->add_option("scenario", args->scenario, "Scenario YAML file")->required();
   sub->add_option("--trace", args->trace, "Write the episode's trace as JSON to this file");
   sub->add_flag("--json", args->json, "Print one JSON object");
+  sub->add_option("--png", args->picture, "Draw the episode into this picture (.png or .svg)");
   sub->callback([args, &run] { run = [args] { return run_simulate(*args); }; });
 }
 

@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   gridnav::app::add_plan_command(app, run);
   gridnav::app::add_bench_command(app, run);
   gridnav::app::add_simulate_command(app, run);
+  gridnav::app::add_render_command(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -138,6 +138,27 @@ class Simulate(unittest.TestCase):
             for key in ["t", "x", "y", "yaw", "v", "omega", "left", "right", "subgoal", "gap"]:
                 self.assertIn(key, trace["trace"][0])
 
+    def test_pictures(self):
+        with tempfile.TemporaryDirectory() as d:
+            png, svg, trace = (os.path.join(d, n) for n in ("run.png", "run.svg", "t.json"))
+            code, _, err = run("simulate", self.U_TRAP, "--png", png, "--trace", trace)
+            self.assertEqual(code, 0, err)
+            with open(png, "rb") as f:
+                self.assertEqual(f.read(8), b"\x89PNG\r\n\x1a\n")
+            code, _, err = run("render", trace, "-o", svg, "--width", "600")
+            self.assertEqual(code, 0, err)
+            with open(svg) as f:
+                self.assertIn("<svg", f.read())
+            code, _, err = run("render", trace, "-o", os.path.join(d, "x.gif"))
+            self.assertEqual(code, 2)
+            self.assertIn("must be .png or .svg", err)
+            bad = os.path.join(d, "bad.json")
+            with open(bad, "w") as f:
+                f.write("{\"world\": 3}")
+            code, _, err = run("render", bad, "-o", png)
+            self.assertEqual(code, 2)
+            self.assertIn(bad, err)
+
     def test_bad_scenarios_name_file_line_and_key(self):
         with tempfile.TemporaryDirectory() as d:
             mp = os.path.join(d, "m.txt")

@@ -1,0 +1,49 @@
+// gridnav render: a trace as a picture.
+#include <fstream>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+
+#include "commands.hpp"
+#include "common.hpp"
+#include "gridnav/report/render.hpp"
+
+namespace gridnav::app {
+namespace {
+
+struct RenderArgs {
+  std::string trace;
+  std::string out;
+  int width = 900;
+  std::string title;
+};
+
+int run_render(const RenderArgs& a) {
+  std::ifstream in(a.trace, std::ios::binary);
+  if (!in) throw std::invalid_argument(a.trace + ": cannot open");
+  std::stringstream text;
+  text << in.rdbuf();
+  report::RenderOptions o;
+  o.width_px = a.width;
+  o.title = a.title;
+  try {
+    report::render_trace(text.str(), a.out, o);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(a.trace + ": " + e.what());
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+void add_render_command(CLI::App& root, Action& run) {
+  auto args = std::make_shared<RenderArgs>();
+  CLI::App* sub = root.add_subcommand("render", "Draw a trace (gridnav simulate --trace) as PNG or SVG");
+  sub->add_option("trace", args->trace, "Trace JSON file")->required();
+  sub->add_option("-o,--out", args->out, "Picture to write: FILE.png or FILE.svg")->required();
+  sub->add_option("--width", args->width, "Picture width [px] (the height follows the map)")->capture_default_str();
+  sub->add_option("--title", args->title, "Title (default: the scenario's name)");
+  sub->callback([args, &run] { run = [args] { return run_render(*args); }; });
+}
+
+}  // namespace gridnav::app
