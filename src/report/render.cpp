@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <numbers>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
@@ -13,6 +14,8 @@
 
 namespace gridnav::report {
 namespace {
+
+constexpr double kPi = std::numbers::pi;
 
 struct Rgb {
   double r, g, b;
@@ -97,7 +100,7 @@ void draw(cairo_t* cr, const nlohmann::json& t, const RenderOptions& o, double w
         const double hx = m.at("half_extent").at(0).get<double>(), hy = m.at("half_extent").at(1).get<double>();
         cairo_rectangle(cr, f.px(x - hx), f.py(y + hy), 2 * hx * f.scale, 2 * hy * f.scale);
       } else {
-        cairo_arc(cr, f.px(x), f.py(y), m.at("radius").get<double>() * f.scale, 0, 2 * M_PI);
+        cairo_arc(cr, f.px(x), f.py(y), m.at("radius").get<double>() * f.scale, 0, 2 * kPi);
       }
       cairo_fill(cr);
     }
@@ -113,7 +116,7 @@ void draw(cairo_t* cr, const nlohmann::json& t, const RenderOptions& o, double w
     colour(cr, kPurple);
     for (const auto& c : plans[0].at("jump_points")) {
       const double x = f.ox + (c.at(0).get<double>() + 0.5) * res, y = f.oy + (c.at(1).get<double>() + 0.5) * res;
-      cairo_arc(cr, f.px(x), f.py(y), 3.0, 0, 2 * M_PI);
+      cairo_arc(cr, f.px(x), f.py(y), 3.0, 0, 2 * kPi);
       cairo_fill(cr);
     }
   }
@@ -147,10 +150,10 @@ void draw(cairo_t* cr, const nlohmann::json& t, const RenderOptions& o, double w
   const nlohmann::json& goal = t.at("goal");
   const double mark = std::max(4.0, t.value("robot_radius", 0.3) * f.scale);
   colour(cr, kGreen);
-  cairo_arc(cr, f.px(start.at(0).get<double>()), f.py(start.at(1).get<double>()), mark, 0, 2 * M_PI);
+  cairo_arc(cr, f.px(start.at(0).get<double>()), f.py(start.at(1).get<double>()), mark, 0, 2 * kPi);
   cairo_fill(cr);
   colour(cr, kBlue);
-  cairo_arc(cr, f.px(goal.at(0).get<double>()), f.py(goal.at(1).get<double>()), mark, 0, 2 * M_PI);
+  cairo_arc(cr, f.px(goal.at(0).get<double>()), f.py(goal.at(1).get<double>()), mark, 0, 2 * kPi);
   cairo_fill(cr);
   // Axes in metres.
   cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
@@ -184,7 +187,7 @@ void draw(cairo_t* cr, const nlohmann::json& t, const RenderOptions& o, double w
   label(f.px(f.ox + ww / 2), height_px - 22, "x [m]", true);
   cairo_move_to(cr, 8, f.py(f.oy + wh / 2));
   cairo_save(cr);
-  cairo_rotate(cr, -M_PI / 2);
+  cairo_rotate(cr, -kPi / 2);
   cairo_show_text(cr, "y [m]");
   cairo_restore(cr);
   // Title and legend.
