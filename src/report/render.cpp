@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace gridnav::report {
@@ -41,10 +42,13 @@ double nice_step(double span) {
   return 10.0 * p;
 }
 
-void polyline(cairo_t* cr, const Frame& f, const nlohmann::json& points) {
+// Strokes the line through `items`, each an [x, y] pair or (with `xy`) any element it reads.
+template <class Xy>
+void polyline(cairo_t* cr, const Frame& f, const nlohmann::json& items, Xy xy) {
   bool first = true;
-  for (const auto& q : points) {
-    const double x = f.px(q.at(0).get<double>()), y = f.py(q.at(1).get<double>());
+  for (const auto& item : items) {
+    const auto [wx, wy] = xy(item);
+    const double x = f.px(wx), y = f.py(wy);
     if (first) {
       cairo_move_to(cr, x, y);
       first = false;
@@ -53,6 +57,12 @@ void polyline(cairo_t* cr, const Frame& f, const nlohmann::json& points) {
     }
   }
   cairo_stroke(cr);
+}
+
+void polyline(cairo_t* cr, const Frame& f, const nlohmann::json& points) {
+  polyline(cr, f, points, [](const nlohmann::json& q) {
+    return std::pair{q.at(0).get<double>(), q.at(1).get<double>()};
+  });
 }
 
 void draw(cairo_t* cr, const nlohmann::json& t, const RenderOptions& o, double width_px,
@@ -124,17 +134,9 @@ void draw(cairo_t* cr, const nlohmann::json& t, const RenderOptions& o, double w
   colour(cr, kGreen);
   cairo_set_line_width(cr, 2.5);
   cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
-  bool first = true;
-  for (const auto& s : trace) {
-    const double x = f.px(s.at("x").get<double>()), y = f.py(s.at("y").get<double>());
-    if (first) {
-      cairo_move_to(cr, x, y);
-      first = false;
-    } else {
-      cairo_line_to(cr, x, y);
-    }
-  }
-  cairo_stroke(cr);
+  polyline(cr, f, trace, [](const nlohmann::json& s) {
+    return std::pair{s.at("x").get<double>(), s.at("y").get<double>()};
+  });
   colour(cr, kMagenta);
   cairo_set_line_width(cr, 1.5);
   for (const auto& s : trace) {
