@@ -31,8 +31,8 @@ sim::NavigatorParams dynamic_navigator(bool improved) {
   r.v_min = -0.3;  // backing off is the only answer to a mover coming straight on
   p.dwa.d_safe = 0.3;
   p.goal_tolerance = 0.5;
-  // In the open the sub-goal must stay ahead of the rollouts (improved, 100 worlds a level:
-  // easy 82% -> 94%, medium 46% -> 78%, hard 22% -> 42%).
+  // In the open the sub-goal must stay ahead of the rollouts (improved, 100 worlds a level,
+  // measured once with it off: easy 82% -> 94%, medium 46% -> 78%, hard 22% -> 42%).
   p.adaptive_lookahead = true;
   return p;
 }

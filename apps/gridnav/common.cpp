@@ -135,9 +135,10 @@ sim::NavigatorParams suite_navigator(bool improved) {
   p.sensor_range = 6.0;  // BARN's Jackal laser reaches 30 m; 6 m with line of sight
   p.line_of_sight = true;
   p.lookahead = 1.0;
-  // A fixed 1 m sub-goal (the default): the adaptive one (|v| T + 0.5 m) is faster on BARN
-  // (score 0.218 -> 0.316) but reaches fewer worlds (98.3% -> 96.7%; MRPB 15 -> 14 of 25); the
-  // dynamic suite turns it on.
+  // A fixed 1 m sub-goal (the default): the adaptive one (|v| T + 0.5 m) was faster on BARN but
+  // reached fewer worlds when it was tried (score 0.218 -> 0.316, 98.3% -> 96.7%; MRPB 15 -> 14
+  // of 25, with the DWA of that time; no command reruns that comparison). The dynamic suite
+  // turns it on.
   p.deviation = 0.6;
   return p;
 }
