@@ -51,6 +51,7 @@ class AStarPlanner final : public GlobalPlanner {
       if (table_.closed(e.node) || e.g > table_.g(e.node)) continue;
       table_.close(e.node);
       ++st.expanded;
+      if (query.record_expanded) result.expanded_cells.push_back(grid_.cell_of(e.node));
       if (e.node == goal) {
         std::vector<Cell> cells;
         for (uint32_t n = goal; n != kNoParent; n = table_.parent(n)) {

@@ -50,8 +50,9 @@ class BiJpsPlanner final : public GlobalPlanner {
     const Deadline deadline(query);
     JpsConfig config;
     config.turn_penalty = options_.turn_penalty;
-    forward_.begin(query.start, query.goal, config);
-    backward_.begin(query.goal, query.start, config);
+    std::vector<Cell>* record = query.record_expanded ? &result.expanded_cells : nullptr;
+    forward_.begin(query.start, query.goal, config, record);
+    backward_.begin(query.goal, query.start, config, record);
     PlanStatus status = PlanStatus::NoPath;
     bool converged = false;
     for (int64_t steps = 1;; ++steps) {

@@ -25,7 +25,9 @@ class JpsSearch {
   explicit JpsSearch(const Grid& grid);
 
   /// Starts a search from `source` to `target`; the heuristic aims at `target` until aim() moves it.
-  void begin(Cell source, Cell target, const JpsConfig& config);
+  /// When `record` is given, every expanded node is appended to it.
+  void begin(Cell source, Cell target, const JpsConfig& config,
+             std::vector<Cell>* record = nullptr);
   /// Pops and expands one node.
   Step step();
   /// Moves the heuristic's aim (bijps aims at the other search's latest node); entries already on
@@ -57,6 +59,7 @@ class JpsSearch {
   JpsConfig config_;
   Cell source_, target_, aim_, last_;
   double beta_ = 0.0;  // |source - target|, for the weight
+  std::vector<Cell>* record_ = nullptr;
 };
 
 /// Runs `search` from query.start to query.goal to its end, polling `deadline`; on success fills

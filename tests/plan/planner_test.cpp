@@ -84,6 +84,31 @@ TEST_P(EveryPlanner, SameQuerySameAnswer) {
   EXPECT_EQ(a.cells, c.cells);
 }
 
+TEST_P(EveryPlanner, RecordsItsExpandedNodes) {
+  const Grid g = test::grid_from_rows({
+      "..........",
+      "....#.....",
+      "....#..#..",
+      "....#..#..",
+      ".......#..",
+  });
+  auto p = make_planner(GetParam(), g);
+  PlanQuery q{{0, 0}, {9, 4}, {}, {}};
+  const PlanResult plain = p->plan(q);
+  q.record_expanded = true;
+  const PlanResult r = p->plan(q);
+  ASSERT_TRUE(r.ok());
+  EXPECT_TRUE(plain.expanded_cells.empty());
+  EXPECT_EQ(r.cells, plain.cells);  // recording changes nothing else
+  EXPECT_EQ(r.stats.expanded, plain.stats.expanded);
+  EXPECT_EQ(int64_t(r.expanded_cells.size()), r.stats.expanded);
+  EXPECT_EQ(r.expanded_cells.front(), (Cell{0, 0}));
+  for (const Cell c : r.expanded_cells) EXPECT_FALSE(g.blocked(c));
+  if (GetParam() != "bijps") {  // bijps ends where its fronts meet
+    EXPECT_EQ(r.expanded_cells.back(), (Cell{9, 4}));
+  }
+}
+
 TEST_P(EveryPlanner, CancelStopsTheSearch) {
   // A long maze-like map so the search runs past the first poll.
   std::mt19937_64 rng(9);

@@ -36,6 +36,9 @@ struct PlanQuery {
   std::chrono::microseconds time_budget{0};
   /// Polled every few expansions; returning true ends the search with Cancelled.
   std::function<bool()> cancel;
+  /// Keep the expanded nodes, in the order they were expanded, in PlanResult::expanded_cells
+  /// (for pictures; off, a search allocates nothing for them).
+  bool record_expanded = false;
 };
 
 /// Search statistics, as SPEC section 2 defines them.
@@ -59,6 +62,9 @@ struct PlanResult {
   /// Every cell from start to goal, 8-connected, no corner cut.
   std::vector<Cell> cells;
   PlanStats stats;
+  /// With PlanQuery::record_expanded: every node popped from the open list, in order, fallback
+  /// searches included (for the JPS family these are jump points; for bijps both directions).
+  std::vector<Cell> expanded_cells;
   bool ok() const { return status == PlanStatus::Ok; }
 };
 
