@@ -9,6 +9,7 @@
 
 #include "commands.hpp"
 #include "common.hpp"
+#include "suites.hpp"
 #include "gridnav/io/error.hpp"
 #include "gridnav/io/movingai.hpp"
 
@@ -38,13 +39,6 @@ std::vector<std::string> split_list(const std::string& s) {
   return out;
 }
 
-/// One row of the table: a planner with its options.
-struct Entry {
-  std::string label;
-  std::string planner;
-  plan::PlannerOptions options;
-};
-
 /// The planners to run: --planners, and with --ablation the improved JPS with each improvement
 /// alone and with neither (SPEC 2.2, 2.3).
 std::vector<Entry> entries(const ScenArgs& a) {
@@ -69,96 +63,6 @@ std::vector<Entry> entries(const ScenArgs& a) {
   }
   if (out.empty()) throw std::invalid_argument("--planners: no planner named");
   return out;
-}
-
-/// Per planner figures over a set of queries.
-struct Tally {
-  std::string planner;
-  int64_t queries = 0, optimal = 0, suboptimal = 0, failed = 0, invalid = 0, fallbacks = 0;
-  double max_ratio = 0.0, ratio_sum = 0.0, expanded_sum = 0.0;
-  std::vector<double> times_us;
-
-  void add(const Tally& o) {
-    queries += o.queries;
-    optimal += o.optimal;
-    suboptimal += o.suboptimal;
-    failed += o.failed;
-    invalid += o.invalid;
-    fallbacks += o.fallbacks;
-    max_ratio = std::max(max_ratio, o.max_ratio);
-    ratio_sum += o.ratio_sum;
-    expanded_sum += o.expanded_sum;
-    times_us.insert(times_us.end(), o.times_us.begin(), o.times_us.end());
-  }
-  int64_t answered() const { return queries - failed; }
-  double mean_ratio() const { return answered() > 0 ? ratio_sum / double(answered()) : 0.0; }
-  double mean_us() const {
-    double s = 0.0;
-    for (const double t : times_us) s += t;
-    return times_us.empty() ? 0.0 : s / double(times_us.size());
-  }
-  double p95_us() const {
-    if (times_us.empty()) return 0.0;
-    std::vector<double> t = times_us;
-    const size_t k = size_t(std::ceil(0.95 * double(t.size()))) - 1;
-    std::nth_element(t.begin(), t.begin() + std::ptrdiff_t(k), t.end());
-    return t[k];
-  }
-  double mean_expanded() const { return queries > 0 ? expanded_sum / double(queries) : 0.0; }
-};
-
-std::string find_map(const std::string& scen, const std::vector<io::ScenQuery>& queries) {
-  const fs::path dir = fs::path(scen).parent_path();
-  std::vector<fs::path> tried;
-  if (!queries.empty()) {
-    const std::string base = fs::path(queries.front().map).filename().string();
-    tried.push_back(dir / base);
-  }
-  std::string stem = fs::path(scen).filename().string();
-  if (stem.size() > 5 && stem.ends_with(".scen")) tried.push_back(dir / stem.substr(0, stem.size() - 5));
-  for (const auto& p : tried) {
-    if (fs::is_regular_file(p)) return p.string();
-  }
-  std::string list;
-  for (const auto& p : tried) list += " " + p.string();
-  throw io::ParseError(scen, 0, "cannot find its map (looked for" + list + "); pass --map");
-}
-
-Tally run_planner(const Entry& entry, const Grid& grid, const ScenArgs& a,
-                  const std::vector<io::ScenQuery>& queries) {
-  auto planner = plan::make_planner(entry.planner, grid, entry.options);
-  Tally t;
-  t.planner = entry.label;
-  t.times_us.reserve(queries.size());
-  for (size_t i = 0; i < queries.size(); i += size_t(a.every)) {
-    const io::ScenQuery& q = queries[i];
-    plan::PlanQuery query;
-    query.start = io::from_movingai(q.start, grid.height());
-    query.goal = io::from_movingai(q.goal, grid.height());
-    query.time_budget = std::chrono::microseconds(int64_t(a.flags.timeout_ms * 1000.0));
-    const plan::PlanResult r = planner->plan(query);
-    ++t.queries;
-    t.times_us.push_back(r.stats.search_us);
-    t.expanded_sum += double(r.stats.expanded);
-    t.fallbacks += r.stats.fallback ? 1 : 0;
-    if (!r.ok()) {
-      ++t.failed;
-      continue;
-    }
-    const double tol = std::max(1e-4, 1e-4 * q.optimal);
-    if (!plan::path_is_valid(grid, r.cells, query.start, query.goal) ||
-        r.stats.length < q.optimal - tol) {
-      ++t.invalid;
-    } else if (r.stats.length > q.optimal + tol) {
-      ++t.suboptimal;
-    } else {
-      ++t.optimal;
-    }
-    const double ratio = q.optimal > 0.0 ? r.stats.length / q.optimal : 1.0;
-    t.max_ratio = std::max(t.max_ratio, ratio);
-    t.ratio_sum += ratio;
-  }
-  return t;
 }
 
 std::string json_line(const std::string& scen, const Tally& t) {
@@ -250,7 +154,7 @@ int run_scen(const ScenArgs& a) {
     }
     std::vector<Tally> tallies;
     for (size_t i = 0; i < planners.size(); ++i) {
-      tallies.push_back(run_planner(planners[i], grid, a, queries));
+      tallies.push_back(run_planner(planners[i], grid, queries, a.every, a.flags.timeout_ms));
       totals[i].add(tallies.back());
       bad = bad || tallies.back().invalid > 0;
     }
@@ -273,6 +177,60 @@ int run_scen(const ScenArgs& a) {
 }
 
 }  // namespace
+
+std::string find_map(const std::string& scen, const std::vector<io::ScenQuery>& queries) {
+  const fs::path dir = fs::path(scen).parent_path();
+  std::vector<fs::path> tried;
+  if (!queries.empty()) {
+    const std::string base = fs::path(queries.front().map).filename().string();
+    tried.push_back(dir / base);
+  }
+  std::string stem = fs::path(scen).filename().string();
+  if (stem.size() > 5 && stem.ends_with(".scen")) tried.push_back(dir / stem.substr(0, stem.size() - 5));
+  for (const auto& p : tried) {
+    if (fs::is_regular_file(p)) return p.string();
+  }
+  std::string list;
+  for (const auto& p : tried) list += " " + p.string();
+  throw io::ParseError(scen, 0, "cannot find its map (looked for" + list + "); pass --map");
+}
+
+Tally run_planner(const Entry& entry, const Grid& grid, const std::vector<io::ScenQuery>& queries,
+                  int64_t every, double timeout_ms) {
+  auto planner = plan::make_planner(entry.planner, grid, entry.options);
+  Tally t;
+  t.planner = entry.label;
+  t.times_us.reserve(queries.size());
+  for (size_t i = 0; i < queries.size(); i += size_t(every)) {
+    const io::ScenQuery& q = queries[i];
+    plan::PlanQuery query;
+    query.start = io::from_movingai(q.start, grid.height());
+    query.goal = io::from_movingai(q.goal, grid.height());
+    query.time_budget = std::chrono::microseconds(int64_t(timeout_ms * 1000.0));
+    const plan::PlanResult r = planner->plan(query);
+    ++t.queries;
+    t.times_us.push_back(r.stats.search_us);
+    t.expanded_sum += double(r.stats.expanded);
+    t.fallbacks += r.stats.fallback ? 1 : 0;
+    if (!r.ok()) {
+      ++t.failed;
+      continue;
+    }
+    const double tol = std::max(1e-4, 1e-4 * q.optimal);
+    if (!plan::path_is_valid(grid, r.cells, query.start, query.goal) ||
+        r.stats.length < q.optimal - tol) {
+      ++t.invalid;
+    } else if (r.stats.length > q.optimal + tol) {
+      ++t.suboptimal;
+    } else {
+      ++t.optimal;
+    }
+    const double ratio = q.optimal > 0.0 ? r.stats.length / q.optimal : 1.0;
+    t.max_ratio = std::max(t.max_ratio, ratio);
+    t.ratio_sum += ratio;
+  }
+  return t;
+}
 
 void add_bench_command(CLI::App& root, Action& run) {
   CLI::App* bench = root.add_subcommand("bench", "Benchmark suites");

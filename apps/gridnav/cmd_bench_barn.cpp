@@ -9,6 +9,7 @@
 
 #include "commands.hpp"
 #include "common.hpp"
+#include "suites.hpp"
 #include "gridnav/io/error.hpp"
 #include "gridnav/io/npy.hpp"
 #include "gridnav/sim/episode.hpp"
@@ -17,15 +18,6 @@ namespace gridnav::app {
 namespace {
 
 namespace fs = std::filesystem;
-
-struct BarnArgs {
-  std::string data = "../shared/data/barn";
-  std::string worlds = "all";  // all | eval (the 50 evaluation worlds 0, 6, ..., 294)
-  std::string evaluation = "both";  // classic | improved | both
-  bool known = false;               // the field's obstacles known from the start
-  int jobs = 0;
-  bool json = false;
-};
 
 // The BARN world in our frame: x = Gazebo y (forward), y = -Gazebo x, origin (0, 0), 0.15 m
 // cells. The 30 x 30 field is columns 34..63; behind it the containment U (side walls on rows 0
@@ -75,7 +67,9 @@ struct Row {
   double score = 0.0;
 };
 
-int run_barn(const BarnArgs& a) {
+}  // namespace
+
+std::vector<nlohmann::json> barn_suite(const BarnArgs& a) {
   const auto grids = io::read_npy_grids((fs::path(a.data) / "all_300_grids.npy").string());
   const std::string meta_path = (fs::path(a.data) / "metadata.json").string();
   std::ifstream in(meta_path);
@@ -84,10 +78,8 @@ int run_barn(const BarnArgs& a) {
   if (a.worlds != "all" && a.worlds != "eval") throw std::invalid_argument("--worlds must be all or eval");
   std::vector<int> worlds;
   for (int w = 0; w < int(grids.size()) && w < int(meta.size()); w += a.worlds == "eval" ? 6 : 1) worlds.push_back(w);
-  const std::vector<bool> evaluations = dwa_evaluations(a.evaluation);
-  const unsigned jobs = thread_count(a.jobs);
-  int status = kExitOk;
-  for (const bool improved : evaluations) {
+  std::vector<nlohmann::json> out;
+  for (const bool improved : dwa_evaluations(a.evaluation)) {
     const sim::NavigatorParams params = barn_navigator(improved);
     std::vector<Row> rows(worlds.size());
     const auto t0 = std::chrono::steady_clock::now();
@@ -106,7 +98,7 @@ int run_barn(const BarnArgs& a) {
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     int success = 0, collision = 0, timeout = 0;
     double score = 0.0, cycle = 0.0, time = 0.0;
-    std::string failures;
+    nlohmann::json failures = nlohmann::json::array();
     for (const Row& r : rows) {
       success += r.result.success;
       collision += r.result.collision;
@@ -114,31 +106,50 @@ int run_barn(const BarnArgs& a) {
       score += r.score;
       cycle += r.result.mean_cycle_us;
       time += r.result.time_s;
-      if (!r.result.success) failures += fmt::format(" {}{}", r.world, r.result.collision ? "(c)" : "(t)");
+      if (!r.result.success) failures.push_back({r.world, r.result.collision ? "collision" : "timeout"});
     }
     const double n = double(rows.size());
+    nlohmann::json j;
+    j["dwa"] = improved ? "improved" : "classic";
+    j["worlds"] = rows.size();
+    j["known"] = a.known;
+    j["success_rate"] = success / n;
+    j["collision_rate"] = collision / n;
+    j["timeout_rate"] = timeout / n;
+    j["score"] = score / n;
+    j["mean_time_s"] = time / n;
+    j["mean_cycle_us"] = cycle / n;
+    j["wall_s"] = wall;
+    j["threads"] = thread_count(a.jobs);
+    j["failures"] = std::move(failures);
+    out.push_back(std::move(j));
+  }
+  return out;
+}
+
+namespace {
+
+int run_barn(const BarnArgs& a) {
+  int status = kExitOk;
+  for (const nlohmann::json& j : barn_suite(a)) {
     if (a.json) {
-      nlohmann::json j;
-      j["dwa"] = improved ? "improved" : "classic";
-      j["worlds"] = rows.size();
-      j["success_rate"] = success / n;
-      j["collision_rate"] = collision / n;
-      j["timeout_rate"] = timeout / n;
-      j["score"] = score / n;
-      j["mean_time_s"] = time / n;
-      j["mean_cycle_us"] = cycle / n;
-      j["wall_s"] = wall;
       fmt::print("{}\n", j.dump());
     } else {
       fmt::print("BARN, {} DWA, {} worlds ({} field): success {:.1f}%, collision {:.1f}%, timeout "
                  "{:.1f}%, score {:.4f}, mean time {:.1f} s, control cycle {:.0f} us, wall {:.1f} s "
                  "on {} threads\n",
-                 improved ? "improved" : "classic", rows.size(), a.known ? "known" : "unknown",
-                 100.0 * success / n, 100.0 * collision / n, 100.0 * timeout / n, score / n,
-                 time / n, cycle / n, wall, jobs);
+                 j["dwa"].get<std::string>(), j["worlds"].get<int>(), a.known ? "known" : "unknown",
+                 100.0 * j["success_rate"].get<double>(), 100.0 * j["collision_rate"].get<double>(),
+                 100.0 * j["timeout_rate"].get<double>(), j["score"].get<double>(),
+                 j["mean_time_s"].get<double>(), j["mean_cycle_us"].get<double>(),
+                 j["wall_s"].get<double>(), j["threads"].get<unsigned>());
+      std::string failures;
+      for (const auto& f : j["failures"]) {
+        failures += fmt::format(" {}({})", f[0].get<int>(), f[1].get<std::string>()[0]);
+      }
       if (!failures.empty()) fmt::print("  not reached (c = collision, t = timeout):{}\n", failures);
     }
-    if (collision > 0) status = kExitNoAnswer;
+    if (j["collision_rate"].get<double>() > 0.0) status = kExitNoAnswer;
   }
   if (!a.json) {
     fmt::print("(published move_base DWA baseline in Gazebo: about 85% success, 5.6% collisions; "

@@ -9,19 +9,11 @@
 
 #include "commands.hpp"
 #include "common.hpp"
+#include "suites.hpp"
 #include "gridnav/sim/dynamic_worlds.hpp"
 
 namespace gridnav::app {
 namespace {
-
-struct DynamicArgs {
-  int count = 100;
-  uint64_t seed = 1;
-  std::string evaluation = "both";
-  int jobs = 0;
-  bool json = false;
-  bool ablation = false;  // also the improved evaluation without the sub-goal heading
-};
 
 sim::NavigatorParams dynamic_navigator(bool improved) {
   sim::NavigatorParams p = suite_navigator(improved);
@@ -37,7 +29,9 @@ sim::NavigatorParams dynamic_navigator(bool improved) {
   return p;
 }
 
-int run_dynamic(const DynamicArgs& a) {
+}  // namespace
+
+std::vector<nlohmann::json> dynamic_suite(const DynamicArgs& a) {
   if (a.count < 1) throw std::invalid_argument("--count must be at least 1");
   struct Evaluation {
     std::string name;
@@ -53,6 +47,7 @@ int run_dynamic(const DynamicArgs& a) {
   }
   const auto& levels = sim::dynamic_levels();
   const unsigned jobs = thread_count(a.jobs);
+  std::vector<nlohmann::json> out;
   for (const Evaluation& e : evaluations) {
     const sim::NavigatorParams& params = e.params;
     const char* dwa = e.name.c_str();
@@ -78,30 +73,44 @@ int run_dynamic(const DynamicArgs& a) {
         clearance += r.min_clearance;
       }
       const double n = double(results.size());
-      if (a.json) {
-        nlohmann::json j;
-        j["dwa"] = dwa;
-        j["level"] = level.name;
-        j["movers"] = level.movers;
-        j["worlds"] = results.size();
-        j["seed"] = a.seed;
-        j["success_rate"] = success / n;
-        j["collision_rate"] = collision / n;
-        j["timeout_rate"] = timeout / n;
-        j["mean_time_s"] = success > 0 ? time / success : 0.0;
-        j["mean_min_clearance"] = clearance / n;
-        j["mean_cycle_us"] = cycle / n;
-        j["wall_s"] = wall;
-        fmt::print("{}\n", j.dump());
-      } else {
-        fmt::print("dynamic, {} DWA, {:6} ({:2} movers, {:.1f}-{:.1f} m/s), {} worlds: success {:5.1f}%, "
-                   "collision {:5.1f}%, timeout {:5.1f}%, mean time {:.1f} s, control cycle {:.0f} us, "
-                   "wall {:.1f} s on {} threads\n",
-                   dwa, level.name, level.movers, level.speed_min, level.speed_max, results.size(),
-                   100.0 * success / n, 100.0 * collision / n, 100.0 * timeout / n,
-                   success > 0 ? time / success : 0.0, cycle / n, wall, jobs);
-      }
+      nlohmann::json j;
+      j["dwa"] = dwa;
+      j["level"] = level.name;
+      j["movers"] = level.movers;
+      j["speed_min"] = level.speed_min;
+      j["speed_max"] = level.speed_max;
+      j["worlds"] = results.size();
+      j["seed"] = a.seed;
+      j["success_rate"] = success / n;
+      j["collision_rate"] = collision / n;
+      j["timeout_rate"] = timeout / n;
+      j["mean_time_s"] = success > 0 ? time / success : 0.0;
+      j["mean_min_clearance"] = clearance / n;
+      j["mean_cycle_us"] = cycle / n;
+      j["wall_s"] = wall;
+      j["threads"] = jobs;
+      out.push_back(std::move(j));
     }
+  }
+  return out;
+}
+
+namespace {
+
+int run_dynamic(const DynamicArgs& a) {
+  for (const nlohmann::json& j : dynamic_suite(a)) {
+    if (a.json) {
+      fmt::print("{}\n", j.dump());
+      continue;
+    }
+    fmt::print("dynamic, {} DWA, {:6} ({:2} movers, {:.1f}-{:.1f} m/s), {} worlds: success {:5.1f}%, "
+               "collision {:5.1f}%, timeout {:5.1f}%, mean time {:.1f} s, control cycle {:.0f} us, "
+               "wall {:.1f} s on {} threads\n",
+               j["dwa"].get<std::string>(), j["level"].get<std::string>(), j["movers"].get<int>(),
+               j["speed_min"].get<double>(), j["speed_max"].get<double>(), j["worlds"].get<int>(),
+               100.0 * j["success_rate"].get<double>(), 100.0 * j["collision_rate"].get<double>(),
+               100.0 * j["timeout_rate"].get<double>(), j["mean_time_s"].get<double>(),
+               j["mean_cycle_us"].get<double>(), j["wall_s"].get<double>(), j["threads"].get<unsigned>());
   }
   if (!a.json) {
     fmt::print("(the movers do not give way: a collision may be a mover running into a robot that "

@@ -8,6 +8,7 @@
 
 #include "commands.hpp"
 #include "common.hpp"
+#include "suites.hpp"
 #include "gridnav/core/occupancy.hpp"
 #include "gridnav/io/error.hpp"
 #include "gridnav/io/rosmap.hpp"
@@ -19,14 +20,6 @@ namespace gridnav::app {
 namespace {
 
 namespace fs = std::filesystem;
-
-struct MrpbArgs {
-  std::string data = "../shared/data/mrpb";
-  std::string evaluation = "both";
-  int jobs = 0;
-  bool json = false;
-  std::string traces;  // a directory for one trace JSON per case, or empty
-};
 
 struct Case {
   std::string scene;
@@ -51,7 +44,9 @@ sim::NavigatorParams mrpb_navigator(bool improved) {
   return p;
 }
 
-int run_mrpb(const MrpbArgs& a) {
+}  // namespace
+
+std::vector<MrpbRun> mrpb_suite(const MrpbArgs& a) {
   const fs::path root = fs::path(a.data) / "move_base_benchmark" / "map10cm";
   if (!fs::is_directory(root)) throw std::invalid_argument("no move_base_benchmark/map10cm under " + a.data);
   std::vector<Case> cases;
@@ -91,7 +86,7 @@ int run_mrpb(const MrpbArgs& a) {
   }
   const std::vector<bool> evaluations = dwa_evaluations(a.evaluation);
   if (!a.traces.empty()) fs::create_directories(a.traces);
-  int status = kExitOk;
+  std::vector<MrpbRun> out;
   for (const bool improved : evaluations) {
     const sim::NavigatorParams params = mrpb_navigator(improved);
     std::vector<sim::EpisodeResult> results(cases.size());
@@ -109,37 +104,53 @@ int run_mrpb(const MrpbArgs& a) {
                    results[i].trace.clear();
                    results[i].plans.clear();
                  });
-    int success = 0, collision = 0;
+    MrpbRun run;
+    run.dwa = improved ? "improved" : "classic";
     for (size_t i = 0; i < cases.size(); ++i) {
       const sim::EpisodeResult& r = results[i];
-      success += r.success;
-      collision += r.collision;
+      run.success += r.success;
+      run.collision += r.collision;
+      nlohmann::json j;
+      j["dwa"] = run.dwa;
+      j["scene"] = cases[i].scene;
+      j["test"] = cases[i].test;
+      j["success"] = r.success;
+      j["collision"] = r.collision;
+      j["no_path"] = r.no_path;
+      j["time_s"] = r.time_s;
+      j["path_length"] = r.path_length;
+      j["time_below_safe_s"] = r.time_below_safe;
+      j["replans"] = r.replans;
+      j["mean_cycle_us"] = r.mean_cycle_us;
+      run.cases.push_back(std::move(j));
+    }
+    out.push_back(std::move(run));
+  }
+  return out;
+}
+
+namespace {
+
+int run_mrpb(const MrpbArgs& a) {
+  int status = kExitOk;
+  for (const MrpbRun& run : mrpb_suite(a)) {
+    for (const nlohmann::json& j : run.cases) {
       if (a.json) {
-        nlohmann::json j;
-        j["dwa"] = improved ? "improved" : "classic";
-        j["scene"] = cases[i].scene;
-        j["test"] = cases[i].test;
-        j["success"] = r.success;
-        j["collision"] = r.collision;
-        j["no_path"] = r.no_path;
-        j["time_s"] = r.time_s;
-        j["path_length"] = r.path_length;
-        j["time_below_safe_s"] = r.time_below_safe;
-        j["replans"] = r.replans;
-        j["mean_cycle_us"] = r.mean_cycle_us;
         fmt::print("{}\n", j.dump());
-      } else {
-        fmt::print("{:<9} {:<34} {:>2}  {:<9} {:>6.1f} s {:>6.1f} m  {:>5.1f} s < 0.2 m  {:>3} replans  {:>5.0f} us\n",
-                   improved ? "improved" : "classic", cases[i].scene, cases[i].test,
-                   r.success ? "reached" : r.collision ? "COLLISION" : r.no_path ? "no path" : "timeout", r.time_s,
-                   r.path_length, r.time_below_safe, r.replans, r.mean_cycle_us);
+        continue;
       }
+      const char* outcome = j["success"].get<bool>() ? "reached" : j["collision"].get<bool>() ? "COLLISION"
+                            : j["no_path"].get<bool>() ? "no path" : "timeout";
+      fmt::print("{:<9} {:<34} {:>2}  {:<9} {:>6.1f} s {:>6.1f} m  {:>5.1f} s < 0.2 m  {:>3} replans  {:>5.0f} us\n",
+                 run.dwa, j["scene"].get<std::string>(), j["test"].get<int>(), outcome, j["time_s"].get<double>(),
+                 j["path_length"].get<double>(), j["time_below_safe_s"].get<double>(), j["replans"].get<int>(),
+                 j["mean_cycle_us"].get<double>());
     }
     if (!a.json) {
-      fmt::print("MRPB, {} DWA: {} of {} cases reached, {} collisions\n\n", improved ? "improved" : "classic",
-                 success, cases.size(), collision);
+      fmt::print("MRPB, {} DWA: {} of {} cases reached, {} collisions\n\n", run.dwa, run.success,
+                 run.cases.size(), run.collision);
     }
-    if (collision > 0) status = kExitNoAnswer;
+    if (run.collision > 0) status = kExitNoAnswer;
   }
   return status;
 }

@@ -5,9 +5,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <memory>
-#include <numbers>
 #include <nlohmann/json.hpp>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -22,7 +23,10 @@ struct Rgb {
   double r, g, b;
 };
 constexpr Rgb kBlack{0, 0, 0}, kGray{0.6, 0.6, 0.6}, kRed{0.85, 0.1, 0.1}, kBlue{0.1, 0.25, 0.9},
-    kCyan{0.1, 0.7, 0.8}, kPurple{0.55, 0.1, 0.65}, kGreen{0.0, 0.6, 0.15}, kMagenta{0.9, 0.0, 0.75};
+    kCyan{0.1, 0.7, 0.8}, kPurple{0.55, 0.1, 0.65}, kGreen{0.0, 0.6, 0.15}, kMagenta{0.9, 0.0, 0.75},
+    kYellow{1.0, 0.82, 0.0};
+
+void colour(cairo_t* cr, Rgb c, double alpha = 1.0) { cairo_set_source_rgba(cr, c.r, c.g, c.b, alpha); }
 
 // World metres to picture pixels (y up in the world, down in the picture).
 struct Frame {
@@ -31,10 +35,78 @@ struct Frame {
   double py(double y) const { return top + height_px - (y - oy) * scale; }
 };
 
-void colour(cairo_t* cr, Rgb c, double alpha = 1.0) { cairo_set_source_rgba(cr, c.r, c.g, c.b, alpha); }
+// The picture's file: a PNG image surface or an SVG surface, written by finish().
+class Canvas {
+ public:
+  Canvas(const std::string& path, int width_px, double height_px) : path_(path) {
+    png_ = extension(path) == "png";
+    surface_.reset(png_ ? cairo_image_surface_create(CAIRO_FORMAT_ARGB32, width_px, int(height_px))
+                        : cairo_svg_surface_create(path.c_str(), width_px, height_px));
+    if (cairo_surface_status(surface_.get()) != CAIRO_STATUS_SUCCESS) {
+      throw std::runtime_error(path + ": cannot create the picture (" +
+                               cairo_status_to_string(cairo_surface_status(surface_.get())) + ")");
+    }
+    cr_.reset(cairo_create(surface_.get()));
+    cairo_set_source_rgb(cr_.get(), 1, 1, 1);
+    cairo_paint(cr_.get());
+  }
+  cairo_t* cr() { return cr_.get(); }
+  void finish() {
+    cairo_surface_flush(surface_.get());
+    cairo_status_t status = CAIRO_STATUS_SUCCESS;
+    if (png_) {
+      status = cairo_surface_write_to_png(surface_.get(), path_.c_str());
+    } else {
+      cairo_surface_finish(surface_.get());
+      status = cairo_surface_status(surface_.get());
+    }
+    if (status != CAIRO_STATUS_SUCCESS) {
+      throw std::runtime_error(path_ + ": cannot write the picture (" + cairo_status_to_string(status) + ")");
+    }
+  }
+  /// "png" or "svg"; throws std::invalid_argument for anything else.
+  static std::string extension(const std::string& path) {
+    const auto dot = path.find_last_of('.');
+    const std::string ext = dot == std::string::npos ? "" : path.substr(dot + 1);
+    if (ext != "png" && ext != "svg") {
+      throw std::invalid_argument(path + ": the picture must be .png or .svg");
+    }
+    return ext;
+  }
 
-double nice_step(double span) {
-  const double raw = span / 8.0;
+ private:
+  std::string path_;
+  bool png_ = true;
+  std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)> surface_{nullptr, &cairo_surface_destroy};
+  std::unique_ptr<cairo_t, decltype(&cairo_destroy)> cr_{nullptr, &cairo_destroy};
+};
+
+void check_options(const std::string& out_path, const RenderOptions& o) {
+  Canvas::extension(out_path);
+  if (o.width_px < 200 || o.width_px > 20000) {
+    throw std::invalid_argument("the picture width must be 200..20000 px, got " + std::to_string(o.width_px));
+  }
+}
+
+// The map's place in a picture `width_px` wide: margins, the legend on the right.
+struct MapLayout {
+  Frame frame;
+  double width_px, height_px, ww, wh;
+};
+MapLayout map_layout(double ox, double oy, double ww, double wh, int width_px, const char* what) {
+  if (!(ww > 0.0 && wh > 0.0 && std::isfinite(ww) && std::isfinite(wh))) {
+    throw std::invalid_argument(std::string(what) + ": the world's size must be positive");
+  }
+  const double left = 60, right = 190, top = 36, bottom = 48;
+  const double scale = (double(width_px) - left - right) / ww;
+  const double map_h = wh * scale;
+  const double height = std::ceil(map_h + top + bottom);
+  if (height > 40000) throw std::invalid_argument(std::string(what) + ": the world is too tall for this width");
+  return {{ox, oy, scale, left, top, map_h}, double(width_px), height, ww, wh};
+}
+
+double nice_step(double span, double ticks = 8.0) {
+  const double raw = span / ticks;
   const double p = std::pow(10.0, std::floor(std::log10(raw)));
   for (const double m : {1.0, 2.0, 5.0, 10.0}) {
     if (m * p >= raw) return m * p;
@@ -42,9 +114,23 @@ double nice_step(double span) {
   return 10.0 * p;
 }
 
+std::string number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", std::round(v * 1000.0) / 1000.0);
+  return buf;
+}
+
+// Text centred under (x, y), or ending left of it and centred on y.
+void label(cairo_t* cr, double x, double y, const std::string& text, bool below) {
+  cairo_text_extents_t e;
+  cairo_text_extents(cr, text.c_str(), &e);
+  cairo_move_to(cr, below ? x - e.width / 2 : x - e.width - 6, below ? y + e.height + 6 : y + e.height / 2);
+  cairo_show_text(cr, text.c_str());
+}
+
 // Strokes the line through `items`, each an [x, y] pair or (with `xy`) any element it reads.
-template <class Xy>
-void polyline(cairo_t* cr, const Frame& f, const nlohmann::json& items, Xy xy) {
+template <class Items, class Xy>
+void polyline(cairo_t* cr, const Frame& f, const Items& items, Xy xy) {
   bool first = true;
   for (const auto& item : items) {
     const auto [wx, wy] = xy(item);
@@ -65,14 +151,83 @@ void polyline(cairo_t* cr, const Frame& f, const nlohmann::json& points) {
   });
 }
 
-void draw(cairo_t* cr, const nlohmann::json& t, const RenderOptions& o, double width_px,
-          double height_px, const Frame& f) {
+void disc(cairo_t* cr, double x, double y, double radius_px) {
+  cairo_arc(cr, x, y, radius_px, 0, 2 * kPi);
+  cairo_fill(cr);
+}
+
+// The map's outline and its axes in metres, ticks at a round step.
+void draw_axes(cairo_t* cr, const MapLayout& m) {
+  const Frame& f = m.frame;
+  cairo_set_line_width(cr, 1.0);
+  colour(cr, kBlack);
+  cairo_rectangle(cr, f.px(f.ox), f.py(f.oy + m.wh), m.ww * f.scale, m.wh * f.scale);
+  cairo_stroke(cr);
+  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+  cairo_set_font_size(cr, 11.0);
+  const double step = nice_step(std::max(m.ww, m.wh));
+  for (double x = std::ceil(f.ox / step) * step; x <= f.ox + m.ww + 1e-9; x += step) {
+    cairo_move_to(cr, f.px(x), f.py(f.oy));
+    cairo_line_to(cr, f.px(x), f.py(f.oy) + 4);
+    cairo_stroke(cr);
+    label(cr, f.px(x), f.py(f.oy), number(x), true);
+  }
+  for (double y = std::ceil(f.oy / step) * step; y <= f.oy + m.wh + 1e-9; y += step) {
+    cairo_move_to(cr, f.px(f.ox), f.py(y));
+    cairo_line_to(cr, f.px(f.ox) - 4, f.py(y));
+    cairo_stroke(cr);
+    label(cr, f.px(f.ox), f.py(y), number(y), false);
+  }
+  label(cr, f.px(f.ox + m.ww / 2), m.height_px - 22, "x [m]", true);
+  cairo_move_to(cr, 8, f.py(f.oy + m.wh / 2));
+  cairo_save(cr);
+  cairo_rotate(cr, -kPi / 2);
+  cairo_show_text(cr, "y [m]");
+  cairo_restore(cr);
+}
+
+void draw_title(cairo_t* cr, double x, const std::string& title) {
+  colour(cr, kBlack);
+  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+  cairo_set_font_size(cr, 14.0);
+  cairo_move_to(cr, x, 24);
+  cairo_show_text(cr, title.c_str());
+}
+
+struct LegendEntry {
+  Rgb c;
+  const char* text;
+};
+
+// A boxed legend, its top right corner at (right, top).
+void draw_legend(cairo_t* cr, double right, double top, const std::vector<LegendEntry>& entries) {
+  cairo_set_font_size(cr, 11.0);
+  cairo_set_line_width(cr, 1.0);
+  const double lw = 150, lh = 16.0 * double(entries.size()) + 8;
+  const double lx = right - lw, ly = top;
+  cairo_set_source_rgba(cr, 1, 1, 1, 0.85);
+  cairo_rectangle(cr, lx, ly, lw, lh);
+  cairo_fill(cr);
+  colour(cr, kBlack);
+  cairo_rectangle(cr, lx, ly, lw, lh);
+  cairo_stroke(cr);
+  for (size_t i = 0; i < entries.size(); ++i) {
+    const double y = ly + 12 + 16.0 * double(i);
+    colour(cr, entries[i].c);
+    cairo_rectangle(cr, lx + 8, y - 8, 14, 10);
+    cairo_fill(cr);
+    colour(cr, kBlack);
+    cairo_move_to(cr, lx + 28, y + 1);
+    cairo_show_text(cr, entries[i].text);
+  }
+}
+
+// ---- traces -------------------------------------------------------------------------------
+
+void draw_trace(cairo_t* cr, const nlohmann::json& t, const RenderOptions& o, const MapLayout& m) {
+  const Frame& f = m.frame;
   const nlohmann::json& w = t.at("world");
   const double res = w.at("resolution").get<double>();
-  const double ww = w.at("width").get<double>() * res, wh = w.at("height").get<double>() * res;
-  cairo_set_source_rgb(cr, 1, 1, 1);
-  cairo_paint(cr);
-  // The map: free white, obstacles as cells.
   auto cells = [&](const nlohmann::json& list, Rgb c) {
     colour(cr, c);
     for (const auto& cell : list) {
@@ -83,36 +238,32 @@ void draw(cairo_t* cr, const nlohmann::json& t, const RenderOptions& o, double w
   };
   cells(w.at("known_cells"), kBlack);
   cells(w.at("unknown_cells"), kGray);
-  cairo_set_line_width(cr, 1.0);
-  colour(cr, kBlack);
-  cairo_rectangle(cr, f.px(f.ox), f.py(f.oy + wh), ww * f.scale, wh * f.scale);
-  cairo_stroke(cr);
   // Movers: their tracks dashed, their bodies where the trace ends.
   const nlohmann::json& movers = w.at("movers");
   const nlohmann::json& trace = t.at("trace");
   const double dashes[] = {6.0, 4.0};
   cairo_set_line_width(cr, 1.5);
-  for (const auto& m : movers) {
+  for (const auto& mv : movers) {
     colour(cr, kRed, 0.8);
     cairo_set_dash(cr, dashes, 2, 0.0);
-    nlohmann::json track = m.at("waypoints");
-    if (m.value("loop", false) && !track.empty()) track.push_back(track.front());
+    nlohmann::json track = mv.at("waypoints");
+    if (mv.value("loop", false) && !track.empty()) track.push_back(track.front());
     polyline(cr, f, track);
     cairo_set_dash(cr, nullptr, 0, 0.0);
   }
   if (!trace.empty()) {
     const nlohmann::json& at_end = trace.back().at("movers");
     for (size_t k = 0; k < movers.size() && k < at_end.size(); ++k) {
-      const auto& m = movers[k];
+      const auto& mv = movers[k];
       const double x = at_end[k].at(0).get<double>(), y = at_end[k].at(1).get<double>();
       colour(cr, kRed, 0.85);
-      if (m.at("shape").get<std::string>() == "box") {
-        const double hx = m.at("half_extent").at(0).get<double>(), hy = m.at("half_extent").at(1).get<double>();
+      if (mv.at("shape").get<std::string>() == "box") {
+        const double hx = mv.at("half_extent").at(0).get<double>(), hy = mv.at("half_extent").at(1).get<double>();
         cairo_rectangle(cr, f.px(x - hx), f.py(y + hy), 2 * hx * f.scale, 2 * hy * f.scale);
+        cairo_fill(cr);
       } else {
-        cairo_arc(cr, f.px(x), f.py(y), m.at("radius").get<double>() * f.scale, 0, 2 * kPi);
+        disc(cr, f.px(x), f.py(y), mv.at("radius").get<double>() * f.scale);
       }
-      cairo_fill(cr);
     }
   }
   // Plans: the first blue with its jump points, replans cyan.
@@ -126,8 +277,7 @@ void draw(cairo_t* cr, const nlohmann::json& t, const RenderOptions& o, double w
     colour(cr, kPurple);
     for (const auto& c : plans[0].at("jump_points")) {
       const double x = f.ox + (c.at(0).get<double>() + 0.5) * res, y = f.oy + (c.at(1).get<double>() + 0.5) * res;
-      cairo_arc(cr, f.px(x), f.py(y), 3.0, 0, 2 * kPi);
-      cairo_fill(cr);
+      disc(cr, f.px(x), f.py(y), 3.0);
     }
   }
   // The trajectory, the replans on it, start and goal.
@@ -152,76 +302,32 @@ void draw(cairo_t* cr, const nlohmann::json& t, const RenderOptions& o, double w
   const nlohmann::json& goal = t.at("goal");
   const double mark = std::max(4.0, t.value("robot_radius", 0.3) * f.scale);
   colour(cr, kGreen);
-  cairo_arc(cr, f.px(start.at(0).get<double>()), f.py(start.at(1).get<double>()), mark, 0, 2 * kPi);
-  cairo_fill(cr);
+  disc(cr, f.px(start.at(0).get<double>()), f.py(start.at(1).get<double>()), mark);
   colour(cr, kBlue);
-  cairo_arc(cr, f.px(goal.at(0).get<double>()), f.py(goal.at(1).get<double>()), mark, 0, 2 * kPi);
-  cairo_fill(cr);
-  // Axes in metres.
-  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
-  cairo_set_font_size(cr, 11.0);
-  colour(cr, kBlack);
-  cairo_set_line_width(cr, 1.0);
-  const double step = nice_step(std::max(ww, wh));
-  auto label = [&](double x, double y, const std::string& text, bool centre) {
-    cairo_text_extents_t e;
-    cairo_text_extents(cr, text.c_str(), &e);
-    cairo_move_to(cr, centre ? x - e.width / 2 : x - e.width - 6, centre ? y + e.height + 6 : y + e.height / 2);
-    cairo_show_text(cr, text.c_str());
-  };
-  auto fmt_m = [](double v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%g", std::round(v * 1000.0) / 1000.0);
-    return std::string(buf);
-  };
-  for (double x = std::ceil(f.ox / step) * step; x <= f.ox + ww + 1e-9; x += step) {
-    cairo_move_to(cr, f.px(x), f.py(f.oy));
-    cairo_line_to(cr, f.px(x), f.py(f.oy) + 4);
-    cairo_stroke(cr);
-    label(f.px(x), f.py(f.oy), fmt_m(x), true);
+  disc(cr, f.px(goal.at(0).get<double>()), f.py(goal.at(1).get<double>()), mark);
+  draw_axes(cr, m);
+  draw_title(cr, f.left, o.title.empty() ? t.value("scenario", std::string("trace")) : o.title);
+  draw_legend(cr, m.width_px - 20, f.top,
+              {{kBlack, "obstacle"}, {kGray, "unknown obstacle"}, {kRed, "mover"},
+               {kBlue, "first plan (B-spline)"}, {kPurple, "jump point"}, {kCyan, "replan"},
+               {kGreen, "trajectory"}, {kMagenta, "replan point"}});
+}
+
+nlohmann::json parse_trace(const std::string& text) {
+  try {
+    return nlohmann::json::parse(text);
+  } catch (const nlohmann::json::exception& e) {
+    throw std::invalid_argument(std::string("not a trace (JSON): ") + e.what());
   }
-  for (double y = std::ceil(f.oy / step) * step; y <= f.oy + wh + 1e-9; y += step) {
-    cairo_move_to(cr, f.px(f.ox), f.py(y));
-    cairo_line_to(cr, f.px(f.ox) - 4, f.py(y));
-    cairo_stroke(cr);
-    label(f.px(f.ox), f.py(y), fmt_m(y), false);
-  }
-  label(f.px(f.ox + ww / 2), height_px - 22, "x [m]", true);
-  cairo_move_to(cr, 8, f.py(f.oy + wh / 2));
-  cairo_save(cr);
-  cairo_rotate(cr, -kPi / 2);
-  cairo_show_text(cr, "y [m]");
-  cairo_restore(cr);
-  // Title and legend.
-  cairo_set_font_size(cr, 14.0);
-  const std::string title = o.title.empty() ? t.value("scenario", std::string("trace")) : o.title;
-  cairo_move_to(cr, f.left, 24);
-  cairo_show_text(cr, title.c_str());
-  struct Entry {
-    Rgb c;
-    const char* text;
-  };
-  const std::vector<Entry> entries{{kBlack, "obstacle"},  {kGray, "unknown obstacle"},
-                                   {kRed, "mover"},       {kBlue, "first plan (B-spline)"},
-                                   {kPurple, "jump point"}, {kCyan, "replan"},
-                                   {kGreen, "trajectory"},  {kMagenta, "replan point"}};
-  cairo_set_font_size(cr, 11.0);
-  const double lw = 150, lh = 16.0 * double(entries.size()) + 8;
-  const double lx = width_px - lw - 20, ly = f.top;
-  cairo_set_source_rgba(cr, 1, 1, 1, 0.85);
-  cairo_rectangle(cr, lx, ly, lw, lh);
-  cairo_fill(cr);
-  colour(cr, kBlack);
-  cairo_rectangle(cr, lx, ly, lw, lh);
-  cairo_stroke(cr);
-  for (size_t i = 0; i < entries.size(); ++i) {
-    const double y = ly + 12 + 16.0 * double(i);
-    colour(cr, entries[i].c);
-    cairo_rectangle(cr, lx + 8, y - 8, 14, 10);
-    cairo_fill(cr);
-    colour(cr, kBlack);
-    cairo_move_to(cr, lx + 28, y + 1);
-    cairo_show_text(cr, entries[i].text);
+}
+
+// Runs `body` turning the JSON library's errors (a missing field, a wrong type) into ours.
+template <class Body>
+auto reading_trace(Body&& body) {
+  try {
+    return body();
+  } catch (const nlohmann::json::exception& e) {
+    throw std::invalid_argument(std::string("not a gridnav trace: ") + e.what());
   }
 }
 
@@ -229,57 +335,250 @@ void draw(cairo_t* cr, const nlohmann::json& t, const RenderOptions& o, double w
 
 void render_trace(const std::string& trace_json_text, const std::string& out_path,
                   const RenderOptions& o) {
-  const auto dot = out_path.find_last_of('.');
-  const std::string ext = dot == std::string::npos ? "" : out_path.substr(dot + 1);
-  if (ext != "png" && ext != "svg") {
-    throw std::invalid_argument(out_path + ": the picture must be .png or .svg");
-  }
-  if (o.width_px < 200 || o.width_px > 20000) {
-    throw std::invalid_argument("the picture width must be 200..20000 px, got " + std::to_string(o.width_px));
-  }
-  nlohmann::json t;
-  try {
-    t = nlohmann::json::parse(trace_json_text);
-  } catch (const nlohmann::json::exception& e) {
-    throw std::invalid_argument(std::string("not a trace (JSON): ") + e.what());
-  }
-  try {
+  check_options(out_path, o);
+  const nlohmann::json t = parse_trace(trace_json_text);
+  reading_trace([&] {
     const nlohmann::json& w = t.at("world");
     const double res = w.at("resolution").get<double>();
-    const double ww = w.at("width").get<double>() * res, wh = w.at("height").get<double>() * res;
-    if (!(ww > 0.0 && wh > 0.0 && std::isfinite(ww) && std::isfinite(wh))) {
-      throw std::invalid_argument("trace: the world's size must be positive");
-    }
-    const double left = 60, right = 190, top = 36, bottom = 48;  // the legend on the right
-    const double scale = (double(o.width_px) - left - right) / ww;
-    const double map_h = wh * scale;
-    const double height = std::ceil(map_h + top + bottom);
-    if (height > 40000) throw std::invalid_argument("trace: the world is too tall for this width");
-    const Frame f{w.at("origin").at(0).get<double>(), w.at("origin").at(1).get<double>(), scale, left, top, map_h};
-    std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)> surface(
-        ext == "png" ? cairo_image_surface_create(CAIRO_FORMAT_ARGB32, o.width_px, int(height))
-                     : cairo_svg_surface_create(out_path.c_str(), o.width_px, height),
-        &cairo_surface_destroy);
-    if (cairo_surface_status(surface.get()) != CAIRO_STATUS_SUCCESS) {
-      throw std::runtime_error(out_path + ": cannot create the picture (" +
-                               cairo_status_to_string(cairo_surface_status(surface.get())) + ")");
-    }
-    std::unique_ptr<cairo_t, decltype(&cairo_destroy)> cr(cairo_create(surface.get()), &cairo_destroy);
-    draw(cr.get(), t, o, double(o.width_px), height, f);
-    cairo_surface_flush(surface.get());
-    cairo_status_t status = CAIRO_STATUS_SUCCESS;
-    if (ext == "png") {
-      status = cairo_surface_write_to_png(surface.get(), out_path.c_str());
-    } else {
-      cairo_surface_finish(surface.get());
-      status = cairo_surface_status(surface.get());
-    }
-    if (status != CAIRO_STATUS_SUCCESS) {
-      throw std::runtime_error(out_path + ": cannot write the picture (" + cairo_status_to_string(status) + ")");
-    }
-  } catch (const nlohmann::json::exception& e) {
-    throw std::invalid_argument(std::string("not a gridnav trace: ") + e.what());
+    const MapLayout m = map_layout(w.at("origin").at(0).get<double>(), w.at("origin").at(1).get<double>(),
+                                   w.at("width").get<double>() * res, w.at("height").get<double>() * res,
+                                   o.width_px, "trace");
+    Canvas canvas(out_path, o.width_px, m.height_px);
+    draw_trace(canvas.cr(), t, o, m);
+    canvas.finish();
+  });
+}
+
+// ---- plans --------------------------------------------------------------------------------
+
+void render_plan(const PlanPicture& p, const std::string& out_path, const RenderOptions& o) {
+  check_options(out_path, o);
+  if (p.map == nullptr || p.map->empty()) throw std::invalid_argument("render_plan: no map");
+  if (!(p.resolution > 0.0 && std::isfinite(p.resolution))) {
+    throw std::invalid_argument("render_plan: the resolution must be positive");
   }
+  const Grid& g = *p.map;
+  const double res = p.resolution;
+  const MapLayout m = map_layout(p.origin.x, p.origin.y, g.width() * res, g.height() * res, o.width_px, "plan");
+  const Frame& f = m.frame;
+  Canvas canvas(out_path, o.width_px, m.height_px);
+  cairo_t* cr = canvas.cr();
+  auto cell_rect = [&](int32_t x0, int32_t x1, int32_t y) {  // cells [x0, x1) of row y
+    cairo_rectangle(cr, f.px(f.ox + x0 * res), f.py(f.oy + (y + 1) * res), (x1 - x0) * res * f.scale,
+                    res * f.scale);
+  };
+  // Expanded nodes under the obstacles' outline; blocked cells as runs of a row.
+  colour(cr, kYellow);
+  for (const Cell c : p.expanded) cell_rect(c.x, c.x + 1, c.y);
+  cairo_fill(cr);
+  colour(cr, kBlack);
+  for (int32_t y = 0; y < g.height(); ++y) {
+    for (int32_t x = 0; x < g.width();) {
+      if (!g.blocked(x, y)) {
+        ++x;
+        continue;
+      }
+      int32_t end = x;
+      while (end < g.width() && g.blocked(end, y)) ++end;
+      cell_rect(x, end, y);
+      x = end;
+    }
+  }
+  cairo_fill(cr);
+  auto centre = [&](Cell c) { return std::pair{f.ox + (c.x + 0.5) * res, f.oy + (c.y + 0.5) * res}; };
+  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+  colour(cr, kRed);
+  cairo_set_line_width(cr, 1.8);
+  polyline(cr, f, p.path, centre);
+  colour(cr, kBlue);
+  cairo_set_line_width(cr, 2.4);
+  polyline(cr, f, p.curve, [](Point2D q) { return std::pair{q.x, q.y}; });
+  colour(cr, kPurple);
+  const double dot = std::clamp(0.35 * res * f.scale, 2.5, 5.0);
+  for (const Cell c : p.jump_points) {
+    const auto [x, y] = centre(c);
+    disc(cr, f.px(x), f.py(y), dot);
+  }
+  const double mark = std::clamp(0.6 * res * f.scale, 4.0, 9.0);
+  colour(cr, kGreen);
+  disc(cr, f.px(centre(p.start).first), f.py(centre(p.start).second), mark);
+  colour(cr, kBlue);
+  disc(cr, f.px(centre(p.goal).first), f.py(centre(p.goal).second), mark);
+  draw_axes(cr, m);
+  draw_title(cr, f.left, o.title.empty() ? "plan" : o.title);
+  draw_legend(cr, m.width_px - 20, f.top,
+              {{kBlack, "obstacle"}, {kYellow, "expanded node"}, {kPurple, "jump point"},
+               {kRed, "raw path"}, {kBlue, "B-spline"}, {kGreen, "start"}, {kBlue, "goal"}});
+  canvas.finish();
+}
+
+// ---- velocity profiles --------------------------------------------------------------------
+
+namespace {
+
+// Surface-to-surface distance from a disc robot at (x, y) to mover k at (mx, my).
+double mover_distance(const nlohmann::json& mover, double x, double y, double mx, double my, double r) {
+  if (mover.at("shape").get<std::string>() == "box") {
+    const double hx = mover.at("half_extent").at(0).get<double>(), hy = mover.at("half_extent").at(1).get<double>();
+    const double dx = std::max(std::abs(x - mx) - hx, 0.0), dy = std::max(std::abs(y - my) - hy, 0.0);
+    return std::hypot(dx, dy) - r;
+  }
+  return std::hypot(x - mx, y - my) - r - mover.at("radius").get<double>();
+}
+
+std::vector<Encounter> encounters_of(const nlohmann::json& t, double distance) {
+  const nlohmann::json& movers = t.at("world").at("movers");
+  const nlohmann::json& trace = t.at("trace");
+  const double r = t.value("robot_radius", 0.0);
+  std::vector<Encounter> out;
+  for (size_t k = 0; k < movers.size(); ++k) {
+    bool inside = false;
+    Encounter e;
+    for (size_t i = 0; i < trace.size(); ++i) {
+      const nlohmann::json& s = trace[i];
+      const nlohmann::json& at = s.at("movers").at(k);
+      const double d = mover_distance(movers[k], s.at("x").get<double>(), s.at("y").get<double>(),
+                                      at.at(0).get<double>(), at.at(1).get<double>(), r);
+      const double v = s.at("v").get<double>(), w = std::abs(s.at("omega").get<double>());
+      const double t_now = s.at("t").get<double>();
+      if (d < distance && !inside) {
+        inside = true;
+        e = Encounter{};
+        e.mover = int(k);
+        e.t_begin = t_now;
+        e.min_distance = d;
+        e.v_before = i > 0 ? trace[i - 1].at("v").get<double>() : v;
+        e.v_min = v;
+        e.omega_peak = w;
+      }
+      if (inside) {
+        e.t_end = t_now;
+        e.min_distance = std::min(e.min_distance, d);
+        e.v_min = std::min(e.v_min, v);
+        e.omega_peak = std::max(e.omega_peak, w);
+      }
+      if (inside && (d >= distance || i + 1 == trace.size())) {
+        inside = false;
+        e.slowed = e.v_min < 0.8 * e.v_before;
+        e.steered = e.omega_peak > 0.2;
+        out.push_back(e);
+      }
+    }
+  }
+  std::sort(out.begin(), out.end(), [](const Encounter& a, const Encounter& b) {
+    return a.t_begin != b.t_begin ? a.t_begin < b.t_begin : a.mover < b.mover;
+  });
+  return out;
+}
+
+}  // namespace
+
+std::vector<Encounter> mover_encounters(const std::string& trace_json_text, double distance) {
+  if (!(distance > 0.0 && std::isfinite(distance))) {
+    throw std::invalid_argument("the encounter distance must be a positive number [m]");
+  }
+  const nlohmann::json t = parse_trace(trace_json_text);
+  return reading_trace([&] { return encounters_of(t, distance); });
+}
+
+void render_velocity(const std::string& trace_json_text, const std::string& out_path,
+                     const RenderOptions& o) {
+  check_options(out_path, o);
+  const nlohmann::json t = parse_trace(trace_json_text);
+  reading_trace([&] {
+    const nlohmann::json& trace = t.at("trace");
+    std::vector<double> ts, vs, ws;
+    for (const auto& s : trace) {
+      ts.push_back(s.at("t").get<double>());
+      vs.push_back(s.at("v").get<double>());
+      ws.push_back(s.at("omega").get<double>());
+    }
+    const std::vector<Encounter> enc = encounters_of(t, 2.0);
+    const double width = o.width_px, left = 70, right = 30, top = 40, panel = 190, gap = 56;
+    const double height = top + 2 * panel + gap + 48;
+    const double t_end = ts.empty() ? 1.0 : std::max(ts.back(), 1e-3);
+    Canvas canvas(out_path, o.width_px, height);
+    cairo_t* cr = canvas.cr();
+    cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+    const double pw = width - left - right;
+    auto px = [&](double tt) { return left + tt / t_end * pw; };
+    // One panel: shaded encounters, the curve, the frame, ticks.
+    auto draw_panel = [&](double y0, const std::vector<double>& ys, double lo, double hi, Rgb c,
+                          const std::string& name) {
+      auto py = [&](double v) { return y0 + panel - (v - lo) / (hi - lo) * panel; };
+      for (const Encounter& e : enc) {
+        colour(cr, kRed, 0.13);
+        cairo_rectangle(cr, px(e.t_begin), y0, std::max(1.0, px(e.t_end) - px(e.t_begin)), panel);
+        cairo_fill(cr);
+      }
+      if (lo < 0.0 && hi > 0.0) {
+        colour(cr, kGray);
+        cairo_set_line_width(cr, 0.8);
+        cairo_move_to(cr, left, py(0.0));
+        cairo_line_to(cr, left + pw, py(0.0));
+        cairo_stroke(cr);
+      }
+      colour(cr, c);
+      cairo_set_line_width(cr, 1.8);
+      cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+      for (size_t i = 0; i < ys.size(); ++i) {
+        if (i == 0) {
+          cairo_move_to(cr, px(ts[i]), py(ys[i]));
+        } else {
+          cairo_line_to(cr, px(ts[i]), py(ys[i]));
+        }
+      }
+      cairo_stroke(cr);
+      colour(cr, kBlack);
+      cairo_set_line_width(cr, 1.0);
+      cairo_rectangle(cr, left, y0, pw, panel);
+      cairo_stroke(cr);
+      cairo_set_font_size(cr, 11.0);
+      const double step = nice_step(hi - lo, 5.0);
+      for (double v = std::ceil(lo / step) * step; v <= hi + 1e-9; v += step) {
+        cairo_move_to(cr, left, py(v));
+        cairo_line_to(cr, left - 4, py(v));
+        cairo_stroke(cr);
+        label(cr, left, py(v), number(v), false);
+      }
+      const double tstep = nice_step(t_end, 10.0);
+      for (double tt = 0.0; tt <= t_end + 1e-9; tt += tstep) {
+        cairo_move_to(cr, px(tt), y0 + panel);
+        cairo_line_to(cr, px(tt), y0 + panel + 4);
+        cairo_stroke(cr);
+        label(cr, px(tt), y0 + panel, number(tt), true);
+      }
+      cairo_move_to(cr, 12, y0 + panel / 2 + 30);
+      cairo_save(cr);
+      cairo_rotate(cr, -kPi / 2);
+      cairo_show_text(cr, name.c_str());
+      cairo_restore(cr);
+    };
+    double v_hi = 0.1, v_lo = 0.0, w_hi = 0.1;
+    for (size_t i = 0; i < vs.size(); ++i) {
+      v_hi = std::max(v_hi, vs[i]);
+      v_lo = std::min(v_lo, vs[i]);
+      w_hi = std::max(w_hi, std::abs(ws[i]));
+    }
+    draw_panel(top, vs, v_lo, v_hi * 1.15, kBlue, "v [m/s]");
+    draw_panel(top + panel + gap, ws, -w_hi * 1.15, w_hi * 1.15, kPurple, "omega [rad/s]");
+    // Each encounter labelled above the top panel's shading.
+    cairo_set_font_size(cr, 10.0);
+    colour(cr, kRed);
+    for (const Encounter& e : enc) {
+      std::string text = "mover " + std::to_string(e.mover + 1);
+      if (e.slowed) text += ": slows";
+      if (e.steered) text += e.slowed ? ", steers" : ": steers";
+      cairo_move_to(cr, px(e.t_begin) + 2, top + 12);
+      cairo_show_text(cr, text.c_str());
+    }
+    colour(cr, kBlack);
+    cairo_set_font_size(cr, 11.0);
+    label(cr, left + pw / 2, top + 2 * panel + gap + 18, "t [s]", true);
+    draw_title(cr, left, (o.title.empty() ? t.value("scenario", std::string("trace")) : o.title) +
+                             ": velocities (shaded: a mover within 2 m)");
+    canvas.finish();
+  });
 }
 
 }  // namespace gridnav::report

@@ -1,6 +1,11 @@
 #pragma once
-// Pictures of an episode trace with Cairo: PNG or SVG, anti-aliased, axes in metres, a legend.
+// Pictures with Cairo (PNG or SVG by the file's extension, anti-aliased, axes in metres, a
+// legend): an episode trace, a plan with its search, and the velocity profile of an episode.
 #include <string>
+#include <vector>
+
+#include "gridnav/core/grid.hpp"
+#include "gridnav/core/types.hpp"
 
 namespace gridnav::report {
 
@@ -18,5 +23,45 @@ struct RenderOptions {
 /// file cannot be written.
 void render_trace(const std::string& trace_json_text, const std::string& out_path,
                   const RenderOptions& options = {});
+
+/// One global plan and its search, for the paper's Figures 5-7.
+struct PlanPicture {
+  const Grid* map = nullptr;        // blocked cells drawn black (the map, not its inflation)
+  double resolution = 1.0;          // [m / cell]
+  Point2D origin;                   // [m] of cell (0, 0)'s corner
+  Cell start, goal;
+  std::vector<Cell> expanded;       // yellow
+  std::vector<Cell> jump_points;    // purple
+  std::vector<Cell> path;           // the raw path, every cell (red, through cell centres)
+  std::vector<Point2D> curve;       // the B-spline [m] (blue)
+};
+
+/// Draws a plan: obstacles black, expanded nodes yellow, the raw path red, the B-spline blue,
+/// jump points purple, start green, goal blue. Same errors as render_trace (std::invalid_argument
+/// for a missing map or a bad extension).
+void render_plan(const PlanPicture& picture, const std::string& out_path,
+                 const RenderOptions& options = {});
+
+/// A stretch of an episode when a mover was near the robot (surface to surface, within the
+/// distance mover_encounters was given), and how the robot drove through it.
+struct Encounter {
+  int mover = 0;            // index in the world's movers
+  double t_begin = 0.0;     // [s]
+  double t_end = 0.0;       // [s]
+  double min_distance = 0;  // [m] surface to surface
+  double v_before = 0.0;    // [m/s] at t_begin
+  double v_min = 0.0;       // [m/s] least during the stretch
+  double omega_peak = 0.0;  // [rad/s] largest |omega| during the stretch
+  bool slowed = false;      // v_min < 0.8 v_before
+  bool steered = false;     // omega_peak > 0.2 rad/s
+};
+
+/// The encounters of a trace (the JSON of trace_json), in time order.
+std::vector<Encounter> mover_encounters(const std::string& trace_json_text, double distance = 2.0);
+
+/// Linear and angular velocity over time (the paper's Figure 10) in two panels, the mover
+/// encounters shaded and labelled ("slows", "steers"). Same errors as render_trace.
+void render_velocity(const std::string& trace_json_text, const std::string& out_path,
+                     const RenderOptions& options = {});
 
 }  // namespace gridnav::report
