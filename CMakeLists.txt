@@ -100,7 +100,12 @@ find_package(nlohmann_json REQUIRED)
 # render: pictures with Cairo (PNG and SVG).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
-add_library(gridnav_report src/report/trace.cpp src/report/render.cpp)
+# The replay page's HTML, compiled in as a raw string (re-read when the file changes).
+file(READ src/report/replay.html GRIDNAV_REPLAY_HTML)
+configure_file(src/report/replay_page.inc.in ${CMAKE_CURRENT_BINARY_DIR}/generated/replay_page.inc @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS src/report/replay.html)
+add_library(gridnav_report src/report/trace.cpp src/report/render.cpp src/report/replay.cpp)
+target_include_directories(gridnav_report PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(gridnav_report PUBLIC gridnav_io gridnav_sim
                       PRIVATE nlohmann_json::nlohmann_json PkgConfig::CAIRO gridnav_warnings)
 
@@ -118,6 +123,8 @@ if(GRIDNAV_BUILD_APPS)
     apps/gridnav/cmd_bench_mrpb.cpp
     apps/gridnav/cmd_bench_dynamic.cpp
     apps/gridnav/cmd_render.cpp
+    apps/gridnav/cmd_paper.cpp
+    apps/gridnav/paper.cpp
     apps/gridnav/common.cpp)
   target_link_libraries(gridnav PRIVATE gridnav_report gridnav_plan gridnav_smooth gridnav_control gridnav_io CLI11::CLI11
                         nlohmann_json::nlohmann_json fmt::fmt Threads::Threads gridnav_warnings)

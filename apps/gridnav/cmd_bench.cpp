@@ -52,14 +52,7 @@ std::vector<Entry> entries(const ScenArgs& a) {
     out.push_back({p, p, base});
   }
   if (a.ablation) {
-    plan::PlannerOptions prune = base, weight = base, none = base;
-    prune.improved.weight = plan::WeightForm::None;
-    weight.improved.quadrant_pruning = false;
-    none.improved.weight = plan::WeightForm::None;
-    none.improved.quadrant_pruning = false;
-    out.push_back({"jps-imp:prune", "jps-improved", prune});
-    out.push_back({"jps-imp:weight", "jps-improved", weight});
-    out.push_back({"jps-imp:none", "jps-improved", none});
+    for (Entry& e : ablation_entries(base)) out.push_back(std::move(e));
   }
   if (out.empty()) throw std::invalid_argument("--planners: no planner named");
   return out;
@@ -177,6 +170,17 @@ int run_scen(const ScenArgs& a) {
 }
 
 }  // namespace
+
+std::vector<Entry> ablation_entries(const plan::PlannerOptions& base) {
+  plan::PlannerOptions prune = base, weight = base, none = base;
+  prune.improved.weight = plan::WeightForm::None;
+  weight.improved.quadrant_pruning = false;
+  none.improved.weight = plan::WeightForm::None;
+  none.improved.quadrant_pruning = false;
+  return {{"jps-imp:prune", "jps-improved", prune},
+          {"jps-imp:weight", "jps-improved", weight},
+          {"jps-imp:none", "jps-improved", none}};
+}
 
 std::string find_map(const std::string& scen, const std::vector<io::ScenQuery>& queries) {
   const fs::path dir = fs::path(scen).parent_path();

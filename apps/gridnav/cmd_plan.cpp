@@ -2,6 +2,7 @@
 #include <fmt/core.h>
 
 #include <chrono>
+#include <filesystem>
 #include <optional>
 #include <cmath>
 #include <nlohmann/json.hpp>
@@ -11,6 +12,7 @@
 #include "gridnav/core/distance_field.hpp"
 #include "gridnav/io/map.hpp"
 #include "gridnav/io/movingai.hpp"
+#include "gridnav/report/render.hpp"
 #include "gridnav/smooth/smoother.hpp"
 
 namespace gridnav::app {
@@ -21,6 +23,7 @@ struct PlanArgs {
   std::string start, goal;
   double radius = 0.0;  // [m]
   bool json = false;
+  std::string picture;  // --png FILE
   bool smooth = false;
   smooth::SmoothOptions smoothing;
   PlannerFlags flags;
@@ -78,6 +81,7 @@ int run_plan(const PlanArgs& a) {
   query.start = to_grid(start);
   query.goal = to_grid(goal);
   query.time_budget = std::chrono::microseconds(int64_t(a.flags.timeout_ms * 1000.0));
+  query.record_expanded = !a.picture.empty();
   const plan::PlanResult r = planner->plan(query);
   std::optional<smooth::SmoothResult> curve;
   if (a.smooth && r.ok()) {
@@ -94,6 +98,25 @@ int run_plan(const PlanArgs& a) {
     if (!y_down) return nlohmann::json{p.pose.x, p.pose.y, p.pose.yaw, p.s, p.curvature};
     return nlohmann::json{p.pose.x, height_m - p.pose.y, -p.pose.yaw, p.s, -p.curvature};
   };
+  if (!a.picture.empty()) {
+    report::PlanPicture pic;
+    pic.map = &map.grid;
+    pic.resolution = map.resolution;
+    pic.origin = {map.origin.x, map.origin.y};
+    pic.start = query.start;
+    pic.goal = query.goal;
+    pic.expanded = r.expanded_cells;
+    pic.jump_points = r.waypoints;
+    pic.path = r.cells;
+    if (curve) {
+      for (const auto& p : curve->samples) pic.curve.push_back({p.pose.x, p.pose.y});
+    }
+    report::RenderOptions o;
+    o.title = fmt::format("{}: {}, {} expanded{}", std::filesystem::path(a.map).filename().string(), planner->name(), r.stats.expanded,
+                          r.ok() ? fmt::format(", {:.2f} m", r.stats.length * map.resolution)
+                                 : std::string(", ") + std::string(plan::to_string(r.status)));
+    report::render_plan(pic, a.picture, o);
+  }
   auto finite_or_null = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); };
 
   if (a.json) {
@@ -179,6 +202,9 @@ void add_plan_command(CLI::App& root, Action& run) {
   sub->add_option("--radius", args->radius, "Robot radius [m]; the map is inflated by it")
       ->capture_default_str();
   sub->add_flag("--json", args->json, "Print one JSON object");
+  sub->add_option("--png", args->picture,
+                  "Draw the map, the expanded nodes, jump points, path (and the --smooth curve) into this "
+                  "picture (.png or .svg)");
   sub->add_flag("--smooth", args->smooth,
                 "Smooth the path with a cubic B-spline kept --radius from obstacles");
   sub->add_option("--smooth-spacing", args->smoothing.sample_spacing,

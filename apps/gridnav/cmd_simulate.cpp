@@ -8,6 +8,7 @@
 #include "common.hpp"
 #include "gridnav/io/scenario.hpp"
 #include "gridnav/report/render.hpp"
+#include "gridnav/report/replay.hpp"
 #include "gridnav/report/trace.hpp"
 #include "gridnav/sim/episode.hpp"
 
@@ -18,13 +19,15 @@ struct SimulateArgs {
   std::string scenario;
   std::string trace;
   std::string picture;
+  std::string html;
   bool json = false;
 };
 
 int run_simulate(const SimulateArgs& a) {
   const io::Scenario s = io::read_scenario(a.scenario);
   sim::EpisodeSpec spec = s.episode;
-  spec.record_trace = !a.trace.empty() || !a.picture.empty();
+  spec.record_trace = !a.trace.empty() || !a.picture.empty() || !a.html.empty();
+  spec.record_search = !a.html.empty();  // the replay page's expanded nodes and rollouts
   const sim::EpisodeResult r = sim::run_episode(s.world, spec, s.navigator);
   if (spec.record_trace) {
     const std::string trace = report::trace_json(s, r);
@@ -34,6 +37,7 @@ int run_simulate(const SimulateArgs& a) {
       if (!out) throw std::runtime_error(a.trace + ": cannot write the trace");
     }
     if (!a.picture.empty()) report::render_trace(trace, a.picture);
+    if (!a.html.empty()) report::write_replay(trace, a.html);
   }
   if (a.json) {
     fmt::print("{}\n", report::summary_json(r));
@@ -59,6 +63,8 @@ void add_simulate_command(CLI::App& root, Action& run) {
   sub->add_option("--trace", args->trace, "Write the episode's trace as JSON to this file");
   sub->add_flag("--json", args->json, "Print one JSON object");
   sub->add_option("--png", args->picture, "Draw the episode into this picture (.png or .svg)");
+  sub->add_option("--html", args->html,
+                  "Write a replay page (one self-contained HTML file) of the episode to this file");
   sub->callback([args, &run] { run = [args] { return run_simulate(*args); }; });
 }
 

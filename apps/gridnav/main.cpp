@@ -9,7 +9,7 @@
 #include "gridnav/io/error.hpp"
 
 int main(int argc, char** argv) {
-  CLI::App app{"gridnav: global planning (A*, JPS, the paper's improved JPS) on occupancy grids"};
+  CLI::App app{"gridnav: grid planners (A*, JPS, the paper's improved JPS), B-spline smoothing, DWA and the hybrid navigator on occupancy grids"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "gridnav 0.1.0");
   gridnav::app::Action run;
@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   gridnav::app::add_bench_command(app, run);
   gridnav::app::add_simulate_command(app, run);
   gridnav::app::add_render_command(app, run);
+  gridnav::app::add_paper_command(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -55,6 +55,10 @@ struct Tally {
   double mean_expanded() const { return queries > 0 ? expanded_sum / double(queries) : 0.0; }
 };
 
+/// jps-improved with the quadrant pruning only ("jps-imp:prune"), the sine weight only
+/// ("jps-imp:weight") and neither ("jps-imp:none"; still the Euclidean heuristic), from `base`.
+std::vector<Entry> ablation_entries(const plan::PlannerOptions& base);
+
 /// The map of a .scen file: the file its map column names, beside the .scen, or the .scen's name
 /// without ".scen". Throws io::ParseError naming what was tried.
 std::string find_map(const std::string& scen, const std::vector<io::ScenQuery>& queries);

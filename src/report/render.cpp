@@ -387,11 +387,12 @@ void render_plan(const PlanPicture& p, const std::string& out_path, const Render
   cairo_fill(cr);
   auto centre = [&](Cell c) { return std::pair{f.ox + (c.x + 0.5) * res, f.oy + (c.y + 0.5) * res}; };
   cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+  // The raw path wide and under the curve, so that both show where they run together.
   colour(cr, kRed);
-  cairo_set_line_width(cr, 1.8);
+  cairo_set_line_width(cr, p.curve.empty() ? 1.8 : 5.0);
   polyline(cr, f, p.path, centre);
   colour(cr, kBlue);
-  cairo_set_line_width(cr, 2.4);
+  cairo_set_line_width(cr, 2.0);
   polyline(cr, f, p.curve, [](Point2D q) { return std::pair{q.x, q.y}; });
   colour(cr, kPurple);
   const double dot = std::clamp(0.35 * res * f.scale, 2.5, 5.0);
@@ -565,11 +566,16 @@ void render_velocity(const std::string& trace_json_text, const std::string& out_
     // Each encounter labelled above the top panel's shading.
     cairo_set_font_size(cr, 10.0);
     colour(cr, kRed);
-    for (const Encounter& e : enc) {
+    for (size_t i = 0; i < enc.size(); ++i) {
+      const Encounter& e = enc[i];
       std::string text = "mover " + std::to_string(e.mover + 1);
       if (e.slowed) text += ": slows";
       if (e.steered) text += e.slowed ? ", steers" : ": steers";
-      cairo_move_to(cr, px(e.t_begin) + 2, top + 12);
+      cairo_text_extents_t ext;
+      cairo_text_extents(cr, text.c_str(), &ext);
+      // Inside the panel, on alternate rows so that neighbours do not overwrite each other.
+      const double x = std::min(px(e.t_begin) + 2, left + pw - ext.x_advance - 2);
+      cairo_move_to(cr, x, top + 12 + 12.0 * double(i % 2));
       cairo_show_text(cr, text.c_str());
     }
     colour(cr, kBlack);

@@ -73,6 +73,12 @@ std::string trace_json(const io::Scenario& s, const sim::EpisodeResult& r) {
   j["start"] = {s.episode.start.x, s.episode.start.y, s.episode.start.yaw};
   j["goal"] = {s.episode.goal.x, s.episode.goal.y};
   j["robot_radius"] = s.navigator.dwa.robot.radius;
+  j["navigator"] = {{"sensor_range", s.navigator.sensor_range},
+                    {"lookahead", s.navigator.lookahead},
+                    {"dt", s.navigator.dwa.dt},
+                    {"predict_time", s.navigator.dwa.predict_time},
+                    {"v_max", s.navigator.dwa.robot.v_max},
+                    {"omega_max", s.navigator.dwa.robot.omega_max}};
   nlohmann::json steps = nlohmann::json::array();
   for (const sim::TraceStep& t : r.trace) {
     nlohmann::json e;
@@ -95,6 +101,13 @@ std::string trace_json(const io::Scenario& s, const sim::EpisodeResult& r) {
     nlohmann::json ms = nlohmann::json::array();
     for (const Point2D& m : t.movers) ms.push_back({m.x, m.y});
     e["movers"] = std::move(ms);
+    if (!t.rollouts.empty()) {
+      nlohmann::json rs = nlohmann::json::array();
+      for (const sim::RolloutRecord& q : t.rollouts) {
+        rs.push_back({q.command.v, q.command.omega, int(q.admissible), int(q.chosen)});
+      }
+      e["rollouts"] = std::move(rs);
+    }
     steps.push_back(std::move(e));
   }
   j["trace"] = std::move(steps);
@@ -109,6 +122,11 @@ std::string trace_json(const io::Scenario& s, const sim::EpisodeResult& r) {
     for (const Point2D& q : p.reference) ref.push_back({q.x, q.y});
     e["jump_points"] = std::move(jp);
     e["reference"] = std::move(ref);
+    if (!p.expanded.empty()) {
+      nlohmann::json ex = nlohmann::json::array();
+      for (const Cell& c : p.expanded) ex.push_back({c.x, c.y});
+      e["expanded"] = std::move(ex);
+    }
     plans.push_back(std::move(e));
   }
   j["plans"] = std::move(plans);

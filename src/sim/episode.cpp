@@ -42,6 +42,7 @@ EpisodeResult run_episode(const World& world, const EpisodeSpec& spec,
   world.validate();
   EpisodeResult out;
   Navigator nav(world, params);
+  nav.record_search(spec.record_trace && spec.record_search);
   const double dt = params.dwa.dt, r = params.dwa.robot.radius;
   double mover_speed = 0.0;
   for (const Mover& m : world.movers) mover_speed = std::max(mover_speed, m.speed);
@@ -61,6 +62,7 @@ EpisodeResult run_episode(const World& world, const EpisodeSpec& spec,
     p.found = found;
     if (found) {
       p.jump_points = nav.jump_points();
+      p.expanded = nav.expanded();
       for (const smooth::PathSample& s : nav.reference()) p.reference.push_back({s.pose.x, s.pose.y});
     }
     out.plans.push_back(std::move(p));
@@ -109,6 +111,16 @@ EpisodeResult run_episode(const World& world, const EpisodeSpec& spec,
       step.replan_reason = s.replan_reason;
       step.revealed = std::move(s.revealed);
       for (const Mover& m : world.movers) step.movers.push_back(m.position(t));
+      if (spec.record_search) {
+        // The cycle's DWA samples seen from the pose it started at: an even subset and the chosen.
+        const control::DwaResult& d = s.dwa;
+        const size_t n = d.samples.size(), stride = std::max<size_t>(1, (n + kRolloutsKept - 1) / kRolloutsKept);
+        for (size_t i = 0; i < n; ++i) {
+          const bool chosen = int(i) == d.best;
+          if (i % stride != 0 && !chosen) continue;
+          step.rollouts.push_back({d.samples[i], d.admissible[i] != 0, chosen});
+        }
+      }
       out.trace.push_back(std::move(step));
     }
     if (g <= 0.0) {

@@ -90,7 +90,9 @@ bool Navigator::replan_from(Pose2D pose) {
   const Cell here = cell_of(xy(pose));
   const Cell goal = cell_of(goal_);
   auto planner = plan::make_planner(params_.planner, planning_, params_.planner_options);
-  plan::PlanResult r = planner->plan({free_cell_near(here), free_cell_near(goal), {}, {}});
+  plan::PlanQuery query{free_cell_near(here), free_cell_near(goal), {}, {}};
+  query.record_expanded = record_search_;
+  plan::PlanResult r = planner->plan(query);
   if (!r.ok() && params_.tight_fallback && inflation_ > 0.0) {
     // A passage exactly as wide as the inflation allows: its cells lie at exactly the inflation
     // from the walls, so it is closed, though the robot fits through its middle (between cell
@@ -99,9 +101,10 @@ bool Navigator::replan_from(Pose2D pose) {
     // checks every rollout.
     planning_ = inflated(std::max(0.0, inflation_ - 0.01 * resolution_));
     planner = plan::make_planner(params_.planner, planning_, params_.planner_options);
-    r = planner->plan({free_cell_near(here), free_cell_near(goal), {}, {}});
+    r = planner->plan(query);
   }
   has_path_ = r.ok();
+  expanded_ = std::move(r.expanded_cells);
   if (!r.ok()) return false;
   jump_points_ = r.waypoints;
   smooth::SmoothOptions o;
@@ -279,6 +282,7 @@ NavigatorStep Navigator::step(const World& world, Pose2D pose, control::Twist2D 
       if (lo <= hi) out.command = {0.0, std::clamp((best_yaw - pose.yaw) / dt, lo, hi)};
     }
   }
+  out.dwa = std::move(r);
   return out;
 }
 

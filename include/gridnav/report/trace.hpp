@@ -14,7 +14,10 @@ std::string summary_json(const sim::EpisodeResult& r);
 /// The summary with the scenario (map size, resolution, origin, start, goal, movers) and the
 /// trace: one entry per step with t, x, y, yaw, v, omega, left, right (wheel speeds), subgoal,
 /// gap, replan reason, revealed cells, mover positions; and the plans (t, reason, found, jump
-/// points as cells, the smoothed reference in metres), the first at t = 0. Wall-clock fields
+/// points as cells, the smoothed reference in metres), the first at t = 0; the navigator's
+/// sensor range, look-ahead, dt, horizon and speed limits. With EpisodeSpec::record_search also
+/// each plan's "expanded" cells and each step's "rollouts" [[v, omega, admissible, chosen], ...],
+/// sampled at the previous step's pose (the start's for the first). Wall-clock fields
 /// (cycle times) are left out, so the same scenario gives the same bytes.
 std::string trace_json(const io::Scenario& s, const sim::EpisodeResult& r);
 

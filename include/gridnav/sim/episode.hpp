@@ -15,7 +15,18 @@ struct EpisodeSpec {
   double time_limit = 200.0;  // [s]
   double d_safe = 0.5;        // [m] time closer than this is reported
   bool record_trace = true;
+  /// With the trace: each plan's expanded nodes and each cycle's rollouts (up to
+  /// kRolloutsKept of them), for the replay page. Larger traces.
+  bool record_search = false;
 };
+
+/// One sampled velocity of a control cycle, kept for the replay page.
+struct RolloutRecord {
+  control::Twist2D command;
+  bool admissible = false;
+  bool chosen = false;
+};
+inline constexpr size_t kRolloutsKept = 32;
 
 /// One control cycle of the trace.
 struct TraceStep {
@@ -29,6 +40,7 @@ struct TraceStep {
   std::string replan_reason;
   std::vector<Cell> revealed;    // static cells first seen this cycle
   std::vector<Point2D> movers;   // mover positions at t
+  std::vector<RolloutRecord> rollouts;  // with record_search: an even subset, the chosen one too
 };
 
 /// A global plan the navigator made: the first one (t = 0, reason "start") and every replan.
@@ -38,6 +50,7 @@ struct PlanRecord {
   bool found = false;            // false: no path (the robot brakes)
   std::vector<Cell> jump_points;
   std::vector<Point2D> reference;  // the smoothed path's samples [m]
+  std::vector<Cell> expanded;      // with record_search: the search's expanded nodes
 };
 
 struct EpisodeResult {

@@ -50,6 +50,7 @@ struct NavigatorStep {
   std::vector<Cell> revealed;    // static cells newly seen this cycle
   bool no_admissible = false;
   bool no_path = false;          // a replan found no path (the robot brakes)
+  control::DwaResult dwa;        // this cycle's DWA: every sampled (v, omega) and its score
 };
 
 class Navigator {
@@ -68,6 +69,10 @@ class Navigator {
   int replans() const { return replans_; }
   /// False after the last (re)plan found no path on the known map.
   bool has_path() const { return has_path_; }
+  /// Keep the expanded nodes of each plan (for pictures and the replay page); off by default.
+  void record_search(bool on) { record_search_ = on; }
+  /// The expanded nodes of the last plan, with record_search(true).
+  const std::vector<Cell>& expanded() const { return expanded_; }
 
  private:
   bool replan_from(Pose2D pose);
@@ -89,6 +94,8 @@ class Navigator {
   Point2D goal_;
   std::vector<smooth::PathSample> reference_;
   std::vector<Cell> jump_points_;
+  std::vector<Cell> expanded_;
+  bool record_search_ = false;
   size_t progress_ = 0;          // index of the reference sample the robot has reached
   int replans_ = 0;
   bool has_path_ = false;
