@@ -18,7 +18,8 @@ add_executable(gridnav_tests
   io/movingai_test.cpp
   io/formats_test.cpp
   io/dwa_params_test.cpp
-  report/render_test.cpp)
+  report/render_test.cpp
+  report/replay_test.cpp)
 # White-box tests of internal pieces (the jump scanner) see src/plan.
 target_include_directories(gridnav_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/plan)
 find_package(nlohmann_json REQUIRED)
@@ -35,6 +36,28 @@ if(GRIDNAV_BUILD_APPS)
   find_package(Python3 REQUIRED COMPONENTS Interpreter)
   add_test(NAME cli COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.py
                             $<TARGET_FILE:gridnav> ${CMAKE_CURRENT_SOURCE_DIR}/data)
+endif()
+
+# The replay page in a real browser: headless Chromium driven by playwright-core (npm ci in
+# tests/replay, done by scripts/test.sh) plays a page that `gridnav simulate --html` wrote.
+option(GRIDNAV_REPLAY_TEST "Require the replay page's browser test (node, chromium, npm ci)" OFF)
+find_program(GRIDNAV_NODE node)
+find_program(GRIDNAV_CHROMIUM chromium)
+if(GRIDNAV_REPLAY_TEST AND NOT (GRIDNAV_NODE AND GRIDNAV_CHROMIUM AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/replay/node_modules/playwright-core))
+  message(FATAL_ERROR "the replay page test needs node, chromium and `npm ci` in tests/replay "
+                      "(scripts/deps.sh and scripts/test.sh do both)")
+endif()
+if(GRIDNAV_BUILD_APPS AND GRIDNAV_NODE AND GRIDNAV_CHROMIUM)
+  add_test(NAME replay_page
+           COMMAND sh -c "\"$1\" simulate \"$2\" --html \"$3\" >/dev/null && \"$4\" \"$5\" \"$3\" \"$6\""
+                   replay_page $<TARGET_FILE:gridnav>
+                   ${PROJECT_SOURCE_DIR}/experiments/scenarios/standard_dynamic.yaml
+                   ${CMAKE_CURRENT_BINARY_DIR}/replay_standard_dynamic.html
+                   ${GRIDNAV_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/replay/replay_test.mjs
+                   ${CMAKE_CURRENT_BINARY_DIR}/replay_standard_dynamic.png)
+  set_tests_properties(replay_page PROPERTIES ENVIRONMENT "CHROMIUM=${GRIDNAV_CHROMIUM}" TIMEOUT 300)
+else()
+  message(STATUS "node or chromium not found: the replay page test is left out")
 endif()
 
 # The parser fuzzers, built by the 'fuzz' preset (clang); scripts/test.sh passes its build dir.

@@ -164,7 +164,7 @@ void paper_maps_section(const PaperArgs& a, const fs::path& out, Report& rep) {
                      100.0 * t.curve.length_increase, t.curve.samples.size(), t.curve.max_curvature,
                      t.curve.min_clearance, t.curve_radius_m, t.curve.fallback ? ", FELL BACK to the polyline" : "");
     for (const PlannerRun& p : t.planners) {
-      csv.row({t.name, f3(p.length_m), fmt::format("{:.6f}", p.ratio), std::to_string(p.result.stats.expanded),
+      csv.row({t.name, p.label, f3(p.length_m), fmt::format("{:.6f}", p.ratio), std::to_string(p.result.stats.expanded),
                std::to_string(p.result.stats.generated), f3(p.time_us), f3(p.time_min_us),
                std::to_string(p.repeats), p.result.stats.fallback ? "yes" : "no"});
     }
@@ -274,10 +274,13 @@ void paper_maps_section(const PaperArgs& a, const fs::path& out, Report& rep) {
                    "polyline (the curve cuts corners, so it is shorter).\n", verdict(spline_small, 3), joined(spline_notes));
   c += fmt::format("- *Wang et al.'s bidirectional JPS gives longer paths and longer searches than the improved "
                    "JPS.* {}: both longer and slower on {} of 3 maps.\n", verdict(bijps_worse, 3), bijps_worse);
-  c += fmt::format("- *Each improvement helps on its own* (the paper shows only both together): pruning alone "
-                   "expands fewer nodes than JPS on {} of 3 maps and is faster on {}; the sine weight alone on {} "
-                   "and {}.\n", alone_nodes["jps-imp:prune"], alone_time["jps-imp:prune"],
-                   alone_nodes["jps-imp:weight"], alone_time["jps-imp:weight"]);
+  const int prune_helps = alone_nodes["jps-imp:prune"] == 3 && alone_time["jps-imp:prune"] == 3;
+  const int weight_helps = alone_nodes["jps-imp:weight"] == 3 && alone_time["jps-imp:weight"] == 3;
+  c += fmt::format("- *Each improvement helps on its own* (the paper shows only both together). {}: pruning "
+                   "alone expands fewer nodes than JPS on {} of 3 maps and is faster on {}; the sine weight alone "
+                   "on {} and {} (ablation table).\n", verdict(prune_helps + weight_helps, 2),
+                   alone_nodes["jps-imp:prune"], alone_time["jps-imp:prune"], alone_nodes["jps-imp:weight"],
+                   alone_time["jps-imp:weight"]);
 }
 
 // ---- Table 2 on Moving AI ----------------------------------------------------------------

@@ -7,6 +7,7 @@
 #include "commands.hpp"
 #include "common.hpp"
 #include "gridnav/report/render.hpp"
+#include "gridnav/report/replay.hpp"
 
 namespace gridnav::app {
 namespace {
@@ -16,6 +17,7 @@ struct RenderArgs {
   std::string out;
   int width = 900;
   std::string title;
+  bool velocity = false;
 };
 
 int run_render(const RenderArgs& a) {
@@ -27,7 +29,13 @@ int run_render(const RenderArgs& a) {
   o.width_px = a.width;
   o.title = a.title;
   try {
-    report::render_trace(text.str(), a.out, o);
+    if (a.out.ends_with(".html")) {
+      report::write_replay(text.str(), a.out);
+    } else if (a.velocity) {
+      report::render_velocity(text.str(), a.out, o);
+    } else {
+      report::render_trace(text.str(), a.out, o);
+    }
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument(a.trace + ": " + e.what());
   }
@@ -38,9 +46,13 @@ int run_render(const RenderArgs& a) {
 
 void add_render_command(CLI::App& root, Action& run) {
   auto args = std::make_shared<RenderArgs>();
-  CLI::App* sub = root.add_subcommand("render", "Draw a trace (gridnav simulate --trace) as PNG or SVG");
+  CLI::App* sub = root.add_subcommand(
+      "render", "Draw a trace (gridnav simulate --trace) as PNG or SVG, or write its replay page (.html)");
   sub->add_option("trace", args->trace, "Trace JSON file")->required();
-  sub->add_option("-o,--out", args->out, "Picture to write: FILE.png or FILE.svg")->required();
+  sub->add_option("-o,--out", args->out, "File to write: FILE.png or FILE.svg, or FILE.html (the replay page)")
+      ->required();
+  sub->add_flag("--velocity", args->velocity,
+                "Draw v and omega over time with the mover encounters shaded (the paper's Figure 10)");
   sub->add_option("--width", args->width, "Picture width [px] (the height follows the map)")->capture_default_str();
   sub->add_option("--title", args->title, "Title (default: the scenario's name)");
   sub->callback([args, &run] { run = [args] { return run_render(*args); }; });

@@ -27,7 +27,7 @@ int run_simulate(const SimulateArgs& a) {
   const io::Scenario s = io::read_scenario(a.scenario);
   sim::EpisodeSpec spec = s.episode;
   spec.record_trace = !a.trace.empty() || !a.picture.empty() || !a.html.empty();
-  spec.record_search = !a.html.empty();  // the replay page's expanded nodes and rollouts
+  spec.record_search = spec.record_trace;  // the replay page's expanded nodes and rollouts
   const sim::EpisodeResult r = sim::run_episode(s.world, spec, s.navigator);
   if (spec.record_trace) {
     const std::string trace = report::trace_json(s, r);
@@ -60,7 +60,9 @@ void add_simulate_command(CLI::App& root, Action& run) {
   auto args = std::make_shared<SimulateArgs>();
   CLI::App* sub = root.add_subcommand("simulate", "Run one navigation episode of a scenario");
   sub->add_option("scenario", args->scenario, "Scenario YAML file")->required();
-  sub->add_option("--trace", args->trace, "Write the episode's trace as JSON to this file");
+  sub->add_option("--trace", args->trace,
+                  "Write the episode's trace as JSON to this file (with each plan's expanded nodes and "
+                  "each cycle's rollouts)");
   sub->add_flag("--json", args->json, "Print one JSON object");
   sub->add_option("--png", args->picture, "Draw the episode into this picture (.png or .svg)");
   sub->add_option("--html", args->html,

@@ -98,11 +98,12 @@ std::vector<SetTable> movingai_tables(const std::string& movingai, int64_t every
   if (!fs::is_directory(movingai)) {
     throw std::invalid_argument(movingai + ": no such directory (the Moving AI data; pass --data)");
   }
-  std::vector<fs::path> sets;
+  // The sets: the subdirectories, and the directory itself when it holds .scen files.
+  std::vector<fs::path> sets{movingai};
   for (const auto& e : fs::directory_iterator(movingai)) {
     if (e.is_directory()) sets.push_back(e.path());
   }
-  std::sort(sets.begin(), sets.end());
+  std::sort(sets.begin() + 1, sets.end());
   const std::vector<Entry> entries = table_entries();
   std::vector<SetTable> out;
   SetTable all{"all", 0, {}};
@@ -119,7 +120,8 @@ std::vector<SetTable> movingai_tables(const std::string& movingai, int64_t every
     }
     if (files.empty()) continue;
     std::sort(files.begin(), files.end());
-    SetTable table{set.filename().string(), int(files.size()), {}};
+    SetTable table{fs::path(set).lexically_normal().filename().string(), int(files.size()), {}};
+    if (table.name.empty()) table.name = fs::path(set).lexically_normal().parent_path().filename().string();
     for (const Entry& e : entries) table.tallies.push_back(named(e.label));
     for (const std::string& file : files) {
       const std::vector<io::ScenQuery> queries = io::read_scen(file);

@@ -1,4 +1,5 @@
 """The gridnav command line as a script would use it: exit codes, --json keys, error messages."""
+import csv
 import json
 import math
 import os
@@ -96,6 +97,22 @@ class Plan(unittest.TestCase):
                              "--goal", f"{q[6]},{q[7]}", "--smooth", "--smooth-spacing", "0")
         self.assertEqual(code, 2)
 
+    def test_png_of_the_search(self):
+        q = scen_queries(ARENA_SCEN)[-1]
+        with tempfile.TemporaryDirectory() as d:
+            png = os.path.join(d, "plan.png")
+            code, out, err = run("plan", "--map", ARENA, "--start", f"{q[4]},{q[5]}",
+                                 "--goal", f"{q[6]},{q[7]}", "--smooth", "--png", png)
+            self.assertEqual(code, 0, err)
+            with open(png, "rb") as f:
+                head = f.read(24)
+            self.assertEqual(head[:8], b"\x89PNG\r\n\x1a\n")
+            self.assertEqual(int.from_bytes(head[16:20], "big"), 900)  # the IHDR width
+            code, _, err = run("plan", "--map", ARENA, "--start", f"{q[4]},{q[5]}",
+                               "--goal", f"{q[6]},{q[7]}", "--png", os.path.join(d, "x.bmp"))
+            self.assertEqual(code, 2)
+            self.assertIn("must be .png or .svg", err)
+
     def test_ascii_markers_and_radius(self):
         with tempfile.TemporaryDirectory() as d:
             m = os.path.join(d, "m.txt")
@@ -149,6 +166,23 @@ class Simulate(unittest.TestCase):
             self.assertEqual(code, 0, err)
             with open(svg) as f:
                 self.assertIn("<svg", f.read())
+            vel = os.path.join(d, "v.png")
+            code, _, err = run("render", trace, "-o", vel, "--velocity")
+            self.assertEqual(code, 0, err)
+            with open(vel, "rb") as f:
+                self.assertEqual(f.read(8), b"\x89PNG\r\n\x1a\n")
+            page = os.path.join(d, "replay.html")
+            code, _, err = run("render", trace, "-o", page)
+            self.assertEqual(code, 0, err)
+            page2 = os.path.join(d, "replay2.html")
+            code, _, err = run("simulate", self.U_TRAP, "--html", page2)
+            self.assertEqual(code, 0, err)
+            with open(page) as f, open(page2) as g:
+                text = f.read()
+                self.assertEqual(text, g.read())  # the same page either way
+            self.assertIn("gridnavReplay", text)
+            self.assertIn('"rollouts"', text)
+            self.assertIn('"expanded"', text)
             code, _, err = run("render", trace, "-o", os.path.join(d, "x.gif"))
             self.assertEqual(code, 2)
             self.assertIn("must be .png or .svg", err)
@@ -269,6 +303,102 @@ class Traps(unittest.TestCase):
 
 
 SHARED = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(DATA))), "shared", "data")
+EXPERIMENTS = os.path.join(os.path.dirname(os.path.dirname(DATA)), "experiments")
+
+
+@unittest.skipUnless(os.path.isdir(os.path.join(SHARED, "barn")) or os.environ.get("CI"),
+                     "no shared data")
+class Paper(unittest.TestCase):
+    """The main job, shortened (2 runs, every 400th Moving AI query), the suites included."""
+
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.TemporaryDirectory()
+        cls.out = os.path.join(cls.tmp.name, "paper")
+        cls.code, cls.stdout, cls.stderr = run("paper", "--out", cls.out, "--runs", "2", "--every", "400",
+                                               "--experiments", EXPERIMENTS, "--data", SHARED)
+        with open(os.path.join(cls.out, "report.md")) as f:
+            cls.report = f.read()
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.tmp.cleanup()
+
+    def csv(self, name):
+        with open(os.path.join(self.out, name), newline="") as f:
+            rows = list(csv.reader(f))
+        return rows[0], rows[1:]
+
+    def test_prints_where_the_report_is(self):
+        self.assertEqual(self.code, 0, self.stderr)
+        self.assertIn(os.path.join(self.out, "report.md"), self.stdout)
+
+    def test_every_claim_has_a_verdict(self):
+        claims = self.report.split("## The paper's claims")[1].split("\n## ")[0]
+        bullets = [l for l in claims.splitlines() if l.startswith("- ")]
+        self.assertGreaterEqual(len(bullets), 10)
+        verdicts = ("**Confirmed**", "**Not confirmed**", "**Confirmed only in part**", "Not a claim")
+        for b in bullets:
+            self.assertTrue(any(v in b for v in verdicts), b)
+
+    def test_table2_on_the_three_maps(self):
+        header, rows = self.csv("table2.csv")
+        self.assertEqual(header[:5], ["map", "planner", "length_m", "length_ratio", "expanded"])
+        seen = {(r[0], r[1]) for r in rows}
+        for m in ("simple", "standard", "complex"):
+            for p in ("astar", "jps", "bijps", "jps-improved", "jps-imp:prune", "jps-imp:weight", "jps-imp:none"):
+                self.assertIn((m, p), seen)
+        for r in rows:
+            self.assertGreaterEqual(float(r[3]), 1.0 - 1e-9)  # never shorter than the optimum
+            self.assertGreater(float(r[6]), 0.0)              # a time was measured
+            if r[1] in ("astar", "jps"):
+                self.assertAlmostEqual(float(r[3]), 1.0, delta=1e-9)
+        header, rows = self.csv("table2_reductions.csv")
+        self.assertEqual([r[0] for r in rows], ["simple", "standard", "complex"])
+        self.assertEqual([float(r[4]) for r in rows], [33.33, 75.64, 73.68])  # the paper's, 12->8, 78->19, 57->15
+        for part in ("Table 2: the paper's three maps", "Ablation", "Table 2 on the Moving AI sets"):
+            self.assertIn(part, self.report)
+
+    def test_figures_exist_and_are_in_the_report(self):
+        for fig in ("fig5_simple_jps-improved", "fig6_standard_bijps", "fig7_complex_jps",
+                    "traj_standard_dynamic_improved", "traj_complex_dynamic_improved",
+                    "fig10_standard_dynamic"):
+            for ext in (".png", ".svg"):
+                self.assertTrue(os.path.getsize(os.path.join(self.out, fig + ext)) > 1000, fig + ext)
+            self.assertIn(f"]({fig}.png)", self.report)
+        for scenario in ("simple_dynamic", "standard_dynamic", "complex_dynamic"):
+            for dwa in ("improved", "classic"):
+                page = f"replay_{scenario}_{dwa}.html"
+                with open(os.path.join(self.out, page)) as f:
+                    self.assertIn("gridnavReplay", f.read())
+                self.assertIn(f"]({page})", self.report)
+
+    def test_dynamic_runs_beside_the_paper(self):
+        header, rows = self.csv("dynamic_runs.csv")
+        improved = {r[0]: r for r in rows if r[1] == "improved"}
+        self.assertEqual(set(improved), {"simple_dynamic", "standard_dynamic", "complex_dynamic"})
+        for r in improved.values():
+            self.assertEqual(r[2:4], ["1", "0"])  # reached, no collision
+        self.assertIn("*paper: standard_dynamic*", self.report)
+        header, rows = self.csv("encounters.csv")
+        self.assertTrue(any(r[0] == "standard_dynamic" and r[1] == "1" for r in rows))
+        self.assertTrue(any(r[0] == "standard_dynamic" and r[1] == "2" for r in rows))
+
+    def test_suites(self):
+        header, rows = self.csv("suites.csv")
+        suites = {(r[0].split(" (")[0].split(",")[0], r[1]) for r in rows}
+        self.assertEqual(len(rows), 2 + 2 + 3 * 3)  # BARN, MRPB: 2 evaluations; dynamic: 3 on 3 levels
+        for s in ("BARN", "MRPB", "dynamic"):
+            self.assertIn((s, "improved"), suites)
+            self.assertIn((s, "classic"), suites)
+
+    def test_bad_arguments(self):
+        code, _, err = run("paper", "--runs", "0", "--out", self.out)
+        self.assertEqual(code, 2)
+        self.assertIn("--runs", err)
+        code, _, err = run("paper", "--experiments", os.path.join(self.out, "nowhere"), "--out", self.out)
+        self.assertEqual(code, 2)
+        self.assertIn("no scenarios/", err)
 
 
 @unittest.skipUnless(os.path.isdir(os.path.join(SHARED, "barn")) or os.environ.get("CI"),

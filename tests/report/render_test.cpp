@@ -3,7 +3,9 @@
 #include <cairo.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
+#include <nlohmann/json.hpp>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -92,6 +94,123 @@ TEST(Render, SvgAndErrors) {
   RenderOptions narrow;
   narrow.width_px = 10;
   EXPECT_NE(message([&] { render_trace(trace, "out.png", narrow); }).find("200..20000"), std::string::npos);
+}
+
+// A hand-made trace: the robot drives along y = 5 at 0.5 m/s, t = 0.1 .. 10 s; a disc mover of
+// radius 0.5 m stands at (3, 6) (1 m from the line: within 2 m of the robot's surface while the
+// robot is near x = 3); there the robot slows to 0.2 m/s and turns at 0.4 rad/s.
+std::string encounter_trace() {
+  nlohmann::json t;
+  t["format"] = "gridnav-trace-1";
+  t["scenario"] = "encounter";
+  t["world"] = {{"width", 20}, {"height", 10}, {"resolution", 0.5}, {"origin", {0.0, 0.0}},
+                {"known_cells", nlohmann::json::array()}, {"unknown_cells", nlohmann::json::array()},
+                {"movers", {{{"shape", "disc"}, {"radius", 0.5}, {"half_extent", {0.5, 0.5}}, {"speed", 0.0},
+                             {"loop", false}, {"phase", 0.0}, {"waypoints", {{3.0, 6.0}, {3.0, 6.0}}}}}}};
+  t["start"] = {0.0, 5.0, 0.0};
+  t["goal"] = {9.0, 5.0};
+  t["robot_radius"] = 0.3;
+  t["plans"] = nlohmann::json::array();
+  nlohmann::json steps = nlohmann::json::array();
+  double x = 0.0;
+  for (int i = 1; i <= 100; ++i) {
+    const double near = std::abs(x - 3.0) < 1.5 ? 1.0 : 0.0;
+    const double v = near > 0 ? 0.2 : 0.5;
+    x += v * 0.1;
+    steps.push_back({{"t", 0.1 * i}, {"x", x}, {"y", 5.0}, {"yaw", 0.0}, {"v", v}, {"omega", 0.4 * near},
+                     {"movers", {{3.0, 6.0}}}});
+  }
+  t["trace"] = steps;
+  return t.dump();
+}
+
+TEST(Encounters, FindWhenAMoverIsNearAndHowTheRobotReacted) {
+  const std::vector<Encounter> e = mover_encounters(encounter_trace());
+  ASSERT_EQ(e.size(), 1u);
+  EXPECT_EQ(e[0].mover, 0);
+  // Surface distance: hypot(x - 3, 1) - 0.3 - 0.5 < 2 for |x - 3| < sqrt(2.8^2 - 1) = 2.615.
+  EXPECT_NEAR(e[0].min_distance, 1.0 - 0.8, 0.03);
+  EXPECT_NEAR(e[0].v_before, 0.5, 1e-12);
+  EXPECT_NEAR(e[0].v_min, 0.2, 1e-12);
+  EXPECT_NEAR(e[0].omega_peak, 0.4, 1e-12);
+  EXPECT_TRUE(e[0].slowed);
+  EXPECT_TRUE(e[0].steered);
+  EXPECT_LT(e[0].t_begin, e[0].t_end);
+  // A tighter distance finds a shorter stretch; none within 0.1 m.
+  const std::vector<Encounter> tight = mover_encounters(encounter_trace(), 0.5);
+  ASSERT_EQ(tight.size(), 1u);
+  EXPECT_GT(tight[0].t_begin, e[0].t_begin);
+  EXPECT_TRUE(mover_encounters(encounter_trace(), 0.1).empty());
+  EXPECT_THROW(mover_encounters(encounter_trace(), -1.0), std::invalid_argument);
+  EXPECT_THROW(mover_encounters("{\"world\": {}}"), std::invalid_argument);
+}
+
+TEST(Render, VelocityProfileDrawsBothPanels) {
+  const std::string path = ::testing::TempDir() + "/gridnav_velocity_test.png";
+  render_velocity(encounter_trace(), path);
+  cairo_surface_t* png = cairo_image_surface_create_from_png(path.c_str());
+  ASSERT_EQ(cairo_surface_status(png), CAIRO_STATUS_SUCCESS);
+  // The frame of render_velocity: 70 px left, 30 right, panels of 190 px from y = 40 and 286.
+  const int w = cairo_image_surface_get_width(png);
+  int blue = 0, purple = 0, shaded = 0;
+  for (int y = 40; y < 230; ++y) {
+    for (int x = 71; x < w - 31; ++x) {
+      const Pixel p = at(png, x, y);
+      blue += p.b > 180 && p.r < 80 && p.g < 110;
+      shaded += p.r > 240 && p.g > 200 && p.g < 235 && p.b > 200 && p.b < 235;
+    }
+  }
+  for (int y = 286; y < 476; ++y) {
+    for (int x = 71; x < w - 31; ++x) {
+      const Pixel p = at(png, x, y);
+      purple += p.r > 100 && p.r < 180 && p.g < 60 && p.b > 130;
+    }
+  }
+  EXPECT_GT(blue, 300);    // the v curve
+  EXPECT_GT(purple, 300);  // the omega curve
+  EXPECT_GT(shaded, 1000); // the encounter's shading
+  cairo_surface_destroy(png);
+  std::remove(path.c_str());
+}
+
+TEST(Render, PlanShowsExpandedNodesPathAndCurve) {
+  Grid g{20, 10};
+  for (int32_t y = 0; y < 7; ++y) g.set_blocked(10, y, true);
+  PlanPicture pic;
+  pic.map = &g;
+  pic.resolution = 1.0;
+  pic.start = {2, 2};
+  pic.goal = {17, 2};
+  pic.expanded = {{2, 2}, {5, 5}, {14, 8}};
+  pic.jump_points = {{2, 2}, {9, 7}, {11, 7}, {17, 2}};
+  pic.curve = {{2.5, 2.5}, {9.5, 8.0}, {17.5, 2.5}};
+  const std::string path = ::testing::TempDir() + "/gridnav_plan_test.png";
+  RenderOptions o;
+  o.width_px = 850;  // 850 - 60 - 190 = 600 px of map: 30 px a cell
+  render_plan(pic, path, o);
+  cairo_surface_t* png = cairo_image_surface_create_from_png(path.c_str());
+  ASSERT_EQ(cairo_surface_status(png), CAIRO_STATUS_SUCCESS);
+  const double scale = 30.0, map_h = 10 * scale;
+  auto px = [&](double x) { return 60.0 + x * scale; };
+  auto py = [&](double y) { return 36.0 + map_h - y * scale; };
+  const Pixel wall = at(png, px(10.5), py(3.5));
+  EXPECT_LT(wall.r + wall.g + wall.b, 60);
+  const Pixel expanded = at(png, px(5.1), py(5.1));  // a corner of the expanded cell (5, 5)
+  EXPECT_GT(expanded.r, 200);
+  EXPECT_GT(expanded.g, 170);
+  EXPECT_LT(expanded.b, 80);
+  const Pixel start = at(png, px(2.5), py(2.5));
+  EXPECT_GT(start.g, 120);
+  EXPECT_LT(start.r, 60);
+  const Pixel goal = at(png, px(17.5), py(2.5));
+  EXPECT_GT(goal.b, 150);
+  const Pixel free = at(png, px(15.5), py(7.5));
+  EXPECT_EQ(free.r + free.g + free.b, 3 * 255);
+  cairo_surface_destroy(png);
+  std::remove(path.c_str());
+  PlanPicture none;
+  EXPECT_THROW(render_plan(none, path), std::invalid_argument);
+  EXPECT_THROW(render_plan(pic, ::testing::TempDir() + "/x.gif"), std::invalid_argument);
 }
 
 }  // namespace
