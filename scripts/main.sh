@@ -1,13 +1,11 @@
 #!/usr/bin/env bash
-# The main job (for now, until the navigator and the paper's report exist): every planner on
-# every Moving AI scenario of ../shared/data/movingai, compared with the optimal lengths.
-# Writes out/movingai.txt (tables) and out/movingai.jsonl (one object per planner per file).
+# The main job: the paper's experiments end to end (`gridnav paper`): Table 2 on the paper's
+# maps and on the Moving AI sets, Figures 5-10, the dynamic runs, the BARN, MRPB and dynamic
+# suites -> out/paper/report.md with its CSV tables, PNG/SVG pictures and replay pages.
+# Extra arguments go to `gridnav paper` (e.g. --runs 3, --no-suites).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/deps.sh
 cmake --preset release > /dev/null
 cmake --build --preset release -j "$(nproc)"
-mkdir -p out
-data=../shared/data/movingai
-build/release/gridnav bench scen "$data" --jsonl out/movingai.jsonl | tee out/movingai.txt
-echo "written: out/movingai.txt, out/movingai.jsonl"
+build/release/gridnav paper --out out/paper --data ../shared/data "$@"

@@ -448,21 +448,27 @@ void dynamic_section(const PaperArgs& a, const fs::path& out, Report& rep) {
        "(20,11) -> (20,29) it turns, the peak angular velocity rising from 0.14 to 0.20 rad/s, at about t = 123 s. "
        "Movers 1 and 2 of `standard_dynamic` are those two.\n\n";
   // The claims.
-  int reached = 0, improved_runs = 0, improved_better = 0, compared = 0;
-  for (size_t i = 0; i < runs.size(); ++i) {
+  int reached = 0, collisions = 0, improved_runs = 0, improved_better = 0, compared = 0;
+  std::vector<std::string> classic_outcomes;
+  auto outcome_of = [](const sim::EpisodeResult& r) {
+    return r.success ? "reached" : r.collision ? "collision" : r.no_path ? "no path" : "timeout";
+  };
+  for (size_t i = 0; i + 1 < runs.size(); ++i) {
     if (runs[i].dwa != "improved") continue;
     ++improved_runs;
-    reached += runs[i].result.success && !runs[i].result.collision;
-    const DynamicRun& classic = runs[i + 1];
+    reached += runs[i].result.success;
+    collisions += runs[i].result.collision;
+    const DynamicRun& classic = runs[i + 1];  // the same scenario with the classic DWA
     ++compared;
     improved_better += (runs[i].result.success && !classic.result.success) ||
                        (runs[i].result.success == classic.result.success &&
                         runs[i].result.min_clearance >= classic.result.min_clearance);
+    classic_outcomes.push_back(fmt::format("{} {}", classic.scenario, outcome_of(classic.result)));
   }
   rep.claims += fmt::format(
       "- *The hybrid navigator reaches the goal among unknown and moving obstacles without collision.* {}: {} of {} "
-      "dynamic scenarios reached, none with a collision counted as reached.\n",
-      verdict(reached, improved_runs), reached, improved_runs);
+      "dynamic scenarios reached, {} collisions.\n",
+      verdict(collisions == 0 ? reached : 0, improved_runs), reached, improved_runs, collisions);
   if (standard != nullptr) {
     bool slowed = false, steered = false;
     std::vector<std::string> seen;
@@ -482,7 +488,9 @@ void dynamic_section(const PaperArgs& a, const fs::path& out, Report& rep) {
   rep.claims += fmt::format(
       "- *The improved DWA is safer than the classic one on the paper's maps.* {}: the improved evaluation "
       "reaches the goal where the classic does not, or as often with at least its clearance, on {} of {} dynamic "
-      "scenarios (table above).\n", verdict(improved_better, compared), improved_better, compared);
+      "scenarios (the classic: {}). The classic evaluation scores the heading to the goal, not to the sub-goal, so "
+      "in the navigator it is DWA alone and it stalls behind walls.\n",
+      verdict(improved_better, compared), improved_better, compared, joined(classic_outcomes));
   if (standard != nullptr) {
     rep.claims += fmt::format(
         "- *Real-time use* (the paper: 2.19 s and 3.07 s per step in MATLAB). Not a claim we can confirm or refute "
@@ -539,7 +547,10 @@ void suites_section(const PaperArgs& a, const fs::path& out, Report& rep) {
   }
   for (const auto& r : rows) csv.row(r);
   b += "The navigator settings of `gridnav bench barn`, `bench mrpb` and `bench dynamic` (README); "
-       "`improved-no-subgoal` is the improved evaluation without its target-orientation term.\n\n";
+       "`improved-no-subgoal` is the improved evaluation without its target-orientation term. The classic "
+       "evaluation heads for the goal, not for the sub-goal on the path: in MRPB's buildings it never finds the "
+       "doors (0 reached); in the open dynamic worlds heading for the sub-goal costs a few points of success "
+       "(improved-no-subgoal is best there).\n\n";
   b += md_table({"suite", "DWA", "cases", "success", "collision", ""}, rows);
   int better = 0, n = 0;
   std::vector<std::string> detail;
