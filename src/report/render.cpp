@@ -566,6 +566,7 @@ void render_velocity(const std::string& trace_json_text, const std::string& out_
     // Each encounter labelled above the top panel's shading.
     cairo_set_font_size(cr, 10.0);
     colour(cr, kRed);
+    std::vector<double> row_end;  // per text row: where its last label ends
     for (size_t i = 0; i < enc.size(); ++i) {
       const Encounter& e = enc[i];
       std::string text = "mover " + std::to_string(e.mover + 1);
@@ -573,9 +574,13 @@ void render_velocity(const std::string& trace_json_text, const std::string& out_
       if (e.steered) text += e.slowed ? ", steers" : ": steers";
       cairo_text_extents_t ext;
       cairo_text_extents(cr, text.c_str(), &ext);
-      // Inside the panel, on alternate rows so that neighbours do not overwrite each other.
+      // Inside the panel, on the first row where it overwrites no other label.
       const double x = std::min(px(e.t_begin) + 2, left + pw - ext.x_advance - 2);
-      cairo_move_to(cr, x, top + 12 + 12.0 * double(i % 2));
+      size_t row = 0;
+      while (row < row_end.size() && row_end[row] > x - 4) ++row;
+      if (row == row_end.size()) row_end.push_back(0.0);
+      row_end[row] = x + ext.x_advance;
+      cairo_move_to(cr, x, top + 12 + 12.0 * double(row));
       cairo_show_text(cr, text.c_str());
     }
     colour(cr, kBlack);
