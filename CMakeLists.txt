@@ -5,6 +5,8 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# The libraries also go into the Python module (a shared object).
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
@@ -14,6 +16,7 @@ option(GRIDNAV_BUILD_TESTS "Build the tests" ON)
 option(GRIDNAV_BUILD_BENCH "Build the benchmarks" ON)
 option(GRIDNAV_FUZZ "Build the libFuzzer targets (clang only)" OFF)
 option(GRIDNAV_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(GRIDNAV_BUILD_PYTHON "Build the Python module (pybind11, for /usr/bin/python3)" ON)
 
 set(GRIDNAV_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
     "The shared benchmark data (Moving AI, BARN, MRPB)")
@@ -44,7 +47,7 @@ add_library(gridnav_core
   src/core/clearance.cpp)
 target_include_directories(gridnav_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
-target_link_libraries(gridnav_core PRIVATE gridnav_warnings)
+target_link_libraries(gridnav_core PRIVATE $<BUILD_INTERFACE:gridnav_warnings>)
 
 # plan: the global planners.
 add_library(gridnav_plan
@@ -55,19 +58,19 @@ add_library(gridnav_plan
   src/plan/astar.cpp
   src/plan/jps.cpp
   src/plan/bijps.cpp)
-target_link_libraries(gridnav_plan PUBLIC gridnav_core PRIVATE gridnav_warnings)
+target_link_libraries(gridnav_plan PUBLIC gridnav_core PRIVATE $<BUILD_INTERFACE:gridnav_warnings>)
 
 # smooth: B-splines and the collision-aware path smoother.
 add_library(gridnav_smooth
   src/smooth/bspline.cpp
   src/smooth/smoother.cpp)
-target_link_libraries(gridnav_smooth PUBLIC gridnav_core PRIVATE gridnav_warnings)
+target_link_libraries(gridnav_smooth PUBLIC gridnav_core PRIVATE $<BUILD_INTERFACE:gridnav_warnings>)
 
 # control: the robot model and DWA.
 add_library(gridnav_control
   src/control/diff_drive.cpp
   src/control/dwa.cpp)
-target_link_libraries(gridnav_control PUBLIC gridnav_core PRIVATE gridnav_warnings)
+target_link_libraries(gridnav_control PUBLIC gridnav_core PRIVATE $<BUILD_INTERFACE:gridnav_warnings>)
 
 # sim: the world, the navigator (Algorithm 1) and episodes.
 add_library(gridnav_sim
@@ -76,7 +79,7 @@ add_library(gridnav_sim
   src/sim/episode.cpp
   src/sim/dynamic_worlds.cpp)
 target_link_libraries(gridnav_sim PUBLIC gridnav_plan gridnav_smooth gridnav_control
-                      PRIVATE gridnav_warnings)
+                      PRIVATE $<BUILD_INTERFACE:gridnav_warnings>)
 
 # io: map readers and writers.
 find_package(yaml-cpp REQUIRED)
@@ -93,7 +96,8 @@ add_library(gridnav_io
   src/io/scenario.cpp
   src/io/mrpb.cpp
   src/io/yaml_nodes.cpp)
-target_link_libraries(gridnav_io PUBLIC gridnav_core gridnav_control gridnav_sim PRIVATE yaml-cpp gridnav_warnings)
+target_link_libraries(gridnav_io PUBLIC gridnav_core gridnav_control gridnav_sim
+                      PRIVATE yaml-cpp $<BUILD_INTERFACE:gridnav_warnings>)
 
 find_package(nlohmann_json REQUIRED)
 # report: results and traces as JSON.
@@ -107,7 +111,31 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS src/report/replay
 add_library(gridnav_report src/report/trace.cpp src/report/render.cpp src/report/replay.cpp)
 target_include_directories(gridnav_report PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(gridnav_report PUBLIC gridnav_io gridnav_sim
-                      PRIVATE nlohmann_json::nlohmann_json PkgConfig::CAIRO gridnav_warnings)
+                      PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> PkgConfig::CAIRO
+                              $<BUILD_INTERFACE:gridnav_warnings>)
+
+# The whole library as one target: gridnav::gridnav once installed (find_package(gridnav)).
+add_library(gridnav_all INTERFACE)
+target_link_libraries(gridnav_all INTERFACE gridnav_report gridnav_io gridnav_sim gridnav_control gridnav_smooth
+                      gridnav_plan gridnav_core)
+set_target_properties(gridnav_all PROPERTIES EXPORT_NAME gridnav)
+foreach(part core plan smooth control sim io report)
+  set_target_properties(gridnav_${part} PROPERTIES EXPORT_NAME ${part})
+endforeach()
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS gridnav_all gridnav_core gridnav_plan gridnav_smooth gridnav_control gridnav_sim gridnav_io
+                gridnav_report
+        EXPORT gridnavTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/gridnav DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT gridnavTargets NAMESPACE gridnav:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/gridnav)
+configure_package_config_file(cmake/gridnavConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/gridnavConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/gridnav)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/gridnavConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/gridnavConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/gridnavConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/gridnav)
 
 if(GRIDNAV_BUILD_APPS)
   find_package(CLI11 REQUIRED)
@@ -128,6 +156,23 @@ if(GRIDNAV_BUILD_APPS)
     apps/gridnav/common.cpp)
   target_link_libraries(gridnav PRIVATE gridnav_report gridnav_plan gridnav_smooth gridnav_control gridnav_io CLI11::CLI11
                         nlohmann_json::nlohmann_json fmt::fmt Threads::Threads gridnav_warnings)
+  install(TARGETS gridnav RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()
+
+if(GRIDNAV_BUILD_PYTHON)
+  # Debian's python3 (with python3-numpy), not whatever python3 comes first on PATH.
+  set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the module is built for")
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(pybind11 CONFIG REQUIRED)
+  pybind11_add_module(_gridnav NO_EXTRAS python/src/module.cpp)  # no LTO: a fast link
+  target_link_libraries(_gridnav PRIVATE gridnav_report gridnav_sim gridnav_plan gridnav_smooth gridnav_control
+                        gridnav_io gridnav_warnings)
+  # build/<preset>/python/gridnav is the package: PYTHONPATH=build/<preset>/python.
+  set_target_properties(_gridnav PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python/gridnav)
+  configure_file(python/gridnav/__init__.py ${CMAKE_BINARY_DIR}/python/gridnav/__init__.py COPYONLY)
+  set(GRIDNAV_PYTHON_DIR lib/python3/dist-packages CACHE STRING "Where (under the prefix) the module installs")
+  install(TARGETS _gridnav LIBRARY DESTINATION ${GRIDNAV_PYTHON_DIR}/gridnav)
+  install(FILES python/gridnav/__init__.py DESTINATION ${GRIDNAV_PYTHON_DIR}/gridnav)
 endif()
 
 if(GRIDNAV_BUILD_TESTS)

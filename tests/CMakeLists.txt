@@ -60,6 +60,20 @@ else()
   message(STATUS "node or chromium not found: the replay page test is left out")
 endif()
 
+# The Python module: pytest on its tests, and the example drawing its picture.
+if(GRIDNAV_BUILD_PYTHON)
+  add_test(NAME python COMMAND ${Python_EXECUTABLE} -m pytest -q ${PROJECT_SOURCE_DIR}/python/tests)
+  add_test(NAME python_example
+           COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/python/examples/plan_barn.py --world 6
+                   --data ${GRIDNAV_SHARED_DATA}/barn --out ${CMAKE_CURRENT_BINARY_DIR}/plan_barn_6.png)
+  set_tests_properties(python python_example PROPERTIES ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python")
+endif()
+
+# The CMake package: install, then build and run a consumer project with find_package(gridnav).
+add_test(NAME cmake_package COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.sh ${CMAKE_BINARY_DIR}
+                                    ${CMAKE_CURRENT_BINARY_DIR}/consumer)
+set_tests_properties(cmake_package PROPERTIES TIMEOUT 600)
+
 # The parser fuzzers, built by the 'fuzz' preset (clang); scripts/test.sh passes its build dir.
 set(GRIDNAV_FUZZ_DIR "" CACHE PATH "Build directory of the 'fuzz' preset, to run its fuzzers")
 set(GRIDNAV_FUZZ_SECONDS 20 CACHE STRING "Seconds each fuzzer runs in the fuzz test")

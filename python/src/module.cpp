@@ -1,0 +1,521 @@
+// The gridnav Python module (_gridnav; python/gridnav/__init__.py re-exports it): grids to and
+// from numpy, map loading, every planner with its statistics, the smoother, one DWA cycle, and a
+// whole simulated episode with its trace.
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "gridnav/control/dwa.hpp"
+#include "gridnav/core/clearance.hpp"
+#include "gridnav/core/distance_field.hpp"
+#include "gridnav/core/grid.hpp"
+#include "gridnav/io/dwa_params.hpp"
+#include "gridnav/io/error.hpp"
+#include "gridnav/io/map.hpp"
+#include "gridnav/io/scenario.hpp"
+#include "gridnav/plan/planner.hpp"
+#include "gridnav/report/trace.hpp"
+#include "gridnav/sim/episode.hpp"
+#include "gridnav/smooth/smoother.hpp"
+
+namespace py = pybind11;
+using namespace gridnav;
+
+namespace {
+
+using Cells = py::array_t<int32_t>;
+
+// A (n, 2) int32 array of cells.
+Cells cells_array(const std::vector<Cell>& cells) {
+  Cells out({py::ssize_t(cells.size()), py::ssize_t(2)});
+  auto a = out.mutable_unchecked<2>();
+  for (size_t i = 0; i < cells.size(); ++i) {
+    a(py::ssize_t(i), 0) = cells[i].x;
+    a(py::ssize_t(i), 1) = cells[i].y;
+  }
+  return out;
+}
+
+// Cells from any (n, 2) integer sequence or array.
+std::vector<Cell> cells_from(const py::object& obj, const char* what) {
+  const auto a = py::array_t<int64_t, py::array::c_style | py::array::forcecast>::ensure(obj);
+  if (!a || a.ndim() != 2 || (a.shape(1) != 2 && a.shape(0) != 0)) {
+    throw std::invalid_argument(std::string(what) + " must be a sequence of (x, y) cells, shape (n, 2)");
+  }
+  std::vector<Cell> out;
+  auto r = a.unchecked<2>();
+  for (py::ssize_t i = 0; i < a.shape(0); ++i) out.push_back({int32_t(r(i, 0)), int32_t(r(i, 1))});
+  return out;
+}
+
+// A grid from a 2-D array: nonzero (or True) blocked; row 0 is y = 0, the bottom row.
+Grid grid_from_numpy(const py::array& arr) {
+  const auto a = py::array_t<uint8_t, py::array::c_style | py::array::forcecast>::ensure(arr);
+  if (!a || a.ndim() != 2) throw std::invalid_argument("a grid must be a 2-D array (rows, columns)");
+  const auto h = a.shape(0), w = a.shape(1);
+  if (h < 1 || w < 1 || h * w > Grid::kMaxCells) {
+    throw std::invalid_argument("a grid must have 1 .. 2^28 cells, got " + std::to_string(h) + " x " + std::to_string(w));
+  }
+  Grid g{int32_t(w), int32_t(h)};
+  auto r = a.unchecked<2>();
+  for (py::ssize_t y = 0; y < h; ++y) {
+    for (py::ssize_t x = 0; x < w; ++x) {
+      if (r(y, x) != 0) g.set_blocked(int32_t(x), int32_t(y), true);
+    }
+  }
+  return g;
+}
+
+// A read-only (height, width) uint8 view of the grid's own bytes (no copy; the grid's padding
+// is stepped over by the strides). It keeps the grid alive.
+py::array grid_view(const py::object& self) {
+  const Grid& g = self.cast<const Grid&>();
+  const uint8_t* first = g.bytes() + g.index(0, 0);
+  py::array view(py::dtype::of<uint8_t>(), {py::ssize_t(g.height()), py::ssize_t(g.width())},
+                 {py::ssize_t(g.stride()), py::ssize_t(1)}, first, self);
+  view.attr("flags").attr("writeable") = false;  // writing would bypass the grid's bit rows
+  return view;
+}
+
+py::dict stats_dict(const plan::PlanStats& s) {
+  py::dict d;
+  d["expanded"] = s.expanded;
+  d["generated"] = s.generated;
+  d["scanned"] = s.scanned;
+  d["length"] = s.length;
+  d["turns"] = s.turns;
+  d["search_us"] = s.search_us;
+  d["fallback"] = s.fallback;
+  d["searches"] = s.searches;
+  return d;
+}
+
+// A planner with the grid it searches (the planner keeps a reference to it).
+class PyPlanner {
+ public:
+  PyPlanner(const std::string& name, Grid grid, const plan::PlannerOptions& options)
+      : grid_(std::make_shared<Grid>(std::move(grid))), planner_(plan::make_planner(name, *grid_, options)) {}
+  std::string name() const { return std::string(planner_->name()); }
+  const Grid& grid() const { return *grid_; }
+  plan::PlanResult plan(Cell start, Cell goal, bool record_expanded, double time_budget_ms) {
+    if (!std::isfinite(time_budget_ms) || time_budget_ms < 0.0) {
+      throw std::invalid_argument("time_budget_ms must be a finite number >= 0");
+    }
+    plan::PlanQuery q;
+    q.start = start;
+    q.goal = goal;
+    q.record_expanded = record_expanded;
+    q.time_budget = std::chrono::microseconds(int64_t(time_budget_ms * 1000.0));
+    py::gil_scoped_release release;
+    return planner_->plan(q);
+  }
+
+ private:
+  std::shared_ptr<Grid> grid_;
+  std::unique_ptr<plan::GlobalPlanner> planner_;
+};
+
+plan::WeightForm weight_of(const std::string& w) {
+  if (w == "one-plus-sine") return plan::WeightForm::OnePlusSine;
+  if (w == "sine") return plan::WeightForm::Sine;
+  if (w == "linear") return plan::WeightForm::Linear;
+  if (w == "none") return plan::WeightForm::None;
+  throw std::invalid_argument("weight must be one-plus-sine, sine, linear or none, got '" + w + "'");
+}
+
+plan::BaseHeuristic heuristic_of(const std::string& h) {
+  if (h == "euclidean") return plan::BaseHeuristic::Euclidean;
+  if (h == "octile") return plan::BaseHeuristic::Octile;
+  throw std::invalid_argument("heuristic must be euclidean or octile, got '" + h + "'");
+}
+
+// The smoothed samples as an (n, 5) float array: x, y, yaw, s, curvature.
+py::array_t<double> samples_array(const std::vector<smooth::PathSample>& samples) {
+  py::array_t<double> out({py::ssize_t(samples.size()), py::ssize_t(5)});
+  auto a = out.mutable_unchecked<2>();
+  for (size_t i = 0; i < samples.size(); ++i) {
+    const auto& p = samples[i];
+    const double row[5] = {p.pose.x, p.pose.y, p.pose.yaw, p.s, p.curvature};
+    for (int k = 0; k < 5; ++k) a(py::ssize_t(i), k) = row[k];
+  }
+  return out;
+}
+
+// A DWA planner with the clearance map it reads.
+class PyDwa {
+ public:
+  PyDwa(const Grid& grid, double resolution, Point2D origin, const control::DwaParams& params)
+      : map_(std::make_shared<ClearanceMap>(grid, resolution, origin, true)),
+        dwa_(std::make_unique<control::DwaPlanner>(*map_, params)) {}
+  control::DwaResult plan(const control::DwaInput& in) {
+    py::gil_scoped_release release;
+    return dwa_->plan(in);
+  }
+  const control::DwaParams& params() const { return dwa_->params(); }
+
+ private:
+  std::shared_ptr<ClearanceMap> map_;
+  std::unique_ptr<control::DwaPlanner> dwa_;
+};
+
+template <class T>
+py::array_t<T> array_of(const std::vector<T>& v) {
+  py::array_t<T> out(py::ssize_t(v.size()));
+  std::copy(v.begin(), v.end(), out.mutable_data());
+  return out;
+}
+
+// The trace's per-step fields as numpy arrays, and the plans as dicts.
+py::dict trace_dict(const sim::EpisodeResult& r) {
+  const size_t n = r.trace.size();
+  std::vector<double> t(n), x(n), y(n), yaw(n), v(n), omega(n), gap(n), sx(n), sy(n);
+  std::vector<uint8_t> replanned(n);
+  for (size_t i = 0; i < n; ++i) {
+    const sim::TraceStep& s = r.trace[i];
+    t[i] = s.t;
+    x[i] = s.pose.x;
+    y[i] = s.pose.y;
+    yaw[i] = s.pose.yaw;
+    v[i] = s.command.v;
+    omega[i] = s.command.omega;
+    gap[i] = s.gap;
+    sx[i] = s.subgoal.x;
+    sy[i] = s.subgoal.y;
+    replanned[i] = s.replanned;
+  }
+  py::dict d;
+  d["t"] = array_of(t);
+  d["x"] = array_of(x);
+  d["y"] = array_of(y);
+  d["yaw"] = array_of(yaw);
+  d["v"] = array_of(v);
+  d["omega"] = array_of(omega);
+  d["gap"] = array_of(gap);
+  d["subgoal_x"] = array_of(sx);
+  d["subgoal_y"] = array_of(sy);
+  d["replanned"] = array_of(replanned).attr("astype")("bool");
+  py::list plans;
+  for (const sim::PlanRecord& p : r.plans) {
+    py::dict e;
+    e["t"] = p.t;
+    e["reason"] = p.reason;
+    e["found"] = p.found;
+    e["jump_points"] = cells_array(p.jump_points);
+    py::array_t<double> ref({py::ssize_t(p.reference.size()), py::ssize_t(2)});
+    auto a = ref.mutable_unchecked<2>();
+    for (size_t i = 0; i < p.reference.size(); ++i) {
+      a(py::ssize_t(i), 0) = p.reference[i].x;
+      a(py::ssize_t(i), 1) = p.reference[i].y;
+    }
+    e["reference"] = ref;
+    e["expanded"] = cells_array(p.expanded);
+    plans.append(e);
+  }
+  d["plans"] = plans;
+  return d;
+}
+
+py::dict summary_dict(const sim::EpisodeResult& r) {
+  py::dict d;
+  d["success"] = r.success;
+  d["collision"] = r.collision;
+  d["timeout"] = r.timeout;
+  d["no_path"] = r.no_path;
+  d["time_s"] = r.time_s;
+  d["path_length"] = r.path_length;
+  d["min_clearance"] = r.min_clearance;
+  d["time_below_safe_s"] = r.time_below_safe;
+  d["replans"] = r.replans;
+  d["steps"] = r.steps;
+  d["mean_cycle_us"] = r.mean_cycle_us;
+  d["p95_cycle_us"] = r.p95_cycle_us;
+  d["max_cycle_us"] = r.max_cycle_us;
+  return d;
+}
+
+}  // namespace
+
+PYBIND11_MODULE(_gridnav, m) {
+  m.doc() = "gridnav: grid planners (A*, JPS, the paper's improved JPS), B-spline smoothing, DWA and the "
+            "hybrid navigator on occupancy grids";
+
+  // io::ParseError -> gridnav.ParseError (a ValueError) with file, line and message.
+  static py::exception<io::ParseError> parse_error(m, "ParseError", PyExc_ValueError);
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const io::ParseError& e) {
+      py::object type = py::reinterpret_borrow<py::object>(parse_error.ptr());
+      py::object err = type(e.what());
+      err.attr("file") = e.file();
+      err.attr("line") = e.line();
+      err.attr("message") = e.message();
+      PyErr_SetObject(parse_error.ptr(), err.ptr());
+    }
+  });
+
+  py::class_<Grid>(m, "Grid", "An occupancy grid: cell (x, y), x to the right, y up; blocked or free")
+      .def(py::init<int32_t, int32_t, bool>(), py::arg("width"), py::arg("height"), py::arg("all_blocked") = false)
+      .def_static("from_numpy", &grid_from_numpy, py::arg("array"),
+                  "A grid from a 2-D array (rows, columns): nonzero is blocked; row 0 is y = 0 (the bottom row)")
+      .def("to_numpy", &grid_view,
+           "A read-only (height, width) uint8 view of the grid (1 blocked), row 0 = y 0, without a copy")
+      .def_property_readonly("width", &Grid::width)
+      .def_property_readonly("height", &Grid::height)
+      .def("blocked", [](const Grid& g, int32_t x, int32_t y) { return g.in_bounds(x, y) ? g.blocked(x, y) : true; },
+           py::arg("x"), py::arg("y"), "True for a blocked cell and for any cell outside the map")
+      .def("set_blocked", [](Grid& g, int32_t x, int32_t y, bool value) {
+             if (!g.in_bounds(x, y)) throw py::index_error("cell (" + std::to_string(x) + ", " + std::to_string(y) + ") is outside the map");
+             g.set_blocked(x, y, value);
+           }, py::arg("x"), py::arg("y"), py::arg("value") = true)
+      .def("count_blocked", &Grid::count_blocked)
+      .def("__eq__", [](const Grid& a, const Grid& b) { return a == b; })
+      .def("__repr__", [](const Grid& g) {
+        return "<gridnav.Grid " + std::to_string(g.width()) + " x " + std::to_string(g.height()) + ", " +
+               std::to_string(g.count_blocked()) + " blocked>";
+      });
+
+  m.def("inflate", &inflate, py::arg("grid"), py::arg("radius_cells"), py::arg("border_is_obstacle") = false,
+        "Block every cell whose centre is within radius_cells of a blocked cell's centre");
+  m.def("inflate_square", &inflate_square, py::arg("grid"), py::arg("k"), py::arg("border_is_obstacle") = false,
+        "Block every cell within a (2k+1) x (2k+1) window of a blocked cell (BARN's c-space: k = 2)");
+
+  py::class_<io::MapData>(m, "MapData", "A loaded map: the grid (y up), its resolution [m/cell] and origin")
+      .def_readonly("grid", &io::MapData::grid)
+      .def_readonly("resolution", &io::MapData::resolution)
+      .def_property_readonly("origin", [](const io::MapData& d) { return py::make_tuple(d.origin.x, d.origin.y, d.origin.yaw); })
+      .def_readonly("source", &io::MapData::source)
+      .def_property_readonly("format", [](const io::MapData& d) {
+        switch (d.format) {
+          case io::MapFormat::MovingAi: return "movingai";
+          case io::MapFormat::Ascii: return "ascii";
+          case io::MapFormat::RosYaml: return "ros";
+          case io::MapFormat::Npy: return "npy";
+        }
+        return "unknown";
+      })
+      .def_property_readonly("start", [](const io::MapData& d) -> py::object {
+        return d.start ? py::object(py::make_tuple(d.start->x, d.start->y)) : py::none();
+      })
+      .def_property_readonly("goal", [](const io::MapData& d) -> py::object {
+        return d.goal ? py::object(py::make_tuple(d.goal->x, d.goal->y)) : py::none();
+      });
+  m.def("load_map", &io::load_map, py::arg("path"),
+        "Read a map by its extension: .map (Moving AI), .yaml (ROS map_server), .npy, else ASCII. Raises "
+        "gridnav.ParseError naming the file and line");
+
+  // ---- planners ----
+  py::class_<plan::PlanResult>(m, "PlanResult")
+      .def_property_readonly("status", [](const plan::PlanResult& r) { return std::string(plan::to_string(r.status)); })
+      .def_property_readonly("ok", &plan::PlanResult::ok)
+      .def_property_readonly("waypoints", [](const plan::PlanResult& r) { return cells_array(r.waypoints); },
+                             "(n, 2) int32: the turning points (for JPS the jump points), start to goal")
+      .def_property_readonly("cells", [](const plan::PlanResult& r) { return cells_array(r.cells); },
+                             "(n, 2) int32: every cell of the path")
+      .def_property_readonly("expanded", [](const plan::PlanResult& r) { return cells_array(r.expanded_cells); },
+                             "(n, 2) int32: the expanded nodes in order (with record_expanded=True)")
+      .def_property_readonly("stats", [](const plan::PlanResult& r) { return stats_dict(r.stats); },
+                             "expanded, generated, scanned, length [cells], turns, search_us, fallback, searches")
+      .def_property_readonly("length", [](const plan::PlanResult& r) { return r.stats.length; })
+      .def("__repr__", [](const plan::PlanResult& r) {
+        return "<gridnav.PlanResult " + std::string(plan::to_string(r.status)) + ", length " +
+               std::to_string(r.stats.length) + ", " + std::to_string(r.stats.expanded) + " expanded>";
+      });
+
+  py::class_<PyPlanner>(m, "Planner", "A global planner bound to (a copy of) a grid")
+      .def(py::init([](const std::string& name, const Grid& grid, bool pruning, const std::string& weight,
+                       const std::string& heuristic, bool reopen, bool fallback, double turn_penalty) {
+             plan::PlannerOptions o;
+             o.improved.quadrant_pruning = pruning;
+             o.improved.weight = weight_of(weight);
+             o.improved.heuristic = heuristic_of(heuristic);
+             o.improved.reopen = reopen;
+             o.improved.fallback = fallback;
+             o.bijps.fallback = fallback;
+             if (!std::isfinite(turn_penalty) || turn_penalty < 0.0) {
+               throw std::invalid_argument("turn_penalty must be a finite number >= 0 [cells]");
+             }
+             o.bijps.turn_penalty = turn_penalty;
+             return PyPlanner(name, grid, o);
+           }),
+           py::arg("name"), py::arg("grid"), py::arg("pruning") = true, py::arg("weight") = "one-plus-sine",
+           py::arg("heuristic") = "euclidean", py::arg("reopen") = true, py::arg("fallback") = true,
+           py::arg("turn_penalty") = 0.5,
+           "name: dijkstra, astar, jps, jps-improved or bijps; the other options are jps-improved's "
+           "(and bijps's turn_penalty [cells] and fallback)")
+      .def_property_readonly("name", &PyPlanner::name)
+      .def("plan", [](PyPlanner& p, std::pair<int32_t, int32_t> start, std::pair<int32_t, int32_t> goal,
+                      bool record_expanded, double time_budget_ms) {
+             return p.plan({start.first, start.second}, {goal.first, goal.second}, record_expanded, time_budget_ms);
+           },
+           py::arg("start"), py::arg("goal"), py::arg("record_expanded") = false, py::arg("time_budget_ms") = 0.0,
+           "Plan from start (x, y) to goal (x, y); never raises for a query: see PlanResult.status");
+  m.def("planner_names", &plan::planner_names);
+  m.def("path_length", [](const py::object& cells) { return plan::path_length(cells_from(cells, "cells")); },
+        py::arg("cells"), "Length [cells] of a path of 8-connected cells");
+
+  // ---- smoothing ----
+  py::class_<smooth::SmoothResult>(m, "SmoothResult")
+      .def_property_readonly("samples", [](const smooth::SmoothResult& r) { return samples_array(r.samples); },
+                             "(n, 5): x [m], y [m], yaw [rad], s [m], curvature [1/m]")
+      .def_readonly("fallback", &smooth::SmoothResult::fallback)
+      .def_readonly("length", &smooth::SmoothResult::length)
+      .def_readonly("polyline_length", &smooth::SmoothResult::polyline_length)
+      .def_readonly("length_increase", &smooth::SmoothResult::length_increase)
+      .def_readonly("max_curvature", &smooth::SmoothResult::max_curvature)
+      .def_readonly("min_clearance", &smooth::SmoothResult::min_clearance)
+      .def_readonly("repaired", &smooth::SmoothResult::repaired);
+  m.def("smooth_path",
+        [](const py::object& waypoints, const Grid& grid, double resolution, std::pair<double, double> origin,
+           double radius, double sample_spacing, double densify) {
+          const std::vector<Cell> w = cells_from(waypoints, "waypoints");
+          const ClearanceMap map(grid, resolution, {origin.first, origin.second});
+          smooth::SmoothOptions o;
+          o.radius = radius;
+          o.sample_spacing = sample_spacing;
+          o.densify = densify;
+          py::gil_scoped_release release;
+          return smooth::smooth_path(w, map, o);
+        },
+        py::arg("waypoints"), py::arg("grid"), py::arg("resolution") = 1.0, py::arg("origin") = std::pair{0.0, 0.0},
+        py::arg("radius") = 0.0, py::arg("sample_spacing") = 0.5, py::arg("densify") = 2.0,
+        "A clamped cubic B-spline through the waypoints (cells) that keeps `radius` [m] from every blocked "
+        "cell's centre, resampled every sample_spacing [m]");
+
+  // ---- DWA ----
+  py::class_<control::RobotParams>(m, "RobotParams")
+      .def(py::init<>())
+      .def_readwrite("radius", &control::RobotParams::radius, "[m]")
+      .def_readwrite("wheel_base", &control::RobotParams::wheel_base, "[m]")
+      .def_readwrite("v_min", &control::RobotParams::v_min, "[m/s]")
+      .def_readwrite("v_max", &control::RobotParams::v_max, "[m/s]")
+      .def_readwrite("omega_max", &control::RobotParams::omega_max, "[rad/s]")
+      .def_readwrite("accel", &control::RobotParams::accel, "[m/s^2]")
+      .def_readwrite("alpha", &control::RobotParams::alpha, "[rad/s^2]");
+  py::class_<control::DwaParams>(m, "DwaParams", "DWA parameters; DwaParams.preset('classic'|'improved'|'paper')")
+      .def(py::init<>())
+      .def_static("preset", [](const std::string& name) { return io::dwa_preset(name); }, py::arg("name"))
+      .def_readwrite("robot", &control::DwaParams::robot)
+      .def_readwrite("v_res", &control::DwaParams::v_res, "[m/s]")
+      .def_readwrite("omega_res", &control::DwaParams::omega_res, "[rad/s]")
+      .def_readwrite("dt", &control::DwaParams::dt, "[s]")
+      .def_readwrite("predict_time", &control::DwaParams::predict_time, "[s]")
+      .def_readwrite("heading_weight", &control::DwaParams::heading_weight)
+      .def_readwrite("clearance_weight", &control::DwaParams::clearance_weight)
+      .def_readwrite("velocity_weight", &control::DwaParams::velocity_weight)
+      .def_readwrite("clearance_cap", &control::DwaParams::clearance_cap, "[m]")
+      .def_readwrite("subgoal_heading", &control::DwaParams::subgoal_heading)
+      .def_readwrite("safety_penalty", &control::DwaParams::safety_penalty)
+      .def_readwrite("penalty_weight", &control::DwaParams::penalty_weight)
+      .def_readwrite("d_safe", &control::DwaParams::d_safe, "[m]")
+      .def_readwrite("dynamic_velocity_weight", &control::DwaParams::dynamic_velocity_weight)
+      .def("validate", &control::DwaParams::validate);
+  py::class_<control::MovingObstacle>(m, "MovingObstacle")
+      .def(py::init([](std::pair<double, double> position, std::pair<double, double> velocity, double radius,
+                       std::optional<std::pair<double, double>> half_extent) {
+             control::MovingObstacle o;
+             o.position = {position.first, position.second};
+             o.velocity = {velocity.first, velocity.second};
+             o.radius = radius;
+             if (half_extent) {
+               o.box = true;
+               o.half_extent = {half_extent->first, half_extent->second};
+             }
+             return o;
+           }),
+           py::arg("position"), py::arg("velocity") = std::pair{0.0, 0.0}, py::arg("radius") = 0.5,
+           py::arg("half_extent") = py::none(),
+           "A disc of `radius` [m], or with half_extent (hx, hy) [m] an axis-aligned box, at position [m] "
+           "moving at velocity [m/s]");
+  py::class_<PyDwa>(m, "DwaPlanner", "One DWA planner on a static map (the map edge counts as an obstacle)")
+      .def(py::init([](const Grid& grid, double resolution, std::pair<double, double> origin,
+                       const control::DwaParams& params) {
+             return PyDwa(grid, resolution, {origin.first, origin.second}, params);
+           }),
+           py::arg("grid"), py::arg("resolution") = 1.0, py::arg("origin") = std::pair{0.0, 0.0},
+           py::arg("params") = control::DwaParams::improved())
+      .def("plan",
+           [](PyDwa& d, std::tuple<double, double, double> pose, std::pair<double, double> velocity,
+              std::pair<double, double> goal, std::optional<std::pair<double, double>> subgoal,
+              const std::vector<control::MovingObstacle>& movers) {
+             control::DwaInput in;
+             in.pose = {std::get<0>(pose), std::get<1>(pose), std::get<2>(pose)};
+             in.velocity = {velocity.first, velocity.second};
+             in.goal = {goal.first, goal.second};
+             in.subgoal = subgoal ? Point2D{subgoal->first, subgoal->second} : in.goal;
+             in.movers = movers;
+             const control::DwaResult r = d.plan(in);
+             py::dict out;
+             out["ok"] = r.status == control::DwaResult::Status::Ok;
+             out["command"] = py::make_tuple(r.command.v, r.command.omega);
+             out["best"] = r.best;
+             py::array_t<double> samples({py::ssize_t(r.samples.size()), py::ssize_t(2)});
+             auto a = samples.mutable_unchecked<2>();
+             for (size_t i = 0; i < r.samples.size(); ++i) {
+               a(py::ssize_t(i), 0) = r.samples[i].v;
+               a(py::ssize_t(i), 1) = r.samples[i].omega;
+             }
+             out["samples"] = samples;
+             out["admissible"] = array_of(r.admissible).attr("astype")("bool");
+             out["score"] = array_of(r.score);
+             out["min_gap"] = array_of(r.min_gap);
+             py::dict critics;
+             for (const auto& c : r.critics) {
+               critics[py::str(c.name)] = py::make_tuple(c.weight, array_of(c.raw), array_of(c.normalized));
+             }
+             out["critics"] = critics;
+             out["lambda"] = r.lambda;
+             out["admissible_count"] = r.admissible_count;
+             return out;
+           },
+           py::arg("pose"), py::arg("velocity"), py::arg("goal"), py::arg("subgoal") = py::none(),
+           py::arg("movers") = std::vector<control::MovingObstacle>{},
+           "One control cycle from pose (x, y, yaw) at velocity (v, omega): a dict with ok, command (v, omega), "
+           "best, samples (n, 2), admissible, score, min_gap, critics {name: (weight, raw, normalized)}");
+
+  // ---- scenarios and episodes ----
+  py::class_<io::Scenario>(m, "Scenario", "A world, an episode (start, goal, limits) and the navigator settings")
+      .def_readonly("name", &io::Scenario::name)
+      .def_property_readonly("truth", [](const io::Scenario& s) { return s.world.truth; })
+      .def_property_readonly("known", [](const io::Scenario& s) { return s.world.known; })
+      .def_property_readonly("resolution", [](const io::Scenario& s) { return s.world.resolution; })
+      .def_property_readonly("start", [](const io::Scenario& s) {
+        return py::make_tuple(s.episode.start.x, s.episode.start.y, s.episode.start.yaw);
+      })
+      .def_property_readonly("goal", [](const io::Scenario& s) { return py::make_tuple(s.episode.goal.x, s.episode.goal.y); })
+      .def_property_readonly("movers", [](const io::Scenario& s) { return s.world.movers.size(); });
+  m.def("read_scenario", &io::read_scenario, py::arg("path"),
+        "Read a scenario YAML file; raises gridnav.ParseError naming the file, line and key");
+  m.def("parse_scenario", &io::parse_scenario, py::arg("yaml"), py::arg("name"),
+        "A scenario from YAML text (its map path is relative to the current directory)");
+
+  py::class_<sim::EpisodeResult>(m, "EpisodeResult")
+      .def_property_readonly("summary", &summary_dict,
+                             "success, collision, timeout, no_path, time_s, path_length [m], min_clearance [m], "
+                             "time_below_safe_s, replans, steps, cycle times [us]")
+      .def_property_readonly("trace", &trace_dict,
+                             "per step numpy arrays t, x, y, yaw, v, omega, gap, subgoal_x, subgoal_y, replanned; "
+                             "plans: a list of dicts (t, reason, found, jump_points, reference, expanded)")
+      .def_readonly("success", &sim::EpisodeResult::success)
+      .def_readonly("collision", &sim::EpisodeResult::collision);
+  m.def("run_episode",
+        [](const io::Scenario& s, bool record_search) {
+          sim::EpisodeSpec spec = s.episode;
+          spec.record_trace = true;
+          spec.record_search = record_search;
+          py::gil_scoped_release release;
+          return sim::run_episode(s.world, spec, s.navigator);
+        },
+        py::arg("scenario"), py::arg("record_search") = false,
+        "Run the navigator through the scenario; the result holds the summary and the trace");
+  m.def("trace_json",
+        [](const io::Scenario& s, const sim::EpisodeResult& r) { return report::trace_json(s, r); },
+        py::arg("scenario"), py::arg("result"), "The trace as gridnav-trace-1 JSON (what gridnav render reads)");
+}

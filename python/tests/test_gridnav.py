@@ -1,0 +1,165 @@
+"""The Python module: numpy round trips, every planner against Dijkstra, smoothing, DWA, episodes,
+and errors as Python exceptions with the library's messages."""
+import os
+
+import numpy as np
+import pytest
+
+import gridnav
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+DATA = os.path.join(ROOT, "tests", "data")
+ARENA = os.path.join(DATA, "movingai", "arena.map")
+SCENARIOS = os.path.join(ROOT, "experiments", "scenarios")
+
+
+def random_grid(rng, w, h, density):
+    a = (rng.random((h, w)) < density).astype(np.uint8)
+    a[0, 0] = a[h - 1, w - 1] = 0
+    return a
+
+
+def test_numpy_round_trip_and_view():
+    rng = np.random.default_rng(1)
+    a = random_grid(rng, 37, 23, 0.3)
+    g = gridnav.Grid.from_numpy(a)
+    assert (g.width, g.height) == (37, 23)
+    assert g.count_blocked() == int(a.sum())
+    v = g.to_numpy()
+    assert v.shape == (23, 37) and v.dtype == np.uint8
+    assert np.array_equal(v, a)
+    assert not v.flags.writeable and not v.flags.owndata  # a view of the grid's bytes, no copy
+    assert g.blocked(3, 5) == bool(a[5, 3])  # row y, column x
+    with pytest.raises(ValueError):
+        v[0, 0] = 1
+    del g
+    assert v.sum() == a.sum()  # the view keeps its grid alive
+    assert gridnav.Grid.from_numpy(a.astype(bool)) == gridnav.Grid.from_numpy(a)
+
+
+def test_grid_errors():
+    with pytest.raises(ValueError, match="2-D array"):
+        gridnav.Grid.from_numpy(np.zeros(5))
+    g = gridnav.Grid(4, 3)
+    assert g.blocked(-1, 0)  # outside is blocked
+    with pytest.raises(IndexError, match="outside the map"):
+        g.set_blocked(4, 0)
+
+
+def test_every_planner_matches_dijkstra_on_random_maps():
+    rng = np.random.default_rng(7)
+    optimal = {"dijkstra", "astar", "jps"}
+    for trial in range(60):
+        a = random_grid(rng, 24, 18, 0.25)
+        g = gridnav.Grid.from_numpy(a)
+        ref = gridnav.Planner("dijkstra", g).plan((0, 0), (23, 17))
+        for name in gridnav.planner_names():
+            r = gridnav.Planner(name, g).plan((0, 0), (23, 17), record_expanded=True)
+            assert r.ok == ref.ok, (trial, name)
+            if not r.ok:
+                assert r.status == "no_path"
+                continue
+            cells = r.cells
+            assert tuple(cells[0]) == (0, 0) and tuple(cells[-1]) == (23, 17)
+            steps = np.abs(np.diff(cells, axis=0))
+            assert steps.max() <= 1 and (steps.sum(axis=1) > 0).all()
+            assert not any(a[y, x] for x, y in cells)
+            assert r.length == pytest.approx(gridnav.path_length(cells))
+            assert len(r.expanded) == r.stats["expanded"]
+            if name in optimal:
+                assert r.length == pytest.approx(ref.length, abs=1e-9), (trial, name)
+            else:
+                assert r.length >= ref.length - 1e-9
+
+
+def test_movingai_map_and_scen_optimum():
+    m = gridnav.load_map(ARENA)
+    assert m.format == "movingai" and m.resolution == 1.0
+    with open(ARENA + ".scen") as f:
+        q = f.read().split("\n")[-2].split()
+    h = m.grid.height
+    start, goal = (int(q[4]), h - 1 - int(q[5])), (int(q[6]), h - 1 - int(q[7]))  # .scen y is down
+    r = gridnav.Planner("jps", m.grid).plan(start, goal)
+    assert r.ok and r.length == pytest.approx(float(q[8]), abs=1e-4)
+
+
+def test_statuses_not_exceptions_for_queries():
+    g = gridnav.Grid.from_numpy(np.array([[0, 0, 0], [0, 1, 0], [0, 0, 0]]))
+    p = gridnav.Planner("astar", g)
+    assert p.plan((1, 1), (2, 2)).status == "start_occupied"
+    assert p.plan((0, 0), (5, 5)).status == "goal_out_of_bounds"
+    assert not p.plan((0, 0), (1, 1)).ok
+
+
+def test_planner_option_errors():
+    g = gridnav.Grid(5, 5)
+    with pytest.raises(ValueError, match="unknown planner 'nope'"):
+        gridnav.Planner("nope", g)
+    with pytest.raises(ValueError, match="weight must be"):
+        gridnav.Planner("jps-improved", g, weight="cubic")
+    with pytest.raises(ValueError, match="turn_penalty"):
+        gridnav.Planner("bijps", g, turn_penalty=float("nan"))
+    with pytest.raises(ValueError, match="time_budget_ms"):
+        gridnav.Planner("jps", g).plan((0, 0), (4, 4), time_budget_ms=-1)
+
+
+def test_smoothing_keeps_its_clearance():
+    m = gridnav.load_map(ARENA)
+    r = gridnav.Planner("jps-improved", m.grid).plan((5, 5), (45, 40))
+    s = gridnav.smooth_path(r.waypoints, m.grid, radius=0.7072)
+    assert not s.fallback
+    assert s.min_clearance >= 0.7072
+    assert s.samples.shape[1] == 5
+    assert np.allclose(s.samples[0, :2], [5.5, 5.5]) and np.allclose(s.samples[-1, :2], [45.5, 40.5])
+    assert s.length == pytest.approx(s.polyline_length * (1 + s.length_increase))
+    with pytest.raises(ValueError, match="sample_spacing"):
+        gridnav.smooth_path(r.waypoints, m.grid, sample_spacing=0)
+
+
+def test_dwa_cycle_and_its_critics():
+    g = gridnav.Grid(40, 40)
+    params = gridnav.DwaParams.preset("improved")
+    d = gridnav.DwaPlanner(g, 0.25, (0.0, 0.0), params)
+    out = d.plan((2.0, 5.0, 0.0), (0.0, 0.0), (8.0, 5.0))
+    assert out["ok"] and out["command"][0] > 0.0  # drives towards the goal ahead
+    n = len(out["samples"])
+    assert out["admissible"].dtype == bool and len(out["admissible"]) == n == len(out["score"])
+    assert set(out["critics"]) >= {"heading", "clearance", "velocity"}
+    mover = gridnav.MovingObstacle((2.6, 5.0), (-0.5, 0.0), radius=0.3)
+    blocked = d.plan((2.0, 5.0, 0.0), (0.0, 0.0), (8.0, 5.0), movers=[mover])
+    assert blocked["admissible_count"] < out["admissible_count"]
+    bad = gridnav.DwaParams.preset("classic")
+    bad.dt = float("nan")
+    with pytest.raises(ValueError, match="dt"):
+        gridnav.DwaPlanner(g, 0.25, (0.0, 0.0), bad)
+    with pytest.raises(ValueError, match="classic, improved, paper"):
+        gridnav.DwaParams.preset("fast")
+
+
+def test_episode_and_trace():
+    s = gridnav.read_scenario(os.path.join(SCENARIOS, "u_trap.yaml"))
+    r = gridnav.run_episode(s, record_search=True)
+    assert r.success and r.summary["success"] and not r.summary["collision"]
+    t = r.trace
+    assert len(t["t"]) == r.summary["steps"]
+    assert np.all(np.diff(t["t"]) > 0)
+    driven = np.sum(np.hypot(np.diff(t["x"]), np.diff(t["y"])))
+    assert driven == pytest.approx(r.summary["path_length"], rel=0.05)
+    assert t["plans"][0]["reason"] == "start" and len(t["plans"][0]["expanded"]) > 0
+    assert np.hypot(t["x"][-1] - s.goal[0], t["y"][-1] - s.goal[1]) <= 0.5
+    again = gridnav.run_episode(s, record_search=True)
+    assert gridnav.trace_json(s, r) == gridnav.trace_json(s, again)  # same scenario, same trace
+
+
+def test_file_errors_name_file_and_line(tmp_path):
+    bad = tmp_path / "bad.map"
+    bad.write_text("type octile\nheight 2\nwidth 3\nmap\n...\n.x.\n")
+    with pytest.raises(gridnav.ParseError) as e:
+        gridnav.load_map(str(bad))
+    assert e.value.file == str(bad) and e.value.line == 6
+    assert str(bad) + ":6:" in str(e.value)
+    assert isinstance(e.value, ValueError)
+    scenario = tmp_path / "s.yaml"
+    scenario.write_text("map: nowhere.txt\nstart: [0.5, 0.5, 0]\ngoal: [1.5, 0.5]\n")
+    with pytest.raises(gridnav.ParseError, match="cannot open"):
+        gridnav.read_scenario(str(scenario))
