@@ -156,6 +156,8 @@ if(GRIDNAV_BUILD_APPS)
     apps/gridnav/common.cpp)
   target_link_libraries(gridnav PRIVATE gridnav_report gridnav_plan gridnav_smooth gridnav_control gridnav_io CLI11::CLI11
                         nlohmann_json::nlohmann_json fmt::fmt Threads::Threads gridnav_warnings)
+  # CLI11 alone takes 6 s to compile in each subcommand's file: compile it (and json, fmt) once.
+  target_precompile_headers(gridnav PRIVATE <CLI/CLI.hpp> <nlohmann/json.hpp> <fmt/core.h>)
   install(TARGETS gridnav RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()
 

@@ -30,11 +30,14 @@ const Suite& suite(const std::string& scen) {
   const std::string path = GRIDNAV_SHARED_DATA "/movingai/" + scen;
   if (fs::exists(path)) {
     const auto q = io::read_scen(path);
-    s.grid = io::read_movingai_map((fs::path(path).parent_path() /
-                                    fs::path(q.front().map).filename()).string()).grid;
+    s.grid =
+        io::read_movingai_map((fs::path(path).parent_path() / fs::path(q.front().map).filename()).string())
+            .grid;
     for (size_t i = 0; i < q.size(); i += 10) {
       s.queries.push_back({io::from_movingai(q[i].start, s.grid.height()),
-                           io::from_movingai(q[i].goal, s.grid.height()), {}, {}});
+                           io::from_movingai(q[i].goal, s.grid.height()),
+                           {},
+                           {}});
     }
   }
   return cache.emplace(scen, std::move(s)).first->second;
@@ -56,8 +59,7 @@ void BM_Plan(benchmark::State& state, const std::string& planner, const std::str
     i = (i + 1) % s.queries.size();
   }
   state.SetItemsProcessed(state.iterations());
-  state.counters["expanded/query"] =
-      benchmark::Counter(double(expanded) / double(state.iterations()));
+  state.counters["expanded/query"] = benchmark::Counter(double(expanded) / double(state.iterations()));
 }
 
 void BM_DistanceField(benchmark::State& state, const std::string& scen) {

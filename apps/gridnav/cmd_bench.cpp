@@ -9,9 +9,9 @@
 
 #include "commands.hpp"
 #include "common.hpp"
-#include "suites.hpp"
 #include "gridnav/io/error.hpp"
 #include "gridnav/io/movingai.hpp"
+#include "suites.hpp"
 
 namespace gridnav::app {
 namespace {
@@ -78,14 +78,15 @@ std::string json_line(const std::string& scen, const Tally& t) {
 
 void print_table(const std::string& title, const std::vector<Tally>& tallies) {
   fmt::print("\n{}\n", title);
-  fmt::print("{:<15} {:>7} {:>7} {:>6} {:>6} {:>5} {:>9} {:>10} {:>10} {:>10} {:>9} {:>12}\n",
-             "planner", "queries", "optimal", "subopt", "failed", "inval", "fallbacks",
-             "max_ratio", "mean_ratio", "mean_us", "p95_us", "mean_expand");
+  fmt::print("{:<15} {:>7} {:>7} {:>6} {:>6} {:>5} {:>9} {:>10} {:>10} {:>10} {:>9} {:>12}\n", "planner",
+             "queries", "optimal", "subopt", "failed", "inval", "fallbacks", "max_ratio", "mean_ratio",
+             "mean_us", "p95_us", "mean_expand");
   for (const Tally& t : tallies) {
-    fmt::print("{:<15} {:>7} {:>7} {:>6} {:>6} {:>5} {:>9} {:>10.5f} {:>10.5f} {:>10.2f} {:>9.2f} "
-               "{:>12.1f}\n",
-               t.planner, t.queries, t.optimal, t.suboptimal, t.failed, t.invalid, t.fallbacks,
-               t.max_ratio, t.mean_ratio(), t.mean_us(), t.p95_us(), t.mean_expanded());
+    fmt::print(
+        "{:<15} {:>7} {:>7} {:>6} {:>6} {:>5} {:>9} {:>10.5f} {:>10.5f} {:>10.2f} {:>9.2f} "
+        "{:>12.1f}\n",
+        t.planner, t.queries, t.optimal, t.suboptimal, t.failed, t.invalid, t.fallbacks, t.max_ratio,
+        t.mean_ratio(), t.mean_us(), t.p95_us(), t.mean_expanded());
   }
   const Tally* astar = nullptr;
   const Tally* jps = nullptr;
@@ -96,14 +97,14 @@ void print_table(const std::string& title, const std::vector<Tally>& tallies) {
     if (t.planner == "jps-improved") improved = &t;
   }
   if (astar != nullptr && jps != nullptr && jps->mean_us() > 0.0) {
-    fmt::print("jps vs astar: {:.1f}x faster in mean search time\n",
-               astar->mean_us() / jps->mean_us());
+    fmt::print("jps vs astar: {:.1f}x faster in mean search time\n", astar->mean_us() / jps->mean_us());
   }
   if (jps != nullptr && improved != nullptr && jps->mean_expanded() > 0.0 && jps->mean_us() > 0.0) {
-    fmt::print("jps-improved vs jps: {:+.1f}% expanded nodes, {:+.1f}% mean search time, mean "
-               "length ratio {:.5f} (paper: -60.9% nodes, -36.7% time)\n",
-               100.0 * (improved->mean_expanded() / jps->mean_expanded() - 1.0),
-               100.0 * (improved->mean_us() / jps->mean_us() - 1.0), improved->mean_ratio());
+    fmt::print(
+        "jps-improved vs jps: {:+.1f}% expanded nodes, {:+.1f}% mean search time, mean "
+        "length ratio {:.5f} (paper: -60.9% nodes, -36.7% time)\n",
+        100.0 * (improved->mean_expanded() / jps->mean_expanded() - 1.0),
+        100.0 * (improved->mean_us() / jps->mean_us() - 1.0), improved->mean_ratio());
   }
 }
 
@@ -140,9 +141,9 @@ int run_scen(const ScenArgs& a) {
     const Grid grid = io::read_movingai_map(map_path).grid;
     for (const io::ScenQuery& q : queries) {
       if (q.map_width != grid.width() || q.map_height != grid.height()) {
-        throw io::ParseError(file, q.line, fmt::format("query is for a {} x {} map, {} is {} x {}",
-                                                       q.map_width, q.map_height, map_path,
-                                                       grid.width(), grid.height()));
+        throw io::ParseError(file, q.line,
+                             fmt::format("query is for a {} x {} map, {} is {} x {}", q.map_width,
+                                         q.map_height, map_path, grid.width(), grid.height()));
       }
     }
     std::vector<Tally> tallies;
@@ -154,8 +155,7 @@ int run_scen(const ScenArgs& a) {
     const std::string name = fs::path(file).filename().string();
     for (const Tally& t : tallies) emit(name, t);
     if (!a.json) {
-      print_table(fmt::format("{} ({} x {}, {} queries)", name, grid.width(), grid.height(),
-                              queries.size()),
+      print_table(fmt::format("{} ({} x {}, {} queries)", name, grid.width(), grid.height(), queries.size()),
                   tallies);
     }
     std::fflush(stdout);
@@ -195,7 +195,10 @@ std::string find_map(const std::string& scen, const std::vector<io::ScenQuery>& 
     if (fs::is_regular_file(p)) return p.string();
   }
   std::string list;
-  for (const auto& p : tried) list += " " + p.string();
+  for (const auto& p : tried) {
+    list += ' ';  // not " " + p.string(): GCC 12 warns falsely on that (-Wstringop-overflow)
+    list += p.string();
+  }
   throw io::ParseError(scen, 0, "cannot find its map (looked for" + list + "); pass --map");
 }
 
@@ -221,8 +224,7 @@ Tally run_planner(const Entry& entry, const Grid& grid, const std::vector<io::Sc
       continue;
     }
     const double tol = std::max(1e-4, 1e-4 * q.optimal);
-    if (!plan::path_is_valid(grid, r.cells, query.start, query.goal) ||
-        r.stats.length < q.optimal - tol) {
+    if (!plan::path_is_valid(grid, r.cells, query.start, query.goal) || r.stats.length < q.optimal - tol) {
       ++t.invalid;
     } else if (r.stats.length > q.optimal + tol) {
       ++t.suboptimal;
@@ -240,13 +242,12 @@ void add_bench_command(CLI::App& root, Action& run) {
   CLI::App* bench = root.add_subcommand("bench", "Benchmark suites");
   bench->require_subcommand(1);
   auto args = std::make_shared<ScenArgs>();
-  CLI::App* scen = bench->add_subcommand(
-      "scen", "Run Moving AI .scen queries (a file, or every .scen under a directory)");
+  CLI::App* scen =
+      bench->add_subcommand("scen", "Run Moving AI .scen queries (a file, or every .scen under a directory)");
   scen->add_option("path", args->path, "A .scen file or a directory")->required();
   scen->add_option("--map", args->map, "The map (default: found by the .scen's map column)");
   scen->add_option("--planners", args->planners, "Comma-separated planners")->capture_default_str();
-  scen->add_option("--every", args->every, "Run every Nth query only (1 = all)")
-      ->capture_default_str();
+  scen->add_option("--every", args->every, "Run every Nth query only (1 = all)")->capture_default_str();
   scen->add_flag("--ablation", args->ablation,
                  "Add jps-improved with pruning only, the weighted heuristic only, and neither");
   scen->add_flag("--json", args->json, "One JSON object per planner per file per line");

@@ -9,10 +9,10 @@
 
 #include "commands.hpp"
 #include "common.hpp"
-#include "suites.hpp"
 #include "gridnav/io/error.hpp"
 #include "gridnav/io/npy.hpp"
 #include "gridnav/sim/episode.hpp"
+#include "suites.hpp"
 
 namespace gridnav::app {
 namespace {
@@ -55,7 +55,7 @@ sim::NavigatorParams barn_navigator(bool improved) {
   p.dwa.d_safe = 0.1;
   p.inflation = 0.3;
   p.square_inflation = true;  // the data's c-space: a 5 x 5 window
-  p.goal_tolerance = 1.0;  // BARN: success within 1 m
+  p.goal_tolerance = 1.0;     // BARN: success within 1 m
   p.stall_time = 6.0;
   return p;
 }
@@ -77,24 +77,24 @@ std::vector<nlohmann::json> barn_suite(const BarnArgs& a) {
   const nlohmann::json meta = nlohmann::json::parse(in);
   if (a.worlds != "all" && a.worlds != "eval") throw std::invalid_argument("--worlds must be all or eval");
   std::vector<int> worlds;
-  for (int w = 0; w < int(grids.size()) && w < int(meta.size()); w += a.worlds == "eval" ? 6 : 1) worlds.push_back(w);
+  for (int w = 0; w < int(grids.size()) && w < int(meta.size()); w += a.worlds == "eval" ? 6 : 1)
+    worlds.push_back(w);
   std::vector<nlohmann::json> out;
   for (const bool improved : dwa_evaluations(a.evaluation)) {
     const sim::NavigatorParams params = barn_navigator(improved);
     std::vector<Row> rows(worlds.size());
     const auto t0 = std::chrono::steady_clock::now();
-    parallel_for(worlds.size(), a.jobs, std::string(improved ? "improved" : "classic") + " DWA",
-                 [&](size_t i) {
-                   Row& row = rows[i];
-                   row.world = worlds[i];
-                   const sim::World world = barn_world(grids[size_t(row.world)], a.known);
-                   const sim::EpisodeSpec spec{{3.0, 2.25, 0.0}, {13.0, 2.25}, 100.0, 0.1, false};
-                   row.result = sim::run_episode(world, spec, params);
-                   row.optimal_time = meta[size_t(row.world)]["path_len_m"].get<double>() / 2.0;
-                   const double t = std::clamp(row.result.time_s, 2.0 * row.optimal_time,
-                                               8.0 * row.optimal_time);
-                   row.score = row.result.success ? row.optimal_time / t : 0.0;
-                 });
+    parallel_for(
+        worlds.size(), a.jobs, std::string(improved ? "improved" : "classic") + " DWA", [&](size_t i) {
+          Row& row = rows[i];
+          row.world = worlds[i];
+          const sim::World world = barn_world(grids[size_t(row.world)], a.known);
+          const sim::EpisodeSpec spec{{3.0, 2.25, 0.0}, {13.0, 2.25}, 100.0, 0.1, false};
+          row.result = sim::run_episode(world, spec, params);
+          row.optimal_time = meta[size_t(row.world)]["path_len_m"].get<double>() / 2.0;
+          const double t = std::clamp(row.result.time_s, 2.0 * row.optimal_time, 8.0 * row.optimal_time);
+          row.score = row.result.success ? row.optimal_time / t : 0.0;
+        });
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     int success = 0, collision = 0, timeout = 0;
     double score = 0.0, cycle = 0.0, time = 0.0;
@@ -135,14 +135,14 @@ int run_barn(const BarnArgs& a) {
     if (a.json) {
       fmt::print("{}\n", j.dump());
     } else {
-      fmt::print("BARN, {} DWA, {} worlds ({} field): success {:.1f}%, collision {:.1f}%, timeout "
-                 "{:.1f}%, score {:.4f}, mean time {:.1f} s, control cycle {:.0f} us, wall {:.1f} s "
-                 "on {} threads\n",
-                 j["dwa"].get<std::string>(), j["worlds"].get<int>(), a.known ? "known" : "unknown",
-                 100.0 * j["success_rate"].get<double>(), 100.0 * j["collision_rate"].get<double>(),
-                 100.0 * j["timeout_rate"].get<double>(), j["score"].get<double>(),
-                 j["mean_time_s"].get<double>(), j["mean_cycle_us"].get<double>(),
-                 j["wall_s"].get<double>(), j["threads"].get<unsigned>());
+      fmt::print(
+          "BARN, {} DWA, {} worlds ({} field): success {:.1f}%, collision {:.1f}%, timeout "
+          "{:.1f}%, score {:.4f}, mean time {:.1f} s, control cycle {:.0f} us, wall {:.1f} s "
+          "on {} threads\n",
+          j["dwa"].get<std::string>(), j["worlds"].get<int>(), a.known ? "known" : "unknown",
+          100.0 * j["success_rate"].get<double>(), 100.0 * j["collision_rate"].get<double>(),
+          100.0 * j["timeout_rate"].get<double>(), j["score"].get<double>(), j["mean_time_s"].get<double>(),
+          j["mean_cycle_us"].get<double>(), j["wall_s"].get<double>(), j["threads"].get<unsigned>());
       std::string failures;
       for (const auto& f : j["failures"]) {
         failures += fmt::format(" {}({})", f[0].get<int>(), f[1].get<std::string>()[0]);
@@ -152,8 +152,9 @@ int run_barn(const BarnArgs& a) {
     if (j["collision_rate"].get<double>() > 0.0) status = kExitNoAnswer;
   }
   if (!a.json) {
-    fmt::print("(published move_base DWA baseline in Gazebo: about 85% success, 5.6% collisions; "
-               "this simulator is kinematic)\n");
+    fmt::print(
+        "(published move_base DWA baseline in Gazebo: about 85% success, 5.6% collisions; "
+        "this simulator is kinematic)\n");
   }
   return status;
 }

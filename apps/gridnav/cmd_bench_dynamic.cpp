@@ -9,8 +9,8 @@
 
 #include "commands.hpp"
 #include "common.hpp"
-#include "suites.hpp"
 #include "gridnav/sim/dynamic_worlds.hpp"
+#include "suites.hpp"
 
 namespace gridnav::app {
 namespace {
@@ -103,18 +103,20 @@ int run_dynamic(const DynamicArgs& a) {
       fmt::print("{}\n", j.dump());
       continue;
     }
-    fmt::print("dynamic, {} DWA, {:6} ({:2} movers, {:.1f}-{:.1f} m/s), {} worlds: success {:5.1f}%, "
-               "collision {:5.1f}%, timeout {:5.1f}%, mean time {:.1f} s, control cycle {:.0f} us, "
-               "wall {:.1f} s on {} threads\n",
-               j["dwa"].get<std::string>(), j["level"].get<std::string>(), j["movers"].get<int>(),
-               j["speed_min"].get<double>(), j["speed_max"].get<double>(), j["worlds"].get<int>(),
-               100.0 * j["success_rate"].get<double>(), 100.0 * j["collision_rate"].get<double>(),
-               100.0 * j["timeout_rate"].get<double>(), j["mean_time_s"].get<double>(),
-               j["mean_cycle_us"].get<double>(), j["wall_s"].get<double>(), j["threads"].get<unsigned>());
+    fmt::print(
+        "dynamic, {} DWA, {:6} ({:2} movers, {:.1f}-{:.1f} m/s), {} worlds: success {:5.1f}%, "
+        "collision {:5.1f}%, timeout {:5.1f}%, mean time {:.1f} s, control cycle {:.0f} us, "
+        "wall {:.1f} s on {} threads\n",
+        j["dwa"].get<std::string>(), j["level"].get<std::string>(), j["movers"].get<int>(),
+        j["speed_min"].get<double>(), j["speed_max"].get<double>(), j["worlds"].get<int>(),
+        100.0 * j["success_rate"].get<double>(), 100.0 * j["collision_rate"].get<double>(),
+        100.0 * j["timeout_rate"].get<double>(), j["mean_time_s"].get<double>(),
+        j["mean_cycle_us"].get<double>(), j["wall_s"].get<double>(), j["threads"].get<unsigned>());
   }
   if (!a.json) {
-    fmt::print("(the movers do not give way: a collision may be a mover running into a robot that "
-               "has stopped or cannot back off fast enough)\n");
+    fmt::print(
+        "(the movers do not give way: a collision may be a mover running into a robot that "
+        "has stopped or cannot back off fast enough)\n");
   }
   return kExitOk;  // collisions are results here, not failures: the movers do not give way
 }
@@ -125,7 +127,9 @@ void add_bench_dynamic_command(CLI::App& bench, Action& run) {
   auto args = std::make_shared<DynamicArgs>();
   CLI::App* sub = bench.add_subcommand(
       "dynamic", "Randomized worlds of moving obstacles, easy / medium / hard (DynaBARN-like)");
-  sub->add_option("--count", args->count, "Worlds per level")->capture_default_str()->check(CLI::PositiveNumber);
+  sub->add_option("--count", args->count, "Worlds per level")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   sub->add_option("--seed", args->seed, "Seed of the world generator")->capture_default_str();
   sub->add_option("--dwa", args->evaluation, "classic, improved or both")->capture_default_str();
   sub->add_option("--jobs", args->jobs, "Threads (0: all cores)")->capture_default_str();

@@ -8,13 +8,13 @@
 
 #include "commands.hpp"
 #include "common.hpp"
-#include "suites.hpp"
 #include "gridnav/core/occupancy.hpp"
 #include "gridnav/io/error.hpp"
-#include "gridnav/io/rosmap.hpp"
-#include "gridnav/sim/episode.hpp"
 #include "gridnav/io/mrpb.hpp"
+#include "gridnav/io/rosmap.hpp"
 #include "gridnav/report/trace.hpp"
+#include "gridnav/sim/episode.hpp"
+#include "suites.hpp"
 
 namespace gridnav::app {
 namespace {
@@ -82,7 +82,8 @@ std::vector<MrpbRun> mrpb_suite(const MrpbArgs& a) {
       }
     }
     const auto tests = io::read_mrpb_config((root / scene / "config.txt").string());
-    for (size_t k = 0; k < tests.size(); ++k) cases.push_back({scene, int(k + 1), tests[k].start, tests[k].goal, w});
+    for (size_t k = 0; k < tests.size(); ++k)
+      cases.push_back({scene, int(k + 1), tests[k].start, tests[k].goal, w});
   }
   const std::vector<bool> evaluations = dwa_evaluations(a.evaluation);
   if (!a.traces.empty()) fs::create_directories(a.traces);
@@ -90,20 +91,20 @@ std::vector<MrpbRun> mrpb_suite(const MrpbArgs& a) {
   for (const bool improved : evaluations) {
     const sim::NavigatorParams params = mrpb_navigator(improved);
     std::vector<sim::EpisodeResult> results(cases.size());
-    parallel_for(cases.size(), a.jobs, std::string(improved ? "improved" : "classic") + " DWA",
-                 [&](size_t i) {
-                   const sim::EpisodeSpec spec{cases[i].start, cases[i].goal, 300.0, 0.2, !a.traces.empty()};
-                   results[i] = sim::run_episode(cases[i].world, spec, params);
-                   if (a.traces.empty()) return;
-                   io::Scenario s;
-                   s.name = fmt::format("{}_{}_{}", cases[i].scene, cases[i].test, improved ? "improved" : "classic");
-                   s.world = cases[i].world;
-                   s.episode = spec;
-                   s.navigator = params;
-                   std::ofstream(fs::path(a.traces) / (s.name + ".json")) << report::trace_json(s, results[i]);
-                   results[i].trace.clear();
-                   results[i].plans.clear();
-                 });
+    parallel_for(
+        cases.size(), a.jobs, std::string(improved ? "improved" : "classic") + " DWA", [&](size_t i) {
+          const sim::EpisodeSpec spec{cases[i].start, cases[i].goal, 300.0, 0.2, !a.traces.empty()};
+          results[i] = sim::run_episode(cases[i].world, spec, params);
+          if (a.traces.empty()) return;
+          io::Scenario s;
+          s.name = fmt::format("{}_{}_{}", cases[i].scene, cases[i].test, improved ? "improved" : "classic");
+          s.world = cases[i].world;
+          s.episode = spec;
+          s.navigator = params;
+          std::ofstream(fs::path(a.traces) / (s.name + ".json")) << report::trace_json(s, results[i]);
+          results[i].trace.clear();
+          results[i].plans.clear();
+        });
     MrpbRun run;
     run.dwa = improved ? "improved" : "classic";
     for (size_t i = 0; i < cases.size(); ++i) {
@@ -139,12 +140,15 @@ int run_mrpb(const MrpbArgs& a) {
         fmt::print("{}\n", j.dump());
         continue;
       }
-      const char* outcome = j["success"].get<bool>() ? "reached" : j["collision"].get<bool>() ? "COLLISION"
-                            : j["no_path"].get<bool>() ? "no path" : "timeout";
-      fmt::print("{:<9} {:<34} {:>2}  {:<9} {:>6.1f} s {:>6.1f} m  {:>5.1f} s < 0.2 m  {:>3} replans  {:>5.0f} us\n",
-                 run.dwa, j["scene"].get<std::string>(), j["test"].get<int>(), outcome, j["time_s"].get<double>(),
-                 j["path_length"].get<double>(), j["time_below_safe_s"].get<double>(), j["replans"].get<int>(),
-                 j["mean_cycle_us"].get<double>());
+      const char* outcome = j["success"].get<bool>()     ? "reached"
+                            : j["collision"].get<bool>() ? "COLLISION"
+                            : j["no_path"].get<bool>()   ? "no path"
+                                                         : "timeout";
+      fmt::print(
+          "{:<9} {:<34} {:>2}  {:<9} {:>6.1f} s {:>6.1f} m  {:>5.1f} s < 0.2 m  {:>3} replans  {:>5.0f} us\n",
+          run.dwa, j["scene"].get<std::string>(), j["test"].get<int>(), outcome, j["time_s"].get<double>(),
+          j["path_length"].get<double>(), j["time_below_safe_s"].get<double>(), j["replans"].get<int>(),
+          j["mean_cycle_us"].get<double>());
     }
     if (!a.json) {
       fmt::print("MRPB, {} DWA: {} of {} cases reached, {} collisions\n\n", run.dwa, run.success,

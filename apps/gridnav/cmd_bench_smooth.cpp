@@ -50,8 +50,11 @@ struct Tally {
     if (r.fallback || r.control.size() < 2) {
       for (size_t i = 0; i + 1 < r.control.size(); ++i) {
         const Point2D a = r.control[i], b = r.control[i + 1];
-        along([&](double t) { return Point2D{a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)}; },
-              std::hypot(b.x - a.x, b.y - a.y));
+        along(
+            [&](double t) {
+              return Point2D{a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)};
+            },
+            std::hypot(b.x - a.x, b.y - a.y));
       }
       if (r.control.size() == 1) least = m.clearance(r.control[0], cap);
       return least;
@@ -94,12 +97,11 @@ void print(const Tally& t, bool json) {
     fmt::print("{}\n", j.dump());
     return;
   }
-  fmt::print("{:<28} {:>7} {:>6} {:>10} {:>9} {:>9} {:>12} {:>12} {:>11} {:>14}\n", t.suite,
-             t.paths, fmt::format("{:.3f}", t.radius_cells), t.violations, t.fallbacks,
-             t.repaired, fmt::format("{:+.3f}%", 100 * Tally::quantile(t.increase, 0.5)),
+  fmt::print("{:<28} {:>7} {:>6} {:>10} {:>9} {:>9} {:>12} {:>12} {:>11} {:>14}\n", t.suite, t.paths,
+             fmt::format("{:.3f}", t.radius_cells), t.violations, t.fallbacks, t.repaired,
+             fmt::format("{:+.3f}%", 100 * Tally::quantile(t.increase, 0.5)),
              fmt::format("{:+.3f}%", 100 * Tally::quantile(t.increase, 1.0)),
-             fmt::format("{:.4f}", t.least_margin),
-             fmt::format("{:.3f}", Tally::quantile(t.curvature, 0.5)));
+             fmt::format("{:.4f}", t.least_margin), fmt::format("{:.3f}", Tally::quantile(t.curvature, 0.5)));
 }
 
 int run_smooth(const SmoothArgs& a) {
@@ -110,9 +112,9 @@ int run_smooth(const SmoothArgs& a) {
     throw std::invalid_argument("no movingai/ or barn/ under --data " + a.data);
   }
   if (!a.json) {
-    fmt::print("{:<28} {:>7} {:>6} {:>10} {:>9} {:>9} {:>12} {:>12} {:>11} {:>14}\n", "suite",
-               "paths", "radius", "violations", "fallback", "repaired", "median_incr",
-               "max_incr", "margin", "median_max_k");
+    fmt::print("{:<28} {:>7} {:>6} {:>10} {:>9} {:>9} {:>12} {:>12} {:>11} {:>14}\n", "suite", "paths",
+               "radius", "violations", "fallback", "repaired", "median_incr", "max_incr", "margin",
+               "median_max_k");
   }
   std::vector<Tally> all;
   if (fs::is_directory(movingai)) {
@@ -129,8 +131,10 @@ int run_smooth(const SmoothArgs& a) {
     for (const std::string& file : files) {
       const auto queries = io::read_scen(file);
       if (queries.empty()) continue;
-      const Grid grid = io::read_movingai_map(
-          (fs::path(file).parent_path() / fs::path(queries.front().map).filename()).string()).grid;
+      const Grid grid =
+          io::read_movingai_map(
+              (fs::path(file).parent_path() / fs::path(queries.front().map).filename()).string())
+              .grid;
       const ClearanceMap map(grid, 1.0);
       auto planner = plan::make_planner(a.planner, grid);
       smooth::SmoothOptions o;
@@ -163,8 +167,10 @@ int run_smooth(const SmoothArgs& a) {
     for (size_t w = 0; w < grids.size() && w < meta.size(); ++w) {
       const Grid planning = inflate(grids[w], t.radius_cells);
       const int32_t h = grids[w].height();
-      const Cell s{meta[w]["path_start_rc"][1].get<int32_t>(), h - 1 - meta[w]["path_start_rc"][0].get<int32_t>()};
-      const Cell g{meta[w]["path_goal_rc"][1].get<int32_t>(), h - 1 - meta[w]["path_goal_rc"][0].get<int32_t>()};
+      const Cell s{meta[w]["path_start_rc"][1].get<int32_t>(),
+                   h - 1 - meta[w]["path_start_rc"][0].get<int32_t>()};
+      const Cell g{meta[w]["path_goal_rc"][1].get<int32_t>(),
+                   h - 1 - meta[w]["path_goal_rc"][0].get<int32_t>()};
       const plan::PlanResult p = plan::make_planner(a.planner, planning)->plan({s, g, {}, {}});
       if (!p.ok()) continue;
       const ClearanceMap map(grids[w], 0.15);
@@ -181,8 +187,9 @@ int run_smooth(const SmoothArgs& a) {
     violations += t.violations;
   }
   if (!a.json) {
-    fmt::print("\nradius and margin in cells; margin = least dense-checked clearance - radius; "
-               "max_k = max |curvature| [1/cell]\n");
+    fmt::print(
+        "\nradius and margin in cells; margin = least dense-checked clearance - radius; "
+        "max_k = max |curvature| [1/cell]\n");
   }
   return violations == 0 ? kExitOk : kExitNoAnswer;
 }
@@ -197,8 +204,7 @@ void add_bench_smooth_command(CLI::App& bench, Action& run) {
   sub->add_option("--planner", args->planner, "Global planner")
       ->capture_default_str()
       ->check(CLI::IsMember(plan::planner_names()));
-  sub->add_option("--every", args->every, "Smooth every Nth Moving AI query only")
-      ->capture_default_str();
+  sub->add_option("--every", args->every, "Smooth every Nth Moving AI query only")->capture_default_str();
   sub->add_flag("--json", args->json, "One JSON object per suite per line");
   sub->callback([args, &run] { run = [args] { return run_smooth(*args); }; });
 }

@@ -78,7 +78,8 @@ class Csv {
 };
 
 // A Markdown table.
-std::string md_table(const std::vector<std::string>& header, const std::vector<std::vector<std::string>>& rows) {
+std::string md_table(const std::vector<std::string>& header,
+                     const std::vector<std::vector<std::string>>& rows) {
   auto line = [](const std::vector<std::string>& cells) {
     std::string s = "|";
     for (const std::string& c : cells) s += " " + c + " |";
@@ -146,35 +147,40 @@ void paper_maps_section(const PaperArgs& a, const fs::path& out, Report& rep) {
                                "time_us", "fastest_run_us", "repeats", "fallback"});
   for (const MapTable& t : tables) {
     const sim::World& w = t.scenario.world;
-    b += fmt::format("### {} map ({} x {}), start ({},{}), goal ({},{}), optimum {:.2f} m\n\n", t.name,
-                     w.truth.width(), w.truth.height(), t.start.x, t.start.y, t.goal.x, t.goal.y, t.optimal_m);
+    b +=
+        fmt::format("### {} map ({} x {}), start ({},{}), goal ({},{}), optimum {:.2f} m\n\n", t.name,
+                    w.truth.width(), w.truth.height(), t.start.x, t.start.y, t.goal.x, t.goal.y, t.optimal_m);
     std::vector<std::vector<std::string>> rows;
     for (const PlannerRun& p : t.planners) {
       if (p.label.starts_with("jps-imp:")) continue;  // the ablation has its own table
       const plan::PlanStats& st = p.result.stats;
-      rows.push_back({p.label == "bijps" ? "bijps (Wang et al.)" : p.label, f2(p.length_m), fmt::format("{:.4f}", p.ratio),
-                      std::to_string(st.expanded), f2(p.time_us), f2(p.time_min_us)});
+      rows.push_back({p.label == "bijps" ? "bijps (Wang et al.)" : p.label, f2(p.length_m),
+                      fmt::format("{:.4f}", p.ratio), std::to_string(st.expanded), f2(p.time_us),
+                      f2(p.time_min_us)});
     }
     rows.push_back({"jps-improved + B-spline", f2(t.curve.length),
                     fmt::format("{:.4f}", t.curve.length / t.optimal_m), "-", "-", "-"});
     b += md_table({"planner", "length [m]", "vs optimum", "expanded", "time [us]", "fastest run [us]"}, rows);
-    b += fmt::format("B-spline: {:+.2f}% length against its jump-point polyline, {} samples at 0.5 m, "
-                     "max curvature {:.3f} 1/m, least clearance {:.3f} m (it must keep {:.3f} m: "
-                     "never inside a blocked cell){}.\n\n",
-                     100.0 * t.curve.length_increase, t.curve.samples.size(), t.curve.max_curvature,
-                     t.curve.min_clearance, t.curve_radius_m, t.curve.fallback ? ", FELL BACK to the polyline" : "");
+    b += fmt::format(
+        "B-spline: {:+.2f}% length against its jump-point polyline, {} samples at 0.5 m, "
+        "max curvature {:.3f} 1/m, least clearance {:.3f} m (it must keep {:.3f} m: "
+        "never inside a blocked cell){}.\n\n",
+        100.0 * t.curve.length_increase, t.curve.samples.size(), t.curve.max_curvature, t.curve.min_clearance,
+        t.curve_radius_m, t.curve.fallback ? ", FELL BACK to the polyline" : "");
     for (const PlannerRun& p : t.planners) {
-      csv.row({t.name, p.label, f3(p.length_m), fmt::format("{:.6f}", p.ratio), std::to_string(p.result.stats.expanded),
-               std::to_string(p.result.stats.generated), f3(p.time_us), f3(p.time_min_us),
-               std::to_string(p.repeats), p.result.stats.fallback ? "yes" : "no"});
+      csv.row({t.name, p.label, f3(p.length_m), fmt::format("{:.6f}", p.ratio),
+               std::to_string(p.result.stats.expanded), std::to_string(p.result.stats.generated),
+               f3(p.time_us), f3(p.time_min_us), std::to_string(p.repeats),
+               p.result.stats.fallback ? "yes" : "no"});
     }
   }
   // The reductions beside the paper's.
   b += "### Improved JPS against original JPS, beside the paper\n\n";
   std::vector<std::vector<std::string>> rows;
-  Csv red(out / "table2_reductions.csv", {"map", "jps_expanded", "improved_expanded", "nodes_reduction_pct",
-                                          "paper_nodes_reduction_pct", "jps_time_us", "improved_time_us",
-                                          "time_reduction_pct", "paper_time_reduction_pct", "length_change_pct"});
+  Csv red(out / "table2_reductions.csv",
+          {"map", "jps_expanded", "improved_expanded", "nodes_reduction_pct", "paper_nodes_reduction_pct",
+           "jps_time_us", "improved_time_us", "time_reduction_pct", "paper_time_reduction_pct",
+           "length_change_pct"});
   int nodes_hold = 0, time_hold = 0, length_same = 0, spline_small = 0, bijps_worse = 0;
   std::vector<std::string> length_notes, spline_notes;
   for (size_t i = 0; i < tables.size(); ++i) {
@@ -195,16 +201,17 @@ void paper_maps_section(const PaperArgs& a, const fs::path& out, Report& rep) {
     bijps_worse += bi.length_m > imp.length_m + 1e-9 && bi.time_us > imp.time_us;
     length_notes.push_back(fmt::format("{} {:+.2f}%", t.name, length));
     spline_notes.push_back(fmt::format("{} {:+.2f}%", t.name, 100.0 * t.curve.length_increase));
-    rows.push_back({t.name,
-                    fmt::format("{} -> {}", jps.result.stats.expanded, imp.result.stats.expanded), pct(nodes),
-                    fmt::format("{} -> {}: {}", pm.jps_nodes, pm.improved_nodes, pct(paper_nodes)),
-                    fmt::format("{} -> {} us", f2(jps.time_us), f2(imp.time_us)), pct(time),
-                    fmt::format("{} -> {} s: {}", pm.jps_s, pm.improved_s, pct(paper_time)), signed_pct(length)});
-    red.row({t.name, std::to_string(jps.result.stats.expanded), std::to_string(imp.result.stats.expanded), f2(nodes),
-             f2(paper_nodes), f3(jps.time_us), f3(imp.time_us), f2(time), f2(paper_time), f3(length)});
+    rows.push_back(
+        {t.name, fmt::format("{} -> {}", jps.result.stats.expanded, imp.result.stats.expanded), pct(nodes),
+         fmt::format("{} -> {}: {}", pm.jps_nodes, pm.improved_nodes, pct(paper_nodes)),
+         fmt::format("{} -> {} us", f2(jps.time_us), f2(imp.time_us)), pct(time),
+         fmt::format("{} -> {} s: {}", pm.jps_s, pm.improved_s, pct(paper_time)), signed_pct(length)});
+    red.row({t.name, std::to_string(jps.result.stats.expanded), std::to_string(imp.result.stats.expanded),
+             f2(nodes), f2(paper_nodes), f3(jps.time_us), f3(imp.time_us), f2(time), f2(paper_time),
+             f3(length)});
   }
-  b += md_table({"map", "expanded (ours)", "reduction (ours)", "paper", "time (ours)", "reduction (ours)", "paper",
-                 "length change (ours)"},
+  b += md_table({"map", "expanded (ours)", "reduction (ours)", "paper", "time (ours)", "reduction (ours)",
+                 "paper", "length change (ours)"},
                 rows);
   // The ablation: each improvement alone.
   b += "### Ablation: each improvement alone\n\n"
@@ -221,12 +228,12 @@ void paper_maps_section(const PaperArgs& a, const fs::path& out, Report& rep) {
       const double time = reduction(jps.time_us, p.time_us);
       alone_nodes[label] += nodes > 0.0;
       alone_time[label] += time > 0.0;
-      rows.push_back({t.name, label, std::to_string(p.result.stats.expanded), pct(nodes), f2(p.time_us), pct(time),
-                      fmt::format("{:.4f}", p.ratio), p.result.stats.fallback ? "yes" : "no"});
+      rows.push_back({t.name, label, std::to_string(p.result.stats.expanded), pct(nodes), f2(p.time_us),
+                      pct(time), fmt::format("{:.4f}", p.ratio), p.result.stats.fallback ? "yes" : "no"});
     }
   }
-  b += md_table({"map", "variant", "expanded", "nodes vs JPS", "time [us]", "time vs JPS", "length vs optimum",
-                 "fallback search"},
+  b += md_table({"map", "variant", "expanded", "nodes vs JPS", "time [us]", "time vs JPS",
+                 "length vs optimum", "fallback search"},
                 rows);
   // Figures 5-7.
   b += "## Figures 5-7: the searches on the three maps\n\n"
@@ -262,25 +269,34 @@ void paper_maps_section(const PaperArgs& a, const fs::path& out, Report& rep) {
   }
   // The claims.
   std::string& c = rep.claims;
-  c += fmt::format("- *The improved JPS expands fewer nodes than the original JPS (paper: 33.3%, 75.6%, 73.7% "
-                   "fewer on the three maps).* {} on our maps: {} of 3 maps, see the reductions table.\n",
-                   verdict(nodes_hold, 3), nodes_hold);
-  c += fmt::format("- *It searches faster (paper: 38.1%, 36.9%, 35.2% less time).* {} on our maps: faster on "
-                   "{} of 3 maps.\n", verdict(time_hold, 3), time_hold);
-  c += fmt::format("- *It preserves path quality, with overall shorter paths.* {}: length against original "
-                   "JPS (which is optimal, so nothing can be shorter): {} on our maps.\n",
-                   verdict(length_same, 3), joined(length_notes));
-  c += fmt::format("- *The B-spline changes the path length by less than 2%.* {}: {} against the jump-point "
-                   "polyline (the curve cuts corners, so it is shorter).\n", verdict(spline_small, 3), joined(spline_notes));
-  c += fmt::format("- *Wang et al.'s bidirectional JPS gives longer paths and longer searches than the improved "
-                   "JPS.* {}: both longer and slower on {} of 3 maps.\n", verdict(bijps_worse, 3), bijps_worse);
+  c += fmt::format(
+      "- *The improved JPS expands fewer nodes than the original JPS (paper: 33.3%, 75.6%, 73.7% "
+      "fewer on the three maps).* {} on our maps: {} of 3 maps, see the reductions table.\n",
+      verdict(nodes_hold, 3), nodes_hold);
+  c += fmt::format(
+      "- *It searches faster (paper: 38.1%, 36.9%, 35.2% less time).* {} on our maps: faster on "
+      "{} of 3 maps.\n",
+      verdict(time_hold, 3), time_hold);
+  c += fmt::format(
+      "- *It preserves path quality, with overall shorter paths.* {}: length against original "
+      "JPS (which is optimal, so nothing can be shorter): {} on our maps.\n",
+      verdict(length_same, 3), joined(length_notes));
+  c += fmt::format(
+      "- *The B-spline changes the path length by less than 2%.* {}: {} against the jump-point "
+      "polyline (the curve cuts corners, so it is shorter).\n",
+      verdict(spline_small, 3), joined(spline_notes));
+  c += fmt::format(
+      "- *Wang et al.'s bidirectional JPS gives longer paths and longer searches than the improved "
+      "JPS.* {}: both longer and slower on {} of 3 maps.\n",
+      verdict(bijps_worse, 3), bijps_worse);
   const int prune_helps = alone_nodes["jps-imp:prune"] == 3 && alone_time["jps-imp:prune"] == 3;
   const int weight_helps = alone_nodes["jps-imp:weight"] == 3 && alone_time["jps-imp:weight"] == 3;
-  c += fmt::format("- *Each improvement helps on its own* (the paper shows only both together). {}: pruning "
-                   "alone expands fewer nodes than JPS on {} of 3 maps and is faster on {}; the sine weight alone "
-                   "on {} and {} (ablation table).\n", verdict(prune_helps + weight_helps, 2),
-                   alone_nodes["jps-imp:prune"], alone_time["jps-imp:prune"], alone_nodes["jps-imp:weight"],
-                   alone_time["jps-imp:weight"]);
+  c += fmt::format(
+      "- *Each improvement helps on its own* (the paper shows only both together). {}: pruning "
+      "alone expands fewer nodes than JPS on {} of 3 maps and is faster on {}; the sine weight alone "
+      "on {} and {} (ablation table).\n",
+      verdict(prune_helps + weight_helps, 2), alone_nodes["jps-imp:prune"], alone_time["jps-imp:prune"],
+      alone_nodes["jps-imp:weight"], alone_time["jps-imp:weight"]);
 }
 
 // ---- Table 2 on Moving AI ----------------------------------------------------------------
@@ -290,42 +306,46 @@ void movingai_section(const PaperArgs& a, const fs::path& out, Report& rep) {
   fmt::print(stderr, "paper: Table 2 on the Moving AI sets (every {}th query)\n", a.every);
   const std::vector<SetTable> sets = movingai_tables(dir, a.every);
   std::string& b = rep.body;
-  b += fmt::format("## Table 2 on the Moving AI sets\n\n"
-                   "Every {}th query of every `.scen` file under `{}` (maps of 512 x 512 cells and more, "
-                   "where search times mean something), each query once; lengths against the files' "
-                   "optimal lengths. Means over the queries.\n\n", a.every, dir);
+  b += fmt::format(
+      "## Table 2 on the Moving AI sets\n\n"
+      "Every {}th query of every `.scen` file under `{}` (maps of 512 x 512 cells and more, "
+      "where search times mean something), each query once; lengths against the files' "
+      "optimal lengths. Means over the queries.\n\n",
+      a.every, dir);
   std::vector<std::vector<std::string>> rows;
   Csv csv(out / "movingai.csv", {"set", "planner", "queries", "optimal", "suboptimal", "failed", "invalid",
                                  "mean_ratio", "max_ratio", "mean_expanded", "mean_us", "p95_us"});
   for (const SetTable& s : sets) {
     for (const Tally& t : s.tallies) {
-      csv.row({s.name, t.planner, std::to_string(t.queries), std::to_string(t.optimal), std::to_string(t.suboptimal),
-               std::to_string(t.failed), std::to_string(t.invalid), fmt::format("{:.6f}", t.mean_ratio()),
-               fmt::format("{:.6f}", t.max_ratio), f1(t.mean_expanded()), f2(t.mean_us()), f2(t.p95_us())});
+      csv.row({s.name, t.planner, std::to_string(t.queries), std::to_string(t.optimal),
+               std::to_string(t.suboptimal), std::to_string(t.failed), std::to_string(t.invalid),
+               fmt::format("{:.6f}", t.mean_ratio()), fmt::format("{:.6f}", t.max_ratio),
+               f1(t.mean_expanded()), f2(t.mean_us()), f2(t.p95_us())});
     }
     const Tally& jps = s.tally("jps");
     const Tally& imp = s.tally("jps-improved");
     const Tally& bi = s.tally("bijps");
     const Tally& astar = s.tally("astar");
     rows.push_back({s.name == "all" ? "**all**" : s.name, std::to_string(jps.queries), f1(astar.mean_us()),
-                    f1(jps.mean_us()), f1(bi.mean_us()), f1(imp.mean_us()), pct(reduction(jps.mean_us(), imp.mean_us())),
-                    f1(jps.mean_expanded()), f1(imp.mean_expanded()),
-                    pct(reduction(jps.mean_expanded(), imp.mean_expanded())),
+                    f1(jps.mean_us()), f1(bi.mean_us()), f1(imp.mean_us()),
+                    pct(reduction(jps.mean_us(), imp.mean_us())), f1(jps.mean_expanded()),
+                    f1(imp.mean_expanded()), pct(reduction(jps.mean_expanded(), imp.mean_expanded())),
                     fmt::format("{:.4f} / {:.3f}", imp.mean_ratio(), imp.max_ratio),
                     fmt::format("{:.4f} / {:.3f}", bi.mean_ratio(), bi.max_ratio)});
   }
-  b += md_table({"set", "queries", "A* [us]", "JPS [us]", "bijps [us]", "improved [us]", "time vs JPS",
-                 "JPS expanded", "improved expanded", "nodes vs JPS", "improved length ratio mean / max",
-                 "bijps ratio mean / max"},
-                rows);
+  b += md_table(
+      {"set", "queries", "A* [us]", "JPS [us]", "bijps [us]", "improved [us]", "time vs JPS", "JPS expanded",
+       "improved expanded", "nodes vs JPS", "improved length ratio mean / max", "bijps ratio mean / max"},
+      rows);
   const SetTable& all = sets.back();
   rows.clear();
   const Tally& jps = all.tally("jps");
   for (const char* label : {"jps", "jps-imp:none", "jps-imp:prune", "jps-imp:weight", "jps-improved"}) {
     const Tally& t = all.tally(label);
     rows.push_back({label, f1(t.mean_expanded()), pct(reduction(jps.mean_expanded(), t.mean_expanded())),
-                    f1(t.mean_us()), pct(reduction(jps.mean_us(), t.mean_us())), fmt::format("{:.5f}", t.mean_ratio()),
-                    fmt::format("{:.3f}", t.max_ratio), std::to_string(t.fallbacks)});
+                    f1(t.mean_us()), pct(reduction(jps.mean_us(), t.mean_us())),
+                    fmt::format("{:.5f}", t.mean_ratio()), fmt::format("{:.3f}", t.max_ratio),
+                    std::to_string(t.fallbacks)});
   }
   b += "The ablation on all sets:\n\n";
   b += md_table({"variant", "mean expanded", "vs JPS", "mean time [us]", "vs JPS", "mean length ratio",
@@ -345,7 +365,8 @@ void movingai_section(const PaperArgs& a, const fs::path& out, Report& rep) {
   }
   const Tally& imp = all.tally("jps-improved");
   rep.claims += fmt::format(
-      "- *On larger maps the improved JPS keeps its advantage* (the paper tests only its three maps). {} on the "
+      "- *On larger maps the improved JPS keeps its advantage* (the paper tests only its three maps). {} on "
+      "the "
       "Moving AI sets: fewer nodes on {} of {} sets ({}), less time on {} of {} ({}); its paths are {:.2f}% "
       "longer than optimal on average, {:.1f}% at worst (the weighted heuristic is inadmissible).\n",
       verdict(std::min(nodes_hold, time_hold), n), nodes_hold, n, joined(fewer), time_hold, n, joined(faster),
@@ -367,21 +388,30 @@ void dynamic_section(const PaperArgs& a, const fs::path& out, Report& rep) {
   std::string& b = rep.body;
   b += "## The dynamic runs (Figures 8-10)\n\n";
   b += fmt::format(
-      "The scenarios `experiments/scenarios/<map>_dynamic.yaml`: unknown static cells (gray) revealed by a 5 m "
-      "line-of-sight sensor, two horizontal and two vertical movers (red); the navigator of Algorithm 1 with the "
-      "paper's DWA (v <= 0.3 m/s, omega <= 0.3 rad/s) and, for comparison, the classic DWA with the same robot. "
-      "The improved runs are run {} times (the classic once): the simulation is deterministic, so the trajectory is the same each time and the runs "
+      "The scenarios `experiments/scenarios/<map>_dynamic.yaml`: unknown static cells (gray) revealed by a 5 "
+      "m "
+      "line-of-sight sensor, two horizontal and two vertical movers (red); the navigator of Algorithm 1 with "
+      "the "
+      "paper's DWA (v <= 0.3 m/s, omega <= 0.3 rad/s) and, for comparison, the classic DWA with the same "
+      "robot. "
+      "The improved runs are run {} times (the classic once): the simulation is deterministic, so the "
+      "trajectory is the same each time and the runs "
       "measure compute time. *Points* are the first plan's B-spline samples (0.5 m apart), the paper's "
-      "\"trajectory points\"; *per point* is the navigator's compute time of a whole run divided by them, the "
-      "paper's \"time per step\" (350 s / 160 points = 2.19 s).\n\n", a.runs);
+      "\"trajectory points\"; *per point* is the navigator's compute time of a whole run divided by them, "
+      "the "
+      "paper's \"time per step\" (350 s / 160 points = 2.19 s).\n\n",
+      a.runs);
   std::vector<std::vector<std::string>> rows;
-  Csv csv(out / "dynamic_runs.csv", {"scenario", "dwa", "success", "collision", "steps", "points", "plan_length_m",
-                                     "driven_m", "time_s", "cycle_us", "run_ms", "per_point_ms", "min_clearance_m",
-                                     "replans"});
+  Csv csv(out / "dynamic_runs.csv",
+          {"scenario", "dwa", "success", "collision", "steps", "points", "plan_length_m", "driven_m",
+           "time_s", "cycle_us", "run_ms", "per_point_ms", "min_clearance_m", "replans"});
   for (const DynamicRun& d : runs) {
     const sim::EpisodeResult& r = d.result;
     const double per_point = d.reference_points > 0 ? d.run_ms / double(d.reference_points) : 0.0;
-    const char* outcome = r.success ? "reached" : r.collision ? "collision" : r.no_path ? "no path" : "timeout";
+    const char* outcome = r.success     ? "reached"
+                          : r.collision ? "collision"
+                          : r.no_path   ? "no path"
+                                        : "timeout";
     rows.push_back({d.scenario, d.dwa, outcome, std::to_string(r.steps), std::to_string(d.reference_points),
                     f1(d.reference_length), f1(r.path_length), f1(r.time_s), f1(d.cycle_us), f1(d.run_ms),
                     fmt::format("{:.3f} ms", per_point), f3(r.min_clearance), std::to_string(r.replans)});
@@ -391,13 +421,14 @@ void dynamic_section(const PaperArgs& a, const fs::path& out, Report& rep) {
              std::to_string(r.replans)});
   }
   for (const PaperDynamic& p : kPaperDynamic) {
-    rows.push_back({fmt::format("*paper: {}*", p.scenario), "improved", "reached", "-", std::to_string(p.points),
-                    f1(p.length_m), "-", "-", "-", fmt::format("{:.0f} s", p.run_s), fmt::format("{:.2f} s", p.step_s),
-                    "-", "-"});
+    rows.push_back({fmt::format("*paper: {}*", p.scenario), "improved", "reached", "-",
+                    std::to_string(p.points), f1(p.length_m), "-", "-", "-", fmt::format("{:.0f} s", p.run_s),
+                    fmt::format("{:.2f} s", p.step_s), "-", "-"});
   }
-  b += md_table({"scenario", "DWA", "outcome", "control cycles", "points", "plan [m]", "driven [m]", "time [s]",
-                 "cycle [us]", "compute per run [ms]", "per point", "least clearance [m]", "replans"},
-                rows);
+  b += md_table(
+      {"scenario", "DWA", "outcome", "control cycles", "points", "plan [m]", "driven [m]", "time [s]",
+       "cycle [us]", "compute per run [ms]", "per point", "least clearance [m]", "replans"},
+      rows);
   // Figures 8 and 9 (and the simple map), the replay pages.
   const std::map<std::string, int> figure_of{{"standard_dynamic", 8}, {"complex_dynamic", 9}};
   for (const DynamicRun& d : runs) {
@@ -406,19 +437,24 @@ void dynamic_section(const PaperArgs& a, const fs::path& out, Report& rep) {
     if (d.dwa != "improved") continue;
     report::RenderOptions o;
     const auto fig = figure_of.find(d.scenario);
-    const std::string label = fig == figure_of.end() ? "The dynamic run" : fmt::format("Figure {}", fig->second);
-    o.title = fmt::format("{}: {} ({}, {:.1f} m in {:.1f} s)", label, d.scenario,
-                          d.result.success ? "reached" : "not reached", d.result.path_length, d.result.time_s);
-    both_formats(out, "traj_" + stem, [&](const std::string& path) { report::render_trace(d.trace_json, path, o); });
-    b += fmt::format("### {}\n\nUnknown obstacles gray, movers red with their tracks dashed (drawn where they are at "
-                     "the end), the first plan blue with its jump points, replans cyan, the trajectory green, replan "
-                     "points magenta. Replay: [replay_{}.html](replay_{}.html) (the classic DWA's: "
-                     "[replay_{}_classic.html](replay_{}_classic.html)).\n\n![{}](traj_{}.png)\n\n",
-                     o.title, stem, stem, d.scenario, d.scenario, o.title, stem);
+    const std::string label =
+        fig == figure_of.end() ? "The dynamic run" : fmt::format("Figure {}", fig->second);
+    o.title =
+        fmt::format("{}: {} ({}, {:.1f} m in {:.1f} s)", label, d.scenario,
+                    d.result.success ? "reached" : "not reached", d.result.path_length, d.result.time_s);
+    both_formats(out, "traj_" + stem,
+                 [&](const std::string& path) { report::render_trace(d.trace_json, path, o); });
+    b += fmt::format(
+        "### {}\n\nUnknown obstacles gray, movers red with their tracks dashed (drawn where they are at "
+        "the end), the first plan blue with its jump points, replans cyan, the trajectory green, replan "
+        "points magenta. Replay: [replay_{}.html](replay_{}.html) (the classic DWA's: "
+        "[replay_{}_classic.html](replay_{}_classic.html)).\n\n![{}](traj_{}.png)\n\n",
+        o.title, stem, stem, d.scenario, d.scenario, o.title, stem);
   }
   // Figure 10.
   b += "### Figure 10: velocities and the movers\n\n"
-       "Linear (blue) and angular (purple) velocity of the improved runs; shaded where a mover is within 2 m of "
+       "Linear (blue) and angular (purple) velocity of the improved runs; shaded where a mover is within 2 m "
+       "of "
        "the robot (surface to surface), labelled when the robot slows (v falls below 80% of its speed on "
        "entry) or steers (|omega| above 0.2 rad/s).\n\n";
   rows.clear();
@@ -434,18 +470,24 @@ void dynamic_section(const PaperArgs& a, const fs::path& out, Report& rep) {
     both_formats(out, stem, [&](const std::string& path) { report::render_velocity(d.trace_json, path, o); });
     b += fmt::format("![velocities of {}]({}.png)\n\n", d.scenario, stem);
     for (const report::Encounter& e : d.encounters) {
-      rows.push_back({d.scenario, std::to_string(e.mover + 1), fmt::format("{:.1f} - {:.1f}", e.t_begin, e.t_end),
-                      f2(e.min_distance), fmt::format("{:.2f} -> {:.2f}", e.v_before, e.v_min), f2(e.omega_peak),
-                      e.slowed && e.steered ? "slows, steers" : e.slowed ? "slows" : e.steered ? "steers" : "-"});
-      enc.row({d.scenario, std::to_string(e.mover + 1), f2(e.t_begin), f2(e.t_end), f3(e.min_distance), f3(e.v_before),
-               f3(e.v_min), f3(e.omega_peak), e.slowed ? "1" : "0", e.steered ? "1" : "0"});
+      rows.push_back({d.scenario, std::to_string(e.mover + 1),
+                      fmt::format("{:.1f} - {:.1f}", e.t_begin, e.t_end), f2(e.min_distance),
+                      fmt::format("{:.2f} -> {:.2f}", e.v_before, e.v_min), f2(e.omega_peak),
+                      e.slowed && e.steered ? "slows, steers"
+                      : e.slowed            ? "slows"
+                      : e.steered           ? "steers"
+                                            : "-"});
+      enc.row({d.scenario, std::to_string(e.mover + 1), f2(e.t_begin), f2(e.t_end), f3(e.min_distance),
+               f3(e.v_before), f3(e.v_min), f3(e.omega_peak), e.slowed ? "1" : "0", e.steered ? "1" : "0"});
     }
   }
   b += md_table({"scenario", "mover", "t [s]", "least distance [m]", "v on entry -> least [m/s]",
                  "peak abs(omega) [rad/s]", "reaction"},
                 rows);
-  b += "The paper: for the mover (18,40) -> (10,40) the robot slows from 0.27 to 0.16 m/s at about t = 48 s; for "
-       "(20,11) -> (20,29) it turns, the peak angular velocity rising from 0.14 to 0.20 rad/s, at about t = 123 s. "
+  b += "The paper: for the mover (18,40) -> (10,40) the robot slows from 0.27 to 0.16 m/s at about t = 48 s; "
+       "for "
+       "(20,11) -> (20,29) it turns, the peak angular velocity rising from 0.14 to 0.20 rad/s, at about t = "
+       "123 s. "
        "Movers 1 and 2 of `standard_dynamic` are those two.\n\n";
   // The claims.
   int reached = 0, collisions = 0, improved_runs = 0, improved_better = 0, compared = 0;
@@ -466,7 +508,8 @@ void dynamic_section(const PaperArgs& a, const fs::path& out, Report& rep) {
     classic_outcomes.push_back(fmt::format("{} {}", classic.scenario, outcome_of(classic.result)));
   }
   rep.claims += fmt::format(
-      "- *The hybrid navigator reaches the goal among unknown and moving obstacles without collision.* {}: {} of {} "
+      "- *The hybrid navigator reaches the goal among unknown and moving obstacles without collision.* {}: "
+      "{} of {} "
       "dynamic scenarios reached, {} collisions.\n",
       verdict(collisions == 0 ? reached : 0, improved_runs), reached, improved_runs, collisions);
   if (standard != nullptr) {
@@ -476,26 +519,33 @@ void dynamic_section(const PaperArgs& a, const fs::path& out, Report& rep) {
       if (e.mover == 0 && e.slowed) slowed = true;
       if (e.mover == 1 && e.steered) steered = true;
       if (e.mover <= 1) {
-        seen.push_back(fmt::format("mover {} at t = {:.0f}-{:.0f} s: v {:.2f} -> {:.2f} m/s, peak omega {:.2f} rad/s",
-                                   e.mover + 1, e.t_begin, e.t_end, e.v_before, e.v_min, e.omega_peak));
+        seen.push_back(
+            fmt::format("mover {} at t = {:.0f}-{:.0f} s: v {:.2f} -> {:.2f} m/s, peak omega {:.2f} rad/s",
+                        e.mover + 1, e.t_begin, e.t_end, e.v_before, e.v_min, e.omega_peak));
       }
     }
     rep.claims += fmt::format(
-        "- *The robot slows for the horizontal mover and steers round the vertical one (Figure 10).* {}: {}\n",
+        "- *The robot slows for the horizontal mover and steers round the vertical one (Figure 10).* {}: "
+        "{}\n",
         verdict(int(slowed) + int(steered), 2),
         seen.empty() ? std::string("no encounter with movers 1 and 2.") : joined(seen) + ".");
   }
   rep.claims += fmt::format(
       "- *The improved DWA is safer than the classic one on the paper's maps.* {}: the improved evaluation "
-      "reaches the goal where the classic does not, or as often with at least its clearance, on {} of {} dynamic "
-      "scenarios (the classic: {}). The classic evaluation scores the heading to the goal, not to the sub-goal, so "
+      "reaches the goal where the classic does not, or as often with at least its clearance, on {} of {} "
+      "dynamic "
+      "scenarios (the classic: {}). The classic evaluation scores the heading to the goal, not to the "
+      "sub-goal, so "
       "in the navigator it is DWA alone and it stalls behind walls.\n",
       verdict(improved_better, compared), improved_better, compared, joined(classic_outcomes));
   if (standard != nullptr) {
     rep.claims += fmt::format(
-        "- *Real-time use* (the paper: 2.19 s and 3.07 s per step in MATLAB). Not a claim we can confirm or refute "
-        "by comparison: our navigator takes {:.0f} us per 0.1 s control cycle on the standard map ({:.3f} ms per "
-        "trajectory point), in C++ on this machine.\n", standard->cycle_us,
+        "- *Real-time use* (the paper: 2.19 s and 3.07 s per step in MATLAB). Not a claim we can confirm or "
+        "refute "
+        "by comparison: our navigator takes {:.0f} us per 0.1 s control cycle on the standard map ({:.3f} ms "
+        "per "
+        "trajectory point), in C++ on this machine.\n",
+        standard->cycle_us,
         standard->reference_points > 0 ? standard->run_ms / double(standard->reference_points) : 0.0);
   }
 }
@@ -528,14 +578,17 @@ void suites_section(const PaperArgs& a, const fs::path& out, Report& rep) {
     const std::string dwa = j["dwa"].get<std::string>();
     success["barn:" + dwa] = j["success_rate"].get<double>();
     rows.push_back({"BARN (300 worlds, unknown field)", dwa, std::to_string(j["worlds"].get<int>()),
-                    pct(100.0 * j["success_rate"].get<double>()), pct(100.0 * j["collision_rate"].get<double>()),
-                    fmt::format("score {:.3f}, mean time {:.1f} s", j["score"].get<double>(), j["mean_time_s"].get<double>())});
+                    pct(100.0 * j["success_rate"].get<double>()),
+                    pct(100.0 * j["collision_rate"].get<double>()),
+                    fmt::format("score {:.3f}, mean time {:.1f} s", j["score"].get<double>(),
+                                j["mean_time_s"].get<double>())});
   }
   for (const MrpbRun& r : mrpb_runs) {
     const double n = double(r.cases.size());
     success["mrpb:" + r.dwa] = r.success / n;
     rows.push_back({"MRPB (full and partially unknown maps)", r.dwa, std::to_string(r.cases.size()),
-                    pct(100.0 * r.success / n), pct(100.0 * r.collision / n), fmt::format("{} reached", r.success)});
+                    pct(100.0 * r.success / n), pct(100.0 * r.collision / n),
+                    fmt::format("{} reached", r.success)});
   }
   for (const nlohmann::json& j : dyn_rows) {
     const std::string dwa = j["dwa"].get<std::string>(), level = j["level"].get<std::string>();
@@ -548,7 +601,8 @@ void suites_section(const PaperArgs& a, const fs::path& out, Report& rep) {
   for (const auto& r : rows) csv.row(r);
   b += "The navigator settings of `gridnav bench barn`, `bench mrpb` and `bench dynamic` (README); "
        "`improved-no-subgoal` is the improved evaluation without its target-orientation term. The classic "
-       "evaluation heads for the goal, not for the sub-goal on the path: in MRPB's buildings it never finds the "
+       "evaluation heads for the goal, not for the sub-goal on the path: in MRPB's buildings it never finds "
+       "the "
        "doors (0 reached); in the open dynamic worlds heading for the sub-goal costs a few points of success "
        "(improved-no-subgoal is best there).\n\n";
   b += md_table({"suite", "DWA", "cases", "success", "collision", ""}, rows);
@@ -561,15 +615,18 @@ void suites_section(const PaperArgs& a, const fs::path& out, Report& rep) {
     detail.push_back(fmt::format("{} {:.0f}% vs {:.0f}%", suite, 100.0 * imp, 100.0 * cls));
   }
   rep.claims += fmt::format(
-      "- *The improved DWA adapts better than the classic one* (tested here beyond the paper, on external suites). "
-      "{}: improved vs classic success {}; as good or better on {} of {}.\n", verdict(better, n), joined(detail), better, n);
+      "- *The improved DWA adapts better than the classic one* (tested here beyond the paper, on external "
+      "suites). "
+      "{}: improved vs classic success {}; as good or better on {} of {}.\n",
+      verdict(better, n), joined(detail), better, n);
 }
 
 int run_paper(const PaperArgs& a) {
   if (a.runs < 1 || a.runs > 1000) throw std::invalid_argument("--runs must be 1..1000");
   if (a.every < 1) throw std::invalid_argument("--every must be >= 1");
   if (!fs::is_directory(fs::path(a.experiments) / "scenarios")) {
-    throw std::invalid_argument(a.experiments + ": no scenarios/ in it (run from the repository root, or pass "
+    throw std::invalid_argument(a.experiments +
+                                ": no scenarios/ in it (run from the repository root, or pass "
                                 "--experiments DIR)");
   }
   const auto t0 = std::chrono::steady_clock::now();
@@ -583,12 +640,14 @@ int run_paper(const PaperArgs& a) {
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::ofstream md(out / "report.md");
   md << "# The paper reproduced: hybrid improved JPS and DWA\n\n"
-     << "*Path Planning for Mobile Robots Based on a Hybrid-Improved JPS and DWA Algorithm* (Electronics 2025, "
+     << "*Path Planning for Mobile Robots Based on a Hybrid-Improved JPS and DWA Algorithm* (Electronics "
+        "2025, "
         "14(16), 3221), reproduced by `gridnav paper`"
      << fmt::format(" (--runs {}, Moving AI every {}th query{}) in {:.0f} s on {} threads. ", a.runs, a.every,
                     a.suites ? "" : ", suites skipped", wall, thread_count(a.jobs))
      << "The paper's maps are not published: ours are designed to its description (`experiments/maps/`), so "
-        "our numbers are ours, set beside the paper's. Tables are also written as CSV beside this file, pictures "
+        "our numbers are ours, set beside the paper's. Tables are also written as CSV beside this file, "
+        "pictures "
         "as PNG and SVG.\n\n"
      << "## The paper's claims\n\n"
      << rep.claims << "\n"
@@ -606,13 +665,16 @@ void add_paper_command(CLI::App& root, Action& run) {
       "paper", "Reproduce the paper: Table 2, Figures 5-10, the dynamic runs, the suites -> DIR/report.md");
   sub->add_option("--out", args->out, "Directory for report.md, the CSV tables, pictures and replay pages")
       ->capture_default_str();
-  sub->add_option("--runs", args->runs, "Runs to average each search time and each dynamic run's compute time over")
+  sub->add_option("--runs", args->runs,
+                  "Runs to average each search time and each dynamic run's compute time over")
       ->capture_default_str();
-  sub->add_option("--experiments", args->experiments, "The directory of maps/ and scenarios/")->capture_default_str();
+  sub->add_option("--experiments", args->experiments, "The directory of maps/ and scenarios/")
+      ->capture_default_str();
   sub->add_option("--data", args->data, "The directory of movingai/, barn/ and mrpb/")->capture_default_str();
   sub->add_option("--every", args->every, "Run every Nth Moving AI query")->capture_default_str();
-  sub->add_flag("--no-suites", [args](int64_t) { args->suites = false; },
-                "Leave out the BARN, MRPB and randomized dynamic suites (about a minute)");
+  sub->add_flag(
+      "--no-suites", [args](int64_t) { args->suites = false; },
+      "Leave out the BARN, MRPB and randomized dynamic suites (about a minute)");
   sub->add_option("--jobs", args->jobs, "Threads for the suites (0: all cores)")->capture_default_str();
   sub->callback([args, &run] { run = [args] { return run_paper(*args); }; });
 }

@@ -2,10 +2,10 @@
 #include <fmt/core.h>
 
 #include <chrono>
-#include <filesystem>
-#include <optional>
 #include <cmath>
+#include <filesystem>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "commands.hpp"
 #include "common.hpp"
@@ -40,10 +40,14 @@ std::string describe(plan::PlanStatus s, Cell start, Cell goal, double radius) {
       return fmt::format("start ({},{}) is inside an obstacle{}", start.x, start.y, inflated);
     case plan::PlanStatus::GoalOccupied:
       return fmt::format("goal ({},{}) is inside an obstacle{}", goal.x, goal.y, inflated);
-    case plan::PlanStatus::NoPath: return "no path between start and goal";
-    case plan::PlanStatus::Timeout: return "the search ran out of its time budget";
-    case plan::PlanStatus::Cancelled: return "the search was cancelled";
-    case plan::PlanStatus::Ok: break;
+    case plan::PlanStatus::NoPath:
+      return "no path between start and goal";
+    case plan::PlanStatus::Timeout:
+      return "the search ran out of its time budget";
+    case plan::PlanStatus::Cancelled:
+      return "the search was cancelled";
+    case plan::PlanStatus::Ok:
+      break;
   }
   return "ok";
 }
@@ -112,7 +116,8 @@ int run_plan(const PlanArgs& a) {
       for (const auto& p : curve->samples) pic.curve.push_back({p.pose.x, p.pose.y});
     }
     report::RenderOptions o;
-    o.title = fmt::format("{}: {}, {} expanded{}", std::filesystem::path(a.map).filename().string(), planner->name(), r.stats.expanded,
+    o.title = fmt::format("{}: {}, {} expanded{}", std::filesystem::path(a.map).filename().string(),
+                          planner->name(), r.stats.expanded,
                           r.ok() ? fmt::format(", {:.2f} m", r.stats.length * map.resolution)
                                  : std::string(", ") + std::string(plan::to_string(r.status)));
     report::render_plan(pic, a.picture, o);
@@ -165,8 +170,7 @@ int run_plan(const PlanArgs& a) {
     fmt::print("planner   {}\nstatus    ok\nlength    {:.5f} cells ({:.3f} m)\n", planner->name(),
                r.stats.length, r.stats.length * map.resolution);
     fmt::print("expanded  {}\ngenerated {}\nscanned   {}\nturns     {}\ntime      {:.1f} us\n",
-               r.stats.expanded, r.stats.generated, r.stats.scanned, r.stats.turns,
-               r.stats.search_us);
+               r.stats.expanded, r.stats.generated, r.stats.scanned, r.stats.turns, r.stats.search_us);
     if (r.stats.fallback) fmt::print("fallback  yes ({} searches)\n", r.stats.searches);
     std::string pts;
     for (const Cell c : r.waypoints) {
@@ -175,12 +179,13 @@ int run_plan(const PlanArgs& a) {
     }
     fmt::print("waypoints{}\n", pts);
     if (curve) {
-      fmt::print("smoothed  {:.3f} m ({:+.2f}% over the polyline), {} samples, max curvature {:.3f} "
-                 "1/m, min clearance {:.3f} m{}{}\n",
-                 curve->length, 100.0 * curve->length_increase, curve->samples.size(),
-                 curve->max_curvature, curve->min_clearance,
-                 curve->repaired > 0 ? fmt::format(", {} corners repaired", curve->repaired) : "",
-                 curve->fallback ? ", FALLBACK to the polyline" : "");
+      fmt::print(
+          "smoothed  {:.3f} m ({:+.2f}% over the polyline), {} samples, max curvature {:.3f} "
+          "1/m, min clearance {:.3f} m{}{}\n",
+          curve->length, 100.0 * curve->length_increase, curve->samples.size(), curve->max_curvature,
+          curve->min_clearance,
+          curve->repaired > 0 ? fmt::format(", {} corners repaired", curve->repaired) : "",
+          curve->fallback ? ", FALLBACK to the polyline" : "");
     }
   } else {
     fmt::print(stderr, "gridnav plan: {}: {}\n", plan::to_string(r.status),
@@ -194,11 +199,10 @@ int run_plan(const PlanArgs& a) {
 void add_plan_command(CLI::App& root, Action& run) {
   auto args = std::make_shared<PlanArgs>();
   CLI::App* sub = root.add_subcommand("plan", "Plan one path on a map");
-  sub->add_option("--map", args->map, "Map file: .map (Moving AI), .yaml (ROS), .npy, ASCII")
-      ->required();
+  sub->add_option("--map", args->map, "Map file: .map (Moving AI), .yaml (ROS), .npy, ASCII")->required();
   sub->add_option("--start", args->start,
-                  "Start cell X,Y (Moving AI maps: as a .scen line writes it, y down; others: y up)");
-  sub->add_option("--goal", args->goal, "Goal cell X,Y (same convention as --start)");
+                  "Start cell X,Y [cells] (Moving AI maps: as a .scen line writes it, y down; others: y up)");
+  sub->add_option("--goal", args->goal, "Goal cell X,Y [cells] (same convention as --start)");
   sub->add_option("--radius", args->radius, "Robot radius [m]; the map is inflated by it")
       ->capture_default_str();
   sub->add_flag("--json", args->json, "Print one JSON object");
@@ -212,7 +216,7 @@ void add_plan_command(CLI::App& root, Action& run) {
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   sub->add_option("--densify", args->smoothing.densify,
-                  "A control point at least every this many cells")
+                  "Control point spacing along a segment: at least one every this many [cells]")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   args->flags.add_to(*sub, true);

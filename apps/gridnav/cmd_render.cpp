@@ -49,11 +49,13 @@ void add_render_command(CLI::App& root, Action& run) {
   CLI::App* sub = root.add_subcommand(
       "render", "Draw a trace (gridnav simulate --trace) as PNG or SVG, or write its replay page (.html)");
   sub->add_option("trace", args->trace, "Trace JSON file")->required();
-  sub->add_option("-o,--out", args->out, "File to write: FILE.png or FILE.svg, or FILE.html (the replay page)")
+  sub->add_option("-o,--out", args->out,
+                  "File to write: FILE.png or FILE.svg, or FILE.html (the replay page)")
       ->required();
   sub->add_flag("--velocity", args->velocity,
                 "Draw v and omega over time with the mover encounters shaded (the paper's Figure 10)");
-  sub->add_option("--width", args->width, "Picture width [px] (the height follows the map)")->capture_default_str();
+  sub->add_option("--width", args->width, "Picture width [px] (the height follows the map)")
+      ->capture_default_str();
   sub->add_option("--title", args->title, "Title (default: the scenario's name)");
   sub->callback([args, &run] { run = [args] { return run_render(*args); }; });
 }

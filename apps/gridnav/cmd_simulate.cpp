@@ -42,14 +42,15 @@ int run_simulate(const SimulateArgs& a) {
   if (a.json) {
     fmt::print("{}\n", report::summary_json(r));
   } else {
-    const char* outcome = r.success ? "reached the goal"
+    const char* outcome = r.success     ? "reached the goal"
                           : r.collision ? "COLLIDED"
-                          : r.no_path  ? "found no path"
-                                       : "timed out";
-    fmt::print("{}: {} after {:.1f} s, {:.2f} m driven, least clearance {:.3f} m, {:.1f} s closer "
-               "than {} m, {} replans, control cycle {:.0f} us mean / {:.0f} us p95\n",
-               s.name, outcome, r.time_s, r.path_length, r.min_clearance, r.time_below_safe,
-               spec.d_safe, r.replans, r.mean_cycle_us, r.p95_cycle_us);
+                          : r.no_path   ? "found no path"
+                                        : "timed out";
+    fmt::print(
+        "{}: {} after {:.1f} s, {:.2f} m driven, least clearance {:.3f} m, {:.1f} s closer "
+        "than {} m, {} replans, control cycle {:.0f} us mean / {:.0f} us p95\n",
+        s.name, outcome, r.time_s, r.path_length, r.min_clearance, r.time_below_safe, spec.d_safe, r.replans,
+        r.mean_cycle_us, r.p95_cycle_us);
   }
   return r.success ? kExitOk : kExitNoAnswer;
 }

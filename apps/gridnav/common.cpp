@@ -4,8 +4,8 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
-#include <charconv>
 #include <atomic>
+#include <charconv>
 #include <mutex>
 #include <stdexcept>
 #include <thread>
@@ -91,8 +91,7 @@ unsigned thread_count(int jobs) {
   return jobs > 0 ? unsigned(jobs) : std::max(1u, std::thread::hardware_concurrency());
 }
 
-void parallel_for(size_t n, int jobs, const std::string& label,
-                  const std::function<void(size_t)>& task) {
+void parallel_for(size_t n, int jobs, const std::string& label, const std::function<void(size_t)>& task) {
   const bool bar = isatty(fileno(stderr)) != 0;
   std::atomic<size_t> next{0}, done{0};
   std::mutex print;

@@ -9,8 +9,13 @@
 #include "gridnav/io/error.hpp"
 
 int main(int argc, char** argv) {
-  CLI::App app{"gridnav: grid planners (A*, JPS, the paper's improved JPS), B-spline smoothing, DWA and the hybrid navigator on occupancy grids"};
+  CLI::App app{
+      "gridnav: grid planners (A*, JPS, the paper's improved JPS), B-spline smoothing, DWA and the hybrid "
+      "navigator on occupancy grids"};
   app.require_subcommand(1);
+  app.footer(
+      "Exit codes: 0 done; 1 no answer (no path, goal not reached, a collision in a suite); 2 bad input "
+      "(the message names the file, line and what was expected). `gridnav SUBCOMMAND --help` for each.");
   app.set_version_flag("--version", "gridnav 0.1.0");
   gridnav::app::Action run;
   gridnav::app::add_plan_command(app, run);

@@ -68,8 +68,9 @@ MapTable map_table(const std::string& experiments, const std::string& name, int 
   t.goal = w.cell_at(t.scenario.episode.goal);
   const plan::PlanResult optimum = plan::make_planner("dijkstra", grid)->plan({t.start, t.goal, {}, {}});
   if (!optimum.ok()) {
-    throw io::ParseError(path, 0, "no path between its start and goal cells on the map (" +
-                                      std::string(plan::to_string(optimum.status)) + ")");
+    throw io::ParseError(path, 0,
+                         "no path between its start and goal cells on the map (" +
+                             std::string(plan::to_string(optimum.status)) + ")");
   }
   t.optimal_m = optimum.stats.length * w.resolution;
   for (const Entry& e : table_entries()) {
@@ -140,8 +141,7 @@ std::vector<SetTable> movingai_tables(const std::string& movingai, int64_t every
   return out;
 }
 
-DynamicRun dynamic_run(const std::string& experiments, const std::string& name, bool improved,
-                       int runs) {
+DynamicRun dynamic_run(const std::string& experiments, const std::string& name, bool improved, int runs) {
   io::Scenario s = io::read_scenario((fs::path(experiments) / "scenarios" / (name + ".yaml")).string());
   if (!improved) {
     // The classic evaluation with the same robot, period and horizon.

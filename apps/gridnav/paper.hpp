@@ -15,25 +15,25 @@ namespace gridnav::app {
 
 /// One planner on one map: its answer (kept for the pictures) and its search time.
 struct PlannerRun {
-  std::string label;           // astar, jps, bijps, jps-improved, jps-imp:prune, ...
-  plan::PlanResult result;     // with the expanded cells
+  std::string label;        // astar, jps, bijps, jps-improved, jps-imp:prune, ...
+  plan::PlanResult result;  // with the expanded cells
   double length_m = 0.0;
-  double ratio = 0.0;          // length / the optimum (Dijkstra's)
-  double time_us = 0.0;        // mean over the runs of the mean search time in each run
-  double time_min_us = 0.0;    // the fastest run's
-  int repeats = 0;             // searches in each run (enough for >= 2 ms)
+  double ratio = 0.0;        // length / the optimum (Dijkstra's)
+  double time_us = 0.0;      // mean over the runs of the mean search time in each run
+  double time_min_us = 0.0;  // the fastest run's
+  int repeats = 0;           // searches in each run (enough for >= 2 ms)
 };
 
 /// Table 2 on one of the paper's maps (from its static scenario; the map as a point robot's
 /// grid, start and goal the scenario's cells).
 struct MapTable {
-  std::string name;            // simple, standard, complex
+  std::string name;  // simple, standard, complex
   io::Scenario scenario;
   Cell start, goal;
   double optimal_m = 0.0;
-  std::vector<PlannerRun> planners;   // astar, jps, bijps, jps-improved, then the ablation
-  smooth::SmoothResult curve;          // the B-spline of jps-improved's jump points
-  double curve_radius_m = 0.0;         // the clearance it keeps: sqrt(2)/2 cell (never in a wall)
+  std::vector<PlannerRun> planners;  // astar, jps, bijps, jps-improved, then the ablation
+  smooth::SmoothResult curve;        // the B-spline of jps-improved's jump points
+  double curve_radius_m = 0.0;       // the clearance it keeps: sqrt(2)/2 cell (never in a wall)
   const PlannerRun& run(const std::string& label) const;
 };
 
@@ -54,18 +54,17 @@ std::vector<SetTable> movingai_tables(const std::string& movingai, int64_t every
 /// One dynamic scenario driven `runs` times with one DWA evaluation (the same trajectory each
 /// time: the simulation is deterministic; the runs measure the compute time).
 struct DynamicRun {
-  std::string scenario;        // e.g. standard_dynamic
-  std::string dwa;             // improved (the scenario's paper preset) | classic
-  sim::EpisodeResult result;   // the first run's, with its trace
+  std::string scenario;       // e.g. standard_dynamic
+  std::string dwa;            // improved (the scenario's paper preset) | classic
+  sim::EpisodeResult result;  // the first run's, with its trace
   std::string trace_json;
-  size_t reference_points = 0; // of the first plan's smoothed path
+  size_t reference_points = 0;    // of the first plan's smoothed path
   double reference_length = 0.0;  // [m]
-  double cycle_us = 0.0;       // mean control cycle over the runs
-  double run_ms = 0.0;         // mean compute time of a whole run (navigator steps only)
+  double cycle_us = 0.0;          // mean control cycle over the runs
+  double run_ms = 0.0;            // mean compute time of a whole run (navigator steps only)
   std::vector<report::Encounter> encounters;
 };
 
-DynamicRun dynamic_run(const std::string& experiments, const std::string& name, bool improved,
-                       int runs);
+DynamicRun dynamic_run(const std::string& experiments, const std::string& name, bool improved, int runs);
 
 }  // namespace gridnav::app

@@ -94,8 +94,8 @@ struct MrpbArgs {
 };
 
 struct MrpbRun {
-  std::string dwa;                   // classic | improved
-  std::vector<nlohmann::json> cases; // scene, test, success, collision, no_path, time_s, ...
+  std::string dwa;                    // classic | improved
+  std::vector<nlohmann::json> cases;  // scene, test, success, collision, no_path, time_s, ...
   int success = 0, collision = 0;
 };
 

@@ -20,6 +20,8 @@ from ._gridnav import (  # noqa: F401
     Grid,
     MapData,
     MovingObstacle,
+    Navigator,
+    NavigatorStep,
     ParseError,
     Planner,
     PlanResult,

@@ -61,7 +61,8 @@ Grid grid_from_numpy(const py::array& arr) {
   if (!a || a.ndim() != 2) throw std::invalid_argument("a grid must be a 2-D array (rows, columns)");
   const auto h = a.shape(0), w = a.shape(1);
   if (h < 1 || w < 1 || h * w > Grid::kMaxCells) {
-    throw std::invalid_argument("a grid must have 1 .. 2^28 cells, got " + std::to_string(h) + " x " + std::to_string(w));
+    throw std::invalid_argument("a grid must have 1 .. 2^28 cells, got " + std::to_string(h) + " x " +
+                                std::to_string(w));
   }
   Grid g{int32_t(w), int32_t(h)};
   auto r = a.unchecked<2>();
@@ -240,11 +241,21 @@ py::dict summary_dict(const sim::EpisodeResult& r) {
   return d;
 }
 
+// A navigator with the scenario whose world it senses (the navigator keeps references to it).
+struct PyNavigator {
+  explicit PyNavigator(const io::Scenario& s)
+      : scenario(std::make_shared<io::Scenario>(s)),
+        nav(std::make_unique<sim::Navigator>(scenario->world, scenario->navigator)) {}
+  std::shared_ptr<io::Scenario> scenario;
+  std::unique_ptr<sim::Navigator> nav;
+};
+
 }  // namespace
 
 PYBIND11_MODULE(_gridnav, m) {
-  m.doc() = "gridnav: grid planners (A*, JPS, the paper's improved JPS), B-spline smoothing, DWA and the "
-            "hybrid navigator on occupancy grids";
+  m.doc() =
+      "gridnav: grid planners (A*, JPS, the paper's improved JPS), B-spline smoothing, DWA and the "
+      "hybrid navigator on occupancy grids";
 
   // io::ParseError -> gridnav.ParseError (a ValueError) with file, line and message.
   static py::exception<io::ParseError> parse_error(m, "ParseError", PyExc_ValueError);
@@ -262,19 +273,28 @@ PYBIND11_MODULE(_gridnav, m) {
   });
 
   py::class_<Grid>(m, "Grid", "An occupancy grid: cell (x, y), x to the right, y up; blocked or free")
-      .def(py::init<int32_t, int32_t, bool>(), py::arg("width"), py::arg("height"), py::arg("all_blocked") = false)
-      .def_static("from_numpy", &grid_from_numpy, py::arg("array"),
-                  "A grid from a 2-D array (rows, columns): nonzero is blocked; row 0 is y = 0 (the bottom row)")
+      .def(py::init<int32_t, int32_t, bool>(), py::arg("width"), py::arg("height"),
+           py::arg("all_blocked") = false)
+      .def_static(
+          "from_numpy", &grid_from_numpy, py::arg("array"),
+          "A grid from a 2-D array (rows, columns): nonzero is blocked; row 0 is y = 0 (the bottom row)")
       .def("to_numpy", &grid_view,
            "A read-only (height, width) uint8 view of the grid (1 blocked), row 0 = y 0, without a copy")
       .def_property_readonly("width", &Grid::width)
       .def_property_readonly("height", &Grid::height)
-      .def("blocked", [](const Grid& g, int32_t x, int32_t y) { return g.in_bounds(x, y) ? g.blocked(x, y) : true; },
-           py::arg("x"), py::arg("y"), "True for a blocked cell and for any cell outside the map")
-      .def("set_blocked", [](Grid& g, int32_t x, int32_t y, bool value) {
-             if (!g.in_bounds(x, y)) throw py::index_error("cell (" + std::to_string(x) + ", " + std::to_string(y) + ") is outside the map");
-             g.set_blocked(x, y, value);
-           }, py::arg("x"), py::arg("y"), py::arg("value") = true)
+      .def(
+          "blocked",
+          [](const Grid& g, int32_t x, int32_t y) { return g.in_bounds(x, y) ? g.blocked(x, y) : true; },
+          py::arg("x"), py::arg("y"), "True for a blocked cell and for any cell outside the map")
+      .def(
+          "set_blocked",
+          [](Grid& g, int32_t x, int32_t y, bool value) {
+            if (!g.in_bounds(x, y))
+              throw py::index_error("cell (" + std::to_string(x) + ", " + std::to_string(y) +
+                                    ") is outside the map");
+            g.set_blocked(x, y, value);
+          },
+          py::arg("x"), py::arg("y"), py::arg("value") = true)
       .def("count_blocked", &Grid::count_blocked)
       .def("__eq__", [](const Grid& a, const Grid& b) { return a == b; })
       .def("__repr__", [](const Grid& g) {
@@ -284,26 +304,35 @@ PYBIND11_MODULE(_gridnav, m) {
 
   m.def("inflate", &inflate, py::arg("grid"), py::arg("radius_cells"), py::arg("border_is_obstacle") = false,
         "Block every cell whose centre is within radius_cells of a blocked cell's centre");
-  m.def("inflate_square", &inflate_square, py::arg("grid"), py::arg("k"), py::arg("border_is_obstacle") = false,
+  m.def("inflate_square", &inflate_square, py::arg("grid"), py::arg("k"),
+        py::arg("border_is_obstacle") = false,
         "Block every cell within a (2k+1) x (2k+1) window of a blocked cell (BARN's c-space: k = 2)");
 
   py::class_<io::MapData>(m, "MapData", "A loaded map: the grid (y up), its resolution [m/cell] and origin")
       .def_readonly("grid", &io::MapData::grid)
       .def_readonly("resolution", &io::MapData::resolution)
-      .def_property_readonly("origin", [](const io::MapData& d) { return py::make_tuple(d.origin.x, d.origin.y, d.origin.yaw); })
+      .def_property_readonly(
+          "origin", [](const io::MapData& d) { return py::make_tuple(d.origin.x, d.origin.y, d.origin.yaw); })
       .def_readonly("source", &io::MapData::source)
-      .def_property_readonly("format", [](const io::MapData& d) {
-        switch (d.format) {
-          case io::MapFormat::MovingAi: return "movingai";
-          case io::MapFormat::Ascii: return "ascii";
-          case io::MapFormat::RosYaml: return "ros";
-          case io::MapFormat::Npy: return "npy";
-        }
-        return "unknown";
-      })
-      .def_property_readonly("start", [](const io::MapData& d) -> py::object {
-        return d.start ? py::object(py::make_tuple(d.start->x, d.start->y)) : py::none();
-      })
+      .def_property_readonly("format",
+                             [](const io::MapData& d) {
+                               switch (d.format) {
+                                 case io::MapFormat::MovingAi:
+                                   return "movingai";
+                                 case io::MapFormat::Ascii:
+                                   return "ascii";
+                                 case io::MapFormat::RosYaml:
+                                   return "ros";
+                                 case io::MapFormat::Npy:
+                                   return "npy";
+                               }
+                               return "unknown";
+                             })
+      .def_property_readonly("start",
+                             [](const io::MapData& d) -> py::object {
+                               return d.start ? py::object(py::make_tuple(d.start->x, d.start->y))
+                                              : py::none();
+                             })
       .def_property_readonly("goal", [](const io::MapData& d) -> py::object {
         return d.goal ? py::object(py::make_tuple(d.goal->x, d.goal->y)) : py::none();
       });
@@ -313,16 +342,21 @@ PYBIND11_MODULE(_gridnav, m) {
 
   // ---- planners ----
   py::class_<plan::PlanResult>(m, "PlanResult")
-      .def_property_readonly("status", [](const plan::PlanResult& r) { return std::string(plan::to_string(r.status)); })
+      .def_property_readonly("status",
+                             [](const plan::PlanResult& r) { return std::string(plan::to_string(r.status)); })
       .def_property_readonly("ok", &plan::PlanResult::ok)
-      .def_property_readonly("waypoints", [](const plan::PlanResult& r) { return cells_array(r.waypoints); },
-                             "(n, 2) int32: the turning points (for JPS the jump points), start to goal")
-      .def_property_readonly("cells", [](const plan::PlanResult& r) { return cells_array(r.cells); },
-                             "(n, 2) int32: every cell of the path")
-      .def_property_readonly("expanded", [](const plan::PlanResult& r) { return cells_array(r.expanded_cells); },
-                             "(n, 2) int32: the expanded nodes in order (with record_expanded=True)")
-      .def_property_readonly("stats", [](const plan::PlanResult& r) { return stats_dict(r.stats); },
-                             "expanded, generated, scanned, length [cells], turns, search_us, fallback, searches")
+      .def_property_readonly(
+          "waypoints", [](const plan::PlanResult& r) { return cells_array(r.waypoints); },
+          "(n, 2) int32: the turning points (for JPS the jump points), start to goal")
+      .def_property_readonly(
+          "cells", [](const plan::PlanResult& r) { return cells_array(r.cells); },
+          "(n, 2) int32: every cell of the path")
+      .def_property_readonly(
+          "expanded", [](const plan::PlanResult& r) { return cells_array(r.expanded_cells); },
+          "(n, 2) int32: the expanded nodes in order (with record_expanded=True)")
+      .def_property_readonly(
+          "stats", [](const plan::PlanResult& r) { return stats_dict(r.stats); },
+          "expanded, generated, scanned, length [cells], turns, search_us, fallback, searches")
       .def_property_readonly("length", [](const plan::PlanResult& r) { return r.stats.length; })
       .def("__repr__", [](const plan::PlanResult& r) {
         return "<gridnav.PlanResult " + std::string(plan::to_string(r.status)) + ", length " +
@@ -351,20 +385,26 @@ PYBIND11_MODULE(_gridnav, m) {
            "name: dijkstra, astar, jps, jps-improved or bijps; the other options are jps-improved's "
            "(and bijps's turn_penalty [cells] and fallback)")
       .def_property_readonly("name", &PyPlanner::name)
-      .def("plan", [](PyPlanner& p, std::pair<int32_t, int32_t> start, std::pair<int32_t, int32_t> goal,
-                      bool record_expanded, double time_budget_ms) {
-             return p.plan({start.first, start.second}, {goal.first, goal.second}, record_expanded, time_budget_ms);
-           },
-           py::arg("start"), py::arg("goal"), py::arg("record_expanded") = false, py::arg("time_budget_ms") = 0.0,
-           "Plan from start (x, y) to goal (x, y); never raises for a query: see PlanResult.status");
+      .def(
+          "plan",
+          [](PyPlanner& p, std::pair<int32_t, int32_t> start, std::pair<int32_t, int32_t> goal,
+             bool record_expanded, double time_budget_ms) {
+            return p.plan({start.first, start.second}, {goal.first, goal.second}, record_expanded,
+                          time_budget_ms);
+          },
+          py::arg("start"), py::arg("goal"), py::arg("record_expanded") = false,
+          py::arg("time_budget_ms") = 0.0,
+          "Plan from start (x, y) to goal (x, y); never raises for a query: see PlanResult.status");
   m.def("planner_names", &plan::planner_names);
-  m.def("path_length", [](const py::object& cells) { return plan::path_length(cells_from(cells, "cells")); },
-        py::arg("cells"), "Length [cells] of a path of 8-connected cells");
+  m.def(
+      "path_length", [](const py::object& cells) { return plan::path_length(cells_from(cells, "cells")); },
+      py::arg("cells"), "Length [cells] of a path of 8-connected cells");
 
   // ---- smoothing ----
   py::class_<smooth::SmoothResult>(m, "SmoothResult")
-      .def_property_readonly("samples", [](const smooth::SmoothResult& r) { return samples_array(r.samples); },
-                             "(n, 5): x [m], y [m], yaw [rad], s [m], curvature [1/m]")
+      .def_property_readonly(
+          "samples", [](const smooth::SmoothResult& r) { return samples_array(r.samples); },
+          "(n, 5): x [m], y [m], yaw [rad], s [m], curvature [1/m]")
       .def_readonly("fallback", &smooth::SmoothResult::fallback)
       .def_readonly("length", &smooth::SmoothResult::length)
       .def_readonly("polyline_length", &smooth::SmoothResult::polyline_length)
@@ -372,22 +412,24 @@ PYBIND11_MODULE(_gridnav, m) {
       .def_readonly("max_curvature", &smooth::SmoothResult::max_curvature)
       .def_readonly("min_clearance", &smooth::SmoothResult::min_clearance)
       .def_readonly("repaired", &smooth::SmoothResult::repaired);
-  m.def("smooth_path",
-        [](const py::object& waypoints, const Grid& grid, double resolution, std::pair<double, double> origin,
-           double radius, double sample_spacing, double densify) {
-          const std::vector<Cell> w = cells_from(waypoints, "waypoints");
-          const ClearanceMap map(grid, resolution, {origin.first, origin.second});
-          smooth::SmoothOptions o;
-          o.radius = radius;
-          o.sample_spacing = sample_spacing;
-          o.densify = densify;
-          py::gil_scoped_release release;
-          return smooth::smooth_path(w, map, o);
-        },
-        py::arg("waypoints"), py::arg("grid"), py::arg("resolution") = 1.0, py::arg("origin") = std::pair{0.0, 0.0},
-        py::arg("radius") = 0.0, py::arg("sample_spacing") = 0.5, py::arg("densify") = 2.0,
-        "A clamped cubic B-spline through the waypoints (cells) that keeps `radius` [m] from every blocked "
-        "cell's centre, resampled every sample_spacing [m]");
+  m.def(
+      "smooth_path",
+      [](const py::object& waypoints, const Grid& grid, double resolution, std::pair<double, double> origin,
+         double radius, double sample_spacing, double densify) {
+        const std::vector<Cell> w = cells_from(waypoints, "waypoints");
+        const ClearanceMap map(grid, resolution, {origin.first, origin.second});
+        smooth::SmoothOptions o;
+        o.radius = radius;
+        o.sample_spacing = sample_spacing;
+        o.densify = densify;
+        py::gil_scoped_release release;
+        return smooth::smooth_path(w, map, o);
+      },
+      py::arg("waypoints"), py::arg("grid"), py::arg("resolution") = 1.0,
+      py::arg("origin") = std::pair{0.0, 0.0}, py::arg("radius") = 0.0, py::arg("sample_spacing") = 0.5,
+      py::arg("densify") = 2.0,
+      "A clamped cubic B-spline through the waypoints (cells) that keeps `radius` [m] from every blocked "
+      "cell's centre, resampled every sample_spacing [m]");
 
   // ---- DWA ----
   py::class_<control::RobotParams>(m, "RobotParams")
@@ -399,9 +441,11 @@ PYBIND11_MODULE(_gridnav, m) {
       .def_readwrite("omega_max", &control::RobotParams::omega_max, "[rad/s]")
       .def_readwrite("accel", &control::RobotParams::accel, "[m/s^2]")
       .def_readwrite("alpha", &control::RobotParams::alpha, "[rad/s^2]");
-  py::class_<control::DwaParams>(m, "DwaParams", "DWA parameters; DwaParams.preset('classic'|'improved'|'paper')")
+  py::class_<control::DwaParams>(m, "DwaParams",
+                                 "DWA parameters; DwaParams.preset('classic'|'improved'|'paper')")
       .def(py::init<>())
-      .def_static("preset", [](const std::string& name) { return io::dwa_preset(name); }, py::arg("name"))
+      .def_static(
+          "preset", [](const std::string& name) { return io::dwa_preset(name); }, py::arg("name"))
       .def_readwrite("robot", &control::DwaParams::robot)
       .def_readwrite("v_res", &control::DwaParams::v_res, "[m/s]")
       .def_readwrite("omega_res", &control::DwaParams::omega_res, "[rad/s]")
@@ -441,55 +485,61 @@ PYBIND11_MODULE(_gridnav, m) {
            }),
            py::arg("grid"), py::arg("resolution") = 1.0, py::arg("origin") = std::pair{0.0, 0.0},
            py::arg("params") = control::DwaParams::improved())
-      .def("plan",
-           [](PyDwa& d, std::tuple<double, double, double> pose, std::pair<double, double> velocity,
-              std::pair<double, double> goal, std::optional<std::pair<double, double>> subgoal,
-              const std::vector<control::MovingObstacle>& movers) {
-             control::DwaInput in;
-             in.pose = {std::get<0>(pose), std::get<1>(pose), std::get<2>(pose)};
-             in.velocity = {velocity.first, velocity.second};
-             in.goal = {goal.first, goal.second};
-             in.subgoal = subgoal ? Point2D{subgoal->first, subgoal->second} : in.goal;
-             in.movers = movers;
-             const control::DwaResult r = d.plan(in);
-             py::dict out;
-             out["ok"] = r.status == control::DwaResult::Status::Ok;
-             out["command"] = py::make_tuple(r.command.v, r.command.omega);
-             out["best"] = r.best;
-             py::array_t<double> samples({py::ssize_t(r.samples.size()), py::ssize_t(2)});
-             auto a = samples.mutable_unchecked<2>();
-             for (size_t i = 0; i < r.samples.size(); ++i) {
-               a(py::ssize_t(i), 0) = r.samples[i].v;
-               a(py::ssize_t(i), 1) = r.samples[i].omega;
-             }
-             out["samples"] = samples;
-             out["admissible"] = array_of(r.admissible).attr("astype")("bool");
-             out["score"] = array_of(r.score);
-             out["min_gap"] = array_of(r.min_gap);
-             py::dict critics;
-             for (const auto& c : r.critics) {
-               critics[py::str(c.name)] = py::make_tuple(c.weight, array_of(c.raw), array_of(c.normalized));
-             }
-             out["critics"] = critics;
-             out["lambda"] = r.lambda;
-             out["admissible_count"] = r.admissible_count;
-             return out;
-           },
-           py::arg("pose"), py::arg("velocity"), py::arg("goal"), py::arg("subgoal") = py::none(),
-           py::arg("movers") = std::vector<control::MovingObstacle>{},
-           "One control cycle from pose (x, y, yaw) at velocity (v, omega): a dict with ok, command (v, omega), "
-           "best, samples (n, 2), admissible, score, min_gap, critics {name: (weight, raw, normalized)}");
+      .def(
+          "plan",
+          [](PyDwa& d, std::tuple<double, double, double> pose, std::pair<double, double> velocity,
+             std::pair<double, double> goal, std::optional<std::pair<double, double>> subgoal,
+             const std::vector<control::MovingObstacle>& movers) {
+            control::DwaInput in;
+            in.pose = {std::get<0>(pose), std::get<1>(pose), std::get<2>(pose)};
+            in.velocity = {velocity.first, velocity.second};
+            in.goal = {goal.first, goal.second};
+            in.subgoal = subgoal ? Point2D{subgoal->first, subgoal->second} : in.goal;
+            in.movers = movers;
+            const control::DwaResult r = d.plan(in);
+            py::dict out;
+            out["ok"] = r.status == control::DwaResult::Status::Ok;
+            out["command"] = py::make_tuple(r.command.v, r.command.omega);
+            out["best"] = r.best;
+            py::array_t<double> samples({py::ssize_t(r.samples.size()), py::ssize_t(2)});
+            auto a = samples.mutable_unchecked<2>();
+            for (size_t i = 0; i < r.samples.size(); ++i) {
+              a(py::ssize_t(i), 0) = r.samples[i].v;
+              a(py::ssize_t(i), 1) = r.samples[i].omega;
+            }
+            out["samples"] = samples;
+            out["admissible"] = array_of(r.admissible).attr("astype")("bool");
+            out["score"] = array_of(r.score);
+            out["min_gap"] = array_of(r.min_gap);
+            py::dict critics;
+            for (const auto& c : r.critics) {
+              critics[py::str(c.name)] = py::make_tuple(c.weight, array_of(c.raw), array_of(c.normalized));
+            }
+            out["critics"] = critics;
+            out["lambda"] = r.lambda;
+            out["admissible_count"] = r.admissible_count;
+            return out;
+          },
+          py::arg("pose"), py::arg("velocity"), py::arg("goal"), py::arg("subgoal") = py::none(),
+          py::arg("movers") = std::vector<control::MovingObstacle>{},
+          "One control cycle from pose (x, y, yaw) at velocity (v, omega): a dict with ok, command (v, "
+          "omega), "
+          "best, samples (n, 2), admissible, score, min_gap, critics {name: (weight, raw, normalized)}");
 
   // ---- scenarios and episodes ----
-  py::class_<io::Scenario>(m, "Scenario", "A world, an episode (start, goal, limits) and the navigator settings")
+  py::class_<io::Scenario>(m, "Scenario",
+                           "A world, an episode (start, goal, limits) and the navigator settings")
       .def_readonly("name", &io::Scenario::name)
       .def_property_readonly("truth", [](const io::Scenario& s) { return s.world.truth; })
       .def_property_readonly("known", [](const io::Scenario& s) { return s.world.known; })
       .def_property_readonly("resolution", [](const io::Scenario& s) { return s.world.resolution; })
-      .def_property_readonly("start", [](const io::Scenario& s) {
-        return py::make_tuple(s.episode.start.x, s.episode.start.y, s.episode.start.yaw);
-      })
-      .def_property_readonly("goal", [](const io::Scenario& s) { return py::make_tuple(s.episode.goal.x, s.episode.goal.y); })
+      .def_property_readonly("start",
+                             [](const io::Scenario& s) {
+                               return py::make_tuple(s.episode.start.x, s.episode.start.y,
+                                                     s.episode.start.yaw);
+                             })
+      .def_property_readonly(
+          "goal", [](const io::Scenario& s) { return py::make_tuple(s.episode.goal.x, s.episode.goal.y); })
       .def_property_readonly("movers", [](const io::Scenario& s) { return s.world.movers.size(); });
   m.def("read_scenario", &io::read_scenario, py::arg("path"),
         "Read a scenario YAML file; raises gridnav.ParseError naming the file, line and key");
@@ -497,25 +547,67 @@ PYBIND11_MODULE(_gridnav, m) {
         "A scenario from YAML text (its map path is relative to the current directory)");
 
   py::class_<sim::EpisodeResult>(m, "EpisodeResult")
-      .def_property_readonly("summary", &summary_dict,
-                             "success, collision, timeout, no_path, time_s, path_length [m], min_clearance [m], "
-                             "time_below_safe_s, replans, steps, cycle times [us]")
-      .def_property_readonly("trace", &trace_dict,
-                             "per step numpy arrays t, x, y, yaw, v, omega, gap, subgoal_x, subgoal_y, replanned; "
-                             "plans: a list of dicts (t, reason, found, jump_points, reference, expanded)")
+      .def_property_readonly(
+          "summary", &summary_dict,
+          "success, collision, timeout, no_path, time_s, path_length [m], min_clearance [m], "
+          "time_below_safe_s, replans, steps, cycle times [us]")
+      .def_property_readonly(
+          "trace", &trace_dict,
+          "per step numpy arrays t, x, y, yaw, v, omega, gap, subgoal_x, subgoal_y, replanned; "
+          "plans: a list of dicts (t, reason, found, jump_points, reference, expanded)")
       .def_readonly("success", &sim::EpisodeResult::success)
       .def_readonly("collision", &sim::EpisodeResult::collision);
-  m.def("run_episode",
-        [](const io::Scenario& s, bool record_search) {
-          sim::EpisodeSpec spec = s.episode;
-          spec.record_trace = true;
-          spec.record_search = record_search;
-          py::gil_scoped_release release;
-          return sim::run_episode(s.world, spec, s.navigator);
-        },
-        py::arg("scenario"), py::arg("record_search") = false,
-        "Run the navigator through the scenario; the result holds the summary and the trace");
-  m.def("trace_json",
-        [](const io::Scenario& s, const sim::EpisodeResult& r) { return report::trace_json(s, r); },
-        py::arg("scenario"), py::arg("result"), "The trace as gridnav-trace-1 JSON (what gridnav render reads)");
+  // The navigator cycle by cycle, for a user's own loop (run_episode runs the whole episode).
+  py::class_<sim::NavigatorStep>(m, "NavigatorStep")
+      .def_property_readonly(
+          "command", [](const sim::NavigatorStep& s) { return py::make_tuple(s.command.v, s.command.omega); },
+          "(v [m/s], omega [rad/s])")
+      .def_property_readonly(
+          "subgoal", [](const sim::NavigatorStep& s) { return py::make_tuple(s.subgoal.x, s.subgoal.y); })
+      .def_readonly("replanned", &sim::NavigatorStep::replanned)
+      .def_readonly("replan_reason", &sim::NavigatorStep::replan_reason)
+      .def_readonly("no_admissible", &sim::NavigatorStep::no_admissible)
+      .def_readonly("no_path", &sim::NavigatorStep::no_path)
+      .def_property_readonly("revealed", [](const sim::NavigatorStep& s) { return cells_array(s.revealed); });
+  py::class_<PyNavigator>(m, "Navigator", "The hybrid navigator (Algorithm 1) in a scenario's world")
+      .def(py::init([](const io::Scenario& s) { return PyNavigator(s); }), py::arg("scenario"))
+      .def(
+          "start",
+          [](PyNavigator& n, std::tuple<double, double, double> pose, std::pair<double, double> goal) {
+            return n.nav->start({std::get<0>(pose), std::get<1>(pose), std::get<2>(pose)},
+                                {goal.first, goal.second});
+          },
+          py::arg("pose"), py::arg("goal"), "Plan the first path; False when there is none")
+      .def(
+          "step",
+          [](PyNavigator& n, std::tuple<double, double, double> pose, std::pair<double, double> velocity,
+             double t) {
+            return n.nav->step(n.scenario->world, {std::get<0>(pose), std::get<1>(pose), std::get<2>(pose)},
+                               {velocity.first, velocity.second}, t);
+          },
+          py::arg("pose"), py::arg("velocity"), py::arg("t"),
+          "One control cycle at time t [s]: sense, run DWA, maybe replan")
+      .def_property_readonly("jump_points",
+                             [](const PyNavigator& n) { return cells_array(n.nav->jump_points()); })
+      .def_property_readonly(
+          "reference", [](const PyNavigator& n) { return samples_array(n.nav->reference()); },
+          "(n, 5): the smoothed path x, y, yaw, s, curvature")
+      .def_property_readonly("replans", [](const PyNavigator& n) { return n.nav->replans(); });
+
+  m.def(
+      "run_episode",
+      [](const io::Scenario& s, bool record_search) {
+        sim::EpisodeSpec spec = s.episode;
+        spec.record_trace = true;
+        spec.record_search = record_search;
+        py::gil_scoped_release release;
+        return sim::run_episode(s.world, spec, s.navigator);
+      },
+      py::arg("scenario"), py::arg("record_search") = false,
+      "Run the navigator through the scenario; the result holds the summary and the trace");
+  m.def(
+      "trace_json",
+      [](const io::Scenario& s, const sim::EpisodeResult& r) { return report::trace_json(s, r); },
+      py::arg("scenario"), py::arg("result"),
+      "The trace as gridnav-trace-1 JSON (what gridnav render reads)");
 }

@@ -151,6 +151,22 @@ def test_episode_and_trace():
     assert gridnav.trace_json(s, r) == gridnav.trace_json(s, again)  # same scenario, same trace
 
 
+def test_navigator_cycle_by_cycle():
+    s = gridnav.read_scenario(os.path.join(SCENARIOS, "u_trap.yaml"))
+    nav = gridnav.Navigator(s)
+    assert nav.start(s.start, s.goal)
+    assert len(nav.jump_points) >= 2 and nav.reference.shape[1] == 5
+    pose, v, w = list(s.start), 0.0, 0.0
+    dt = 0.1
+    for k in range(50):  # drive its commands with the unicycle model
+        step = nav.step(tuple(pose), (v, w), k * dt)
+        v, w = step.command
+        pose[2] += w * dt
+        pose[0] += v * np.cos(pose[2]) * dt
+        pose[1] += v * np.sin(pose[2]) * dt
+    assert np.hypot(pose[0] - s.start[0], pose[1] - s.start[1]) > 0.5  # it drove off
+
+
 def test_file_errors_name_file_and_line(tmp_path):
     bad = tmp_path / "bad.map"
     bad.write_text("type octile\nheight 2\nwidth 3\nmap\n...\n.x.\n")

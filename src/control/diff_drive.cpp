@@ -8,8 +8,7 @@ namespace gridnav::control {
 
 double turning_radius(Twist2D t) {
   if (t.omega == 0.0) {
-    return t.v >= 0.0 ? std::numeric_limits<double>::infinity()
-                      : -std::numeric_limits<double>::infinity();
+    return t.v >= 0.0 ? std::numeric_limits<double>::infinity() : -std::numeric_limits<double>::infinity();
   }
   return t.v / t.omega;
 }

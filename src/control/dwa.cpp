@@ -13,8 +13,8 @@ constexpr double kPi = std::numbers::pi;
 
 void require(bool ok, const char* key, const char* what, double value) {
   if (!ok) {
-    throw std::invalid_argument(std::string("DWA parameter '") + key + "' must be " + what +
-                                ", got " + std::to_string(value));
+    throw std::invalid_argument(std::string("DWA parameter '") + key + "' must be " + what + ", got " +
+                                std::to_string(value));
   }
 }
 
@@ -35,8 +35,12 @@ void normalize(const std::vector<double>& raw, const std::vector<double>& basis,
   for (size_t i = 0; i < raw.size(); ++i) {
     if (!ok[i]) continue;
     switch (n) {
-      case Normalization::None: out[i] = raw[i]; break;
-      case Normalization::Sum: out[i] = sum != 0.0 ? raw[i] / sum : 0.0; break;
+      case Normalization::None:
+        out[i] = raw[i];
+        break;
+      case Normalization::Sum:
+        out[i] = sum != 0.0 ? raw[i] / sum : 0.0;
+        break;
       case Normalization::MinMax:
         out[i] = hi > lo ? (raw[i] - (self ? lo : 0.0)) / (hi - lo) : 0.0;
         break;
@@ -68,8 +72,7 @@ void DwaParams::validate() const {
   require(finite(robot.wheel_base) && robot.wheel_base > 0.0, "robot.wheel_base", "> 0 [m]",
           robot.wheel_base);
   require(finite(robot.v_max) && robot.v_max > 0.0, "robot.v_max", "> 0 [m/s]", robot.v_max);
-  require(finite(robot.v_min) && robot.v_min <= robot.v_max, "robot.v_min", "<= v_max [m/s]",
-          robot.v_min);
+  require(finite(robot.v_min) && robot.v_min <= robot.v_max, "robot.v_min", "<= v_max [m/s]", robot.v_min);
   require(finite(robot.omega_max) && robot.omega_max > 0.0, "robot.omega_max", "> 0 [rad/s]",
           robot.omega_max);
   require(finite(robot.accel) && robot.accel > 0.0, "robot.accel", "> 0 [m/s^2]", robot.accel);
@@ -77,29 +80,21 @@ void DwaParams::validate() const {
   require(finite(v_res) && v_res > 0.0, "v_res", "> 0 [m/s]", v_res);
   require(finite(omega_res) && omega_res > 0.0, "omega_res", "> 0 [rad/s]", omega_res);
   require(v_samples >= 0 && v_samples <= 10000, "v_samples", "in 0..10000", v_samples);
-  require(omega_samples >= 0 && omega_samples <= 10000, "omega_samples", "in 0..10000",
-          omega_samples);
+  require(omega_samples >= 0 && omega_samples <= 10000, "omega_samples", "in 0..10000", omega_samples);
   require(finite(dt) && dt > 0.0 && dt <= 10.0, "dt", "in (0, 10] [s]", dt);
   require(finite(predict_time) && predict_time >= dt && predict_time <= 100.0, "predict_time",
           "in [dt, 100] [s]", predict_time);
-  require(finite(heading_weight) && heading_weight >= 0.0, "heading_weight", ">= 0",
-          heading_weight);
-  require(finite(clearance_weight) && clearance_weight >= 0.0, "clearance_weight", ">= 0",
-          clearance_weight);
-  require(finite(velocity_weight) && velocity_weight >= 0.0, "velocity_weight", ">= 0",
-          velocity_weight);
-  require(finite(clearance_cap) && clearance_cap > 0.0, "clearance_cap", "> 0 [m]",
-          clearance_cap);
-  require(finite(obstacle_cell_radius), "obstacle_cell_radius", "finite [m]",
-          obstacle_cell_radius);
-  require(finite(penalty_weight) && penalty_weight >= 0.0, "penalty_weight", ">= 0",
-          penalty_weight);
+  require(finite(heading_weight) && heading_weight >= 0.0, "heading_weight", ">= 0", heading_weight);
+  require(finite(clearance_weight) && clearance_weight >= 0.0, "clearance_weight", ">= 0", clearance_weight);
+  require(finite(velocity_weight) && velocity_weight >= 0.0, "velocity_weight", ">= 0", velocity_weight);
+  require(finite(clearance_cap) && clearance_cap > 0.0, "clearance_cap", "> 0 [m]", clearance_cap);
+  require(finite(obstacle_cell_radius), "obstacle_cell_radius", "finite [m]", obstacle_cell_radius);
+  require(finite(penalty_weight) && penalty_weight >= 0.0, "penalty_weight", ">= 0", penalty_weight);
   require(finite(d_safe) && d_safe >= 0.0, "d_safe", ">= 0 [m]", d_safe);
   require(finite(lambda_min) && lambda_min >= 0.0, "lambda_min", ">= 0", lambda_min);
-  require(finite(lambda_max) && lambda_max >= lambda_min, "lambda_max", ">= lambda_min",
-          lambda_max);
-  require(finite(d_far) && (d_far <= 0.0 || d_far > d_safe), "d_far",
-          "> d_safe [m] (or <= 0 for 2 d_safe)", d_far);
+  require(finite(lambda_max) && lambda_max >= lambda_min, "lambda_max", ">= lambda_min", lambda_max);
+  require(finite(d_far) && (d_far <= 0.0 || d_far > d_safe), "d_far", "> d_safe [m] (or <= 0 for 2 d_safe)",
+          d_far);
 }
 
 double gap(const MovingObstacle& o, Point2D p, double t, double robot_radius) {
@@ -112,18 +107,14 @@ double gap(const MovingObstacle& o, Point2D p, double t, double robot_radius) {
   return std::sqrt(ox * ox + oy * oy) - robot_radius;
 }
 
-DwaPlanner::DwaPlanner(const ClearanceMap& map, const DwaParams& params)
-    : map_(map), params_(params) {
+DwaPlanner::DwaPlanner(const ClearanceMap& map, const DwaParams& params) : map_(map), params_(params) {
   params_.validate();
   clearance_ = ClearanceEstimator(map);
-  cell_radius_ = params_.obstacle_cell_radius < 0.0 ? 0.5 * map.resolution()
-                                                    : params_.obstacle_cell_radius;
+  cell_radius_ = params_.obstacle_cell_radius < 0.0 ? 0.5 * map.resolution() : params_.obstacle_cell_radius;
   steps_ = std::max(1, int(std::lround(params_.predict_time / params_.dt)));
 }
 
-double DwaPlanner::static_gap(Point2D p) const {
-  return clearance_(p) - cell_radius_ - params_.robot.radius;
-}
+double DwaPlanner::static_gap(Point2D p) const { return clearance_(p) - cell_radius_ - params_.robot.radius; }
 
 std::vector<Pose2D> DwaPlanner::rollout(Pose2D start, Twist2D command) const {
   std::vector<Pose2D> out;
@@ -212,7 +203,8 @@ DwaResult DwaPlanner::plan(const DwaInput& in) {
       if (ok && P.braking_constraint) {
         ok = std::abs(v) <= std::sqrt(2.0 * least * R.accel) &&
              std::abs(w) <= std::sqrt(2.0 * least * R.alpha);
-      }      out.admissible[i] = ok ? 1 : 0;
+      }
+      out.admissible[i] = ok ? 1 : 0;
       if (!ok) continue;
       ++out.admissible_count;
       const double end_yaw = in.pose.yaw + w * P.dt * steps_;
@@ -236,8 +228,7 @@ DwaResult DwaPlanner::plan(const DwaInput& in) {
     } else if (out.d_near >= far) {
       out.lambda = P.lambda_max;
     } else {
-      out.lambda = P.lambda_min + (P.lambda_max - P.lambda_min) * (out.d_near - P.d_safe) /
-                                      (far - P.d_safe);
+      out.lambda = P.lambda_min + (P.lambda_max - P.lambda_min) * (out.d_near - P.d_safe) / (far - P.d_safe);
     }
   }
   out.critics.push_back({"heading", P.heading_weight, std::move(heading), {}});
@@ -279,8 +270,7 @@ DwaResult DwaPlanner::plan(const DwaInput& in) {
     if (std::abs(v) > 1e-9) {
       out.command.omega = w * out.command.v / v;
     } else {
-      out.command.omega = w > 0.0 ? std::max(0.0, w - R.alpha * P.dt)
-                                  : std::min(0.0, w + R.alpha * P.dt);
+      out.command.omega = w > 0.0 ? std::max(0.0, w - R.alpha * P.dt) : std::min(0.0, w + R.alpha * P.dt);
     }
   }
   return out;

@@ -7,9 +7,11 @@
 
 namespace gridnav {
 
-ClearanceMap::ClearanceMap(const Grid& grid, double resolution, Point2D origin,
-                           bool border_is_obstacle)
-    : grid_(grid), field_(grid, border_is_obstacle), resolution_(resolution), origin_(origin),
+ClearanceMap::ClearanceMap(const Grid& grid, double resolution, Point2D origin, bool border_is_obstacle)
+    : grid_(grid),
+      field_(grid, border_is_obstacle),
+      resolution_(resolution),
+      origin_(origin),
       border_(border_is_obstacle) {
   if (!std::isfinite(resolution) || resolution <= 0.0) {
     throw std::invalid_argument("ClearanceMap: resolution must be > 0 [m/cell], got " +
@@ -27,8 +29,7 @@ void ClearanceMap::bounds(Point2D p, double& lower, double& upper) const {
   const double ux = (p.x - origin_.x) / resolution_ - 0.5;
   const double uy = (p.y - origin_.y) / resolution_ - 0.5;
   const double inside_x = (p.x - origin_.x) / resolution_, inside_y = (p.y - origin_.y) / resolution_;
-  if (!(inside_x >= 0.0 && inside_y >= 0.0 && inside_x <= grid_.width() &&
-        inside_y <= grid_.height()) ||
+  if (!(inside_x >= 0.0 && inside_y >= 0.0 && inside_x <= grid_.width() && inside_y <= grid_.height()) ||
       !field_.has_obstacle()) {
     lower = upper = field_.has_obstacle() ? 0.0 : kNoCap;
     return;
@@ -128,8 +129,12 @@ double ClearanceMap::segment_clearance(Point2D a, Point2D b, double cap) const {
 }
 
 ClearanceEstimator::ClearanceEstimator(const ClearanceMap& map)
-    : ox_(map.origin_.x), oy_(map.origin_.y), res_(map.resolution_),
-      inv_res_(1.0 / map.resolution_), w_(map.grid_.width()), h_(map.grid_.height()),
+    : ox_(map.origin_.x),
+      oy_(map.origin_.y),
+      res_(map.resolution_),
+      inv_res_(1.0 / map.resolution_),
+      w_(map.grid_.width()),
+      h_(map.grid_.height()),
       empty_(!map.field_.has_obstacle()) {
   offset_.reserve(size_t(w_ + 1) * size_t(h_ + 1) + 1);
   offset_.push_back(0);

@@ -88,8 +88,8 @@ DistanceField::DistanceField(const Grid& grid, bool border_is_obstacle)
       sq_[i] = s;
       dist_[i] = s >= kFar ? kInfinity : float(std::sqrt(double(s)));
       const int32_t sx = arg[size_t(x)];
-      nearest_[i] = s >= kFar ? Cell{-1, -1}
-                              : Cell{sx - pad, site_y[size_t(y) * size_t(w) + size_t(sx)] - pad};
+      nearest_[i] =
+          s >= kFar ? Cell{-1, -1} : Cell{sx - pad, site_y[size_t(y) * size_t(w) + size_t(sx)] - pad};
     }
   }
 }

@@ -24,9 +24,8 @@ void set_bit(uint64_t* words, int64_t bit, bool value) {
 Grid::Grid(int32_t width, int32_t height, bool all_blocked) {
   if (width < 1 || height < 1 || width > kMaxSide || height > kMaxSide ||
       int64_t(width) * height > kMaxCells) {
-    throw std::invalid_argument("grid size " + std::to_string(width) + " x " +
-                                std::to_string(height) + " is outside 1.." +
-                                std::to_string(kMaxSide) + " a side or above " +
+    throw std::invalid_argument("grid size " + std::to_string(width) + " x " + std::to_string(height) +
+                                " is outside 1.." + std::to_string(kMaxSide) + " a side or above " +
                                 std::to_string(kMaxCells) + " cells");
   }
   width_ = width;
@@ -45,9 +44,8 @@ Grid::Grid(int32_t width, int32_t height, bool all_blocked) {
 
 void Grid::set_blocked(int32_t x, int32_t y, bool value) {
   if (!in_bounds(x, y)) {
-    throw std::out_of_range("cell (" + std::to_string(x) + ", " + std::to_string(y) +
-                            ") is outside the " + std::to_string(width_) + " x " +
-                            std::to_string(height_) + " grid");
+    throw std::out_of_range("cell (" + std::to_string(x) + ", " + std::to_string(y) + ") is outside the " +
+                            std::to_string(width_) + " x " + std::to_string(height_) + " grid");
   }
   bytes_[index(x, y)] = value ? 1 : 0;
   set_bit(rows_.data() + size_t(y + 1) * row_words_, x + kBitPad, value);

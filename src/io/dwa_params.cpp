@@ -23,8 +23,7 @@ bool boolean(const YAML::Node& n, const std::string& key, const std::string& fil
   return detail::yaml_bool(n, key, file);
 }
 
-std::map<std::string, std::function<void(control::DwaParams&, const YAML::Node&,
-                                          const std::string&)>>
+std::map<std::string, std::function<void(control::DwaParams&, const YAML::Node&, const std::string&)>>
 fields() {
   using P = control::DwaParams;
   std::map<std::string, std::function<void(P&, const YAML::Node&, const std::string&)>> f;
@@ -138,7 +137,8 @@ control::DwaParams detail::parse_dwa_node(const YAML::Node& root, const std::str
     // The message names the key: point at its line when the file set it.
     const std::string what = e.what();
     const size_t a = what.find('\''), b = what.find('\'', a + 1);
-    const std::string key = a != std::string::npos && b != std::string::npos ? what.substr(a + 1, b - a - 1) : "";
+    const std::string key =
+        a != std::string::npos && b != std::string::npos ? what.substr(a + 1, b - a - 1) : "";
     const auto it = lines.find(key);
     throw ParseError(name, it != lines.end() ? it->second : 0, what);
   }

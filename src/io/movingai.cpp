@@ -15,16 +15,17 @@ Grid parse_movingai_map(std::string_view text, const std::string& name) {
   // Header: "type T", "height H", "width W" in any order, then "map".
   for (;;) {
     if (!lines.next(line)) {
-      throw ParseError(name, lines.number(), "truncated header: expected 'type', 'height', "
-                                             "'width' and 'map' lines");
+      throw ParseError(name, lines.number(),
+                       "truncated header: expected 'type', 'height', "
+                       "'width' and 'map' lines");
     }
     const auto words = detail::split_whitespace(line);
     if (words.empty()) continue;
     if (words[0] == "map" && words.size() == 1) break;
     if (words.size() != 2) {
-      throw ParseError(name, lines.number(),
-                       "expected a header line 'type|height|width VALUE' or 'map', got " +
-                           detail::quote(line));
+      throw ParseError(
+          name, lines.number(),
+          "expected a header line 'type|height|width VALUE' or 'map', got " + detail::quote(line));
     }
     if (words[0] == "type") {
       have_type = true;
@@ -37,57 +38,63 @@ Grid parse_movingai_map(std::string_view text, const std::string& name) {
       }
       (words[0] == "height" ? height : width) = v;
     } else {
-      throw ParseError(name, lines.number(), "unknown header key " + detail::quote(words[0]) +
-                                                 " (expected type, height, width or map)");
+      throw ParseError(
+          name, lines.number(),
+          "unknown header key " + detail::quote(words[0]) + " (expected type, height, width or map)");
     }
   }
   if (!have_type || height < 0 || width < 0) {
     throw ParseError(name, lines.number(), "'map' before the 'type', 'height' and 'width' lines");
   }
   if (width * height > Grid::kMaxCells) {
-    throw ParseError(name, lines.number(), "map of " + std::to_string(width) + " x " +
-                                               std::to_string(height) + " cells is above the " +
-                                               std::to_string(Grid::kMaxCells) + "-cell limit");
+    throw ParseError(name, lines.number(),
+                     "map of " + std::to_string(width) + " x " + std::to_string(height) +
+                         " cells is above the " + std::to_string(Grid::kMaxCells) + "-cell limit");
   }
   // Refuse before allocating when the file cannot hold the rows it announces.
   if (uint64_t(width) * uint64_t(height) > lines.rest().size()) {
-    throw ParseError(name, lines.number(), "truncated: the header announces " +
-                                               std::to_string(height) + " rows of " +
-                                               std::to_string(width) + " cells, the file holds " +
-                                               std::to_string(lines.rest().size()) + " bytes");
+    throw ParseError(name, lines.number(),
+                     "truncated: the header announces " + std::to_string(height) + " rows of " +
+                         std::to_string(width) + " cells, the file holds " +
+                         std::to_string(lines.rest().size()) + " bytes");
   }
   Grid grid{int32_t(width), int32_t(height)};
   for (int64_t row = 0; row < height; ++row) {
     if (!lines.next(line)) {
-      throw ParseError(name, lines.number(), "truncated: expected " + std::to_string(height) +
-                                                 " map rows, got " + std::to_string(row));
+      throw ParseError(
+          name, lines.number(),
+          "truncated: expected " + std::to_string(height) + " map rows, got " + std::to_string(row));
     }
     if (int64_t(line.size()) != width) {
-      throw ParseError(name, lines.number(), "map row " + std::to_string(row) + " has " +
-                                                 std::to_string(line.size()) +
-                                                 " cells, expected " + std::to_string(width));
+      throw ParseError(name, lines.number(),
+                       "map row " + std::to_string(row) + " has " + std::to_string(line.size()) +
+                           " cells, expected " + std::to_string(width));
     }
     const auto y = int32_t(height - 1 - row);
     for (int64_t x = 0; x < width; ++x) {
       switch (line[size_t(x)]) {
-        case '.': case 'G': case 'S':
+        case '.':
+        case 'G':
+        case 'S':
           break;
-        case '@': case 'O': case 'T': case 'W':
+        case '@':
+        case 'O':
+        case 'T':
+        case 'W':
           grid.set_blocked(int32_t(x), y, true);
           break;
         default:
           throw ParseError(name, lines.number(),
-                           "unknown terrain " + detail::quote(line.substr(size_t(x), 1)) +
-                               " at column " + std::to_string(x + 1) +
-                               " (expected one of . G S @ O T W)");
+                           "unknown terrain " + detail::quote(line.substr(size_t(x), 1)) + " at column " +
+                               std::to_string(x + 1) + " (expected one of . G S @ O T W)");
       }
     }
   }
   while (lines.next(line)) {
     if (!detail::trim(line).empty()) {
-      throw ParseError(name, lines.number(), "expected the end of the file after " +
-                                                 std::to_string(height) + " map rows, got " +
-                                                 detail::quote(line));
+      throw ParseError(name, lines.number(),
+                       "expected the end of the file after " + std::to_string(height) + " map rows, got " +
+                           detail::quote(line));
     }
   }
   return grid;
@@ -109,8 +116,7 @@ std::vector<ScenQuery> parse_scen(std::string_view text, const std::string& name
     const auto words = detail::split_whitespace(line);
     double version = 0.0;
     if (words.size() != 2 || words[0] != "version" || !detail::parse_double(words[1], version)) {
-      throw ParseError(name, 1, "expected 'version N' as the first line, got " +
-                                    detail::quote(line));
+      throw ParseError(name, 1, "expected 'version N' as the first line, got " + detail::quote(line));
     }
   }
   std::vector<ScenQuery> out;
@@ -120,22 +126,22 @@ std::vector<ScenQuery> parse_scen(std::string_view text, const std::string& name
     if (cols.size() != 9) {
       throw ParseError(name, lines.number(),
                        "expected 9 columns (bucket map width height start-x start-y goal-x "
-                       "goal-y optimal-length), got " + std::to_string(cols.size()));
+                       "goal-y optimal-length), got " +
+                           std::to_string(cols.size()));
     }
     ScenQuery q;
     q.line = lines.number();
     q.map = std::string(cols[1]);
     int64_t v[7];
     const int idx[7] = {0, 2, 3, 4, 5, 6, 7};
-    const char* what[7] = {"bucket", "map width", "map height", "start x",
-                           "start y", "goal x", "goal y"};
+    const char* what[7] = {"bucket", "map width", "map height", "start x", "start y", "goal x", "goal y"};
     for (int i = 0; i < 7; ++i) {
       if (!detail::parse_int(cols[size_t(idx[i])], v[i]) || v[i] < 0 ||
           v[i] > (i == 0 ? INT32_MAX : Grid::kMaxSide)) {
         throw ParseError(name, lines.number(),
                          std::string(what[i]) + " must be a non-negative integer" +
-                             (i == 0 ? "" : " below " + std::to_string(Grid::kMaxSide)) +
-                             ", got " + detail::quote(cols[size_t(idx[i])]));
+                             (i == 0 ? "" : " below " + std::to_string(Grid::kMaxSide)) + ", got " +
+                             detail::quote(cols[size_t(idx[i])]));
       }
     }
     q.bucket = v[0];
@@ -144,14 +150,14 @@ std::vector<ScenQuery> parse_scen(std::string_view text, const std::string& name
     q.start = {int32_t(v[3]), int32_t(v[4])};
     q.goal = {int32_t(v[5]), int32_t(v[6])};
     if (!detail::parse_double(cols[8], q.optimal) || q.optimal < 0.0) {
-      throw ParseError(name, lines.number(), "optimal length must be a finite number >= 0, got " +
-                                                 detail::quote(cols[8]));
+      throw ParseError(name, lines.number(),
+                       "optimal length must be a finite number >= 0, got " + detail::quote(cols[8]));
     }
     if (q.start.x >= q.map_width || q.goal.x >= q.map_width || q.start.y >= q.map_height ||
         q.goal.y >= q.map_height) {
-      throw ParseError(name, lines.number(), "start or goal lies outside the " +
-                                                 std::to_string(q.map_width) + " x " +
-                                                 std::to_string(q.map_height) + " map");
+      throw ParseError(name, lines.number(),
+                       "start or goal lies outside the " + std::to_string(q.map_width) + " x " +
+                           std::to_string(q.map_height) + " map");
     }
     out.push_back(std::move(q));
   }

@@ -18,7 +18,8 @@ std::vector<MrpbCase> read_mrpb_config(const std::string& path) {
   std::string_view l;
   auto flush = [&] {
     if (v.empty()) return;
-    for (const char* k : {"initial_pose_x", "initial_pose_y", "initial_pose_a", "goal_pose_x", "goal_pose_y"}) {
+    for (const char* k :
+         {"initial_pose_x", "initial_pose_y", "initial_pose_a", "goal_pose_x", "goal_pose_y"}) {
       if (!v.count(k)) throw ParseError(path, line, std::string("test case without ") + k);
     }
     out.push_back({{v["initial_pose_x"], v["initial_pose_y"], v["initial_pose_a"]},

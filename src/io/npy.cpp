@@ -10,8 +10,8 @@ namespace gridnav::io {
 namespace {
 
 struct Header {
-  char kind = 0;       // 'b', 'u' or 'i'
-  int item = 0;        // bytes per item
+  char kind = 0;  // 'b', 'u' or 'i'
+  int item = 0;   // bytes per item
   bool fortran = false;
   std::vector<int64_t> shape;
 };
@@ -56,17 +56,17 @@ Header parse_header(std::string_view dict, const std::string& name) {
       (h.kind != 'b' && h.kind != 'u' && h.kind != 'i') ||
       !detail::parse_int(descr.substr(3, descr.size() - 4), item) ||
       (item != 1 && item != 2 && item != 4 && item != 8) || (h.kind == 'b' && item != 1)) {
-    throw ParseError(name, 0, "npy dtype " + std::string(descr) +
-                                  " is not supported (expected bool, or a signed or unsigned "
-                                  "integer of 1, 2, 4 or 8 bytes)");
+    throw ParseError(name, 0,
+                     "npy dtype " + std::string(descr) +
+                         " is not supported (expected bool, or a signed or unsigned "
+                         "integer of 1, 2, 4 or 8 bytes)");
   }
   h.item = int(item);
   const std::string_view fortran = dict_value(dict, "fortran_order", name);
   if (fortran == "True") {
     h.fortran = true;
   } else if (fortran != "False") {
-    throw ParseError(name, 0, "npy fortran_order must be True or False, got " +
-                                  detail::quote(fortran));
+    throw ParseError(name, 0, "npy fortran_order must be True or False, got " + detail::quote(fortran));
   }
   std::string_view shape = dict_value(dict, "shape", name);
   if (shape.size() < 2 || shape.front() != '(' || shape.back() != ')') {
@@ -85,8 +85,9 @@ Header parse_header(std::string_view dict, const std::string& name) {
     h.shape.push_back(v);
   }
   if (h.shape.size() != 2 && h.shape.size() != 3) {
-    throw ParseError(name, 0, "npy array has " + std::to_string(h.shape.size()) +
-                                  " dimensions, expected 2 (H, W) or 3 (N, H, W)");
+    throw ParseError(
+        name, 0,
+        "npy array has " + std::to_string(h.shape.size()) + " dimensions, expected 2 (H, W) or 3 (N, H, W)");
   }
   return h;
 }
@@ -118,9 +119,9 @@ std::vector<Grid> parse_npy_grids(std::string_view bytes, const std::string& nam
     throw ParseError(name, 0, "unsupported .npy format version " + std::to_string(major));
   }
   if (header_len > bytes.size() - offset) {
-    throw ParseError(name, 0, "truncated .npy header: " + std::to_string(header_len) +
-                                  " bytes announced, " + std::to_string(bytes.size() - offset) +
-                                  " left");
+    throw ParseError(name, 0,
+                     "truncated .npy header: " + std::to_string(header_len) + " bytes announced, " +
+                         std::to_string(bytes.size() - offset) + " left");
   }
   const Header h = parse_header(bytes.substr(offset, header_len), name);
   const std::string_view data = bytes.substr(offset + header_len);
@@ -129,16 +130,16 @@ std::vector<Grid> parse_npy_grids(std::string_view bytes, const std::string& nam
   const int64_t cols = h.shape.back();
   if (rows < 1 || cols < 1 || rows > Grid::kMaxSide || cols > Grid::kMaxSide ||
       rows * cols > Grid::kMaxCells || (h.shape.size() == 3 && count < 1)) {
-    throw ParseError(name, 0, "npy array of " + std::to_string(rows) + " x " +
-                                  std::to_string(cols) + " is outside 1.." +
-                                  std::to_string(Grid::kMaxSide) + " a side");
+    throw ParseError(name, 0,
+                     "npy array of " + std::to_string(rows) + " x " + std::to_string(cols) +
+                         " is outside 1.." + std::to_string(Grid::kMaxSide) + " a side");
   }
   // Check the data size before allocating anything (count * rows * cols may be absurd).
   const uint64_t per_grid = uint64_t(rows) * uint64_t(cols) * uint64_t(h.item);
   if (uint64_t(count) > data.size() / per_grid || uint64_t(count) * per_grid != data.size()) {
-    throw ParseError(name, 0, "npy data holds " + std::to_string(data.size()) +
-                                  " bytes, the shape needs " + std::to_string(count) + " x " +
-                                  std::to_string(per_grid));
+    throw ParseError(name, 0,
+                     "npy data holds " + std::to_string(data.size()) + " bytes, the shape needs " +
+                         std::to_string(count) + " x " + std::to_string(per_grid));
   }
   std::vector<Grid> out;
   out.reserve(size_t(count));
@@ -168,8 +169,8 @@ std::vector<Grid> read_npy_grids(const std::string& path) {
 MapData read_npy_map(const std::string& path) {
   std::vector<Grid> grids = read_npy_grids(path);
   if (grids.size() != 1) {
-    throw ParseError(path, 0, "holds a stack of " + std::to_string(grids.size()) +
-                                  " grids; expected one 2-D array");
+    throw ParseError(path, 0,
+                     "holds a stack of " + std::to_string(grids.size()) + " grids; expected one 2-D array");
   }
   MapData map;
   map.grid = std::move(grids.front());

@@ -34,14 +34,15 @@ class Tokens {
     while (pos_ < s_.size() && s_[pos_] >= '0' && s_[pos_] <= '9' && pos_ - a < 12) ++pos_;
     int64_t v = 0;
     if (a == pos_ || !detail::parse_int(s_.substr(a, pos_ - a), v)) {
-      throw ParseError(name_, line_, std::string("expected ") + what + ", got " +
-                                         (a >= s_.size() ? std::string("the end of the file")
-                                                         : detail::quote(s_.substr(a, 8))));
+      throw ParseError(
+          name_, line_,
+          std::string("expected ") + what + ", got " +
+              (a >= s_.size() ? std::string("the end of the file") : detail::quote(s_.substr(a, 8))));
     }
     if (v < lo || v > hi) {
-      throw ParseError(name_, line_, std::string(what) + " " + std::to_string(v) +
-                                         " is outside " + std::to_string(lo) + ".." +
-                                         std::to_string(hi));
+      throw ParseError(name_, line_,
+                       std::string(what) + " " + std::to_string(v) + " is outside " + std::to_string(lo) +
+                           ".." + std::to_string(hi));
     }
     return v;
   }
@@ -57,8 +58,9 @@ class Tokens {
 
 GreyImage parse_pgm(std::string_view bytes, const std::string& name) {
   if (bytes.size() < 2 || bytes[0] != 'P' || (bytes[1] != '5' && bytes[1] != '2')) {
-    throw ParseError(name, 1, "not a PGM image (expected the magic P5 or P2, got " +
-                                  detail::quote(bytes.substr(0, 2)) + ")");
+    throw ParseError(
+        name, 1,
+        "not a PGM image (expected the magic P5 or P2, got " + detail::quote(bytes.substr(0, 2)) + ")");
   }
   const bool binary = bytes[1] == '5';
   Tokens tok(bytes.substr(2), name);
@@ -68,35 +70,38 @@ GreyImage parse_pgm(std::string_view bytes, const std::string& name) {
   img.maxval = int32_t(tok.number("maxval", 1, 65535));
   const uint64_t count = uint64_t(img.width) * uint64_t(img.height);
   if (count > uint64_t(gridnav::Grid::kMaxCells)) {
-    throw ParseError(name, tok.line(), "image of " + std::to_string(img.width) + " x " +
-                                           std::to_string(img.height) + " pixels is too large");
+    throw ParseError(name, tok.line(),
+                     "image of " + std::to_string(img.width) + " x " + std::to_string(img.height) +
+                         " pixels is too large");
   }
   if (binary) {
     // Exactly one whitespace byte separates maxval from the raster.
     const size_t start = 2 + tok.pos() + 1;
     const uint64_t item = img.maxval > 255 ? 2 : 1;
     if (start > bytes.size() || (bytes.size() - start) / item < count) {
-      throw ParseError(name, 0, "truncated P5 raster: " + std::to_string(count) + " pixels of " +
-                                    std::to_string(item) + " bytes expected, " +
-                                    std::to_string(start > bytes.size() ? 0 : bytes.size() - start) +
-                                    " bytes present");
+      throw ParseError(name, 0,
+                       "truncated P5 raster: " + std::to_string(count) + " pixels of " +
+                           std::to_string(item) + " bytes expected, " +
+                           std::to_string(start > bytes.size() ? 0 : bytes.size() - start) +
+                           " bytes present");
     }
     img.pixels.resize(size_t(count));
     const auto* p = reinterpret_cast<const unsigned char*>(bytes.data() + start);
     for (uint64_t i = 0; i < count; ++i) {
       const uint16_t v = item == 2 ? uint16_t(p[2 * i] << 8 | p[2 * i + 1]) : p[i];
       if (v > img.maxval) {
-        throw ParseError(name, 0, "pixel " + std::to_string(i) + " is " + std::to_string(v) +
-                                      ", above maxval " + std::to_string(img.maxval));
+        throw ParseError(name, 0,
+                         "pixel " + std::to_string(i) + " is " + std::to_string(v) + ", above maxval " +
+                             std::to_string(img.maxval));
       }
       img.pixels[size_t(i)] = v;
     }
   } else {
     // A P2 sample takes at least two bytes: refuse an impossible count before allocating.
     if (count > bytes.size()) {
-      throw ParseError(name, tok.line(), "truncated P2 raster: " + std::to_string(count) +
-                                             " samples cannot fit in " +
-                                             std::to_string(bytes.size()) + " bytes");
+      throw ParseError(name, tok.line(),
+                       "truncated P2 raster: " + std::to_string(count) + " samples cannot fit in " +
+                           std::to_string(bytes.size()) + " bytes");
     }
     img.pixels.resize(size_t(count));
     for (uint64_t i = 0; i < count; ++i) {
@@ -110,11 +115,9 @@ GreyImage read_pgm(const std::string& path) { return parse_pgm(detail::read_file
 
 std::string format_pgm(const GreyImage& image) {
   if (image.maxval > 255) {
-    throw std::invalid_argument("format_pgm writes 8-bit images; maxval is " +
-                                std::to_string(image.maxval));
+    throw std::invalid_argument("format_pgm writes 8-bit images; maxval is " + std::to_string(image.maxval));
   }
-  std::string out = "P5\n" + std::to_string(image.width) + " " + std::to_string(image.height) +
-                    "\n255\n";
+  std::string out = "P5\n" + std::to_string(image.width) + " " + std::to_string(image.height) + "\n255\n";
   out.reserve(out.size() + image.pixels.size());
   for (const uint16_t v : image.pixels) out += char(v);
   return out;

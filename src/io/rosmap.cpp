@@ -82,8 +82,7 @@ RosMapMeta parse_ros_map_yaml(std::string_view text, const std::string& name) {
   return meta;
 }
 
-OccupancyGrid to_occupancy(const GreyImage& image, const RosMapMeta& meta,
-                           const std::string& name) {
+OccupancyGrid to_occupancy(const GreyImage& image, const RosMapMeta& meta, const std::string& name) {
   (void)name;
   OccupancyGrid map;
   map.width = image.width;
@@ -106,8 +105,7 @@ OccupancyGrid to_occupancy(const GreyImage& image, const RosMapMeta& meta,
         } else if (p < meta.free_thresh) {
           v = 0;
         } else if (meta.mode == "scale") {
-          v = int8_t(1 + int(98.0 * (p - meta.free_thresh) /
-                             (meta.occupied_thresh - meta.free_thresh)));
+          v = int8_t(1 + int(98.0 * (p - meta.free_thresh) / (meta.occupied_thresh - meta.free_thresh)));
         }
       }
       map.data[size_t(y) * size_t(map.width) + size_t(x)] = v;
@@ -126,8 +124,11 @@ OccupancyGrid read_ros_map(const std::string& yaml_path) {
   if (std::FILE* f = std::fopen(image.c_str(), "rb")) {
     std::fclose(f);
   } else {
-    throw ParseError(yaml_path, 0, "names the image '" + meta.image + "', which cannot be "
-                                   "opened (looked for " + image + ")");
+    throw ParseError(yaml_path, 0,
+                     "names the image '" + meta.image +
+                         "', which cannot be "
+                         "opened (looked for " +
+                         image + ")");
   }
   return to_occupancy(read_pgm(image), meta, image);
 }
@@ -168,8 +169,10 @@ void write_ros_map(const std::string& stem, const OccupancyGrid& map) {
     for (int32_t x = 0; x < map.width; ++x) {
       const int v = map.at(x, y);
       // map_saver's trinary colours.
-      img.pixels[size_t(row) * size_t(map.width) + size_t(x)] =
-          uint16_t(v < 0 ? 205 : v >= 65 ? 0 : v <= 19 ? 254 : 205);
+      img.pixels[size_t(row) * size_t(map.width) + size_t(x)] = uint16_t(v < 0     ? 205
+                                                                         : v >= 65 ? 0
+                                                                         : v <= 19 ? 254
+                                                                                   : 205);
     }
   }
   detail::write_file(stem + ".pgm", format_pgm(img));

@@ -29,9 +29,7 @@ struct Reader {
     if (!(v > 0.0)) fail(n, "'" + key + "' must be > 0");
     return v;
   }
-  bool boolean(const YAML::Node& n, const std::string& key) const {
-    return detail::yaml_bool(n, key, file);
-  }
+  bool boolean(const YAML::Node& n, const std::string& key) const { return detail::yaml_bool(n, key, file); }
   std::string text(const YAML::Node& n, const std::string& key) const {
     if (!n.IsScalar() || n.Scalar().empty()) fail(n, "'" + key + "' must be a string");
     return n.Scalar();
@@ -60,8 +58,10 @@ Scenario parse_scenario(std::string_view yaml, const std::string& name) {
   const YAML::Node root = detail::load_yaml(yaml, name);
   const Reader r{name};
   if (!root.IsMap()) throw ParseError(name, 0, "expected a YAML mapping (map, start, goal, ...)");
-  r.only(root, {"map", "resolution", "origin", "cell_shape", "start", "goal", "time_limit", "d_safe",
-                "seed", "dwa", "planner", "navigator", "unknown", "movers", "name"}, "");
+  r.only(root,
+         {"map", "resolution", "origin", "cell_shape", "start", "goal", "time_limit", "d_safe", "seed", "dwa",
+          "planner", "navigator", "unknown", "movers", "name"},
+         "");
   for (const char* key : {"map", "start", "goal"}) {
     if (!root[key]) throw ParseError(name, 0, std::string("missing key '") + key + "'");
   }
@@ -69,7 +69,8 @@ Scenario parse_scenario(std::string_view yaml, const std::string& name) {
   s.name = root["name"] ? r.text(root["name"], "name") : detail::basename(name);
   // The map, relative to the scenario file.
   std::string map_path = r.text(root["map"], "map");
-  if (map_path.front() != '/' && !detail::dirname(name).empty()) map_path = detail::dirname(name) + "/" + map_path;
+  if (map_path.front() != '/' && !detail::dirname(name).empty())
+    map_path = detail::dirname(name) + "/" + map_path;
   MapData map;
   try {
     map = load_map(map_path);
@@ -98,7 +99,8 @@ Scenario parse_scenario(std::string_view yaml, const std::string& name) {
   if (const YAML::Node u = root["unknown"]) {
     r.only(u, {"cells", "rects"}, "unknown");
     auto mark = [&](const YAML::Node& at, int64_t x0, int64_t y0, int64_t x1, int64_t y1) {
-      if (x0 > x1 || y0 > y1 || x0 < 0 || y0 < 0 || x1 >= s.world.truth.width() || y1 >= s.world.truth.height()) {
+      if (x0 > x1 || y0 > y1 || x0 < 0 || y0 < 0 || x1 >= s.world.truth.width() ||
+          y1 >= s.world.truth.height()) {
         r.fail(at, "unknown obstacle outside the " + std::to_string(s.world.truth.width()) + " x " +
                        std::to_string(s.world.truth.height()) + " map (or x0 > x1, y0 > y1)");
       }
@@ -177,30 +179,41 @@ Scenario parse_scenario(std::string_view yaml, const std::string& name) {
     auto& o = s.navigator.planner_options.improved;
     if (pl["pruning"]) o.quadrant_pruning = r.boolean(pl["pruning"], "planner.pruning");
     if (pl["reopen"]) o.reopen = r.boolean(pl["reopen"], "planner.reopen");
-    if (pl["fallback"]) o.fallback = s.navigator.planner_options.bijps.fallback = r.boolean(pl["fallback"], "planner.fallback");
+    if (pl["fallback"])
+      o.fallback = s.navigator.planner_options.bijps.fallback = r.boolean(pl["fallback"], "planner.fallback");
     if (pl["weight"]) {
       const std::string w = r.text(pl["weight"], "planner.weight");
-      if (w == "one-plus-sine") o.weight = plan::WeightForm::OnePlusSine;
-      else if (w == "sine") o.weight = plan::WeightForm::Sine;
-      else if (w == "linear") o.weight = plan::WeightForm::Linear;
-      else if (w == "none") o.weight = plan::WeightForm::None;
-      else r.fail(pl["weight"], "'planner.weight' must be one-plus-sine, sine, linear or none");
+      if (w == "one-plus-sine")
+        o.weight = plan::WeightForm::OnePlusSine;
+      else if (w == "sine")
+        o.weight = plan::WeightForm::Sine;
+      else if (w == "linear")
+        o.weight = plan::WeightForm::Linear;
+      else if (w == "none")
+        o.weight = plan::WeightForm::None;
+      else
+        r.fail(pl["weight"], "'planner.weight' must be one-plus-sine, sine, linear or none");
     }
     if (pl["heuristic"]) {
       const std::string h = r.text(pl["heuristic"], "planner.heuristic");
-      if (h == "euclidean") o.heuristic = plan::BaseHeuristic::Euclidean;
-      else if (h == "octile") o.heuristic = plan::BaseHeuristic::Octile;
-      else r.fail(pl["heuristic"], "'planner.heuristic' must be euclidean or octile");
+      if (h == "euclidean")
+        o.heuristic = plan::BaseHeuristic::Euclidean;
+      else if (h == "octile")
+        o.heuristic = plan::BaseHeuristic::Octile;
+      else
+        r.fail(pl["heuristic"], "'planner.heuristic' must be euclidean or octile");
     }
   }
   if (const YAML::Node nv = root["navigator"]) {
-    r.only(nv, {"lookahead", "adaptive_lookahead", "goal_tolerance", "deviation", "stall_time",
-                "stall_progress", "recovery_time", "sensor_range", "line_of_sight",
-                "sensing_speed_limit", "replan", "inflation", "tight_fallback", "sample_spacing"},
+    r.only(nv,
+           {"lookahead", "adaptive_lookahead", "goal_tolerance", "deviation", "stall_time", "stall_progress",
+            "recovery_time", "sensor_range", "line_of_sight", "sensing_speed_limit", "replan", "inflation",
+            "tight_fallback", "sample_spacing"},
            "navigator");
     auto& n = s.navigator;
     if (nv["lookahead"]) n.lookahead = r.positive(nv["lookahead"], "navigator.lookahead");
-    if (nv["adaptive_lookahead"]) n.adaptive_lookahead = r.boolean(nv["adaptive_lookahead"], "navigator.adaptive_lookahead");
+    if (nv["adaptive_lookahead"])
+      n.adaptive_lookahead = r.boolean(nv["adaptive_lookahead"], "navigator.adaptive_lookahead");
     if (nv["goal_tolerance"]) n.goal_tolerance = r.positive(nv["goal_tolerance"], "navigator.goal_tolerance");
     if (nv["deviation"]) n.deviation = r.positive(nv["deviation"], "navigator.deviation");
     if (nv["stall_time"]) n.stall_time = r.positive(nv["stall_time"], "navigator.stall_time");
@@ -208,7 +221,8 @@ Scenario parse_scenario(std::string_view yaml, const std::string& name) {
     if (nv["recovery_time"]) n.recovery_time = r.number(nv["recovery_time"], "navigator.recovery_time");
     if (nv["sensor_range"]) n.sensor_range = r.number(nv["sensor_range"], "navigator.sensor_range");
     if (nv["line_of_sight"]) n.line_of_sight = r.boolean(nv["line_of_sight"], "navigator.line_of_sight");
-    if (nv["sensing_speed_limit"]) n.sensing_speed_limit = r.boolean(nv["sensing_speed_limit"], "navigator.sensing_speed_limit");
+    if (nv["sensing_speed_limit"])
+      n.sensing_speed_limit = r.boolean(nv["sensing_speed_limit"], "navigator.sensing_speed_limit");
     if (nv["replan"]) n.replan = r.boolean(nv["replan"], "navigator.replan");
     if (nv["inflation"]) n.inflation = r.number(nv["inflation"], "navigator.inflation");
     if (nv["tight_fallback"]) n.tight_fallback = r.boolean(nv["tight_fallback"], "navigator.tight_fallback");

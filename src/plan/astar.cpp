@@ -9,8 +9,7 @@ namespace {
 
 class AStarPlanner final : public GlobalPlanner {
  public:
-  AStarPlanner(const Grid& grid, bool heuristic)
-      : grid_(grid), heuristic_(heuristic), open_(table_) {
+  AStarPlanner(const Grid& grid, bool heuristic) : grid_(grid), heuristic_(heuristic), open_(table_) {
     table_.resize(grid.padded_size());
     const auto s = int64_t(grid.stride());
     // E, N, W, S, then NE, NW, SW, SE; diagonal i uses orthogonals kSide[i].

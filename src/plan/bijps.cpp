@@ -12,8 +12,7 @@ int sign(int v) { return (v > 0) - (v < 0); }
 class BiJpsPlanner final : public GlobalPlanner {
  public:
   BiJpsPlanner(const Grid& grid, const BiJpsOptions& options)
-      : grid_(grid), scanner_(grid), forward_(grid), backward_(grid),
-        options_(options) {}
+      : grid_(grid), scanner_(grid), forward_(grid), backward_(grid), options_(options) {}
   std::string_view name() const override { return "bijps"; }
 
   PlanResult plan(const PlanQuery& query) override {

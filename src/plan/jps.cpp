@@ -65,7 +65,6 @@ class ImprovedJpsPlanner final : public GlobalPlanner {
     return status;
   }
 
-
   const Grid& grid_;
   JpsSearch search_;
   ImprovedJpsOptions options_;
@@ -73,9 +72,7 @@ class ImprovedJpsPlanner final : public GlobalPlanner {
 
 }  // namespace
 
-std::unique_ptr<GlobalPlanner> make_jps(const Grid& grid) {
-  return std::make_unique<JpsPlanner>(grid);
-}
+std::unique_ptr<GlobalPlanner> make_jps(const Grid& grid) { return std::make_unique<JpsPlanner>(grid); }
 std::unique_ptr<GlobalPlanner> make_improved_jps(const Grid& grid, const ImprovedJpsOptions& o) {
   return std::make_unique<ImprovedJpsPlanner>(grid, o);
 }

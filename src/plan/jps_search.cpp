@@ -16,8 +16,7 @@ constexpr int kAll[8][2] = {{1, 0}, {1, 1}, {0, 1}, {-1, 1}, {-1, 0}, {-1, -1}, 
 
 JpsSearch::JpsSearch(const Grid& grid) : grid_(grid), scanner_(grid), open_(table_) {}
 
-void JpsSearch::begin(Cell source, Cell target, const JpsConfig& config,
-                      std::vector<Cell>* record) {
+void JpsSearch::begin(Cell source, Cell target, const JpsConfig& config, std::vector<Cell>* record) {
   config_ = config;
   record_ = record;
   source_ = source;
@@ -156,8 +155,7 @@ std::vector<Cell> JpsSearch::chain(Cell c) const {
 /// Runs one search to its end and, on success, fills the path. Statistics add up over calls.
 PlanStatus run_search(JpsSearch& search, const PlanQuery& query, const JpsConfig& config,
                       const Deadline& deadline, PlanResult& result) {
-  search.begin(query.start, query.goal, config,
-               query.record_expanded ? &result.expanded_cells : nullptr);
+  search.begin(query.start, query.goal, config, query.record_expanded ? &result.expanded_cells : nullptr);
   PlanStatus status = PlanStatus::NoPath;
   for (int64_t steps = 1;; ++steps) {
     const JpsSearch::Step s = search.step();

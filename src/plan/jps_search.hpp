@@ -11,11 +11,11 @@ namespace gridnav::plan::detail {
 
 /// What varies between the JPS family's searches.
 struct JpsConfig {
-  bool quadrant_pruning = false;             // SPEC 2.3 filter on forced and start successors
-  WeightForm weight = WeightForm::None;      // SPEC 2.2 weight on h
+  bool quadrant_pruning = false;         // SPEC 2.3 filter on forced and start successors
+  WeightForm weight = WeightForm::None;  // SPEC 2.2 weight on h
   BaseHeuristic heuristic = BaseHeuristic::Octile;
-  bool reopen = false;                       // reopen closed nodes reached more cheaply
-  double turn_penalty = 0.0;                 // [cells] per direction change (bijps)
+  bool reopen = false;        // reopen closed nodes reached more cheaply
+  double turn_penalty = 0.0;  // [cells] per direction change (bijps)
 };
 
 class JpsSearch {
@@ -26,8 +26,7 @@ class JpsSearch {
 
   /// Starts a search from `source` to `target`; the heuristic aims at `target` until aim() moves it.
   /// When `record` is given, every expanded node is appended to it.
-  void begin(Cell source, Cell target, const JpsConfig& config,
-             std::vector<Cell>* record = nullptr);
+  void begin(Cell source, Cell target, const JpsConfig& config, std::vector<Cell>* record = nullptr);
   /// Pops and expands one node.
   Step step();
   /// Moves the heuristic's aim (bijps aims at the other search's latest node); entries already on

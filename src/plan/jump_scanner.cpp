@@ -24,8 +24,7 @@ struct ScanStop {
 // Scans a line towards increasing positions from p0. A cell q is a jump point when one of its
 // side neighbours is free while the side neighbour one step back is blocked (a forced
 // neighbour); the scan stops at the first such cell or at the first blocked cell.
-inline ScanStop scan_up(const uint64_t* line, const uint64_t* side_a, const uint64_t* side_b,
-                        int64_t p0) {
+inline ScanStop scan_up(const uint64_t* line, const uint64_t* side_a, const uint64_t* side_b, int64_t p0) {
   for (int64_t p = p0;; p += kSpan) {
     const uint64_t blocked = window(line, p);
     const uint64_t forced_a = ~window(side_a, p) & window(side_a, p - 1);
@@ -40,8 +39,7 @@ inline ScanStop scan_up(const uint64_t* line, const uint64_t* side_a, const uint
 
 // The same towards decreasing positions: the side neighbour "one step back" is at q + 1. The
 // window [p - kSpan + 1, p] is read and scanned from its top bit.
-inline ScanStop scan_down(const uint64_t* line, const uint64_t* side_a, const uint64_t* side_b,
-                          int64_t p0) {
+inline ScanStop scan_down(const uint64_t* line, const uint64_t* side_a, const uint64_t* side_b, int64_t p0) {
   constexpr int top = kSpan - 1;
   for (int64_t p = p0;; p -= kSpan) {
     const int64_t lo = p - top;
@@ -59,8 +57,7 @@ inline ScanStop scan_down(const uint64_t* line, const uint64_t* side_a, const ui
 // A straight jump along axis 0 (a row, x changes) or 1 (a column, y changes), towards D = +1 or
 // -1; each of the eight directions gets its own copy of this code.
 template <int Axis, int D>
-inline bool straight(const JumpScanner::Lines& lines, Cell from, Cell target, Cell& out,
-                     int64_t& scanned) {
+inline bool straight(const JumpScanner::Lines& lines, Cell from, Cell target, Cell& out, int64_t& scanned) {
   constexpr int64_t pad = Grid::kBitPad;
   const int32_t along = Axis == 0 ? from.x : from.y;   // position on the line
   const int32_t across = Axis == 0 ? from.y : from.x;  // which line
@@ -68,8 +65,8 @@ inline bool straight(const JumpScanner::Lines& lines, Cell from, Cell target, Ce
   const size_t words = Axis == 0 ? lines.row_words : lines.col_words;
   const uint64_t* line = base + size_t(across + 1) * words;
   const int64_t p0 = along + D + pad;
-  const ScanStop s = D > 0 ? scan_up(line, line + words, line - words, p0)
-                           : scan_down(line, line + words, line - words, p0);
+  const ScanStop s =
+      D > 0 ? scan_up(line, line + words, line - words, p0) : scan_down(line, line + words, line - words, p0);
   const int64_t reach = (s.pos - pad - along) * D;  // cells from `from` to the stop
   if ((Axis == 0 ? target.y : target.x) == across) {
     const int64_t t = (int64_t(Axis == 0 ? target.x : target.y) - along) * D;
@@ -87,8 +84,8 @@ inline bool straight(const JumpScanner::Lines& lines, Cell from, Cell target, Ce
 }
 
 template <int DX, int DY>
-inline bool diagonal(const Grid& grid, const JumpScanner::Lines& lines, Cell from, Cell target,
-                     Cell& out, int64_t& scanned) {
+inline bool diagonal(const Grid& grid, const JumpScanner::Lines& lines, Cell from, Cell target, Cell& out,
+                     int64_t& scanned) {
   const uint8_t* blocked = grid.bytes();
   const auto stride = int64_t(grid.stride());
   int64_t i = int64_t(grid.index(from.x, from.y));
@@ -113,19 +110,16 @@ inline bool diagonal(const Grid& grid, const JumpScanner::Lines& lines, Cell fro
 }  // namespace
 
 JumpScanner::JumpScanner(const Grid& grid)
-    : grid_(grid),
-      lines_{grid.row_bits(-1), grid.row_words(), grid.col_bits(-1), grid.col_words()} {}
+    : grid_(grid), lines_{grid.row_bits(-1), grid.row_words(), grid.col_bits(-1), grid.col_words()} {}
 
-bool JumpScanner::jump_straight(Cell from, int dx, int dy, Cell target, Cell& out,
-                                int64_t& scanned) const {
+bool JumpScanner::jump_straight(Cell from, int dx, int dy, Cell target, Cell& out, int64_t& scanned) const {
   if (dx > 0) return straight<0, 1>(lines_, from, target, out, scanned);
   if (dx < 0) return straight<0, -1>(lines_, from, target, out, scanned);
   if (dy > 0) return straight<1, 1>(lines_, from, target, out, scanned);
   return straight<1, -1>(lines_, from, target, out, scanned);
 }
 
-bool JumpScanner::jump_diagonal(Cell from, int dx, int dy, Cell target, Cell& out,
-                                int64_t& scanned) const {
+bool JumpScanner::jump_diagonal(Cell from, int dx, int dy, Cell target, Cell& out, int64_t& scanned) const {
   if (dx > 0) {
     return dy > 0 ? diagonal<1, 1>(grid_, lines_, from, target, out, scanned)
                   : diagonal<1, -1>(grid_, lines_, from, target, out, scanned);

@@ -11,14 +11,22 @@ namespace gridnav::plan {
 
 std::string_view to_string(PlanStatus status) {
   switch (status) {
-    case PlanStatus::Ok: return "ok";
-    case PlanStatus::StartOutOfBounds: return "start_out_of_bounds";
-    case PlanStatus::GoalOutOfBounds: return "goal_out_of_bounds";
-    case PlanStatus::StartOccupied: return "start_occupied";
-    case PlanStatus::GoalOccupied: return "goal_occupied";
-    case PlanStatus::NoPath: return "no_path";
-    case PlanStatus::Timeout: return "timeout";
-    case PlanStatus::Cancelled: return "cancelled";
+    case PlanStatus::Ok:
+      return "ok";
+    case PlanStatus::StartOutOfBounds:
+      return "start_out_of_bounds";
+    case PlanStatus::GoalOutOfBounds:
+      return "goal_out_of_bounds";
+    case PlanStatus::StartOccupied:
+      return "start_occupied";
+    case PlanStatus::GoalOccupied:
+      return "goal_occupied";
+    case PlanStatus::NoPath:
+      return "no_path";
+    case PlanStatus::Timeout:
+      return "timeout";
+    case PlanStatus::Cancelled:
+      return "cancelled";
   }
   return "unknown";
 }

@@ -211,9 +211,7 @@ inline double octile(int32_t dx, int32_t dy) {
   const int32_t ay = dy < 0 ? -dy : dy;
   return ax > ay ? double(ax - ay) + kSqrt2 * ay : double(ay - ax) + kSqrt2 * ax;
 }
-inline double euclidean(int32_t dx, int32_t dy) {
-  return std::sqrt(double(dx) * dx + double(dy) * dy);
-}
+inline double euclidean(int32_t dx, int32_t dy) { return std::sqrt(double(dx) * dx + double(dy) * dy); }
 
 /// Checks the query's endpoints; Ok means the search may run.
 PlanStatus check_endpoints(const Grid& grid, const PlanQuery& query);

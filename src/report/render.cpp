@@ -77,7 +77,8 @@ class Canvas {
  private:
   std::string path_;
   bool png_ = true;
-  std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)> surface_{nullptr, &cairo_surface_destroy};
+  std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)> surface_{nullptr,
+                                                                              &cairo_surface_destroy};
   std::unique_ptr<cairo_t, decltype(&cairo_destroy)> cr_{nullptr, &cairo_destroy};
 };
 
@@ -101,7 +102,8 @@ MapLayout map_layout(double ox, double oy, double ww, double wh, int width_px, c
   const double scale = (double(width_px) - left - right) / ww;
   const double map_h = wh * scale;
   const double height = std::ceil(map_h + top + bottom);
-  if (height > 40000) throw std::invalid_argument(std::string(what) + ": the world is too tall for this width");
+  if (height > 40000)
+    throw std::invalid_argument(std::string(what) + ": the world is too tall for this width");
   return {{ox, oy, scale, left, top, map_h}, double(width_px), height, ww, wh};
 }
 
@@ -258,7 +260,8 @@ void draw_trace(cairo_t* cr, const nlohmann::json& t, const RenderOptions& o, co
       const double x = at_end[k].at(0).get<double>(), y = at_end[k].at(1).get<double>();
       colour(cr, kRed, 0.85);
       if (mv.at("shape").get<std::string>() == "box") {
-        const double hx = mv.at("half_extent").at(0).get<double>(), hy = mv.at("half_extent").at(1).get<double>();
+        const double hx = mv.at("half_extent").at(0).get<double>(),
+                     hy = mv.at("half_extent").at(1).get<double>();
         cairo_rectangle(cr, f.px(x - hx), f.py(y + hy), 2 * hx * f.scale, 2 * hy * f.scale);
         cairo_fill(cr);
       } else {
@@ -276,7 +279,8 @@ void draw_trace(cairo_t* cr, const nlohmann::json& t, const RenderOptions& o, co
   if (!plans.empty()) {
     colour(cr, kPurple);
     for (const auto& c : plans[0].at("jump_points")) {
-      const double x = f.ox + (c.at(0).get<double>() + 0.5) * res, y = f.oy + (c.at(1).get<double>() + 0.5) * res;
+      const double x = f.ox + (c.at(0).get<double>() + 0.5) * res,
+                   y = f.oy + (c.at(1).get<double>() + 0.5) * res;
       disc(cr, f.px(x), f.py(y), 3.0);
     }
   }
@@ -308,9 +312,14 @@ void draw_trace(cairo_t* cr, const nlohmann::json& t, const RenderOptions& o, co
   draw_axes(cr, m);
   draw_title(cr, f.left, o.title.empty() ? t.value("scenario", std::string("trace")) : o.title);
   draw_legend(cr, m.width_px - 20, f.top,
-              {{kBlack, "obstacle"}, {kGray, "unknown obstacle"}, {kRed, "mover"},
-               {kBlue, "first plan (B-spline)"}, {kPurple, "jump point"}, {kCyan, "replan"},
-               {kGreen, "trajectory"}, {kMagenta, "replan point"}});
+              {{kBlack, "obstacle"},
+               {kGray, "unknown obstacle"},
+               {kRed, "mover"},
+               {kBlue, "first plan (B-spline)"},
+               {kPurple, "jump point"},
+               {kCyan, "replan"},
+               {kGreen, "trajectory"},
+               {kMagenta, "replan point"}});
 }
 
 nlohmann::json parse_trace(const std::string& text) {
@@ -333,8 +342,7 @@ auto reading_trace(Body&& body) {
 
 }  // namespace
 
-void render_trace(const std::string& trace_json_text, const std::string& out_path,
-                  const RenderOptions& o) {
+void render_trace(const std::string& trace_json_text, const std::string& out_path, const RenderOptions& o) {
   check_options(out_path, o);
   const nlohmann::json t = parse_trace(trace_json_text);
   reading_trace([&] {
@@ -359,7 +367,8 @@ void render_plan(const PlanPicture& p, const std::string& out_path, const Render
   }
   const Grid& g = *p.map;
   const double res = p.resolution;
-  const MapLayout m = map_layout(p.origin.x, p.origin.y, g.width() * res, g.height() * res, o.width_px, "plan");
+  const MapLayout m =
+      map_layout(p.origin.x, p.origin.y, g.width() * res, g.height() * res, o.width_px, "plan");
   const Frame& f = m.frame;
   Canvas canvas(out_path, o.width_px, m.height_px);
   cairo_t* cr = canvas.cr();
@@ -408,8 +417,13 @@ void render_plan(const PlanPicture& p, const std::string& out_path, const Render
   draw_axes(cr, m);
   draw_title(cr, f.left, o.title.empty() ? "plan" : o.title);
   draw_legend(cr, m.width_px - 20, f.top,
-              {{kBlack, "obstacle"}, {kYellow, "expanded node"}, {kPurple, "jump point"},
-               {kRed, "raw path"}, {kBlue, "B-spline"}, {kGreen, "start"}, {kBlue, "goal"}});
+              {{kBlack, "obstacle"},
+               {kYellow, "expanded node"},
+               {kPurple, "jump point"},
+               {kRed, "raw path"},
+               {kBlue, "B-spline"},
+               {kGreen, "start"},
+               {kBlue, "goal"}});
   canvas.finish();
 }
 
@@ -420,7 +434,8 @@ namespace {
 // Surface-to-surface distance from a disc robot at (x, y) to mover k at (mx, my).
 double mover_distance(const nlohmann::json& mover, double x, double y, double mx, double my, double r) {
   if (mover.at("shape").get<std::string>() == "box") {
-    const double hx = mover.at("half_extent").at(0).get<double>(), hy = mover.at("half_extent").at(1).get<double>();
+    const double hx = mover.at("half_extent").at(0).get<double>(),
+                 hy = mover.at("half_extent").at(1).get<double>();
     const double dx = std::max(std::abs(x - mx) - hx, 0.0), dy = std::max(std::abs(y - my) - hy, 0.0);
     return std::hypot(dx, dy) - r;
   }
@@ -586,8 +601,9 @@ void render_velocity(const std::string& trace_json_text, const std::string& out_
     colour(cr, kBlack);
     cairo_set_font_size(cr, 11.0);
     label(cr, left + pw / 2, top + 2 * panel + gap + 18, "t [s]", true);
-    draw_title(cr, left, (o.title.empty() ? t.value("scenario", std::string("trace")) : o.title) +
-                             ": velocities (shaded: a mover within 2 m)");
+    draw_title(cr, left,
+               (o.title.empty() ? t.value("scenario", std::string("trace")) : o.title) +
+                   ": velocities (shaded: a mover within 2 m)");
     canvas.finish();
   });
 }

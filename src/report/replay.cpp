@@ -37,7 +37,8 @@ std::string replay_html(const std::string& trace_json_text) {
     throw std::invalid_argument("not a gridnav trace: expected \"format\": \"gridnav-trace-1\"");
   }
   for (const char* field : {"world", "trace", "plans", "start", "goal"}) {
-    if (!t.contains(field)) throw std::invalid_argument(std::string("not a gridnav trace: no \"") + field + "\"");
+    if (!t.contains(field))
+      throw std::invalid_argument(std::string("not a gridnav trace: no \"") + field + "\"");
   }
   // In a <script> element "</script" or "<!--" would end or change it; '<' only occurs inside
   // JSON strings, where \u003c means the same.

@@ -30,8 +30,10 @@ double segment_distance(Point2D p, Point2D a, Point2D b) {
 double route_length(const Mover& m) {
   double len = 0.0;
   const size_t n = m.waypoints.size();
-  for (size_t i = 0; i + 1 < n; ++i) len += std::hypot(m.waypoints[i + 1].x - m.waypoints[i].x, m.waypoints[i + 1].y - m.waypoints[i].y);
-  if (m.loop) len += std::hypot(m.waypoints[0].x - m.waypoints[n - 1].x, m.waypoints[0].y - m.waypoints[n - 1].y);
+  for (size_t i = 0; i + 1 < n; ++i)
+    len += std::hypot(m.waypoints[i + 1].x - m.waypoints[i].x, m.waypoints[i + 1].y - m.waypoints[i].y);
+  if (m.loop)
+    len += std::hypot(m.waypoints[0].x - m.waypoints[n - 1].x, m.waypoints[0].y - m.waypoints[n - 1].y);
   return len;
 }
 

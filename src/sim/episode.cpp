@@ -11,8 +11,8 @@ namespace {
 // sub-times with gaps g0, g1 the gap cannot dip below (g0 + g1 - speed * span) / 2 (speed bounds
 // how fast the robot and the movers close in). Intervals that do not prove a positive gap are
 // halved, at most 64 times a step.
-double swept_gap(const World& w, Pose2D a, control::Twist2D u, double t0, double dt, double r,
-                 double speed, double cap) {
+double swept_gap(const World& w, Pose2D a, control::Twist2D u, double t0, double dt, double r, double speed,
+                 double cap) {
   struct Probe {
     double s, g;
   };
@@ -37,8 +37,7 @@ double swept_gap(const World& w, Pose2D a, control::Twist2D u, double t0, double
 
 }  // namespace
 
-EpisodeResult run_episode(const World& world, const EpisodeSpec& spec,
-                          const NavigatorParams& params) {
+EpisodeResult run_episode(const World& world, const EpisodeSpec& spec, const NavigatorParams& params) {
   world.validate();
   EpisodeResult out;
   Navigator nav(world, params);
@@ -89,8 +88,7 @@ EpisodeResult run_episode(const World& world, const EpisodeSpec& spec,
     cycle_us.push_back(
         std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - c0).count());
     if (s.replanned) record_plan(t, s.replan_reason, !s.no_path);
-    const double g = swept_gap(world, pose, s.command, t, dt, r,
-                               std::abs(s.command.v) + mover_speed, cap);
+    const double g = swept_gap(world, pose, s.command, t, dt, r, std::abs(s.command.v) + mover_speed, cap);
     const Pose2D next = control::arc_pose(pose, s.command, dt);
     out.path_length += std::abs(s.command.v) * dt;
     out.min_clearance = std::min(out.min_clearance, g);
@@ -114,7 +112,8 @@ EpisodeResult run_episode(const World& world, const EpisodeSpec& spec,
       if (spec.record_search) {
         // The cycle's DWA samples seen from the pose it started at: an even subset and the chosen.
         const control::DwaResult& d = s.dwa;
-        const size_t n = d.samples.size(), stride = std::max<size_t>(1, (n + kRolloutsKept - 1) / kRolloutsKept);
+        const size_t n = d.samples.size(),
+                     stride = std::max<size_t>(1, (n + kRolloutsKept - 1) / kRolloutsKept);
         for (size_t i = 0; i < n; ++i) {
           const bool chosen = int(i) == d.best;
           if (i % stride != 0 && !chosen) continue;

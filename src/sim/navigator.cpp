@@ -30,12 +30,14 @@ void NavigatorParams::validate() const {
 }
 
 Navigator::Navigator(const World& world, const NavigatorParams& params)
-    : params_(params), resolution_(world.resolution), origin_(world.origin),
-      shape_(world.cell_shape), belief_(world.known) {
+    : params_(params),
+      resolution_(world.resolution),
+      origin_(world.origin),
+      shape_(world.cell_shape),
+      belief_(world.known) {
   params_.validate();
   // DWA sees blocked cells as discs: for squares, the circumscribed disc (never optimistic).
-  params_.dwa.obstacle_cell_radius =
-      resolution_ * (shape_ == CellShape::Square ? std::sqrt(0.5) : 0.5);
+  params_.dwa.obstacle_cell_radius = resolution_ * (shape_ == CellShape::Square ? std::sqrt(0.5) : 0.5);
   rebuild_maps();
 }
 
@@ -47,8 +49,7 @@ Grid Navigator::inflated(double radius) const {
 }
 
 void Navigator::rebuild_maps() {
-  inflation_ = params_.inflation >= 0.0 ? params_.inflation
-                                        : params_.dwa.robot.radius + 0.5 * resolution_;
+  inflation_ = params_.inflation >= 0.0 ? params_.inflation : params_.dwa.robot.radius + 0.5 * resolution_;
   planning_ = inflated(inflation_);
   // The map edge is an obstacle for the robot (leaving the map is a collision).
   clearance_ = std::make_unique<ClearanceMap>(belief_, resolution_, origin_, true);
@@ -152,14 +153,16 @@ NavigatorStep Navigator::step(const World& world, Pose2D pose, control::Twist2D 
   std::vector<control::MovingObstacle> movers;
   for (const Mover& m : world.movers) {
     const Point2D c = m.position(t);
-    if (dist(c, p) > params_.sensor_range + std::max(m.radius, std::hypot(m.half_extent.x, m.half_extent.y))) continue;
+    if (dist(c, p) > params_.sensor_range + std::max(m.radius, std::hypot(m.half_extent.x, m.half_extent.y)))
+      continue;
     movers.push_back({c, m.velocity(t), m.radius, m.box, m.half_extent});
   }
   // 2. Progress along the reference, and the deviation from it.
   if (!reference_.empty()) {
     size_t best = progress_;
     double best_d = 1e300;
-    const size_t end = std::min(reference_.size(), progress_ + size_t(4.0 * params_.lookahead / params_.sample_spacing) + 8);
+    const size_t end =
+        std::min(reference_.size(), progress_ + size_t(4.0 * params_.lookahead / params_.sample_spacing) + 8);
     for (size_t i = progress_; i < end; ++i) {
       const double d = dist(xy(reference_[i].pose), p);
       if (d < best_d) {
@@ -200,7 +203,8 @@ NavigatorStep Navigator::step(const World& world, Pose2D pose, control::Twist2D 
     if (t < recover_until_) ahead = std::min(ahead, std::max(2.0 * resolution_, params_.dwa.robot.radius));
     // Far enough that a rollout at the current speed does not pass it (past the sub-goal the
     // heading term turns round and holds the robot back).
-    if (params_.adaptive_lookahead) ahead = std::max(ahead, std::abs(velocity.v) * params_.dwa.predict_time + 0.5);
+    if (params_.adaptive_lookahead)
+      ahead = std::max(ahead, std::abs(velocity.v) * params_.dwa.predict_time + 0.5);
     const double s = reference_[progress_].s + ahead;
     for (size_t i = progress_; i < reference_.size(); ++i) {
       if (reference_[i].s >= s) {
@@ -213,8 +217,8 @@ NavigatorStep Navigator::step(const World& world, Pose2D pose, control::Twist2D 
   // 5. DWA towards the sub-goal.
   // Slow down to stop at the goal: v <= sqrt(2 a d) with d the distance left.
   control::DwaInput input{pose, velocity, goal_, subgoal, movers};
-  input.v_limit = std::max(0.05, std::sqrt(2.0 * params_.dwa.robot.accel *
-                                           std::max(0.0, to_goal - 0.5 * params_.goal_tolerance)));
+  input.v_limit = std::max(
+      0.05, std::sqrt(2.0 * params_.dwa.robot.accel * std::max(0.0, to_goal - 0.5 * params_.goal_tolerance)));
   // Never faster than it can stop within what the sensor sees: an unknown cell's centre appears
   // at sensor_range at the nearest, its body up to sqrt(1/2) cell closer (a cell of margin).
   if (params_.sensing_speed_limit) {
@@ -224,8 +228,8 @@ NavigatorStep Navigator::step(const World& world, Pose2D pose, control::Twist2D 
   }
   // The least free distance the reference keeps within the rollouts' reach.
   if (!reference_.empty()) {
-    const double reach = reference_[progress_].s +
-                         params_.dwa.robot.v_max * params_.dwa.predict_time + params_.lookahead;
+    const double reach =
+        reference_[progress_].s + params_.dwa.robot.v_max * params_.dwa.predict_time + params_.lookahead;
     // Between samples too (they are sample_spacing apart; a corner can lie between two).
     double least = std::numeric_limits<double>::infinity();
     for (size_t i = progress_; i < reference_.size() && reference_[i].s <= reach; ++i) {

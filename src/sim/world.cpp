@@ -108,8 +108,7 @@ double World::static_gap(Point2D p, double r, double cap) const {
         d = std::hypot(lx - cx, ly - cy) - half;
       } else {
         const double ex = std::abs(lx - cx) - half, ey = std::abs(ly - cy) - half;
-        d = ex <= 0.0 && ey <= 0.0 ? std::max(ex, ey)
-                                   : std::hypot(std::max(ex, 0.0), std::max(ey, 0.0));
+        d = ex <= 0.0 && ey <= 0.0 ? std::max(ex, ey) : std::hypot(std::max(ex, 0.0), std::max(ey, 0.0));
       }
       best = std::min(best, d - r);
     }
@@ -159,8 +158,7 @@ std::vector<Cell> sense_static(const World& world, Grid& belief, Point2D p, doub
         for (int k = 1; k < n && !hidden; ++k) {
           const double t = double(k) / n;
           const Cell on = world.cell_at({p.x + t * (q.x - p.x), p.y + t * (q.y - p.y)});
-          hidden = !(on == Cell{x, y}) && world.truth.passable(on) == false &&
-                   world.truth.in_bounds(on);
+          hidden = !(on == Cell{x, y}) && world.truth.passable(on) == false && world.truth.in_bounds(on);
         }
         if (hidden) continue;
       }

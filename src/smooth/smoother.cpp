@@ -143,8 +143,8 @@ void polyline_samples(const std::vector<Point2D>& v, double spacing, SmoothResul
     double s = out.samples.empty() ? 0.0 : out.samples.back().s + spacing;
     for (; s < s0 + len - 1e-9; s += spacing) {
       const double t = (s - s0) / len;
-      out.samples.push_back({{v[i].x + t * (v[i + 1].x - v[i].x),
-                              v[i].y + t * (v[i + 1].y - v[i].y), yaw}, s, 0.0});
+      out.samples.push_back(
+          {{v[i].x + t * (v[i + 1].x - v[i].x), v[i].y + t * (v[i + 1].y - v[i].y), yaw}, s, 0.0});
     }
     s0 += len;
     if (out.samples.empty()) out.samples.push_back({{v[i].x, v[i].y, yaw}, 0.0, 0.0});
@@ -192,8 +192,7 @@ void curve_samples(const BSpline& c, double spacing, SmoothResult& out) {
   for (double s = 0.0; s < out.length - 1e-9; s += spacing) {
     while (j + 1 < n && ss[j + 1] < s) ++j;
     // Linear guess in the table, then Newton steps on S(u) = s.
-    double u = us[j] + (ss[j + 1] > ss[j] ? (s - ss[j]) / (ss[j + 1] - ss[j]) : 0.0) *
-                           (us[j + 1] - us[j]);
+    double u = us[j] + (ss[j + 1] > ss[j] ? (s - ss[j]) / (ss[j + 1] - ss[j]) : 0.0) * (us[j + 1] - us[j]);
     for (int it = 0; it < 2; ++it) {
       const Point2D d = c.derivative(u);
       const double speed = std::sqrt(d.x * d.x + d.y * d.y);

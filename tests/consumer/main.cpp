@@ -30,9 +30,13 @@ int main() {
   world.truth = map;
   world.known = map;
   world.resolution = 0.25;
-  const sim::EpisodeResult e = sim::run_episode(world, {{0.625, 0.625, 0.0}, {9.4, 0.625}, 120.0, 0.3, false}, {});
-  std::printf("path %.2f cells, %lld expanded; curve %.2f m, least clearance %.3f m; DWA v %.2f m/s; episode %s in %.1f s\n",
-              r.stats.length, static_cast<long long>(r.stats.expanded), curve.length, curve.min_clearance,
-              step.command.v, e.success ? "reached" : "FAILED", e.time_s);
-  return curve.fallback || curve.min_clearance < 0.2 || step.status != control::DwaResult::Status::Ok || !e.success;
+  const sim::EpisodeResult e =
+      sim::run_episode(world, {{0.625, 0.625, 0.0}, {9.4, 0.625}, 120.0, 0.3, false}, {});
+  std::printf(
+      "path %.2f cells, %lld expanded; curve %.2f m, least clearance %.3f m; DWA v %.2f m/s; episode %s in "
+      "%.1f s\n",
+      r.stats.length, static_cast<long long>(r.stats.expanded), curve.length, curve.min_clearance,
+      step.command.v, e.success ? "reached" : "FAILED", e.time_s);
+  return curve.fallback || curve.min_clearance < 0.2 || step.status != control::DwaResult::Status::Ok ||
+         !e.success;
 }

@@ -229,7 +229,7 @@ TEST(Dwa, GapToDiscsAndBoxes) {
   b.half_extent = {1.0, 0.5};
   EXPECT_NEAR(gap(b, {2, 0}, 0.0, 0.1), 0.9, 1e-12);
   EXPECT_NEAR(gap(b, {4, 4.5}, 0.0, 0.0), 5.0, 1e-12);  // from the corner (1, 0.5)
-  EXPECT_LT(gap(b, {0.2, 0.1}, 0.0, 0.0), 0.0);       // inside
+  EXPECT_LT(gap(b, {0.2, 0.1}, 0.0, 0.0), 0.0);         // inside
 }
 
 TEST(Dwa, ParametersAreRangeChecked) {
@@ -254,8 +254,8 @@ TEST(Dwa, ParametersAreRangeChecked) {
 // The PythonRobotics DWA demo: start (0, 0, pi/8), goal (10, 10), point obstacles, a 1 m robot
 // radius, 1 m/s, 40 deg/s, predict 3 s.
 TEST(DwaClosedLoop, PythonRoboticsDemoReachesTheGoal) {
-  const int pts[][2] = {{-1, -1}, {0, 2}, {4, 2}, {5, 4}, {5, 5}, {5, 6}, {5, 9}, {8, 9},
-                        {7, 9}, {8, 10}, {9, 11}, {12, 13}, {12, 12}, {15, 15}, {13, 13}};
+  const int pts[][2] = {{-1, -1}, {0, 2},  {4, 2},  {5, 4},   {5, 5},   {5, 6},   {5, 9},  {8, 9},
+                        {7, 9},   {8, 10}, {9, 11}, {12, 13}, {12, 12}, {15, 15}, {13, 13}};
   Grid g{41, 41};  // cell (i, j) has its centre at (i - 10, j - 10)
   for (const auto& q : pts) g.set_blocked(q[0] + 10, q[1] + 10, true);
   const ClearanceMap map(g, 1.0, {-10.5, -10.5});
@@ -271,8 +271,7 @@ TEST(DwaClosedLoop, PythonRoboticsDemoReachesTheGoal) {
     DwaPlanner dwa(map, p);
     const test::LoopResult r = test::drive(dwa, map, {0, 0, kPi / 8}, {10, 10}, 1.0, 1000, 0.0);
     std::printf("%s DWA: reached %d in %d steps (%.1f s), least gap %.3f m\n",
-                improved ? "improved" : "classic", r.reached, r.steps, r.steps * p.dt,
-                r.least_gap);
+                improved ? "improved" : "classic", r.reached, r.steps, r.steps * p.dt, r.least_gap);
     EXPECT_FALSE(r.collided);
     EXPECT_TRUE(r.reached);
   }
@@ -294,10 +293,11 @@ TEST(DwaClosedLoop, UTrapHoldsDwaAlone) {
     const Point2D goal{17.0, 10.0};
     const test::LoopResult r = test::drive(dwa, map, {6.0, 10.0, 0.0}, goal, 0.5, 1200, 0.25);
     const Pose2D end = r.trajectory.back();
-    std::printf("%s DWA in the U-trap: reached %d, collided %d, after %.0f s at (%.2f, %.2f), "
-                "%.2f m from the goal\n",
-                improved ? "improved" : "classic", r.reached, r.collided, r.steps * p.dt, end.x,
-                end.y, r.final_distance);
+    std::printf(
+        "%s DWA in the U-trap: reached %d, collided %d, after %.0f s at (%.2f, %.2f), "
+        "%.2f m from the goal\n",
+        improved ? "improved" : "classic", r.reached, r.collided, r.steps * p.dt, end.x, end.y,
+        r.final_distance);
     EXPECT_FALSE(r.reached);
     EXPECT_FALSE(r.collided);
     EXPECT_LT(end.x, 12.25);  // still inside the U

@@ -16,8 +16,8 @@ double brute(const Grid& g, double res, Point2D origin, Point2D p) {
   for (int32_t y = 0; y < g.height(); ++y) {
     for (int32_t x = 0; x < g.width(); ++x) {
       if (!g.blocked(x, y)) continue;
-      best = std::min(best, std::hypot(p.x - (origin.x + (x + 0.5) * res),
-                                       p.y - (origin.y + (y + 0.5) * res)));
+      best =
+          std::min(best, std::hypot(p.x - (origin.x + (x + 0.5) * res), p.y - (origin.y + (y + 0.5) * res)));
     }
   }
   return best;

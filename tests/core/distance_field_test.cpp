@@ -86,7 +86,8 @@ TEST(Inflate, SquareWindowMatchesTheBarnCspace) {
     for (int32_t x = 0; x < 30; ++x) {
       bool any = false;
       for (int32_t dy = -2; dy <= 2; ++dy) {
-        for (int32_t dx = -2; dx <= 2; ++dx) any = any || (g.in_bounds(x + dx, y + dy) && g.blocked(x + dx, y + dy));
+        for (int32_t dx = -2; dx <= 2; ++dx)
+          any = any || (g.in_bounds(x + dx, y + dy) && g.blocked(x + dx, y + dy));
       }
       ASSERT_EQ(s.blocked(x, y), any);
     }
@@ -102,7 +103,8 @@ TEST(Inflate, SquareWindowWithTheBorderAsObstacle) {
       for (int32_t x = 0; x < g.width(); ++x) {
         bool any = false;  // outside the grid reads blocked
         for (int32_t dy = -k; dy <= k; ++dy) {
-          for (int32_t dx = -k; dx <= k; ++dx) any = any || !g.in_bounds(x + dx, y + dy) || g.blocked(x + dx, y + dy);
+          for (int32_t dx = -k; dx <= k; ++dx)
+            any = any || !g.in_bounds(x + dx, y + dy) || g.blocked(x + dx, y + dy);
         }
         ASSERT_EQ(s.blocked(x, y), any) << "k " << k << " at " << x << "," << y;
       }

@@ -75,8 +75,8 @@ TEST(Grid, CountsBlockedCells) {
   EXPECT_EQ(g.width(), 3);
   EXPECT_EQ(g.height(), 4);
   EXPECT_EQ(g.count_blocked(), 5);
-  EXPECT_TRUE(g.blocked(0, 3));   // top-left as drawn
-  EXPECT_TRUE(g.blocked(0, 0));   // bottom row "##."
+  EXPECT_TRUE(g.blocked(0, 3));  // top-left as drawn
+  EXPECT_TRUE(g.blocked(0, 0));  // bottom row "##."
   EXPECT_FALSE(g.blocked(2, 0));
 }
 

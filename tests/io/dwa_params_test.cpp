@@ -35,8 +35,7 @@ TEST(DwaParamsYaml, ClearErrors) {
   EXPECT_NE(err("dtt: 0.1\n").find("p.yaml:1: unknown key 'dtt'"), std::string::npos);
   EXPECT_NE(err("robot:\n  speed: 1\n").find("p.yaml:2: unknown key 'robot.speed'"), std::string::npos);
   EXPECT_NE(err("preset: fast\n").find("p.yaml:1: unknown DWA preset 'fast'"), std::string::npos);
-  EXPECT_NE(err("safety_penalty: maybe\n").find("'safety_penalty' must be true or false"),
-            std::string::npos);
+  EXPECT_NE(err("safety_penalty: maybe\n").find("'safety_penalty' must be true or false"), std::string::npos);
   EXPECT_NE(err("v_samples: 2.5\n").find("'v_samples' must be an integer"), std::string::npos);
   EXPECT_NE(err("[1, 2]\n").find("expected a YAML mapping"), std::string::npos);
   EXPECT_NE(err("dt: [\n").find("invalid YAML"), std::string::npos);

@@ -20,9 +20,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-bool contains(const std::string& s, const std::string& part) {
-  return s.find(part) != std::string::npos;
-}
+bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
 
 /// A fresh directory under the system temp dir, removed at the end of the test.
 class TempDir {
@@ -66,14 +64,13 @@ TEST(Ascii, MarkersCommentsAndCrlf) {
 }
 
 TEST(Ascii, ClearErrors) {
-  EXPECT_EQ(error_of([] { parse_ascii_map("", "g.txt"); }),
-            "g.txt: no grid rows ('#' and '.') in the file");
+  EXPECT_EQ(error_of([] { parse_ascii_map("", "g.txt"); }), "g.txt: no grid rows ('#' and '.') in the file");
   EXPECT_TRUE(contains(error_of([] { parse_ascii_map("...\n..\n", "g.txt"); }),
                        "g.txt:2: row has 2 cells, expected 3"));
   EXPECT_TRUE(contains(error_of([] { parse_ascii_map("..\n.x\n", "g.txt"); }),
                        "g.txt:2: unknown cell 'x' at column 2"));
-  EXPECT_TRUE(contains(error_of([] { parse_ascii_map("S.\n.S\n", "g.txt"); }),
-                       "g.txt:2: a second 'S' marker"));
+  EXPECT_TRUE(
+      contains(error_of([] { parse_ascii_map("S.\n.S\n", "g.txt"); }), "g.txt:2: a second 'S' marker"));
   EXPECT_TRUE(contains(error_of([] { parse_ascii_map("..\n\n..\n", "g.txt"); }),
                        "g.txt:3: expected the end of the grid"));
 }
@@ -108,16 +105,18 @@ std::string npy(const std::string& dict, const std::string& data, int version = 
 TEST(Npy, DtypesOrdersAndFlip) {
   // 2 x 3, row 0 = (1 0 0), row 1 = (0 0 7).
   const std::string u1("\x01\x00\x00\x00\x00\x07", 6);
-  const Grid a = parse_npy_grids(npy("{'descr': '|u1', 'fortran_order': False, 'shape': (2, 3), }", u1), "a")[0];
+  const Grid a =
+      parse_npy_grids(npy("{'descr': '|u1', 'fortran_order': False, 'shape': (2, 3), }", u1), "a")[0];
   ASSERT_EQ(a.width(), 3);
   ASSERT_EQ(a.height(), 2);
-  EXPECT_TRUE(a.blocked(0, 1));   // row 0 is the top
+  EXPECT_TRUE(a.blocked(0, 1));  // row 0 is the top
   EXPECT_TRUE(a.blocked(2, 0));
   EXPECT_EQ(a.count_blocked(), 2);
   std::string i8(48, '\0');
-  i8[0] = 1;             // (0,0) little-endian 1
-  i8[5 * 8 + 7] = 1;     // (1,2) with only the high byte set
-  EXPECT_EQ(parse_npy_grids(npy("{'descr': '<i8', 'fortran_order': False, 'shape': (2, 3), }", i8), "b")[0], a);
+  i8[0] = 1;          // (0,0) little-endian 1
+  i8[5 * 8 + 7] = 1;  // (1,2) with only the high byte set
+  EXPECT_EQ(parse_npy_grids(npy("{'descr': '<i8', 'fortran_order': False, 'shape': (2, 3), }", i8), "b")[0],
+            a);
   std::string be(12, '\0');
   be[1] = 1;
   be[11] = 7;
@@ -125,14 +124,16 @@ TEST(Npy, DtypesOrdersAndFlip) {
   // Fortran order: column-major (0,0) (1,0) (0,1) (1,1) (0,2) (1,2).
   const std::string f("\x01\x00\x00\x00\x00\x01", 6);
   EXPECT_EQ(parse_npy_grids(npy("{'descr': '|b1', 'fortran_order': True, 'shape': (2, 3), }", f), "d")[0], a);
-  EXPECT_EQ(parse_npy_grids(npy("{'descr': '|u1', 'fortran_order': False, 'shape': (2, 3), }", u1, 2), "e")[0], a);
+  EXPECT_EQ(
+      parse_npy_grids(npy("{'descr': '|u1', 'fortran_order': False, 'shape': (2, 3), }", u1, 2), "e")[0], a);
 }
 
 TEST(Npy, StacksOfGrids) {
   std::string data(2 * 2 * 2, '\0');
   data[0] = 1;  // grid 0 (0,0)
   data[7] = 1;  // grid 1 (1,1)
-  const auto grids = parse_npy_grids(npy("{'descr': '|u1', 'fortran_order': False, 'shape': (2, 2, 2), }", data), "s");
+  const auto grids =
+      parse_npy_grids(npy("{'descr': '|u1', 'fortran_order': False, 'shape': (2, 2, 2), }", data), "s");
   ASSERT_EQ(grids.size(), 2u);
   EXPECT_TRUE(grids[0].blocked(0, 1));
   EXPECT_TRUE(grids[1].blocked(1, 0));
@@ -141,27 +142,41 @@ TEST(Npy, StacksOfGrids) {
 
 TEST(Npy, ClearErrors) {
   const std::string d = "{'descr': '|u1', 'fortran_order': False, 'shape': (2, 3), }";
-  EXPECT_TRUE(contains(error_of([] { parse_npy_grids("PK\x03\x04........", "x.npy"); }),
-                       "x.npy: not a .npy file"));
+  EXPECT_TRUE(
+      contains(error_of([] { parse_npy_grids("PK\x03\x04........", "x.npy"); }), "x.npy: not a .npy file"));
   EXPECT_TRUE(contains(error_of([&] { parse_npy_grids(npy(d, "\x01\x02"), "x.npy"); }),
                        "npy data holds 2 bytes, the shape needs 1 x 6"));
   EXPECT_TRUE(contains(error_of([&] { parse_npy_grids(npy(d, std::string(7, '\0')), "x.npy"); }),
                        "npy data holds 7 bytes"));
+  EXPECT_TRUE(contains(error_of([] {
+                         parse_npy_grids(npy("{'descr': '<f8', 'fortran_order': False, 'shape': (1, 1), }",
+                                             std::string(8, '\0')),
+                                         "x.npy");
+                       }),
+                       "npy dtype '<f8' is not supported"));
   EXPECT_TRUE(contains(
-      error_of([] { parse_npy_grids(npy("{'descr': '<f8', 'fortran_order': False, 'shape': (1, 1), }", std::string(8, '\0')), "x.npy"); }),
-      "npy dtype '<f8' is not supported"));
-  EXPECT_TRUE(contains(
-      error_of([] { parse_npy_grids(npy("{'descr': '|u1', 'fortran_order': False, 'shape': (4,), }", "abcd"), "x.npy"); }),
+      error_of([] {
+        parse_npy_grids(npy("{'descr': '|u1', 'fortran_order': False, 'shape': (4,), }", "abcd"), "x.npy");
+      }),
       "npy array has 1 dimensions"));
   // A shape of 10^9 cells, or a stack of 10^12 grids, with a few bytes of data: no allocation.
+  EXPECT_TRUE(contains(error_of([] {
+                         parse_npy_grids(
+                             npy("{'descr': '|u1', 'fortran_order': False, 'shape': (31623, 31623), }", "ab"),
+                             "x.npy");
+                       }),
+                       "is outside 1..32768 a side"));
+  EXPECT_TRUE(contains(error_of([] {
+                         parse_npy_grids(
+                             npy("{'descr': '|u1', 'fortran_order': False, 'shape': (1000000000000, 2, 2), }",
+                                 "abcd"),
+                             "x.npy");
+                       }),
+                       "npy data holds 4 bytes"));
   EXPECT_TRUE(contains(
-      error_of([] { parse_npy_grids(npy("{'descr': '|u1', 'fortran_order': False, 'shape': (31623, 31623), }", "ab"), "x.npy"); }),
-      "is outside 1..32768 a side"));
-  EXPECT_TRUE(contains(
-      error_of([] { parse_npy_grids(npy("{'descr': '|u1', 'fortran_order': False, 'shape': (1000000000000, 2, 2), }", "abcd"), "x.npy"); }),
-      "npy data holds 4 bytes"));
-  EXPECT_TRUE(contains(
-      error_of([] { parse_npy_grids(npy("{'descr': '|b1', 'fortran_order': False, 'shape': (1, 1), }", "\x05"), "x.npy"); }),
+      error_of([] {
+        parse_npy_grids(npy("{'descr': '|b1', 'fortran_order': False, 'shape': (1, 1), }", "\x05"), "x.npy");
+      }),
       "not 0 or 1"));
   std::string truncated = npy(d, "");
   truncated.resize(20);
@@ -172,7 +187,7 @@ TEST(Npy, ReadsTheBarnFixtures) {
   const MapData m = read_npy_map(GRIDNAV_TEST_DATA "/barn/grid_0.npy");
   EXPECT_EQ(m.grid.width(), 30);
   EXPECT_EQ(m.grid.height(), 30);
-  EXPECT_EQ(m.grid.count_blocked(), 113);  // numpy: grid_0.npy.sum()
+  EXPECT_EQ(m.grid.count_blocked(), 113);                               // numpy: grid_0.npy.sum()
   for (int32_t x = 0; x < 30; ++x) EXPECT_TRUE(m.grid.blocked(x, 29));  // file row 0: a wall
   const Grid c = read_npy_map(GRIDNAV_TEST_DATA "/barn/cspace_0.npy").grid;
   for (int32_t y = 0; y < 30; ++y) {
@@ -187,7 +202,8 @@ TEST(Npy, ReadsTheBarnFixtures) {
 // ---------------------------------------------------------------- PGM
 
 TEST(Pgm, BinaryPlainAndSixteenBit) {
-  const GreyImage a = parse_pgm(std::string("P5\n# comment\n3 2\n255\n") + std::string("\x00\x10\xff\x01\x02\x03", 6), "a.pgm");
+  const GreyImage a = parse_pgm(
+      std::string("P5\n# comment\n3 2\n255\n") + std::string("\x00\x10\xff\x01\x02\x03", 6), "a.pgm");
   ASSERT_EQ(a.width, 3);
   ASSERT_EQ(a.height, 2);
   EXPECT_EQ(a.at(1, 0), 0x10);
@@ -210,10 +226,9 @@ TEST(Pgm, ClearErrors) {
                        "expected a pixel value, got the end of the file"));
   EXPECT_TRUE(contains(error_of([] { parse_pgm("P5\n100000 100000\n255\n", "x.pgm"); }),
                        "the width 100000 is outside 1..32768"));
-  EXPECT_TRUE(contains(error_of([] { parse_pgm("P5\n30000 30000\n255\n", "x.pgm"); }),
-                       "too large"));
-  EXPECT_TRUE(contains(error_of([] { parse_pgm("P2\n20000 10000\n255\n1 2\n", "x.pgm"); }),
-                       "truncated P2 raster"));
+  EXPECT_TRUE(contains(error_of([] { parse_pgm("P5\n30000 30000\n255\n", "x.pgm"); }), "too large"));
+  EXPECT_TRUE(
+      contains(error_of([] { parse_pgm("P2\n20000 10000\n255\n1 2\n", "x.pgm"); }), "truncated P2 raster"));
 }
 
 // ---------------------------------------------------------------- ROS map YAML
@@ -252,9 +267,7 @@ TEST(RosMap, TrinaryScaleRawAndNegate) {
 }
 
 TEST(RosMap, ClearErrors) {
-  auto err = [](const std::string& yaml) {
-    return error_of([&] { parse_ros_map_yaml(yaml, "m.yaml"); });
-  };
+  auto err = [](const std::string& yaml) { return error_of([&] { parse_ros_map_yaml(yaml, "m.yaml"); }); };
   EXPECT_TRUE(contains(err("resolution: 0.5\n"), "m.yaml: missing key 'image'"));
   EXPECT_TRUE(contains(err("image: m.pgm\nresolution: .nan\norigin: [0,0,0]\nnegate: 0\n"
                            "occupied_thresh: 0.65\nfree_thresh: 0.2\n"),

@@ -35,8 +35,7 @@ bool reference_jump(const Grid& g, Cell c, int dx, int dy, Cell target, Cell& ou
   if (dx == 0 || dy == 0) return reference_straight(g, c, dx, dy, target, out);
   Cell found;
   for (;;) {
-    if (!free_cell(g, c.x + dx, c.y) || !free_cell(g, c.x, c.y + dy) ||
-        !free_cell(g, c.x + dx, c.y + dy)) {
+    if (!free_cell(g, c.x + dx, c.y) || !free_cell(g, c.x, c.y + dy) || !free_cell(g, c.x + dx, c.y + dy)) {
       return false;
     }
     c = {c.x + dx, c.y + dy};
@@ -71,11 +70,11 @@ TEST(JumpScanner, MatchesTheCellByCellReference) {
           int64_t scanned = 0;
           const bool got = scanner.jump(from, dx, dy, target, a, scanned);
           const bool want = reference_jump(g, from, dx, dy, target, b);
-          ASSERT_EQ(got, want) << "trial " << trial << " from " << from.x << "," << from.y
-                               << " dir " << dx << "," << dy;
+          ASSERT_EQ(got, want) << "trial " << trial << " from " << from.x << "," << from.y << " dir " << dx
+                               << "," << dy;
           if (want) {
-            ASSERT_EQ(a, b) << "trial " << trial << " from " << from.x << "," << from.y
-                            << " dir " << dx << "," << dy;
+            ASSERT_EQ(a, b) << "trial " << trial << " from " << from.x << "," << from.y << " dir " << dx
+                            << "," << dy;
           }
           ++jumps;
           found_count += want;

@@ -44,8 +44,8 @@ TEST_P(MovingAiSample, OptimalAndComplete) {
   int64_t checked = 0;
   for (const std::string& file : files) {
     const auto queries = io::read_scen(file);
-    const std::string map = (fs::path(file).parent_path() /
-                             fs::path(queries.front().map).filename()).string();
+    const std::string map =
+        (fs::path(file).parent_path() / fs::path(queries.front().map).filename()).string();
     const Grid grid = io::read_movingai_map(map).grid;
     auto planner = make_planner(planner_name, grid);
     // About 40 queries a file, spread over the buckets, and the longest (last) one.

@@ -12,8 +12,7 @@ namespace {
 
 const double kSqrt2 = std::sqrt(2.0);
 
-PlanResult run(const std::string& name, const Grid& g, Cell s, Cell t,
-               const PlannerOptions& o = {}) {
+PlanResult run(const std::string& name, const Grid& g, Cell s, Cell t, const PlannerOptions& o = {}) {
   auto p = make_planner(name, g, o);
   return p->plan({s, t, {}, {}});
 }
@@ -129,12 +128,11 @@ TEST_P(EveryPlanner, CancelStopsTheSearch) {
   EXPECT_TRUE(p->plan(q).ok());  // and the planner still works afterwards
 }
 
-INSTANTIATE_TEST_SUITE_P(Planners, EveryPlanner, ::testing::ValuesIn(planner_names()),
-                         [](const auto& info) {
-                           std::string n = info.param;
-                           for (char& c : n) c = c == '-' ? '_' : c;
-                           return n;
-                         });
+INSTANTIATE_TEST_SUITE_P(Planners, EveryPlanner, ::testing::ValuesIn(planner_names()), [](const auto& info) {
+  std::string n = info.param;
+  for (char& c : n) c = c == '-' ? '_' : c;
+  return n;
+});
 
 TEST(MakePlanner, UnknownNameListsTheKnownOnes) {
   const Grid g{3, 3};
@@ -203,8 +201,8 @@ TEST(ImprovedJps, FallsBackWhenPruningBlocksTheOnlyRoute) {
 TEST(ImprovedJps, AllWeightFormsFindValidPaths) {
   std::mt19937_64 rng(17);
   const Grid g = test::random_grid(rng, 80, 80, 0.25);
-  for (const WeightForm w : {WeightForm::OnePlusSine, WeightForm::Sine, WeightForm::Linear,
-                             WeightForm::None}) {
+  for (const WeightForm w :
+       {WeightForm::OnePlusSine, WeightForm::Sine, WeightForm::Linear, WeightForm::None}) {
     for (const BaseHeuristic h : {BaseHeuristic::Euclidean, BaseHeuristic::Octile}) {
       PlannerOptions o;
       o.improved.weight = w;

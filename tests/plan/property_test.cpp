@@ -65,9 +65,8 @@ TEST(Property, RandomMapsAgreeWithDijkstra) {
       for (size_t i = 0; i < vs.size(); ++i) {
         const PlanResult r = planners[i]->plan({s, t, {}, {}});
         const auto where = [&] {
-          return vs[i].name + " on map " + std::to_string(map) + " from (" + std::to_string(s.x) +
-                 "," + std::to_string(s.y) + ") to (" + std::to_string(t.x) + "," +
-                 std::to_string(t.y) + ")";
+          return vs[i].name + " on map " + std::to_string(map) + " from (" + std::to_string(s.x) + "," +
+                 std::to_string(s.y) + ") to (" + std::to_string(t.x) + "," + std::to_string(t.y) + ")";
         };
         ASSERT_EQ(r.status, ref.status) << where();
         if (!ref.ok()) continue;

@@ -5,8 +5,8 @@
 
 #include <cmath>
 #include <cstdio>
-#include <nlohmann/json.hpp>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 
@@ -58,13 +58,13 @@ TEST(Render, PngShowsTheMapTheTrajectoryAndTheGoal) {
   auto py = [&](double y) { return 36.0 + map_h - y * scale; };
   const Pixel block = at(png, px(10.0), py(5.0));  // the middle of the block
   EXPECT_LT(block.r + block.g + block.b, 60);
-  const Pixel start = at(png, px(2.0), py(5.0));   // the start marker, green
+  const Pixel start = at(png, px(2.0), py(5.0));  // the start marker, green
   EXPECT_GT(start.g, 120);
   EXPECT_LT(start.r, 60);
-  const Pixel goal = at(png, px(18.0), py(5.0));   // the goal marker, blue
+  const Pixel goal = at(png, px(18.0), py(5.0));  // the goal marker, blue
   EXPECT_GT(goal.b, 150);
   EXPECT_LT(goal.r, 80);
-  const Pixel free = at(png, px(18.0), py(9.0));   // empty floor far from the route
+  const Pixel free = at(png, px(18.0), py(9.0));  // empty floor far from the route
   EXPECT_EQ(free.r + free.g + free.b, 3 * 255);
   cairo_surface_destroy(png);
   std::remove(path.c_str());
@@ -103,10 +103,20 @@ std::string encounter_trace() {
   nlohmann::json t;
   t["format"] = "gridnav-trace-1";
   t["scenario"] = "encounter";
-  t["world"] = {{"width", 20}, {"height", 10}, {"resolution", 0.5}, {"origin", {0.0, 0.0}},
-                {"known_cells", nlohmann::json::array()}, {"unknown_cells", nlohmann::json::array()},
-                {"movers", {{{"shape", "disc"}, {"radius", 0.5}, {"half_extent", {0.5, 0.5}}, {"speed", 0.0},
-                             {"loop", false}, {"phase", 0.0}, {"waypoints", {{3.0, 6.0}, {3.0, 6.0}}}}}}};
+  t["world"] = {{"width", 20},
+                {"height", 10},
+                {"resolution", 0.5},
+                {"origin", {0.0, 0.0}},
+                {"known_cells", nlohmann::json::array()},
+                {"unknown_cells", nlohmann::json::array()},
+                {"movers",
+                 {{{"shape", "disc"},
+                   {"radius", 0.5},
+                   {"half_extent", {0.5, 0.5}},
+                   {"speed", 0.0},
+                   {"loop", false},
+                   {"phase", 0.0},
+                   {"waypoints", {{3.0, 6.0}, {3.0, 6.0}}}}}}};
   t["start"] = {0.0, 5.0, 0.0};
   t["goal"] = {9.0, 5.0};
   t["robot_radius"] = 0.3;
@@ -117,7 +127,12 @@ std::string encounter_trace() {
     const double near = std::abs(x - 3.0) < 1.5 ? 1.0 : 0.0;
     const double v = near > 0 ? 0.2 : 0.5;
     x += v * 0.1;
-    steps.push_back({{"t", 0.1 * i}, {"x", x}, {"y", 5.0}, {"yaw", 0.0}, {"v", v}, {"omega", 0.4 * near},
+    steps.push_back({{"t", 0.1 * i},
+                     {"x", x},
+                     {"y", 5.0},
+                     {"yaw", 0.0},
+                     {"v", v},
+                     {"omega", 0.4 * near},
                      {"movers", {{3.0, 6.0}}}});
   }
   t["trace"] = steps;
@@ -166,9 +181,9 @@ TEST(Render, VelocityProfileDrawsBothPanels) {
       purple += p.r > 100 && p.r < 180 && p.g < 60 && p.b > 130;
     }
   }
-  EXPECT_GT(blue, 300);    // the v curve
-  EXPECT_GT(purple, 300);  // the omega curve
-  EXPECT_GT(shaded, 1000); // the encounter's shading
+  EXPECT_GT(blue, 300);     // the v curve
+  EXPECT_GT(purple, 300);   // the omega curve
+  EXPECT_GT(shaded, 1000);  // the encounter's shading
   cairo_surface_destroy(png);
   std::remove(path.c_str());
 }

@@ -39,8 +39,8 @@ TEST(Mover, BackAndForthAndLoops) {
 
 TEST(World, ExactGapToSquaresDiscsAndEdges) {
   World w = open_world(10, 10, 1.0);
-  w.truth.set_blocked(5, 5, true);  // the square [5, 6] x [5, 6]
-  EXPECT_NEAR(w.static_gap({3.0, 5.5}, 0.5, 10.0), 1.5, 1e-12);  // to the left face
+  w.truth.set_blocked(5, 5, true);                                          // the square [5, 6] x [5, 6]
+  EXPECT_NEAR(w.static_gap({3.0, 5.5}, 0.5, 10.0), 1.5, 1e-12);             // to the left face
   EXPECT_NEAR(w.static_gap({4.0, 4.0}, 0.0, 10.0), std::sqrt(2.0), 1e-12);  // to the corner
   w.cell_shape = CellShape::Disc;
   EXPECT_NEAR(w.static_gap({4.0, 4.0}, 0.0, 10.0), std::hypot(1.5, 1.5) - 0.5, 1e-12);
@@ -85,9 +85,10 @@ TEST(Navigator, EscapesTheUTrap) {
   NavigatorParams p;
   EpisodeSpec spec{{6.0, 10.0, 0.0}, {17.0, 10.0}, 200.0, 0.5, true};
   const EpisodeResult r = run_episode(w, spec, p);
-  std::printf("U-trap with the navigator: success %d in %.1f s, %.1f m, %d replans, least gap "
-              "%.3f m, cycle %.0f us mean\n",
-              r.success, r.time_s, r.path_length, r.replans, r.min_clearance, r.mean_cycle_us);
+  std::printf(
+      "U-trap with the navigator: success %d in %.1f s, %.1f m, %d replans, least gap "
+      "%.3f m, cycle %.0f us mean\n",
+      r.success, r.time_s, r.path_length, r.replans, r.min_clearance, r.mean_cycle_us);
   EXPECT_TRUE(r.success);
   EXPECT_FALSE(r.collision);
   EXPECT_GT(r.min_clearance, 0.0);
@@ -102,8 +103,8 @@ TEST(Navigator, ReplansAroundAnUnknownWall) {
   const EpisodeResult r = run_episode(w, spec, p);
   int blocked = 0;
   for (const TraceStep& s : r.trace) blocked += s.replan_reason == "blocked";
-  std::printf("unknown wall: success %d in %.1f s, %d replans (%d for a blocked path)\n",
-              r.success, r.time_s, r.replans, blocked);
+  std::printf("unknown wall: success %d in %.1f s, %d replans (%d for a blocked path)\n", r.success, r.time_s,
+              r.replans, blocked);
   EXPECT_TRUE(r.success);
   EXPECT_FALSE(r.collision);
   EXPECT_GE(blocked, 1);
@@ -126,15 +127,14 @@ TEST(Navigator, AvoidsACrossingMover) {
     const EpisodeResult r = run_episode(w, spec, p);
     double closest = 1e300;
     for (const TraceStep& t : r.trace) {
-      closest = std::min(closest, std::hypot(t.pose.x - t.movers[0].x, t.pose.y - t.movers[0].y) -
-                                      m.radius - p.dwa.robot.radius);
+      closest = std::min(closest, std::hypot(t.pose.x - t.movers[0].x, t.pose.y - t.movers[0].y) - m.radius -
+                                      p.dwa.robot.radius);
     }
     encounters += closest < 1.5;
     EXPECT_TRUE(r.success) << "phase " << phase;
     EXPECT_FALSE(r.collision) << "phase " << phase;
   }
-  std::printf("crossing mover: 26 timings, %d close encounters (< 1.5 m), no collision\n",
-              encounters);
+  std::printf("crossing mover: 26 timings, %d close encounters (< 1.5 m), no collision\n", encounters);
   EXPECT_GE(encounters, 5);
 }
 
@@ -160,7 +160,7 @@ TEST(Navigator, PlansThroughAPassageOnlyTheBodyFits) {
 TEST(Navigator, NeverFasterThanItCanStopWithinTheSensorRange) {
   World w = open_world(40, 30, 0.5);
   NavigatorParams p;
-  p.sensor_range = 1.5;  // v <= sqrt(2 * 0.2 * (1.5 - 0.3 - 0.5)) = 0.529 m/s
+  p.sensor_range = 1.5;         // v <= sqrt(2 * 0.2 * (1.5 - 0.3 - 0.5)) = 0.529 m/s
   p.adaptive_lookahead = true;  // else the 1.5 m sub-goal alone holds it to about 0.5 m/s
   const EpisodeResult r = run_episode(w, {{2.0, 7.5, 0.0}, {18.0, 7.5}, 200.0, 0.5, true}, p);
   EXPECT_TRUE(r.success);

@@ -34,16 +34,16 @@ struct Tally {
   void report(const char* what) {
     std::sort(increase.begin(), increase.end());
     const double median = increase[increase.size() / 2];
-    std::printf("%s: %zu paths, length increase median %.4f%% max %.4f%%, %d repaired, "
-                "%d polyline fallbacks, least clearance margin %.6f\n",
-                what, increase.size(), 100 * median, 100 * increase.back(), repaired, fallbacks,
-                least_margin);
+    std::printf(
+        "%s: %zu paths, length increase median %.4f%% max %.4f%%, %d repaired, "
+        "%d polyline fallbacks, least clearance margin %.6f\n",
+        what, increase.size(), 100 * median, 100 * increase.back(), repaired, fallbacks, least_margin);
     EXPECT_LT(median, 0.02);
   }
 };
 
-void check(const SmoothResult& r, const ClearanceMap& m, Cell s, Cell t, double radius,
-           Tally& tally, const std::string& where) {
+void check(const SmoothResult& r, const ClearanceMap& m, Cell s, Cell t, double radius, Tally& tally,
+           const std::string& where) {
   ASSERT_GE(r.min_clearance, radius) << where;
   ASSERT_NEAR(r.samples.front().pose.x, m.centre(s).x, 1e-9) << where;
   ASSERT_NEAR(r.samples.front().pose.y, m.centre(s).y, 1e-9) << where;
@@ -69,7 +69,8 @@ TEST(SmoothingSuite, MovingAiJumpPointPaths) {
   for (const std::string& file : files) {
     const auto queries = io::read_scen(file);
     const Grid grid = io::read_movingai_map(
-        (fs::path(file).parent_path() / fs::path(queries.front().map).filename()).string()).grid;
+                          (fs::path(file).parent_path() / fs::path(queries.front().map).filename()).string())
+                          .grid;
     const ClearanceMap map(grid, 1.0);
     auto planner = plan::make_planner("jps-improved", grid);
     SmoothOptions o;
@@ -107,8 +108,7 @@ TEST(SmoothingSuite, BarnWorldsWithTheCspaceRadius) {
     const ClearanceMap map(grids[w], res);
     SmoothOptions o;
     o.radius = radius_cells * res;
-    check(smooth_path(p.waypoints, map, o), map, s, t, o.radius, tally,
-          "world " + std::to_string(w));
+    check(smooth_path(p.waypoints, map, o), map, s, t, o.radius, tally, "world " + std::to_string(w));
   }
   std::printf("BARN: %d of 300 worlds have a path in the radius-2 c-space\n", planned);
   EXPECT_GT(planned, 250);

@@ -11,16 +11,16 @@ struct LoopResult {
   bool reached = false;
   bool collided = false;
   int steps = 0;
-  int no_admissible = 0;               // cycles without an admissible velocity
-  double least_gap = 1e300;            // [m] exact, over the whole run
+  int no_admissible = 0;     // cycles without an admissible velocity
+  double least_gap = 1e300;  // [m] exact, over the whole run
   std::vector<Pose2D> trajectory;
-  double final_distance = 0.0;         // [m] to the goal
+  double final_distance = 0.0;  // [m] to the goal
 };
 
 /// Drives from `start` towards `goal` (also the sub-goal) with DWA; the robot moves on exact arcs
 /// and its clearance is checked exactly (ClearanceMap::clearance) after every step.
-inline LoopResult drive(control::DwaPlanner& dwa, const ClearanceMap& map, Pose2D start,
-                        Point2D goal, double tolerance, int max_steps, double cell_radius) {
+inline LoopResult drive(control::DwaPlanner& dwa, const ClearanceMap& map, Pose2D start, Point2D goal,
+                        double tolerance, int max_steps, double cell_radius) {
   LoopResult out;
   Pose2D pose = start;
   control::Twist2D velocity;

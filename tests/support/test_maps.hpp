@@ -21,8 +21,7 @@ inline Grid grid_from_rows(const std::vector<std::string>& rows) {
 }
 
 /// A random map: each cell blocked with probability `density`; rectangles too when `rooms`.
-inline Grid random_grid(std::mt19937_64& rng, int32_t w, int32_t h, double density,
-                        bool rooms = false) {
+inline Grid random_grid(std::mt19937_64& rng, int32_t w, int32_t h, double density, bool rooms = false) {
   Grid g{w, h};
   std::bernoulli_distribution blocked(density);
   for (int32_t y = 0; y < h; ++y) {

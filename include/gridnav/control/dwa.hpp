@@ -13,12 +13,12 @@ namespace gridnav::control {
 
 /// The robot: a disc with velocity and acceleration limits (Vs and the accelerations of Vd).
 struct RobotParams {
-  double radius = 0.3;        // [m] of the robot disc
-  double wheel_base = 0.5;    // [m] L, for the wheel speeds
-  double v_min = 0.0;         // [m/s]
-  double v_max = 1.0;         // [m/s]
+  double radius = 0.3;                    // [m] of the robot disc
+  double wheel_base = 0.5;                // [m] L, for the wheel speeds
+  double v_min = 0.0;                     // [m/s]
+  double v_max = 1.0;                     // [m/s]
   double omega_max = 0.3490658503988659;  // [rad/s] = 20 deg/s, both ways
-  double accel = 0.2;         // [m/s^2] linear acceleration and braking
+  double accel = 0.2;                     // [m/s^2] linear acceleration and braking
   double alpha = 0.8726646259971648;      // [rad/s^2] = 50 deg/s^2
 };
 
@@ -30,34 +30,34 @@ enum class Normalization { None, Sum, MinMax };
 /// classic evaluation; improved() switches on the paper's four improvements.
 struct DwaParams {
   RobotParams robot;
-  double v_res = 0.01;              // [m/s] sampling step of v in the window
+  double v_res = 0.01;                      // [m/s] sampling step of v in the window
   double omega_res = 0.017453292519943295;  // [rad/s] = 1 deg/s
-  int v_samples = 0;                // > 0: this many v samples instead of v_res
-  int omega_samples = 0;            // > 0: this many omega samples instead of omega_res
-  double dt = 0.1;                  // [s] control period and rollout step
-  double predict_time = 3.0;        // [s] rollout horizon
-  double heading_weight = 0.05;     // a
-  double clearance_weight = 0.2;    // b
-  double velocity_weight = 0.1;     // c
-  double clearance_cap = 3.0;       // [m] the clearance term saturates here
-  bool braking_constraint = true;   // Va: v <= sqrt(2 d a), |omega| <= sqrt(2 d alpha), d the
-                                    // rollout's least free distance (the MATLAB form)
-  double obstacle_cell_radius = -1; // [m] blocked cells are discs of this radius at their
-                                    // centres; < 0: half a cell (BARN's cylinders exactly)
+  int v_samples = 0;                        // > 0: this many v samples instead of v_res
+  int omega_samples = 0;                    // > 0: this many omega samples instead of omega_res
+  double dt = 0.1;                          // [s] control period and rollout step
+  double predict_time = 3.0;                // [s] rollout horizon
+  double heading_weight = 0.05;             // a
+  double clearance_weight = 0.2;            // b
+  double velocity_weight = 0.1;             // c
+  double clearance_cap = 3.0;               // [m] the clearance term saturates here
+  bool braking_constraint = true;           // Va: v <= sqrt(2 d a), |omega| <= sqrt(2 d alpha), d the
+                                            // rollout's least free distance (the MATLAB form)
+  double obstacle_cell_radius = -1;         // [m] blocked cells are discs of this radius at their
+                                            // centres; < 0: half a cell (BARN's cylinders exactly)
   // --- the paper's improvements ---
-  bool subgoal_heading = false;         // target orientation: heading to the sub-goal, not the goal
+  bool subgoal_heading = false;  // target orientation: heading to the sub-goal, not the goal
   Normalization normalization = Normalization::Sum;  // sigma, in both evaluations (SPEC 4)
-  bool safety_penalty = false;          // - eps * 1.2 * max(0, d_safe - d_min)
-  double penalty_weight = 0.1;          // eps
+  bool safety_penalty = false;                       // - eps * 1.2 * max(0, d_safe - d_min)
+  double penalty_weight = 0.1;                       // eps
   // [ours] Ask no more clearance than the global path keeps ahead (DwaInput::path_clearance),
   // so that a narrow passage on the path does not make stopping (or crawling) score best:
-  bool penalty_to_path = false;         // d_safe of the penalty becomes at most that
-  bool clearance_to_path = false;       // the clearance cap becomes at most that
-  double d_safe = 0.5;                  // [m]
-  bool dynamic_velocity_weight = false; // lambda on the velocity term from the nearest obstacle
+  bool penalty_to_path = false;          // d_safe of the penalty becomes at most that
+  bool clearance_to_path = false;        // the clearance cap becomes at most that
+  double d_safe = 0.5;                   // [m]
+  bool dynamic_velocity_weight = false;  // lambda on the velocity term from the nearest obstacle
   double lambda_min = 0.5;
   double lambda_max = 1.5;
-  double d_far = 0.0;                   // [m]; <= 0: 2 * d_safe
+  double d_far = 0.0;  // [m]; <= 0: 2 * d_safe
 
   /// The classic evaluation (the defaults).
   static DwaParams classic() { return {}; }
@@ -73,9 +73,9 @@ struct DwaParams {
 /// A moving obstacle as the robot perceives it: a disc, or an axis-aligned box, with a constant
 /// velocity over the rollout.
 struct MovingObstacle {
-  Point2D position;             // [m] centre
-  Point2D velocity;             // [m/s]
-  double radius = 0.5;          // [m] disc radius (when !box)
+  Point2D position;     // [m] centre
+  Point2D velocity;     // [m/s]
+  double radius = 0.5;  // [m] disc radius (when !box)
   bool box = false;
   Point2D half_extent{0.5, 0.5};  // [m] box half sizes (when box)
 };
@@ -85,9 +85,9 @@ double gap(const MovingObstacle& o, Point2D p, double t, double robot_radius);
 
 struct DwaInput {
   Pose2D pose;
-  Twist2D velocity;             // current (v, omega)
-  Point2D goal;                 // [m] the final goal
-  Point2D subgoal;              // [m] the current sub-goal (the goal when there is none)
+  Twist2D velocity;  // current (v, omega)
+  Point2D goal;      // [m] the final goal
+  Point2D subgoal;   // [m] the current sub-goal (the goal when there is none)
   std::vector<MovingObstacle> movers;
   /// [m/s] a speed limit for this cycle below v_max (e.g. to stop at the goal); +inf: none.
   double v_limit = std::numeric_limits<double>::infinity();
@@ -110,15 +110,15 @@ struct CriticScores {
 struct DwaResult {
   enum class Status { Ok, NoAdmissible };
   Status status = Status::NoAdmissible;
-  Twist2D command;                   // the chosen velocity; a braking command on NoAdmissible
-  int best = -1;                     // index of the chosen rollout
-  std::vector<Twist2D> samples;      // every sampled (v, omega)
-  std::vector<uint8_t> admissible;   // per rollout
-  std::vector<double> min_gap;       // per rollout: least free distance [m] (static and movers)
-  std::vector<double> score;         // per rollout (-inf when inadmissible)
-  std::vector<CriticScores> critics; // heading, clearance, velocity[, safety_penalty]
-  double lambda = 1.0;               // the velocity weight factor used
-  double d_near = 0.0;               // [m] free distance at the current pose
+  Twist2D command;                    // the chosen velocity; a braking command on NoAdmissible
+  int best = -1;                      // index of the chosen rollout
+  std::vector<Twist2D> samples;       // every sampled (v, omega)
+  std::vector<uint8_t> admissible;    // per rollout
+  std::vector<double> min_gap;        // per rollout: least free distance [m] (static and movers)
+  std::vector<double> score;          // per rollout (-inf when inadmissible)
+  std::vector<CriticScores> critics;  // heading, clearance, velocity[, safety_penalty]
+  double lambda = 1.0;                // the velocity weight factor used
+  double d_near = 0.0;                // [m] free distance at the current pose
   int admissible_count = 0;
 };
 

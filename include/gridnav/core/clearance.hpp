@@ -20,8 +20,7 @@ class ClearanceMap {
  public:
   ClearanceMap() = default;
   /// Throws std::invalid_argument for a non-positive or non-finite resolution.
-  ClearanceMap(const Grid& grid, double resolution, Point2D origin = {},
-               bool border_is_obstacle = false);
+  ClearanceMap(const Grid& grid, double resolution, Point2D origin = {}, bool border_is_obstacle = false);
 
   double resolution() const { return resolution_; }
   Point2D origin() const { return origin_; }

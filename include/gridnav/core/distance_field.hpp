@@ -31,9 +31,7 @@ class DistanceField {
   }
   float distance(Cell c) const { return distance(c.x, c.y); }
   /// Squared distance [cells^2] as an exact integer (or a huge value when no obstacle exists).
-  int64_t squared(int32_t x, int32_t y) const {
-    return sq_[size_t(y) * size_t(width_) + size_t(x)];
-  }
+  int64_t squared(int32_t x, int32_t y) const { return sq_[size_t(y) * size_t(width_) + size_t(x)]; }
   /// A nearest blocked cell of (x, y) inside the map (with `border_is_obstacle`, possibly one
   /// just outside it, x or y = -1 or the side); has_obstacle() tells whether there is one.
   Cell nearest(int32_t x, int32_t y) const { return nearest_[size_t(y) * size_t(width_) + size_t(x)]; }

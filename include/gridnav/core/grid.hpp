@@ -16,7 +16,7 @@ namespace gridnav {
 /// (64 blocked cells of padding at each end) for block-based jump scans.
 class Grid {
  public:
-  static constexpr int32_t kMaxSide = 1 << 15;          // 32768 cells a side
+  static constexpr int32_t kMaxSide = 1 << 15;            // 32768 cells a side
   static constexpr int64_t kMaxCells = int64_t(1) << 28;  // 268 M cells in all
   static constexpr int32_t kBitPad = 64;                  // blocked bits before cell 0
 
@@ -29,9 +29,7 @@ class Grid {
   int64_t cell_count() const { return int64_t(width_) * height_; }
   bool empty() const { return width_ == 0; }
 
-  bool in_bounds(int32_t x, int32_t y) const {
-    return x >= 0 && y >= 0 && x < width_ && y < height_;
-  }
+  bool in_bounds(int32_t x, int32_t y) const { return x >= 0 && y >= 0 && x < width_ && y < height_; }
   bool in_bounds(Cell c) const { return in_bounds(c.x, c.y); }
 
   /// True for blocked cells and for every cell outside the map (x, y in [-1, side]).
@@ -46,9 +44,7 @@ class Grid {
 
   // --- padded byte view: index(x, y) for x in [-1, width], y in [-1, height] ---
   int32_t stride() const { return width_ + 2; }
-  size_t index(int32_t x, int32_t y) const {
-    return size_t(y + 1) * size_t(width_ + 2) + size_t(x + 1);
-  }
+  size_t index(int32_t x, int32_t y) const { return size_t(y + 1) * size_t(width_ + 2) + size_t(x + 1); }
   Cell cell_of(size_t index) const {
     // Padded indices fit in 32 bits (kMaxCells); a 32-bit division is several times cheaper.
     const auto i = uint32_t(index), w = uint32_t(width_ + 2);

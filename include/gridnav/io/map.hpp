@@ -15,9 +15,9 @@ enum class MapFormat { MovingAi, Ascii, RosYaml, Npy };
 struct MapData {
   Grid grid;
   MapFormat format = MapFormat::Ascii;
-  double resolution = 1.0;  // [m / cell]
-  Pose2D origin;            // pose of cell (0, 0)'s lower-left corner in the map frame [m, rad]
-  std::string source;       // the file it came from
+  double resolution = 1.0;    // [m / cell]
+  Pose2D origin;              // pose of cell (0, 0)'s lower-left corner in the map frame [m, rad]
+  std::string source;         // the file it came from
   std::optional<Cell> start;  // markers some formats carry (ASCII 'S' and 'G')
   std::optional<Cell> goal;
 };

@@ -31,9 +31,7 @@ std::vector<ScenQuery> parse_scen(std::string_view text, const std::string& name
 std::vector<ScenQuery> read_scen(const std::string& path);
 
 /// A Moving AI (x, y) (y down) as a grid cell (y up) of a map `height` rows high.
-inline Cell from_movingai(Cell file_xy, int32_t height) {
-  return {file_xy.x, height - 1 - file_xy.y};
-}
+inline Cell from_movingai(Cell file_xy, int32_t height) { return {file_xy.x, height - 1 - file_xy.y}; }
 inline Cell to_movingai(Cell cell, int32_t height) { return {cell.x, height - 1 - cell.y}; }
 
 }  // namespace gridnav::io

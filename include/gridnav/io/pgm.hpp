@@ -13,9 +13,7 @@ struct GreyImage {
   int32_t height = 0;
   int32_t maxval = 255;
   std::vector<uint16_t> pixels;  // row-major
-  uint16_t at(int32_t x, int32_t row) const {
-    return pixels[size_t(row) * size_t(width) + size_t(x)];
-  }
+  uint16_t at(int32_t x, int32_t row) const { return pixels[size_t(row) * size_t(width) + size_t(x)]; }
 };
 
 /// Parses P5 or P2 with '#' comments; throws ParseError (line numbers for the header and for

@@ -11,7 +11,7 @@ namespace gridnav::io {
 
 /// The YAML fields of a map_server map.
 struct RosMapMeta {
-  std::string image;  // as written in the YAML (relative to the YAML's directory)
+  std::string image;         // as written in the YAML (relative to the YAML's directory)
   double resolution = 0.05;  // [m / pixel]
   Pose2D origin;             // [m, m, rad]
   bool negate = false;
@@ -26,8 +26,7 @@ RosMapMeta parse_ros_map_yaml(std::string_view text, const std::string& name);
 /// Converts an image with map_server's rules: p = (maxval - x) / maxval (x / maxval if negate);
 /// trinary: 100 if p > occupied_thresh, 0 if p < free_thresh, else -1; scale: the same ends and
 /// 1..99 between; raw: the pixel value itself when 0..100, else -1.
-OccupancyGrid to_occupancy(const GreyImage& image, const RosMapMeta& meta,
-                           const std::string& name);
+OccupancyGrid to_occupancy(const GreyImage& image, const RosMapMeta& meta, const std::string& name);
 
 /// Reads the YAML and its image.
 OccupancyGrid read_ros_map(const std::string& yaml_path);

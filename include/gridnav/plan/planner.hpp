@@ -43,14 +43,14 @@ struct PlanQuery {
 
 /// Search statistics, as SPEC section 2 defines them.
 struct PlanStats {
-  int64_t expanded = 0;   // nodes popped from the open list (stale duplicates not counted)
-  int64_t generated = 0;  // nodes pushed onto the open list
-  int64_t scanned = 0;    // cells touched by jump scans (JPS family; 0 for A*/Dijkstra)
-  double length = 0.0;    // path length [cells], exact: straight + sqrt(2) * diagonal moves
-  int32_t turns = 0;      // direction changes along the path
-  double search_us = 0.0; // wall time of the search alone [us]
-  bool fallback = false;  // a fallback search ran (jps-improved: pruning off; bijps: plain JPS)
-  int32_t searches = 1;   // searches run, fallbacks included
+  int64_t expanded = 0;    // nodes popped from the open list (stale duplicates not counted)
+  int64_t generated = 0;   // nodes pushed onto the open list
+  int64_t scanned = 0;     // cells touched by jump scans (JPS family; 0 for A*/Dijkstra)
+  double length = 0.0;     // path length [cells], exact: straight + sqrt(2) * diagonal moves
+  int32_t turns = 0;       // direction changes along the path
+  double search_us = 0.0;  // wall time of the search alone [us]
+  bool fallback = false;   // a fallback search ran (jps-improved: pruning off; bijps: plain JPS)
+  int32_t searches = 1;    // searches run, fallbacks included
 };
 
 /// The answer: a status, the path (jump points and every cell) and statistics.
@@ -83,9 +83,9 @@ enum class BaseHeuristic { Euclidean, Octile };
 
 /// Options of jps-improved; each improvement can be switched alone for an ablation.
 struct ImprovedJpsOptions {
-  bool quadrant_pruning = true;                         // SPEC 2.3
-  WeightForm weight = WeightForm::OnePlusSine;          // SPEC 2.2
-  BaseHeuristic heuristic = BaseHeuristic::Euclidean;   // SPEC 2.2: the paper's Euclidean h
+  bool quadrant_pruning = true;                        // SPEC 2.3
+  WeightForm weight = WeightForm::OnePlusSine;         // SPEC 2.2
+  BaseHeuristic heuristic = BaseHeuristic::Euclidean;  // SPEC 2.2: the paper's Euclidean h
   /// Reopen a closed node when a cheaper route to it is found (the weighted heuristic is not
   /// consistent, so this can happen).
   bool reopen = true;

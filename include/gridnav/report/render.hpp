@@ -10,9 +10,9 @@
 namespace gridnav::report {
 
 struct RenderOptions {
-  int width_px = 900;        // of the whole picture (the legend takes 190 px on the right); the
-                             // height follows the map's aspect
-  std::string title;         // empty: the trace's scenario name
+  int width_px = 900;  // of the whole picture (the legend takes 190 px on the right); the
+                       // height follows the map's aspect
+  std::string title;   // empty: the trace's scenario name
 };
 
 /// Draws a trace (the JSON of trace_json) to `out_path`, PNG or SVG by its extension: known
@@ -26,21 +26,20 @@ void render_trace(const std::string& trace_json_text, const std::string& out_pat
 
 /// One global plan and its search, for the paper's Figures 5-7.
 struct PlanPicture {
-  const Grid* map = nullptr;        // blocked cells drawn black (the map, not its inflation)
-  double resolution = 1.0;          // [m / cell]
-  Point2D origin;                   // [m] of cell (0, 0)'s corner
+  const Grid* map = nullptr;  // blocked cells drawn black (the map, not its inflation)
+  double resolution = 1.0;    // [m / cell]
+  Point2D origin;             // [m] of cell (0, 0)'s corner
   Cell start, goal;
-  std::vector<Cell> expanded;       // yellow
-  std::vector<Cell> jump_points;    // purple
-  std::vector<Cell> path;           // the raw path, every cell (red, through cell centres)
-  std::vector<Point2D> curve;       // the B-spline [m] (blue)
+  std::vector<Cell> expanded;     // yellow
+  std::vector<Cell> jump_points;  // purple
+  std::vector<Cell> path;         // the raw path, every cell (red, through cell centres)
+  std::vector<Point2D> curve;     // the B-spline [m] (blue)
 };
 
 /// Draws a plan: obstacles black, expanded nodes yellow, the raw path red, the B-spline blue,
 /// jump points purple, start green, goal blue. Same errors as render_trace (std::invalid_argument
 /// for a missing map or a bad extension).
-void render_plan(const PlanPicture& picture, const std::string& out_path,
-                 const RenderOptions& options = {});
+void render_plan(const PlanPicture& picture, const std::string& out_path, const RenderOptions& options = {});
 
 /// A stretch of an episode when a mover was near the robot (surface to surface, within the
 /// distance mover_encounters was given), and how the robot drove through it.

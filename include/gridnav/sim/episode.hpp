@@ -35,11 +35,11 @@ struct TraceStep {
   control::Twist2D command;
   control::WheelSpeeds wheels;
   Point2D subgoal;
-  double gap = 0.0;              // [m] free distance to everything after the step
+  double gap = 0.0;  // [m] free distance to everything after the step
   bool replanned = false;
   std::string replan_reason;
-  std::vector<Cell> revealed;    // static cells first seen this cycle
-  std::vector<Point2D> movers;   // mover positions at t
+  std::vector<Cell> revealed;           // static cells first seen this cycle
+  std::vector<Point2D> movers;          // mover positions at t
   std::vector<RolloutRecord> rollouts;  // with record_search: an even subset, the chosen one too
 };
 
@@ -47,7 +47,7 @@ struct TraceStep {
 struct PlanRecord {
   double t = 0.0;
   std::string reason;
-  bool found = false;            // false: no path (the robot brakes)
+  bool found = false;  // false: no path (the robot brakes)
   std::vector<Cell> jump_points;
   std::vector<Point2D> reference;  // the smoothed path's samples [m]
   std::vector<Cell> expanded;      // with record_search: the search's expanded nodes
@@ -71,7 +71,6 @@ struct EpisodeResult {
 /// or runs out of time. The robot moves on exact arcs; collision is checked between steps by
 /// certified subdivision (free distance is 1-Lipschitz in time with the robot's and the
 /// movers' speeds). Deterministic: the same world and spec give the same trace.
-EpisodeResult run_episode(const World& world, const EpisodeSpec& spec,
-                          const NavigatorParams& params);
+EpisodeResult run_episode(const World& world, const EpisodeSpec& spec, const NavigatorParams& params);
 
 }  // namespace gridnav::sim

@@ -20,23 +20,23 @@ struct NavigatorParams {
   std::string planner = "jps-improved";
   plan::PlannerOptions planner_options;
   control::DwaParams dwa = control::DwaParams::improved();
-  double inflation = -1.0;       // [m] planning inflation; < 0: robot radius + half a cell
-  bool square_inflation = false; // inflate by a square window of that half-size (BARN's c-space)
-  bool tight_fallback = true;    // no path: plan again with the inflation 0.01 cell smaller
-  double sample_spacing = 0.5;   // [m] of the smoothed reference path
-  double lookahead = 1.5;        // [m] the sub-goal is this far along the reference path
-  bool adaptive_lookahead = false; // [ours] and at least |v| * predict_time + 0.5 m
-  double goal_tolerance = 0.3;   // [m]
-  double deviation = 1.0;        // [m] replan when the robot is farther from the path
-  double stall_time = 10.0;      // [s] replan when the path left to drive (along the reference,
-  double stall_progress = 0.3;   // [m] from the robot) has not shrunk by this much for stall_time
-  double recovery_time = 4.0;    // [s] after a stall, for this long (0: no recovery): the
-                                 // sub-goal only max(2 cells, radius) ahead, forward rollouts
-                                 // first, and with none free a turn on the spot towards room
-  double sensor_range = 3.0;     // [m] unknown cells and movers are seen within this range
-  bool line_of_sight = false;    // sensing needs a free line to the cell
-  bool sensing_speed_limit = true; // v <= sqrt(2 a (sensor_range - radius - one cell))
-  bool replan = true;            // false: plan once (the ablation "DWA follows a fixed path")
+  double inflation = -1.0;          // [m] planning inflation; < 0: robot radius + half a cell
+  bool square_inflation = false;    // inflate by a square window of that half-size (BARN's c-space)
+  bool tight_fallback = true;       // no path: plan again with the inflation 0.01 cell smaller
+  double sample_spacing = 0.5;      // [m] of the smoothed reference path
+  double lookahead = 1.5;           // [m] the sub-goal is this far along the reference path
+  bool adaptive_lookahead = false;  // [ours] and at least |v| * predict_time + 0.5 m
+  double goal_tolerance = 0.3;      // [m]
+  double deviation = 1.0;           // [m] replan when the robot is farther from the path
+  double stall_time = 10.0;         // [s] replan when the path left to drive (along the reference,
+  double stall_progress = 0.3;      // [m] from the robot) has not shrunk by this much for stall_time
+  double recovery_time = 4.0;       // [s] after a stall, for this long (0: no recovery): the
+                                    // sub-goal only max(2 cells, radius) ahead, forward rollouts
+                                    // first, and with none free a turn on the spot towards room
+  double sensor_range = 3.0;        // [m] unknown cells and movers are seen within this range
+  bool line_of_sight = false;       // sensing needs a free line to the cell
+  bool sensing_speed_limit = true;  // v <= sqrt(2 a (sensor_range - radius - one cell))
+  bool replan = true;               // false: plan once (the ablation "DWA follows a fixed path")
   /// Throws std::invalid_argument naming a bad value.
   void validate() const;
 };
@@ -46,11 +46,11 @@ struct NavigatorStep {
   control::Twist2D command;
   Point2D subgoal;
   bool replanned = false;
-  std::string replan_reason;     // blocked, deviation, no_admissible, stall, or empty
-  std::vector<Cell> revealed;    // static cells newly seen this cycle
+  std::string replan_reason;   // blocked, deviation, no_admissible, stall, or empty
+  std::vector<Cell> revealed;  // static cells newly seen this cycle
   bool no_admissible = false;
-  bool no_path = false;          // a replan found no path (the robot brakes)
-  control::DwaResult dwa;        // this cycle's DWA: every sampled (v, omega) and its score
+  bool no_path = false;    // a replan found no path (the robot brakes)
+  control::DwaResult dwa;  // this cycle's DWA: every sampled (v, omega) and its score
 };
 
 class Navigator {
@@ -96,7 +96,7 @@ class Navigator {
   std::vector<Cell> jump_points_;
   std::vector<Cell> expanded_;
   bool record_search_ = false;
-  size_t progress_ = 0;          // index of the reference sample the robot has reached
+  size_t progress_ = 0;  // index of the reference sample the robot has reached
   int replans_ = 0;
   bool has_path_ = false;
   double stall_since_ = 0.0;

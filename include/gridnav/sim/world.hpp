@@ -20,8 +20,8 @@ struct Mover {
   bool loop = false;               // false: back and forth; true: last waypoint joins the first
   double phase = 0.0;              // [m] distance along the route at t = 0
   bool box = false;
-  double radius = 0.5;             // [m] (disc)
-  Point2D half_extent{0.5, 0.5};   // [m] (box)
+  double radius = 0.5;            // [m] (disc)
+  Point2D half_extent{0.5, 0.5};  // [m] (box)
 
   Point2D position(double t) const;
   Point2D velocity(double t) const;
@@ -35,10 +35,10 @@ struct Mover {
 double mover_gap(const Mover& m, Point2D p, double r, double t);
 
 struct World {
-  Grid truth;                  // every static obstacle
-  Grid known;                  // what the robot knows at the start (a subset of truth)
-  double resolution = 1.0;     // [m / cell]
-  Point2D origin;              // [m] lower-left corner of cell (0, 0)
+  Grid truth;               // every static obstacle
+  Grid known;               // what the robot knows at the start (a subset of truth)
+  double resolution = 1.0;  // [m / cell]
+  Point2D origin;           // [m] lower-left corner of cell (0, 0)
   CellShape cell_shape = CellShape::Square;
   std::vector<Mover> movers;
 
@@ -59,7 +59,6 @@ struct World {
 /// The range sensor: marks in `belief` every truly blocked cell whose centre lies within `range`
 /// of p (and, with line_of_sight, that a ray from p reaches without crossing another blocked
 /// cell). Returns the cells newly marked.
-std::vector<Cell> sense_static(const World& world, Grid& belief, Point2D p, double range,
-                               bool line_of_sight);
+std::vector<Cell> sense_static(const World& world, Grid& belief, Point2D p, double range, bool line_of_sight);
 
 }  // namespace gridnav::sim

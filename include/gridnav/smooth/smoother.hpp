@@ -8,10 +8,10 @@
 namespace gridnav::smooth {
 
 struct SmoothOptions {
-  double densify = 2.0;          // [cells] a control point at least every this along a segment
-  double sample_spacing = 0.5;   // [m] arc-length spacing of the output path
-  double radius = 0.0;           // [m] clearance the curve must keep (the robot radius)
-  int max_repairs = 8;           // tightening rounds at a corner before the polyline fallback
+  double densify = 2.0;         // [cells] a control point at least every this along a segment
+  double sample_spacing = 0.5;  // [m] arc-length spacing of the output path
+  double radius = 0.0;          // [m] clearance the curve must keep (the robot radius)
+  int max_repairs = 8;          // tightening rounds at a corner before the polyline fallback
 };
 
 /// One sample of the smoothed reference path.
