@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # Runs clang-tidy (.clang-tidy) on every C++ source of the library, the tool, the module and the
-# tests, with a build's compile_commands.json; fails on any diagnostic. Usage: scripts/tidy.sh [BUILD_DIR]
+# tests; fails on any diagnostic. Usage: scripts/tidy.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."
-build=${1:-build/release}
-[ -f "$build/compile_commands.json" ] || { echo "no $build/compile_commands.json: configure first"; exit 2; }
+# Its own configuration (no build needed): without the precompiled headers, which are GCC's.
+build=build/tidy
+cmake --preset release -B "$build" -DCMAKE_DISABLE_PRECOMPILE_HEADERS=ON > /dev/null
 out=$(mktemp)
 trap 'rm -f "$out"' EXIT
 git ls-files 'src/*.cpp' 'apps/*.cpp' 'python/src/*.cpp' 'tests/*.cpp' | grep -v '^tests/consumer/' |

@@ -592,7 +592,7 @@ void suites_section(const PaperArgs& a, const fs::path& out, Report& rep) {
   }
   for (const nlohmann::json& j : dyn_rows) {
     const std::string dwa = j["dwa"].get<std::string>(), level = j["level"].get<std::string>();
-    success["dynamic-" + level + ":" + dwa] = j["success_rate"].get<double>();
+    success[fmt::format("dynamic-{}:{}", level, dwa)] = j["success_rate"].get<double>();
     rows.push_back({fmt::format("dynamic, {} ({} movers)", level, j["movers"].get<int>()), dwa,
                     std::to_string(j["worlds"].get<int>()), pct(100.0 * j["success_rate"].get<double>()),
                     pct(100.0 * j["collision_rate"].get<double>()),

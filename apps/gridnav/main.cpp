@@ -2,13 +2,16 @@
 #include <fmt/core.h>
 
 #include <CLI/CLI.hpp>
+#include <cstdio>
 #include <exception>
 
 #include "commands.hpp"
 #include "common.hpp"
 #include "gridnav/io/error.hpp"
 
-int main(int argc, char** argv) {
+namespace {
+
+int run_cli(int argc, char** argv) {
   CLI::App app{
       "gridnav: grid planners (A*, JPS, the paper's improved JPS), B-spline smoothing, DWA and the hybrid "
       "navigator on occupancy grids"};
@@ -34,4 +37,17 @@ int main(int argc, char** argv) {
     fmt::print(stderr, "gridnav: error: {}\n", e.what());
     return gridnav::app::kExitBadInput;
   }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run_cli(argc, argv);
+  } catch (const std::exception& e) {  // from the parser's own error output, say
+    std::fprintf(stderr, "gridnav: error: %s\n", e.what());
+  } catch (...) {
+    std::fprintf(stderr, "gridnav: error: an unknown exception\n");
+  }
+  return gridnav::app::kExitBadInput;
 }

@@ -259,7 +259,8 @@ PYBIND11_MODULE(_gridnav, m) {
 
   // io::ParseError -> gridnav.ParseError (a ValueError) with file, line and message.
   static py::exception<io::ParseError> parse_error(m, "ParseError", PyExc_ValueError);
-  py::register_exception_translator([](std::exception_ptr p) {
+  // pybind11's translator type takes the pointer by value.
+  py::register_exception_translator([](std::exception_ptr p) {  // NOLINT(performance-unnecessary-value-param)
     try {
       if (p) std::rethrow_exception(p);
     } catch (const io::ParseError& e) {

@@ -113,7 +113,7 @@ std::vector<Grid> parse_npy_grids(std::string_view bytes, const std::string& nam
     offset = 10;
   } else if (major == 2 || major == 3) {
     if (bytes.size() < 12) throw ParseError(name, 0, "truncated .npy header");
-    for (int i = 0; i < 4; ++i) header_len |= size_t(uint8_t(bytes[size_t(8 + i)])) << (8 * i);
+    for (int i = 0; i < 4; ++i) header_len |= size_t(uint8_t(bytes[8 + size_t(i)])) << (8 * i);
     offset = 12;
   } else {
     throw ParseError(name, 0, "unsupported .npy format version " + std::to_string(major));

@@ -19,7 +19,7 @@ double yaml_number(const YAML::Node& n, const std::string& key, const std::strin
 /// true/True/1 or false/False/0, or a ParseError "'key' must be true or false".
 bool yaml_bool(const YAML::Node& n, const std::string& key, const std::string& file);
 
-/// A mapping of DWA parameters (see parse_dwa_params); errors name `file`.
-control::DwaParams parse_dwa_node(const YAML::Node& node, const std::string& file);
+/// A mapping of DWA parameters (see parse_dwa_params); errors name the file `name`.
+control::DwaParams parse_dwa_node(const YAML::Node& root, const std::string& name);
 
 }  // namespace gridnav::io::detail

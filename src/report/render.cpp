@@ -67,7 +67,7 @@ class Canvas {
   /// "png" or "svg"; throws std::invalid_argument for anything else.
   static std::string extension(const std::string& path) {
     const auto dot = path.find_last_of('.');
-    const std::string ext = dot == std::string::npos ? "" : path.substr(dot + 1);
+    std::string ext = dot == std::string::npos ? "" : path.substr(dot + 1);
     if (ext != "png" && ext != "svg") {
       throw std::invalid_argument(path + ": the picture must be .png or .svg");
     }
@@ -582,8 +582,7 @@ void render_velocity(const std::string& trace_json_text, const std::string& out_
     cairo_set_font_size(cr, 10.0);
     colour(cr, kRed);
     std::vector<double> row_end;  // per text row: where its last label ends
-    for (size_t i = 0; i < enc.size(); ++i) {
-      const Encounter& e = enc[i];
+    for (const Encounter& e : enc) {
       std::string text = "mover " + std::to_string(e.mover + 1);
       if (e.slowed) text += ": slows";
       if (e.steered) text += e.slowed ? ", steers" : ": steers";

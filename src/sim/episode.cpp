@@ -29,8 +29,8 @@ double swept_gap(const World& w, Pose2D a, control::Twist2D u, double t0, double
     if ((p0.g + p1.g - speed * (p1.s - p0.s)) / 2.0 > 0.0) continue;
     const Probe m = probe(0.5 * (p0.s + p1.s));
     least = std::min(least, m.g);
-    todo.push_back({p0, m});
-    todo.push_back({m, p1});
+    todo.emplace_back(p0, m);
+    todo.emplace_back(m, p1);
   }
   return least;
 }

@@ -51,6 +51,7 @@ TEST(Property, RandomMapsAgreeWithDijkstra) {
     if (g.count_blocked() == g.cell_count()) continue;
     auto dijkstra = make_planner("dijkstra", g);
     std::vector<std::unique_ptr<GlobalPlanner>> planners;
+    planners.reserve(vs.size());
     for (const auto& v : vs) planners.push_back(make_planner(v.planner, g, v.options));
     for (int q = 0; q < 3; ++q) {
       const Cell s = test::random_free_cell(rng, g), t = test::random_free_cell(rng, g);
