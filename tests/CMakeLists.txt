@@ -70,9 +70,12 @@ if(GRIDNAV_BUILD_PYTHON)
 endif()
 
 # The CMake package: install, then build and run a consumer project with find_package(gridnav).
-add_test(NAME cmake_package COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.sh ${CMAKE_BINARY_DIR}
-                                    ${CMAKE_CURRENT_BINARY_DIR}/consumer)
-set_tests_properties(cmake_package PROPERTIES TIMEOUT 600)
+# (It installs the CLI and the module too: a build with both.)
+if(GRIDNAV_BUILD_APPS AND GRIDNAV_BUILD_PYTHON)
+  add_test(NAME cmake_package COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.sh ${CMAKE_BINARY_DIR}
+                                      ${CMAKE_CURRENT_BINARY_DIR}/consumer)
+  set_tests_properties(cmake_package PROPERTIES TIMEOUT 600)
+endif()
 
 # The parser fuzzers, built by the 'fuzz' preset (clang); scripts/test.sh passes its build dir.
 set(GRIDNAV_FUZZ_DIR "" CACHE PATH "Build directory of the 'fuzz' preset, to run its fuzzers")
