@@ -21,4 +21,5 @@ cmake --preset sanitize > /dev/null
 cmake --build --preset sanitize -j "$jobs"
 echo "== the unit tests again under AddressSanitizer + UBSan (build/sanitize) =="
 ctest --preset sanitize -j "$jobs" --timeout 600
+[ "$release" -eq 0 ] || echo "the release tests FAILED (ctest exit $release): see their summary above"
 exit "$release"
