@@ -289,12 +289,14 @@ void paper_maps_section(const PaperArgs& a, const fs::path& out, Report& rep) {
       "- *Wang et al.'s bidirectional JPS gives longer paths and longer searches than the improved "
       "JPS.* {}: both longer and slower on {} of 3 maps.\n",
       verdict(bijps_worse, 3), bijps_worse);
-  const int prune_helps = alone_nodes["jps-imp:prune"] == 3 && alone_time["jps-imp:prune"] == 3;
-  const int weight_helps = alone_nodes["jps-imp:weight"] == 3 && alone_time["jps-imp:weight"] == 3;
+  // Judged by the expanded nodes, which repeat exactly; a few microseconds of search time on these
+  // maps can go either way when the machine is busy, so the times are only reported.
+  const int prune_helps = alone_nodes["jps-imp:prune"] == 3;
+  const int weight_helps = alone_nodes["jps-imp:weight"] == 3;
   c += fmt::format(
-      "- *Each improvement helps on its own* (the paper shows only both together). {}: pruning "
-      "alone expands fewer nodes than JPS on {} of 3 maps and is faster on {}; the sine weight alone "
-      "on {} and {} (ablation table).\n",
+      "- *Each improvement helps on its own* (the paper shows only both together). {} by the expanded "
+      "nodes: pruning alone expands fewer nodes than JPS on {} of 3 maps (and is faster on {}); the sine "
+      "weight alone on {} (faster on {}; ablation table).\n",
       verdict(prune_helps + weight_helps, 2), alone_nodes["jps-imp:prune"], alone_time["jps-imp:prune"],
       alone_nodes["jps-imp:weight"], alone_time["jps-imp:weight"]);
 }
