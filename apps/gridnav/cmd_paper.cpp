@@ -136,12 +136,12 @@ void paper_maps_section(const PaperArgs& a, const fs::path& out, Report& rep) {
   std::string& b = rep.body;
   b += "## Table 2: the paper's three maps\n\n";
   b += fmt::format(
-      "Each planner on the map of the static scenario (`experiments/scenarios/<map>_static.yaml`; "
-      "one cell = 1 m, a point robot on the grid: no inflation), from the scenario's start cell to "
-      "its goal cell. Time: the mean of {} runs, each run the mean of enough searches for 2 ms "
-      "(one search on a 50 x 50 map takes microseconds); the paper's times are MATLAB seconds on "
-      "an i5-10210U, so compare ratios, not values. Expanded: nodes popped from the open list "
-      "(for the JPS family, jump points). Length against the optimum of Dijkstra's search.\n\n",
+      "Each planner on the map of the static scenario (`experiments/scenarios/<map>_static.yaml`; one cell = "
+      "1 m, a point robot on the grid: no inflation), from the scenario's start cell to its goal cell. Time: "
+      "the mean of {} runs, each run the mean of enough searches for 2 ms (one search on a 50 x 50 map takes "
+      "microseconds); the paper's times are MATLAB seconds on an i5-10210U, so compare ratios, not values. "
+      "Expanded: nodes popped from the open list (for the JPS family, jump points). Length against the "
+      "optimum of Dijkstra's search.\n\n",
       a.runs);
   Csv csv(out / "table2.csv", {"map", "planner", "length_m", "length_ratio", "expanded", "generated",
                                "time_us", "fastest_run_us", "repeats", "fallback"});
@@ -162,9 +162,8 @@ void paper_maps_section(const PaperArgs& a, const fs::path& out, Report& rep) {
                     fmt::format("{:.4f}", t.curve.length / t.optimal_m), "-", "-", "-"});
     b += md_table({"planner", "length [m]", "vs optimum", "expanded", "time [us]", "fastest run [us]"}, rows);
     b += fmt::format(
-        "B-spline: {:+.2f}% length against its jump-point polyline, {} samples at 0.5 m, "
-        "max curvature {:.3f} 1/m, least clearance {:.3f} m (it must keep {:.3f} m: "
-        "never inside a blocked cell){}.\n\n",
+        "B-spline: {:+.2f}% length against its jump-point polyline, {} samples at 0.5 m, max curvature "
+        "{:.3f} 1/m, least clearance {:.3f} m (it must keep {:.3f} m: never inside a blocked cell){}.\n\n",
         100.0 * t.curve.length_increase, t.curve.samples.size(), t.curve.max_curvature, t.curve.min_clearance,
         t.curve_radius_m, t.curve.fallback ? ", FELL BACK to the polyline" : "");
     for (const PlannerRun& p : t.planners) {
@@ -216,8 +215,8 @@ void paper_maps_section(const PaperArgs& a, const fs::path& out, Report& rep) {
   // The ablation: each improvement alone.
   b += "### Ablation: each improvement alone\n\n"
        "`jps-imp:prune` is the quadrant pruning with the plain Euclidean heuristic, `jps-imp:weight` the "
-       "sine-weighted heuristic without pruning, `jps-imp:none` neither (the improved planner's "
-       "code with both off: JPS with the Euclidean heuristic). Reductions against original JPS.\n\n";
+       "sine-weighted heuristic without pruning, `jps-imp:none` neither (the improved planner's code with "
+       "both off: JPS with the Euclidean heuristic). Reductions against original JPS.\n\n";
   rows.clear();
   std::map<std::string, int> alone_nodes, alone_time;
   for (const MapTable& t : tables) {
@@ -237,8 +236,8 @@ void paper_maps_section(const PaperArgs& a, const fs::path& out, Report& rep) {
                 rows);
   // Figures 5-7.
   b += "## Figures 5-7: the searches on the three maps\n\n"
-       "Start green, goal blue, obstacles black, expanded nodes yellow, jump points purple, the raw "
-       "path red, the B-spline blue (on the improved planner's picture). SVG beside each PNG.\n\n";
+       "Start green, goal blue, obstacles black, expanded nodes yellow, jump points purple, the raw path "
+       "red, the B-spline blue (on the improved planner's picture). SVG beside each PNG.\n\n";
   int figure = 5;
   for (const MapTable& t : tables) {
     b += fmt::format("### Figure {}: the {} map\n\n", figure, t.name);
@@ -270,33 +269,33 @@ void paper_maps_section(const PaperArgs& a, const fs::path& out, Report& rep) {
   // The claims.
   std::string& c = rep.claims;
   c += fmt::format(
-      "- *The improved JPS expands fewer nodes than the original JPS (paper: 33.3%, 75.6%, 73.7% "
-      "fewer on the three maps).* {} on our maps: {} of 3 maps, see the reductions table.\n",
+      "- *The improved JPS expands fewer nodes than the original JPS (paper: 33.3%, 75.6%, 73.7% fewer on "
+      "the three maps).* {} on our maps: {} of 3 maps, see the reductions table.\n",
       verdict(nodes_hold, 3), nodes_hold);
   c += fmt::format(
-      "- *It searches faster (paper: 38.1%, 36.9%, 35.2% less time).* {} on our maps: faster on "
-      "{} of 3 maps.\n",
+      "- *It searches faster (paper: 38.1%, 36.9%, 35.2% less time).* {} on our maps: faster on {} of 3 "
+      "maps.\n",
       verdict(time_hold, 3), time_hold);
   c += fmt::format(
-      "- *It preserves path quality, with overall shorter paths.* {}: length against original "
-      "JPS (which is optimal, so nothing can be shorter): {} on our maps.\n",
+      "- *It preserves path quality, with overall shorter paths.* {}: length against original JPS (which is "
+      "optimal, so nothing can be shorter): {} on our maps.\n",
       verdict(length_same, 3), joined(length_notes));
   c += fmt::format(
-      "- *The B-spline changes the path length by less than 2%.* {}: {} against the jump-point "
-      "polyline (the curve cuts corners, so it is shorter).\n",
+      "- *The B-spline changes the path length by less than 2%.* {}: {} against the jump-point polyline (the "
+      "curve cuts corners, so it is shorter).\n",
       verdict(spline_small, 3), joined(spline_notes));
   c += fmt::format(
-      "- *Wang et al.'s bidirectional JPS gives longer paths and longer searches than the improved "
-      "JPS.* {}: both longer and slower on {} of 3 maps.\n",
+      "- *Wang et al.'s bidirectional JPS gives longer paths and longer searches than the improved JPS.* {}: "
+      "both longer and slower on {} of 3 maps.\n",
       verdict(bijps_worse, 3), bijps_worse);
   // Judged by the expanded nodes, which repeat exactly; a few microseconds of search time on these
   // maps can go either way when the machine is busy, so the times are only reported.
   const int prune_helps = alone_nodes["jps-imp:prune"] == 3;
   const int weight_helps = alone_nodes["jps-imp:weight"] == 3;
   c += fmt::format(
-      "- *Each improvement helps on its own* (the paper shows only both together). {} by the expanded "
-      "nodes: pruning alone expands fewer nodes than JPS on {} of 3 maps (and is faster on {}); the sine "
-      "weight alone on {} (faster on {}; ablation table).\n",
+      "- *Each improvement helps on its own* (the paper shows only both together). {} by the expanded nodes: "
+      "pruning alone expands fewer nodes than JPS on {} of 3 maps (and is faster on {}); the sine weight "
+      "alone on {} (faster on {}; ablation table).\n",
       verdict(prune_helps + weight_helps, 2), alone_nodes["jps-imp:prune"], alone_time["jps-imp:prune"],
       alone_nodes["jps-imp:weight"], alone_time["jps-imp:weight"]);
 }
@@ -309,9 +308,8 @@ void movingai_section(const PaperArgs& a, const fs::path& out, Report& rep) {
   const std::vector<SetTable> sets = movingai_tables(dir, a.every);
   std::string& b = rep.body;
   b += fmt::format(
-      "## Table 2 on the Moving AI sets\n\n"
-      "Every {}th query of every `.scen` file under `{}` (maps of 512 x 512 cells and more, "
-      "where search times mean something), each query once; lengths against the files' "
+      "## Table 2 on the Moving AI sets\n\nEvery {}th query of every `.scen` file under `{}` (maps of 512 x "
+      "512 cells and more, where search times mean something), each query once; lengths against the files' "
       "optimal lengths. Means over the queries.\n\n",
       a.every, dir);
   std::vector<std::vector<std::string>> rows;
@@ -368,9 +366,8 @@ void movingai_section(const PaperArgs& a, const fs::path& out, Report& rep) {
   const Tally& imp = all.tally("jps-improved");
   rep.claims += fmt::format(
       "- *On larger maps the improved JPS keeps its advantage* (the paper tests only its three maps). {} on "
-      "the "
-      "Moving AI sets: fewer nodes on {} of {} sets ({}), less time on {} of {} ({}); its paths are {:.2f}% "
-      "longer than optimal on average, {:.1f}% at worst (the weighted heuristic is inadmissible).\n",
+      "the Moving AI sets: fewer nodes on {} of {} sets ({}), less time on {} of {} ({}); its paths are "
+      "{:.2f}% longer than optimal on average, {:.1f}% at worst (the weighted heuristic is inadmissible).\n",
       verdict(std::min(nodes_hold, time_hold), n), nodes_hold, n, joined(fewer), time_hold, n, joined(faster),
       100.0 * (imp.mean_ratio() - 1.0), 100.0 * (imp.max_ratio - 1.0));
 }
@@ -391,17 +388,13 @@ void dynamic_section(const PaperArgs& a, const fs::path& out, Report& rep) {
   b += "## The dynamic runs (Figures 8-10)\n\n";
   b += fmt::format(
       "The scenarios `experiments/scenarios/<map>_dynamic.yaml`: unknown static cells (gray) revealed by a 5 "
-      "m "
-      "line-of-sight sensor, two horizontal and two vertical movers (red); the navigator of Algorithm 1 with "
-      "the "
-      "paper's DWA (v <= 0.3 m/s, omega <= 0.3 rad/s) and, for comparison, the classic DWA with the same "
-      "robot. "
-      "The improved runs are run {} times (the classic once): the simulation is deterministic, so the "
-      "trajectory is the same each time and the runs "
-      "measure compute time. *Points* are the first plan's B-spline samples (0.5 m apart), the paper's "
-      "\"trajectory points\"; *per point* is the navigator's compute time of a whole run divided by them, "
-      "the "
-      "paper's \"time per step\" (350 s / 160 points = 2.19 s).\n\n",
+      "m line-of-sight sensor, two horizontal and two vertical movers (red); the navigator of Algorithm 1 "
+      "with the paper's DWA (v <= 0.3 m/s, omega <= 0.3 rad/s) and, for comparison, the classic DWA with the "
+      "same robot. The improved runs are run {} times (the classic once): the simulation is deterministic, "
+      "so the trajectory is the same each time and the runs measure compute time. *Points* are the first "
+      "plan's B-spline samples (0.5 m apart), the paper's \"trajectory points\"; *per point* is the "
+      "navigator's compute time of a whole run divided by them, the paper's \"time per step\" (350 s / 160 "
+      "points = 2.19 s).\n\n",
       a.runs);
   std::vector<std::vector<std::string>> rows;
   Csv csv(out / "dynamic_runs.csv",
@@ -447,17 +440,16 @@ void dynamic_section(const PaperArgs& a, const fs::path& out, Report& rep) {
     both_formats(out, "traj_" + stem,
                  [&](const std::string& path) { report::render_trace(d.trace_json, path, o); });
     b += fmt::format(
-        "### {}\n\nUnknown obstacles gray, movers red with their tracks dashed (drawn where they are at "
-        "the end), the first plan blue with its jump points, replans cyan, the trajectory green, replan "
-        "points magenta. Replay: [replay_{}.html](replay_{}.html) (the classic DWA's: "
+        "### {}\n\nUnknown obstacles gray, movers red with their tracks dashed (drawn where they are at the "
+        "end), the first plan blue with its jump points, replans cyan, the trajectory green, replan points "
+        "magenta. Replay: [replay_{}.html](replay_{}.html) (the classic DWA's: "
         "[replay_{}_classic.html](replay_{}_classic.html)).\n\n![{}](traj_{}.png)\n\n",
         o.title, stem, stem, d.scenario, d.scenario, o.title, stem);
   }
   // Figure 10.
   b += "### Figure 10: velocities and the movers\n\n"
        "Linear (blue) and angular (purple) velocity of the improved runs; shaded where a mover is within 2 m "
-       "of "
-       "the robot (surface to surface), labelled when the robot slows (v falls below 80% of its speed on "
+       "of the robot (surface to surface), labelled when the robot slows (v falls below 80% of its speed on "
        "entry) or steers (|omega| above 0.2 rad/s).\n\n";
   rows.clear();
   Csv enc(out / "encounters.csv", {"scenario", "mover", "t_begin_s", "t_end_s", "min_distance_m", "v_before",
@@ -487,10 +479,8 @@ void dynamic_section(const PaperArgs& a, const fs::path& out, Report& rep) {
                  "peak abs(omega) [rad/s]", "reaction"},
                 rows);
   b += "The paper: for the mover (18,40) -> (10,40) the robot slows from 0.27 to 0.16 m/s at about t = 48 s; "
-       "for "
-       "(20,11) -> (20,29) it turns, the peak angular velocity rising from 0.14 to 0.20 rad/s, at about t = "
-       "123 s. "
-       "Movers 1 and 2 of `standard_dynamic` are those two.\n\n";
+       "for (20,11) -> (20,29) it turns, the peak angular velocity rising from 0.14 to 0.20 rad/s, at about "
+       "t = 123 s. Movers 1 and 2 of `standard_dynamic` are those two.\n\n";
   // The claims.
   int reached = 0, collisions = 0, improved_runs = 0, improved_better = 0, compared = 0;
   std::vector<std::string> classic_outcomes;
@@ -511,8 +501,7 @@ void dynamic_section(const PaperArgs& a, const fs::path& out, Report& rep) {
   }
   rep.claims += fmt::format(
       "- *The hybrid navigator reaches the goal among unknown and moving obstacles without collision.* {}: "
-      "{} of {} "
-      "dynamic scenarios reached, {} collisions.\n",
+      "{} of {} dynamic scenarios reached, {} collisions.\n",
       verdict(collisions == 0 ? reached : 0, improved_runs), reached, improved_runs, collisions);
   if (standard != nullptr) {
     bool slowed = false, steered = false;
@@ -535,18 +524,14 @@ void dynamic_section(const PaperArgs& a, const fs::path& out, Report& rep) {
   rep.claims += fmt::format(
       "- *The improved DWA is safer than the classic one on the paper's maps.* {}: the improved evaluation "
       "reaches the goal where the classic does not, or as often with at least its clearance, on {} of {} "
-      "dynamic "
-      "scenarios (the classic: {}). The classic evaluation scores the heading to the goal, not to the "
-      "sub-goal, so "
-      "in the navigator it is DWA alone and it stalls behind walls.\n",
+      "dynamic scenarios (the classic: {}). The classic evaluation scores the heading to the goal, not to "
+      "the sub-goal, so in the navigator it is DWA alone and it stalls behind walls.\n",
       verdict(improved_better, compared), improved_better, compared, joined(classic_outcomes));
   if (standard != nullptr) {
     rep.claims += fmt::format(
         "- *Real-time use* (the paper: 2.19 s and 3.07 s per step in MATLAB). Not a claim we can confirm or "
-        "refute "
-        "by comparison: our navigator takes {:.0f} us per 0.1 s control cycle on the standard map ({:.3f} ms "
-        "per "
-        "trajectory point), in C++ on this machine.\n",
+        "refute by comparison: our navigator takes {:.0f} us per 0.1 s control cycle on the standard map "
+        "({:.3f} ms per trajectory point), in C++ on this machine.\n",
         standard->cycle_us,
         standard->reference_points > 0 ? standard->run_ms / double(standard->reference_points) : 0.0);
   }
@@ -604,9 +589,8 @@ void suites_section(const PaperArgs& a, const fs::path& out, Report& rep) {
   b += "The navigator settings of `gridnav bench barn`, `bench mrpb` and `bench dynamic` (README); "
        "`improved-no-subgoal` is the improved evaluation without its target-orientation term. The classic "
        "evaluation heads for the goal, not for the sub-goal on the path: in MRPB's buildings it never finds "
-       "the "
-       "doors (0 reached); in the open dynamic worlds heading for the sub-goal costs a few points of success "
-       "(improved-no-subgoal is best there).\n\n";
+       "the doors (0 reached); in the open dynamic worlds heading for the sub-goal costs a few points of "
+       "success (improved-no-subgoal is best there).\n\n";
   b += md_table({"suite", "DWA", "cases", "success", "collision", ""}, rows);
   int better = 0, n = 0;
   std::vector<std::string> detail;
@@ -618,8 +602,7 @@ void suites_section(const PaperArgs& a, const fs::path& out, Report& rep) {
   }
   rep.claims += fmt::format(
       "- *The improved DWA adapts better than the classic one* (tested here beyond the paper, on external "
-      "suites). "
-      "{}: improved vs classic success {}; as good or better on {} of {}.\n",
+      "suites). {}: improved vs classic success {}; as good or better on {} of {}.\n",
       verdict(better, n), joined(detail), better, n);
 }
 
@@ -627,9 +610,8 @@ int run_paper(const PaperArgs& a) {
   if (a.runs < 1 || a.runs > 1000) throw std::invalid_argument("--runs must be 1..1000");
   if (a.every < 1) throw std::invalid_argument("--every must be >= 1");
   if (!fs::is_directory(fs::path(a.experiments) / "scenarios")) {
-    throw std::invalid_argument(a.experiments +
-                                ": no scenarios/ in it (run from the repository root, or pass "
-                                "--experiments DIR)");
+    throw std::invalid_argument(
+        a.experiments + ": no scenarios/ in it (run from the repository root, or pass --experiments DIR)");
   }
   const auto t0 = std::chrono::steady_clock::now();
   const fs::path out(a.out);
@@ -643,14 +625,12 @@ int run_paper(const PaperArgs& a) {
   std::ofstream md(out / "report.md");
   md << "# The paper reproduced: hybrid improved JPS and DWA\n\n"
      << "*Path Planning for Mobile Robots Based on a Hybrid-Improved JPS and DWA Algorithm* (Electronics "
-        "2025, "
-        "14(16), 3221), reproduced by `gridnav paper`"
+        "2025, 14(16), 3221), reproduced by `gridnav paper`"
      << fmt::format(" (--runs {}, Moving AI every {}th query{}) in {:.0f} s on {} threads. ", a.runs, a.every,
                     a.suites ? "" : ", suites skipped", wall, thread_count(a.jobs))
      << "The paper's maps are not published: ours are designed to its description (`experiments/maps/`), so "
         "our numbers are ours, set beside the paper's. Tables are also written as CSV beside this file, "
-        "pictures "
-        "as PNG and SVG.\n\n"
+        "pictures as PNG and SVG.\n\n"
      << "## The paper's claims\n\n"
      << rep.claims << "\n"
      << rep.body;

@@ -223,22 +223,9 @@ py::dict trace_dict(const sim::EpisodeResult& r) {
   return d;
 }
 
+// The summary as the command line prints it (`gridnav simulate --json`): the same keys.
 py::dict summary_dict(const sim::EpisodeResult& r) {
-  py::dict d;
-  d["success"] = r.success;
-  d["collision"] = r.collision;
-  d["timeout"] = r.timeout;
-  d["no_path"] = r.no_path;
-  d["time_s"] = r.time_s;
-  d["path_length"] = r.path_length;
-  d["min_clearance"] = r.min_clearance;
-  d["time_below_safe_s"] = r.time_below_safe;
-  d["replans"] = r.replans;
-  d["steps"] = r.steps;
-  d["mean_cycle_us"] = r.mean_cycle_us;
-  d["p95_cycle_us"] = r.p95_cycle_us;
-  d["max_cycle_us"] = r.max_cycle_us;
-  return d;
+  return py::module_::import("json").attr("loads")(report::summary_json(r));
 }
 
 // A navigator with the scenario whose world it senses (the navigator keeps references to it).
@@ -254,8 +241,8 @@ struct PyNavigator {
 
 PYBIND11_MODULE(_gridnav, m) {
   m.doc() =
-      "gridnav: grid planners (A*, JPS, the paper's improved JPS), B-spline smoothing, DWA and the "
-      "hybrid navigator on occupancy grids";
+      "gridnav: grid planners (A*, JPS, the paper's improved JPS), B-spline smoothing, DWA and the hybrid "
+      "navigator on occupancy grids";
 
   // io::ParseError -> gridnav.ParseError (a ValueError) with file, line and message.
   static py::exception<io::ParseError> parse_error(m, "ParseError", PyExc_ValueError);
@@ -383,8 +370,8 @@ PYBIND11_MODULE(_gridnav, m) {
            py::arg("name"), py::arg("grid"), py::arg("pruning") = true, py::arg("weight") = "one-plus-sine",
            py::arg("heuristic") = "euclidean", py::arg("reopen") = true, py::arg("fallback") = true,
            py::arg("turn_penalty") = 0.5,
-           "name: dijkstra, astar, jps, jps-improved or bijps; the other options are jps-improved's "
-           "(and bijps's turn_penalty [cells] and fallback)")
+           "name: dijkstra, astar, jps, jps-improved or bijps; the other options are jps-improved's (and "
+           "bijps's turn_penalty [cells] and fallback)")
       .def_property_readonly("name", &PyPlanner::name)
       .def(
           "plan",
@@ -524,8 +511,8 @@ PYBIND11_MODULE(_gridnav, m) {
           py::arg("pose"), py::arg("velocity"), py::arg("goal"), py::arg("subgoal") = py::none(),
           py::arg("movers") = std::vector<control::MovingObstacle>{},
           "One control cycle from pose (x, y, yaw) at velocity (v, omega): a dict with ok, command (v, "
-          "omega), "
-          "best, samples (n, 2), admissible, score, min_gap, critics {name: (weight, raw, normalized)}");
+          "omega), best, samples (n, 2), admissible, score, min_gap, critics {name: (weight, raw, "
+          "normalized)}");
 
   // ---- scenarios and episodes ----
   py::class_<io::Scenario>(m, "Scenario",
@@ -548,14 +535,13 @@ PYBIND11_MODULE(_gridnav, m) {
         "A scenario from YAML text (its map path is relative to the current directory)");
 
   py::class_<sim::EpisodeResult>(m, "EpisodeResult")
-      .def_property_readonly(
-          "summary", &summary_dict,
-          "success, collision, timeout, no_path, time_s, path_length [m], min_clearance [m], "
-          "time_below_safe_s, replans, steps, cycle times [us]")
+      .def_property_readonly("summary", &summary_dict,
+                             "success, collision, timeout, no_path, time_s, path_length [m], min_clearance "
+                             "[m], time_below_safe_s, replans, steps, cycle times [us]")
       .def_property_readonly(
           "trace", &trace_dict,
-          "per step numpy arrays t, x, y, yaw, v, omega, gap, subgoal_x, subgoal_y, replanned; "
-          "plans: a list of dicts (t, reason, found, jump_points, reference, expanded)")
+          "per step numpy arrays t, x, y, yaw, v, omega, gap, subgoal_x, subgoal_y, replanned; plans: a list "
+          "of dicts (t, reason, found, jump_points, reference, expanded)")
       .def_readonly("success", &sim::EpisodeResult::success)
       .def_readonly("collision", &sim::EpisodeResult::collision);
   // The navigator cycle by cycle, for a user's own loop (run_episode runs the whole episode).

@@ -10,23 +10,16 @@
 #include <sstream>
 #include <string>
 
+#include "../support/room.hpp"
 #include "gridnav/report/trace.hpp"
 #include "gridnav/sim/episode.hpp"
 
 namespace gridnav::report {
 namespace {
 
-// A 20 x 10 m room of 0.5 m cells with a block in its middle; the robot drives round it.
+// The robot driving round the room's block.
 std::string room_trace() {
-  io::Scenario s;
-  s.name = "room";
-  s.world.truth = Grid{40, 20};
-  for (int32_t y = 6; y < 14; ++y) {
-    for (int32_t x = 18; x < 22; ++x) s.world.truth.set_blocked(x, y, true);
-  }
-  s.world.known = s.world.truth;
-  s.world.resolution = 0.5;
-  s.episode = {{2.0, 5.0, 0.0}, {18.0, 5.0}, 120.0, 0.5, true};
+  const io::Scenario s = test::room_scenario();
   const sim::EpisodeResult r = sim::run_episode(s.world, s.episode, s.navigator);
   EXPECT_TRUE(r.success);
   return trace_json(s, r);

@@ -5,23 +5,16 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "../support/room.hpp"
 #include "gridnav/report/trace.hpp"
 #include "gridnav/sim/episode.hpp"
 
 namespace gridnav::report {
 namespace {
 
-// The room of render_test with the search recorded.
+// The room's run with the search recorded.
 std::string recorded_trace(const std::string& name) {
-  io::Scenario s;
-  s.name = name;
-  s.world.truth = Grid{40, 20};
-  for (int32_t y = 6; y < 14; ++y) {
-    for (int32_t x = 18; x < 22; ++x) s.world.truth.set_blocked(x, y, true);
-  }
-  s.world.known = s.world.truth;
-  s.world.resolution = 0.5;
-  s.episode = {{2.0, 5.0, 0.0}, {18.0, 5.0}, 120.0, 0.5, true};
+  io::Scenario s = test::room_scenario(name);
   s.episode.record_search = true;
   const sim::EpisodeResult r = sim::run_episode(s.world, s.episode, s.navigator);
   EXPECT_TRUE(r.success);
