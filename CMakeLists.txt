@@ -75,6 +75,8 @@ target_link_libraries(gridnav_control PUBLIC gridnav_core PRIVATE $<BUILD_INTERF
 # sim: the world, the navigator (Algorithm 1) and episodes.
 add_library(gridnav_sim
   src/sim/world.cpp
+  src/sim/sensor.cpp
+  src/sim/tracker.cpp
   src/sim/navigator.cpp
   src/sim/episode.cpp
   src/sim/dynamic_worlds.cpp)

@@ -15,6 +15,7 @@ add_executable(gridnav_tests
   control/diff_drive_test.cpp
   control/dwa_test.cpp
   sim/sim_test.cpp
+  sim/perception_test.cpp
   io/movingai_test.cpp
   io/formats_test.cpp
   io/dwa_params_test.cpp

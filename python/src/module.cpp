@@ -232,9 +232,13 @@ py::dict summary_dict(const sim::EpisodeResult& r) {
 struct PyNavigator {
   explicit PyNavigator(const io::Scenario& s)
       : scenario(std::make_shared<io::Scenario>(s)),
-        nav(std::make_unique<sim::Navigator>(scenario->world, scenario->navigator)) {}
+        nav(std::make_unique<sim::Navigator>(scenario->world, scenario->navigator)),
+        sensor(std::make_unique<sim::Sensor>(
+            scenario->world,
+            scenario->navigator.sensor(scenario->episode.sensor_noise, scenario->episode.seed))) {}
   std::shared_ptr<io::Scenario> scenario;
   std::unique_ptr<sim::Navigator> nav;
+  std::unique_ptr<sim::Sensor> sensor;  // the simulator's: the navigator gets its observations
 };
 
 }  // namespace
@@ -552,7 +556,9 @@ PYBIND11_MODULE(_gridnav, m) {
       .def_property_readonly(
           "subgoal", [](const sim::NavigatorStep& s) { return py::make_tuple(s.subgoal.x, s.subgoal.y); })
       .def_readonly("replanned", &sim::NavigatorStep::replanned)
-      .def_readonly("replan_reason", &sim::NavigatorStep::replan_reason)
+      .def_property_readonly(
+          "replan_reason",
+          [](const sim::NavigatorStep& s) { return std::string(sim::to_string(s.replan_reason)); })
       .def_readonly("no_admissible", &sim::NavigatorStep::no_admissible)
       .def_readonly("no_path", &sim::NavigatorStep::no_path)
       .def_property_readonly("revealed", [](const sim::NavigatorStep& s) { return cells_array(s.revealed); });
@@ -569,11 +575,12 @@ PYBIND11_MODULE(_gridnav, m) {
           "step",
           [](PyNavigator& n, std::tuple<double, double, double> pose, std::pair<double, double> velocity,
              double t) {
-            return n.nav->step(n.scenario->world, {std::get<0>(pose), std::get<1>(pose), std::get<2>(pose)},
-                               {velocity.first, velocity.second}, t);
+            const Pose2D p{std::get<0>(pose), std::get<1>(pose), std::get<2>(pose)};
+            return n.nav->step(n.sensor->observe({p.x, p.y}, t), p, {velocity.first, velocity.second});
           },
           py::arg("pose"), py::arg("velocity"), py::arg("t"),
-          "One control cycle at time t [s]: sense, run DWA, maybe replan")
+          "One control cycle at time t [s]: the scenario's sensor observes, the navigator runs DWA and "
+          "maybe replans")
       .def_property_readonly("jump_points",
                              [](const PyNavigator& n) { return cells_array(n.nav->jump_points()); })
       .def_property_readonly(

@@ -59,8 +59,8 @@ Scenario parse_scenario(std::string_view yaml, const std::string& name) {
   const Reader r{name};
   if (!root.IsMap()) throw ParseError(name, 0, "expected a YAML mapping (map, start, goal, ...)");
   r.only(root,
-         {"map", "resolution", "origin", "cell_shape", "start", "goal", "time_limit", "d_safe", "seed", "dwa",
-          "planner", "navigator", "unknown", "movers", "name"},
+         {"map", "resolution", "origin", "cell_shape", "start", "goal", "time_limit", "d_safe", "seed",
+          "sensor_noise", "dwa", "planner", "navigator", "unknown", "movers", "name"},
          "");
   for (const char* key : {"map", "start", "goal"}) {
     if (!root[key]) throw ParseError(name, 0, std::string("missing key '") + key + "'");
@@ -146,7 +146,8 @@ Scenario parse_scenario(std::string_view yaml, const std::string& name) {
       }
       if (m["speed"]) {
         mv.speed = r.number(m["speed"], "movers.speed");
-        if (mv.speed < 0.0) r.fail(m["speed"], "'movers.speed' must be >= 0");
+        if (!(mv.speed > 0.0))
+          r.fail(m["speed"], "'movers.speed' must be > 0 [m/s] (a mover that stands is a static obstacle)");
       }
       if (m["loop"]) mv.loop = r.boolean(m["loop"], "movers.loop");
       if (m["phase"]) mv.phase = r.number(m["phase"], "movers.phase");
@@ -243,6 +244,11 @@ Scenario parse_scenario(std::string_view yaml, const std::string& name) {
     const double v = r.number(root["seed"], "seed");
     if (v < 0 || v != std::floor(v)) r.fail(root["seed"], "'seed' must be a non-negative integer");
     s.seed = uint64_t(v);
+  }
+  s.episode.seed = s.seed;
+  if (root["sensor_noise"]) {
+    s.episode.sensor_noise = r.number(root["sensor_noise"], "sensor_noise");
+    if (!(s.episode.sensor_noise >= 0.0)) r.fail(root["sensor_noise"], "'sensor_noise' must be >= 0 [m]");
   }
   // The start and the goal must be free for the robot disc.
   const double radius = s.navigator.dwa.robot.radius;

@@ -1,5 +1,7 @@
 #include "gridnav/sim/episode.hpp"
 
+#include "gridnav/sim/sensor.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -41,6 +43,7 @@ EpisodeResult run_episode(const World& world, const EpisodeSpec& spec, const Nav
   world.validate();
   EpisodeResult out;
   Navigator nav(world, params);
+  Sensor sensor(world, params.sensor(spec.sensor_noise, spec.seed));
   nav.record_search(spec.record_trace && spec.record_search);
   const double dt = params.dwa.dt, r = params.dwa.robot.radius;
   double mover_speed = 0.0;
@@ -84,10 +87,10 @@ EpisodeResult run_episode(const World& world, const EpisodeSpec& spec, const Nav
       break;
     }
     const auto c0 = std::chrono::steady_clock::now();
-    NavigatorStep s = nav.step(world, pose, velocity, t);
+    NavigatorStep s = nav.step(sensor.observe({pose.x, pose.y}, t), pose, velocity);
     cycle_us.push_back(
         std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - c0).count());
-    if (s.replanned) record_plan(t, s.replan_reason, !s.no_path);
+    if (s.replanned) record_plan(t, to_string(s.replan_reason), !s.no_path);
     const double g = swept_gap(world, pose, s.command, t, dt, r, std::abs(s.command.v) + mover_speed, cap);
     const Pose2D next = control::arc_pose(pose, s.command, dt);
     out.path_length += std::abs(s.command.v) * dt;
@@ -106,7 +109,7 @@ EpisodeResult run_episode(const World& world, const EpisodeSpec& spec, const Nav
       step.subgoal = s.subgoal;
       step.gap = g;
       step.replanned = s.replanned;
-      step.replan_reason = s.replan_reason;
+      step.replan_reason = to_string(s.replan_reason);
       step.revealed = std::move(s.revealed);
       for (const Mover& m : world.movers) step.movers.push_back(m.position(t));
       if (spec.record_search) {

@@ -26,7 +26,12 @@ void NavigatorParams::validate() const {
   check(std::isfinite(stall_progress) && stall_progress >= 0.0, "stall_progress");
   check(std::isfinite(recovery_time) && recovery_time >= 0.0, "recovery_time");
   check(std::isfinite(sensor_range) && sensor_range >= 0.0, "sensor_range");
+  tracker.validate();
   dwa.validate();
+}
+
+SensorParams NavigatorParams::sensor(double position_noise, uint64_t seed) const {
+  return {sensor_range, line_of_sight, position_noise, seed};
 }
 
 Navigator::Navigator(const World& world, const NavigatorParams& params)
@@ -34,7 +39,8 @@ Navigator::Navigator(const World& world, const NavigatorParams& params)
       resolution_(world.resolution),
       origin_(world.origin),
       shape_(world.cell_shape),
-      belief_(world.known) {
+      belief_(world.known),
+      tracker_(params.tracker) {
   params_.validate();
   // DWA sees blocked cells as discs: for squares, the circumscribed disc (never optimistic).
   params_.dwa.obstacle_cell_radius = resolution_ * (shape_ == CellShape::Square ? std::sqrt(0.5) : 0.5);
@@ -136,155 +142,199 @@ bool Navigator::start(Pose2D pose, Point2D goal) {
   return ok;
 }
 
-NavigatorStep Navigator::step(const World& world, Pose2D pose, control::Twist2D velocity, double t) {
-  NavigatorStep out;
-  const Point2D p = xy(pose);
-  // 1. Sense: unknown static cells in range become known; movers in range are seen.
-  out.revealed = sense_static(world, belief_, p, params_.sensor_range, params_.line_of_sight);
-  std::string reason;
-  if (!out.revealed.empty()) {
-    rebuild_maps();
-    // Does a new cell block the path ahead (within the inflation of a remaining sample)?
-    for (size_t i = progress_; i < reference_.size() && reason.empty(); ++i) {
-      const Cell c = cell_of(xy(reference_[i].pose));
-      if (planning_.in_bounds(c) && planning_.blocked(c)) reason = "blocked";
+const char* to_string(ReplanReason r) {
+  switch (r) {
+    case ReplanReason::None:
+      return "";
+    case ReplanReason::Blocked:
+      return "blocked";
+    case ReplanReason::Deviation:
+      return "deviation";
+    case ReplanReason::NoAdmissible:
+      return "no_admissible";
+    case ReplanReason::Stall:
+      return "stall";
+  }
+  return "";
+}
+
+ReplanReason Navigator::update_belief(const Observation& obs) {
+  bool changed = false;
+  for (const Cell& c : obs.revealed) {
+    if (!belief_.in_bounds(c) || belief_.blocked(c)) continue;
+    belief_.set_blocked(c.x, c.y, true);
+    changed = true;
+  }
+  if (!changed) return ReplanReason::None;
+  rebuild_maps();
+  // Does a new cell block the path ahead (within the inflation of a remaining sample)?
+  for (size_t i = progress_; i < reference_.size(); ++i) {
+    const Cell c = cell_of(xy(reference_[i].pose));
+    if (planning_.in_bounds(c) && planning_.blocked(c)) return ReplanReason::Blocked;
+  }
+  return ReplanReason::None;
+}
+
+ReplanReason Navigator::track_progress(Point2D p) {
+  // The nearest reference sample a little ahead of the last one reached.
+  if (reference_.empty()) return ReplanReason::None;
+  size_t best = progress_;
+  double best_d = 1e300;
+  const size_t end =
+      std::min(reference_.size(), progress_ + size_t(4.0 * params_.lookahead / params_.sample_spacing) + 8);
+  for (size_t i = progress_; i < end; ++i) {
+    const double d = dist(xy(reference_[i].pose), p);
+    if (d < best_d) {
+      best_d = d;
+      best = i;
     }
   }
-  std::vector<control::MovingObstacle> movers;
-  for (const Mover& m : world.movers) {
-    const Point2D c = m.position(t);
-    if (dist(c, p) > params_.sensor_range + std::max(m.radius, std::hypot(m.half_extent.x, m.half_extent.y)))
-      continue;
-    movers.push_back({c, m.velocity(t), m.radius, m.box, m.half_extent});
-  }
-  // 2. Progress along the reference, and the deviation from it.
-  if (!reference_.empty()) {
-    size_t best = progress_;
-    double best_d = 1e300;
-    const size_t end =
-        std::min(reference_.size(), progress_ + size_t(4.0 * params_.lookahead / params_.sample_spacing) + 8);
-    for (size_t i = progress_; i < end; ++i) {
-      const double d = dist(xy(reference_[i].pose), p);
-      if (d < best_d) {
-        best_d = d;
-        best = i;
-      }
-    }
-    progress_ = best;
-    if (reason.empty() && best_d > params_.deviation) reason = "deviation";
-  }
-  // 3. Stall: the path left has not shrunk enough for stall_time.
-  const double to_goal = dist(p, goal_);
+  progress_ = best;
+  return best_d > params_.deviation ? ReplanReason::Deviation : ReplanReason::None;
+}
+
+ReplanReason Navigator::check_stall(Point2D p, double t) {
+  // Stall: the path left has not shrunk by stall_progress for stall_time.
   const double left = remaining(p);
   if (left < stall_best_ - params_.stall_progress) {
     stall_best_ = left;
     stall_since_ = t;
-  } else if (reason.empty() && t - stall_since_ > params_.stall_time) {
-    reason = "stall";
+    return ReplanReason::None;
   }
-  auto do_replan = [&](const std::string& why) {
-    if (!params_.replan) return;
-    ++replans_;
-    out.replanned = true;
-    out.replan_reason = why;
-    out.no_path = !replan_from(pose);
-    stall_best_ = remaining(p);
-    stall_since_ = t;
-  };
-  if (!reason.empty()) do_replan(reason);
+  return t - stall_since_ > params_.stall_time ? ReplanReason::Stall : ReplanReason::None;
+}
+
+void Navigator::replan(ReplanReason why, Pose2D pose, double t, NavigatorStep& out) {
   // Stalled: for a while aim at the path just ahead, not at the look-ahead point, which may lie
   // round a corner the robot faces (it then stands still, facing it, with every forward arc
   // blocked); turning onto the path's own direction gets it moving.
-  if (reason == "stall") recover_until_ = t + params_.recovery_time;
-  // 4. The sub-goal: lookahead metres along the reference from the robot's sample.
-  Point2D subgoal = goal_;
-  if (!reference_.empty()) {
-    double ahead = params_.lookahead;
-    if (t < recover_until_) ahead = std::min(ahead, std::max(2.0 * resolution_, params_.dwa.robot.radius));
-    // Far enough that a rollout at the current speed does not pass it (past the sub-goal the
-    // heading term turns round and holds the robot back).
-    if (params_.adaptive_lookahead)
-      ahead = std::max(ahead, std::abs(velocity.v) * params_.dwa.predict_time + 0.5);
-    const double s = reference_[progress_].s + ahead;
-    for (size_t i = progress_; i < reference_.size(); ++i) {
-      if (reference_[i].s >= s) {
-        subgoal = xy(reference_[i].pose);
-        break;
-      }
-    }
+  if (why == ReplanReason::Stall) recover_until_ = t + params_.recovery_time;
+  if (!params_.replan) return;
+  ++replans_;
+  out.replanned = true;
+  out.replan_reason = why;
+  out.no_path = !replan_from(pose);
+  stall_best_ = remaining(xy(pose));
+  stall_since_ = t;
+}
+
+Point2D Navigator::choose_subgoal(control::Twist2D velocity, double t) const {
+  // lookahead metres along the reference from the robot's sample.
+  if (reference_.empty()) return goal_;
+  double ahead = params_.lookahead;
+  if (t < recover_until_) ahead = std::min(ahead, std::max(2.0 * resolution_, params_.dwa.robot.radius));
+  // Far enough that a rollout at the current speed does not pass it (past the sub-goal the
+  // heading term turns round and holds the robot back).
+  if (params_.adaptive_lookahead)
+    ahead = std::max(ahead, std::abs(velocity.v) * params_.dwa.predict_time + 0.5);
+  const double s = reference_[progress_].s + ahead;
+  for (size_t i = progress_; i < reference_.size(); ++i) {
+    if (reference_[i].s >= s) return xy(reference_[i].pose);
   }
-  out.subgoal = subgoal;
-  // 5. DWA towards the sub-goal.
+  return goal_;
+}
+
+double Navigator::speed_limit(Point2D p) const {
   // Slow down to stop at the goal: v <= sqrt(2 a d) with d the distance left.
-  control::DwaInput input{pose, velocity, goal_, subgoal, movers};
-  input.v_limit = std::max(
-      0.05, std::sqrt(2.0 * params_.dwa.robot.accel * std::max(0.0, to_goal - 0.5 * params_.goal_tolerance)));
+  const double accel = params_.dwa.robot.accel;
+  double limit =
+      std::max(0.05, std::sqrt(2.0 * accel * std::max(0.0, dist(p, goal_) - 0.5 * params_.goal_tolerance)));
   // Never faster than it can stop within what the sensor sees: an unknown cell's centre appears
   // at sensor_range at the nearest, its body up to sqrt(1/2) cell closer (a cell of margin).
   if (params_.sensing_speed_limit) {
     const double seen = params_.sensor_range - params_.dwa.robot.radius - resolution_;
-    input.v_limit = std::min(input.v_limit,
-                             std::max(0.05, std::sqrt(2.0 * params_.dwa.robot.accel * std::max(0.0, seen))));
+    limit = std::min(limit, std::max(0.05, std::sqrt(2.0 * accel * std::max(0.0, seen))));
   }
+  return limit;
+}
+
+double Navigator::path_clearance() const {
   // The least free distance the reference keeps within the rollouts' reach.
-  if (!reference_.empty()) {
-    const double reach =
-        reference_[progress_].s + params_.dwa.robot.v_max * params_.dwa.predict_time + params_.lookahead;
-    // Between samples too (they are sample_spacing apart; a corner can lie between two).
-    double least = std::numeric_limits<double>::infinity();
-    for (size_t i = progress_; i < reference_.size() && reference_[i].s <= reach; ++i) {
-      const Point2D a = xy(reference_[i].pose);
-      least = std::min(least, dwa_->static_gap(a));
-      if (i + 1 == reference_.size()) break;
-      const Point2D b = xy(reference_[i + 1].pose);
-      const int n = int(std::ceil(dist(a, b) / (0.5 * resolution_)));
-      for (int k = 1; k < n; ++k) {
-        const double f = double(k) / n;
-        least = std::min(least, dwa_->static_gap({a.x + f * (b.x - a.x), a.y + f * (b.y - a.y)}));
-      }
+  if (reference_.empty()) return std::numeric_limits<double>::infinity();
+  const double reach =
+      reference_[progress_].s + params_.dwa.robot.v_max * params_.dwa.predict_time + params_.lookahead;
+  // Between samples too (they are sample_spacing apart; a corner can lie between two).
+  double least = std::numeric_limits<double>::infinity();
+  for (size_t i = progress_; i < reference_.size() && reference_[i].s <= reach; ++i) {
+    const Point2D a = xy(reference_[i].pose);
+    least = std::min(least, dwa_->static_gap(a));
+    if (i + 1 == reference_.size()) break;
+    const Point2D b = xy(reference_[i + 1].pose);
+    const int n = int(std::ceil(dist(a, b) / (0.5 * resolution_)));
+    for (int k = 1; k < n; ++k) {
+      const double f = double(k) / n;
+      least = std::min(least, dwa_->static_gap({a.x + f * (b.x - a.x), a.y + f * (b.y - a.y)}));
     }
-    // At least 5 cm: the reference runs through cell centres and may pass a corner closer than
-    // the robot can; with a 1 cm floor the robot stood still in more MRPB cases (11 of 25
-    // reached instead of 24).
-    input.path_clearance = std::max(0.05, least);
   }
+  // At least 5 cm: the reference runs through cell centres and may pass a corner closer than
+  // the robot can; with a 1 cm floor the robot stood still in more MRPB cases (11 of 25
+  // reached instead of 24).
+  return std::max(0.05, least);
+}
+
+void Navigator::recover_by_turning(Pose2D pose, control::Twist2D velocity, Point2D subgoal,
+                                   NavigatorStep& out) const {
+  // Recovering and no forward arc is free: turn on the spot (always free of static obstacles
+  // for a disc) towards the heading, within 0.8 rad, with the most room straight ahead among
+  // those that still lead towards the sub-goal.
+  const Point2D p = xy(pose);
+  const Point2D to{subgoal.x - p.x, subgoal.y - p.y};
+  const double len = std::max(1e-9, std::hypot(to.x, to.y));
+  double best = 0.0, best_yaw = pose.yaw;
+  for (int k = -8; k <= 8; ++k) {
+    const double yaw = pose.yaw + 0.1 * k;
+    const double cx = std::cos(yaw), cy = std::sin(yaw);
+    if ((cx * to.x + cy * to.y) / len < 0.2) continue;
+    double room = std::numeric_limits<double>::infinity();
+    for (int i = 1; i <= 6; ++i) {
+      const double s = 0.05 * i;
+      room = std::min(room, dwa_->static_gap({p.x + s * cx, p.y + s * cy}));
+    }
+    if (room > best + 1e-9) {
+      best = room;
+      best_yaw = yaw;
+    }
+  }
+  if (best <= 0.0 || std::abs(best_yaw - pose.yaw) <= 1e-9) return;
+  const auto& robot = params_.dwa.robot;
+  const double dt = params_.dwa.dt;
+  // Within the window: |omega| <= omega_max and omega changes by at most alpha dt.
+  const double lo = std::max(-robot.omega_max, velocity.omega - robot.alpha * dt);
+  const double hi = std::min(robot.omega_max, velocity.omega + robot.alpha * dt);
+  if (lo <= hi) out.command = {0.0, std::clamp((best_yaw - pose.yaw) / dt, lo, hi)};
+}
+
+NavigatorStep Navigator::step(const Observation& obs, Pose2D pose, control::Twist2D velocity) {
+  NavigatorStep out;
+  const double t = obs.t;
+  const Point2D p = xy(pose);
+  // 1. Belief and tracks: the static cells seen, the movers detected.
+  out.revealed = obs.revealed;
+  ReplanReason reason = update_belief(obs);
+  tracker_.update(obs.movers, t);
+  out.movers = tracker_.predicted(t);
+  // 2. Progress along the reference, the deviation from it, and stalls.
+  const ReplanReason deviation = track_progress(p);
+  if (reason == ReplanReason::None) reason = deviation;
+  const ReplanReason stall = check_stall(p, t);
+  if (reason == ReplanReason::None) reason = stall;
+  if (reason != ReplanReason::None) replan(reason, pose, t, out);
+  // 3. The sub-goal, and 4. DWA towards it.
+  out.subgoal = choose_subgoal(velocity, t);
+  control::DwaInput input{pose, velocity, goal_, out.subgoal, out.movers};
+  input.v_limit = speed_limit(p);
+  input.path_clearance = path_clearance();
   input.require_motion = t < recover_until_;
   control::DwaResult r = dwa_->plan(input);
+  out.command = r.command;
   if (r.status != control::DwaResult::Status::Ok) {
     out.no_admissible = true;
-    if (!out.replanned) do_replan("no_admissible");
+    if (!out.replanned) replan(ReplanReason::NoAdmissible, pose, t, out);
   }
-  out.command = r.command;
+  // 5. Recovery.
   if (input.require_motion && r.status == control::DwaResult::Status::Ok &&
       std::abs(r.command.v) < 1e-3 * params_.dwa.v_res) {
-    // Recovering and no forward arc is free: turn on the spot (always free of static obstacles
-    // for a disc) towards the heading, within 0.8 rad, with the most room straight ahead among
-    // those that still lead towards the sub-goal.
-    const Point2D to{subgoal.x - p.x, subgoal.y - p.y};
-    const double len = std::max(1e-9, std::hypot(to.x, to.y));
-    double best = 0.0, best_yaw = pose.yaw;
-    for (int k = -8; k <= 8; ++k) {
-      const double yaw = pose.yaw + 0.1 * k;
-      const double cx = std::cos(yaw), cy = std::sin(yaw);
-      if ((cx * to.x + cy * to.y) / len < 0.2) continue;
-      double room = std::numeric_limits<double>::infinity();
-      for (int i = 1; i <= 6; ++i) {
-        const double s = 0.05 * i;
-        room = std::min(room, dwa_->static_gap({p.x + s * cx, p.y + s * cy}));
-      }
-      if (room > best + 1e-9) {
-        best = room;
-        best_yaw = yaw;
-      }
-    }
-    if (best > 0.0 && std::abs(best_yaw - pose.yaw) > 1e-9) {
-      const auto& robot = params_.dwa.robot;
-      const double dt = params_.dwa.dt;
-      // Within the window: |omega| <= omega_max and omega changes by at most alpha dt.
-      const double lo = std::max(-robot.omega_max, velocity.omega - robot.alpha * dt);
-      const double hi = std::min(robot.omega_max, velocity.omega + robot.alpha * dt);
-      if (lo <= hi) out.command = {0.0, std::clamp((best_yaw - pose.yaw) / dt, lo, hi)};
-    }
+    recover_by_turning(pose, velocity, out.subgoal, out);
   }
   out.dwa = std::move(r);
   return out;

@@ -54,7 +54,7 @@ void Mover::validate() const {
     if (i > 0) length += dist(waypoints[i - 1], waypoints[i]);
   }
   if (!(length > 0.0)) throw std::invalid_argument("a mover's route has zero length");
-  if (!std::isfinite(speed) || speed < 0.0) throw std::invalid_argument("mover speed must be >= 0");
+  if (!std::isfinite(speed) || !(speed > 0.0)) throw std::invalid_argument("mover speed must be > 0");
   if (!std::isfinite(phase)) throw std::invalid_argument("mover phase must be finite");
   if (box ? !(half_extent.x > 0.0 && half_extent.y > 0.0 && std::isfinite(half_extent.x) &&
               std::isfinite(half_extent.y))
@@ -140,8 +140,19 @@ void World::validate() const {
   for (const Mover& m : movers) m.validate();
 }
 
+bool line_of_sight(const World& world, Point2D from, Point2D to, Cell target) {
+  const double len = std::hypot(to.x - from.x, to.y - from.y);
+  const int n = int(std::ceil(4.0 * len / world.resolution));
+  for (int k = 1; k < n; ++k) {
+    const double f = double(k) / n;
+    const Cell on = world.cell_at({from.x + f * (to.x - from.x), from.y + f * (to.y - from.y)});
+    if (!(on == target) && world.truth.in_bounds(on) && world.truth.blocked(on)) return false;
+  }
+  return true;
+}
+
 std::vector<Cell> sense_static(const World& world, Grid& belief, Point2D p, double range,
-                               bool line_of_sight) {
+                               bool line_of_sight_only) {
   std::vector<Cell> found;
   const Cell c = world.cell_at(p);
   const auto reach = int32_t(std::ceil(range / world.resolution)) + 1;
@@ -150,18 +161,7 @@ std::vector<Cell> sense_static(const World& world, Grid& belief, Point2D p, doub
       if (!world.truth.blocked(x, y) || belief.blocked(x, y)) continue;
       const Point2D q = world.centre({x, y});
       if (std::hypot(q.x - p.x, q.y - p.y) > range) continue;
-      if (line_of_sight) {
-        // Sample the ray at a quarter cell; a blocked cell before the target hides it.
-        const double len = std::hypot(q.x - p.x, q.y - p.y);
-        const int n = int(std::ceil(4.0 * len / world.resolution));
-        bool hidden = false;
-        for (int k = 1; k < n && !hidden; ++k) {
-          const double t = double(k) / n;
-          const Cell on = world.cell_at({p.x + t * (q.x - p.x), p.y + t * (q.y - p.y)});
-          hidden = !(on == Cell{x, y}) && world.truth.passable(on) == false && world.truth.in_bounds(on);
-        }
-        if (hidden) continue;
-      }
+      if (line_of_sight_only && !line_of_sight(world, p, q, {x, y})) continue;
       belief.set_blocked(x, y, true);
       found.push_back({x, y});
     }

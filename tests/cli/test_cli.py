@@ -213,6 +213,17 @@ class Simulate(unittest.TestCase):
                  "'movers.waypoints' must list at least two"),
                 ("map: m.txt\nstart: [1.5, 0.5, 0]\ngoal: [9.5, 3.5]\nunknown: {rects: [[0, 0, 20, 1]]}\n",
                  "unknown obstacle outside the 10 x 4 map"),
+                # movers: no speed, a route of zero length, a phase that is no number
+                ("map: m.txt\nstart: [1.5, 0.5, 0]\ngoal: [9.5, 3.5]\nmovers:\n"
+                 "  - {speed: 0, waypoints: [[1, 1], [2, 1]]}\n", ":5: 'movers.speed' must be > 0"),
+                ("map: m.txt\nstart: [1.5, 0.5, 0]\ngoal: [9.5, 3.5]\nmovers:\n"
+                 "  - {speed: -0.5, waypoints: [[1, 1], [2, 1]]}\n", ":5: 'movers.speed' must be > 0"),
+                ("map: m.txt\nstart: [1.5, 0.5, 0]\ngoal: [9.5, 3.5]\nmovers:\n"
+                 "  - {waypoints: [[1, 1], [1, 1]]}\n", ":5: a mover's route has zero length"),
+                ("map: m.txt\nstart: [1.5, 0.5, 0]\ngoal: [9.5, 3.5]\nmovers:\n"
+                 "  - {phase: soon, waypoints: [[1, 1], [2, 1]]}\n", "'movers.phase' must be a"),
+                ("map: m.txt\nstart: [1.5, 0.5, 0]\ngoal: [9.5, 3.5]\nsensor_noise: -0.1\n",
+                 ":4: 'sensor_noise' must be >= 0"),
             ]
             for i, (text, expected) in enumerate(cases):
                 sc = os.path.join(d, f"s{i}.yaml")

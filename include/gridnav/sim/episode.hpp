@@ -1,5 +1,6 @@
 #pragma once
 // One navigation episode in a simulated world, and its result and trace.
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,8 @@ struct EpisodeSpec {
   /// With the trace: each plan's expanded nodes and each cycle's rollouts (up to
   /// kRolloutsKept of them), for the replay page. Larger traces.
   bool record_search = false;
+  double sensor_noise = 0.0;  // [m] standard deviation of the detected movers' positions
+  uint64_t seed = 0;          // of the sensor noise
 };
 
 /// One sampled velocity of a control cycle, kept for the replay page.

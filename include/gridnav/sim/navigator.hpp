@@ -11,6 +11,8 @@
 #include "gridnav/control/dwa.hpp"
 #include "gridnav/core/clearance.hpp"
 #include "gridnav/plan/planner.hpp"
+#include "gridnav/sim/sensor.hpp"
+#include "gridnav/sim/tracker.hpp"
 #include "gridnav/sim/world.hpp"
 #include "gridnav/smooth/smoother.hpp"
 
@@ -34,34 +36,50 @@ struct NavigatorParams {
                                     // sub-goal only max(2 cells, radius) ahead, forward rollouts
                                     // first, and with none free a turn on the spot towards room
   double sensor_range = 3.0;        // [m] unknown cells and movers are seen within this range
-  bool line_of_sight = false;       // sensing needs a free line to the cell
+  bool line_of_sight = false;       // sensing needs a free line to the cell or mover
+  TrackerParams tracker;            // the navigator's own estimate of the movers' velocities
   bool sensing_speed_limit = true;  // v <= sqrt(2 a (sensor_range - radius - one cell))
   bool replan = true;               // false: plan once (the ablation "DWA follows a fixed path")
   /// Throws std::invalid_argument naming a bad value.
   void validate() const;
+  /// The sensor of a robot with these settings (range and line of sight), with the given noise.
+  SensorParams sensor(double position_noise = 0.0, uint64_t seed = 0) const;
 };
+
+/// Why the navigator plans again (SPEC section 5, step 5).
+enum class ReplanReason {
+  None,
+  Blocked,       // a newly seen obstacle lies on the path ahead
+  Deviation,     // the robot is farther than `deviation` from the path
+  NoAdmissible,  // DWA found no admissible velocity
+  Stall,         // the path left has not shrunk for stall_time
+};
+/// "blocked", "deviation", "no_admissible", "stall" ("" for None): the trace's words.
+const char* to_string(ReplanReason r);
 
 /// What one control cycle decided.
 struct NavigatorStep {
   control::Twist2D command;
   Point2D subgoal;
   bool replanned = false;
-  std::string replan_reason;   // blocked, deviation, no_admissible, stall, or empty
+  ReplanReason replan_reason = ReplanReason::None;
   std::vector<Cell> revealed;  // static cells newly seen this cycle
   bool no_admissible = false;
-  bool no_path = false;    // a replan found no path (the robot brakes)
-  control::DwaResult dwa;  // this cycle's DWA: every sampled (v, omega) and its score
+  bool no_path = false;                         // a replan found no path (the robot brakes)
+  std::vector<control::MovingObstacle> movers;  // the tracked movers DWA avoided (at this cycle's t)
+  control::DwaResult dwa;                       // this cycle's DWA: every sampled (v, omega), its score
 };
 
 class Navigator {
  public:
-  /// The navigator knows the world's geometry and its initial known map, never the truth.
+  /// The navigator takes the world's geometry and its initial known map, never the truth nor
+  /// the movers: those it learns from observations.
   Navigator(const World& world, const NavigatorParams& params);
 
   /// Plans the first path from the start; false when none exists.
   bool start(Pose2D pose, Point2D goal);
-  /// One cycle at time t: sense, decide, maybe replan.
-  NavigatorStep step(const World& world, Pose2D pose, control::Twist2D velocity, double t);
+  /// One control cycle at time obs.t: take in the observation, decide, maybe replan.
+  NavigatorStep step(const Observation& obs, Pose2D pose, control::Twist2D velocity);
 
   const std::vector<smooth::PathSample>& reference() const { return reference_; }
   const std::vector<Cell>& jump_points() const { return jump_points_; }
@@ -73,8 +91,20 @@ class Navigator {
   void record_search(bool on) { record_search_ = on; }
   /// The expanded nodes of the last plan, with record_search(true).
   const std::vector<Cell>& expanded() const { return expanded_; }
+  /// The movers as the navigator believes them to be.
+  const MoverTracker& tracker() const { return tracker_; }
 
  private:
+  // The stages of one cycle, in order.
+  ReplanReason update_belief(const Observation& obs);
+  ReplanReason track_progress(Point2D p);
+  ReplanReason check_stall(Point2D p, double t);
+  void replan(ReplanReason why, Pose2D pose, double t, NavigatorStep& out);
+  Point2D choose_subgoal(control::Twist2D velocity, double t) const;
+  double speed_limit(Point2D p) const;
+  double path_clearance() const;
+  void recover_by_turning(Pose2D pose, control::Twist2D velocity, Point2D subgoal, NavigatorStep& out) const;
+
   bool replan_from(Pose2D pose);
   void rebuild_maps();
   Grid inflated(double radius) const;
@@ -102,6 +132,7 @@ class Navigator {
   double stall_since_ = 0.0;
   double recover_until_ = -1.0;
   double stall_best_ = 1e300;
+  MoverTracker tracker_;
 };
 
 }  // namespace gridnav::sim

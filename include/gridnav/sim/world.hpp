@@ -26,7 +26,7 @@ struct Mover {
   Point2D position(double t) const;
   Point2D velocity(double t) const;
   /// Throws std::invalid_argument for fewer than two waypoints, a zero-length route, or a
-  /// negative or non-finite size or speed.
+  /// size <= 0, a speed <= 0 or anything non-finite.
   void validate() const;
 };
 
@@ -56,9 +56,13 @@ struct World {
   void validate() const;
 };
 
-/// The range sensor: marks in `belief` every truly blocked cell whose centre lies within `range`
-/// of p (and, with line_of_sight, that a ray from p reaches without crossing another blocked
-/// cell). Returns the cells newly marked.
+/// Free ray between two points on the true map: no blocked cell other than `target` lies on it
+/// (sampled at a quarter cell).
+bool line_of_sight(const World& world, Point2D from, Point2D to, Cell target);
+
+/// The range sensor's static part: marks in `belief` every truly blocked cell whose centre lies within
+/// `range` of p (and, with line_of_sight, that a ray from p reaches without crossing another blocked cell).
+/// Returns the cells newly marked.
 std::vector<Cell> sense_static(const World& world, Grid& belief, Point2D p, double range, bool line_of_sight);
 
 }  // namespace gridnav::sim

@@ -1,0 +1,98 @@
+#include "gridnav/sim/tracker.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <tuple>
+
+namespace gridnav::sim {
+
+void TrackerParams::validate() const {
+  auto check = [](bool ok, const char* key) {
+    if (!ok) throw std::invalid_argument(std::string("tracker parameter '") + key + "' is out of range");
+  };
+  check(std::isfinite(alpha) && alpha > 0.0 && alpha <= 1.0, "alpha");
+  check(std::isfinite(beta) && beta > 0.0 && beta < 4.0 - 2.0 * alpha, "beta");
+  check(std::isfinite(gate) && gate > 0.0, "gate");
+  check(std::isfinite(lifetime) && lifetime >= 0.0, "lifetime");
+  check(std::isfinite(history_spacing) && history_spacing > 0.0, "history_spacing");
+  check(history_max >= 2 && history_max <= 100000, "history_max");
+}
+
+control::MovingObstacle Track::at(double t) const {
+  const double dt = t - updated;
+  return {{position.x + velocity.x * dt, position.y + velocity.y * dt}, velocity, radius, box, half_extent};
+}
+
+MoverTracker::MoverTracker(const TrackerParams& params) : params_(params) { params_.validate(); }
+
+void MoverTracker::correct(Track& k, const MoverDetection& d, double t) const {
+  const double dt = t - k.updated;
+  if (k.hits == 1 && dt > 0.0) {
+    // Two-point start: the velocity from the first two detections.
+    k.velocity = {(d.position.x - k.position.x) / dt, (d.position.y - k.position.y) / dt};
+    k.position = d.position;
+  } else {
+    const Point2D pred{k.position.x + k.velocity.x * dt, k.position.y + k.velocity.y * dt};
+    const Point2D r{d.position.x - pred.x, d.position.y - pred.y};
+    k.position = {pred.x + params_.alpha * r.x, pred.y + params_.alpha * r.y};
+    if (dt > 0.0) {
+      k.velocity.x += params_.beta / dt * r.x;
+      k.velocity.y += params_.beta / dt * r.y;
+    }
+  }
+  k.radius = d.radius;
+  k.box = d.box;
+  k.half_extent = d.half_extent;
+  k.updated = k.last_seen = t;
+  ++k.hits;
+  const Point2D& last = k.history.back();
+  if (std::hypot(d.position.x - last.x, d.position.y - last.y) >= params_.history_spacing) {
+    k.history.push_back(d.position);
+    if (int(k.history.size()) > params_.history_max) k.history.erase(k.history.begin());
+  }
+}
+
+void MoverTracker::update(const std::vector<MoverDetection>& detections, double t) {
+  // Gated pairs, nearest first; each track and detection is used once.
+  std::vector<std::tuple<double, size_t, size_t>> pairs;
+  for (size_t k = 0; k < tracks_.size(); ++k) {
+    const Point2D p = tracks_[k].at(t).position;
+    for (size_t d = 0; d < detections.size(); ++d) {
+      const double e = std::hypot(detections[d].position.x - p.x, detections[d].position.y - p.y);
+      if (e <= params_.gate) pairs.emplace_back(e, k, d);
+    }
+  }
+  std::sort(pairs.begin(), pairs.end());
+  std::vector<uint8_t> track_used(tracks_.size(), 0), detection_used(detections.size(), 0);
+  for (const auto& [e, k, d] : pairs) {
+    if (track_used[k] || detection_used[d]) continue;
+    track_used[k] = detection_used[d] = 1;
+    correct(tracks_[k], detections[d], t);
+  }
+  for (size_t d = 0; d < detections.size(); ++d) {
+    if (detection_used[d]) continue;
+    const MoverDetection& m = detections[d];
+    Track k;
+    k.id = next_id_++;
+    k.position = m.position;
+    k.radius = m.radius;
+    k.box = m.box;
+    k.half_extent = m.half_extent;
+    k.updated = k.last_seen = t;
+    k.hits = 1;
+    k.history = {m.position};
+    tracks_.push_back(std::move(k));
+  }
+  std::erase_if(tracks_, [&](const Track& k) { return t - k.last_seen > params_.lifetime; });
+}
+
+std::vector<control::MovingObstacle> MoverTracker::predicted(double t) const {
+  std::vector<control::MovingObstacle> out;
+  out.reserve(tracks_.size());
+  for (const Track& k : tracks_) out.push_back(k.at(t));
+  return out;
+}
+
+}  // namespace gridnav::sim

@@ -1,0 +1,146 @@
+// The sensor the simulator owns and the tracks the navigator keeps of the movers it detects.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "gridnav/sim/sensor.hpp"
+#include "gridnav/sim/tracker.hpp"
+
+namespace gridnav::sim {
+namespace {
+
+World walled_world() {
+  // 20 x 10 cells of 1 m, a wall at x = 10 from y = 0 to 6.
+  World w;
+  w.truth = Grid{20, 10};
+  for (int32_t y = 0; y <= 6; ++y) w.truth.set_blocked(10, y, true);
+  w.known = Grid{20, 10};
+  w.resolution = 1.0;
+  return w;
+}
+
+Mover mover_at(Point2D a, Point2D b, double speed) {
+  Mover m;
+  m.waypoints = {a, b};
+  m.speed = speed;
+  m.radius = 0.3;
+  return m;
+}
+
+TEST(Sensor, DetectsMoversInRangeAndInSightOnly) {
+  World w = walled_world();
+  w.movers = {mover_at({6, 3}, {6, 5}, 0.5),    // in range, in sight
+              mover_at({13, 3}, {13, 5}, 0.5),  // in range, behind the wall
+              mover_at({4, 9}, {3, 9}, 0.5)};   // out of range
+  SensorParams p{5.0, true, 0.0, 0};
+  Sensor s(w, p);
+  const Observation o = s.observe({8.0, 3.0}, 0.0);
+  ASSERT_EQ(o.movers.size(), 1U);
+  EXPECT_DOUBLE_EQ(o.movers[0].position.x, 6.0);
+  EXPECT_DOUBLE_EQ(o.movers[0].radius, 0.3);
+  // Without line of sight the one behind the wall is seen too.
+  p.line_of_sight = false;
+  Sensor through(w, p);
+  EXPECT_EQ(through.observe({8.0, 3.0}, 0.0).movers.size(), 2U);
+}
+
+TEST(Sensor, RevealsUnknownCellsOnce) {
+  World w = walled_world();
+  w.known = Grid{20, 10};  // the wall is unknown
+  Sensor s(w, {3.0, true, 0.0, 0});
+  const Observation first = s.observe({8.5, 3.5}, 0.0);
+  EXPECT_FALSE(first.revealed.empty());
+  for (const Cell& c : first.revealed) EXPECT_TRUE(w.truth.blocked(c));
+  EXPECT_TRUE(s.observe({8.5, 3.5}, 0.1).revealed.empty());  // nothing new
+}
+
+TEST(Sensor, NoiseIsSeededAndCentred) {
+  World w = walled_world();
+  w.movers = {mover_at({5, 8}, {6, 8}, 0.1)};
+  auto draws = [&](uint64_t seed) {
+    Sensor s(w, {10.0, false, 0.1, seed});
+    std::vector<double> xs;
+    for (int k = 0; k < 2000; ++k) xs.push_back(s.observe({5, 5}, 0.0).movers.at(0).position.x);
+    return xs;
+  };
+  const auto a = draws(3), b = draws(3), c = draws(4);
+  EXPECT_EQ(a, b);
+  EXPECT_NE(a, c);
+  double mean = 0.0, var = 0.0;
+  for (const double x : a) mean += x / double(a.size());
+  for (const double x : a) var += (x - mean) * (x - mean) / double(a.size());
+  EXPECT_NEAR(mean, 5.0, 0.01);
+  EXPECT_NEAR(std::sqrt(var), 0.1, 0.01);
+}
+
+TEST(SensorParams, RejectsNegativeNoiseAndNaN) {
+  EXPECT_THROW((SensorParams{3.0, false, -0.1, 0}.validate()), std::invalid_argument);
+  EXPECT_THROW((SensorParams{NAN, false, 0.0, 0}.validate()), std::invalid_argument);
+}
+
+TEST(MoverTracker, EstimatesConstantVelocity) {
+  MoverTracker tracker;
+  for (int k = 0; k < 10; ++k) {
+    const double t = 0.1 * k;
+    tracker.update({{{1.0 + 0.4 * t, 2.0 - 0.3 * t}, 0.3, false, {}}}, t);
+  }
+  ASSERT_EQ(tracker.tracks().size(), 1U);
+  const Track& k = tracker.tracks()[0];
+  EXPECT_NEAR(k.velocity.x, 0.4, 1e-9);
+  EXPECT_NEAR(k.velocity.y, -0.3, 1e-9);
+  // Predicted one second ahead.
+  const control::MovingObstacle o = tracker.predicted(1.9)[0];
+  EXPECT_NEAR(o.position.x, 1.0 + 0.4 * 1.9, 1e-9);
+  EXPECT_GT(k.history.size(), 1U);
+}
+
+TEST(MoverTracker, ConvergesUnderNoiseAndAfterATurn) {
+  // A mover going back and forth at 0.5 m/s, seen with 5 cm noise: the estimate follows it.
+  World w = walled_world();
+  w.movers = {mover_at({2, 8}, {8, 8}, 0.5)};
+  Sensor s(w, {20.0, false, 0.05, 1});
+  TrackerParams p;  // gains for a noisy sensor: smoother, slower
+  p.alpha = 0.5;
+  p.beta = 0.1;
+  MoverTracker tracker(p);
+  double worst_late = 0.0;
+  for (int k = 0; k < 200; ++k) {  // 20 s: the turn at t = 12 s
+    const double t = 0.1 * k;
+    tracker.update(s.observe({5, 5}, t).movers, t);
+    ASSERT_EQ(tracker.tracks().size(), 1U) << "t = " << t;
+    const Point2D v = tracker.tracks()[0].velocity;
+    if (t > 14.0) worst_late = std::max(worst_late, std::hypot(v.x + 0.5, v.y));
+  }
+  EXPECT_LT(worst_late, 0.2);  // 2 s after the turn, within 0.2 m/s of (-0.5, 0)
+}
+
+TEST(MoverTracker, AssociatesNearestAndDropsStaleTracks) {
+  TrackerParams p;
+  p.lifetime = 0.5;
+  MoverTracker tracker(p);
+  tracker.update({{{0, 0}, 0.3, false, {}}, {{5, 0}, 0.3, false, {}}}, 0.0);
+  tracker.update({{{5.1, 0}, 0.3, false, {}}, {{0.1, 0}, 0.3, false, {}}}, 0.1);
+  ASSERT_EQ(tracker.tracks().size(), 2U);
+  for (const Track& k : tracker.tracks()) EXPECT_NEAR(k.velocity.x, 1.0, 1e-9);  // not swapped
+  // The second mover is hidden from now on: it coasts, then its track is dropped.
+  for (int k = 2; k <= 5; ++k) tracker.update({{{0.1 * k, 0}, 0.3, false, {}}}, 0.1 * k);
+  EXPECT_EQ(tracker.tracks().size(), 2U);
+  for (int k = 6; k <= 8; ++k) tracker.update({{{0.1 * k, 0}, 0.3, false, {}}}, 0.1 * k);
+  ASSERT_EQ(tracker.tracks().size(), 1U);
+  EXPECT_EQ(tracker.tracks()[0].id, 0);
+  // A detection beyond the gate starts a new track.
+  tracker.update({{{5.0, 5.0}, 0.3, false, {}}}, 0.9);
+  EXPECT_EQ(tracker.tracks().size(), 2U);
+}
+
+TEST(TrackerParams, RejectsUnstableGains) {
+  TrackerParams p;
+  p.beta = 3.0;  // >= 4 - 2 alpha for alpha 0.8
+  EXPECT_THROW(p.validate(), std::invalid_argument);
+  p = {};
+  p.gate = 0.0;
+  EXPECT_THROW(p.validate(), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace gridnav::sim
