@@ -17,6 +17,15 @@ nlohmann::json outcome(const sim::EpisodeResult& r) {
   j["time_below_safe_s"] = r.time_below_safe;
   j["replans"] = r.replans;
   j["steps"] = r.steps;
+  nlohmann::json contacts = nlohmann::json::array();
+  for (const sim::Contact& c : r.contacts) {
+    contacts.push_back(
+        {{"t", c.t},
+         {"obstacle", c.mover < 0 ? std::string("static") : "mover " + std::to_string(c.mover)},
+         {"robot_speed", c.robot_speed},
+         {"robot_moving_towards", c.robot_moving_towards}});
+  }
+  j["contacts"] = std::move(contacts);
   return j;
 }
 

@@ -37,6 +37,44 @@ double swept_gap(const World& w, Pose2D a, control::Twist2D u, double t0, double
   return least;
 }
 
+// The first contact within a step from pose a with command u (whose least gap is <= 0): when
+// (to 1/256 of the step), with what, and whether the robot's own motion closed the gap.
+Contact describe_contact(const World& w, Pose2D a, control::Twist2D u, double t0, double dt, double r) {
+  const double cap = 10.0;
+  double s = dt;
+  for (int k = 0; k <= 256; ++k) {
+    const Pose2D p = control::arc_pose(a, u, dt * k / 256.0);
+    if (w.gap({p.x, p.y}, r, t0 + dt * k / 256.0, cap) <= 0.0) {
+      s = dt * k / 256.0;
+      break;
+    }
+  }
+  const Pose2D p = control::arc_pose(a, u, s);
+  const double t = t0 + s;
+  Contact c;
+  c.t = t;
+  c.robot_speed = std::abs(u.v);
+  // What is nearest at the contact: the map or one of the movers.
+  auto gap_to = [&](int mover, Point2D q) {
+    return mover < 0 ? w.static_gap(q, r, cap) : mover_gap(w.movers[size_t(mover)], q, r, t);
+  };
+  double least = gap_to(-1, {p.x, p.y});
+  for (int m = 0; m < int(w.movers.size()); ++m) {
+    const double g = gap_to(m, {p.x, p.y});
+    if (g < least) {
+      least = g;
+      c.mover = m;
+    }
+  }
+  // The robot's velocity against the direction to the obstacle (minus the gap's gradient).
+  const double h = 1e-4;
+  const double gx = (gap_to(c.mover, {p.x + h, p.y}) - gap_to(c.mover, {p.x - h, p.y})) / (2 * h);
+  const double gy = (gap_to(c.mover, {p.x, p.y + h}) - gap_to(c.mover, {p.x, p.y - h})) / (2 * h);
+  const double closing = -(u.v * std::cos(p.yaw) * gx + u.v * std::sin(p.yaw) * gy);
+  c.robot_moving_towards = std::abs(u.v) > 0.01 && closing > 0.0;
+  return c;
+}
+
 }  // namespace
 
 EpisodeResult run_episode(const World& world, const EpisodeSpec& spec, const NavigatorParams& params) {
@@ -93,6 +131,7 @@ EpisodeResult run_episode(const World& world, const EpisodeSpec& spec, const Nav
     if (s.replanned) record_plan(t, to_string(s.replan_reason), !s.no_path);
     const double g = swept_gap(world, pose, s.command, t, dt, r, std::abs(s.command.v) + mover_speed, cap);
     const Pose2D next = control::arc_pose(pose, s.command, dt);
+    const Pose2D pose_before = pose;
     out.path_length += std::abs(s.command.v) * dt;
     out.min_clearance = std::min(out.min_clearance, g);
     if (g < spec.d_safe) out.time_below_safe += dt;
@@ -127,6 +166,7 @@ EpisodeResult run_episode(const World& world, const EpisodeSpec& spec, const Nav
     }
     if (g <= 0.0) {
       out.collision = true;
+      out.contacts.push_back(describe_contact(world, pose_before, s.command, t - dt, dt, r));
       break;
     }
   }

@@ -56,6 +56,16 @@ struct PlanRecord {
   std::vector<Cell> expanded;      // with record_search: the search's expanded nodes
 };
 
+/// A contact between the robot and an obstacle (the episode ends at the first).
+struct Contact {
+  double t = 0.0;            // [s]
+  int mover = -1;            // index of the mover hit, -1 for a static obstacle or the map edge
+  double robot_speed = 0.0;  // [m/s] |v| at contact
+  /// The robot drove into it: it moved (|v| > 1 cm/s) and its motion closed the gap. Otherwise
+  /// it stood still or moved away and was hit.
+  bool robot_moving_towards = false;
+};
+
 struct EpisodeResult {
   bool success = false, collision = false, timeout = false;
   bool no_path = false;  // no path on the known map: at the start, or still at the end
@@ -66,6 +76,7 @@ struct EpisodeResult {
   int replans = 0;
   int steps = 0;
   double mean_cycle_us = 0.0, p95_cycle_us = 0.0, max_cycle_us = 0.0;  // navigator step compute
+  std::vector<Contact> contacts;  // empty, or the contact that ended the run
   std::vector<TraceStep> trace;
   std::vector<PlanRecord> plans;  // recorded with the trace
 };
