@@ -69,7 +69,14 @@ target_link_libraries(gridnav_smooth PUBLIC gridnav_core PRIVATE $<BUILD_INTERFA
 # control: the robot model and DWA.
 add_library(gridnav_control
   src/control/diff_drive.cpp
-  src/control/dwa.cpp)
+  src/control/dynamic_window.cpp
+  src/control/dwa.cpp
+  src/control/critics/heading.cpp
+  src/control/critics/clearance.cpp
+  src/control/critics/velocity.cpp
+  src/control/critics/safety_penalty.cpp
+  src/control/critics/mover_time.cpp
+  src/control/critics/make_critics.cpp)
 target_link_libraries(gridnav_control PUBLIC gridnav_core PRIVATE $<BUILD_INTERFACE:gridnav_warnings>)
 
 # sim: the world, the navigator (Algorithm 1) and episodes.

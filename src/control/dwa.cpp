@@ -1,5 +1,7 @@
 #include "gridnav/control/dwa.hpp"
 
+#include "gridnav/control/critics.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -45,6 +47,16 @@ void normalize(const std::vector<double>& raw, const std::vector<double>& basis,
         out[i] = hi > lo ? (raw[i] - (self ? lo : 0.0)) / (hi - lo) : 0.0;
         break;
     }
+  }
+}
+
+// A score already in [0, 1] against the number of admissible rollouts: under Sum it weighs as
+// much as a term whose rollouts all score alike; MinMax and None keep it.
+void normalize_by_count(const std::vector<double>& raw, const std::vector<uint8_t>& ok, int count,
+                        Normalization n, std::vector<double>& out) {
+  out.assign(raw.size(), 0.0);
+  for (size_t i = 0; i < raw.size(); ++i) {
+    if (ok[i]) out[i] = n == Normalization::Sum && count > 0 ? raw[i] / count : raw[i];
   }
 }
 
@@ -95,6 +107,11 @@ void DwaParams::validate() const {
   require(finite(lambda_max) && lambda_max >= lambda_min, "lambda_max", ">= lambda_min", lambda_max);
   require(finite(d_far) && (d_far <= 0.0 || d_far > d_safe), "d_far", "> d_safe [m] (or <= 0 for 2 d_safe)",
           d_far);
+  require(finite(stand_time) && stand_time >= 0.0 && stand_time <= 100.0, "stand_time", "in [0, 100] [s]",
+          stand_time);
+  require(finite(mover_time_weight) && mover_time_weight >= 0.0, "mover_time_weight", ">= 0",
+          mover_time_weight);
+  require(finite(evasion_reverse), "evasion_reverse", "finite [m/s]", evasion_reverse);
 }
 
 double gap(const MovingObstacle& o, Point2D p, double t, double robot_radius) {
@@ -112,137 +129,155 @@ DwaPlanner::DwaPlanner(const ClearanceMap& map, const DwaParams& params) : map_(
   clearance_ = ClearanceEstimator(map);
   cell_radius_ = params_.obstacle_cell_radius < 0.0 ? 0.5 * map.resolution() : params_.obstacle_cell_radius;
   steps_ = std::max(1, int(std::lround(params_.predict_time / params_.dt)));
+  const bool stand = params_.safe_stop || params_.mover_time_critic;
+  stand_steps_ = stand ? int(std::lround(params_.stand_time / params_.dt)) : 0;
 }
 
 double DwaPlanner::static_gap(Point2D p) const { return clearance_(p) - cell_radius_ - params_.robot.radius; }
 
 std::vector<Pose2D> DwaPlanner::rollout(Pose2D start, Twist2D command) const {
-  std::vector<Pose2D> out;
-  out.reserve(size_t(steps_));
-  Pose2D p = start;
-  for (int k = 0; k < steps_; ++k) {
-    p = step_pose(p, command, params_.dt);
-    out.push_back(p);
+  RolloutSetup s;
+  s.start = start;
+  s.dt = params_.dt;
+  s.steps = steps_;
+  s.robot_radius = params_.robot.radius;
+  s.start_gap = s.start_static = ClearanceMap::kNoCap;  // poses only: nothing stops the loop
+  std::vector<Pose2D> poses;
+  poses.reserve(size_t(steps_));
+  roll_out(
+      s, command, [](Point2D) { return ClearanceMap::kNoCap; }, &poses);
+  return poses;
+}
+
+RolloutSetup DwaPlanner::setup(const DwaInput& in, double d_near) const {
+  RolloutSetup s;
+  s.start = in.pose;
+  s.dt = params_.dt;
+  s.steps = steps_;
+  s.robot_radius = params_.robot.radius;
+  s.start_gap = d_near;
+  s.start_static = static_gap({in.pose.x, in.pose.y});
+  for (const MovingObstacle& o : in.movers) {
+    s.mover_speed = std::max(s.mover_speed, std::hypot(o.velocity.x, o.velocity.y));
+  }
+  s.movers = &in.movers;
+  s.stand_steps = stand_steps_;
+  s.brake = params_.robot.accel;
+  return s;
+}
+
+std::vector<Rollout> DwaPlanner::judge(const VelocityWindow& window, const RolloutSetup& setup) const {
+  const RobotParams& R = params_.robot;
+  const double horizon = steps_ * params_.dt, stand = stand_steps_ * params_.dt;
+  auto gap_of = [this](Point2D p) { return static_gap(p); };
+  std::vector<Rollout> out(size_t(window.size()));
+  for (int i = 0; i < window.size(); ++i) {
+    Rollout& r = out[size_t(i)];
+    r = roll_out(setup, window.sample(i), gap_of);
+    if (r.verdict != RolloutVerdict::Admissible) continue;
+    // Va: it can stop within its least free distance.
+    if (params_.braking_constraint && (std::abs(r.command.v) > std::sqrt(2.0 * r.least_gap * R.accel) ||
+                                       std::abs(r.command.omega) > std::sqrt(2.0 * r.least_gap * R.alpha))) {
+      r.verdict = RolloutVerdict::Braking;
+    } else if (params_.safe_stop && r.mover_contact <= horizon + stand) {
+      r.verdict = RolloutVerdict::MoverAfterStop;
+    }
   }
   return out;
+}
+
+void DwaPlanner::score(const DwaInput& in, const std::vector<Rollout>& rollouts, DwaResult& out) const {
+  const DwaParams& P = params_;
+  // What the path ahead allows: no more clearance is asked for than it keeps.
+  const double path = in.path_clearance > 0.0 ? in.path_clearance : std::numeric_limits<double>::infinity();
+  const CriticContext ctx{P,
+                          in,
+                          rollouts,
+                          out.admissible,
+                          out.d_near,
+                          P.clearance_to_path ? std::min(P.clearance_cap, path) : P.clearance_cap,
+                          P.penalty_to_path ? std::min(P.d_safe, path) : P.d_safe,
+                          (steps_ + stand_steps_) * P.dt};
+  const auto critics = make_critics(P);
+  out.critics.clear();
+  for (const auto& c : critics) {
+    CriticScores cs{c->name(), c->weight(ctx), std::vector<double>(rollouts.size(), 0.0), {}};
+    c->score(ctx, cs.raw);
+    out.critics.push_back(std::move(cs));
+  }
+  for (size_t k = 0; k < critics.size(); ++k) {
+    CriticScores& cs = out.critics[k];
+    const char* basis = critics[k]->basis();
+    if (basis && std::string(basis) == "count") {
+      normalize_by_count(cs.raw, out.admissible, out.admissible_count, P.normalization, cs.normalized);
+      continue;
+    }
+    const CriticScores* by = &cs;
+    for (const CriticScores& o : out.critics) {
+      if (basis && o.name == basis) by = &o;
+    }
+    normalize(cs.raw, by->raw, out.admissible, P.normalization, cs.normalized);
+  }
+  out.lambda = VelocityCritic::lambda(P, out.d_near);
+}
+
+bool DwaPlanner::evade(const DwaInput& in, const RolloutSetup& setup, DwaResult& out) const {
+  // Every rollout meets a predicted mover (or stops in one's way): drive the one that meets
+  // them last, backing off too, among those that keep clear of the map and can stop before it.
+  bool movers = false;
+  for (const RolloutVerdict v : out.verdict) {
+    movers = movers || v == RolloutVerdict::CollisionMover || v == RolloutVerdict::MoverAfterStop;
+  }
+  if (!params_.evasion || !movers) return false;
+  const RobotParams& R = params_.robot;
+  const double reverse = params_.evasion_reverse > 0.0 ? params_.evasion_reverse : 0.5 * R.v_max;
+  const VelocityWindow window = dynamic_window(params_, in.velocity, in.v_limit, std::min(R.v_min, -reverse));
+  const std::vector<Rollout> rollouts = judge(window, setup);
+  int best = -1;
+  for (int i = 0; i < int(rollouts.size()); ++i) {
+    const Rollout& r = rollouts[size_t(i)];
+    if (r.verdict == RolloutVerdict::CollisionStatic || r.verdict == RolloutVerdict::Braking) continue;
+    if (!(r.least_static > 0.0) || std::abs(r.command.v) > std::sqrt(2.0 * r.least_static * R.accel))
+      continue;
+    const Rollout* b = best < 0 ? nullptr : &rollouts[size_t(best)];
+    if (!b || r.mover_contact > b->mover_contact + 1e-9 ||
+        (r.mover_contact > b->mover_contact - 1e-9 && r.least_static > b->least_static)) {
+      best = i;
+    }
+  }
+  if (best < 0) return false;
+  out.status = DwaResult::Status::Evasive;
+  out.command = rollouts[size_t(best)].command;
+  return true;
 }
 
 DwaResult DwaPlanner::plan(const DwaInput& in) {
   const DwaParams& P = params_;
   const RobotParams& R = P.robot;
   DwaResult out;
-  // The dynamic window: Vs intersected with Vd (Va is checked per rollout below).
-  const double v_cap = std::min(R.v_max, in.v_limit);
-  double vlo = std::max(R.v_min, in.velocity.v - R.accel * P.dt);
-  const double vhi = std::max(std::min(v_cap, in.velocity.v + R.accel * P.dt), R.v_min);
-  double wlo = std::max(-R.omega_max, in.velocity.omega - R.alpha * P.dt);
-  const double whi = std::min(R.omega_max, in.velocity.omega + R.alpha * P.dt);
-  vlo = std::min(vlo, vhi);  // a current speed beyond the limits: the nearest edge
-  wlo = std::min(wlo, whi);
-  auto count = [](double lo, double hi, double res, int fixed) {
-    if (fixed > 0) return fixed;
-    return int(std::floor((hi - lo) / res + 1e-9)) + 1;
-  };
-  const int nv = count(vlo, vhi, P.v_res, P.v_samples);
-  const int nw = count(wlo, whi, P.omega_res, P.omega_samples);
-  auto value = [](double lo, double hi, double res, int n, int fixed, int i) {
-    if (fixed > 0) return n > 1 ? lo + (hi - lo) * i / (n - 1) : 0.5 * (lo + hi);
-    return lo + res * i;
-  };
-  const size_t n = size_t(nv) * size_t(nw);
-  out.samples.resize(n);
-  out.admissible.assign(n, 0);
-  out.min_gap.assign(n, 0.0);
-  out.score.assign(n, -std::numeric_limits<double>::infinity());
-  std::vector<double> heading(n, 0.0), clearance(n, 0.0), velocity(n, 0.0), penalty(n, 0.0);
-  const Point2D target = P.subgoal_heading ? in.subgoal : in.goal;
-  // What the path ahead allows: no more clearance is asked for than it keeps.
-  const double path = in.path_clearance > 0.0 ? in.path_clearance : std::numeric_limits<double>::infinity();
-  const double cap = P.clearance_to_path ? std::min(P.clearance_cap, path) : P.clearance_cap;
-  const double d_safe = P.penalty_to_path ? std::min(P.d_safe, path) : P.d_safe;
-
-  // Free distance now, for lambda.
+  // Free distance now, for lambda and the bound between the rollouts' first poses.
   const Point2D here{in.pose.x, in.pose.y};
   out.d_near = static_gap(here);
-  double max_mover_speed = 0.0;
-  for (const MovingObstacle& o : in.movers) {
-    out.d_near = std::min(out.d_near, gap(o, here, 0.0, R.radius));
-    max_mover_speed = std::max(max_mover_speed, std::hypot(o.velocity.x, o.velocity.y));
+  for (const MovingObstacle& o : in.movers) out.d_near = std::min(out.d_near, gap(o, here, 0.0, R.radius));
+  const RolloutSetup s = setup(in, out.d_near);
+  const VelocityWindow window = dynamic_window(P, in.velocity, in.v_limit, R.v_min);
+  const std::vector<Rollout> rollouts = judge(window, s);
+  const size_t n = rollouts.size();
+  out.samples.resize(n);
+  out.admissible.assign(n, 0);
+  out.verdict.resize(n);
+  out.min_gap.resize(n);
+  out.mover_contact.resize(n);
+  out.score.assign(n, -std::numeric_limits<double>::infinity());
+  for (size_t i = 0; i < n; ++i) {
+    out.samples[i] = rollouts[i].command;
+    out.verdict[i] = rollouts[i].verdict;
+    out.admissible[i] = rollouts[i].verdict == RolloutVerdict::Admissible;
+    out.min_gap[i] = rollouts[i].least_gap;
+    out.mover_contact[i] = rollouts[i].mover_contact;
+    out.admissible_count += out.admissible[i];
   }
-
-  for (int iv = 0; iv < nv; ++iv) {
-    const double v = value(vlo, vhi, P.v_res, nv, P.v_samples, iv);
-    for (int iw = 0; iw < nw; ++iw) {
-      const double w = value(wlo, whi, P.omega_res, nw, P.omega_samples, iw);
-      const size_t i = size_t(iv) * size_t(nw) + size_t(iw);
-      out.samples[i] = {v, w};
-      // Roll out with the SPEC model; cos and sin advance by a fixed rotation each step.
-      const double c_step = std::cos(w * P.dt), s_step = std::sin(w * P.dt);
-      double c = std::cos(in.pose.yaw), s = std::sin(in.pose.yaw);
-      double x = in.pose.x, y = in.pose.y;
-      double least = std::numeric_limits<double>::infinity();
-      // Between two poses the free distance cannot dip below (g_prev + g - travel) / 2 (it is
-      // 1-Lipschitz in the robot's position and in the movers' positions): the rollout's
-      // least gap counts that too, so no obstacle corner hides between samples.
-      double previous = out.d_near;
-      const double travel = (std::abs(v) + max_mover_speed) * P.dt;
-      for (int k = 1; k <= steps_; ++k) {
-        const double c2 = c * c_step - s * s_step;
-        s = s * c_step + c * s_step;
-        c = c2;
-        x += v * P.dt * c;
-        y += v * P.dt * s;
-        double g = static_gap({x, y});
-        for (const MovingObstacle& o : in.movers) g = std::min(g, gap(o, {x, y}, k * P.dt, R.radius));
-        least = std::min({least, g, (previous + g - travel) / 2.0});
-        previous = g;
-        if (least <= 0.0) break;  // collides: inadmissible
-      }
-      out.min_gap[i] = least;
-      bool ok = least > 0.0;
-      if (ok && P.braking_constraint) {
-        ok = std::abs(v) <= std::sqrt(2.0 * least * R.accel) &&
-             std::abs(w) <= std::sqrt(2.0 * least * R.alpha);
-      }
-      out.admissible[i] = ok ? 1 : 0;
-      if (!ok) continue;
-      ++out.admissible_count;
-      const double end_yaw = in.pose.yaw + w * P.dt * steps_;
-      const double to_target = std::atan2(target.y - y, target.x - x);
-      heading[i] = kPi - std::abs(wrap_angle(to_target - end_yaw));
-      clearance[i] = std::min(least, cap);
-      velocity[i] = v;
-    }
-  }
-  if (P.safety_penalty) {
-    for (size_t i = 0; i < n; ++i) {
-      if (out.admissible[i]) penalty[i] = 1.2 * std::max(0.0, d_safe - out.min_gap[i]);
-    }
-  }
-
-  out.lambda = 1.0;
-  if (P.dynamic_velocity_weight) {
-    const double far = P.d_far > 0.0 ? P.d_far : 2.0 * P.d_safe;
-    if (out.d_near <= P.d_safe) {
-      out.lambda = P.lambda_min;
-    } else if (out.d_near >= far) {
-      out.lambda = P.lambda_max;
-    } else {
-      out.lambda = P.lambda_min + (P.lambda_max - P.lambda_min) * (out.d_near - P.d_safe) / (far - P.d_safe);
-    }
-  }
-  out.critics.push_back({"heading", P.heading_weight, std::move(heading), {}});
-  out.critics.push_back({"clearance", P.clearance_weight, std::move(clearance), {}});
-  out.critics.push_back({"velocity", P.velocity_weight * out.lambda, std::move(velocity), {}});
-  for (CriticScores& c : out.critics) normalize(c.raw, c.raw, out.admissible, P.normalization, c.normalized);
-  if (P.safety_penalty) {
-    // Scaled by the clearance term's sigma (both are metres): under Sum the terms are
-    // O(1 / rollouts), and a raw penalty would swamp them next to any obstacle (the robot then
-    // only backs away); its own sum would blow millimetres up to the size of every other term.
-    out.critics.push_back({"safety_penalty", -P.penalty_weight, std::move(penalty), {}});
-    normalize(out.critics.back().raw, out.critics[1].raw, out.admissible, P.normalization,
-              out.critics.back().normalized);
-  }
+  score(in, rollouts, out);
   // Forward: faster than a thousandth of v_res (v samples are lo + i v_res, so "zero" may be a
   // rounding error either side of it).
   const double moving = 1e-3 * P.v_res;
@@ -261,7 +296,7 @@ DwaResult DwaPlanner::plan(const DwaInput& in) {
   if (out.best >= 0) {
     out.status = DwaResult::Status::Ok;
     out.command = out.samples[size_t(out.best)];
-  } else {
+  } else if (!evade(in, s, out)) {
     // No admissible velocity: brake as hard as the limits allow, on the same arc (the curvature
     // the last cycle chose and checked), turning in place slows down on its own.
     out.status = DwaResult::Status::NoAdmissible;
@@ -274,6 +309,22 @@ DwaResult DwaPlanner::plan(const DwaInput& in) {
     }
   }
   return out;
+}
+
+const char* to_string(RolloutVerdict v) {
+  switch (v) {
+    case RolloutVerdict::Admissible:
+      return "admissible";
+    case RolloutVerdict::CollisionStatic:
+      return "collision_static";
+    case RolloutVerdict::CollisionMover:
+      return "collision_mover";
+    case RolloutVerdict::Braking:
+      return "braking";
+    case RolloutVerdict::MoverAfterStop:
+      return "mover_after_stop";
+  }
+  return "";
 }
 
 }  // namespace gridnav::control

@@ -7,6 +7,9 @@
 #include <vector>
 
 #include "gridnav/control/diff_drive.hpp"
+#include "gridnav/control/dynamic_window.hpp"
+#include "gridnav/control/moving_obstacle.hpp"
+#include "gridnav/control/rollout.hpp"
 #include "gridnav/core/clearance.hpp"
 
 namespace gridnav::control {
@@ -58,6 +61,15 @@ struct DwaParams {
   double lambda_min = 0.5;
   double lambda_max = 1.5;
   double d_far = 0.0;  // [m]; <= 0: 2 * d_safe
+  // --- [ours] safety among movers (each a switch, on in improved() and paper()) ---
+  bool safe_stop = false;          // braking to a stop after the horizon must be safe from the
+                                   // predicted movers for stand_time (else MoverAfterStop)
+  double stand_time = 3.0;         // [s] after the horizon, braking and then standing
+  bool mover_time_critic = false;  // a cost for a short time to collision (rollout + stop)
+  double mover_time_weight = 0.2;
+  bool evasion = false;          // no admissible rollout because of movers: drive the one that
+                                 // meets them last (reversing down to -evasion_reverse)
+  double evasion_reverse = 0.0;  // [m/s] <= 0: half of v_max
 
   /// The classic evaluation (the defaults).
   static DwaParams classic() { return {}; }
@@ -69,19 +81,6 @@ struct DwaParams {
   /// Throws std::invalid_argument naming the first parameter out of range (NaN included).
   void validate() const;
 };
-
-/// A moving obstacle as the robot perceives it: a disc, or an axis-aligned box, with a constant
-/// velocity over the rollout.
-struct MovingObstacle {
-  Point2D position;     // [m] centre
-  Point2D velocity;     // [m/s]
-  double radius = 0.5;  // [m] disc radius (when !box)
-  bool box = false;
-  Point2D half_extent{0.5, 0.5};  // [m] box half sizes (when box)
-};
-
-/// Free distance [m] between a robot disc of radius r at p and the obstacle at time t.
-double gap(const MovingObstacle& o, Point2D p, double t, double robot_radius);
 
 struct DwaInput {
   Pose2D pose;
@@ -108,17 +107,21 @@ struct CriticScores {
 };
 
 struct DwaResult {
-  enum class Status { Ok, NoAdmissible };
+  /// Ok: the best admissible rollout. Evasive: none was admissible because of the movers, and
+  /// the command is the rollout that meets them last. NoAdmissible: a braking command.
+  enum class Status { Ok, Evasive, NoAdmissible };
   Status status = Status::NoAdmissible;
-  Twist2D command;                    // the chosen velocity; a braking command on NoAdmissible
-  int best = -1;                      // index of the chosen rollout
-  std::vector<Twist2D> samples;       // every sampled (v, omega)
-  std::vector<uint8_t> admissible;    // per rollout
-  std::vector<double> min_gap;        // per rollout: least free distance [m] (static and movers)
-  std::vector<double> score;          // per rollout (-inf when inadmissible)
-  std::vector<CriticScores> critics;  // heading, clearance, velocity[, safety_penalty]
-  double lambda = 1.0;                // the velocity weight factor used
-  double d_near = 0.0;                // [m] free distance at the current pose
+  Twist2D command;                      // the chosen velocity; a braking command on NoAdmissible
+  int best = -1;                        // index of the chosen rollout
+  std::vector<Twist2D> samples;         // every sampled (v, omega)
+  std::vector<uint8_t> admissible;      // per rollout
+  std::vector<RolloutVerdict> verdict;  // per rollout: admissible, or why not
+  std::vector<double> min_gap;          // per rollout: least free distance [m] (static and movers)
+  std::vector<double> mover_contact;    // per rollout: [s] first predicted contact with a mover
+  std::vector<double> score;            // per rollout (-inf when inadmissible)
+  std::vector<CriticScores> critics;    // heading, clearance, velocity[, safety_penalty][, time_to_collision]
+  double lambda = 1.0;                  // the velocity weight factor used
+  double d_near = 0.0;                  // [m] free distance at the current pose
   int admissible_count = 0;
 };
 
@@ -129,19 +132,27 @@ class DwaPlanner {
   DwaPlanner(const ClearanceMap& map, const DwaParams& params);
 
   const DwaParams& params() const { return params_; }
-  /// One control cycle: sample the window, roll out, score, choose.
+  /// One control cycle: sample the window, roll out, judge, score, choose.
   DwaResult plan(const DwaInput& input);
-  /// The rollout of one command from a pose: predict_time / dt poses after the start.
+  /// The rollout of one command from a pose: predict_time / dt poses after the start (the same
+  /// roll_out as plan's).
   std::vector<Pose2D> rollout(Pose2D start, Twist2D command) const;
   /// Free distance [m] of the robot at p to static obstacles.
   double static_gap(Point2D p) const;
 
  private:
+  RolloutSetup setup(const DwaInput& in, double d_near) const;
+  /// Rolls out every sample of the window and judges it (verdict, admissible).
+  std::vector<Rollout> judge(const VelocityWindow& window, const RolloutSetup& setup) const;
+  void score(const DwaInput& in, const std::vector<Rollout>& rollouts, DwaResult& out) const;
+  bool evade(const DwaInput& in, const RolloutSetup& setup, DwaResult& out) const;
+
   const ClearanceMap& map_;
   ClearanceEstimator clearance_;
   DwaParams params_;
   double cell_radius_;
   int steps_;
+  int stand_steps_;
 };
 
 }  // namespace gridnav::control

@@ -1,0 +1,126 @@
+#pragma once
+// One DWA rollout: a constant (v, omega) from the current pose over the horizon, checked against
+// the static map and the predicted movers at the times the robot would be there; optionally
+// continued by braking to a stop and standing, against the movers (a stop in a mover's way is no
+// refuge).
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include "gridnav/control/diff_drive.hpp"
+#include "gridnav/control/moving_obstacle.hpp"
+
+namespace gridnav::control {
+
+/// Why a rollout may not be driven.
+enum class RolloutVerdict : uint8_t {
+  Admissible,
+  CollisionStatic,  // it touches the map (or its edge) within the horizon
+  CollisionMover,   // a predicted mover touches it within the horizon
+  Braking,          // too fast to stop within its least free distance (Va)
+  MoverAfterStop,   // braking to a stop at its end, a predicted mover would run into it
+};
+/// "admissible", "collision_static", "collision_mover", "braking", "mover_after_stop".
+const char* to_string(RolloutVerdict v);
+
+struct Rollout {
+  Twist2D command;
+  Pose2D end;  // after the horizon (where the loop stopped, when it collided)
+  double least_gap = std::numeric_limits<double>::infinity();     // [m] static and movers
+  double least_static = std::numeric_limits<double>::infinity();  // [m] static only
+  /// [s] from now, the first time a predicted mover touches the robot: along the rollout, then
+  /// braking to a stop and standing until the stand horizon; +inf: none.
+  double mover_contact = std::numeric_limits<double>::infinity();
+  RolloutVerdict verdict = RolloutVerdict::Admissible;
+};
+
+struct RolloutSetup {
+  Pose2D start;
+  double dt = 0.1;            // [s]
+  int steps = 30;             // the horizon is steps * dt
+  double robot_radius = 0.3;  // [m]
+  double start_gap = 0.0;     // [m] free distance at the start (for the bound between poses)
+  double start_static = 0.0;  // [m] the same to the map alone
+  double mover_speed = 0.0;   // [m/s] the fastest predicted mover
+  const std::vector<MovingObstacle>* movers = nullptr;
+  int stand_steps = 0;  // after the horizon: steps of braking, then standing (movers only)
+  double brake = 1.0;   // [m/s^2] deceleration while braking
+};
+
+/// Rolls one command out with the SPEC's discrete model (step_pose; cos and sin advance by a
+/// fixed rotation each step). static_gap(Point2D) is the robot's free distance to the map.
+/// Between two poses the free distance cannot dip below (g_prev + g - travel) / 2 (it is
+/// 1-Lipschitz in the robot's position and the movers'): the least gap counts that too, so no
+/// corner hides between samples. The rollout stops at its first collision. With `poses`, the
+/// horizon's poses are appended there.
+template <class StaticGap>
+Rollout roll_out(const RolloutSetup& s, Twist2D u, const StaticGap& static_gap,
+                 std::vector<Pose2D>* poses = nullptr);
+
+template <class StaticGap>
+Rollout roll_out(const RolloutSetup& s, Twist2D u, const StaticGap& static_gap, std::vector<Pose2D>* poses) {
+  Rollout r;
+  r.command = u;
+  const double v = u.v, w = u.omega, dt = s.dt;
+  const double c_step = std::cos(w * dt), s_step = std::sin(w * dt);
+  double c = std::cos(s.start.yaw), sn = std::sin(s.start.yaw);
+  double x = s.start.x, y = s.start.y;
+  double previous = s.start_gap, previous_static = s.start_static;
+  auto movers_gap = [&](double px, double py, double t) {
+    double g = std::numeric_limits<double>::infinity();
+    if (s.movers) {
+      for (const MovingObstacle& o : *s.movers) g = std::min(g, gap(o, {px, py}, t, s.robot_radius));
+    }
+    return g;
+  };
+  const double travel = (std::abs(v) + s.mover_speed) * dt;
+  int k = 1;
+  for (; k <= s.steps; ++k) {
+    const double c2 = c * c_step - sn * s_step;
+    sn = sn * c_step + c * s_step;
+    c = c2;
+    x += v * dt * c;
+    y += v * dt * sn;
+    if (poses) poses->push_back({x, y, s.start.yaw + w * dt * k});
+    const double gs = static_gap(Point2D{x, y});
+    const double gm = movers_gap(x, y, k * dt);
+    const double g = std::min(gs, gm);
+    r.least_static = std::min({r.least_static, gs, (previous_static + gs - std::abs(v) * dt) / 2.0});
+    r.least_gap = std::min({r.least_gap, g, (previous + g - travel) / 2.0});
+    previous = g;
+    previous_static = gs;
+    if (r.least_gap <= 0.0) {
+      const bool mover = r.least_static > 0.0;
+      r.verdict = mover ? RolloutVerdict::CollisionMover : RolloutVerdict::CollisionStatic;
+      if (mover) r.mover_contact = k * dt;
+      break;
+    }
+  }
+  r.end = {x, y, s.start.yaw + w * dt * std::min(k, s.steps)};
+  if (r.verdict != RolloutVerdict::Admissible || !s.movers || s.movers->empty()) return r;
+  // Braking to a stop on the same arc, then standing: the movers only (braking stays within
+  // the least free distance when Va holds).
+  double speed = std::abs(v), turn = w;
+  for (int j = 1; j <= s.stand_steps; ++j) {
+    const double slower = std::max(0.0, speed - s.brake * dt);
+    if (speed > 0.0) turn *= slower / speed;
+    speed = slower;
+    const double c2 = c * std::cos(turn * dt) - sn * std::sin(turn * dt);
+    sn = sn * std::cos(turn * dt) + c * std::sin(turn * dt);
+    c = c2;
+    const double sv = v < 0.0 ? -speed : speed;
+    x += sv * dt * c;
+    y += sv * dt * sn;
+    const double t = (s.steps + j) * dt;
+    const double g = movers_gap(x, y, t);
+    if (g <= 0.0 || (previous + g - (speed + s.mover_speed) * dt) / 2.0 <= 0.0) {
+      r.mover_contact = t;
+      break;
+    }
+    previous = g;
+  }
+  return r;
+}
+
+}  // namespace gridnav::control
