@@ -117,7 +117,7 @@ pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 file(READ src/report/replay.html GRIDNAV_REPLAY_HTML)
 configure_file(src/report/replay_page.inc.in ${CMAKE_CURRENT_BINARY_DIR}/generated/replay_page.inc @ONLY)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS src/report/replay.html)
-add_library(gridnav_report src/report/trace.cpp src/report/render.cpp src/report/replay.cpp)
+add_library(gridnav_report src/report/trace.cpp src/report/render.cpp src/report/replay.cpp src/report/stats.cpp)
 target_include_directories(gridnav_report PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(gridnav_report PUBLIC gridnav_io gridnav_sim
                       PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> PkgConfig::CAIRO

@@ -14,13 +14,16 @@ add_executable(gridnav_tests
   smooth/smoothing_suite_test.cpp
   control/diff_drive_test.cpp
   control/dwa_test.cpp
+  control/critics_test.cpp
+  control/rollout_test.cpp
   sim/sim_test.cpp
   sim/perception_test.cpp
   io/movingai_test.cpp
   io/formats_test.cpp
   io/dwa_params_test.cpp
   report/render_test.cpp
-  report/replay_test.cpp)
+  report/replay_test.cpp
+  report/stats_test.cpp)
 # White-box tests of internal pieces (the jump scanner) see src/plan.
 target_include_directories(gridnav_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/plan)
 find_package(nlohmann_json REQUIRED)

@@ -80,45 +80,36 @@ std::vector<nlohmann::json> barn_suite(const BarnArgs& a) {
   for (int w = 0; w < int(grids.size()) && w < int(meta.size()); w += a.worlds == "eval" ? 6 : 1)
     worlds.push_back(w);
   std::vector<nlohmann::json> out;
-  for (const bool improved : dwa_evaluations(a.evaluation)) {
-    const sim::NavigatorParams params = barn_navigator(improved);
+  for (const Evaluation& e : dwa_evaluations(a.evaluation, a.ablation)) {
+    const sim::NavigatorParams params = evaluation_navigator(e, barn_navigator, a.dwa_set);
     std::vector<Row> rows(worlds.size());
     const auto t0 = std::chrono::steady_clock::now();
-    parallel_for(
-        worlds.size(), a.jobs, std::string(improved ? "improved" : "classic") + " DWA", [&](size_t i) {
-          Row& row = rows[i];
-          row.world = worlds[i];
-          const sim::World world = barn_world(grids[size_t(row.world)], a.known);
-          const sim::EpisodeSpec spec{{3.0, 2.25, 0.0}, {13.0, 2.25}, 100.0, 0.1, false};
-          row.result = sim::run_episode(world, spec, params);
-          row.optimal_time = meta[size_t(row.world)]["path_len_m"].get<double>() / 2.0;
-          const double t = std::clamp(row.result.time_s, 2.0 * row.optimal_time, 8.0 * row.optimal_time);
-          row.score = row.result.success ? row.optimal_time / t : 0.0;
-        });
+    parallel_for(worlds.size(), a.jobs, e.name + " DWA", [&](size_t i) {
+      Row& row = rows[i];
+      row.world = worlds[i];
+      const sim::World world = barn_world(grids[size_t(row.world)], a.known);
+      const sim::EpisodeSpec spec{{3.0, 2.25, 0.0}, {13.0, 2.25}, 100.0, 0.1, false};
+      row.result = sim::run_episode(world, spec, params);
+      row.optimal_time = meta[size_t(row.world)]["path_len_m"].get<double>() / 2.0;
+      const double t = std::clamp(row.result.time_s, 2.0 * row.optimal_time, 8.0 * row.optimal_time);
+      row.score = row.result.success ? row.optimal_time / t : 0.0;
+    });
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    int success = 0, collision = 0, timeout = 0;
-    double score = 0.0, cycle = 0.0, time = 0.0;
+    double score = 0.0;
     nlohmann::json failures = nlohmann::json::array();
-    for (const Row& r : rows) {
-      success += r.result.success;
-      collision += r.result.collision;
-      timeout += r.result.timeout || r.result.no_path;
+    std::vector<sim::EpisodeResult> all, tuning, held_out;
+    for (Row& r : rows) {
       score += r.score;
-      cycle += r.result.mean_cycle_us;
-      time += r.result.time_s;
       if (!r.result.success) failures.push_back({r.world, r.result.collision ? "collision" : "timeout"});
+      (r.world % 2 == 0 ? tuning : held_out).push_back(r.result);
+      all.push_back(std::move(r.result));
     }
-    const double n = double(rows.size());
-    nlohmann::json j;
-    j["dwa"] = improved ? "improved" : "classic";
-    j["worlds"] = rows.size();
+    nlohmann::json j = outcome_json(report::summarize(all));
+    j["dwa"] = e.name;
     j["known"] = a.known;
-    j["success_rate"] = success / n;
-    j["collision_rate"] = collision / n;
-    j["timeout_rate"] = timeout / n;
-    j["score"] = score / n;
-    j["mean_time_s"] = time / n;
-    j["mean_cycle_us"] = cycle / n;
+    j["score"] = rows.empty() ? 0.0 : score / double(rows.size());
+    j["tuning"] = outcome_json(report::summarize(tuning));
+    j["held_out"] = outcome_json(report::summarize(held_out));
     j["wall_s"] = wall;
     j["threads"] = thread_count(a.jobs);
     j["failures"] = std::move(failures);
@@ -136,13 +127,18 @@ int run_barn(const BarnArgs& a) {
       fmt::print("{}\n", j.dump());
     } else {
       fmt::print(
-          "BARN, {} DWA, {} worlds ({} field): success {:.1f}%, collision {:.1f}%, timeout "
-          "{:.1f}%, score {:.4f}, mean time {:.1f} s, control cycle {:.0f} us, wall {:.1f} s "
-          "on {} threads\n",
-          j["dwa"].get<std::string>(), j["worlds"].get<int>(), a.known ? "known" : "unknown",
-          100.0 * j["success_rate"].get<double>(), 100.0 * j["collision_rate"].get<double>(),
-          100.0 * j["timeout_rate"].get<double>(), j["score"].get<double>(), j["mean_time_s"].get<double>(),
-          j["mean_cycle_us"].get<double>(), j["wall_s"].get<double>(), j["threads"].get<unsigned>());
+          "BARN, {} DWA, {} worlds ({} field): {}, score {:.4f}, mean time {:.1f} s, wall {:.1f} s on {} "
+          "threads\n",
+          j["dwa"].get<std::string>(), j["worlds"].get<int>(), a.known ? "known" : "unknown", outcome_text(j),
+          j["score"].get<double>(), j["mean_time_s"].get<double>(), j["wall_s"].get<double>(),
+          j["threads"].get<unsigned>());
+      const auto& t = j["tuning"];
+      const auto& h = j["held_out"];
+      fmt::print(
+          "  tuning split (even worlds): success {:.1f}% of {}; held-out (odd worlds): success {:.1f}% of "
+          "{}\n",
+          100 * t["success_rate"].get<double>(), t["worlds"].get<int>(),
+          100 * h["success_rate"].get<double>(), h["worlds"].get<int>());
       std::string failures;
       for (const auto& f : j["failures"]) {
         failures += fmt::format(" {}({})", f[0].get<int>(), f[1].get<std::string>()[0]);
@@ -166,7 +162,7 @@ void add_bench_barn_command(CLI::App& bench, Action& run) {
   CLI::App* sub = bench.add_subcommand("barn", "The BARN protocol on the 300 reconstructed worlds");
   sub->add_option("--data", args->data, "The BARN data directory")->capture_default_str();
   sub->add_option("--worlds", args->worlds, "all, or eval (the 50 evaluation worlds)")->capture_default_str();
-  sub->add_option("--dwa", args->evaluation, "classic, improved or both")->capture_default_str();
+  add_evaluation_flags(*sub, args->evaluation, args->ablation, args->dwa_set);
   sub->add_flag("--known", args->known, "The field's obstacles are known from the start");
   sub->add_option("--jobs", args->jobs, "Threads (0: all cores)")->capture_default_str();
   sub->add_flag("--json", args->json, "One JSON object per evaluation");

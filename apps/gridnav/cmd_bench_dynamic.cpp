@@ -2,6 +2,8 @@
 #include <fmt/core.h>
 
 #include <chrono>
+#include <filesystem>
+#include <fstream>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -9,10 +11,13 @@
 
 #include "commands.hpp"
 #include "common.hpp"
+#include "gridnav/io/scenario.hpp"
+#include "gridnav/report/trace.hpp"
 #include "gridnav/sim/dynamic_worlds.hpp"
 #include "suites.hpp"
 
 namespace gridnav::app {
+namespace fs = std::filesystem;
 namespace {
 
 sim::NavigatorParams dynamic_navigator(bool improved) {
@@ -26,6 +31,9 @@ sim::NavigatorParams dynamic_navigator(bool improved) {
   // In the open the sub-goal must stay ahead of the rollouts (improved, 100 worlds a level,
   // measured once with it off: easy 82% -> 94%, medium 46% -> 78%, hard 22% -> 42%).
   p.adaptive_lookahead = true;
+  // In the open field every place lies in some mover's lane: waiting for a clear one means
+  // waiting to the time limit (improved, seed 1: 59 / 4 / 0% reached with the gate on).
+  p.lane_gate = false;
   return p;
 }
 
@@ -33,60 +41,49 @@ sim::NavigatorParams dynamic_navigator(bool improved) {
 
 std::vector<nlohmann::json> dynamic_suite(const DynamicArgs& a) {
   if (a.count < 1) throw std::invalid_argument("--count must be at least 1");
-  struct Evaluation {
-    std::string name;
-    sim::NavigatorParams params;
-  };
-  std::vector<Evaluation> evaluations;
-  for (const bool improved : dwa_evaluations(a.evaluation)) {
-    evaluations.push_back({improved ? "improved" : "classic", dynamic_navigator(improved)});
-  }
-  if (a.ablation) {
-    evaluations.push_back({"improved-no-subgoal", dynamic_navigator(true)});
-    evaluations.back().params.dwa.subgoal_heading = false;
-  }
   const auto& levels = sim::dynamic_levels();
   const unsigned jobs = thread_count(a.jobs);
+  if (!a.traces.empty()) fs::create_directories(a.traces);
   std::vector<nlohmann::json> out;
-  for (const Evaluation& e : evaluations) {
-    const sim::NavigatorParams& params = e.params;
-    const char* dwa = e.name.c_str();
+  std::vector<std::vector<bool>> first(levels.size());  // the first evaluation's outcomes
+  for (const Evaluation& e : dwa_evaluations(a.evaluation, a.ablation)) {
+    const sim::NavigatorParams params = evaluation_navigator(e, dynamic_navigator, a.dwa_set);
     for (size_t l = 0; l < levels.size(); ++l) {
       const sim::DynamicLevel& level = levels[l];
       std::vector<sim::EpisodeResult> results(size_t(a.count));
       const auto t0 = std::chrono::steady_clock::now();
-      parallel_for(results.size(), a.jobs, fmt::format("{} DWA, {}", dwa, level.name), [&](size_t i) {
-        // One world per (seed, level, index), the same for both evaluations.
+      parallel_for(results.size(), a.jobs, fmt::format("{} DWA, {}", e.name, level.name), [&](size_t i) {
+        // One world per (seed, level, index), the same for every evaluation.
         const uint64_t seed = a.seed * 1000003ULL + l * 10007ULL + i;
-        const sim::DynamicCase c = sim::make_dynamic_case(level, seed);
+        sim::DynamicCase c = sim::make_dynamic_case(level, seed);
+        c.spec.record_trace = !a.traces.empty();
         results[i] = sim::run_episode(c.world, c.spec, params);
+        if (!a.traces.empty() && !results[i].success) {
+          io::Scenario s;
+          s.name = fmt::format("{}_{}_{}", level.name, i, e.name);
+          s.world = c.world;
+          s.episode = c.spec;
+          s.navigator = params;
+          std::ofstream(fs::path(a.traces) / (s.name + ".json")) << report::trace_json(s, results[i]);
+        }
+        results[i].trace.clear();
+        results[i].plans.clear();
       });
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      int success = 0, collision = 0, timeout = 0;
-      double time = 0.0, cycle = 0.0, clearance = 0.0;
-      for (const sim::EpisodeResult& r : results) {
-        success += r.success;
-        collision += r.collision;
-        timeout += r.timeout || r.no_path;
-        if (r.success) time += r.time_s;
-        cycle += r.mean_cycle_us;
-        clearance += r.min_clearance;
-      }
-      const double n = double(results.size());
-      nlohmann::json j;
-      j["dwa"] = dwa;
+      const report::OutcomeSummary s = report::summarize(results);
+      nlohmann::json j = outcome_json(s);
+      j["dwa"] = e.name;
       j["level"] = level.name;
       j["movers"] = level.movers;
       j["speed_min"] = level.speed_min;
       j["speed_max"] = level.speed_max;
-      j["worlds"] = results.size();
       j["seed"] = a.seed;
-      j["success_rate"] = success / n;
-      j["collision_rate"] = collision / n;
-      j["timeout_rate"] = timeout / n;
-      j["mean_time_s"] = success > 0 ? time / success : 0.0;
-      j["mean_min_clearance"] = clearance / n;
-      j["mean_cycle_us"] = cycle / n;
+      j["reached"] = s.reached;
+      if (first[l].empty()) {
+        first[l] = s.reached;
+      } else {
+        j["paired"] = paired_text(out.front()["dwa"].get<std::string>(), first[l], e.name, s.reached);
+      }
       j["wall_s"] = wall;
       j["threads"] = jobs;
       out.push_back(std::move(j));
@@ -98,25 +95,24 @@ std::vector<nlohmann::json> dynamic_suite(const DynamicArgs& a) {
 namespace {
 
 int run_dynamic(const DynamicArgs& a) {
-  for (const nlohmann::json& j : dynamic_suite(a)) {
+  for (nlohmann::json& j : dynamic_suite(a)) {
     if (a.json) {
+      j.erase("reached");
       fmt::print("{}\n", j.dump());
       continue;
     }
     fmt::print(
-        "dynamic, {} DWA, {:6} ({:2} movers, {:.1f}-{:.1f} m/s), {} worlds: success {:5.1f}%, "
-        "collision {:5.1f}%, timeout {:5.1f}%, mean time {:.1f} s, control cycle {:.0f} us, "
-        "wall {:.1f} s on {} threads\n",
+        "dynamic, {} DWA, {:6} ({:2} movers, {:.1f}-{:.1f} m/s), {} worlds: {}, mean time {:.1f} s, wall "
+        "{:.1f} s on {} threads\n",
         j["dwa"].get<std::string>(), j["level"].get<std::string>(), j["movers"].get<int>(),
-        j["speed_min"].get<double>(), j["speed_max"].get<double>(), j["worlds"].get<int>(),
-        100.0 * j["success_rate"].get<double>(), 100.0 * j["collision_rate"].get<double>(),
-        100.0 * j["timeout_rate"].get<double>(), j["mean_time_s"].get<double>(),
-        j["mean_cycle_us"].get<double>(), j["wall_s"].get<double>(), j["threads"].get<unsigned>());
+        j["speed_min"].get<double>(), j["speed_max"].get<double>(), j["worlds"].get<int>(), outcome_text(j),
+        j["mean_time_s"].get<double>(), j["wall_s"].get<double>(), j["threads"].get<unsigned>());
+    if (j.contains("paired")) fmt::print("  {}\n", j["paired"].get<std::string>());
   }
   if (!a.json) {
     fmt::print(
-        "(the movers do not give way: a collision may be a mover running into a robot that "
-        "has stopped or cannot back off fast enough)\n");
+        "(rates with Wilson 95% intervals; the movers do not give way: 'hit' is a mover running into a robot "
+        "that stood or was moving away)\n");
   }
   return kExitOk;  // collisions are results here, not failures: the movers do not give way
 }
@@ -131,11 +127,10 @@ void add_bench_dynamic_command(CLI::App& bench, Action& run) {
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   sub->add_option("--seed", args->seed, "Seed of the world generator")->capture_default_str();
-  sub->add_option("--dwa", args->evaluation, "classic, improved or both")->capture_default_str();
+  add_evaluation_flags(*sub, args->evaluation, args->ablation, args->dwa_set);
   sub->add_option("--jobs", args->jobs, "Threads (0: all cores)")->capture_default_str();
   sub->add_flag("--json", args->json, "One JSON object per evaluation and level");
-  sub->add_flag("--ablation", args->ablation,
-                "Also run the improved evaluation without the sub-goal heading (improved-no-subgoal)");
+  sub->add_option("--traces", args->traces, "Write the trace of every world not reached into this directory");
   sub->callback([args, &run] { run = [args] { return run_dynamic(*args); }; });
 }
 

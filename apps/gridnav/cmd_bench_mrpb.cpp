@@ -85,28 +85,31 @@ std::vector<MrpbRun> mrpb_suite(const MrpbArgs& a) {
     for (size_t k = 0; k < tests.size(); ++k)
       cases.push_back({scene, int(k + 1), tests[k].start, tests[k].goal, w});
   }
-  const std::vector<bool> evaluations = dwa_evaluations(a.evaluation);
   if (!a.traces.empty()) fs::create_directories(a.traces);
   std::vector<MrpbRun> out;
-  for (const bool improved : evaluations) {
-    const sim::NavigatorParams params = mrpb_navigator(improved);
+  for (const Evaluation& e : dwa_evaluations(a.evaluation, a.ablation)) {
+    const sim::NavigatorParams params = evaluation_navigator(e, mrpb_navigator, a.dwa_set);
     std::vector<sim::EpisodeResult> results(cases.size());
-    parallel_for(
-        cases.size(), a.jobs, std::string(improved ? "improved" : "classic") + " DWA", [&](size_t i) {
-          const sim::EpisodeSpec spec{cases[i].start, cases[i].goal, 300.0, 0.2, !a.traces.empty()};
-          results[i] = sim::run_episode(cases[i].world, spec, params);
-          if (a.traces.empty()) return;
-          io::Scenario s;
-          s.name = fmt::format("{}_{}_{}", cases[i].scene, cases[i].test, improved ? "improved" : "classic");
-          s.world = cases[i].world;
-          s.episode = spec;
-          s.navigator = params;
-          std::ofstream(fs::path(a.traces) / (s.name + ".json")) << report::trace_json(s, results[i]);
-          results[i].trace.clear();
-          results[i].plans.clear();
-        });
+    parallel_for(cases.size(), a.jobs, e.name + " DWA", [&](size_t i) {
+      const sim::EpisodeSpec spec{cases[i].start, cases[i].goal, 300.0, 0.2, !a.traces.empty()};
+      results[i] = sim::run_episode(cases[i].world, spec, params);
+      if (a.traces.empty()) return;
+      io::Scenario s;
+      s.name = fmt::format("{}_{}_{}", cases[i].scene, cases[i].test, e.name);
+      s.world = cases[i].world;
+      s.episode = spec;
+      s.navigator = params;
+      std::ofstream(fs::path(a.traces) / (s.name + ".json")) << report::trace_json(s, results[i]);
+      results[i].trace.clear();
+      results[i].plans.clear();
+    });
     MrpbRun run;
-    run.dwa = improved ? "improved" : "classic";
+    run.dwa = e.name;
+    std::vector<sim::EpisodeResult> tuning, held_out;
+    for (size_t i = 0; i < cases.size(); ++i) (cases[i].test == 1 ? tuning : held_out).push_back(results[i]);
+    run.summary = outcome_json(report::summarize(results));
+    run.summary["tuning"] = outcome_json(report::summarize(tuning));
+    run.summary["held_out"] = outcome_json(report::summarize(held_out));
     for (size_t i = 0; i < cases.size(); ++i) {
       const sim::EpisodeResult& r = results[i];
       run.success += r.success;
@@ -123,6 +126,7 @@ std::vector<MrpbRun> mrpb_suite(const MrpbArgs& a) {
       j["time_below_safe_s"] = r.time_below_safe;
       j["replans"] = r.replans;
       j["mean_cycle_us"] = r.mean_cycle_us;
+      j["contacts"] = nlohmann::json::parse(report::summary_json(r))["contacts"];
       run.cases.push_back(std::move(j));
     }
     out.push_back(std::move(run));
@@ -151,8 +155,14 @@ int run_mrpb(const MrpbArgs& a) {
           j["mean_cycle_us"].get<double>());
     }
     if (!a.json) {
-      fmt::print("MRPB, {} DWA: {} of {} cases reached, {} collisions\n\n", run.dwa, run.success,
-                 run.cases.size(), run.collision);
+      fmt::print("MRPB, {} DWA: {} of {} cases reached, {} collisions; {}\n", run.dwa, run.success,
+                 run.cases.size(), run.collision, outcome_text(run.summary));
+      const auto& t = run.summary["tuning"];
+      const auto& h = run.summary["held_out"];
+      fmt::print(
+          "  tuning split (test 1): {} of {} reached; held-out (tests 2, 3): {} of {} reached\n\n",
+          std::lround(t["success_rate"].get<double>() * t["worlds"].get<int>()), t["worlds"].get<int>(),
+          std::lround(h["success_rate"].get<double>() * h["worlds"].get<int>()), h["worlds"].get<int>());
     }
     if (run.collision > 0) status = kExitNoAnswer;
   }
@@ -165,7 +175,7 @@ void add_bench_mrpb_command(CLI::App& bench, Action& run) {
   auto args = std::make_shared<MrpbArgs>();
   CLI::App* sub = bench.add_subcommand("mrpb", "Every MRPB start and goal (partially unknown maps too)");
   sub->add_option("--data", args->data, "The MRPB data directory")->capture_default_str();
-  sub->add_option("--dwa", args->evaluation, "classic, improved or both")->capture_default_str();
+  add_evaluation_flags(*sub, args->evaluation, args->ablation, args->dwa_set);
   sub->add_option("--jobs", args->jobs, "Threads (0: all cores)")->capture_default_str();
   sub->add_flag("--json", args->json, "One JSON object per case");
   sub->add_option("--traces", args->traces, "Write each case's trace (JSON) into this directory");

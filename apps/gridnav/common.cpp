@@ -1,6 +1,9 @@
 #include "common.hpp"
 
+#include "gridnav/io/dwa_params.hpp"
+
 #include <fmt/core.h>
+
 #include <sys/resource.h>
 #include <unistd.h>
 
@@ -111,12 +114,78 @@ void parallel_for(size_t n, int jobs, const std::string& label, const std::funct
   if (bar) fmt::print(stderr, "\n");
 }
 
-std::vector<bool> dwa_evaluations(const std::string& which) {
-  std::vector<bool> out;
-  if (which == "classic" || which == "both") out.push_back(false);
-  if (which == "improved" || which == "both") out.push_back(true);
+std::vector<Evaluation> dwa_evaluations(const std::string& which, bool ablation) {
+  std::vector<Evaluation> out;
+  if (which == "classic" || which == "both") out.push_back({"classic", false, {}});
+  if (which == "improved" || which == "both") out.push_back({"improved", true, {}});
   if (out.empty()) throw std::invalid_argument("--dwa must be classic, improved or both");
+  if (!ablation) return out;
+  using N = sim::NavigatorParams;
+  out.push_back({"classic-goal", false, [](N& p) { p.dwa.subgoal_heading = false; }});
+  out.push_back({"improved-no-subgoal", true, [](N& p) { p.dwa.subgoal_heading = false; }});
+  out.push_back({"improved-no-penalty", true, [](N& p) { p.dwa.safety_penalty = false; }});
+  out.push_back(
+      {"improved-no-normalization", true, [](N& p) { p.dwa.normalization = control::Normalization::None; }});
+  out.push_back({"improved-no-lambda", true, [](N& p) { p.dwa.dynamic_velocity_weight = false; }});
+  out.push_back({"improved-no-safe-stop", true, [](N& p) { p.dwa.safe_stop = false; }});
+  out.push_back({"improved-no-ttc", true, [](N& p) { p.dwa.mover_time_critic = false; }});
+  out.push_back({"improved-no-evasion", true, [](N& p) { p.dwa.evasion = false; }});
+  out.push_back({"improved-no-lane-gate", true, [](N& p) { p.lane_gate = false; }});
   return out;
+}
+
+sim::NavigatorParams evaluation_navigator(const Evaluation& e,
+                                          const std::function<sim::NavigatorParams(bool)>& make,
+                                          const std::string& dwa_set) {
+  sim::NavigatorParams p = make(e.improved);
+  if (e.ablate) e.ablate(p);
+  if (!dwa_set.empty()) p.dwa = io::override_dwa_params(p.dwa, dwa_set, "--dwa-set");
+  return p;
+}
+
+void add_evaluation_flags(CLI::App& sub, std::string& dwa, bool& ablation, std::string& dwa_set) {
+  sub.add_option("--dwa", dwa, "classic, improved or both")->capture_default_str();
+  sub.add_flag("--ablation", ablation,
+               "Also classic-goal and the improved evaluation without each term and safety mechanism");
+  sub.add_option("--dwa-set", dwa_set, "DWA parameters over the suite's, as YAML: \"{stand_time: 2}\"");
+}
+
+nlohmann::json outcome_json(const report::OutcomeSummary& s) {
+  nlohmann::json j;
+  auto rate = [&](const char* key, const report::Rate& r) {
+    j[std::string(key) + "_rate"] = r.value;
+    j[std::string(key) + "_ci"] = {r.lo, r.hi};
+  };
+  j["worlds"] = s.success.n;
+  rate("success", s.success);
+  rate("collision", s.collision);
+  rate("timeout", s.timeout);
+  j["collisions_moving"] = s.collisions_moving;
+  j["collisions_hit"] = s.collisions_hit;
+  j["mean_time_s"] = s.mean_time_s;
+  j["mean_min_clearance"] = s.mean_min_clearance;
+  j["cycle_mean_us"] = s.cycle.mean;
+  j["cycle_p99_us"] = s.cycle.p99;
+  j["cycle_max_us"] = s.cycle.max;
+  return j;
+}
+
+std::string outcome_text(const nlohmann::json& j) {
+  auto rate = [&](const char* key) {
+    const std::string k(key);
+    return fmt::format("{} {:.1f}% [{:.1f}, {:.1f}]", k, 100 * j[k + "_rate"].get<double>(),
+                       100 * j[k + "_ci"][0].get<double>(), 100 * j[k + "_ci"][1].get<double>());
+  };
+  return fmt::format(
+      "{}, {} ({} driving into it, {} hit), {}, control cycle {:.0f} / {:.0f} / {:.0f} us (mean / p99 / max)",
+      rate("success"), rate("collision"), j["collisions_moving"].get<int>(), j["collisions_hit"].get<int>(),
+      rate("timeout"), j["cycle_mean_us"].get<double>(), j["cycle_p99_us"].get<double>(),
+      j["cycle_max_us"].get<double>());
+}
+
+std::string paired_text(const std::string& a, const std::vector<bool>& ra, const std::string& b,
+                        const std::vector<bool>& rb) {
+  return report::mcnemar(ra, rb).text(a, b);
 }
 
 sim::NavigatorParams suite_navigator(bool improved) {

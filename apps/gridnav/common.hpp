@@ -5,8 +5,11 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "gridnav/core/types.hpp"
 #include "gridnav/plan/planner.hpp"
+#include "gridnav/report/stats.hpp"
 #include "gridnav/sim/navigator.hpp"
 
 namespace gridnav::app {
@@ -41,9 +44,25 @@ double peak_rss_mib();
 /// Runs task(i) for i in [0, n) on `jobs` threads (0: all cores), drawing a progress line on
 /// stderr when it is a terminal. Tasks must not share mutable state.
 void parallel_for(size_t n, int jobs, const std::string& label, const std::function<void(size_t)>& task);
-/// --dwa classic|improved|both as the evaluations to run (false: classic, true: improved);
-/// throws std::invalid_argument for anything else.
-std::vector<bool> dwa_evaluations(const std::string& which);
+/// One DWA evaluation a suite runs: a name, the preset it starts from, and what its ablation
+/// turns off.
+struct Evaluation {
+  std::string name;  // classic, improved, classic-goal, improved-no-<part>
+  bool improved = false;
+  std::function<void(sim::NavigatorParams&)> ablate;  // empty: none
+};
+/// --dwa classic|improved|both; --ablation adds classic-goal (the classic evaluation aiming at
+/// the final goal) and the improved one without each of its terms (subgoal, penalty,
+/// normalization, lambda) and of its safety mechanisms (safe-stop, ttc, evasion, lane-gate).
+/// Throws std::invalid_argument for an unknown --dwa.
+std::vector<Evaluation> dwa_evaluations(const std::string& which, bool ablation = false);
+/// The navigator of one evaluation: make(improved), its ablation, then the --dwa-set YAML (DWA
+/// keys, e.g. "{stand_time: 2}") on top.
+sim::NavigatorParams evaluation_navigator(const Evaluation& e,
+                                          const std::function<sim::NavigatorParams(bool)>& make,
+                                          const std::string& dwa_set);
+/// Adds --dwa, --ablation and --dwa-set to a suite's subcommand.
+void add_evaluation_flags(CLI::App& sub, std::string& dwa, bool& ablation, std::string& dwa_set);
 
 /// The navigator settings the benchmark suites (BARN, MRPB) share: the classic or improved
 /// evaluation, a window sampled at 0.05 m/s x 0.1 rad/s over 2 s, accelerations of 1 m/s^2 and
@@ -51,6 +70,17 @@ std::vector<bool> dwa_evaluations(const std::string& which);
 /// sub-goal matters more than clearance on these narrow paths; BARN 95.0% -> 97.3%), a 6 m
 /// line-of-sight sensor, a fixed 1 m look-ahead and 0.6 m deviation. Each suite sets its robot.
 sim::NavigatorParams suite_navigator(bool improved);
+
+/// A suite's summary as JSON: success, collision and timeout rates with their 95% intervals
+/// (*_ci: [lo, hi]), collisions_moving / collisions_hit, mean_time_s, mean_min_clearance, and the
+/// control cycle (cycle_mean_us, cycle_p99_us, cycle_max_us).
+nlohmann::json outcome_json(const report::OutcomeSummary& s);
+/// "success 97.0% [93.2, 98.7], collision 1.0% [...] (1 driving into it, 0 hit), timeout ...,
+/// cycle 150 / 900 / 2000 us (mean / p99 / max)".
+std::string outcome_text(const nlohmann::json& j);
+/// One line per evaluation after the first: its success against the first's on the same worlds.
+std::string paired_text(const std::string& a, const std::vector<bool>& ra, const std::string& b,
+                        const std::vector<bool>& rb);
 
 /// The number of threads parallel_for uses for `jobs`.
 unsigned thread_count(int jobs);

@@ -77,10 +77,13 @@ struct BarnArgs {
   bool known = false;               // the field's obstacles known from the start
   int jobs = 0;
   bool json = false;
+  bool ablation = false;
+  std::string dwa_set;
 };
 
-/// One summary per evaluation: dwa, worlds, success/collision/timeout rates, score, mean time,
-/// control cycle, wall time, threads, failures [[world, "collision"|"timeout"], ...].
+/// One summary per evaluation: dwa, outcome_json's fields, score, tuning and held_out (the
+/// same for the even worlds, where parameters were chosen, and the odd ones), wall time,
+/// threads, failures [[world, "collision"|"timeout"], ...].
 std::vector<nlohmann::json> barn_suite(const BarnArgs& a);
 
 // ---- MRPB ----
@@ -88,15 +91,18 @@ std::vector<nlohmann::json> barn_suite(const BarnArgs& a);
 struct MrpbArgs {
   std::string data = "../shared/data/mrpb";
   std::string evaluation = "both";
+  bool ablation = false;
+  std::string dwa_set;
   int jobs = 0;
   bool json = false;
   std::string traces;  // a directory for one trace JSON per case, or empty
 };
 
 struct MrpbRun {
-  std::string dwa;                    // classic | improved
+  std::string dwa;                    // classic | improved | an ablation
   std::vector<nlohmann::json> cases;  // scene, test, success, collision, no_path, time_s, ...
   int success = 0, collision = 0;
+  nlohmann::json summary;  // outcome_json of all cases; tuning (test 1), held_out (2, 3)
 };
 
 std::vector<MrpbRun> mrpb_suite(const MrpbArgs& a);
@@ -109,11 +115,13 @@ struct DynamicArgs {
   std::string evaluation = "both";
   int jobs = 0;
   bool json = false;
-  bool ablation = false;  // also the improved evaluation without the sub-goal heading
+  bool ablation = false;  // also classic-goal and the improved evaluation without each part
+  std::string dwa_set;    // DWA parameters over the suite's (YAML)
+  std::string traces;     // a directory for the trace of every world that was not reached, or empty
 };
 
-/// One summary per evaluation and level: dwa, level, movers, speeds, worlds, rates, mean time,
-/// mean least clearance, control cycle, wall time, threads.
+/// One summary per evaluation and level: dwa, level, movers, speeds, outcome_json's fields,
+/// reached (per world), paired (against the first evaluation, McNemar), wall time, threads.
 std::vector<nlohmann::json> dynamic_suite(const DynamicArgs& a);
 
 }  // namespace gridnav::app

@@ -62,12 +62,23 @@ void normalize_by_count(const std::vector<double>& raw, const std::vector<uint8_
 
 }  // namespace
 
+DwaParams DwaParams::classic() {
+  // Algorithm 1 hands every evaluation the sub-goal (SPEC 5); the heading to the final goal is
+  // the ablation classic-goal.
+  DwaParams p;
+  p.subgoal_heading = true;
+  return p;
+}
+
 DwaParams DwaParams::improved() {
   DwaParams p;
   p.subgoal_heading = true;
   p.safety_penalty = true;
   p.penalty_to_path = true;
   p.dynamic_velocity_weight = true;
+  p.safe_stop = true;
+  p.mover_time_critic = true;
+  p.evasion = true;
   return p;
 }
 
@@ -115,8 +126,11 @@ void DwaParams::validate() const {
 }
 
 double gap(const MovingObstacle& o, Point2D p, double t, double robot_radius) {
-  const double cx = o.position.x + o.velocity.x * t, cy = o.position.y + o.velocity.y * t;
-  const double dx = p.x - cx, dy = p.y - cy;
+  return shape_gap(o, {o.position.x + o.velocity.x * t, o.position.y + o.velocity.y * t}, p, robot_radius);
+}
+
+double shape_gap(const MovingObstacle& o, Point2D centre, Point2D p, double robot_radius) {
+  const double dx = p.x - centre.x, dy = p.y - centre.y;
   if (!o.box) return std::sqrt(dx * dx + dy * dy) - o.radius - robot_radius;
   const double ex = std::abs(dx) - o.half_extent.x, ey = std::abs(dy) - o.half_extent.y;
   if (ex <= 0.0 && ey <= 0.0) return std::max(ex, ey) - robot_radius;  // inside: penetration
@@ -162,7 +176,6 @@ RolloutSetup DwaPlanner::setup(const DwaInput& in, double d_near) const {
   }
   s.movers = &in.movers;
   s.stand_steps = stand_steps_;
-  s.brake = params_.robot.accel;
   return s;
 }
 
@@ -236,12 +249,12 @@ bool DwaPlanner::evade(const DwaInput& in, const RolloutSetup& setup, DwaResult&
   int best = -1;
   for (int i = 0; i < int(rollouts.size()); ++i) {
     const Rollout& r = rollouts[size_t(i)];
-    if (r.verdict == RolloutVerdict::CollisionStatic || r.verdict == RolloutVerdict::Braking) continue;
+    if (r.verdict == RolloutVerdict::CollisionStatic) continue;
     if (!(r.least_static > 0.0) || std::abs(r.command.v) > std::sqrt(2.0 * r.least_static * R.accel))
       continue;
     const Rollout* b = best < 0 ? nullptr : &rollouts[size_t(best)];
     if (!b || r.mover_contact > b->mover_contact + 1e-9 ||
-        (r.mover_contact > b->mover_contact - 1e-9 && r.least_static > b->least_static)) {
+        (r.mover_contact > b->mover_contact - 1e-9 && std::abs(r.command.v) > std::abs(b->command.v))) {
       best = i;
     }
   }

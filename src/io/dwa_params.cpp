@@ -58,6 +58,12 @@ fields() {
   GRIDNAV_BOOL(penalty_to_path, "penalty_to_path");
   GRIDNAV_BOOL(clearance_to_path, "clearance_to_path");
   GRIDNAV_BOOL(dynamic_velocity_weight, "dynamic_velocity_weight");
+  GRIDNAV_BOOL(safe_stop, "safe_stop");
+  GRIDNAV_NUMBER(stand_time, "stand_time");
+  GRIDNAV_BOOL(mover_time_critic, "mover_time_critic");
+  GRIDNAV_NUMBER(mover_time_weight, "mover_time_weight");
+  GRIDNAV_BOOL(evasion, "evasion");
+  GRIDNAV_NUMBER(evasion_reverse, "evasion_reverse");
 #undef GRIDNAV_NUMBER
 #undef GRIDNAV_BOOL
   auto count = [](const char* key) {
@@ -101,9 +107,18 @@ control::DwaParams parse_dwa_params(std::string_view yaml, const std::string& na
 }
 
 control::DwaParams detail::parse_dwa_node(const YAML::Node& root, const std::string& name) {
-  if (root.IsNull()) return control::DwaParams::classic();
+  return apply_dwa_node(control::DwaParams::classic(), root, name);
+}
+
+control::DwaParams override_dwa_params(const control::DwaParams& base, std::string_view yaml,
+                                       const std::string& name) {
+  return detail::apply_dwa_node(base, detail::load_yaml(yaml, name), name);
+}
+
+control::DwaParams detail::apply_dwa_node(control::DwaParams p, const YAML::Node& root,
+                                          const std::string& name) {
+  if (root.IsNull()) return p;
   if (!root.IsMap()) throw ParseError(name, 0, "expected a YAML mapping of DWA parameters");
-  control::DwaParams p;
   if (const YAML::Node preset = root["preset"]) {
     try {
       p = dwa_preset(preset.IsScalar() ? preset.Scalar() : "");

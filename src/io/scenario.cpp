@@ -206,10 +206,11 @@ Scenario parse_scenario(std::string_view yaml, const std::string& name) {
     }
   }
   if (const YAML::Node nv = root["navigator"]) {
-    r.only(nv,
-           {"lookahead", "adaptive_lookahead", "goal_tolerance", "deviation", "stall_time", "stall_progress",
-            "recovery_time", "sensor_range", "line_of_sight", "sensing_speed_limit", "replan", "inflation",
-            "tight_fallback", "sample_spacing"},
+    r.only(nv, {"lookahead",        "adaptive_lookahead",  "goal_tolerance", "deviation",
+                "stall_time",       "stall_progress",      "recovery_time",  "sensor_range",
+                "line_of_sight",    "sensing_speed_limit", "replan",         "inflation",
+                "tight_fallback",   "sample_spacing",      "lane_gate",      "lane_margin_time",
+                "lane_replan_time", "lane_hold_distance",  "lane_clearance", "track_lifetime"},
            "navigator");
     auto& n = s.navigator;
     if (nv["lookahead"]) n.lookahead = r.positive(nv["lookahead"], "navigator.lookahead");
@@ -228,6 +229,15 @@ Scenario parse_scenario(std::string_view yaml, const std::string& name) {
     if (nv["inflation"]) n.inflation = r.number(nv["inflation"], "navigator.inflation");
     if (nv["tight_fallback"]) n.tight_fallback = r.boolean(nv["tight_fallback"], "navigator.tight_fallback");
     if (nv["sample_spacing"]) n.sample_spacing = r.positive(nv["sample_spacing"], "navigator.sample_spacing");
+    if (nv["lane_gate"]) n.lane_gate = r.boolean(nv["lane_gate"], "navigator.lane_gate");
+    if (nv["lane_margin_time"])
+      n.lane_margin_time = r.number(nv["lane_margin_time"], "navigator.lane_margin_time");
+    if (nv["lane_replan_time"])
+      n.lane_replan_time = r.positive(nv["lane_replan_time"], "navigator.lane_replan_time");
+    if (nv["lane_hold_distance"])
+      n.lane_hold_distance = r.number(nv["lane_hold_distance"], "navigator.lane_hold_distance");
+    if (nv["lane_clearance"]) n.lane_clearance = r.number(nv["lane_clearance"], "navigator.lane_clearance");
+    if (nv["track_lifetime"]) n.tracker.lifetime = r.number(nv["track_lifetime"], "navigator.track_lifetime");
     try {
       n.validate();
     } catch (const std::invalid_argument& e) {

@@ -21,5 +21,7 @@ bool yaml_bool(const YAML::Node& n, const std::string& key, const std::string& f
 
 /// A mapping of DWA parameters (see parse_dwa_params); errors name the file `name`.
 control::DwaParams parse_dwa_node(const YAML::Node& root, const std::string& name);
+/// The keys of root applied on top of p (a `preset` key replaces p first).
+control::DwaParams apply_dwa_node(control::DwaParams p, const YAML::Node& root, const std::string& name);
 
 }  // namespace gridnav::io::detail

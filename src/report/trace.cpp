@@ -35,6 +35,7 @@ std::string summary_json(const sim::EpisodeResult& r) {
   nlohmann::json j = outcome(r);
   j["mean_cycle_us"] = r.mean_cycle_us;
   j["p95_cycle_us"] = r.p95_cycle_us;
+  j["p99_cycle_us"] = r.p99_cycle_us;
   j["max_cycle_us"] = r.max_cycle_us;
   return j.dump();
 }
@@ -110,6 +111,14 @@ std::string trace_json(const io::Scenario& s, const sim::EpisodeResult& r) {
     nlohmann::json ms = nlohmann::json::array();
     for (const Point2D& m : t.movers) ms.push_back({m.x, m.y});
     e["movers"] = std::move(ms);
+    if (!t.tracked.empty()) {
+      nlohmann::json tr = nlohmann::json::array();
+      for (const control::MovingObstacle& o : t.tracked)
+        tr.push_back({o.position.x, o.position.y, o.velocity.x, o.velocity.y});
+      e["tracked"] = std::move(tr);
+    }
+    if (t.evasive) e["evasive"] = true;
+    if (t.holding) e["holding"] = true;
     if (!t.rollouts.empty()) {
       nlohmann::json rs = nlohmann::json::array();
       for (const sim::RolloutRecord& q : t.rollouts) {

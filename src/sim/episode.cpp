@@ -113,7 +113,7 @@ EpisodeResult run_episode(const World& world, const EpisodeSpec& spec, const Nav
     return out;
   }
   record_plan(0.0, "start", true);
-  std::vector<double> cycle_us;
+  std::vector<double>& cycle_us = out.cycle_us;
   double t = 0.0;
   while (true) {
     if (std::hypot(spec.goal.x - pose.x, spec.goal.y - pose.y) <= params.goal_tolerance) {
@@ -151,6 +151,9 @@ EpisodeResult run_episode(const World& world, const EpisodeSpec& spec, const Nav
       step.replan_reason = to_string(s.replan_reason);
       step.revealed = std::move(s.revealed);
       for (const Mover& m : world.movers) step.movers.push_back(m.position(t));
+      step.tracked = std::move(s.movers);
+      step.evasive = s.evasive;
+      step.holding = s.holding;
       if (spec.record_search) {
         // The cycle's DWA samples seen from the pose it started at: an even subset and the chosen.
         const control::DwaResult& d = s.dwa;
@@ -180,9 +183,11 @@ EpisodeResult run_episode(const World& world, const EpisodeSpec& spec, const Nav
     out.mean_cycle_us = sum / double(cycle_us.size());
     out.max_cycle_us = *std::max_element(cycle_us.begin(), cycle_us.end());
     std::vector<double> sorted = cycle_us;
-    const size_t k = size_t(std::ceil(0.95 * double(sorted.size()))) - 1;
-    std::nth_element(sorted.begin(), sorted.begin() + std::ptrdiff_t(k), sorted.end());
-    out.p95_cycle_us = sorted[k];
+    for (const auto& [q, value] : {std::pair{0.95, &out.p95_cycle_us}, std::pair{0.99, &out.p99_cycle_us}}) {
+      const size_t k = size_t(std::ceil(q * double(sorted.size()))) - 1;
+      std::nth_element(sorted.begin(), sorted.begin() + std::ptrdiff_t(k), sorted.end());
+      *value = sorted[k];
+    }
   }
   return out;
 }

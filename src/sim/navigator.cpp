@@ -26,6 +26,10 @@ void NavigatorParams::validate() const {
   check(std::isfinite(stall_progress) && stall_progress >= 0.0, "stall_progress");
   check(std::isfinite(recovery_time) && recovery_time >= 0.0, "recovery_time");
   check(std::isfinite(sensor_range) && sensor_range >= 0.0, "sensor_range");
+  check(std::isfinite(lane_margin_time) && lane_margin_time >= 0.0, "lane_margin_time");
+  check(std::isfinite(lane_replan_time) && lane_replan_time > 0.0, "lane_replan_time");
+  check(std::isfinite(lane_hold_distance) && lane_hold_distance >= 0.0, "lane_hold_distance");
+  check(std::isfinite(lane_clearance) && lane_clearance >= 0.0, "lane_clearance");
   tracker.validate();
   dwa.validate();
 }
@@ -93,9 +97,21 @@ Cell Navigator::cell_of(Point2D p) const {
           int32_t(std::floor((p.y - origin_.y) / resolution_))};
 }
 
-bool Navigator::replan_from(Pose2D pose) {
+bool Navigator::replan_from(Pose2D pose, const std::vector<Cell>& closed) {
   const Cell here = cell_of(xy(pose));
   const Cell goal = cell_of(goal_);
+  if (!closed.empty()) {
+    // A detour round the closed cells (a mover's lane), on a copy: nothing changes without one.
+    Grid open = planning_;
+    for (const Cell& c : closed) planning_.set_blocked(c.x, c.y, true);
+    plan::PlanQuery query{free_cell_near(here), free_cell_near(goal), {}, {}};
+    plan::PlanResult r = plan::make_planner(params_.planner, planning_, params_.planner_options)->plan(query);
+    planning_ = std::move(open);
+    if (!r.ok()) return false;
+    expanded_ = std::move(r.expanded_cells);
+    adopt(r.waypoints);
+    return true;
+  }
   auto planner = plan::make_planner(params_.planner, planning_, params_.planner_options);
   plan::PlanQuery query{free_cell_near(here), free_cell_near(goal), {}, {}};
   query.record_expanded = record_search_;
@@ -113,16 +129,20 @@ bool Navigator::replan_from(Pose2D pose) {
   has_path_ = r.ok();
   expanded_ = std::move(r.expanded_cells);
   if (!r.ok()) return false;
-  jump_points_ = r.waypoints;
+  adopt(r.waypoints);
+  return true;
+}
+
+void Navigator::adopt(const std::vector<Cell>& waypoints) {
+  jump_points_ = waypoints;
   smooth::SmoothOptions o;
   o.sample_spacing = params_.sample_spacing;
   o.radius = 0.0;  // the inflated grid already keeps the robot clear; DWA checks the rest
-  reference_ = smooth::smooth_path(r.waypoints, *clearance_, o).samples;
+  reference_ = smooth::smooth_path(waypoints, *clearance_, o).samples;
   // The reference starts at the cell centre; the last sample is the goal itself.
   reference_.back().pose.x = goal_.x;
   reference_.back().pose.y = goal_.y;
   progress_ = 0;
-  return true;
 }
 
 double Navigator::remaining(Point2D p) const {
@@ -154,6 +174,8 @@ const char* to_string(ReplanReason r) {
       return "no_admissible";
     case ReplanReason::Stall:
       return "stall";
+    case ReplanReason::MoverLane:
+      return "mover_lane";
   }
   return "";
 }
@@ -213,9 +235,107 @@ void Navigator::replan(ReplanReason why, Pose2D pose, double t, NavigatorStep& o
   ++replans_;
   out.replanned = true;
   out.replan_reason = why;
-  out.no_path = !replan_from(pose);
+  if (why == ReplanReason::MoverLane) {
+    // A detour round the lane, or the same path (and go on waiting).
+    for (const Track& k : tracker_.tracks()) {
+      if (k.id == hold_track_) replan_from(pose, lane_cells(k));
+    }
+  } else {
+    out.no_path = !replan_from(pose);
+  }
   stall_best_ = remaining(xy(pose));
   stall_since_ = t;
+}
+
+namespace {
+
+// [s] to drive d metres from speed v0, accelerating at a up to v_max.
+double travel_time(double d, double v0, double a, double v_max) {
+  if (d <= 0.0) return 0.0;
+  v0 = std::clamp(v0, 0.0, v_max);
+  const double d_acc = (v_max * v_max - v0 * v0) / (2.0 * a);
+  if (d <= d_acc) return (std::sqrt(v0 * v0 + 2.0 * a * d) - v0) / a;
+  return (v_max - v0) / a + (d - d_acc) / v_max;
+}
+
+}  // namespace
+
+std::vector<Cell> Navigator::lane_cells(const Track& k) const {
+  const double size = k.box ? std::hypot(k.half_extent.x, k.half_extent.y) : k.radius;
+  const double reach = size + inflation_;
+  const auto r = int32_t(std::ceil(reach / resolution_));
+  std::vector<Cell> out;
+  for (const Point2D& q : k.lane) {
+    const Cell c = cell_of(q);
+    for (int32_t dy = -r; dy <= r; ++dy) {
+      for (int32_t dx = -r; dx <= r; ++dx) {
+        const Cell n{c.x + dx, c.y + dy};
+        const Point2D centre{origin_.x + (n.x + 0.5) * resolution_, origin_.y + (n.y + 0.5) * resolution_};
+        if (planning_.in_bounds(n) && dist(centre, q) <= reach) out.push_back(n);
+      }
+    }
+  }
+  return out;
+}
+
+ReplanReason Navigator::lane_gate(Point2D p, double t, double v) {
+  // Where the path ahead first runs through a tracked mover's lane, can the robot be through
+  // before the mover can be anywhere there (with lane_margin_time to spare)? If not, and it can
+  // still stop before the lane, it waits there.
+  hold_s_ = -1.0;
+  if (!params_.lane_gate || reference_.empty()) return ReplanReason::None;
+  const auto& robot = params_.dwa.robot;
+  const double s_robot = reference_[progress_].s;
+  const double stop = v * v / (2.0 * robot.accel) + 0.05;
+  const double v_cross = 0.9 * std::min(robot.v_max, speed_limit(p));
+  const double look = 20.0;  // [m] of path ahead
+  for (const Track& k : tracker_.tracks()) {
+    const control::MovingObstacle o = k.at(obs_t_);
+    const double speed = std::max(k.lane_speed, std::hypot(o.velocity.x, o.velocity.y));
+    if (!(speed > 0.0)) continue;
+    // Where it may be, and from when: its lane (either way, at its speed), and straight ahead.
+    std::vector<std::pair<Point2D, double>> places;
+    for (const Point2D& q : k.lane) places.emplace_back(q, dist(q, o.position) / speed);
+    const double ray = std::min(look, speed * kRayTime);
+    for (double d = 0.0; d <= ray; d += 0.25) {
+      const double tau = d / speed;
+      places.emplace_back(Point2D{o.position.x + o.velocity.x * tau, o.position.y + o.velocity.y * tau}, tau);
+    }
+    size_t first = 0, last = 0;
+    double arrival = std::numeric_limits<double>::infinity();
+    bool inside = false;
+    for (size_t i = progress_; i < reference_.size() && reference_[i].s <= s_robot + look; ++i) {
+      const Point2D x = xy(reference_[i].pose);
+      bool hit = false;
+      for (const auto& [q, when] : places) {
+        if (control::shape_gap(o, q, x, robot.radius) > params_.lane_clearance) continue;
+        hit = true;
+        arrival = std::min(arrival, when);
+      }
+      if (hit && !inside) first = i;
+      if (hit) last = i;
+      if (inside && !hit) break;  // the first stretch only
+      inside = hit;
+    }
+    if (!std::isfinite(arrival)) continue;
+    const double s_in = reference_[first].s, s_out = reference_[last].s;
+    if (s_in - s_robot < stop) continue;  // in it, or too close to stop before it: go through
+    const double clear = travel_time(s_out - s_robot + robot.radius, v, robot.accel, v_cross);
+    if (arrival >= clear + params_.lane_margin_time) continue;
+    const double s_hold = s_in - params_.lane_hold_distance;
+    if (hold_s_ < 0.0 || s_hold < hold_s_) {
+      hold_s_ = s_hold;
+      hold_track_ = k.id;
+    }
+  }
+  if (hold_s_ < 0.0) {
+    hold_since_ = -1.0;
+    return ReplanReason::None;
+  }
+  if (hold_since_ < 0.0) hold_since_ = t;
+  if (t - hold_since_ <= params_.lane_replan_time) return ReplanReason::None;
+  hold_since_ = t;
+  return ReplanReason::MoverLane;
 }
 
 Point2D Navigator::choose_subgoal(control::Twist2D velocity, double t) const {
@@ -227,7 +347,9 @@ Point2D Navigator::choose_subgoal(control::Twist2D velocity, double t) const {
   // heading term turns round and holds the robot back).
   if (params_.adaptive_lookahead)
     ahead = std::max(ahead, std::abs(velocity.v) * params_.dwa.predict_time + 0.5);
-  const double s = reference_[progress_].s + ahead;
+  double s = reference_[progress_].s + ahead;
+  // Waiting before a mover's lane: aim at the place to wait, not across the lane.
+  if (hold_s_ >= 0.0) s = std::min(s, std::max(hold_s_, reference_[progress_].s));
   for (size_t i = progress_; i < reference_.size(); ++i) {
     if (reference_[i].s >= s) return xy(reference_[i].pose);
   }
@@ -246,6 +368,13 @@ double Navigator::speed_limit(Point2D p) const {
     limit = std::min(limit, std::max(0.05, std::sqrt(2.0 * accel * std::max(0.0, seen))));
   }
   return limit;
+}
+
+double Navigator::hold_limit() const {
+  // Waiting before a mover's lane: stop at the hold point.
+  if (hold_s_ < 0.0) return std::numeric_limits<double>::infinity();
+  const double left = hold_s_ - reference_[progress_].s;
+  return std::sqrt(2.0 * params_.dwa.robot.accel * std::max(0.0, left));
 }
 
 double Navigator::path_clearance() const {
@@ -318,20 +447,27 @@ NavigatorStep Navigator::step(const Observation& obs, Pose2D pose, control::Twis
   if (reason == ReplanReason::None) reason = deviation;
   const ReplanReason stall = check_stall(p, t);
   if (reason == ReplanReason::None) reason = stall;
+  // 3. Movers' lanes on the path ahead: cross now, or wait before them.
+  obs_t_ = t;
+  const ReplanReason lane = lane_gate(p, t, std::abs(velocity.v));
+  if (reason == ReplanReason::None) reason = lane;
   if (reason != ReplanReason::None) replan(reason, pose, t, out);
-  // 3. The sub-goal, and 4. DWA towards it.
+  out.holding = hold_s_ >= 0.0 && !out.replanned;
+  // 4. The sub-goal, and 5. DWA towards it.
   out.subgoal = choose_subgoal(velocity, t);
   control::DwaInput input{pose, velocity, goal_, out.subgoal, out.movers};
   input.v_limit = speed_limit(p);
+  if (out.holding) input.v_limit = std::min(input.v_limit, hold_limit());
   input.path_clearance = path_clearance();
   input.require_motion = t < recover_until_;
   control::DwaResult r = dwa_->plan(input);
   out.command = r.command;
-  if (r.status != control::DwaResult::Status::Ok) {
+  out.evasive = r.status == control::DwaResult::Status::Evasive;
+  if (r.status == control::DwaResult::Status::NoAdmissible) {
     out.no_admissible = true;
     if (!out.replanned) replan(ReplanReason::NoAdmissible, pose, t, out);
   }
-  // 5. Recovery.
+  // 6. Recovery.
   if (input.require_motion && r.status == control::DwaResult::Status::Ok &&
       std::abs(r.command.v) < 1e-3 * params_.dwa.v_res) {
     recover_by_turning(pose, velocity, out.subgoal, out);

@@ -16,8 +16,8 @@ void TrackerParams::validate() const {
   check(std::isfinite(beta) && beta > 0.0 && beta < 4.0 - 2.0 * alpha, "beta");
   check(std::isfinite(gate) && gate > 0.0, "gate");
   check(std::isfinite(lifetime) && lifetime >= 0.0, "lifetime");
-  check(std::isfinite(history_spacing) && history_spacing > 0.0, "history_spacing");
-  check(history_max >= 2 && history_max <= 100000, "history_max");
+  check(std::isfinite(lane_spacing) && lane_spacing > 0.0, "lane_spacing");
+  check(lane_max >= 2 && lane_max <= 100000, "lane_max");
 }
 
 control::MovingObstacle Track::at(double t) const {
@@ -47,10 +47,13 @@ void MoverTracker::correct(Track& k, const MoverDetection& d, double t) const {
   k.half_extent = d.half_extent;
   k.updated = k.last_seen = t;
   ++k.hits;
-  const Point2D& last = k.history.back();
-  if (std::hypot(d.position.x - last.x, d.position.y - last.y) >= params_.history_spacing) {
-    k.history.push_back(d.position);
-    if (int(k.history.size()) > params_.history_max) k.history.erase(k.history.begin());
+  if (k.hits >= 4) k.lane_speed = std::max(k.lane_speed, std::hypot(k.velocity.x, k.velocity.y));
+  const bool known = std::any_of(k.lane.begin(), k.lane.end(), [&](Point2D q) {
+    return std::hypot(d.position.x - q.x, d.position.y - q.y) < params_.lane_spacing;
+  });
+  if (!known) {
+    k.lane.push_back(d.position);
+    if (int(k.lane.size()) > params_.lane_max) k.lane.erase(k.lane.begin());
   }
 }
 
@@ -82,7 +85,7 @@ void MoverTracker::update(const std::vector<MoverDetection>& detections, double 
     k.half_extent = m.half_extent;
     k.updated = k.last_seen = t;
     k.hits = 1;
-    k.history = {m.position};
+    k.lane = {m.position};
     tracks_.push_back(std::move(k));
   }
   std::erase_if(tracks_, [&](const Track& k) { return t - k.last_seen > params_.lifetime; });

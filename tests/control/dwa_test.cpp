@@ -111,8 +111,9 @@ TEST(Dwa, SafetyPenaltyAndDynamicWeight) {
   DwaPlanner dwa(map, p);
   // y = 0.25 is a row of cell centres: the nearest wall centre is straight ahead.
   const DwaResult r = dwa.plan({{0.5, 0.25, 0.0}, {0.3, 0.0}, {8, 0.25}, {8, 0.25}, {}});
-  ASSERT_EQ(r.critics.size(), 4u);
+  ASSERT_EQ(r.critics.size(), 5u);  // and time_to_collision
   EXPECT_EQ(r.critics[3].name, "safety_penalty");
+  EXPECT_EQ(r.critics[4].name, "time_to_collision");
   // d_near = 2.25 - 0.5 - 0.25 - 0.3 = 1.2 >= d_far = 1.0: lambda = lambda_max.
   EXPECT_NEAR(r.d_near, 1.2, 1e-9);
   EXPECT_NEAR(r.lambda, 1.5, 1e-12);

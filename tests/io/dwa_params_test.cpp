@@ -22,7 +22,15 @@ TEST(DwaParamsYaml, PresetsAndOverrides) {
   EXPECT_FALSE(p.safety_penalty);
   EXPECT_EQ(p.v_samples, 20);
   const control::DwaParams c = parse_dwa_params("", "empty.yaml");
-  EXPECT_FALSE(c.subgoal_heading);
+  EXPECT_TRUE(c.subgoal_heading);  // classic too: Algorithm 1 hands it the sub-goal
+  EXPECT_FALSE(c.safety_penalty);
+  EXPECT_FALSE(c.safe_stop);
+  // Over a base: the suites' --dwa-set.
+  const control::DwaParams o = override_dwa_params(p, "{stand_time: 2, robot: {v_max: 0.5}}", "--dwa-set");
+  EXPECT_DOUBLE_EQ(o.stand_time, 2.0);
+  EXPECT_DOUBLE_EQ(o.robot.v_max, 0.5);
+  EXPECT_DOUBLE_EQ(o.robot.radius, 0.25);  // kept from the base
+  EXPECT_THROW(override_dwa_params(p, "{stand_time: -1}", "--dwa-set"), ParseError);
   EXPECT_THROW(dwa_preset("fancy"), std::invalid_argument);
 }
 

@@ -91,7 +91,7 @@ TEST(MoverTracker, EstimatesConstantVelocity) {
   // Predicted one second ahead.
   const control::MovingObstacle o = tracker.predicted(1.9)[0];
   EXPECT_NEAR(o.position.x, 1.0 + 0.4 * 1.9, 1e-9);
-  EXPECT_GT(k.history.size(), 1U);
+  EXPECT_GT(k.lane.size(), 1U);
 }
 
 TEST(MoverTracker, ConvergesUnderNoiseAndAfterATurn) {

@@ -71,8 +71,8 @@ struct DwaParams {
                                  // meets them last (reversing down to -evasion_reverse)
   double evasion_reverse = 0.0;  // [m/s] <= 0: half of v_max
 
-  /// The classic evaluation (the defaults).
-  static DwaParams classic() { return {}; }
+  /// The classic evaluation: the defaults, heading to the sub-goal (as Algorithm 1 hands it).
+  static DwaParams classic();
   /// All four improvements on.
   static DwaParams improved();
   /// The SPEC's `paper` preset: the improved evaluation with the motion the paper shows

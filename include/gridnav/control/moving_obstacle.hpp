@@ -16,5 +16,7 @@ struct MovingObstacle {
 
 /// Free distance [m] between a robot disc of radius r at p and the obstacle at time t.
 double gap(const MovingObstacle& o, Point2D p, double t, double robot_radius);
+/// The same with the obstacle's outline centred at `centre` (a place on its lane, say).
+double shape_gap(const MovingObstacle& o, Point2D centre, Point2D p, double robot_radius);
 
 }  // namespace gridnav::control

@@ -58,6 +58,34 @@ template <class StaticGap>
 Rollout roll_out(const RolloutSetup& s, Twist2D u, const StaticGap& static_gap,
                  std::vector<Pose2D>* poses = nullptr);
 
+/// [s] from now, when a mover touches the robot that goes on from `from` (at the horizon) with
+/// speed v and turn rate w, decelerating at `brake` (the curvature kept); +inf: not within the
+/// stand steps. Static obstacles end a continuation that does not brake (a contact at once).
+template <class StaticGap, class MoversGap>
+double continue_after(const RolloutSetup& s, Pose2D from, double v, double w, double previous, double brake,
+                      const StaticGap& static_gap, const MoversGap& movers_gap) {
+  const double dt = s.dt;
+  double c = std::cos(from.yaw), sn = std::sin(from.yaw), x = from.x, y = from.y;
+  double speed = std::abs(v), turn = w;
+  for (int j = 1; j <= s.stand_steps; ++j) {
+    const double t = (s.steps + j) * dt;
+    const double slower = std::max(0.0, speed - brake * dt);
+    if (speed > 0.0) turn *= slower / speed;
+    speed = slower;
+    const double c2 = c * std::cos(turn * dt) - sn * std::sin(turn * dt);
+    sn = sn * std::cos(turn * dt) + c * std::sin(turn * dt);
+    c = c2;
+    const double sv = v < 0.0 ? -speed : speed;
+    x += sv * dt * c;
+    y += sv * dt * sn;
+    if (brake <= 0.0 && static_gap(Point2D{x, y}) <= 0.0) return (s.steps + 1) * dt;
+    const double g = movers_gap(x, y, t);
+    if (g <= 0.0 || (previous + g - (speed + s.mover_speed) * dt) / 2.0 <= 0.0) return t;
+    previous = g;
+  }
+  return std::numeric_limits<double>::infinity();
+}
+
 template <class StaticGap>
 Rollout roll_out(const RolloutSetup& s, Twist2D u, const StaticGap& static_gap, std::vector<Pose2D>* poses) {
   Rollout r;
@@ -98,28 +126,14 @@ Rollout roll_out(const RolloutSetup& s, Twist2D u, const StaticGap& static_gap, 
     }
   }
   r.end = {x, y, s.start.yaw + w * dt * std::min(k, s.steps)};
-  if (r.verdict != RolloutVerdict::Admissible || !s.movers || s.movers->empty()) return r;
-  // Braking to a stop on the same arc, then standing: the movers only (braking stays within
-  // the least free distance when Va holds).
-  double speed = std::abs(v), turn = w;
-  for (int j = 1; j <= s.stand_steps; ++j) {
-    const double slower = std::max(0.0, speed - s.brake * dt);
-    if (speed > 0.0) turn *= slower / speed;
-    speed = slower;
-    const double c2 = c * std::cos(turn * dt) - sn * std::sin(turn * dt);
-    sn = sn * std::cos(turn * dt) + c * std::sin(turn * dt);
-    c = c2;
-    const double sv = v < 0.0 ? -speed : speed;
-    x += sv * dt * c;
-    y += sv * dt * sn;
-    const double t = (s.steps + j) * dt;
-    const double g = movers_gap(x, y, t);
-    if (g <= 0.0 || (previous + g - (speed + s.mover_speed) * dt) / 2.0 <= 0.0) {
-      r.mover_contact = t;
-      break;
-    }
-    previous = g;
-  }
+  if (r.verdict != RolloutVerdict::Admissible || !s.movers || s.movers->empty() || s.stand_steps <= 0)
+    return r;
+  // After the horizon the robot has two ways on: brake to a stop on the same arc and stand, or
+  // drive on straight at its speed. The rollout's contact time is that of the better one (a
+  // robot chased down a corridor must not stop; one crossing before a mover must not go on).
+  const double stop = continue_after(s, r.end, v, w, previous, s.brake, static_gap, movers_gap);
+  const double go = continue_after(s, r.end, v, 0.0, previous, 0.0, static_gap, movers_gap);
+  r.mover_contact = std::max(stop, go);
   return r;
 }
 

@@ -41,9 +41,12 @@ struct TraceStep {
   double gap = 0.0;  // [m] free distance to everything after the step
   bool replanned = false;
   std::string replan_reason;
-  std::vector<Cell> revealed;           // static cells first seen this cycle
-  std::vector<Point2D> movers;          // mover positions at t
-  std::vector<RolloutRecord> rollouts;  // with record_search: an even subset, the chosen one too
+  std::vector<Cell> revealed;                    // static cells first seen this cycle
+  std::vector<Point2D> movers;                   // mover positions at t
+  std::vector<control::MovingObstacle> tracked;  // the navigator's tracks (position, velocity)
+  bool evasive = false;                          // DWA evaded movers (no admissible rollout)
+  bool holding = false;                          // waiting before a mover's lane
+  std::vector<RolloutRecord> rollouts;           // with record_search: an even subset, the chosen one too
 };
 
 /// A global plan the navigator made: the first one (t = 0, reason "start") and every replan.
@@ -75,7 +78,8 @@ struct EpisodeResult {
   double time_below_safe = 0.0;  // [s] with free distance < d_safe
   int replans = 0;
   int steps = 0;
-  double mean_cycle_us = 0.0, p95_cycle_us = 0.0, max_cycle_us = 0.0;  // navigator step compute
+  double mean_cycle_us = 0.0, p95_cycle_us = 0.0, p99_cycle_us = 0.0, max_cycle_us = 0.0;  // navigator
+  std::vector<double> cycle_us;   // [us] each control cycle's compute (the navigator's step)
   std::vector<Contact> contacts;  // empty, or the contact that ended the run
   std::vector<TraceStep> trace;
   std::vector<PlanRecord> plans;  // recorded with the trace

@@ -40,6 +40,18 @@ struct NavigatorParams {
   TrackerParams tracker;            // the navigator's own estimate of the movers' velocities
   bool sensing_speed_limit = true;  // v <= sqrt(2 a (sensor_range - radius - one cell))
   bool replan = true;               // false: plan once (the ablation "DWA follows a fixed path")
+  // [ours] Crossing movers' lanes: where the path ahead runs through a tracked mover's lane
+  // (where it has been seen), the robot crosses only when it can be through before the mover can
+  // be there (straight-line distance over its speed, either way, with lane_margin_time to spare),
+  // and otherwise waits before the lane; waiting longer than lane_replan_time, it plans again with
+  // the lane blocked.
+  bool lane_gate = true;
+  double lane_margin_time = 3.0;   // [s]
+  double lane_replan_time = 15.0;  // [s]
+  double lane_hold_distance = 0.5;
+  double lane_clearance =
+      0.2;  // [m] a path sample whose robot would come this close to a mover
+            // on its lane is in the lane  // [m] the robot waits this far before the lane (along the path)
   /// Throws std::invalid_argument naming a bad value.
   void validate() const;
   /// The sensor of a robot with these settings (range and line of sight), with the given noise.
@@ -53,8 +65,9 @@ enum class ReplanReason {
   Deviation,     // the robot is farther than `deviation` from the path
   NoAdmissible,  // DWA found no admissible velocity
   Stall,         // the path left has not shrunk for stall_time
+  MoverLane,     // waiting before a mover's lane for lane_replan_time: plan with the lane blocked
 };
-/// "blocked", "deviation", "no_admissible", "stall" ("" for None): the trace's words.
+/// "blocked", "deviation", "no_admissible", "stall", "mover_lane" ("" for None): the trace's words.
 const char* to_string(ReplanReason r);
 
 /// What one control cycle decided.
@@ -66,9 +79,14 @@ struct NavigatorStep {
   std::vector<Cell> revealed;  // static cells newly seen this cycle
   bool no_admissible = false;
   bool no_path = false;                         // a replan found no path (the robot brakes)
+  bool evasive = false;                         // DWA evaded the movers (no admissible rollout)
+  bool holding = false;                         // waiting before a mover's lane
   std::vector<control::MovingObstacle> movers;  // the tracked movers DWA avoided (at this cycle's t)
   control::DwaResult dwa;                       // this cycle's DWA: every sampled (v, omega), its score
 };
+
+/// [s] how far ahead a tracked mover's straight course counts as its lane too.
+inline constexpr double kRayTime = 30.0;
 
 class Navigator {
  public:
@@ -99,13 +117,18 @@ class Navigator {
   ReplanReason update_belief(const Observation& obs);
   ReplanReason track_progress(Point2D p);
   ReplanReason check_stall(Point2D p, double t);
+  ReplanReason lane_gate(Point2D p, double t, double v);
+  double hold_limit() const;
   void replan(ReplanReason why, Pose2D pose, double t, NavigatorStep& out);
   Point2D choose_subgoal(control::Twist2D velocity, double t) const;
   double speed_limit(Point2D p) const;
   double path_clearance() const;
   void recover_by_turning(Pose2D pose, control::Twist2D velocity, Point2D subgoal, NavigatorStep& out) const;
 
-  bool replan_from(Pose2D pose);
+  bool replan_from(Pose2D pose, const std::vector<Cell>& closed = {});
+  void adopt(const std::vector<Cell>& waypoints);
+  /// The cells a mover's lane covers, inflated like the map.
+  std::vector<Cell> lane_cells(const Track& k) const;
   void rebuild_maps();
   Grid inflated(double radius) const;
   Cell free_cell_near(Cell c) const;
@@ -133,6 +156,10 @@ class Navigator {
   double recover_until_ = -1.0;
   double stall_best_ = 1e300;
   MoverTracker tracker_;
+  double hold_s_ = -1.0;      // [m] along the reference: wait here (< 0: no lane to wait for)
+  double hold_since_ = -1.0;  // [s]
+  int hold_track_ = -1;       // the track whose lane the robot waits for
+  double obs_t_ = 0.0;        // [s] the cycle's time
 };
 
 }  // namespace gridnav::sim

@@ -9,13 +9,13 @@
 namespace gridnav::sim {
 
 struct TrackerParams {
-  double alpha = 0.8;             // position gain of the alpha-beta filter, in (0, 1]
-  double beta = 0.5;              // velocity gain, in (0, 2); the filter is stable for beta < 4 - 2 alpha
-  double gate = 1.0;              // [m] a detection farther than this from a track's prediction starts
-                                  // a new track
-  double lifetime = 2.0;          // [s] a track not seen for this long is dropped (it coasts until then)
-  double history_spacing = 0.25;  // [m] between the remembered positions of a track (its sweep)
-  int history_max = 400;          // positions remembered per track
+  double alpha = 0.8;          // position gain of the alpha-beta filter, in (0, 1]
+  double beta = 0.5;           // velocity gain, in (0, 2); the filter is stable for beta < 4 - 2 alpha
+  double gate = 1.0;           // [m] a detection farther than this from a track's prediction starts
+                               // a new track
+  double lifetime = 2.0;       // [s] a track not seen for this long is dropped (it coasts until then)
+  double lane_spacing = 0.25;  // [m] between the remembered positions of a track (its lane)
+  int lane_max = 400;          // positions remembered per track (the oldest go first)
   /// Throws std::invalid_argument naming a bad value.
   void validate() const;
 };
@@ -28,10 +28,13 @@ struct Track {
   double radius = 0.5;
   bool box = false;
   Point2D half_extent{0.5, 0.5};
-  double updated = 0.0;          // [s] time of the estimate
-  double last_seen = 0.0;        // [s]
-  int hits = 0;                  // detections associated
-  std::vector<Point2D> history;  // [m] positions seen, history_spacing apart (oldest first)
+  double updated = 0.0;    // [s] time of the estimate
+  double last_seen = 0.0;  // [s]
+  int hits = 0;            // detections associated
+  /// [m] where it has been seen: positions at least lane_spacing from each other (oldest first).
+  /// A mover going back and forth or round a loop comes back along it.
+  std::vector<Point2D> lane;
+  double lane_speed = 0.0;  // [m/s] the fastest speed estimated (from the fourth detection on)
 
   /// The track coasted to time t (constant velocity) as DWA predicts with.
   control::MovingObstacle at(double t) const;

@@ -1,0 +1,54 @@
+#pragma once
+// The statistics the suites report: rates with Wilson score intervals, paired comparisons of two
+// evaluations on the same worlds (McNemar's exact test), and control-cycle summaries.
+#include <string>
+#include <vector>
+
+#include "gridnav/sim/episode.hpp"
+
+namespace gridnav::report {
+
+/// A proportion k / n with its Wilson score interval (z = 1.96: 95%).
+struct Rate {
+  int k = 0, n = 0;
+  double value = 0.0, lo = 0.0, hi = 0.0;
+  /// "97.0% [93.2, 98.7]" (percent, one decimal).
+  std::string text() const;
+};
+Rate wilson(int k, int n, double z = 1.959963984540054);
+
+/// McNemar's test on paired outcomes (a[i], b[i]) of two evaluations on the same worlds:
+/// b_only = worlds only b succeeds on, a_only = only a; p = the exact two-sided binomial p-value
+/// of the discordant pairs (1 when there are none).
+struct Paired {
+  int a_only = 0, b_only = 0, both = 0, neither = 0;
+  double p = 1.0;
+  bool significant(double alpha = 0.05) const { return p < alpha; }
+  /// e.g. "improved better on 12, classic on 3 (McNemar p = 0.035)".
+  std::string text(const std::string& a, const std::string& b) const;
+};
+/// Throws std::invalid_argument when the lengths differ.
+Paired mcnemar(const std::vector<bool>& a, const std::vector<bool>& b);
+
+/// Mean, 99th percentile (nearest rank) and maximum of a set of times [us]; zeros when empty.
+struct CycleStats {
+  double mean = 0.0, p99 = 0.0, max = 0.0;
+  size_t count = 0;
+};
+CycleStats cycle_stats(const std::vector<double>& times_us);
+
+/// What a suite reports of its episodes: the rates with their intervals, the collisions split by
+/// whether the robot drove into the obstacle or was hit (stood, or moved away), and the control
+/// cycle over every cycle of every episode.
+struct OutcomeSummary {
+  Rate success, collision, timeout;  // timeout counts no_path too
+  int collisions_moving = 0;         // the robot drove into it
+  int collisions_hit = 0;            // it stood still or moved away and was hit
+  CycleStats cycle;
+  double mean_time_s = 0.0;         // of the successful episodes
+  double mean_min_clearance = 0.0;  // [m]
+  std::vector<bool> reached;        // per episode, for paired comparisons
+};
+OutcomeSummary summarize(const std::vector<sim::EpisodeResult>& results);
+
+}  // namespace gridnav::report

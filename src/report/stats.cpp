@@ -1,0 +1,99 @@
+#include "gridnav/report/stats.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+namespace gridnav::report {
+
+std::string Rate::text() const {
+  char b[64];
+  std::snprintf(b, sizeof b, "%.1f%% [%.1f, %.1f]", 100 * value, 100 * lo, 100 * hi);
+  return b;
+}
+
+Rate wilson(int k, int n, double z) {
+  Rate r;
+  r.k = k;
+  r.n = n;
+  if (n <= 0) return r;
+  const double p = double(k) / n, z2 = z * z;
+  const double centre = (p + z2 / (2.0 * n)) / (1.0 + z2 / n);
+  const double half = z * std::sqrt(p * (1.0 - p) / n + z2 / (4.0 * n * n)) / (1.0 + z2 / n);
+  r.value = p;
+  r.lo = std::max(0.0, centre - half);
+  r.hi = std::min(1.0, centre + half);
+  return r;
+}
+
+std::string Paired::text(const std::string& a, const std::string& b) const {
+  char t[96];
+  std::snprintf(t, sizeof t, " (McNemar p = %.3g%s)", p, significant() ? "" : ", not significant");
+  return b + " alone on " + std::to_string(b_only) + ", " + a + " alone on " + std::to_string(a_only) +
+         " of the worlds" + t;
+}
+
+Paired mcnemar(const std::vector<bool>& a, const std::vector<bool>& b) {
+  if (a.size() != b.size()) throw std::invalid_argument("mcnemar: the outcomes are not paired");
+  Paired out;
+  for (size_t i = 0; i < a.size(); ++i) {
+    out.a_only += a[i] && !b[i];
+    out.b_only += b[i] && !a[i];
+    out.both += a[i] && b[i];
+    out.neither += !a[i] && !b[i];
+  }
+  const int n = out.a_only + out.b_only, k = std::min(out.a_only, out.b_only);
+  if (n == 0) return out;
+  // Two-sided: 2 P(X <= k), X ~ Binomial(n, 1/2), in logs (n may be in the thousands).
+  double tail = 0.0;
+  for (int i = 0; i <= k; ++i) {
+    tail +=
+        std::exp(std::lgamma(n + 1.0) - std::lgamma(i + 1.0) - std::lgamma(n - i + 1.0) - n * std::log(2.0));
+  }
+  out.p = std::min(1.0, 2.0 * tail);
+  return out;
+}
+
+CycleStats cycle_stats(const std::vector<double>& times_us) {
+  CycleStats s;
+  s.count = times_us.size();
+  if (times_us.empty()) return s;
+  double sum = 0.0;
+  for (const double t : times_us) sum += t;
+  s.mean = sum / double(times_us.size());
+  std::vector<double> sorted = times_us;
+  const size_t k = size_t(std::ceil(0.99 * double(sorted.size()))) - 1;
+  std::nth_element(sorted.begin(), sorted.begin() + std::ptrdiff_t(k), sorted.end());
+  s.p99 = sorted[k];
+  s.max = *std::max_element(times_us.begin(), times_us.end());
+  return s;
+}
+
+OutcomeSummary summarize(const std::vector<sim::EpisodeResult>& results) {
+  OutcomeSummary s;
+  int success = 0, collision = 0, timeout = 0;
+  std::vector<double> cycles;
+  double time = 0.0, clearance = 0.0;
+  for (const sim::EpisodeResult& r : results) {
+    success += r.success;
+    collision += r.collision;
+    timeout += !r.success && !r.collision;
+    for (const sim::Contact& c : r.contacts)
+      (c.robot_moving_towards ? s.collisions_moving : s.collisions_hit)++;
+    cycles.insert(cycles.end(), r.cycle_us.begin(), r.cycle_us.end());
+    if (r.success) time += r.time_s;
+    clearance += r.min_clearance;
+    s.reached.push_back(r.success);
+  }
+  const int n = int(results.size());
+  s.success = wilson(success, n);
+  s.collision = wilson(collision, n);
+  s.timeout = wilson(timeout, n);
+  s.cycle = cycle_stats(cycles);
+  s.mean_time_s = success > 0 ? time / success : 0.0;
+  s.mean_min_clearance = n > 0 ? clearance / n : 0.0;
+  return s;
+}
+
+}  // namespace gridnav::report

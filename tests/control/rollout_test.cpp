@@ -1,0 +1,113 @@
+// The dynamic window, one rollout with its verdict, and the safety mechanisms among movers.
+#include "gridnav/control/rollout.hpp"
+
+#include <gtest/gtest.h>
+
+#include "gridnav/control/dwa.hpp"
+#include "gridnav/control/dynamic_window.hpp"
+
+namespace gridnav::control {
+namespace {
+
+struct Open {
+  Grid grid{40, 40};
+  ClearanceMap map{grid, 0.5, {-10.0, -10.0}};
+};
+
+TEST(DynamicWindow, SamplesTheIntersection) {
+  DwaParams p;  // a 0.2, alpha 50 deg/s^2, dt 0.1, v_res 0.01, omega_res 1 deg/s
+  const VelocityWindow w = dynamic_window(p, {0.5, 0.0}, 10.0, 0.0);
+  EXPECT_NEAR(w.v_lo, 0.48, 1e-12);
+  EXPECT_NEAR(w.v_hi, 0.52, 1e-12);
+  EXPECT_EQ(w.nv, 5);
+  EXPECT_NEAR(w.sample(0).v, 0.48, 1e-12);
+  EXPECT_NEAR(w.sample(w.size() - 1).v, 0.52, 1e-9);
+  // A speed limit below the current speed: the nearest edge.
+  const VelocityWindow slow = dynamic_window(p, {0.5, 0.0}, 0.2, 0.0);
+  EXPECT_DOUBLE_EQ(slow.v_hi, 0.2);
+  EXPECT_DOUBLE_EQ(slow.v_lo, 0.2);
+  // The evasive window reaches further back.
+  EXPECT_NEAR(dynamic_window(p, {0.0, 0.0}, 1.0, -0.5).v_lo, -0.02, 1e-12);
+}
+
+TEST(Rollout, VerdictsNameTheObstacle) {
+  RolloutSetup s;
+  s.start = {0, 0, 0};
+  s.steps = 30;
+  s.start_gap = s.start_static = 5.0;
+  auto wall_at_2 = [](Point2D p) { return 2.0 - p.x - 0.3; };  // a wall at x = 2
+  Rollout r = roll_out(s, {1.0, 0.0}, wall_at_2);
+  EXPECT_EQ(r.verdict, RolloutVerdict::CollisionStatic);
+  const std::vector<MovingObstacle> movers{{{1.5, 0.0}, {0.0, 0.0}, 0.2}};
+  s.movers = &movers;
+  auto open = [](Point2D) { return 5.0; };
+  r = roll_out(s, {1.0, 0.0}, open);
+  EXPECT_EQ(r.verdict, RolloutVerdict::CollisionMover);
+  EXPECT_NEAR(r.mover_contact, 1.0, 0.1 + 1e-9);  // 1.5 - 0.2 - 0.3 = 1 m at 1 m/s, to a step
+  EXPECT_STREQ(to_string(r.verdict), "collision_mover");
+}
+
+TEST(Rollout, AStopInAMoversWayIsNoRefuge) {
+  // A mover 3 m to the left coming at 0.5 m/s across the robot's line; the robot stands.
+  RolloutSetup s;
+  s.start = {0, 0, 0};
+  s.steps = 20;  // 2 s
+  s.start_gap = s.start_static = 2.0;
+  const std::vector<MovingObstacle> movers{{{0.0, 3.0}, {0.0, -0.5}, 0.3}};
+  s.movers = &movers;
+  s.stand_steps = 40;  // 4 s more
+  s.brake = 1.0;
+  s.mover_speed = 0.5;
+  auto open = [](Point2D) { return 5.0; };
+  const Rollout stand = roll_out(s, {0.0, 0.0}, open);
+  EXPECT_EQ(stand.verdict, RolloutVerdict::Admissible);  // not within the 2 s horizon
+  EXPECT_NEAR(stand.mover_contact, 4.8, 0.11);           // (3 - 0.6) / 0.5 s, after stopping
+  // Driving on at 1 m/s the robot is long past the mover's line: no contact.
+  const Rollout go = roll_out(s, {1.0, 0.0}, open);
+  EXPECT_FALSE(std::isfinite(go.mover_contact));
+}
+
+TEST(Dwa, SafeStopAndEvasion) {
+  Open o;
+  DwaParams p = DwaParams::improved();
+  p.predict_time = 2.0;
+  p.v_res = 0.05;
+  p.omega_res = 0.05;
+  p.robot.accel = 1.0;
+  // A disc mover 2 m ahead coming straight at the robot at 1 m/s: every rollout meets it.
+  const std::vector<MovingObstacle> movers{{{2.0, 0.0}, {-1.0, 0.0}, 0.3}};
+  DwaPlanner dwa(o.map, p);
+  DwaResult r = dwa.plan({{0, 0, 0}, {0.2, 0.0}, {5, 0}, {5, 0}, movers});
+  EXPECT_EQ(r.admissible_count, 0);
+  EXPECT_EQ(r.status, DwaResult::Status::Evasive);
+  int mover_verdicts = 0;
+  for (const RolloutVerdict v : r.verdict) {
+    mover_verdicts += v == RolloutVerdict::CollisionMover || v == RolloutVerdict::MoverAfterStop;
+  }
+  EXPECT_EQ(mover_verdicts, int(r.verdict.size()));
+  // It turns away (the latest contact) as hard as the window allows.
+  EXPECT_NEAR(std::abs(r.command.omega), p.robot.alpha * p.dt, 1e-9);
+  // Without evasion: brake.
+  p.evasion = false;
+  DwaPlanner braking(o.map, p);
+  r = braking.plan({{0, 0, 0}, {0.2, 0.0}, {5, 0}, {5, 0}, movers});
+  EXPECT_EQ(r.status, DwaResult::Status::NoAdmissible);
+  EXPECT_NEAR(r.command.v, 0.1, 1e-12);
+  // safe_stop off: stopping in front of the mover counts as admissible again only beyond the horizon.
+  p.safe_stop = false;
+  p.evasion = true;
+  const std::vector<MovingObstacle> far{{{4.5, 0.0}, {-1.0, 0.0}, 0.3}};  // contact after 3.9 s standing
+  DwaPlanner lenient(o.map, p);
+  EXPECT_GT(lenient.plan({{0, 0, 0}, {0.0, 0.0}, {5, 0}, {5, 0}, far}).admissible_count, 0);
+  p.safe_stop = true;
+  DwaPlanner strict(o.map, p);
+  const DwaResult s = strict.plan({{0, 0, 0}, {0.0, 0.0}, {5, 0}, {5, 0}, far});
+  for (size_t i = 0; i < s.samples.size(); ++i) {
+    if (std::abs(s.samples[i].v) < 1e-9 && std::abs(s.samples[i].omega) < 1e-9) {
+      EXPECT_EQ(s.verdict[i], RolloutVerdict::MoverAfterStop);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace gridnav::control

@@ -1,0 +1,53 @@
+#include "gridnav/report/stats.hpp"
+
+#include <gtest/gtest.h>
+
+namespace gridnav::report {
+namespace {
+
+TEST(Stats, WilsonIntervalsOfKnownCases) {
+  // Reference values (Wilson score, z = 1.96): 0/10 -> [0, 0.2775], 10/10 -> [0.7225, 1],
+  // 50/100 -> [0.4038, 0.5962].
+  Rate r = wilson(0, 10);
+  EXPECT_DOUBLE_EQ(r.lo, 0.0);
+  EXPECT_NEAR(r.hi, 0.2775, 1e-4);
+  r = wilson(10, 10);
+  EXPECT_NEAR(r.lo, 0.7225, 1e-4);
+  EXPECT_DOUBLE_EQ(r.hi, 1.0);
+  r = wilson(50, 100);
+  EXPECT_NEAR(r.lo, 0.4038, 1e-4);
+  EXPECT_NEAR(r.hi, 0.5962, 1e-4);
+  EXPECT_EQ(r.text(), "50.0% [40.4, 59.6]");
+  EXPECT_EQ(wilson(0, 0).n, 0);
+}
+
+TEST(Stats, McNemarExactOnDiscordantPairs) {
+  // 10 worlds only b solves, 2 only a: two-sided exact p = 2 P(X <= 2 | n = 12) = 0.0386.
+  std::vector<bool> a, b;
+  for (int i = 0; i < 10; ++i) a.push_back(false), b.push_back(true);
+  for (int i = 0; i < 2; ++i) a.push_back(true), b.push_back(false);
+  for (int i = 0; i < 30; ++i) a.push_back(true), b.push_back(true);
+  const Paired p = mcnemar(a, b);
+  EXPECT_EQ(p.b_only, 10);
+  EXPECT_EQ(p.a_only, 2);
+  EXPECT_EQ(p.both, 30);
+  EXPECT_NEAR(p.p, 0.03857, 1e-4);
+  EXPECT_TRUE(p.significant());
+  // Equal outcomes: nothing to tell apart.
+  EXPECT_DOUBLE_EQ(mcnemar(a, a).p, 1.0);
+  EXPECT_FALSE(mcnemar(a, a).significant());
+  EXPECT_THROW(mcnemar(a, {true}), std::invalid_argument);
+}
+
+TEST(Stats, CycleSummary) {
+  std::vector<double> t;
+  for (int i = 1; i <= 200; ++i) t.push_back(i);
+  const CycleStats s = cycle_stats(t);
+  EXPECT_DOUBLE_EQ(s.mean, 100.5);
+  EXPECT_DOUBLE_EQ(s.p99, 198.0);
+  EXPECT_DOUBLE_EQ(s.max, 200.0);
+  EXPECT_EQ(cycle_stats({}).count, 0U);
+}
+
+}  // namespace
+}  // namespace gridnav::report
