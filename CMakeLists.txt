@@ -159,6 +159,7 @@ if(GRIDNAV_BUILD_APPS)
     apps/gridnav/cmd_bench_barn.cpp
     apps/gridnav/cmd_bench_mrpb.cpp
     apps/gridnav/cmd_bench_dynamic.cpp
+    apps/gridnav/cmd_bench_phases.cpp
     apps/gridnav/cmd_render.cpp
     apps/gridnav/cmd_paper.cpp
     apps/gridnav/paper.cpp

@@ -124,4 +124,24 @@ struct DynamicArgs {
 /// reached (per world), paired (against the first evaluation, McNemar), wall time, threads.
 std::vector<nlohmann::json> dynamic_suite(const DynamicArgs& a);
 
+// ---- the paper's dynamic scenarios with random mover phases ----
+
+struct PhasesArgs {
+  std::vector<std::string> scenarios;  // empty: the three *_dynamic.yaml of experiments
+  std::string experiments = "experiments";
+  int phases = 100;
+  uint64_t seed = 1;
+  std::string evaluation = "both";
+  bool ablation = false;
+  std::string dwa_set;
+  int jobs = 0;
+  bool json = false;
+};
+
+/// One summary per scenario and evaluation: scenario, dwa, phases, outcome_json's fields,
+/// reached (per draw), failures [[draw, "collision"|"timeout"]], paired (McNemar against the
+/// first evaluation), wall time. The improved evaluation is the paper preset, the classic the
+/// classic one, each with the scenario's robot.
+std::vector<nlohmann::json> phases_suite(const PhasesArgs& a);
+
 }  // namespace gridnav::app

@@ -85,4 +85,12 @@ DynamicCase make_dynamic_case(const DynamicLevel& level, uint64_t seed) {
   return c;
 }
 
+void randomize_phases(World& world, uint64_t seed) {
+  Draw d(seed);
+  for (Mover& m : world.movers) {
+    const double walk = m.loop ? route_length(m) : 2.0 * route_length(m);
+    m.phase = d.uniform(0.0, walk);
+  }
+}
+
 }  // namespace gridnav::sim

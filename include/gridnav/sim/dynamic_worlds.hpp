@@ -31,4 +31,8 @@ struct DynamicCase {
 /// draws use their own arithmetic, not std:: distributions).
 DynamicCase make_dynamic_case(const DynamicLevel& level, uint64_t seed);
 
+/// Every mover of the world started at a point of its route drawn uniformly (its phase, along
+/// the whole back-and-forth walk or loop), from `seed` with the same platform-independent draws.
+void randomize_phases(World& world, uint64_t seed);
+
 }  // namespace gridnav::sim
