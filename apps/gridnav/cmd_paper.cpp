@@ -28,6 +28,8 @@ struct PaperArgs {
   int64_t every = 40;
   bool suites = true;
   int jobs = 0;
+  int phases = 100;       // random mover phases per dynamic scenario
+  bool ablation = false;  // the ablations on BARN and MRPB too (always on the dynamic ones)
 };
 
 // The paper's Table 2 figures for original and improved JPS (section 5.1).
@@ -522,10 +524,10 @@ void dynamic_section(const PaperArgs& a, const fs::path& out, Report& rep) {
         seen.empty() ? std::string("no encounter with movers 1 and 2.") : joined(seen) + ".");
   }
   rep.claims += fmt::format(
-      "- *The improved DWA is safer than the classic one on the paper's maps.* {}: the improved evaluation "
-      "reaches the goal where the classic does not, or as often with at least its clearance, on {} of {} "
-      "dynamic scenarios (the classic: {}). The classic evaluation scores the heading to the goal, not to "
-      "the sub-goal, so in the navigator it is DWA alone and it stalls behind walls.\n",
+      "- *The improved DWA is safer than the classic one on the paper's maps* (the scenarios as published: "
+      "one setting each). {}: the improved evaluation reaches the goal where the classic does not, or as "
+      "often with at least its clearance, on {} of {} dynamic scenarios (the classic: {}). Both head for "
+      "the sub-goal (Algorithm 1); the random phases below are the fair test.\n",
       verdict(improved_better, compared), improved_better, compared, joined(classic_outcomes));
   if (standard != nullptr) {
     rep.claims += fmt::format(
@@ -537,6 +539,85 @@ void dynamic_section(const PaperArgs& a, const fs::path& out, Report& rep) {
   }
 }
 
+// ---- the paper's dynamic scenarios with random mover phases ------------------------------
+
+std::string rate_cell(const nlohmann::json& j, const std::string& key) {
+  return fmt::format("{:.1f}% [{:.1f}, {:.1f}]", 100 * j[key + "_rate"].get<double>(),
+                     100 * j[key + "_ci"][0].get<double>(), 100 * j[key + "_ci"][1].get<double>());
+}
+
+void phases_section(const PaperArgs& a, const fs::path& out, Report& rep) {
+  PhasesArgs p;
+  p.experiments = a.experiments;
+  p.phases = a.phases;
+  p.jobs = a.jobs;
+  p.ablation = true;
+  fmt::print(stderr, "paper: the dynamic scenarios with {} random mover phases, every evaluation\n",
+             a.phases);
+  const std::vector<nlohmann::json> rows = phases_suite(p);
+  Csv csv(out / "phases.csv", {"scenario", "dwa", "phases", "success_rate", "success_lo", "success_hi",
+                               "collision_rate", "collisions_moving", "collisions_hit", "timeout_rate",
+                               "cycle_mean_us", "cycle_p99_us", "cycle_max_us", "paired"});
+  std::vector<std::vector<std::string>> table;
+  int reached = 0, runs = 0, collisions = 0, moving = 0;
+  std::vector<std::string> paired;
+  for (const nlohmann::json& j : rows) {
+    const std::string dwa = j["dwa"].get<std::string>(), scenario = j["scenario"].get<std::string>();
+    const std::string pair = j.value("paired", std::string());
+    csv.row({scenario, dwa, std::to_string(j["phases"].get<int>()),
+             fmt::format("{:.4f}", j["success_rate"].get<double>()),
+             fmt::format("{:.4f}", j["success_ci"][0].get<double>()),
+             fmt::format("{:.4f}", j["success_ci"][1].get<double>()),
+             fmt::format("{:.4f}", j["collision_rate"].get<double>()),
+             std::to_string(j["collisions_moving"].get<int>()),
+             std::to_string(j["collisions_hit"].get<int>()),
+             fmt::format("{:.4f}", j["timeout_rate"].get<double>()),
+             fmt::format("{:.0f}", j["cycle_mean_us"].get<double>()),
+             fmt::format("{:.0f}", j["cycle_p99_us"].get<double>()),
+             fmt::format("{:.0f}", j["cycle_max_us"].get<double>()), pair});
+    table.push_back(
+        {scenario, dwa, rate_cell(j, "success"), rate_cell(j, "collision"),
+         fmt::format("{} / {}", j["collisions_moving"].get<int>(), j["collisions_hit"].get<int>()),
+         fmt::format("{:.0f} / {:.0f}", j["cycle_mean_us"].get<double>(), j["cycle_p99_us"].get<double>()),
+         pair});
+    if (dwa == "improved") {
+      const int n = j["worlds"].get<int>();
+      reached += int(std::lround(j["success_rate"].get<double>() * n));
+      collisions += int(std::lround(j["collision_rate"].get<double>() * n));
+      moving += j["collisions_moving"].get<int>();
+      runs += n;
+      paired.push_back(scenario + ": " + pair);
+    }
+  }
+  std::string& b = rep.body;
+  b += fmt::format("## The dynamic scenarios with {} random mover phases\n\n", a.phases);
+  b += fmt::format(
+      "Each scenario of the dynamic runs with its movers started at points of their tracks drawn at random "
+      "(`gridnav bench phases --phases {}`, seed 1; draw k is the same for every evaluation), classic and "
+      "improved evaluation and the ablations: `classic-goal` aims the classic evaluation at the final goal; "
+      "`improved-no-X` is the improved one without X (the paper's sub-goal heading, safety penalty, "
+      "normalization, dynamic velocity weight lambda; our safe stop, time-to-collision critic, evasion and "
+      "lane gate). Rates with Wilson 95% intervals; collisions split into the robot driving into the mover / "
+      "the robot standing or moving away when hit; control cycle mean / p99 in us; the paired comparison "
+      "with the classic evaluation on the same draws (McNemar's exact test). The new mechanisms' parameters "
+      "were chosen while looking at other draws (50 per scenario from another seed, during development), "
+      "not at these.\n\n",
+      a.phases);
+  b += md_table(
+      {"scenario", "DWA", "reached", "collisions", "driving / hit", "cycle [us]", "against classic"}, table);
+  const bool safe = collisions == 0 && runs > 0 && reached >= int(std::ceil(0.98 * runs));
+  rep.claims += fmt::format(
+      "- *The hybrid navigator is safe among moving obstacles* (tested here with {} random mover phases per "
+      "dynamic scenario). {}: the improved navigator reaches the goal in {} of {} runs ({:.1f}%) with {} "
+      "collisions ({} of them driving into the mover; the target is >= 98% and none); against the classic "
+      "evaluation on the same draws: {}.\n",
+      a.phases,
+      safe          ? "**Confirmed**"
+      : reached > 0 ? "**Confirmed only in part**"
+                    : "**Not confirmed**",
+      reached, runs, runs > 0 ? 100.0 * reached / runs : 0.0, collisions, moving, joined(paired));
+}
+
 // ---- the suites ---------------------------------------------------------------------------
 
 void suites_section(const PaperArgs& a, const fs::path& out, Report& rep) {
@@ -546,51 +627,71 @@ void suites_section(const PaperArgs& a, const fs::path& out, Report& rep) {
   BarnArgs barn;
   barn.data = (fs::path(a.data) / "barn").string();
   barn.jobs = a.jobs;
+  barn.ablation = a.ablation;
   const std::vector<nlohmann::json> barn_rows = barn_suite(barn);
   fmt::print(stderr, "paper: MRPB, every case, both evaluations\n");
   MrpbArgs mrpb;
   mrpb.data = (fs::path(a.data) / "mrpb").string();
   mrpb.jobs = a.jobs;
+  mrpb.ablation = a.ablation;
   const std::vector<MrpbRun> mrpb_runs = mrpb_suite(mrpb);
   fmt::print(stderr, "paper: randomized dynamic worlds, 100 a level\n");
   DynamicArgs dyn;
   dyn.jobs = a.jobs;
   dyn.ablation = true;
-  const std::vector<nlohmann::json> dyn_rows = dynamic_suite(dyn);
+  std::vector<nlohmann::json> dyn_rows = dynamic_suite(dyn);
+  // The dynamic suite's settings were chosen on seed 1's worlds: other worlds, held out.
+  fmt::print(stderr, "paper: randomized dynamic worlds, held out (seed 2)\n");
+  DynamicArgs held = dyn;
+  held.ablation = false;
+  held.seed = 2;
+  for (nlohmann::json& j : dynamic_suite(held)) {
+    j["level"] = j["level"].get<std::string>() + ", held-out seed 2";
+    dyn_rows.push_back(std::move(j));
+  }
 
   Csv csv(out / "suites.csv", {"suite", "dwa", "cases", "success_rate", "collision_rate", "detail"});
   std::vector<std::vector<std::string>> rows;
   std::map<std::string, double> success;
+  auto split = [](const nlohmann::json& j, const char* tuning, const char* held) {
+    return fmt::format("{}: {:.1f}% of {}; {}: {:.1f}% of {}", tuning,
+                       100 * j["tuning"]["success_rate"].get<double>(), j["tuning"]["worlds"].get<int>(),
+                       held, 100 * j["held_out"]["success_rate"].get<double>(),
+                       j["held_out"]["worlds"].get<int>());
+  };
   for (const nlohmann::json& j : barn_rows) {
     const std::string dwa = j["dwa"].get<std::string>();
     success["barn:" + dwa] = j["success_rate"].get<double>();
     rows.push_back({"BARN (300 worlds, unknown field)", dwa, std::to_string(j["worlds"].get<int>()),
-                    pct(100.0 * j["success_rate"].get<double>()),
-                    pct(100.0 * j["collision_rate"].get<double>()),
-                    fmt::format("score {:.3f}, mean time {:.1f} s", j["score"].get<double>(),
-                                j["mean_time_s"].get<double>())});
+                    rate_cell(j, "success"), rate_cell(j, "collision"),
+                    fmt::format("score {:.3f}; tuning (even) / held-out (odd worlds): {}",
+                                j["score"].get<double>(), split(j, "even", "odd"))});
   }
   for (const MrpbRun& r : mrpb_runs) {
-    const double n = double(r.cases.size());
-    success["mrpb:" + r.dwa] = r.success / n;
-    rows.push_back({"MRPB (full and partially unknown maps)", r.dwa, std::to_string(r.cases.size()),
-                    pct(100.0 * r.success / n), pct(100.0 * r.collision / n),
-                    fmt::format("{} reached", r.success)});
+    const nlohmann::json& j = r.summary;
+    success["mrpb:" + r.dwa] = j["success_rate"].get<double>();
+    rows.push_back(
+        {"MRPB (full and partially unknown maps)", r.dwa, std::to_string(r.cases.size()),
+         rate_cell(j, "success"), rate_cell(j, "collision"),
+         fmt::format("{} reached; {}", r.success, split(j, "tuning (test 1)", "held-out (tests 2, 3)"))});
   }
   for (const nlohmann::json& j : dyn_rows) {
     const std::string dwa = j["dwa"].get<std::string>(), level = j["level"].get<std::string>();
     success[fmt::format("dynamic-{}:{}", level, dwa)] = j["success_rate"].get<double>();
     rows.push_back({fmt::format("dynamic, {} ({} movers)", level, j["movers"].get<int>()), dwa,
-                    std::to_string(j["worlds"].get<int>()), pct(100.0 * j["success_rate"].get<double>()),
-                    pct(100.0 * j["collision_rate"].get<double>()),
-                    fmt::format("mean least clearance {:.2f} m", j["mean_min_clearance"].get<double>())});
+                    std::to_string(j["worlds"].get<int>()), rate_cell(j, "success"),
+                    rate_cell(j, "collision"),
+                    fmt::format("{} driving into it / {} hit; cycle {:.0f} / {:.0f} us; {}",
+                                j["collisions_moving"].get<int>(), j["collisions_hit"].get<int>(),
+                                j["cycle_mean_us"].get<double>(), j["cycle_p99_us"].get<double>(),
+                                j.value("paired", std::string("")))});
   }
   for (const auto& r : rows) csv.row(r);
-  b += "The navigator settings of `gridnav bench barn`, `bench mrpb` and `bench dynamic` (README); "
-       "`improved-no-subgoal` is the improved evaluation without its target-orientation term. The classic "
-       "evaluation heads for the goal, not for the sub-goal on the path: in MRPB's buildings it never finds "
-       "the doors (0 reached); in the open dynamic worlds heading for the sub-goal costs a few points of "
-       "success (improved-no-subgoal is best there).\n\n";
+  b += "The navigator settings of `gridnav bench barn`, `bench mrpb` and `bench dynamic` (README), every "
+       "evaluation heading for the sub-goal (Algorithm 1); `classic-goal` and `improved-no-X` are the "
+       "ablations. Rates with Wilson 95% intervals. BARN's and MRPB's parameters were chosen on their tuning "
+       "split (the even BARN worlds, MRPB's test 1): the held-out split is the honest figure. The dynamic "
+       "worlds' paired comparison is against the classic evaluation on the same worlds (McNemar).\n\n";
   b += md_table({"suite", "DWA", "cases", "success", "collision", ""}, rows);
   int better = 0, n = 0;
   std::vector<std::string> detail;
@@ -608,6 +709,7 @@ void suites_section(const PaperArgs& a, const fs::path& out, Report& rep) {
 
 int run_paper(const PaperArgs& a) {
   if (a.runs < 1 || a.runs > 1000) throw std::invalid_argument("--runs must be 1..1000");
+  if (a.phases < 1 || a.phases > 100000) throw std::invalid_argument("--phases must be 1..100000");
   if (a.every < 1) throw std::invalid_argument("--every must be >= 1");
   if (!fs::is_directory(fs::path(a.experiments) / "scenarios")) {
     throw std::invalid_argument(
@@ -620,6 +722,7 @@ int run_paper(const PaperArgs& a) {
   paper_maps_section(a, out, rep);
   movingai_section(a, out, rep);
   dynamic_section(a, out, rep);
+  phases_section(a, out, rep);
   if (a.suites) suites_section(a, out, rep);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::ofstream md(out / "report.md");
@@ -658,6 +761,10 @@ void add_paper_command(CLI::App& root, Action& run) {
       "--no-suites", [args](int64_t) { args->suites = false; },
       "Leave out the BARN, MRPB and randomized dynamic suites (about a minute)");
   sub->add_option("--jobs", args->jobs, "Threads for the suites (0: all cores)")->capture_default_str();
+  sub->add_option("--phases", args->phases, "Random mover phases per dynamic scenario")
+      ->capture_default_str();
+  sub->add_flag("--ablation", args->ablation,
+                "Run the ablations on BARN and MRPB too (the dynamic ones always)");
   sub->callback([args, &run] { run = [args] { return run_paper(*args); }; });
 }
 
