@@ -31,9 +31,6 @@ sim::NavigatorParams dynamic_navigator(bool improved) {
   // In the open the sub-goal must stay ahead of the rollouts (improved, 100 worlds a level,
   // measured once with it off: easy 82% -> 94%, medium 46% -> 78%, hard 22% -> 42%).
   p.adaptive_lookahead = true;
-  // In the open field every place lies in some mover's lane: waiting for a clear one means
-  // waiting to the time limit (improved, seed 1: 59 / 4 / 0% reached with the gate on).
-  p.lane_gate = false;
   return p;
 }
 

@@ -30,7 +30,10 @@ int run_simulate(const SimulateArgs& a) {
   spec.record_search = spec.record_trace;  // the replay page's expanded nodes and rollouts
   const sim::EpisodeResult r = sim::run_episode(s.world, spec, s.navigator);
   if (spec.record_trace) {
-    const std::string trace = report::trace_json(s, r);
+    // The replay page plots v and omega beside the same run without movers.
+    const sim::EpisodeResult alone =
+        a.html.empty() || s.world.movers.empty() ? sim::EpisodeResult{} : report::run_without_movers(s);
+    const std::string trace = report::trace_json(s, r, alone.trace.empty() ? nullptr : &alone);
     if (!a.trace.empty()) {
       std::ofstream out(a.trace, std::ios::binary | std::ios::trunc);
       out << trace << "\n";

@@ -166,7 +166,8 @@ DynamicRun dynamic_run(const std::string& experiments, const std::string& name, 
   }
   out.cycle_us = cycle / runs;
   out.run_ms = run_ms / runs;
-  out.trace_json = report::trace_json(s, out.result);
+  const sim::EpisodeResult alone = report::run_without_movers(s);
+  out.trace_json = report::trace_json(s, out.result, &alone);
   if (!out.result.plans.empty() && out.result.plans.front().found) {
     const auto& ref = out.result.plans.front().reference;
     out.reference_points = ref.size();

@@ -491,6 +491,7 @@ PYBIND11_MODULE(_gridnav, m) {
             const control::DwaResult r = d.plan(in);
             py::dict out;
             out["ok"] = r.status == control::DwaResult::Status::Ok;
+            out["evasive"] = r.status == control::DwaResult::Status::Evasive;
             out["command"] = py::make_tuple(r.command.v, r.command.omega);
             out["best"] = r.best;
             py::array_t<double> samples({py::ssize_t(r.samples.size()), py::ssize_t(2)});
@@ -503,6 +504,10 @@ PYBIND11_MODULE(_gridnav, m) {
             out["admissible"] = array_of(r.admissible).attr("astype")("bool");
             out["score"] = array_of(r.score);
             out["min_gap"] = array_of(r.min_gap);
+            out["mover_contact"] = array_of(r.mover_contact);
+            py::list verdicts;
+            for (const control::RolloutVerdict v : r.verdict) verdicts.append(control::to_string(v));
+            out["verdict"] = verdicts;
             py::dict critics;
             for (const auto& c : r.critics) {
               critics[py::str(c.name)] = py::make_tuple(c.weight, array_of(c.raw), array_of(c.normalized));
@@ -514,9 +519,9 @@ PYBIND11_MODULE(_gridnav, m) {
           },
           py::arg("pose"), py::arg("velocity"), py::arg("goal"), py::arg("subgoal") = py::none(),
           py::arg("movers") = std::vector<control::MovingObstacle>{},
-          "One control cycle from pose (x, y, yaw) at velocity (v, omega): a dict with ok, command (v, "
-          "omega), best, samples (n, 2), admissible, score, min_gap, critics {name: (weight, raw, "
-          "normalized)}");
+          "One control cycle from pose (x, y, yaw) at velocity (v, omega): a dict with ok, evasive, command "
+          "(v, omega), best, samples (n, 2), admissible, verdict (why each rollout is or is not admissible), "
+          "score, min_gap, mover_contact [s], critics {name: (weight, raw, normalized)}");
 
   // ---- scenarios and episodes ----
   py::class_<io::Scenario>(m, "Scenario",
@@ -561,6 +566,23 @@ PYBIND11_MODULE(_gridnav, m) {
           [](const sim::NavigatorStep& s) { return std::string(sim::to_string(s.replan_reason)); })
       .def_readonly("no_admissible", &sim::NavigatorStep::no_admissible)
       .def_readonly("no_path", &sim::NavigatorStep::no_path)
+      .def_readonly("evasive", &sim::NavigatorStep::evasive)
+      .def_readonly("holding", &sim::NavigatorStep::holding)
+      .def_property_readonly(
+          "tracked",
+          [](const sim::NavigatorStep& s) {
+            py::array_t<double> a({py::ssize_t(s.movers.size()), py::ssize_t(4)});
+            auto v = a.mutable_unchecked<2>();
+            for (size_t i = 0; i < s.movers.size(); ++i) {
+              const auto& o = s.movers[i];
+              v(py::ssize_t(i), 0) = o.position.x;
+              v(py::ssize_t(i), 1) = o.position.y;
+              v(py::ssize_t(i), 2) = o.velocity.x;
+              v(py::ssize_t(i), 3) = o.velocity.y;
+            }
+            return a;
+          },
+          "(n, 4): the movers as the navigator tracks them, x, y, vx, vy (from its sensor, not the world)")
       .def_property_readonly("revealed", [](const sim::NavigatorStep& s) { return cells_array(s.revealed); });
   py::class_<PyNavigator>(m, "Navigator", "The hybrid navigator (Algorithm 1) in a scenario's world")
       .def(py::init([](const io::Scenario& s) { return PyNavigator(s); }), py::arg("scenario"))

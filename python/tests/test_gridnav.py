@@ -167,6 +167,26 @@ def test_navigator_cycle_by_cycle():
     assert np.hypot(pose[0] - s.start[0], pose[1] - s.start[1]) > 0.5  # it drove off
 
 
+def test_navigator_tracks_the_movers_it_sees():
+    # The crossing mover: the navigator's tracks come from its sensor; once tracked, the velocity
+    # estimate is the mover's (0.6 m/s along y).
+    s = gridnav.read_scenario(os.path.join(SCENARIOS, "crossing_mover.yaml"))
+    nav = gridnav.Navigator(s)
+    assert nav.start(s.start, s.goal)
+    pose, v, w, speeds = list(s.start), 0.0, 0.0, []
+    for k in range(60):
+        step = nav.step(tuple(pose), (v, w), k * 0.1)
+        assert step.tracked.shape[1] == 4
+        if len(step.tracked):
+            speeds.append(np.hypot(step.tracked[0, 2], step.tracked[0, 3]))
+        v, w = step.command
+        pose[2] += w * 0.1
+        pose[0] += v * np.cos(pose[2]) * 0.1
+        pose[1] += v * np.sin(pose[2]) * 0.1
+    assert speeds and speeds[-1] == pytest.approx(0.6, abs=0.05)
+    assert isinstance(step.evasive, bool) and isinstance(step.holding, bool)
+
+
 def test_file_errors_name_file_and_line(tmp_path):
     bad = tmp_path / "bad.map"
     bad.write_text("type octile\nheight 2\nwidth 3\nmap\n...\n.x.\n")

@@ -22,8 +22,8 @@ Rate wilson(int k, int n, double z) {
   const double centre = (p + z2 / (2.0 * n)) / (1.0 + z2 / n);
   const double half = z * std::sqrt(p * (1.0 - p) / n + z2 / (4.0 * n * n)) / (1.0 + z2 / n);
   r.value = p;
-  r.lo = std::max(0.0, centre - half);
-  r.hi = std::min(1.0, centre + half);
+  r.lo = k == 0 ? 0.0 : std::max(0.0, centre - half);  // exactly, not a rounding error off it
+  r.hi = k == n ? 1.0 : std::min(1.0, centre + half);
   return r;
 }
 

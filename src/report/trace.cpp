@@ -40,7 +40,17 @@ std::string summary_json(const sim::EpisodeResult& r) {
   return j.dump();
 }
 
-std::string trace_json(const io::Scenario& s, const sim::EpisodeResult& r) {
+sim::EpisodeResult run_without_movers(const io::Scenario& s) {
+  sim::World w = s.world;
+  w.movers.clear();
+  sim::EpisodeSpec spec = s.episode;
+  spec.record_trace = true;
+  spec.record_search = false;
+  return sim::run_episode(w, spec, s.navigator);
+}
+
+std::string trace_json(const io::Scenario& s, const sim::EpisodeResult& r,
+                       const sim::EpisodeResult* without_movers) {
   nlohmann::json j;
   j["format"] = "gridnav-trace-1";
   j["scenario"] = s.name;
@@ -148,6 +158,11 @@ std::string trace_json(const io::Scenario& s, const sim::EpisodeResult& r) {
     plans.push_back(std::move(e));
   }
   j["plans"] = std::move(plans);
+  if (without_movers) {
+    nlohmann::json base = nlohmann::json::array();
+    for (const sim::TraceStep& t : without_movers->trace) base.push_back({t.t, t.command.v, t.command.omega});
+    j["without_movers"] = std::move(base);
+  }
   return j.dump();
 }
 

@@ -293,9 +293,22 @@ ReplanReason Navigator::lane_gate(Point2D p, double t, double v) {
     const control::MovingObstacle o = k.at(obs_t_);
     const double speed = std::max(k.lane_speed, std::hypot(o.velocity.x, o.velocity.y));
     if (!(speed > 0.0)) continue;
-    // Where it may be, and from when: its lane (either way, at its speed), and straight ahead.
+    // Where it may be, and from when: its lane, and straight ahead. A place it is heading for it
+    // can reach in a straight line; one behind it only after turning, and it turns no sooner than
+    // the farthest place of its lane ahead of it (where it has been, so on its route).
+    const double vx = o.velocity.x / speed, vy = o.velocity.y / speed;
+    Point2D ahead = o.position;
+    for (const Point2D& q : k.lane) {
+      if ((q.x - o.position.x) * vx + (q.y - o.position.y) * vy >
+          (ahead.x - o.position.x) * vx + (ahead.y - o.position.y) * vy)
+        ahead = q;
+    }
     std::vector<std::pair<Point2D, double>> places;
-    for (const Point2D& q : k.lane) places.emplace_back(q, dist(q, o.position) / speed);
+    for (const Point2D& q : k.lane) {
+      const bool heading = (q.x - o.position.x) * vx + (q.y - o.position.y) * vy >= 0.0;
+      const double d = heading ? dist(q, o.position) : dist(o.position, ahead) + dist(ahead, q);
+      places.emplace_back(q, d / speed);
+    }
     const double ray = std::min(look, speed * kRayTime);
     for (double d = 0.0; d <= ray; d += 0.25) {
       const double tau = d / speed;
@@ -321,7 +334,13 @@ ReplanReason Navigator::lane_gate(Point2D p, double t, double v) {
     const double s_in = reference_[first].s, s_out = reference_[last].s;
     if (s_in - s_robot < stop) continue;  // in it, or too close to stop before it: go through
     const double clear = travel_time(s_out - s_robot + robot.radius, v, robot.accel, v_cross);
-    if (arrival >= clear + params_.lane_margin_time) continue;
+    // The margin to start crossing; once started, enough to be through (no stop and go).
+    const double margin = k.id == crossing_track_ ? 0.0 : params_.lane_margin_time;
+    if (arrival >= clear + margin) {
+      if (s_in - s_robot < 2.0) crossing_track_ = k.id;
+      continue;
+    }
+    if (k.id == crossing_track_) crossing_track_ = -1;
     const double s_hold = s_in - params_.lane_hold_distance;
     if (hold_s_ < 0.0 || s_hold < hold_s_) {
       hold_s_ = s_hold;

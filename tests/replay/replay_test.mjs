@@ -118,6 +118,23 @@ try {
   await page.check("#layer-rollouts");
   await page.check("#layer-bspline");
   check((await digest("map")) === withLayers, "and both come back");
+  // The movers as the robot tracks them: seek to a step with tracks; their layer draws blue.
+  const tracked = await page.evaluate(() => {
+    const T = JSON.parse(document.getElementById("trace").textContent);
+    return T.trace.findIndex((s) => s.tracked && s.tracked.length > 0);
+  });
+  check(tracked >= 0, `the trace holds the navigator's tracks (first at step ${tracked})`);
+  await page.fill("#time", String(tracked));
+  await page.dispatchEvent("#time", "input");
+  const blueOn = await count("map", [10, 143, 214], 40);
+  await page.uncheck("#layer-tracked");
+  const blueOff = await count("map", [10, 143, 214], 40);
+  check(blueOff < blueOn, `the tracked movers' layer turns off (${blueOn} -> ${blueOff} pixels)`);
+  await page.check("#layer-tracked");
+  const alone = await page.evaluate(() => (JSON.parse(document.getElementById("trace").textContent).without_movers || []).length);
+  check(alone > 10, `the plots have the run without movers beside (${alone} steps)`);
+  const grey = await count("plot-v", [136, 136, 136], 20);
+  check(grey > 50, `the v plot draws it dashed (${grey} grey pixels)`);
 
   if (screenshot) await page.screenshot({ path: screenshot, fullPage: true });
   check(errors.length === 0, `no script errors${errors.length ? ": " + errors.join("; ") : ""}`);

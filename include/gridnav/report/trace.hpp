@@ -18,7 +18,15 @@ std::string summary_json(const sim::EpisodeResult& r);
 /// sensor range, look-ahead, dt, horizon and speed limits. With EpisodeSpec::record_search also
 /// each plan's "expanded" cells and each step's "rollouts" [[v, omega, admissible, chosen], ...],
 /// sampled at the previous step's pose (the start's for the first). Wall-clock fields
-/// (cycle times) are left out, so the same scenario gives the same bytes.
-std::string trace_json(const io::Scenario& s, const sim::EpisodeResult& r);
+/// (cycle times) are left out, so the same scenario gives the same bytes. Each step also has the
+/// navigator's tracked movers ("tracked": [[x, y, vx, vy], ...]) and "evasive" / "holding" when
+/// set; the result its "contacts". With `without_movers` (the same scenario run with no mover),
+/// "without_movers": [[t, v, omega], ...] for the replay page's plots.
+std::string trace_json(const io::Scenario& s, const sim::EpisodeResult& r,
+                       const sim::EpisodeResult* without_movers = nullptr);
+
+/// The scenario run once more with its movers taken out (its trace recorded), for trace_json's
+/// without_movers.
+sim::EpisodeResult run_without_movers(const io::Scenario& s);
 
 }  // namespace gridnav::report
