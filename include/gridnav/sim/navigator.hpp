@@ -45,7 +45,7 @@ struct NavigatorParams {
   // be there (straight-line distance over its speed, either way, with lane_margin_time to spare),
   // and otherwise waits before the lane; waiting longer than lane_replan_time, it plans again with
   // the lane blocked.
-  bool lane_gate = false;  // off by default: measured (README), it does not pay its way yet
+  bool lane_gate = false;          // off by default: measured (README), it does not pay its way yet
   double lane_margin_time = 3.0;   // [s]
   double lane_replan_time = 15.0;  // [s]
   double lane_hold_distance = 0.5;
@@ -159,7 +159,7 @@ class Navigator {
   double hold_s_ = -1.0;      // [m] along the reference: wait here (< 0: no lane to wait for)
   double hold_since_ = -1.0;  // [s]
   int hold_track_ = -1;       // the track whose lane the robot waits for
-  int crossing_track_ = -1;  // the track whose lane the robot has started to cross
+  int crossing_track_ = -1;   // the track whose lane the robot has started to cross
   double obs_t_ = 0.0;        // [s] the cycle's time
 };
 
