@@ -8,4 +8,4 @@ cd "$(dirname "$0")/.."
 scripts/deps.sh
 cmake --preset release > /dev/null
 cmake --build --preset release -j "$(nproc)"
-build/release/gridnav paper --out out/paper --data ../shared/data "$@"
+build/release/gridnav paper --out out/paper --data ../shared/data --ablation "$@"
