@@ -30,9 +30,9 @@ int run_simulate(const SimulateArgs& a) {
   spec.record_search = spec.record_trace;  // the replay page's expanded nodes and rollouts
   const sim::EpisodeResult r = sim::run_episode(s.world, spec, s.navigator);
   if (spec.record_trace) {
-    // The replay page plots v and omega beside the same run without movers.
+    // The replay page and the velocity picture plot v and omega beside the run without movers.
     const sim::EpisodeResult alone =
-        a.html.empty() || s.world.movers.empty() ? sim::EpisodeResult{} : report::run_without_movers(s);
+        s.world.movers.empty() ? sim::EpisodeResult{} : report::run_without_movers(s);
     const std::string trace = report::trace_json(s, r, alone.trace.empty() ? nullptr : &alone);
     if (!a.trace.empty()) {
       std::ofstream out(a.trace, std::ios::binary | std::ios::trunc);

@@ -509,6 +509,15 @@ void render_velocity(const std::string& trace_json_text, const std::string& out_
       vs.push_back(s.at("v").get<double>());
       ws.push_back(s.at("omega").get<double>());
     }
+    // The same scenario without movers, if the trace has it: drawn dashed beside.
+    std::vector<double> ts0, vs0, ws0;
+    if (t.contains("without_movers")) {
+      for (const auto& q : t.at("without_movers")) {
+        ts0.push_back(q.at(0).get<double>());
+        vs0.push_back(q.at(1).get<double>());
+        ws0.push_back(q.at(2).get<double>());
+      }
+    }
     const std::vector<Encounter> enc = encounters_of(t, 2.0);
     const double width = o.width_px, left = 70, right = 30, top = 40, panel = 190, gap = 56;
     const double height = top + 2 * panel + gap + 48;
@@ -519,9 +528,20 @@ void render_velocity(const std::string& trace_json_text, const std::string& out_
     const double pw = width - left - right;
     auto px = [&](double tt) { return left + tt / t_end * pw; };
     // One panel: shaded encounters, the curve, the frame, ticks.
-    auto draw_panel = [&](double y0, const std::vector<double>& ys, double lo, double hi, Rgb c,
-                          const std::string& name) {
+    auto draw_panel = [&](double y0, const std::vector<double>& ys, const std::vector<double>& alone,
+                          double lo, double hi, Rgb c, const std::string& name) {
       auto py = [&](double v) { return y0 + panel - (v - lo) / (hi - lo) * panel; };
+      auto curve = [&](const std::vector<double>& times, const std::vector<double>& values) {
+        for (size_t i = 0; i < values.size(); ++i) {
+          const double x = px(std::min(times[i], t_end)), y = py(std::clamp(values[i], lo, hi));
+          if (i == 0) {
+            cairo_move_to(cr, x, y);
+          } else {
+            cairo_line_to(cr, x, y);
+          }
+        }
+        cairo_stroke(cr);
+      };
       for (const Encounter& e : enc) {
         colour(cr, kRed, 0.13);
         cairo_rectangle(cr, px(e.t_begin), y0, std::max(1.0, px(e.t_end) - px(e.t_begin)), panel);
@@ -534,17 +554,18 @@ void render_velocity(const std::string& trace_json_text, const std::string& out_
         cairo_line_to(cr, left + pw, py(0.0));
         cairo_stroke(cr);
       }
+      if (!alone.empty()) {
+        const double dash[] = {5.0, 3.0};
+        colour(cr, kGray);
+        cairo_set_line_width(cr, 1.2);
+        cairo_set_dash(cr, dash, 2, 0.0);
+        curve(ts0, alone);
+        cairo_set_dash(cr, nullptr, 0, 0.0);
+      }
       colour(cr, c);
       cairo_set_line_width(cr, 1.8);
       cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
-      for (size_t i = 0; i < ys.size(); ++i) {
-        if (i == 0) {
-          cairo_move_to(cr, px(ts[i]), py(ys[i]));
-        } else {
-          cairo_line_to(cr, px(ts[i]), py(ys[i]));
-        }
-      }
-      cairo_stroke(cr);
+      curve(ts, ys);
       colour(cr, kBlack);
       cairo_set_line_width(cr, 1.0);
       cairo_rectangle(cr, left, y0, pw, panel);
@@ -576,8 +597,14 @@ void render_velocity(const std::string& trace_json_text, const std::string& out_
       v_lo = std::min(v_lo, vs[i]);
       w_hi = std::max(w_hi, std::abs(ws[i]));
     }
-    draw_panel(top, vs, v_lo, v_hi * 1.15, kBlue, "v [m/s]");
-    draw_panel(top + panel + gap, ws, -w_hi * 1.15, w_hi * 1.15, kPurple, "omega [rad/s]");
+    draw_panel(top, vs, vs0, v_lo, v_hi * 1.15, kBlue, "v [m/s]");
+    draw_panel(top + panel + gap, ws, ws0, -w_hi * 1.15, w_hi * 1.15, kPurple, "omega [rad/s]");
+    if (!ts0.empty()) {
+      cairo_set_font_size(cr, 10.0);
+      colour(cr, kGray);
+      cairo_move_to(cr, left + pw - 150, top - 6);
+      cairo_show_text(cr, "dashed: the run without movers");
+    }
     // Each encounter labelled above the top panel's shading.
     cairo_set_font_size(cr, 10.0);
     colour(cr, kRed);

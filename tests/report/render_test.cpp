@@ -181,6 +181,33 @@ TEST(Render, VelocityProfileDrawsBothPanels) {
   std::remove(path.c_str());
 }
 
+TEST(Render, VelocityProfileDrawsTheRunWithoutMoversDashed) {
+  // The same trace with a run without movers at a constant 0.2 m/s: a grey dashed line in the v
+  // panel that the trace alone does not have.
+  nlohmann::json t = nlohmann::json::parse(encounter_trace());
+  auto grey_in_v_panel = [](const std::string& trace) {
+    const std::string path = ::testing::TempDir() + "/gridnav_velocity_alone_test.png";
+    render_velocity(trace, path);
+    cairo_surface_t* png = cairo_image_surface_create_from_png(path.c_str());
+    const int w = cairo_image_surface_get_width(png);
+    int grey = 0;
+    for (int y = 41; y < 229; ++y) {
+      for (int x = 72; x < w - 32; ++x) {
+        const Pixel p = at(png, x, y);
+        grey += std::abs(p.r - p.g) < 8 && std::abs(p.g - p.b) < 8 && p.r > 120 && p.r < 190;
+      }
+    }
+    cairo_surface_destroy(png);
+    std::remove(path.c_str());
+    return grey;
+  };
+  const int without = grey_in_v_panel(t.dump());
+  nlohmann::json alone = nlohmann::json::array();
+  for (int i = 1; i <= 100; ++i) alone.push_back({0.1 * i, 0.2, 0.0});
+  t["without_movers"] = alone;
+  EXPECT_GE(grey_in_v_panel(t.dump()), without + 100);
+}
+
 TEST(Render, PlanShowsExpandedNodesPathAndCurve) {
   Grid g{20, 10};
   for (int32_t y = 0; y < 7; ++y) g.set_blocked(10, y, true);
