@@ -258,9 +258,38 @@ double travel_time(double d, double v0, double a, double v_max) {
   return (v_max - v0) / a + (d - d_acc) / v_max;
 }
 
+// Where a tracked mover may be, and from when [s]: its lane, and straight ahead (up to `look`
+// metres). A place it is heading for it can reach in a straight line; one behind it only after
+// turning, and it turns no sooner than the farthest place of its lane ahead of it (where it has
+// been, so on its route).
+std::vector<std::pair<Point2D, double>> mover_places(const control::MovingObstacle& o,
+                                                     const std::vector<Point2D>& lane, double speed,
+                                                     double look) {
+  const double vx = o.velocity.x / speed, vy = o.velocity.y / speed;
+  auto along = [&](Point2D q) { return (q.x - o.position.x) * vx + (q.y - o.position.y) * vy; };
+  Point2D ahead = o.position;
+  for (const Point2D& q : lane) {
+    if (along(q) > along(ahead)) ahead = q;
+  }
+  std::vector<std::pair<Point2D, double>> places;
+  for (const Point2D& q : lane) {
+    const double d = along(q) >= 0.0 ? dist(q, o.position) : dist(o.position, ahead) + dist(ahead, q);
+    places.emplace_back(q, d / speed);
+  }
+  const double ray = std::min(look, speed * kRayTime);
+  for (double d = 0.0; d <= ray; d += 0.25) {
+    const double tau = d / speed;
+    places.emplace_back(Point2D{o.position.x + o.velocity.x * tau, o.position.y + o.velocity.y * tau}, tau);
+  }
+  return places;
+}
+
 }  // namespace
 
 std::vector<Cell> Navigator::lane_cells(const Track& k) const {
+  // The mover's outline inflated like the map. (Counting the gate's whole band, a detour in the
+  // crossing-mover test ran into the lane's unseen part and collided: the seen lane is not all
+  // of it, one reason the gate is off by default.)
   const double size = k.box ? std::hypot(k.half_extent.x, k.half_extent.y) : k.radius;
   const double reach = size + inflation_;
   const auto r = int32_t(std::ceil(reach / resolution_));
@@ -285,7 +314,7 @@ ReplanReason Navigator::lane_gate(Point2D p, double t, double v) {
   hold_s_ = -1.0;
   if (!params_.lane_gate || reference_.empty()) return ReplanReason::None;
   const auto& robot = params_.dwa.robot;
-  const double s_robot = reference_[progress_].s;
+  const double s_robot = arc_position(p);
   const double stop = v * v / (2.0 * robot.accel) + 0.05;
   const double v_cross = 0.9 * std::min(robot.v_max, speed_limit(p));
   const double look = 20.0;  // [m] of path ahead
@@ -293,27 +322,7 @@ ReplanReason Navigator::lane_gate(Point2D p, double t, double v) {
     const control::MovingObstacle o = k.at(obs_t_);
     const double speed = std::max(k.lane_speed, std::hypot(o.velocity.x, o.velocity.y));
     if (!(speed > 0.0)) continue;
-    // Where it may be, and from when: its lane, and straight ahead. A place it is heading for it
-    // can reach in a straight line; one behind it only after turning, and it turns no sooner than
-    // the farthest place of its lane ahead of it (where it has been, so on its route).
-    const double vx = o.velocity.x / speed, vy = o.velocity.y / speed;
-    Point2D ahead = o.position;
-    for (const Point2D& q : k.lane) {
-      if ((q.x - o.position.x) * vx + (q.y - o.position.y) * vy >
-          (ahead.x - o.position.x) * vx + (ahead.y - o.position.y) * vy)
-        ahead = q;
-    }
-    std::vector<std::pair<Point2D, double>> places;
-    for (const Point2D& q : k.lane) {
-      const bool heading = (q.x - o.position.x) * vx + (q.y - o.position.y) * vy >= 0.0;
-      const double d = heading ? dist(q, o.position) : dist(o.position, ahead) + dist(ahead, q);
-      places.emplace_back(q, d / speed);
-    }
-    const double ray = std::min(look, speed * kRayTime);
-    for (double d = 0.0; d <= ray; d += 0.25) {
-      const double tau = d / speed;
-      places.emplace_back(Point2D{o.position.x + o.velocity.x * tau, o.position.y + o.velocity.y * tau}, tau);
-    }
+    const std::vector<std::pair<Point2D, double>> places = mover_places(o, k.lane, speed, look);
     size_t first = 0, last = 0;
     double arrival = std::numeric_limits<double>::infinity();
     bool inside = false;
@@ -389,10 +398,17 @@ double Navigator::speed_limit(Point2D p) const {
   return limit;
 }
 
-double Navigator::hold_limit() const {
+double Navigator::arc_position(Point2D p) const {
+  // The sample reached, plus how far the robot is past it along the path's direction there.
+  const smooth::PathSample& r = reference_[progress_];
+  return r.s +
+         std::max(0.0, (p.x - r.pose.x) * std::cos(r.pose.yaw) + (p.y - r.pose.y) * std::sin(r.pose.yaw));
+}
+
+double Navigator::hold_limit(Point2D p) const {
   // Waiting before a mover's lane: stop at the hold point.
   if (hold_s_ < 0.0) return std::numeric_limits<double>::infinity();
-  const double left = hold_s_ - reference_[progress_].s;
+  const double left = hold_s_ - arc_position(p);
   return std::sqrt(2.0 * params_.dwa.robot.accel * std::max(0.0, left));
 }
 
@@ -461,14 +477,18 @@ NavigatorStep Navigator::step(const Observation& obs, Pose2D pose, control::Twis
   ReplanReason reason = update_belief(obs);
   tracker_.update(obs.movers, t);
   out.movers = tracker_.predicted(t);
-  // 2. Progress along the reference, the deviation from it, and stalls.
+  // 2. Progress along the reference, the deviation from it; 3. movers' lanes on the path ahead
+  // (cross now, or wait before them); stalls (waiting before a lane is none).
   const ReplanReason deviation = track_progress(p);
   if (reason == ReplanReason::None) reason = deviation;
-  const ReplanReason stall = check_stall(p, t);
-  if (reason == ReplanReason::None) reason = stall;
-  // 3. Movers' lanes on the path ahead: cross now, or wait before them.
   obs_t_ = t;
   const ReplanReason lane = lane_gate(p, t, std::abs(velocity.v));
+  if (hold_s_ >= 0.0) {
+    stall_best_ = remaining(p);
+    stall_since_ = t;
+  }
+  const ReplanReason stall = check_stall(p, t);
+  if (reason == ReplanReason::None) reason = stall;
   if (reason == ReplanReason::None) reason = lane;
   if (reason != ReplanReason::None) replan(reason, pose, t, out);
   out.holding = hold_s_ >= 0.0 && !out.replanned;
@@ -476,7 +496,7 @@ NavigatorStep Navigator::step(const Observation& obs, Pose2D pose, control::Twis
   out.subgoal = choose_subgoal(velocity, t);
   control::DwaInput input{pose, velocity, goal_, out.subgoal, out.movers};
   input.v_limit = speed_limit(p);
-  if (out.holding) input.v_limit = std::min(input.v_limit, hold_limit());
+  if (out.holding) input.v_limit = std::min(input.v_limit, hold_limit(p));
   input.path_clearance = path_clearance();
   input.require_motion = t < recover_until_;
   control::DwaResult r = dwa_->plan(input);

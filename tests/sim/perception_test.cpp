@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "gridnav/sim/episode.hpp"
 #include "gridnav/sim/sensor.hpp"
 #include "gridnav/sim/tracker.hpp"
 
@@ -140,6 +141,47 @@ TEST(TrackerParams, RejectsUnstableGains) {
   p = {};
   p.gate = 0.0;
   EXPECT_THROW(p.validate(), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace gridnav::sim
+
+namespace gridnav::sim {
+namespace {
+
+TEST(LaneGate, WaitsBeforeAMoversLaneAndCrossesWhenItIsClear) {
+  // A disc crossing the robot's straight route at x = 6 m, back and forth over 7 m at 0.6 m/s,
+  // seen from 8 m: with the gate the robot waits before the lane, outside it, until it has waited
+  // lane_replan_time, then (a detour round the lane as far as it was seen) gets there without
+  // contact.
+  World w;
+  w.truth = Grid{60, 40};
+  w.known = Grid{60, 40};
+  w.resolution = 0.2;
+  Mover m;
+  m.waypoints = {{6.0, 0.5}, {6.0, 7.5}};
+  m.speed = 0.6;
+  m.radius = 0.3;
+  m.phase = 1.0;
+  w.movers = {m};
+  EpisodeSpec spec;
+  spec.start = {1.0, 4.0, 0.0};
+  spec.goal = {11.0, 4.0};
+  spec.time_limit = 90.0;
+  NavigatorParams p;
+  p.sensor_range = 8.0;
+  p.lane_gate = true;
+  const EpisodeResult r = run_episode(w, spec, p);
+  EXPECT_TRUE(r.success);
+  EXPECT_FALSE(r.collision);
+  bool held = false;
+  for (const TraceStep& s : r.trace) {
+    if (s.replanned && s.replan_reason == "mover_lane") break;  // the first wait only
+    if (!s.holding) continue;
+    held = true;
+    EXPECT_LT(s.pose.x, 6.0 - 0.3 - 0.3) << "waiting inside the lane at t = " << s.t;
+  }
+  EXPECT_TRUE(held);
 }
 
 }  // namespace

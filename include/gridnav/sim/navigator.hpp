@@ -118,7 +118,9 @@ class Navigator {
   ReplanReason track_progress(Point2D p);
   ReplanReason check_stall(Point2D p, double t);
   ReplanReason lane_gate(Point2D p, double t, double v);
-  double hold_limit() const;
+  double hold_limit(Point2D p) const;
+  /// [m] along the reference: where the robot at p is (never behind the sample reached).
+  double arc_position(Point2D p) const;
   void replan(ReplanReason why, Pose2D pose, double t, NavigatorStep& out);
   Point2D choose_subgoal(control::Twist2D velocity, double t) const;
   double speed_limit(Point2D p) const;
