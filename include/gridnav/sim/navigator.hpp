@@ -41,17 +41,17 @@ struct NavigatorParams {
   bool sensing_speed_limit = true;  // v <= sqrt(2 a (sensor_range - radius - one cell))
   bool replan = true;               // false: plan once (the ablation "DWA follows a fixed path")
   // [ours] Crossing movers' lanes: where the path ahead runs through a tracked mover's lane
-  // (where it has been seen), the robot crosses only when it can be through before the mover can
-  // be there (straight-line distance over its speed, either way, with lane_margin_time to spare),
-  // and otherwise waits before the lane; waiting longer than lane_replan_time, it plans again with
-  // the lane blocked.
-  bool lane_gate = false;          // off by default: measured (README), it does not pay its way yet
-  double lane_margin_time = 3.0;   // [s]
-  double lane_replan_time = 15.0;  // [s]
-  double lane_hold_distance = 0.5;
-  double lane_clearance =
-      0.2;  // [m] a path sample whose robot would come this close to a mover
-            // on its lane is in the lane  // [m] the robot waits this far before the lane (along the path)
+  // (where it has been seen, and its straight course ahead), the robot crosses only when it can
+  // be through before the mover can be there (a place ahead of it in a straight line at its
+  // speed, one behind it only after the farthest place of its lane ahead), with lane_margin_time
+  // to spare, and otherwise waits before the lane; waiting longer than lane_replan_time, it plans
+  // again with the lane blocked. Off by default: measured (README), it does not pay its way yet.
+  bool lane_gate = false;
+  double lane_margin_time = 3.0;    // [s]
+  double lane_replan_time = 15.0;   // [s]
+  double lane_hold_distance = 0.5;  // [m] the robot waits this far before the lane (along the path)
+  double lane_clearance = 0.2;      // [m] a path sample whose robot would come this close to a
+                                    // mover on its lane is in the lane
   /// Throws std::invalid_argument naming a bad value.
   void validate() const;
   /// The sensor of a robot with these settings (range and line of sight), with the given noise.
