@@ -596,7 +596,7 @@ void phases_section(const PaperArgs& a, const fs::path& out, Report& rep) {
       "(`gridnav bench phases --phases {}`, seed 1; draw k is the same for every evaluation), classic and "
       "improved evaluation and the ablations: `classic-goal` aims the classic evaluation at the final goal; "
       "`improved-no-X` is the improved one without X (the paper's sub-goal heading, safety penalty, "
-      "normalization, dynamic velocity weight lambda; our safe stop, time-to-collision critic and evasion); "
+      "normalization, dynamic velocity weight lambda; our safe stop, time-to-collision critic, evasion and braking for movers where they are); "
       "`improved-lane-gate` switches our lane gate on (off by default). Rates with Wilson 95% intervals; "
       "collisions split into the robot driving into the mover / "
       "the robot standing or moving away when hit; control cycle mean / p99 in us; the paired comparison "

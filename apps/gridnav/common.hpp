@@ -53,7 +53,7 @@ struct Evaluation {
 };
 /// --dwa classic|improved|both; --ablation adds classic-goal (the classic evaluation aiming at
 /// the final goal) and the improved one without each of its terms (subgoal, penalty,
-/// normalization, lambda) and of its safety mechanisms (safe-stop, ttc, evasion), and with the
+/// normalization, lambda) and of its safety mechanisms (safe-stop, ttc, evasion, mover-braking), and with the
 /// lane gate switched on (improved-lane-gate; off by default).
 /// Throws std::invalid_argument for an unknown --dwa.
 std::vector<Evaluation> dwa_evaluations(const std::string& which, bool ablation = false);

@@ -79,6 +79,7 @@ DwaParams DwaParams::improved() {
   p.safe_stop = true;
   p.mover_time_critic = true;
   p.evasion = true;
+  p.mover_braking = true;
   return p;
 }
 
@@ -175,6 +176,7 @@ RolloutSetup DwaPlanner::setup(const DwaInput& in, double d_near) const {
     s.mover_speed = std::max(s.mover_speed, std::hypot(o.velocity.x, o.velocity.y));
   }
   s.movers = &in.movers;
+  s.frozen_movers = params_.mover_braking;
   s.stand_steps = stand_steps_;
   return s;
 }
@@ -191,6 +193,9 @@ std::vector<Rollout> DwaPlanner::judge(const VelocityWindow& window, const Rollo
     // Va: it can stop within its least free distance.
     if (params_.braking_constraint && (std::abs(r.command.v) > std::sqrt(2.0 * r.least_gap * R.accel) ||
                                        std::abs(r.command.omega) > std::sqrt(2.0 * r.least_gap * R.alpha))) {
+      r.verdict = RolloutVerdict::Braking;
+    } else if (params_.mover_braking &&
+               std::abs(r.command.v) > std::sqrt(2.0 * std::max(0.0, r.least_frozen) * R.accel)) {
       r.verdict = RolloutVerdict::Braking;
     } else if (params_.safe_stop && r.mover_contact <= horizon + stand) {
       r.verdict = RolloutVerdict::MoverAfterStop;

@@ -63,6 +63,7 @@ fields() {
   GRIDNAV_BOOL(mover_time_critic, "mover_time_critic");
   GRIDNAV_NUMBER(mover_time_weight, "mover_time_weight");
   GRIDNAV_BOOL(evasion, "evasion");
+  GRIDNAV_BOOL(mover_braking, "mover_braking");
   GRIDNAV_NUMBER(evasion_reverse, "evasion_reverse");
 #undef GRIDNAV_NUMBER
 #undef GRIDNAV_BOOL

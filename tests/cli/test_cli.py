@@ -412,8 +412,8 @@ class Paper(unittest.TestCase):
         mrpb = by[("MRPB", "improved")]
         self.assertEqual((mrpb[2], pct(mrpb[3]), pct(mrpb[4])), ("25", 100.0, 0.0))  # every case
         suites = set(by)
-        # BARN, MRPB: 2 evaluations; dynamic: 11 (with the ablations) on 3 levels, and 2 held out
-        self.assertEqual(len(rows), 2 + 2 + 11 * 3 + 2 * 3)
+        # BARN, MRPB: 2 evaluations; dynamic: 12 (with the ablations) on 3 levels, and 2 held out
+        self.assertEqual(len(rows), 2 + 2 + 12 * 3 + 2 * 3)
         for s in ("BARN", "MRPB", "dynamic"):
             self.assertIn((s, "improved"), suites)
             self.assertIn((s, "classic"), suites)
@@ -421,7 +421,7 @@ class Paper(unittest.TestCase):
     def test_random_phases(self):
         header, rows = self.csv("phases.csv")
         self.assertEqual(header[:4], ["scenario", "dwa", "phases", "success_rate"])
-        self.assertEqual(len(rows), 3 * 11)  # three scenarios, every evaluation
+        self.assertEqual(len(rows), 3 * 12)  # three scenarios, every evaluation
         self.assertEqual({r[2] for r in rows}, {"5"})
         self.assertIn("## The dynamic scenarios with 5 random mover phases", self.report)
         self.assertIn("*The hybrid navigator is safe among moving obstacles*", self.report)
@@ -486,7 +486,7 @@ class BenchDynamic(unittest.TestCase):
         rows = {r["level"]: r for r in map(json.loads, out.splitlines())}
         got = {k: (round(r["success_rate"] * 20), round(r["collision_rate"] * 20), r["collisions_moving"])
                for k, r in rows.items()}
-        self.assertEqual(got, {"easy": (19, 0, 0), "medium": (19, 1, 1), "hard": (14, 5, 5)})
+        self.assertEqual(got, {"easy": (20, 0, 0), "medium": (19, 1, 1), "hard": (18, 2, 1)})
 
 
 class BenchPhases(unittest.TestCase):

@@ -70,6 +70,8 @@ struct DwaParams {
   bool evasion = false;          // no admissible rollout because of movers: drive the one that
                                  // meets them last (reversing down to -evasion_reverse)
   double evasion_reverse = 0.0;  // [m/s] <= 0: half of v_max
+  bool mover_braking = false;    // Va against the movers where they are now too: the robot can stop
+                                 // before a mover that stops dead (or turns back) in front of it
 
   /// The classic evaluation: the defaults, heading to the sub-goal (as Algorithm 1 hands it).
   static DwaParams classic();

@@ -29,6 +29,7 @@ struct Rollout {
   Pose2D end;  // after the horizon (where the loop stopped, when it collided)
   double least_gap = std::numeric_limits<double>::infinity();     // [m] static and movers
   double least_static = std::numeric_limits<double>::infinity();  // [m] static only
+  double least_frozen = std::numeric_limits<double>::infinity();  // [m] to the movers where they are now
   /// [s] from now, the first time a predicted mover touches the robot: along the rollout, then
   /// braking to a stop and standing until the stand horizon; +inf: none.
   double mover_contact = std::numeric_limits<double>::infinity();
@@ -44,8 +45,9 @@ struct RolloutSetup {
   double start_static = 0.0;  // [m] the same to the map alone
   double mover_speed = 0.0;   // [m/s] the fastest predicted mover
   const std::vector<MovingObstacle>* movers = nullptr;
-  int stand_steps = 0;  // after the horizon: steps of braking, then standing (movers only)
-  double brake = 1.0;   // [m/s^2] deceleration while braking
+  bool frozen_movers = false;  // also the least gap to the movers held where they are now
+  int stand_steps = 0;         // after the horizon: steps of braking, then standing (movers only)
+  double brake = 1.0;          // [m/s^2] deceleration while braking
 };
 
 /// Rolls one command out with the SPEC's discrete model (step_pose; cos and sin advance by a
@@ -113,6 +115,7 @@ Rollout roll_out(const RolloutSetup& s, Twist2D u, const StaticGap& static_gap, 
     if (poses) poses->push_back({x, y, s.start.yaw + w * dt * k});
     const double gs = static_gap(Point2D{x, y});
     const double gm = movers_gap(x, y, k * dt);
+    if (s.frozen_movers) r.least_frozen = std::min(r.least_frozen, movers_gap(x, y, 0.0));
     const double g = std::min(gs, gm);
     r.least_static = std::min({r.least_static, gs, (previous_static + gs - std::abs(v) * dt) / 2.0});
     r.least_gap = std::min({r.least_gap, g, (previous + g - travel) / 2.0});
