@@ -141,6 +141,7 @@ double shape_gap(const MovingObstacle& o, Point2D centre, Point2D p, double robo
 
 DwaPlanner::DwaPlanner(const ClearanceMap& map, const DwaParams& params) : map_(map), params_(params) {
   params_.validate();
+  critics_ = make_critics(params_);  // once: the switches do not change
   clearance_ = ClearanceEstimator(map);
   cell_radius_ = params_.obstacle_cell_radius < 0.0 ? 0.5 * map.resolution() : params_.obstacle_cell_radius;
   steps_ = std::max(1, int(std::lround(params_.predict_time / params_.dt)));
@@ -216,7 +217,7 @@ void DwaPlanner::score(const DwaInput& in, const std::vector<Rollout>& rollouts,
                           P.clearance_to_path ? std::min(P.clearance_cap, path) : P.clearance_cap,
                           P.penalty_to_path ? std::min(P.d_safe, path) : P.d_safe,
                           (steps_ + stand_steps_) * P.dt};
-  const auto critics = make_critics(P);
+  const auto& critics = critics_;
   out.critics.clear();
   for (const auto& c : critics) {
     CriticScores cs{c->name(), c->weight(ctx), std::vector<double>(rollouts.size(), 0.0), {}};

@@ -319,7 +319,7 @@ ReplanReason Navigator::lane_gate(Point2D p, double t, double v) {
   const double v_cross = 0.9 * std::min(robot.v_max, speed_limit(p));
   const double look = 20.0;  // [m] of path ahead
   for (const Track& k : tracker_.tracks()) {
-    const control::MovingObstacle o = k.at(obs_t_);
+    const control::MovingObstacle o = k.at(t);
     const double speed = std::max(k.lane_speed, std::hypot(o.velocity.x, o.velocity.y));
     if (!(speed > 0.0)) continue;
     const std::vector<std::pair<Point2D, double>> places = mover_places(o, k.lane, speed, look);
@@ -481,7 +481,6 @@ NavigatorStep Navigator::step(const Observation& obs, Pose2D pose, control::Twis
   // (cross now, or wait before them); stalls (waiting before a lane is none).
   const ReplanReason deviation = track_progress(p);
   if (reason == ReplanReason::None) reason = deviation;
-  obs_t_ = t;
   const ReplanReason lane = lane_gate(p, t, std::abs(velocity.v));
   if (hold_s_ >= 0.0) {
     stall_best_ = remaining(p);

@@ -3,9 +3,11 @@
 // paper's improved one (SPEC section 4), each improvement a switch.
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "gridnav/control/critics.hpp"
 #include "gridnav/control/diff_drive.hpp"
 #include "gridnav/control/dynamic_window.hpp"
 #include "gridnav/control/moving_obstacle.hpp"
@@ -155,6 +157,7 @@ class DwaPlanner {
   double cell_radius_;
   int steps_;
   int stand_steps_;
+  std::vector<std::unique_ptr<Critic>> critics_;
 };
 
 }  // namespace gridnav::control

@@ -162,7 +162,6 @@ class Navigator {
   double hold_since_ = -1.0;  // [s]
   int hold_track_ = -1;       // the track whose lane the robot waits for
   int crossing_track_ = -1;   // the track whose lane the robot has started to cross
-  double obs_t_ = 0.0;        // [s] the cycle's time
 };
 
 }  // namespace gridnav::sim
