@@ -101,11 +101,13 @@ add_library(gridnav_io
   src/io/pgm.cpp
   src/io/rosmap.cpp
   src/io/map_loader.cpp
-  src/io/dwa_params.cpp
-  src/io/scenario.cpp
   src/io/mrpb.cpp
   src/io/yaml_nodes.cpp)
-target_link_libraries(gridnav_io PUBLIC gridnav_core gridnav_control gridnav_sim
+target_link_libraries(gridnav_io PUBLIC gridnav_core PRIVATE yaml-cpp $<BUILD_INTERFACE:gridnav_warnings>)
+
+# config: the DWA, navigator and scenario YAML (above io, control and sim).
+add_library(gridnav_config src/config/dwa_params.cpp src/config/scenario.cpp)
+target_link_libraries(gridnav_config PUBLIC gridnav_io gridnav_control gridnav_sim
                       PRIVATE yaml-cpp $<BUILD_INTERFACE:gridnav_warnings>)
 
 find_package(nlohmann_json REQUIRED)
@@ -119,22 +121,22 @@ configure_file(src/report/replay_page.inc.in ${CMAKE_CURRENT_BINARY_DIR}/generat
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS src/report/replay.html)
 add_library(gridnav_report src/report/trace.cpp src/report/render.cpp src/report/replay.cpp src/report/stats.cpp)
 target_include_directories(gridnav_report PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(gridnav_report PUBLIC gridnav_io gridnav_sim
+target_link_libraries(gridnav_report PUBLIC gridnav_config gridnav_io gridnav_sim
                       PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> PkgConfig::CAIRO
                               $<BUILD_INTERFACE:gridnav_warnings>)
 
 # The whole library as one target: gridnav::gridnav once installed (find_package(gridnav)).
 add_library(gridnav_all INTERFACE)
-target_link_libraries(gridnav_all INTERFACE gridnav_report gridnav_io gridnav_sim gridnav_control gridnav_smooth
+target_link_libraries(gridnav_all INTERFACE gridnav_report gridnav_config gridnav_io gridnav_sim gridnav_control gridnav_smooth
                       gridnav_plan gridnav_core)
 set_target_properties(gridnav_all PROPERTIES EXPORT_NAME gridnav)
-foreach(part core plan smooth control sim io report)
+foreach(part core plan smooth control sim io config report)
   set_target_properties(gridnav_${part} PROPERTIES EXPORT_NAME ${part})
 endforeach()
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
-install(TARGETS gridnav_all gridnav_core gridnav_plan gridnav_smooth gridnav_control gridnav_sim gridnav_io
+install(TARGETS gridnav_all gridnav_core gridnav_plan gridnav_smooth gridnav_control gridnav_sim gridnav_io gridnav_config
                 gridnav_report
         EXPORT gridnavTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/gridnav DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
@@ -164,7 +166,7 @@ if(GRIDNAV_BUILD_APPS)
     apps/gridnav/cmd_paper.cpp
     apps/gridnav/paper.cpp
     apps/gridnav/common.cpp)
-  target_link_libraries(gridnav PRIVATE gridnav_report gridnav_plan gridnav_smooth gridnav_control gridnav_io CLI11::CLI11
+  target_link_libraries(gridnav PRIVATE gridnav_report gridnav_config gridnav_plan gridnav_smooth gridnav_control gridnav_io CLI11::CLI11
                         nlohmann_json::nlohmann_json fmt::fmt Threads::Threads gridnav_warnings)
   # CLI11 alone takes 6 s to compile in each subcommand's file: compile it (and json, fmt) once.
   target_precompile_headers(gridnav PRIVATE <CLI/CLI.hpp> <nlohmann/json.hpp> <fmt/core.h>)
@@ -177,8 +179,8 @@ if(GRIDNAV_BUILD_PYTHON)
   set(PYBIND11_FINDPYTHON ON)
   find_package(pybind11 CONFIG REQUIRED)
   pybind11_add_module(_gridnav NO_EXTRAS python/src/module.cpp)  # no LTO: a fast link
-  target_link_libraries(_gridnav PRIVATE gridnav_report gridnav_sim gridnav_plan gridnav_smooth gridnav_control
-                        gridnav_io gridnav_warnings)
+  target_link_libraries(_gridnav PRIVATE gridnav_report gridnav_config gridnav_sim gridnav_plan gridnav_smooth
+                        gridnav_control gridnav_io gridnav_warnings)
   # build/<preset>/python/gridnav is the package: PYTHONPATH=build/<preset>/python.
   set_target_properties(_gridnav PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python/gridnav)
   configure_file(python/gridnav/__init__.py ${CMAKE_BINARY_DIR}/python/gridnav/__init__.py COPYONLY)

@@ -6,8 +6,8 @@
 #include <string>
 #include <string_view>
 
+#include "gridnav/config/dwa_params.hpp"
 #include "gridnav/io/ascii.hpp"
-#include "gridnav/io/dwa_params.hpp"
 #include "gridnav/io/error.hpp"
 #include "gridnav/io/movingai.hpp"
 #include "gridnav/io/npy.hpp"

@@ -20,14 +20,14 @@ add_executable(gridnav_tests
   sim/perception_test.cpp
   io/movingai_test.cpp
   io/formats_test.cpp
-  io/dwa_params_test.cpp
+  config/dwa_params_test.cpp
   report/render_test.cpp
   report/replay_test.cpp
   report/stats_test.cpp)
 # White-box tests of internal pieces (the jump scanner) see src/plan.
 target_include_directories(gridnav_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/plan)
 find_package(nlohmann_json REQUIRED)
-target_link_libraries(gridnav_tests PRIVATE gridnav_report gridnav_sim gridnav_plan gridnav_smooth gridnav_control gridnav_io GTest::gtest_main
+target_link_libraries(gridnav_tests PRIVATE gridnav_report gridnav_config gridnav_sim gridnav_plan gridnav_smooth gridnav_control gridnav_io GTest::gtest_main
                       PkgConfig::CAIRO
                       nlohmann_json::nlohmann_json
                       gridnav_warnings)
@@ -35,6 +35,10 @@ target_compile_definitions(gridnav_tests PRIVATE
   GRIDNAV_SHARED_DATA="${GRIDNAV_SHARED_DATA}"
   GRIDNAV_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(gridnav_tests DISCOVERY_TIMEOUT 60)
+
+# The layering rule (scripts/check_layers.py): which library may include and link which.
+add_test(NAME layers COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/layers/test_layers.py
+                             ${PROJECT_SOURCE_DIR}/scripts/check_layers.py ${PROJECT_SOURCE_DIR})
 
 if(GRIDNAV_BUILD_APPS)
   find_package(Python3 REQUIRED COMPONENTS Interpreter)

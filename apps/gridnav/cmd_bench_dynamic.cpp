@@ -11,7 +11,7 @@
 
 #include "commands.hpp"
 #include "common.hpp"
-#include "gridnav/io/scenario.hpp"
+#include "gridnav/config/scenario.hpp"
 #include "gridnav/report/trace.hpp"
 #include "gridnav/sim/dynamic_worlds.hpp"
 #include "suites.hpp"
@@ -56,12 +56,8 @@ std::vector<nlohmann::json> dynamic_suite(const DynamicArgs& a) {
         c.spec.record_trace = !a.traces.empty();
         results[i] = sim::run_episode(c.world, c.spec, params);
         if (!a.traces.empty() && !results[i].success) {
-          io::Scenario s;
-          s.name = fmt::format("{}_{}_{}", level.name, i, e.name);
-          s.world = c.world;
-          s.episode = c.spec;
-          s.navigator = params;
-          std::ofstream(fs::path(a.traces) / (s.name + ".json")) << report::trace_json(s, results[i]);
+          write_case_trace(a.traces, fmt::format("{}_{}_{}", level.name, i, e.name), c.world, c.spec, params,
+                           results[i]);
         }
         results[i].trace.clear();
         results[i].plans.clear();

@@ -94,12 +94,8 @@ std::vector<MrpbRun> mrpb_suite(const MrpbArgs& a) {
       const sim::EpisodeSpec spec{cases[i].start, cases[i].goal, 300.0, 0.2, !a.traces.empty()};
       results[i] = sim::run_episode(cases[i].world, spec, params);
       if (a.traces.empty()) return;
-      io::Scenario s;
-      s.name = fmt::format("{}_{}_{}", cases[i].scene, cases[i].test, e.name);
-      s.world = cases[i].world;
-      s.episode = spec;
-      s.navigator = params;
-      std::ofstream(fs::path(a.traces) / (s.name + ".json")) << report::trace_json(s, results[i]);
+      write_case_trace(a.traces, fmt::format("{}_{}_{}", cases[i].scene, cases[i].test, e.name),
+                       cases[i].world, spec, params, results[i]);
       results[i].trace.clear();
       results[i].plans.clear();
     });

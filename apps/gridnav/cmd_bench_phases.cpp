@@ -3,6 +3,7 @@
 #include <fmt/core.h>
 
 #include <chrono>
+#include <filesystem>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -10,7 +11,7 @@
 
 #include "commands.hpp"
 #include "common.hpp"
-#include "gridnav/io/scenario.hpp"
+#include "gridnav/config/scenario.hpp"
 #include "gridnav/sim/dynamic_worlds.hpp"
 #include "suites.hpp"
 
@@ -23,9 +24,10 @@ std::vector<nlohmann::json> phases_suite(const PhasesArgs& a) {
     for (const char* m : {"simple", "standard", "complex"})
       files.push_back(a.experiments + "/scenarios/" + m + "_dynamic.yaml");
   }
+  if (!a.traces.empty()) std::filesystem::create_directories(a.traces);
   std::vector<nlohmann::json> out;
   for (const std::string& file : files) {
-    const io::Scenario s = io::read_scenario(file);
+    const config::Scenario s = config::read_scenario(file);
     std::vector<bool> first;
     std::string first_name;
     for (const Evaluation& e : dwa_evaluations(a.evaluation, a.ablation)) {
@@ -46,8 +48,13 @@ std::vector<nlohmann::json> phases_suite(const PhasesArgs& a) {
         sim::World w = s.world;
         sim::randomize_phases(w, a.seed * 1000003ULL + i);  // the same draws for every evaluation
         sim::EpisodeSpec spec = s.episode;
-        spec.record_trace = false;
+        spec.record_trace = !a.traces.empty();
         results[i] = sim::run_episode(w, spec, params);
+        if (!a.traces.empty() && !results[i].success) {
+          write_case_trace(a.traces, fmt::format("{}_{}_{}", s.name, i, e.name), w, spec, params, results[i]);
+        }
+        results[i].trace.clear();
+        results[i].plans.clear();
       });
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       const report::OutcomeSummary sum = report::summarize(results);
@@ -113,6 +120,7 @@ void add_bench_phases_command(CLI::App& bench, Action& run) {
   add_evaluation_flags(*sub, args->evaluation, args->ablation, args->dwa_set);
   sub->add_option("--jobs", args->jobs, "Threads (0: all cores)")->capture_default_str();
   sub->add_flag("--json", args->json, "One JSON object per scenario and evaluation");
+  sub->add_option("--traces", args->traces, "Write the trace of every draw not reached into this directory");
   sub->callback([args, &run] { run = [args] { return run_phases(*args); }; });
 }
 

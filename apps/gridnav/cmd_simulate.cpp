@@ -6,7 +6,7 @@
 
 #include "commands.hpp"
 #include "common.hpp"
-#include "gridnav/io/scenario.hpp"
+#include "gridnav/config/scenario.hpp"
 #include "gridnav/report/render.hpp"
 #include "gridnav/report/replay.hpp"
 #include "gridnav/report/trace.hpp"
@@ -24,7 +24,7 @@ struct SimulateArgs {
 };
 
 int run_simulate(const SimulateArgs& a) {
-  const io::Scenario s = io::read_scenario(a.scenario);
+  const config::Scenario s = config::read_scenario(a.scenario);
   sim::EpisodeSpec spec = s.episode;
   spec.record_trace = !a.trace.empty() || !a.picture.empty() || !a.html.empty();
   spec.record_search = spec.record_trace;  // the replay page's expanded nodes and rollouts

@@ -1,6 +1,8 @@
 #include "common.hpp"
 
-#include "gridnav/io/dwa_params.hpp"
+#include "gridnav/config/dwa_params.hpp"
+#include "gridnav/config/scenario.hpp"
+#include "gridnav/report/trace.hpp"
 
 #include <fmt/core.h>
 
@@ -9,6 +11,8 @@
 
 #include <atomic>
 #include <charconv>
+#include <filesystem>
+#include <fstream>
 #include <mutex>
 #include <stdexcept>
 #include <thread>
@@ -140,7 +144,7 @@ sim::NavigatorParams evaluation_navigator(const Evaluation& e,
                                           const std::string& dwa_set) {
   sim::NavigatorParams p = make(e.improved);
   if (e.ablate) e.ablate(p);
-  if (!dwa_set.empty()) p.dwa = io::override_dwa_params(p.dwa, dwa_set, "--dwa-set");
+  if (!dwa_set.empty()) p.dwa = config::override_dwa_params(p.dwa, dwa_set, "--dwa-set");
   return p;
 }
 
@@ -210,6 +214,26 @@ sim::NavigatorParams suite_navigator(bool improved) {
   // turns it on.
   p.deviation = 0.6;
   return p;
+}
+
+void write_case_trace(const std::string& dir, const std::string& name, const sim::World& world,
+                      const sim::EpisodeSpec& spec, const sim::NavigatorParams& params,
+                      const sim::EpisodeResult& result) {
+  namespace fs = std::filesystem;
+  config::Scenario s;
+  s.name = name;
+  s.world = world;
+  s.episode = spec;
+  s.navigator = params;
+  const fs::path file = fs::path(dir) / (name + ".json"), part = fs::path(dir) / (name + ".json.part");
+  {
+    std::ofstream out(part);
+    out << report::trace_json(s, result);
+    if (!out.flush()) throw std::runtime_error(part.string() + ": cannot write the trace");
+  }
+  std::error_code ec;
+  fs::rename(part, file, ec);
+  if (ec) throw std::runtime_error(file.string() + ": cannot write the trace: " + ec.message());
 }
 
 }  // namespace gridnav::app

@@ -10,6 +10,7 @@
 #include "gridnav/core/types.hpp"
 #include "gridnav/plan/planner.hpp"
 #include "gridnav/report/stats.hpp"
+#include "gridnav/sim/episode.hpp"
 #include "gridnav/sim/navigator.hpp"
 
 namespace gridnav::app {
@@ -82,6 +83,13 @@ std::string outcome_text(const nlohmann::json& j);
 /// One line per evaluation after the first: its success against the first's on the same worlds.
 std::string paired_text(const std::string& a, const std::vector<bool>& ra, const std::string& b,
                         const std::vector<bool>& rb);
+
+/// Writes a case's trace (report::trace_json) as dir/name.json, through a temporary file renamed
+/// into place (a failed write leaves no half-written trace). Throws std::runtime_error naming
+/// the file.
+void write_case_trace(const std::string& dir, const std::string& name, const sim::World& world,
+                      const sim::EpisodeSpec& spec, const sim::NavigatorParams& params,
+                      const sim::EpisodeResult& result);
 
 /// The number of threads parallel_for uses for `jobs`.
 unsigned thread_count(int jobs);

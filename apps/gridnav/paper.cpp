@@ -61,7 +61,7 @@ MapTable map_table(const std::string& experiments, const std::string& name, int 
   MapTable t;
   t.name = name;
   const std::string path = (fs::path(experiments) / "scenarios" / (name + "_static.yaml")).string();
-  t.scenario = io::read_scenario(path);
+  t.scenario = config::read_scenario(path);
   const sim::World& w = t.scenario.world;
   const Grid& grid = w.truth;
   t.start = w.cell_at({t.scenario.episode.start.x, t.scenario.episode.start.y});
@@ -142,7 +142,8 @@ std::vector<SetTable> movingai_tables(const std::string& movingai, int64_t every
 }
 
 DynamicRun dynamic_run(const std::string& experiments, const std::string& name, bool improved, int runs) {
-  io::Scenario s = io::read_scenario((fs::path(experiments) / "scenarios" / (name + ".yaml")).string());
+  config::Scenario s =
+      config::read_scenario((fs::path(experiments) / "scenarios" / (name + ".yaml")).string());
   if (!improved) {
     // The classic evaluation with the same robot, period and horizon.
     control::DwaParams classic = control::DwaParams::classic();

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "gridnav/io/scenario.hpp"
+#include "gridnav/config/scenario.hpp"
 #include "gridnav/plan/planner.hpp"
 #include "gridnav/report/render.hpp"
 #include "gridnav/sim/episode.hpp"
@@ -28,7 +28,7 @@ struct PlannerRun {
 /// grid, start and goal the scenario's cells).
 struct MapTable {
   std::string name;  // simple, standard, complex
-  io::Scenario scenario;
+  config::Scenario scenario;
   Cell start, goal;
   double optimal_m = 0.0;
   std::vector<PlannerRun> planners;  // astar, jps, bijps, jps-improved, then the ablation

@@ -136,6 +136,7 @@ struct PhasesArgs {
   std::string dwa_set;
   int jobs = 0;
   bool json = false;
+  std::string traces;  // a directory for the trace of every draw that was not reached, or empty
 };
 
 /// One summary per scenario and evaluation: scenario, dwa, phases, outcome_json's fields,

@@ -12,14 +12,14 @@
 #include <string>
 #include <vector>
 
+#include "gridnav/config/dwa_params.hpp"
+#include "gridnav/config/scenario.hpp"
 #include "gridnav/control/dwa.hpp"
 #include "gridnav/core/clearance.hpp"
 #include "gridnav/core/distance_field.hpp"
 #include "gridnav/core/grid.hpp"
-#include "gridnav/io/dwa_params.hpp"
 #include "gridnav/io/error.hpp"
 #include "gridnav/io/map.hpp"
-#include "gridnav/io/scenario.hpp"
 #include "gridnav/plan/planner.hpp"
 #include "gridnav/report/trace.hpp"
 #include "gridnav/sim/episode.hpp"
@@ -230,13 +230,13 @@ py::dict summary_dict(const sim::EpisodeResult& r) {
 
 // A navigator with the scenario whose world it senses (the navigator keeps references to it).
 struct PyNavigator {
-  explicit PyNavigator(const io::Scenario& s)
-      : scenario(std::make_shared<io::Scenario>(s)),
+  explicit PyNavigator(const config::Scenario& s)
+      : scenario(std::make_shared<config::Scenario>(s)),
         nav(std::make_unique<sim::Navigator>(scenario->world, scenario->navigator)),
         sensor(std::make_unique<sim::Sensor>(
             scenario->world,
             scenario->navigator.sensor(scenario->episode.sensor_noise, scenario->episode.seed))) {}
-  std::shared_ptr<io::Scenario> scenario;
+  std::shared_ptr<config::Scenario> scenario;
   std::unique_ptr<sim::Navigator> nav;
   std::unique_ptr<sim::Sensor> sensor;  // the simulator's: the navigator gets its observations
 };
@@ -437,7 +437,7 @@ PYBIND11_MODULE(_gridnav, m) {
                                  "DWA parameters; DwaParams.preset('classic'|'improved'|'paper')")
       .def(py::init<>())
       .def_static(
-          "preset", [](const std::string& name) { return io::dwa_preset(name); }, py::arg("name"))
+          "preset", [](const std::string& name) { return config::dwa_preset(name); }, py::arg("name"))
       .def_readwrite("robot", &control::DwaParams::robot)
       .def_readwrite("v_res", &control::DwaParams::v_res, "[m/s]")
       .def_readwrite("omega_res", &control::DwaParams::omega_res, "[rad/s]")
@@ -524,23 +524,24 @@ PYBIND11_MODULE(_gridnav, m) {
           "score, min_gap, mover_contact [s], critics {name: (weight, raw, normalized)}");
 
   // ---- scenarios and episodes ----
-  py::class_<io::Scenario>(m, "Scenario",
-                           "A world, an episode (start, goal, limits) and the navigator settings")
-      .def_readonly("name", &io::Scenario::name)
-      .def_property_readonly("truth", [](const io::Scenario& s) { return s.world.truth; })
-      .def_property_readonly("known", [](const io::Scenario& s) { return s.world.known; })
-      .def_property_readonly("resolution", [](const io::Scenario& s) { return s.world.resolution; })
+  py::class_<config::Scenario>(m, "Scenario",
+                               "A world, an episode (start, goal, limits) and the navigator settings")
+      .def_readonly("name", &config::Scenario::name)
+      .def_property_readonly("truth", [](const config::Scenario& s) { return s.world.truth; })
+      .def_property_readonly("known", [](const config::Scenario& s) { return s.world.known; })
+      .def_property_readonly("resolution", [](const config::Scenario& s) { return s.world.resolution; })
       .def_property_readonly("start",
-                             [](const io::Scenario& s) {
+                             [](const config::Scenario& s) {
                                return py::make_tuple(s.episode.start.x, s.episode.start.y,
                                                      s.episode.start.yaw);
                              })
       .def_property_readonly(
-          "goal", [](const io::Scenario& s) { return py::make_tuple(s.episode.goal.x, s.episode.goal.y); })
-      .def_property_readonly("movers", [](const io::Scenario& s) { return s.world.movers.size(); });
-  m.def("read_scenario", &io::read_scenario, py::arg("path"),
+          "goal",
+          [](const config::Scenario& s) { return py::make_tuple(s.episode.goal.x, s.episode.goal.y); })
+      .def_property_readonly("movers", [](const config::Scenario& s) { return s.world.movers.size(); });
+  m.def("read_scenario", &config::read_scenario, py::arg("path"),
         "Read a scenario YAML file; raises gridnav.ParseError naming the file, line and key");
-  m.def("parse_scenario", &io::parse_scenario, py::arg("yaml"), py::arg("name"),
+  m.def("parse_scenario", &config::parse_scenario, py::arg("yaml"), py::arg("name"),
         "A scenario from YAML text (its map path is relative to the current directory)");
 
   py::class_<sim::EpisodeResult>(m, "EpisodeResult")
@@ -585,7 +586,7 @@ PYBIND11_MODULE(_gridnav, m) {
           "(n, 4): the movers as the navigator tracks them, x, y, vx, vy (from its sensor, not the world)")
       .def_property_readonly("revealed", [](const sim::NavigatorStep& s) { return cells_array(s.revealed); });
   py::class_<PyNavigator>(m, "Navigator", "The hybrid navigator (Algorithm 1) in a scenario's world")
-      .def(py::init([](const io::Scenario& s) { return PyNavigator(s); }), py::arg("scenario"))
+      .def(py::init([](const config::Scenario& s) { return PyNavigator(s); }), py::arg("scenario"))
       .def(
           "start",
           [](PyNavigator& n, std::tuple<double, double, double> pose, std::pair<double, double> goal) {
@@ -612,7 +613,7 @@ PYBIND11_MODULE(_gridnav, m) {
 
   m.def(
       "run_episode",
-      [](const io::Scenario& s, bool record_search) {
+      [](const config::Scenario& s, bool record_search) {
         sim::EpisodeSpec spec = s.episode;
         spec.record_trace = true;
         spec.record_search = record_search;
@@ -623,7 +624,7 @@ PYBIND11_MODULE(_gridnav, m) {
       "Run the navigator through the scenario; the result holds the summary and the trace");
   m.def(
       "trace_json",
-      [](const io::Scenario& s, const sim::EpisodeResult& r) { return report::trace_json(s, r); },
+      [](const config::Scenario& s, const sim::EpisodeResult& r) { return report::trace_json(s, r); },
       py::arg("scenario"), py::arg("result"),
       "The trace as gridnav-trace-1 JSON (what gridnav render reads)");
 }

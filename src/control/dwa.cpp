@@ -179,6 +179,7 @@ RolloutSetup DwaPlanner::setup(const DwaInput& in, double d_near) const {
   s.movers = &in.movers;
   s.frozen_movers = params_.mover_braking;
   s.stand_steps = stand_steps_;
+  s.brake = params_.robot.accel;  // the continuations brake as the robot can
   return s;
 }
 

@@ -6,8 +6,6 @@
 #include <string>
 #include <string_view>
 
-#include "gridnav/control/dwa.hpp"
-
 namespace gridnav::io::detail {
 
 /// The 1-based line of a node (0 when unknown).
@@ -18,10 +16,5 @@ YAML::Node load_yaml(std::string_view text, const std::string& file);
 double yaml_number(const YAML::Node& n, const std::string& key, const std::string& file);
 /// true/True/1 or false/False/0, or a ParseError "'key' must be true or false".
 bool yaml_bool(const YAML::Node& n, const std::string& key, const std::string& file);
-
-/// A mapping of DWA parameters (see parse_dwa_params); errors name the file `name`.
-control::DwaParams parse_dwa_node(const YAML::Node& root, const std::string& name);
-/// The keys of root applied on top of p (a `preset` key replaces p first).
-control::DwaParams apply_dwa_node(control::DwaParams p, const YAML::Node& root, const std::string& name);
 
 }  // namespace gridnav::io::detail

@@ -40,7 +40,7 @@ std::string summary_json(const sim::EpisodeResult& r) {
   return j.dump();
 }
 
-sim::EpisodeResult run_without_movers(const io::Scenario& s) {
+sim::EpisodeResult run_without_movers(const config::Scenario& s) {
   sim::World w = s.world;
   w.movers.clear();
   sim::EpisodeSpec spec = s.episode;
@@ -49,7 +49,7 @@ sim::EpisodeResult run_without_movers(const io::Scenario& s) {
   return sim::run_episode(w, spec, s.navigator);
 }
 
-std::string trace_json(const io::Scenario& s, const sim::EpisodeResult& r,
+std::string trace_json(const config::Scenario& s, const sim::EpisodeResult& r,
                        const sim::EpisodeResult* without_movers) {
   nlohmann::json j;
   j["format"] = "gridnav-trace-1";

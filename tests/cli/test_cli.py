@@ -503,7 +503,22 @@ class BenchPhases(unittest.TestCase):
                                ("complex_dynamic", "classic"): (9, 1), ("complex_dynamic", "improved"): (10, 0)})
         improved = [r for r in rows if r["dwa"] == "improved"]
         self.assertTrue(all("McNemar" in r["paired"] for r in improved))
-        self.assertEqual([f for r in improved for f in r["failures"]], [[4, "collision"]])
+        self.assertEqual([f for r in improved for f in r["failures"]], [[9, "collision"]])
+
+    def test_traces_of_the_draws_not_reached(self):
+        with tempfile.TemporaryDirectory() as d:
+            code, out, err = run("bench", "phases", os.path.join(EXPERIMENTS, "scenarios", "simple_dynamic.yaml"), "--phases",
+                                 "10", "--dwa", "improved", "--traces", d, "--json")
+            self.assertEqual(code, 0, err)
+            failures = json.loads(out.splitlines()[0])["failures"]
+            names = sorted(os.listdir(d))
+            self.assertEqual(names, sorted(f"simple_dynamic_{i}_improved.json" for i, _ in failures))
+            self.assertTrue(names)
+            trace = json.load(open(os.path.join(d, names[0])))
+            self.assertEqual(trace["format"], "gridnav-trace-1")
+            self.assertFalse(trace["result"]["success"])
+            if trace["result"]["collision"]:
+                self.assertTrue(trace["result"]["contacts"])
 
     def test_bad_arguments(self):
         code, _, err = run("bench", "phases", "--phases", "0")

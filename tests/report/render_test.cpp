@@ -19,7 +19,7 @@ namespace {
 
 // The robot driving round the room's block.
 std::string room_trace() {
-  const io::Scenario s = test::room_scenario();
+  const config::Scenario s = test::room_scenario();
   const sim::EpisodeResult r = sim::run_episode(s.world, s.episode, s.navigator);
   EXPECT_TRUE(r.success);
   return trace_json(s, r);

@@ -14,7 +14,7 @@ namespace {
 
 // The room's run with the search recorded.
 std::string recorded_trace(const std::string& name) {
-  io::Scenario s = test::room_scenario(name);
+  config::Scenario s = test::room_scenario(name);
   s.episode.record_search = true;
   const sim::EpisodeResult r = sim::run_episode(s.world, s.episode, s.navigator);
   EXPECT_TRUE(r.success);

@@ -3,12 +3,12 @@
 // (2, 5) to (18, 5). For the report tests (pictures, the replay page).
 #include <string>
 
-#include "gridnav/io/scenario.hpp"
+#include "gridnav/config/scenario.hpp"
 
 namespace gridnav::test {
 
-inline io::Scenario room_scenario(const std::string& name = "room") {
-  io::Scenario s;
+inline config::Scenario room_scenario(const std::string& name = "room") {
+  config::Scenario s;
   s.name = name;
   s.world.truth = Grid{40, 20};
   for (int32_t y = 6; y < 14; ++y) {

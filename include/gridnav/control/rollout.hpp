@@ -47,7 +47,7 @@ struct RolloutSetup {
   const std::vector<MovingObstacle>* movers = nullptr;
   bool frozen_movers = false;  // also the least gap to the movers held where they are now
   int stand_steps = 0;         // after the horizon: steps of braking, then standing (movers only)
-  double brake = 1.0;          // [m/s^2] deceleration while braking
+  double brake = 1.0;          // [m/s^2] deceleration while braking (DwaPlanner: the robot's accel)
 };
 
 /// Rolls one command out with the SPEC's discrete model (step_pose; cos and sin advance by a

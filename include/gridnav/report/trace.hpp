@@ -2,7 +2,7 @@
 // Episode results and traces as JSON (the renderer and the replay page read these).
 #include <string>
 
-#include "gridnav/io/scenario.hpp"
+#include "gridnav/config/scenario.hpp"
 #include "gridnav/sim/episode.hpp"
 
 namespace gridnav::report {
@@ -22,11 +22,11 @@ std::string summary_json(const sim::EpisodeResult& r);
 /// navigator's tracked movers ("tracked": [[x, y, vx, vy], ...]) and "evasive" / "holding" when
 /// set; the result its "contacts". With `without_movers` (the same scenario run with no mover),
 /// "without_movers": [[t, v, omega], ...] for the replay page's plots.
-std::string trace_json(const io::Scenario& s, const sim::EpisodeResult& r,
+std::string trace_json(const config::Scenario& s, const sim::EpisodeResult& r,
                        const sim::EpisodeResult* without_movers = nullptr);
 
 /// The scenario run once more with its movers taken out (its trace recorded), for trace_json's
 /// without_movers.
-sim::EpisodeResult run_without_movers(const io::Scenario& s);
+sim::EpisodeResult run_without_movers(const config::Scenario& s);
 
 }  // namespace gridnav::report

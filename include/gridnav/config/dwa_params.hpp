@@ -5,7 +5,7 @@
 
 #include "gridnav/control/dwa.hpp"
 
-namespace gridnav::io {
+namespace gridnav::config {
 
 /// Parses DWA parameters: an optional `preset` (classic, improved, paper; default classic), then
 /// any field of control::DwaParams by its name (robot fields under `robot:`), SI units and
@@ -20,4 +20,4 @@ control::DwaParams override_dwa_params(const control::DwaParams& base, std::stri
 /// The named preset; throws std::invalid_argument listing the names for an unknown one.
 control::DwaParams dwa_preset(std::string_view preset);
 
-}  // namespace gridnav::io
+}  // namespace gridnav::config

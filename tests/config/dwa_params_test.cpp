@@ -1,10 +1,13 @@
-#include "gridnav/io/dwa_params.hpp"
+#include "gridnav/config/dwa_params.hpp"
 
 #include <gtest/gtest.h>
 
-#include "error_of.hpp"
+#include "../io/error_of.hpp"
 
-namespace gridnav::io {
+namespace gridnav::config {
+
+using io::error_of;
+using io::ParseError;
 namespace {
 
 TEST(DwaParamsYaml, PresetsAndOverrides) {
@@ -51,4 +54,4 @@ TEST(DwaParamsYaml, ClearErrors) {
 }
 
 }  // namespace
-}  // namespace gridnav::io
+}  // namespace gridnav::config

@@ -1,16 +1,25 @@
-#include "gridnav/io/scenario.hpp"
+#include "gridnav/config/scenario.hpp"
 
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
 #include <set>
 
+#include "../io/text.hpp"
+#include "../io/yaml_nodes.hpp"
+#include "dwa_node.hpp"
 #include "gridnav/io/error.hpp"
 #include "gridnav/io/map.hpp"
-#include "text.hpp"
-#include "yaml_nodes.hpp"
 
-namespace gridnav::io {
+namespace gridnav::config {
+
+using io::load_map;
+using io::MapData;
+using io::ParseError;
+namespace detail {
+using namespace io::detail;
+}  // namespace detail
+
 namespace {
 
 using detail::line_of;
@@ -276,4 +285,4 @@ Scenario read_scenario(const std::string& path) {
   return parse_scenario(detail::read_file(path, 1 << 20), path);
 }
 
-}  // namespace gridnav::io
+}  // namespace gridnav::config

@@ -8,7 +8,7 @@
 #include "gridnav/sim/navigator.hpp"
 #include "gridnav/sim/world.hpp"
 
-namespace gridnav::io {
+namespace gridnav::config {
 
 struct Scenario {
   std::string name;
@@ -45,4 +45,4 @@ struct Scenario {
 Scenario parse_scenario(std::string_view yaml, const std::string& name);
 Scenario read_scenario(const std::string& path);
 
-}  // namespace gridnav::io
+}  // namespace gridnav::config

@@ -1,4 +1,4 @@
-#include "gridnav/io/dwa_params.hpp"
+#include "gridnav/config/dwa_params.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -6,11 +6,18 @@
 #include <map>
 #include <stdexcept>
 
+#include "../io/text.hpp"
+#include "../io/yaml_nodes.hpp"
+#include "dwa_node.hpp"
 #include "gridnav/io/error.hpp"
-#include "text.hpp"
-#include "yaml_nodes.hpp"
 
-namespace gridnav::io {
+namespace gridnav::config {
+
+using io::ParseError;
+namespace detail {
+using namespace io::detail;
+}  // namespace detail
+
 namespace {
 
 using detail::line_of;
@@ -165,4 +172,4 @@ control::DwaParams read_dwa_params(const std::string& path) {
   return parse_dwa_params(detail::read_file(path, 1 << 20), path);
 }
 
-}  // namespace gridnav::io
+}  // namespace gridnav::config
