@@ -19,10 +19,7 @@ ClearanceMap::ClearanceMap(const Grid& grid, double resolution, Point2D origin, 
   }
 }
 
-Cell ClearanceMap::cell_at(Point2D p) const {
-  return {int32_t(std::floor((p.x - origin_.x) / resolution_)),
-          int32_t(std::floor((p.y - origin_.y) / resolution_))};
-}
+Cell ClearanceMap::cell_at(Point2D p) const { return gridnav::cell_at(p, origin_, resolution_); }
 
 void ClearanceMap::bounds(Point2D p, double& lower, double& upper) const {
   // Lattice coordinates: cell centres at integers.

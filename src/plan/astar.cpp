@@ -12,7 +12,7 @@ class AStarPlanner final : public GlobalPlanner {
   AStarPlanner(const Grid& grid, bool heuristic) : grid_(grid), heuristic_(heuristic), open_(table_) {
     table_.resize(grid.padded_size());
     const auto s = int64_t(grid.stride());
-    // E, N, W, S, then NE, NW, SW, SE; diagonal i uses orthogonals kSide[i].
+    // E, N, W, S, then NE, NW, SW, SE; diagonal i uses orthogonals kSideA[i] and kSideB[i].
     const int64_t off[8] = {1, s, -1, -s, s + 1, s - 1, -s - 1, -s + 1};
     for (int i = 0; i < 8; ++i) offset_[i] = off[i];
   }

@@ -7,8 +7,6 @@
 namespace gridnav::plan::detail {
 namespace {
 
-int sign(int v) { return (v > 0) - (v < 0); }
-
 class BiJpsPlanner final : public GlobalPlanner {
  public:
   BiJpsPlanner(const Grid& grid, const BiJpsOptions& options)

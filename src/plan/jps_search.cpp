@@ -7,8 +7,6 @@
 namespace gridnav::plan::detail {
 namespace {
 
-int sign(int v) { return (v > 0) - (v < 0); }
-
 // The eight directions in a fixed order (E, NE, N, NW, W, SW, S, SE): the start's successors.
 constexpr int kAll[8][2] = {{1, 0}, {1, 1}, {0, 1}, {-1, 1}, {-1, 0}, {-1, -1}, {0, -1}, {1, -1}};
 

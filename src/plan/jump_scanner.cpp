@@ -55,7 +55,7 @@ inline ScanStop scan_down(const uint64_t* line, const uint64_t* side_a, const ui
 }
 
 // A straight jump along axis 0 (a row, x changes) or 1 (a column, y changes), towards D = +1 or
-// -1; each of the eight directions gets its own copy of this code.
+// -1; each of the four straight directions gets its own copy of this code.
 template <int Axis, int D>
 inline bool straight(const JumpScanner::Lines& lines, Cell from, Cell target, Cell& out, int64_t& scanned) {
   constexpr int64_t pad = Grid::kBitPad;

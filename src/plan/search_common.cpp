@@ -23,10 +23,6 @@ PlanStatus Deadline::poll() const {
   return PlanStatus::Ok;
 }
 
-namespace {
-int sign(int v) { return (v > 0) - (v < 0); }
-}  // namespace
-
 void complete_path(PlanResult& result) {
   result.cells.clear();
   int64_t straight = 0, diagonal = 0;

@@ -10,6 +10,8 @@
 namespace gridnav::plan::detail {
 
 inline constexpr double kSqrt2 = 1.4142135623730951;
+/// -1, 0 or +1: the direction of one step towards v.
+inline constexpr int sign(int v) { return (v > 0) - (v < 0); }
 inline constexpr uint32_t kNoParent = UINT32_MAX;
 /// Costs are sums of 1 and sqrt(2); equal-cost routes can differ in the last bits by the order
 /// of additions. A route counts as cheaper only by more than this, far below the least real

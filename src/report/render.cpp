@@ -1,4 +1,5 @@
 #include "gridnav/report/render.hpp"
+#include "gridnav/control/moving_obstacle.hpp"
 
 #include <cairo-svg.h>
 #include <cairo.h>
@@ -431,15 +432,18 @@ void render_plan(const PlanPicture& p, const std::string& out_path, const Render
 
 namespace {
 
-// Surface-to-surface distance from a disc robot at (x, y) to mover k at (mx, my).
+// Surface-to-surface distance from a disc robot at (x, y) to mover k at (mx, my): the one gap
+// rule (control::shape_gap) on the trace's mover.
 double mover_distance(const nlohmann::json& mover, double x, double y, double mx, double my, double r) {
-  if (mover.at("shape").get<std::string>() == "box") {
-    const double hx = mover.at("half_extent").at(0).get<double>(),
-                 hy = mover.at("half_extent").at(1).get<double>();
-    const double dx = std::max(std::abs(x - mx) - hx, 0.0), dy = std::max(std::abs(y - my) - hy, 0.0);
-    return std::hypot(dx, dy) - r;
+  control::MovingObstacle o;
+  o.box = mover.at("shape").get<std::string>() == "box";
+  if (o.box) {
+    o.half_extent = {mover.at("half_extent").at(0).get<double>(),
+                     mover.at("half_extent").at(1).get<double>()};
+  } else {
+    o.radius = mover.at("radius").get<double>();
   }
-  return std::hypot(x - mx, y - my) - r - mover.at("radius").get<double>();
+  return control::shape_gap(o, {mx, my}, {x, y}, r);
 }
 
 std::vector<Encounter> encounters_of(const nlohmann::json& t, double distance) {

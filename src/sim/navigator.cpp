@@ -92,10 +92,7 @@ Cell Navigator::free_cell_near(Cell c) const {
   return c;
 }
 
-Cell Navigator::cell_of(Point2D p) const {
-  return {int32_t(std::floor((p.x - origin_.x) / resolution_)),
-          int32_t(std::floor((p.y - origin_.y) / resolution_))};
-}
+Cell Navigator::cell_of(Point2D p) const { return gridnav::cell_at(p, origin_, resolution_); }
 
 bool Navigator::replan_from(Pose2D pose, const std::vector<Cell>& closed) {
   const Cell here = cell_of(xy(pose));

@@ -81,10 +81,7 @@ double mover_gap(const Mover& m, Point2D p, double r, double t) {
   return control::gap(o, p, 0.0, r);
 }
 
-Cell World::cell_at(Point2D p) const {
-  return {int32_t(std::floor((p.x - origin.x) / resolution)),
-          int32_t(std::floor((p.y - origin.y) / resolution))};
-}
+Cell World::cell_at(Point2D p) const { return gridnav::cell_at(p, origin, resolution); }
 
 double World::static_gap(Point2D p, double r, double cap) const {
   // The map edge: the robot must stay inside.

@@ -251,11 +251,13 @@ SmoothResult smooth_path(const std::vector<Cell>& waypoints, const ClearanceMap&
       out.control = v;
       polyline_samples(v, o.sample_spacing, out);
       out.max_curvature = std::numeric_limits<double>::infinity();  // corners
+      // The polyline's least clearance: a segment can pass closer than both of its ends, so each
+      // segment's own (exact below its ends' clearance, which bounds it from above).
       out.min_clearance = std::numeric_limits<double>::infinity();
       for (size_t i = 0; i + 1 < v.size(); ++i) {
-        out.min_clearance = std::min(out.min_clearance, map.clearance(v[i]));
+        const double ends = std::min(map.clearance(v[i]), map.clearance(v[i + 1]));
+        out.min_clearance = std::min(out.min_clearance, map.segment_clearance(v[i], v[i + 1], ends + 1e-9));
       }
-      out.min_clearance = std::min(out.min_clearance, map.clearance(v.back()));
       break;
     }
     ++tightness[nearest];

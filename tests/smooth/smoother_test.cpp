@@ -90,6 +90,22 @@ TEST(Smoother, RepairsATightCorner) {
   EXPECT_TRUE(r.fallback || r.repaired > 0);
 }
 
+TEST(Smoother, FallbackReportsTheSegmentsClearance) {
+  // The polyline's first segment passes 1 m under a blocked cell whose distance to both of the
+  // segment's ends is more than 4 m; asked for more clearance than that, with no repair allowed,
+  // the smoother falls back to the polyline.
+  Grid g{12, 12};
+  g.set_blocked(5, 2, true);
+  const ClearanceMap m(g, 1.0);
+  SmoothOptions o;
+  o.radius = 1.2;
+  o.max_repairs = 0;
+  const SmoothResult r = smooth_path({{1, 1}, {9, 1}, {9, 9}}, m, o);
+  ASSERT_TRUE(r.fallback);
+  EXPECT_NEAR(r.min_clearance, 1.0, 1e-9);
+  EXPECT_NEAR(r.min_clearance, dense_min_clearance(r, m), 1e-9);
+}
+
 TEST(Smoother, RandomMapsStayClearOfInflatedObstacles) {
   std::mt19937_64 rng(12);
   int paths = 0, fallbacks = 0;

@@ -1,5 +1,6 @@
 #pragma once
 // Value types shared by every stage: grid cells, points in metres, poses.
+#include <cmath>
 #include <cstdint>
 #include <functional>
 
@@ -17,6 +18,19 @@ struct Point2D {
   double x = 0.0;  // [m]
   double y = 0.0;  // [m]
 };
+
+/// The cell holding p on a grid whose cell (0, 0) has its lower-left corner at `origin`, with
+/// square cells of `resolution` metres (a point on a cell edge belongs to the cell above or to
+/// the right). The one point -> cell rule of the library. A coordinate beyond the int32 range, or
+/// NaN, gives a cell far outside any grid (never undefined behaviour).
+inline Cell cell_at(Point2D p, Point2D origin, double resolution) {
+  auto index = [](double u) {
+    if (!(u > -2e9)) return int32_t(-2000000000);  // NaN too
+    if (u > 2e9) return int32_t(2000000000);
+    return int32_t(std::floor(u));
+  };
+  return {index((p.x - origin.x) / resolution), index((p.y - origin.y) / resolution)};
+}
 
 /// A planar pose; converts one-to-one to geometry_msgs/Pose2D.
 struct Pose2D {
