@@ -35,7 +35,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
 #elif GRIDNAV_FUZZ_TARGET == 6
     (void)parse_ros_map_yaml(text, "fuzz.yaml");
 #elif GRIDNAV_FUZZ_TARGET == 7
-    (void)parse_dwa_params(text, "fuzz.yaml");
+    (void)gridnav::config::parse_dwa_params(text, "fuzz.yaml");
 #else
 #error "GRIDNAV_FUZZ_TARGET must be 1..7"
 #endif

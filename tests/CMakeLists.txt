@@ -5,6 +5,8 @@ add_executable(gridnav_tests
   core/grid_test.cpp
   core/distance_field_test.cpp
   core/clearance_test.cpp
+  core/enum_names_test.cpp
+  config/scenario_test.cpp
   plan/jump_scanner_test.cpp
   plan/planner_test.cpp
   plan/property_test.cpp

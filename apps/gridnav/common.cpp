@@ -19,6 +19,16 @@
 #include <vector>
 
 namespace gridnav::app {
+namespace {
+
+template <class E, size_t N>
+std::vector<std::string> names_of(const EnumNames<E, N>& names) {
+  std::vector<std::string> out;
+  for (const auto& [value, name] : names) out.emplace_back(name);
+  return out;
+}
+
+}  // namespace
 
 Cell parse_cell(const std::string& text, const std::string& what) {
   const size_t comma = text.find(',');
@@ -45,10 +55,10 @@ void PlannerFlags::add_to(CLI::App& app, bool planner_flag) {
   app.add_flag("--no-pruning", no_pruning, "jps-improved: no quadrant pruning (ablation)");
   app.add_option("--weight", weight, "jps-improved heuristic weight")
       ->capture_default_str()
-      ->check(CLI::IsMember({"one-plus-sine", "sine", "linear", "none"}));
+      ->check(CLI::IsMember(names_of(plan::kWeightFormNames)));
   app.add_option("--heuristic", heuristic, "jps-improved base heuristic")
       ->capture_default_str()
-      ->check(CLI::IsMember({"euclidean", "octile"}));
+      ->check(CLI::IsMember(names_of(plan::kBaseHeuristicNames)));
   app.add_flag("--no-reopen", no_reopen, "jps-improved: never reopen closed nodes");
   app.add_flag("--no-fallback", no_fallback,
                "jps-improved/bijps: no complete fallback search (report the failure)");
@@ -63,23 +73,15 @@ void PlannerFlags::add_to(CLI::App& app, bool planner_flag) {
 plan::PlannerOptions PlannerFlags::options() const {
   plan::PlannerOptions o;
   o.improved.quadrant_pruning = !no_pruning;
-  if (weight == "one-plus-sine") {
-    o.improved.weight = plan::WeightForm::OnePlusSine;
-  } else if (weight == "sine") {
-    o.improved.weight = plan::WeightForm::Sine;
-  } else if (weight == "linear") {
-    o.improved.weight = plan::WeightForm::Linear;
-  } else if (weight == "none") {
-    o.improved.weight = plan::WeightForm::None;
-  } else {
-    throw std::invalid_argument("unknown --weight '" + weight + "'");
+  try {
+    o.improved.weight = plan::parse_weight_form(weight);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("--weight ") + e.what());
   }
-  if (heuristic == "euclidean") {
-    o.improved.heuristic = plan::BaseHeuristic::Euclidean;
-  } else if (heuristic == "octile") {
-    o.improved.heuristic = plan::BaseHeuristic::Octile;
-  } else {
-    throw std::invalid_argument("unknown --heuristic '" + heuristic + "'");
+  try {
+    o.improved.heuristic = plan::parse_base_heuristic(heuristic);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("--heuristic ") + e.what());
   }
   o.improved.reopen = !no_reopen;
   o.improved.fallback = !no_fallback;

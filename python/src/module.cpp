@@ -124,17 +124,19 @@ class PyPlanner {
 };
 
 plan::WeightForm weight_of(const std::string& w) {
-  if (w == "one-plus-sine") return plan::WeightForm::OnePlusSine;
-  if (w == "sine") return plan::WeightForm::Sine;
-  if (w == "linear") return plan::WeightForm::Linear;
-  if (w == "none") return plan::WeightForm::None;
-  throw std::invalid_argument("weight must be one-plus-sine, sine, linear or none, got '" + w + "'");
+  try {
+    return plan::parse_weight_form(w);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("weight ") + e.what());
+  }
 }
 
 plan::BaseHeuristic heuristic_of(const std::string& h) {
-  if (h == "euclidean") return plan::BaseHeuristic::Euclidean;
-  if (h == "octile") return plan::BaseHeuristic::Octile;
-  throw std::invalid_argument("heuristic must be euclidean or octile, got '" + h + "'");
+  try {
+    return plan::parse_base_heuristic(h);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("heuristic ") + e.what());
+  }
 }
 
 // The smoothed samples as an (n, 5) float array: x, y, yaw, s, curvature.

@@ -86,15 +86,10 @@ fields() {
   f["v_samples"] = count("v_samples");
   f["omega_samples"] = count("omega_samples");
   f["normalization"] = [](P& p, const YAML::Node& n, const std::string& file) {
-    const std::string s = n.IsScalar() ? n.Scalar() : "";
-    if (s == "none") {
-      p.normalization = control::Normalization::None;
-    } else if (s == "sum") {
-      p.normalization = control::Normalization::Sum;
-    } else if (s == "minmax") {
-      p.normalization = control::Normalization::MinMax;
-    } else {
-      throw ParseError(file, line_of(n), "'normalization' must be none, sum or minmax");
+    try {
+      p.normalization = control::parse_normalization(n.IsScalar() ? n.Scalar() : "");
+    } catch (const std::invalid_argument& e) {
+      throw ParseError(file, line_of(n), std::string("'normalization' ") + e.what());
     }
   };
   return f;

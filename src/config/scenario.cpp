@@ -39,6 +39,16 @@ struct Reader {
     return v;
   }
   bool boolean(const YAML::Node& n, const std::string& key) const { return detail::yaml_bool(n, key, file); }
+  /// One of an enum's names (parse: its parse_* function), or a failure naming the key.
+  template <class Parse>
+  auto choice(const YAML::Node& n, const std::string& key, Parse parse) const {
+    const std::string name = text(n, key);
+    try {
+      return parse(name);
+    } catch (const std::invalid_argument& e) {
+      fail(n, "'" + key + "' " + e.what());
+    }
+  }
   std::string text(const YAML::Node& n, const std::string& key) const {
     if (!n.IsScalar() || n.Scalar().empty()) fail(n, "'" + key + "' must be a string");
     return n.Scalar();
@@ -93,16 +103,8 @@ Scenario parse_scenario(std::string_view yaml, const std::string& name) {
     const auto o = r.numbers(root["origin"], "origin", 2);
     s.world.origin = {o[0], o[1]};
   }
-  if (root["cell_shape"]) {
-    const std::string shape = r.text(root["cell_shape"], "cell_shape");
-    if (shape == "square") {
-      s.world.cell_shape = sim::CellShape::Square;
-    } else if (shape == "disc") {
-      s.world.cell_shape = sim::CellShape::Disc;
-    } else {
-      r.fail(root["cell_shape"], "'cell_shape' must be square or disc");
-    }
-  }
+  if (root["cell_shape"])
+    s.world.cell_shape = r.choice(root["cell_shape"], "cell_shape", sim::parse_cell_shape);
   s.world.known = s.world.truth;
   // Unknown obstacles: blocked in the truth only.
   if (const YAML::Node u = root["unknown"]) {
@@ -191,28 +193,9 @@ Scenario parse_scenario(std::string_view yaml, const std::string& name) {
     if (pl["reopen"]) o.reopen = r.boolean(pl["reopen"], "planner.reopen");
     if (pl["fallback"])
       o.fallback = s.navigator.planner_options.bijps.fallback = r.boolean(pl["fallback"], "planner.fallback");
-    if (pl["weight"]) {
-      const std::string w = r.text(pl["weight"], "planner.weight");
-      if (w == "one-plus-sine")
-        o.weight = plan::WeightForm::OnePlusSine;
-      else if (w == "sine")
-        o.weight = plan::WeightForm::Sine;
-      else if (w == "linear")
-        o.weight = plan::WeightForm::Linear;
-      else if (w == "none")
-        o.weight = plan::WeightForm::None;
-      else
-        r.fail(pl["weight"], "'planner.weight' must be one-plus-sine, sine, linear or none");
-    }
-    if (pl["heuristic"]) {
-      const std::string h = r.text(pl["heuristic"], "planner.heuristic");
-      if (h == "euclidean")
-        o.heuristic = plan::BaseHeuristic::Euclidean;
-      else if (h == "octile")
-        o.heuristic = plan::BaseHeuristic::Octile;
-      else
-        r.fail(pl["heuristic"], "'planner.heuristic' must be euclidean or octile");
-    }
+    if (pl["weight"]) o.weight = r.choice(pl["weight"], "planner.weight", plan::parse_weight_form);
+    if (pl["heuristic"])
+      o.heuristic = r.choice(pl["heuristic"], "planner.heuristic", plan::parse_base_heuristic);
   }
   if (const YAML::Node nv = root["navigator"]) {
     r.only(nv, {"lookahead",        "adaptive_lookahead",  "goal_tolerance", "deviation",

@@ -61,7 +61,7 @@ std::string trace_json(const config::Scenario& s, const sim::EpisodeResult& r,
   world["height"] = s.world.truth.height();
   world["resolution"] = s.world.resolution;
   world["origin"] = {s.world.origin.x, s.world.origin.y};
-  world["cell_shape"] = s.world.cell_shape == sim::CellShape::Square ? "square" : "disc";
+  world["cell_shape"] = sim::to_string(s.world.cell_shape);
   nlohmann::json known = nlohmann::json::array(), unknown = nlohmann::json::array();
   for (int32_t y = 0; y < s.world.truth.height(); ++y) {
     for (int32_t x = 0; x < s.world.truth.width(); ++x) {

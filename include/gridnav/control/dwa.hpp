@@ -5,6 +5,7 @@
 #include <limits>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "gridnav/control/critics.hpp"
@@ -13,6 +14,7 @@
 #include "gridnav/control/moving_obstacle.hpp"
 #include "gridnav/control/rollout.hpp"
 #include "gridnav/core/clearance.hpp"
+#include "gridnav/core/enum_names.hpp"
 
 namespace gridnav::control {
 
@@ -30,6 +32,13 @@ struct RobotParams {
 /// How each critic's raw scores are scaled over the cycle's admissible rollouts (the SPEC's
 /// sigma): Sum divides by the sum of their magnitudes, MinMax maps them onto [0, 1].
 enum class Normalization { None, Sum, MinMax };
+inline constexpr EnumNames<Normalization, 3> kNormalizationNames{
+    {{Normalization::None, "none"}, {Normalization::Sum, "sum"}, {Normalization::MinMax, "minmax"}}};
+inline const char* to_string(Normalization n) { return enum_name(kNormalizationNames, n); }
+/// Throws std::invalid_argument "must be none, sum or minmax, got '...'".
+inline Normalization parse_normalization(std::string_view name) {
+  return enum_parse(kNormalizationNames, name);
+}
 
 /// DWA parameters. The defaults are the SPEC's common MATLAB / PythonRobotics set with the
 /// classic evaluation; improved() switches on the paper's four improvements.

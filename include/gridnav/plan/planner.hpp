@@ -8,6 +8,7 @@
 #include <string_view>
 #include <vector>
 
+#include "gridnav/core/enum_names.hpp"
 #include "gridnav/core/grid.hpp"
 #include "gridnav/core/types.hpp"
 
@@ -80,6 +81,21 @@ class GlobalPlanner {
 /// Heuristic weight of SPEC 2.2: w = 1 + sin(min(alpha/beta, pi/2)) and its variants.
 enum class WeightForm { OnePlusSine, Sine, Linear, None };
 enum class BaseHeuristic { Euclidean, Octile };
+
+inline constexpr EnumNames<WeightForm, 4> kWeightFormNames{{{WeightForm::OnePlusSine, "one-plus-sine"},
+                                                            {WeightForm::Sine, "sine"},
+                                                            {WeightForm::Linear, "linear"},
+                                                            {WeightForm::None, "none"}}};
+inline constexpr EnumNames<BaseHeuristic, 2> kBaseHeuristicNames{
+    {{BaseHeuristic::Euclidean, "euclidean"}, {BaseHeuristic::Octile, "octile"}}};
+inline const char* to_string(WeightForm w) { return enum_name(kWeightFormNames, w); }
+inline const char* to_string(BaseHeuristic h) { return enum_name(kBaseHeuristicNames, h); }
+/// Throws std::invalid_argument "must be one-plus-sine, sine, linear or none, got '...'".
+inline WeightForm parse_weight_form(std::string_view name) { return enum_parse(kWeightFormNames, name); }
+/// Throws std::invalid_argument "must be euclidean or octile, got '...'".
+inline BaseHeuristic parse_base_heuristic(std::string_view name) {
+  return enum_parse(kBaseHeuristicNames, name);
+}
 
 /// Options of jps-improved; each improvement can be switched alone for an ablation.
 struct ImprovedJpsOptions {

@@ -1,8 +1,10 @@
 #pragma once
 // The simulated world: static obstacles (known and unknown), moving obstacles, a range sensor,
 // and exact collision checks of a disc robot (SPEC sections 5 and 6).
+#include <string_view>
 #include <vector>
 
+#include "gridnav/core/enum_names.hpp"
 #include "gridnav/core/grid.hpp"
 #include "gridnav/core/types.hpp"
 
@@ -11,6 +13,11 @@ namespace gridnav::sim {
 /// What a blocked cell is physically: its square, or a disc of half a cell at its centre (the
 /// BARN worlds are cylinders).
 enum class CellShape { Square, Disc };
+inline constexpr EnumNames<CellShape, 2> kCellShapeNames{
+    {{CellShape::Square, "square"}, {CellShape::Disc, "disc"}}};
+inline const char* to_string(CellShape c) { return enum_name(kCellShapeNames, c); }
+/// Throws std::invalid_argument "must be square or disc, got '...'".
+inline CellShape parse_cell_shape(std::string_view name) { return enum_parse(kCellShapeNames, name); }
 
 /// A moving obstacle: a disc or an axis-aligned box going along its waypoints at constant speed,
 /// back and forth (two waypoints: a segment) or round a loop.

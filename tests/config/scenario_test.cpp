@@ -1,0 +1,51 @@
+#include "gridnav/config/scenario.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "../io/error_of.hpp"
+
+namespace gridnav::config {
+namespace {
+
+// A scenario on a 6 x 4 ASCII map written next to it, with `extra` appended.
+std::string error_of_scenario(const std::string& extra, Scenario* out = nullptr) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "gridnav_scenario_test";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "room.txt") << "......\n......\n......\n......\n";
+  const std::string yaml = "map: " + (dir / "room.txt").string() +
+                           "\nresolution: 1.0\nstart: [0.5, 0.5, 0]\ngoal: [5.5, 3.5]\n" + extra;
+  return io::error_of([&] {
+    Scenario s = parse_scenario(yaml, "s.yaml");
+    if (out) *out = s;
+  });
+}
+
+TEST(ScenarioNames, EnumKeysNameFileLineAndChoices) {
+  EXPECT_EQ(error_of_scenario("planner: {weight: cosine}\n"),
+            "s.yaml:5: 'planner.weight' must be one-plus-sine, sine, linear or none, got 'cosine'");
+  EXPECT_EQ(error_of_scenario("planner: {heuristic: manhattan}\n"),
+            "s.yaml:5: 'planner.heuristic' must be euclidean or octile, got 'manhattan'");
+  EXPECT_EQ(error_of_scenario("cell_shape: hexagon\n"),
+            "s.yaml:5: 'cell_shape' must be square or disc, got 'hexagon'");
+  EXPECT_EQ(error_of_scenario("dwa: {normalization: max}\n"),
+            "s.yaml:5: 'normalization' must be none, sum or minmax, got 'max'");
+}
+
+TEST(ScenarioNames, EnumKeysAreRead) {
+  Scenario s;
+  ASSERT_EQ(error_of_scenario("cell_shape: disc\nplanner: {weight: linear, heuristic: octile}\n"
+                              "dwa: {normalization: minmax}\n",
+                              &s),
+            "");
+  EXPECT_EQ(s.world.cell_shape, sim::CellShape::Disc);
+  EXPECT_EQ(s.navigator.planner_options.improved.weight, plan::WeightForm::Linear);
+  EXPECT_EQ(s.navigator.planner_options.improved.heuristic, plan::BaseHeuristic::Octile);
+  EXPECT_EQ(s.navigator.dwa.normalization, control::Normalization::MinMax);
+}
+
+}  // namespace
+}  // namespace gridnav::config
