@@ -71,6 +71,7 @@ add_library(gridnav_control
   src/control/diff_drive.cpp
   src/control/dynamic_window.cpp
   src/control/dwa.cpp
+  src/control/dwa_params.cpp
   src/control/critics/heading.cpp
   src/control/critics/clearance.cpp
   src/control/critics/velocity.cpp
@@ -164,6 +165,7 @@ if(GRIDNAV_BUILD_APPS)
     apps/gridnav/cmd_bench_phases.cpp
     apps/gridnav/cmd_render.cpp
     apps/gridnav/cmd_paper.cpp
+    apps/gridnav/cmd_params.cpp
     apps/gridnav/paper.cpp
     apps/gridnav/common.cpp)
   target_link_libraries(gridnav PRIVATE gridnav_report gridnav_config gridnav_plan gridnav_smooth gridnav_control gridnav_io CLI11::CLI11

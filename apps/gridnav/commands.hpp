@@ -13,6 +13,7 @@ void add_bench_smooth_command(CLI::App& bench, Action& run);
 void add_simulate_command(CLI::App& root, Action& run);
 void add_render_command(CLI::App& root, Action& run);
 void add_paper_command(CLI::App& root, Action& run);
+void add_params_command(CLI::App& root, Action& run);
 void add_bench_barn_command(CLI::App& bench, Action& run);
 void add_bench_mrpb_command(CLI::App& bench, Action& run);
 void add_bench_dynamic_command(CLI::App& bench, Action& run);

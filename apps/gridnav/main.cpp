@@ -26,6 +26,7 @@ int run_cli(int argc, char** argv) {
   gridnav::app::add_simulate_command(app, run);
   gridnav::app::add_render_command(app, run);
   gridnav::app::add_paper_command(app, run);
+  gridnav::app::add_params_command(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

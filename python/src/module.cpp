@@ -123,6 +123,37 @@ class PyPlanner {
   std::unique_ptr<plan::GlobalPlanner> planner_;
 };
 
+// One Python property per row of a parameter table, its docstring the row's help, unit and
+// range (so every C++ field has its property).
+template <class P>
+void add_param_properties(py::class_<P>& cls, const std::vector<Param<P>>& table) {
+  for (const Param<P>& f : table) {
+    std::string doc = f.help;
+    if (*f.unit) doc += std::string(" [") + f.unit + "]";
+    if (f.kind == ParamKind::Number || f.kind == ParamKind::Integer) doc += "; valid: " + f.range_text();
+    if (f.kind == ParamKind::Choice) doc += std::string("; one of ") + f.choices;
+    switch (f.kind) {
+      case ParamKind::Number:
+        cls.def_property(
+            f.name, [f](P& p) { return f.number(p); }, [f](P& p, double v) { f.number(p) = v; }, doc.c_str());
+        break;
+      case ParamKind::Flag:
+        cls.def_property(
+            f.name, [f](P& p) { return f.flag(p); }, [f](P& p, bool v) { f.flag(p) = v; }, doc.c_str());
+        break;
+      case ParamKind::Integer:
+        cls.def_property(
+            f.name, [f](P& p) { return f.integer(p); }, [f](P& p, int v) { f.integer(p) = v; }, doc.c_str());
+        break;
+      case ParamKind::Choice:
+        cls.def_property(
+            f.name, [f](const P& p) { return std::string(f.get_choice(p)); },
+            [f](P& p, const std::string& v) { f.set_choice(p, v); }, doc.c_str());
+        break;
+    }
+  }
+}
+
 plan::WeightForm weight_of(const std::string& w) {
   try {
     return plan::parse_weight_form(w);
@@ -426,35 +457,19 @@ PYBIND11_MODULE(_gridnav, m) {
       "cell's centre, resampled every sample_spacing [m]");
 
   // ---- DWA ----
-  py::class_<control::RobotParams>(m, "RobotParams")
-      .def(py::init<>())
-      .def_readwrite("radius", &control::RobotParams::radius, "[m]")
-      .def_readwrite("wheel_base", &control::RobotParams::wheel_base, "[m]")
-      .def_readwrite("v_min", &control::RobotParams::v_min, "[m/s]")
-      .def_readwrite("v_max", &control::RobotParams::v_max, "[m/s]")
-      .def_readwrite("omega_max", &control::RobotParams::omega_max, "[rad/s]")
-      .def_readwrite("accel", &control::RobotParams::accel, "[m/s^2]")
-      .def_readwrite("alpha", &control::RobotParams::alpha, "[rad/s^2]");
-  py::class_<control::DwaParams>(m, "DwaParams",
-                                 "DWA parameters; DwaParams.preset('classic'|'improved'|'paper')")
-      .def(py::init<>())
+  py::class_<control::RobotParams> robot(m, "RobotParams",
+                                         "The robot: a disc with velocity and acceleration limits");
+  robot.def(py::init<>());
+  add_param_properties(robot, control::robot_param_table());
+  py::class_<control::DwaParams> dwa(m, "DwaParams",
+                                     "DWA parameters; DwaParams.preset('classic'|'improved'|'paper')");
+  dwa.def(py::init<>())
       .def_static(
           "preset", [](const std::string& name) { return config::dwa_preset(name); }, py::arg("name"))
-      .def_readwrite("robot", &control::DwaParams::robot)
-      .def_readwrite("v_res", &control::DwaParams::v_res, "[m/s]")
-      .def_readwrite("omega_res", &control::DwaParams::omega_res, "[rad/s]")
-      .def_readwrite("dt", &control::DwaParams::dt, "[s]")
-      .def_readwrite("predict_time", &control::DwaParams::predict_time, "[s]")
-      .def_readwrite("heading_weight", &control::DwaParams::heading_weight)
-      .def_readwrite("clearance_weight", &control::DwaParams::clearance_weight)
-      .def_readwrite("velocity_weight", &control::DwaParams::velocity_weight)
-      .def_readwrite("clearance_cap", &control::DwaParams::clearance_cap, "[m]")
-      .def_readwrite("subgoal_heading", &control::DwaParams::subgoal_heading)
-      .def_readwrite("safety_penalty", &control::DwaParams::safety_penalty)
-      .def_readwrite("penalty_weight", &control::DwaParams::penalty_weight)
-      .def_readwrite("d_safe", &control::DwaParams::d_safe, "[m]")
-      .def_readwrite("dynamic_velocity_weight", &control::DwaParams::dynamic_velocity_weight)
-      .def("validate", &control::DwaParams::validate);
+      .def_readwrite("robot", &control::DwaParams::robot, "the robot (RobotParams)")
+      .def("validate", &control::DwaParams::validate,
+           "Raises ValueError naming the first parameter out of its range (NaN included)");
+  add_param_properties(dwa, control::dwa_param_table());
   py::class_<control::MovingObstacle>(m, "MovingObstacle")
       .def(py::init([](std::pair<double, double> position, std::pair<double, double> velocity, double radius,
                        std::optional<std::pair<double, double>> half_extent) {

@@ -136,6 +136,22 @@ def test_dwa_cycle_and_its_critics():
         gridnav.DwaParams.preset("fast")
 
 
+def test_dwa_params_are_the_tables():
+    p = gridnav.DwaParams.preset("improved")
+    assert p.normalization == "sum" and p.safe_stop and p.mover_braking and p.stand_time == 3.0
+    p.normalization = "minmax"
+    assert p.normalization == "minmax"
+    with pytest.raises(ValueError, match="none, sum or minmax"):
+        p.normalization = "max"
+    p.v_samples = 21
+    assert p.v_samples == 21
+    assert "[s]" in gridnav.DwaParams.stand_time.__doc__ and "valid: in [0, 100]" in gridnav.DwaParams.stand_time.__doc__
+    assert gridnav.RobotParams.accel.__doc__.startswith("linear acceleration")
+    p.robot.accel = -1.0
+    with pytest.raises(ValueError, match="robot.accel"):
+        p.validate()
+
+
 def test_episode_and_trace():
     s = gridnav.read_scenario(os.path.join(SCENARIOS, "u_trap.yaml"))
     r = gridnav.run_episode(s, record_search=True)

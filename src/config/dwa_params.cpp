@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cmath>
 #include <functional>
 #include <map>
 #include <stdexcept>
@@ -30,68 +31,49 @@ bool boolean(const YAML::Node& n, const std::string& key, const std::string& fil
   return detail::yaml_bool(n, key, file);
 }
 
-std::map<std::string, std::function<void(control::DwaParams&, const YAML::Node&, const std::string&)>>
-fields() {
-  using P = control::DwaParams;
-  std::map<std::string, std::function<void(P&, const YAML::Node&, const std::string&)>> f;
-#define GRIDNAV_NUMBER(path, key) \
-  f[key] = [](P& p, const YAML::Node& n, const std::string& file) { p.path = number(n, key, file); }
-#define GRIDNAV_BOOL(path, key) \
-  f[key] = [](P& p, const YAML::Node& n, const std::string& file) { p.path = boolean(n, key, file); }
-  GRIDNAV_NUMBER(robot.radius, "robot.radius");
-  GRIDNAV_NUMBER(robot.wheel_base, "robot.wheel_base");
-  GRIDNAV_NUMBER(robot.v_min, "robot.v_min");
-  GRIDNAV_NUMBER(robot.v_max, "robot.v_max");
-  GRIDNAV_NUMBER(robot.omega_max, "robot.omega_max");
-  GRIDNAV_NUMBER(robot.accel, "robot.accel");
-  GRIDNAV_NUMBER(robot.alpha, "robot.alpha");
-  GRIDNAV_NUMBER(v_res, "v_res");
-  GRIDNAV_NUMBER(omega_res, "omega_res");
-  GRIDNAV_NUMBER(dt, "dt");
-  GRIDNAV_NUMBER(predict_time, "predict_time");
-  GRIDNAV_NUMBER(heading_weight, "heading_weight");
-  GRIDNAV_NUMBER(clearance_weight, "clearance_weight");
-  GRIDNAV_NUMBER(velocity_weight, "velocity_weight");
-  GRIDNAV_NUMBER(clearance_cap, "clearance_cap");
-  GRIDNAV_NUMBER(obstacle_cell_radius, "obstacle_cell_radius");
-  GRIDNAV_NUMBER(penalty_weight, "penalty_weight");
-  GRIDNAV_NUMBER(d_safe, "d_safe");
-  GRIDNAV_NUMBER(lambda_min, "lambda_min");
-  GRIDNAV_NUMBER(lambda_max, "lambda_max");
-  GRIDNAV_NUMBER(d_far, "d_far");
-  GRIDNAV_BOOL(braking_constraint, "braking_constraint");
-  GRIDNAV_BOOL(subgoal_heading, "subgoal_heading");
-  GRIDNAV_BOOL(safety_penalty, "safety_penalty");
-  GRIDNAV_BOOL(penalty_to_path, "penalty_to_path");
-  GRIDNAV_BOOL(clearance_to_path, "clearance_to_path");
-  GRIDNAV_BOOL(dynamic_velocity_weight, "dynamic_velocity_weight");
-  GRIDNAV_BOOL(safe_stop, "safe_stop");
-  GRIDNAV_NUMBER(stand_time, "stand_time");
-  GRIDNAV_BOOL(mover_time_critic, "mover_time_critic");
-  GRIDNAV_NUMBER(mover_time_weight, "mover_time_weight");
-  GRIDNAV_BOOL(evasion, "evasion");
-  GRIDNAV_BOOL(mover_braking, "mover_braking");
-  GRIDNAV_NUMBER(evasion_reverse, "evasion_reverse");
-#undef GRIDNAV_NUMBER
-#undef GRIDNAV_BOOL
-  auto count = [](const char* key) {
-    return [key](P& p, const YAML::Node& n, const std::string& file) {
-      const double v = number(n, key, file);
-      if (v != double(int64_t(v)) || v < 0 || v > 10000) {
-        throw ParseError(file, line_of(n), std::string("'") + key + "' must be an integer in 0..10000");
+using Setter = std::function<void(control::DwaParams&, const YAML::Node&, const std::string&)>;
+
+// The YAML reader of one table row: the node's value into the field, or a ParseError naming the
+// key. (Ranges are validate()'s, after every key is read.)
+template <class P, class Get>
+Setter setter(const Param<P>& f, const std::string& key, Get get) {
+  return [f, key, get](control::DwaParams& d, const YAML::Node& n, const std::string& file) {
+    P& p = get(d);
+    switch (f.kind) {
+      case ParamKind::Number:
+        f.number(p) = number(n, key, file);
+        return;
+      case ParamKind::Flag:
+        f.flag(p) = boolean(n, key, file);
+        return;
+      case ParamKind::Integer: {
+        const double v = number(n, key, file);
+        if (v != std::floor(v) || !f.in_range(v))
+          throw ParseError(file, line_of(n), "'" + key + "' must be " + f.range_text());
+        f.integer(p) = int(v);
+        return;
       }
-      (std::string(key) == "v_samples" ? p.v_samples : p.omega_samples) = int(v);
-    };
-  };
-  f["v_samples"] = count("v_samples");
-  f["omega_samples"] = count("omega_samples");
-  f["normalization"] = [](P& p, const YAML::Node& n, const std::string& file) {
-    try {
-      p.normalization = control::parse_normalization(n.IsScalar() ? n.Scalar() : "");
-    } catch (const std::invalid_argument& e) {
-      throw ParseError(file, line_of(n), std::string("'normalization' ") + e.what());
+      case ParamKind::Choice:
+        try {
+          f.set_choice(p, n.IsScalar() ? n.Scalar() : "");
+        } catch (const std::invalid_argument& e) {
+          throw ParseError(file, line_of(n), "'" + key + "' " + e.what());
+        }
+        return;
     }
   };
+}
+
+// Every key a DWA mapping may hold ("robot.<field>" for the robot's), from the tables.
+std::map<std::string, Setter> fields() {
+  std::map<std::string, Setter> f;
+  for (const auto& r : control::robot_param_table()) {
+    const std::string key = std::string("robot.") + r.name;
+    f[key] = setter(r, key, [](control::DwaParams& d) -> control::RobotParams& { return d.robot; });
+  }
+  for (const auto& r : control::dwa_param_table()) {
+    f[r.name] = setter(r, r.name, [](control::DwaParams& d) -> control::DwaParams& { return d; });
+  }
   return f;
 }
 

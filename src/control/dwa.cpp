@@ -13,13 +13,6 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-void require(bool ok, const char* key, const char* what, double value) {
-  if (!ok) {
-    throw std::invalid_argument(std::string("DWA parameter '") + key + "' must be " + what + ", got " +
-                                std::to_string(value));
-  }
-}
-
 // Scales each admissible entry of raw into out by the chosen normalization.
 // sigma of a term: out = (raw - offset) / scale over the admissible rollouts, with the scale
 // (and offset) taken from `basis` (the term itself, or a term in the same unit).
@@ -88,42 +81,6 @@ DwaParams DwaParams::paper() {
   p.robot.v_max = 0.3;
   p.robot.omega_max = 0.3;
   return p;
-}
-
-void DwaParams::validate() const {
-  auto finite = [](double v) { return std::isfinite(v); };
-  require(finite(robot.radius) && robot.radius >= 0.0, "robot.radius", ">= 0 [m]", robot.radius);
-  require(finite(robot.wheel_base) && robot.wheel_base > 0.0, "robot.wheel_base", "> 0 [m]",
-          robot.wheel_base);
-  require(finite(robot.v_max) && robot.v_max > 0.0, "robot.v_max", "> 0 [m/s]", robot.v_max);
-  require(finite(robot.v_min) && robot.v_min <= robot.v_max, "robot.v_min", "<= v_max [m/s]", robot.v_min);
-  require(finite(robot.omega_max) && robot.omega_max > 0.0, "robot.omega_max", "> 0 [rad/s]",
-          robot.omega_max);
-  require(finite(robot.accel) && robot.accel > 0.0, "robot.accel", "> 0 [m/s^2]", robot.accel);
-  require(finite(robot.alpha) && robot.alpha > 0.0, "robot.alpha", "> 0 [rad/s^2]", robot.alpha);
-  require(finite(v_res) && v_res > 0.0, "v_res", "> 0 [m/s]", v_res);
-  require(finite(omega_res) && omega_res > 0.0, "omega_res", "> 0 [rad/s]", omega_res);
-  require(v_samples >= 0 && v_samples <= 10000, "v_samples", "in 0..10000", v_samples);
-  require(omega_samples >= 0 && omega_samples <= 10000, "omega_samples", "in 0..10000", omega_samples);
-  require(finite(dt) && dt > 0.0 && dt <= 10.0, "dt", "in (0, 10] [s]", dt);
-  require(finite(predict_time) && predict_time >= dt && predict_time <= 100.0, "predict_time",
-          "in [dt, 100] [s]", predict_time);
-  require(finite(heading_weight) && heading_weight >= 0.0, "heading_weight", ">= 0", heading_weight);
-  require(finite(clearance_weight) && clearance_weight >= 0.0, "clearance_weight", ">= 0", clearance_weight);
-  require(finite(velocity_weight) && velocity_weight >= 0.0, "velocity_weight", ">= 0", velocity_weight);
-  require(finite(clearance_cap) && clearance_cap > 0.0, "clearance_cap", "> 0 [m]", clearance_cap);
-  require(finite(obstacle_cell_radius), "obstacle_cell_radius", "finite [m]", obstacle_cell_radius);
-  require(finite(penalty_weight) && penalty_weight >= 0.0, "penalty_weight", ">= 0", penalty_weight);
-  require(finite(d_safe) && d_safe >= 0.0, "d_safe", ">= 0 [m]", d_safe);
-  require(finite(lambda_min) && lambda_min >= 0.0, "lambda_min", ">= 0", lambda_min);
-  require(finite(lambda_max) && lambda_max >= lambda_min, "lambda_max", ">= lambda_min", lambda_max);
-  require(finite(d_far) && (d_far <= 0.0 || d_far > d_safe), "d_far", "> d_safe [m] (or <= 0 for 2 d_safe)",
-          d_far);
-  require(finite(stand_time) && stand_time >= 0.0 && stand_time <= 100.0, "stand_time", "in [0, 100] [s]",
-          stand_time);
-  require(finite(mover_time_weight) && mover_time_weight >= 0.0, "mover_time_weight", ">= 0",
-          mover_time_weight);
-  require(finite(evasion_reverse), "evasion_reverse", "finite [m/s]", evasion_reverse);
 }
 
 double gap(const MovingObstacle& o, Point2D p, double t, double robot_radius) {

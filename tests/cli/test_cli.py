@@ -489,6 +489,25 @@ class BenchDynamic(unittest.TestCase):
         self.assertEqual(got, {"easy": (20, 0, 0), "medium": (19, 1, 1), "hard": (18, 2, 1)})
 
 
+class Params(unittest.TestCase):
+    """The DWA parameters' table, from the code."""
+
+    def test_readme_holds_the_table(self):
+        code, out, err = run("params", "--markdown")
+        self.assertEqual(code, 0, err)
+        self.assertIn("| `robot.v_max` | m/s | > 0 | 1 | 1 | 0.3 |", out)
+        self.assertIn("| `normalization` |  | none, sum or minmax | sum |", out)
+        readme = open(os.path.join(os.path.dirname(DATA), "..", "README.md")).read()
+        start = readme.index("<!-- gridnav params --markdown -->\n") + len("<!-- gridnav params --markdown -->\n")
+        end = readme.index("<!-- end of gridnav params -->")
+        self.assertEqual(readme[start:end], out, "README's parameter table is stale: rerun gridnav params --markdown")
+
+    def test_plain(self):
+        code, out, _ = run("params")
+        self.assertEqual(code, 0)
+        self.assertEqual(len(out.splitlines()), 37)  # 7 robot fields, 30 others
+
+
 class BenchPhases(unittest.TestCase):
     """The paper's dynamic scenarios with random mover phases."""
 

@@ -15,6 +15,7 @@
 #include "gridnav/control/rollout.hpp"
 #include "gridnav/core/clearance.hpp"
 #include "gridnav/core/enum_names.hpp"
+#include "gridnav/core/param_table.hpp"
 
 namespace gridnav::control {
 
@@ -94,6 +95,12 @@ struct DwaParams {
   /// Throws std::invalid_argument naming the first parameter out of range (NaN included).
   void validate() const;
 };
+
+/// Every field of RobotParams and of DwaParams (but robot), once: name (the YAML key; robot
+/// fields under `robot:`), kind, unit, valid range and help. The YAML reader, validate(), the
+/// Python properties and `gridnav params` are made from them.
+const std::vector<Param<RobotParams>>& robot_param_table();
+const std::vector<Param<DwaParams>>& dwa_param_table();
 
 struct DwaInput {
   Pose2D pose;

@@ -1,0 +1,74 @@
+// gridnav params: the DWA parameters, each with its unit, valid range, preset values and meaning,
+// printed from the tables the YAML reader, validate() and the Python module use.
+#include <fmt/core.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "commands.hpp"
+#include "common.hpp"
+#include "gridnav/control/dwa.hpp"
+
+namespace gridnav::app {
+namespace {
+
+struct Row {
+  std::string key, unit, valid, classic, improved, paper, help;
+};
+
+template <class P, class Get>
+void add_rows(std::vector<Row>& rows, const std::vector<Param<P>>& table, const std::string& prefix,
+              Get get) {
+  const control::DwaParams presets[3] = {control::DwaParams::classic(), control::DwaParams::improved(),
+                                         control::DwaParams::paper()};
+  for (const Param<P>& f : table) {
+    Row r{prefix + f.name, f.unit, "", "", "", "", f.help};
+    if (f.kind == ParamKind::Number || f.kind == ParamKind::Integer) {
+      r.valid = f.range_text();
+      if (*f.unit)
+        r.valid.resize(r.valid.size() - std::string(f.unit).size() - 3);  // the unit has its column
+    } else {
+      r.valid = f.kind == ParamKind::Flag ? "true or false" : f.choices;
+    }
+    r.classic = f.value_text(get(presets[0]));
+    r.improved = f.value_text(get(presets[1]));
+    r.paper = f.value_text(get(presets[2]));
+    rows.push_back(std::move(r));
+  }
+}
+
+int run_params(bool markdown) {
+  std::vector<Row> rows;
+  add_rows(rows, control::robot_param_table(), "robot.",
+           [](const control::DwaParams& d) -> const control::RobotParams& { return d.robot; });
+  add_rows(rows, control::dwa_param_table(), "",
+           [](const control::DwaParams& d) -> const control::DwaParams& { return d; });
+  if (markdown) {
+    fmt::print("| key | unit | valid | classic | improved | paper | what it does |\n");
+    fmt::print("|---|---|---|---|---|---|---|\n");
+    for (const Row& r : rows) {
+      fmt::print("| `{}` | {} | {} | {} | {} | {} | {} |\n", r.key, r.unit, r.valid, r.classic, r.improved,
+                 r.paper, r.help);
+    }
+    return kExitOk;
+  }
+  for (const Row& r : rows) {
+    fmt::print("{:<26} {:<8} {:<24} classic {:<6} improved {:<6} paper {:<6} {}\n", r.key, r.unit, r.valid,
+               r.classic, r.improved, r.paper, r.help);
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+void add_params_command(CLI::App& root, Action& run) {
+  auto markdown = std::make_shared<bool>(false);
+  CLI::App* sub = root.add_subcommand(
+      "params",
+      "The DWA parameters (YAML keys of dwa: and --dwa-set): unit, valid range, preset values, meaning");
+  sub->add_flag("--markdown", *markdown, "As a Markdown table (the README's)");
+  sub->callback([markdown, &run] { run = [markdown] { return run_params(*markdown); }; });
+}
+
+}  // namespace gridnav::app
