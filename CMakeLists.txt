@@ -86,6 +86,7 @@ add_library(gridnav_sim
   src/sim/sensor.cpp
   src/sim/tracker.cpp
   src/sim/navigator.cpp
+  src/sim/navigator_params.cpp
   src/sim/episode.cpp
   src/sim/dynamic_worlds.cpp)
 target_link_libraries(gridnav_sim PUBLIC gridnav_plan gridnav_smooth gridnav_control

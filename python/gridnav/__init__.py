@@ -21,6 +21,7 @@ from ._gridnav import (  # noqa: F401
     MapData,
     MovingObstacle,
     Navigator,
+    NavigatorParams,
     NavigatorStep,
     ParseError,
     Planner,

@@ -470,6 +470,14 @@ PYBIND11_MODULE(_gridnav, m) {
       .def("validate", &control::DwaParams::validate,
            "Raises ValueError naming the first parameter out of its range (NaN included)");
   add_param_properties(dwa, control::dwa_param_table());
+  py::class_<sim::NavigatorParams> navigator(m, "NavigatorParams",
+                                             "The navigator's settings (a scenario's navigator: mapping)");
+  navigator.def(py::init<>())
+      .def_readwrite("planner", &sim::NavigatorParams::planner, "the global planner's name")
+      .def_readwrite("dwa", &sim::NavigatorParams::dwa, "the local planner (DwaParams)")
+      .def("validate", &sim::NavigatorParams::validate,
+           "Raises ValueError naming the first parameter out of its range (NaN included)");
+  add_param_properties(navigator, sim::navigator_param_table());
   py::class_<control::MovingObstacle>(m, "MovingObstacle")
       .def(py::init([](std::pair<double, double> position, std::pair<double, double> velocity, double radius,
                        std::optional<std::pair<double, double>> half_extent) {
@@ -555,7 +563,8 @@ PYBIND11_MODULE(_gridnav, m) {
       .def_property_readonly(
           "goal",
           [](const config::Scenario& s) { return py::make_tuple(s.episode.goal.x, s.episode.goal.y); })
-      .def_property_readonly("movers", [](const config::Scenario& s) { return s.world.movers.size(); });
+      .def_property_readonly("movers", [](const config::Scenario& s) { return s.world.movers.size(); })
+      .def_readwrite("navigator", &config::Scenario::navigator, "the navigator's settings (NavigatorParams)");
   m.def("read_scenario", &config::read_scenario, py::arg("path"),
         "Read a scenario YAML file; raises gridnav.ParseError naming the file, line and key");
   m.def("parse_scenario", &config::parse_scenario, py::arg("yaml"), py::arg("name"),

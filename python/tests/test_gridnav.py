@@ -150,6 +150,12 @@ def test_dwa_params_are_the_tables():
     p.robot.accel = -1.0
     with pytest.raises(ValueError, match="robot.accel"):
         p.validate()
+    n = gridnav.read_scenario(os.path.join(SCENARIOS, "u_trap.yaml")).navigator
+    assert n.planner == "jps-improved" and n.lookahead > 0 and isinstance(n.lane_gate, bool)
+    assert "[m]" in gridnav.NavigatorParams.deviation.__doc__
+    n.sample_spacing = 0.0
+    with pytest.raises(ValueError, match="sample_spacing"):
+        n.validate()
 
 
 def test_episode_and_trace():

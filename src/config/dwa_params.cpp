@@ -11,6 +11,7 @@
 #include "../io/yaml_nodes.hpp"
 #include "dwa_node.hpp"
 #include "gridnav/io/error.hpp"
+#include "param_yaml.hpp"
 
 namespace gridnav::config {
 
@@ -33,34 +34,14 @@ bool boolean(const YAML::Node& n, const std::string& key, const std::string& fil
 
 using Setter = std::function<void(control::DwaParams&, const YAML::Node&, const std::string&)>;
 
-// The YAML reader of one table row: the node's value into the field, or a ParseError naming the
-// key. (Ranges are validate()'s, after every key is read.)
+// The YAML reader of one table row (ranges are validate()'s, after every key is read: a
+// range may depend on another key).
 template <class P, class Get>
 Setter setter(const Param<P>& f, const std::string& key, Get get) {
   return [f, key, get](control::DwaParams& d, const YAML::Node& n, const std::string& file) {
-    P& p = get(d);
-    switch (f.kind) {
-      case ParamKind::Number:
-        f.number(p) = number(n, key, file);
-        return;
-      case ParamKind::Flag:
-        f.flag(p) = boolean(n, key, file);
-        return;
-      case ParamKind::Integer: {
-        const double v = number(n, key, file);
-        if (v != std::floor(v) || !f.in_range(v))
-          throw ParseError(file, line_of(n), "'" + key + "' must be " + f.range_text());
-        f.integer(p) = int(v);
-        return;
-      }
-      case ParamKind::Choice:
-        try {
-          f.set_choice(p, n.IsScalar() ? n.Scalar() : "");
-        } catch (const std::invalid_argument& e) {
-          throw ParseError(file, line_of(n), "'" + key + "' " + e.what());
-        }
-        return;
-    }
+    Param<P> unbounded = f;
+    if (f.kind == ParamKind::Number) unbounded.lo = -INFINITY, unbounded.hi = INFINITY;
+    detail::read_param(unbounded, get(d), n, key, file);
   };
 }
 

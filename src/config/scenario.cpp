@@ -10,6 +10,7 @@
 #include "dwa_node.hpp"
 #include "gridnav/io/error.hpp"
 #include "gridnav/io/map.hpp"
+#include "param_yaml.hpp"
 
 namespace gridnav::config {
 
@@ -198,40 +199,16 @@ Scenario parse_scenario(std::string_view yaml, const std::string& name) {
       o.heuristic = r.choice(pl["heuristic"], "planner.heuristic", plan::parse_base_heuristic);
   }
   if (const YAML::Node nv = root["navigator"]) {
-    r.only(nv, {"lookahead",        "adaptive_lookahead",  "goal_tolerance", "deviation",
-                "stall_time",       "stall_progress",      "recovery_time",  "sensor_range",
-                "line_of_sight",    "sensing_speed_limit", "replan",         "inflation",
-                "tight_fallback",   "sample_spacing",      "lane_gate",      "lane_margin_time",
-                "lane_replan_time", "lane_hold_distance",  "lane_clearance", "track_lifetime"},
-           "navigator");
-    auto& n = s.navigator;
-    if (nv["lookahead"]) n.lookahead = r.positive(nv["lookahead"], "navigator.lookahead");
-    if (nv["adaptive_lookahead"])
-      n.adaptive_lookahead = r.boolean(nv["adaptive_lookahead"], "navigator.adaptive_lookahead");
-    if (nv["goal_tolerance"]) n.goal_tolerance = r.positive(nv["goal_tolerance"], "navigator.goal_tolerance");
-    if (nv["deviation"]) n.deviation = r.positive(nv["deviation"], "navigator.deviation");
-    if (nv["stall_time"]) n.stall_time = r.positive(nv["stall_time"], "navigator.stall_time");
-    if (nv["stall_progress"]) n.stall_progress = r.number(nv["stall_progress"], "navigator.stall_progress");
-    if (nv["recovery_time"]) n.recovery_time = r.number(nv["recovery_time"], "navigator.recovery_time");
-    if (nv["sensor_range"]) n.sensor_range = r.number(nv["sensor_range"], "navigator.sensor_range");
-    if (nv["line_of_sight"]) n.line_of_sight = r.boolean(nv["line_of_sight"], "navigator.line_of_sight");
-    if (nv["sensing_speed_limit"])
-      n.sensing_speed_limit = r.boolean(nv["sensing_speed_limit"], "navigator.sensing_speed_limit");
-    if (nv["replan"]) n.replan = r.boolean(nv["replan"], "navigator.replan");
-    if (nv["inflation"]) n.inflation = r.number(nv["inflation"], "navigator.inflation");
-    if (nv["tight_fallback"]) n.tight_fallback = r.boolean(nv["tight_fallback"], "navigator.tight_fallback");
-    if (nv["sample_spacing"]) n.sample_spacing = r.positive(nv["sample_spacing"], "navigator.sample_spacing");
-    if (nv["lane_gate"]) n.lane_gate = r.boolean(nv["lane_gate"], "navigator.lane_gate");
-    if (nv["lane_margin_time"])
-      n.lane_margin_time = r.number(nv["lane_margin_time"], "navigator.lane_margin_time");
-    if (nv["lane_replan_time"])
-      n.lane_replan_time = r.positive(nv["lane_replan_time"], "navigator.lane_replan_time");
-    if (nv["lane_hold_distance"])
-      n.lane_hold_distance = r.number(nv["lane_hold_distance"], "navigator.lane_hold_distance");
-    if (nv["lane_clearance"]) n.lane_clearance = r.number(nv["lane_clearance"], "navigator.lane_clearance");
-    if (nv["track_lifetime"]) n.tracker.lifetime = r.number(nv["track_lifetime"], "navigator.track_lifetime");
+    const auto& table = sim::navigator_param_table();
+    std::set<std::string> keys;
+    for (const auto& f : table) keys.insert(f.name);
+    r.only(nv, keys, "navigator");
+    for (const auto& f : table) {
+      if (const YAML::Node v = nv[f.name])
+        detail::read_param(f, s.navigator, v, std::string("navigator.") + f.name, name);
+    }
     try {
-      n.validate();
+      s.navigator.validate();
     } catch (const std::invalid_argument& e) {
       r.fail(nv, e.what());
     }

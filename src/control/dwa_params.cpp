@@ -13,40 +13,8 @@ using R = RobotParams;
 using D = DwaParams;
 constexpr double kInf = INFINITY;
 
-// One row per field: name, kind, unit, help, range (lo, hi, lo_open, hi_open), accessor.
-Param<R> robot_number(const char* name, const char* unit, const char* help, double lo, bool lo_open,
-                      double& (*ref)(R&)) {
-  Param<R> p{name, ParamKind::Number, unit, help};
-  p.lo = lo;
-  p.lo_open = lo_open;
-  p.number = ref;
-  return p;
-}
-
-Param<D> number(const char* name, const char* unit, const char* help, double lo, double hi, bool lo_open,
-                bool hi_open, double& (*ref)(D&)) {
-  Param<D> p{name, ParamKind::Number, unit, help};
-  p.lo = lo;
-  p.hi = hi;
-  p.lo_open = lo_open;
-  p.hi_open = hi_open;
-  p.number = ref;
-  return p;
-}
-
-Param<D> flag(const char* name, const char* help, bool& (*ref)(D&)) {
-  Param<D> p{name, ParamKind::Flag, "", help};
-  p.flag = ref;
-  return p;
-}
-
-Param<D> integer(const char* name, const char* help, int& (*ref)(D&)) {
-  Param<D> p{name, ParamKind::Integer, "", help};
-  p.lo = 0;
-  p.hi = 10000;
-  p.integer = ref;
-  return p;
-}
+using RobotRow = Param<R>;
+using Row = Param<D>;
 
 void require(bool ok, const char* key, const char* what, double value) {
   if (!ok) {
@@ -59,52 +27,54 @@ void require(bool ok, const char* key, const char* what, double value) {
 
 const std::vector<Param<RobotParams>>& robot_param_table() {
   static const std::vector<Param<R>> table{
-      robot_number("radius", "m", "radius of the robot's disc", 0.0, false,
-                   [](R& r) -> double& { return r.radius; }),
-      robot_number("wheel_base", "m", "distance between the wheels (for the wheel speeds)", 0.0, true,
-                   [](R& r) -> double& { return r.wheel_base; }),
-      robot_number("v_min", "m/s", "slowest linear speed (negative: reversing); <= v_max", -kInf, false,
-                   [](R& r) -> double& { return r.v_min; }),
-      robot_number("v_max", "m/s", "fastest linear speed", 0.0, true,
-                   [](R& r) -> double& { return r.v_max; }),
-      robot_number("omega_max", "rad/s", "fastest turn rate, both ways", 0.0, true,
-                   [](R& r) -> double& { return r.omega_max; }),
-      robot_number("accel", "m/s^2", "linear acceleration and braking", 0.0, true,
-                   [](R& r) -> double& { return r.accel; }),
-      robot_number("alpha", "rad/s^2", "angular acceleration", 0.0, true,
-                   [](R& r) -> double& { return r.alpha; }),
+      RobotRow::make_number("radius", "m", "radius of the robot's disc", 0.0, kInf, false, false,
+                            [](R& r) -> double& { return r.radius; }),
+      RobotRow::make_number("wheel_base", "m", "distance between the wheels (for the wheel speeds)", 0.0,
+                            kInf, true, false, [](R& r) -> double& { return r.wheel_base; }),
+      RobotRow::make_number("v_min", "m/s", "slowest linear speed (negative: reversing); <= v_max", -kInf,
+                            kInf, false, false, [](R& r) -> double& { return r.v_min; }),
+      RobotRow::make_number("v_max", "m/s", "fastest linear speed", 0.0, kInf, true, false,
+                            [](R& r) -> double& { return r.v_max; }),
+      RobotRow::make_number("omega_max", "rad/s", "fastest turn rate, both ways", 0.0, kInf, true, false,
+                            [](R& r) -> double& { return r.omega_max; }),
+      RobotRow::make_number("accel", "m/s^2", "linear acceleration and braking", 0.0, kInf, true, false,
+                            [](R& r) -> double& { return r.accel; }),
+      RobotRow::make_number("alpha", "rad/s^2", "angular acceleration", 0.0, kInf, true, false,
+                            [](R& r) -> double& { return r.alpha; }),
   };
   return table;
 }
 
 const std::vector<Param<DwaParams>>& dwa_param_table() {
   static const std::vector<Param<D>> table{
-      number("v_res", "m/s", "sampling step of v in the window", 0, kInf, true, false,
-             [](D& p) -> double& { return p.v_res; }),
-      number("omega_res", "rad/s", "sampling step of omega in the window", 0, kInf, true, false,
-             [](D& p) -> double& { return p.omega_res; }),
-      integer("v_samples", "> 0: this many v samples instead of v_res",
-              [](D& p) -> int& { return p.v_samples; }),
-      integer("omega_samples", "> 0: this many omega samples instead of omega_res",
-              [](D& p) -> int& { return p.omega_samples; }),
-      number("dt", "s", "control period and rollout step", 0, 10, true, false,
-             [](D& p) -> double& { return p.dt; }),
-      number("predict_time", "s", "rollout horizon; >= dt", 0, 100, true, false,
-             [](D& p) -> double& { return p.predict_time; }),
-      number("heading_weight", "", "a: weight of the heading term", 0, kInf, false, false,
-             [](D& p) -> double& { return p.heading_weight; }),
-      number("clearance_weight", "", "b: weight of the clearance term", 0, kInf, false, false,
-             [](D& p) -> double& { return p.clearance_weight; }),
-      number("velocity_weight", "", "c: weight of the velocity term", 0, kInf, false, false,
-             [](D& p) -> double& { return p.velocity_weight; }),
-      number("clearance_cap", "m", "the clearance term saturates here", 0, kInf, true, false,
-             [](D& p) -> double& { return p.clearance_cap; }),
-      flag("braking_constraint", "Va: only velocities that can stop within the rollout's least free distance",
-           [](D& p) -> bool& { return p.braking_constraint; }),
-      number("obstacle_cell_radius", "m", "blocked cells are discs of this radius; < 0: half a cell", -kInf,
-             kInf, false, false, [](D& p) -> double& { return p.obstacle_cell_radius; }),
-      flag("subgoal_heading", "heading to the sub-goal, not the final goal",
-           [](D& p) -> bool& { return p.subgoal_heading; }),
+      Row::make_number("v_res", "m/s", "sampling step of v in the window", 0, kInf, true, false,
+                       [](D& p) -> double& { return p.v_res; }),
+      Row::make_number("omega_res", "rad/s", "sampling step of omega in the window", 0, kInf, true, false,
+                       [](D& p) -> double& { return p.omega_res; }),
+      Row::make_integer("v_samples", "> 0: this many v samples instead of v_res", 0, 10000,
+                        [](D& p) -> int& { return p.v_samples; }),
+      Row::make_integer("omega_samples", "> 0: this many omega samples instead of omega_res", 0, 10000,
+                        [](D& p) -> int& { return p.omega_samples; }),
+      Row::make_number("dt", "s", "control period and rollout step", 0, 10, true, false,
+                       [](D& p) -> double& { return p.dt; }),
+      Row::make_number("predict_time", "s", "rollout horizon; >= dt", 0, 100, true, false,
+                       [](D& p) -> double& { return p.predict_time; }),
+      Row::make_number("heading_weight", "", "a: weight of the heading term", 0, kInf, false, false,
+                       [](D& p) -> double& { return p.heading_weight; }),
+      Row::make_number("clearance_weight", "", "b: weight of the clearance term", 0, kInf, false, false,
+                       [](D& p) -> double& { return p.clearance_weight; }),
+      Row::make_number("velocity_weight", "", "c: weight of the velocity term", 0, kInf, false, false,
+                       [](D& p) -> double& { return p.velocity_weight; }),
+      Row::make_number("clearance_cap", "m", "the clearance term saturates here", 0, kInf, true, false,
+                       [](D& p) -> double& { return p.clearance_cap; }),
+      Row::make_flag("braking_constraint",
+                     "Va: only velocities that can stop within the rollout's least free distance",
+                     [](D& p) -> bool& { return p.braking_constraint; }),
+      Row::make_number("obstacle_cell_radius", "m",
+                       "blocked cells are discs of this radius; < 0: half a cell", -kInf, kInf, false, false,
+                       [](D& p) -> double& { return p.obstacle_cell_radius; }),
+      Row::make_flag("subgoal_heading", "heading to the sub-goal, not the final goal",
+                     [](D& p) -> bool& { return p.subgoal_heading; }),
       [] {
         Param<D> p{"normalization", ParamKind::Choice, "",
                    "sigma: how each term is scaled over the rollouts"};
@@ -113,38 +83,39 @@ const std::vector<Param<DwaParams>>& dwa_param_table() {
         p.choices = "none, sum or minmax";
         return p;
       }(),
-      flag("safety_penalty", "- eps * 1.2 * max(0, d_safe - d_min)",
-           [](D& p) -> bool& { return p.safety_penalty; }),
-      number("penalty_weight", "", "eps: weight of the safety penalty", 0, kInf, false, false,
-             [](D& p) -> double& { return p.penalty_weight; }),
-      flag("penalty_to_path", "the penalty's d_safe is at most the path's own clearance ahead",
-           [](D& p) -> bool& { return p.penalty_to_path; }),
-      flag("clearance_to_path", "the clearance cap is at most the path's own clearance ahead",
-           [](D& p) -> bool& { return p.clearance_to_path; }),
-      number("d_safe", "m", "safe distance of the penalty", 0, kInf, false, false,
-             [](D& p) -> double& { return p.d_safe; }),
-      flag("dynamic_velocity_weight", "lambda on the velocity term from the nearest obstacle",
-           [](D& p) -> bool& { return p.dynamic_velocity_weight; }),
-      number("lambda_min", "", "lambda next to an obstacle", 0, kInf, false, false,
-             [](D& p) -> double& { return p.lambda_min; }),
-      number("lambda_max", "", "lambda in the open; >= lambda_min", -kInf, kInf, false, false,
-             [](D& p) -> double& { return p.lambda_max; }),
-      number("d_far", "m", "lambda reaches lambda_max here; > d_safe, or <= 0 for 2 d_safe", -kInf, kInf,
-             false, false, [](D& p) -> double& { return p.d_far; }),
-      flag("safe_stop", "braking to a stop after the horizon must be safe from the predicted movers",
-           [](D& p) -> bool& { return p.safe_stop; }),
-      number("stand_time", "s", "after the horizon, braking and then standing", 0, 100, false, false,
-             [](D& p) -> double& { return p.stand_time; }),
-      flag("mover_time_critic", "a cost for a short time to collision with a mover",
-           [](D& p) -> bool& { return p.mover_time_critic; }),
-      number("mover_time_weight", "", "weight of the time-to-collision cost", 0, kInf, false, false,
-             [](D& p) -> double& { return p.mover_time_weight; }),
-      flag("evasion", "no admissible rollout because of movers: drive the one that meets them last",
-           [](D& p) -> bool& { return p.evasion; }),
-      number("evasion_reverse", "m/s", "reversing speed allowed when evading; <= 0: half of v_max", -kInf,
-             kInf, false, false, [](D& p) -> double& { return p.evasion_reverse; }),
-      flag("mover_braking", "Va against the movers where they are now too",
-           [](D& p) -> bool& { return p.mover_braking; }),
+      Row::make_flag("safety_penalty", "- eps * 1.2 * max(0, d_safe - d_min)",
+                     [](D& p) -> bool& { return p.safety_penalty; }),
+      Row::make_number("penalty_weight", "", "eps: weight of the safety penalty", 0, kInf, false, false,
+                       [](D& p) -> double& { return p.penalty_weight; }),
+      Row::make_flag("penalty_to_path", "the penalty's d_safe is at most the path's own clearance ahead",
+                     [](D& p) -> bool& { return p.penalty_to_path; }),
+      Row::make_flag("clearance_to_path", "the clearance cap is at most the path's own clearance ahead",
+                     [](D& p) -> bool& { return p.clearance_to_path; }),
+      Row::make_number("d_safe", "m", "safe distance of the penalty", 0, kInf, false, false,
+                       [](D& p) -> double& { return p.d_safe; }),
+      Row::make_flag("dynamic_velocity_weight", "lambda on the velocity term from the nearest obstacle",
+                     [](D& p) -> bool& { return p.dynamic_velocity_weight; }),
+      Row::make_number("lambda_min", "", "lambda next to an obstacle", 0, kInf, false, false,
+                       [](D& p) -> double& { return p.lambda_min; }),
+      Row::make_number("lambda_max", "", "lambda in the open; >= lambda_min", -kInf, kInf, false, false,
+                       [](D& p) -> double& { return p.lambda_max; }),
+      Row::make_number("d_far", "m", "lambda reaches lambda_max here; > d_safe, or <= 0 for 2 d_safe", -kInf,
+                       kInf, false, false, [](D& p) -> double& { return p.d_far; }),
+      Row::make_flag("safe_stop",
+                     "braking to a stop after the horizon must be safe from the predicted movers",
+                     [](D& p) -> bool& { return p.safe_stop; }),
+      Row::make_number("stand_time", "s", "after the horizon, braking and then standing", 0, 100, false,
+                       false, [](D& p) -> double& { return p.stand_time; }),
+      Row::make_flag("mover_time_critic", "a cost for a short time to collision with a mover",
+                     [](D& p) -> bool& { return p.mover_time_critic; }),
+      Row::make_number("mover_time_weight", "", "weight of the time-to-collision cost", 0, kInf, false, false,
+                       [](D& p) -> double& { return p.mover_time_weight; }),
+      Row::make_flag("evasion", "no admissible rollout because of movers: drive the one that meets them last",
+                     [](D& p) -> bool& { return p.evasion; }),
+      Row::make_number("evasion_reverse", "m/s", "reversing speed allowed when evading; <= 0: half of v_max",
+                       -kInf, kInf, false, false, [](D& p) -> double& { return p.evasion_reverse; }),
+      Row::make_flag("mover_braking", "Va against the movers where they are now too",
+                     [](D& p) -> bool& { return p.mover_braking; }),
   };
   return table;
 }

@@ -13,27 +13,6 @@ double dist(Point2D a, Point2D b) { return std::hypot(b.x - a.x, b.y - a.y); }
 Point2D xy(const Pose2D& p) { return {p.x, p.y}; }
 }  // namespace
 
-void NavigatorParams::validate() const {
-  auto check = [](bool ok, const char* key) {
-    if (!ok) throw std::invalid_argument(std::string("navigator parameter '") + key + "' is out of range");
-  };
-  check(std::isfinite(inflation), "inflation");
-  check(std::isfinite(sample_spacing) && sample_spacing > 0.0, "sample_spacing");
-  check(std::isfinite(lookahead) && lookahead > 0.0, "lookahead");
-  check(std::isfinite(goal_tolerance) && goal_tolerance > 0.0, "goal_tolerance");
-  check(std::isfinite(deviation) && deviation > 0.0, "deviation");
-  check(std::isfinite(stall_time) && stall_time > 0.0, "stall_time");
-  check(std::isfinite(stall_progress) && stall_progress >= 0.0, "stall_progress");
-  check(std::isfinite(recovery_time) && recovery_time >= 0.0, "recovery_time");
-  check(std::isfinite(sensor_range) && sensor_range >= 0.0, "sensor_range");
-  check(std::isfinite(lane_margin_time) && lane_margin_time >= 0.0, "lane_margin_time");
-  check(std::isfinite(lane_replan_time) && lane_replan_time > 0.0, "lane_replan_time");
-  check(std::isfinite(lane_hold_distance) && lane_hold_distance >= 0.0, "lane_hold_distance");
-  check(std::isfinite(lane_clearance) && lane_clearance >= 0.0, "lane_clearance");
-  tracker.validate();
-  dwa.validate();
-}
-
 SensorParams NavigatorParams::sensor(double position_noise, uint64_t seed) const {
   return {sensor_range, line_of_sight, position_noise, seed};
 }

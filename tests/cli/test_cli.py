@@ -14,8 +14,8 @@ ARENA = os.path.join(DATA, "movingai", "arena.map")
 ARENA_SCEN = ARENA + ".scen"
 
 
-def run(*args):
-    p = subprocess.run([GRIDNAV, *args], capture_output=True, text=True, timeout=300)
+def run(*args, timeout=300):
+    p = subprocess.run([GRIDNAV, *args], capture_output=True, text=True, timeout=timeout)
     return p.returncode, p.stdout, p.stderr
 
 
@@ -329,8 +329,10 @@ class Paper(unittest.TestCase):
     def setUpClass(cls):
         cls.tmp = tempfile.TemporaryDirectory()
         cls.out = os.path.join(cls.tmp.name, "paper")
+        # About 190 s on a quiet 2-core machine; the CI runs the fuzzers beside it.
         cls.code, cls.stdout, cls.stderr = run("paper", "--out", cls.out, "--runs", "2", "--every", "400",
-                                               "--phases", "5", "--experiments", EXPERIMENTS, "--data", SHARED)
+                                               "--phases", "5", "--experiments", EXPERIMENTS, "--data", SHARED,
+                                               timeout=900)
         with open(os.path.join(cls.out, "report.md")) as f:
             cls.report = f.read()
 
@@ -505,7 +507,7 @@ class Params(unittest.TestCase):
     def test_plain(self):
         code, out, _ = run("params")
         self.assertEqual(code, 0)
-        self.assertEqual(len(out.splitlines()), 37)  # 7 robot fields, 30 others
+        self.assertEqual(len(out.splitlines()), 58)  # 21 navigator, 7 robot and 30 other DWA rows
 
 
 class BenchPhases(unittest.TestCase):
@@ -533,7 +535,8 @@ class BenchPhases(unittest.TestCase):
             names = sorted(os.listdir(d))
             self.assertEqual(names, sorted(f"simple_dynamic_{i}_improved.json" for i, _ in failures))
             self.assertTrue(names)
-            trace = json.load(open(os.path.join(d, names[0])))
+            with open(os.path.join(d, names[0])) as f:
+                trace = json.load(f)
             self.assertEqual(trace["format"], "gridnav-trace-1")
             self.assertFalse(trace["result"]["success"])
             if trace["result"]["collision"]:

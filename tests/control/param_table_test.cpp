@@ -5,6 +5,7 @@
 #include <string>
 
 #include "gridnav/control/dwa.hpp"
+#include "gridnav/sim/navigator.hpp"
 
 namespace gridnav::control {
 namespace {
@@ -28,6 +29,8 @@ TEST(ParamTable, EveryFieldHasItsRow) {
   // A field added to the struct and not to its table fails here.
   EXPECT_EQ(field_count<RobotParams>(), robot_param_table().size());
   EXPECT_EQ(field_count<DwaParams>(), dwa_param_table().size() + 1);  // + robot
+  // + planner, planner_options, dwa and tracker, - track_lifetime (tracker.lifetime)
+  EXPECT_EQ(field_count<sim::NavigatorParams>(), sim::navigator_param_table().size() + 4 - 1);
 }
 
 // Each row reaches its own field: changing one row's field changes no other row's value.
@@ -63,6 +66,7 @@ void rows_are_distinct(const std::vector<Param<P>>& table) {
 TEST(ParamTable, RowsReachDistinctFields) {
   rows_are_distinct(robot_param_table());
   rows_are_distinct(dwa_param_table());
+  rows_are_distinct(sim::navigator_param_table());
 }
 
 TEST(ParamTable, RangesAreValidatesAndThePresetsPass) {

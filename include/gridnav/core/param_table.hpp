@@ -31,6 +31,30 @@ struct Param {
   void (*set_choice)(P&, std::string_view) = nullptr;
   const char* choices = "";  // "none, sum or minmax"
 
+  /// A number in [lo, hi] (an end open when *_open).
+  static Param make_number(const char* name, const char* unit, const char* help, double lo, double hi,
+                           bool lo_open, bool hi_open, double& (*ref)(P&)) {
+    Param p{name, ParamKind::Number, unit, help};
+    p.lo = lo;
+    p.hi = hi;
+    p.lo_open = lo_open;
+    p.hi_open = hi_open;
+    p.number = ref;
+    return p;
+  }
+  static Param make_flag(const char* name, const char* help, bool& (*ref)(P&)) {
+    Param p{name, ParamKind::Flag, "", help};
+    p.flag = ref;
+    return p;
+  }
+  static Param make_integer(const char* name, const char* help, int lo, int hi, int& (*ref)(P&)) {
+    Param p{name, ParamKind::Integer, "", help};
+    p.lo = lo;
+    p.hi = hi;
+    p.integer = ref;
+    return p;
+  }
+
   bool in_range(double v) const {
     if (!std::isfinite(v)) return false;
     if (lo_open ? !(v > lo) : !(v >= lo)) return false;

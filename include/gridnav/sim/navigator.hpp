@@ -58,6 +58,11 @@ struct NavigatorParams {
   SensorParams sensor(double position_noise = 0.0, uint64_t seed = 0) const;
 };
 
+/// Every number and switch of NavigatorParams, once (name = the scenario's `navigator:` key,
+/// unit, valid range, help; track_lifetime is tracker.lifetime). The scenario reader,
+/// validate(), the Python properties and `gridnav params` are made from it.
+const std::vector<Param<NavigatorParams>>& navigator_param_table();
+
 /// Why the navigator plans again (SPEC section 5, step 5).
 enum class ReplanReason {
   None,

@@ -1,0 +1,76 @@
+// The navigator's parameters described once (sim/navigator.hpp: navigator_param_table), and
+// their validation.
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "gridnav/sim/navigator.hpp"
+
+namespace gridnav::sim {
+namespace {
+
+using N = NavigatorParams;
+constexpr double kInf = INFINITY;
+
+using Row = Param<N>;
+
+}  // namespace
+
+const std::vector<Param<NavigatorParams>>& navigator_param_table() {
+  static const std::vector<Param<N>> table{
+      Row::make_number("inflation", "m", "planning inflation; < 0: robot radius + half a cell", -kInf, kInf,
+                       false, false, [](N& n) -> double& { return n.inflation; }),
+      Row::make_flag("square_inflation", "inflate by a square window of that half-size (BARN's c-space)",
+                     [](N& n) -> bool& { return n.square_inflation; }),
+      Row::make_flag("tight_fallback", "no path: plan again with the inflation 0.01 cell smaller",
+                     [](N& n) -> bool& { return n.tight_fallback; }),
+      Row::make_number("sample_spacing", "m", "spacing of the smoothed reference path", 0.0, kInf, true,
+                       false, [](N& n) -> double& { return n.sample_spacing; }),
+      Row::make_number("lookahead", "m", "the sub-goal is this far along the reference path", 0.0, kInf, true,
+                       false, [](N& n) -> double& { return n.lookahead; }),
+      Row::make_flag("adaptive_lookahead", "the sub-goal at least abs(v) predict_time + 0.5 m ahead",
+                     [](N& n) -> bool& { return n.adaptive_lookahead; }),
+      Row::make_number("goal_tolerance", "m", "reached within this distance of the goal", 0.0, kInf, true,
+                       false, [](N& n) -> double& { return n.goal_tolerance; }),
+      Row::make_number("deviation", "m", "replan when the robot is farther than this from the path", 0.0,
+                       kInf, true, false, [](N& n) -> double& { return n.deviation; }),
+      Row::make_number("stall_time", "s", "replan when the path left has not shrunk for this long", 0.0, kInf,
+                       true, false, [](N& n) -> double& { return n.stall_time; }),
+      Row::make_number("stall_progress", "m", "the path left must shrink by this much within stall_time", 0.0,
+                       kInf, false, false, [](N& n) -> double& { return n.stall_progress; }),
+      Row::make_number("recovery_time", "s", "after a stall, recover for this long (0: no recovery)", 0.0,
+                       kInf, false, false, [](N& n) -> double& { return n.recovery_time; }),
+      Row::make_number("sensor_range", "m", "unknown cells and movers are seen within this range", 0.0, kInf,
+                       false, false, [](N& n) -> double& { return n.sensor_range; }),
+      Row::make_flag("line_of_sight", "sensing needs a free line to the cell or mover",
+                     [](N& n) -> bool& { return n.line_of_sight; }),
+      Row::make_number("track_lifetime", "s", "a mover's track not seen for this long is dropped", 0.0, kInf,
+                       false, false, [](N& n) -> double& { return n.tracker.lifetime; }),
+      Row::make_flag("sensing_speed_limit", "v <= sqrt(2 a (sensor_range - radius - one cell))",
+                     [](N& n) -> bool& { return n.sensing_speed_limit; }),
+      Row::make_flag("replan", "false: plan once (the ablation 'DWA follows a fixed path')",
+                     [](N& n) -> bool& { return n.replan; }),
+      Row::make_flag("lane_gate",
+                     "wait before a tracked mover's lane unless through in time (off by default)",
+                     [](N& n) -> bool& { return n.lane_gate; }),
+      Row::make_number("lane_margin_time", "s", "lane gate: time to spare when crossing", 0.0, kInf, false,
+                       false, [](N& n) -> double& { return n.lane_margin_time; }),
+      Row::make_number("lane_replan_time", "s",
+                       "lane gate: after waiting this long, plan with the lane blocked", 0.0, kInf, true,
+                       false, [](N& n) -> double& { return n.lane_replan_time; }),
+      Row::make_number("lane_hold_distance", "m", "lane gate: wait this far before the lane", 0.0, kInf,
+                       false, false, [](N& n) -> double& { return n.lane_hold_distance; }),
+      Row::make_number("lane_clearance", "m",
+                       "lane gate: a path sample this close to a mover's lane is in it", 0.0, kInf, false,
+                       false, [](N& n) -> double& { return n.lane_clearance; }),
+  };
+  return table;
+}
+
+void NavigatorParams::validate() const {
+  check_ranges(navigator_param_table(), *this, "navigator parameter");
+  tracker.validate();
+  dwa.validate();
+}
+
+}  // namespace gridnav::sim
