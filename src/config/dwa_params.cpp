@@ -24,14 +24,6 @@ namespace {
 
 using detail::line_of;
 
-// Readers of one scalar, with the key in their errors.
-double number(const YAML::Node& n, const std::string& key, const std::string& file) {
-  return detail::yaml_number(n, key, file);
-}
-bool boolean(const YAML::Node& n, const std::string& key, const std::string& file) {
-  return detail::yaml_bool(n, key, file);
-}
-
 using Setter = std::function<void(control::DwaParams&, const YAML::Node&, const std::string&)>;
 
 // The YAML reader of one table row (ranges are validate()'s, after every key is read: a

@@ -72,22 +72,8 @@ struct Reader {
   }
 };
 
-}  // namespace
-
-Scenario parse_scenario(std::string_view yaml, const std::string& name) {
-  const YAML::Node root = detail::load_yaml(yaml, name);
-  const Reader r{name};
-  if (!root.IsMap()) throw ParseError(name, 0, "expected a YAML mapping (map, start, goal, ...)");
-  r.only(root,
-         {"map", "resolution", "origin", "cell_shape", "start", "goal", "time_limit", "d_safe", "seed",
-          "sensor_noise", "dwa", "planner", "navigator", "unknown", "movers", "name"},
-         "");
-  for (const char* key : {"map", "start", "goal"}) {
-    if (!root[key]) throw ParseError(name, 0, std::string("missing key '") + key + "'");
-  }
-  Scenario s;
-  s.name = root["name"] ? r.text(root["name"], "name") : detail::basename(name);
-  // The map, relative to the scenario file.
+// The map (relative to the scenario file), its resolution, origin and cell shape.
+void read_world_map(const Reader& r, const YAML::Node& root, const std::string& name, Scenario& s) {
   std::string map_path = r.text(root["map"], "map");
   if (map_path.front() != '/' && !detail::dirname(name).empty())
     map_path = detail::dirname(name) + "/" + map_path;
@@ -107,112 +93,120 @@ Scenario parse_scenario(std::string_view yaml, const std::string& name) {
   if (root["cell_shape"])
     s.world.cell_shape = r.choice(root["cell_shape"], "cell_shape", sim::parse_cell_shape);
   s.world.known = s.world.truth;
-  // Unknown obstacles: blocked in the truth only.
-  if (const YAML::Node u = root["unknown"]) {
-    r.only(u, {"cells", "rects"}, "unknown");
-    auto mark = [&](const YAML::Node& at, int64_t x0, int64_t y0, int64_t x1, int64_t y1) {
-      if (x0 > x1 || y0 > y1 || x0 < 0 || y0 < 0 || x1 >= s.world.truth.width() ||
-          y1 >= s.world.truth.height()) {
-        r.fail(at, "unknown obstacle outside the " + std::to_string(s.world.truth.width()) + " x " +
-                       std::to_string(s.world.truth.height()) + " map (or x0 > x1, y0 > y1)");
-      }
-      for (int64_t y = y0; y <= y1; ++y) {
-        for (int64_t x = x0; x <= x1; ++x) s.world.truth.set_blocked(int32_t(x), int32_t(y), true);
-      }
-    };
-    auto integer = [&](const YAML::Node& n) {
-      const double v = r.number(n, "unknown");
-      if (v != std::floor(v)) r.fail(n, "'unknown' cells are integers");
-      return int64_t(v);
-    };
-    if (const YAML::Node cells = u["cells"]) {
-      if (!cells.IsSequence()) r.fail(cells, "'unknown.cells' must be a list of [x, y]");
-      for (const auto& c : cells) {
-        if (!c.IsSequence() || c.size() != 2) r.fail(c, "'unknown.cells' entries are [x, y]");
-        mark(c, integer(c[0]), integer(c[1]), integer(c[0]), integer(c[1]));
-      }
+}
+
+// Unknown obstacles: blocked in the truth only.
+void read_unknown(const Reader& r, const YAML::Node& u, Scenario& s) {
+  r.only(u, {"cells", "rects"}, "unknown");
+  auto mark = [&](const YAML::Node& at, int64_t x0, int64_t y0, int64_t x1, int64_t y1) {
+    if (x0 > x1 || y0 > y1 || x0 < 0 || y0 < 0 || x1 >= s.world.truth.width() ||
+        y1 >= s.world.truth.height()) {
+      r.fail(at, "unknown obstacle outside the " + std::to_string(s.world.truth.width()) + " x " +
+                     std::to_string(s.world.truth.height()) + " map (or x0 > x1, y0 > y1)");
     }
-    if (const YAML::Node rects = u["rects"]) {
-      if (!rects.IsSequence()) r.fail(rects, "'unknown.rects' must be a list of [x0, y0, x1, y1]");
-      for (const auto& c : rects) {
-        if (!c.IsSequence() || c.size() != 4) r.fail(c, "'unknown.rects' entries are [x0, y0, x1, y1]");
-        mark(c, integer(c[0]), integer(c[1]), integer(c[2]), integer(c[3]));
-      }
+    for (int64_t y = y0; y <= y1; ++y) {
+      for (int64_t x = x0; x <= x1; ++x) s.world.truth.set_blocked(int32_t(x), int32_t(y), true);
+    }
+  };
+  auto integer = [&](const YAML::Node& n) {
+    const double v = r.number(n, "unknown");
+    if (v != std::floor(v)) r.fail(n, "'unknown' cells are integers");
+    return int64_t(v);
+  };
+  if (const YAML::Node cells = u["cells"]) {
+    if (!cells.IsSequence()) r.fail(cells, "'unknown.cells' must be a list of [x, y]");
+    for (const auto& c : cells) {
+      if (!c.IsSequence() || c.size() != 2) r.fail(c, "'unknown.cells' entries are [x, y]");
+      mark(c, integer(c[0]), integer(c[1]), integer(c[0]), integer(c[1]));
     }
   }
-  if (const YAML::Node movers = root["movers"]) {
-    if (!movers.IsSequence()) r.fail(movers, "'movers' must be a list");
-    for (const auto& m : movers) {
-      r.only(m, {"shape", "radius", "half_extent", "speed", "waypoints", "loop", "phase"}, "movers");
-      sim::Mover mv;
-      if (m["shape"]) {
-        const std::string shape = r.text(m["shape"], "movers.shape");
-        if (shape != "disc" && shape != "box") r.fail(m["shape"], "'movers.shape' must be disc or box");
-        mv.box = shape == "box";
-      }
-      if (m["radius"]) mv.radius = r.positive(m["radius"], "movers.radius");
-      if (m["half_extent"]) {
-        const auto h = r.numbers(m["half_extent"], "movers.half_extent", 2);
-        if (!(h[0] > 0 && h[1] > 0)) r.fail(m["half_extent"], "'movers.half_extent' must be > 0");
-        mv.half_extent = {h[0], h[1]};
-      }
-      if (m["speed"]) {
-        mv.speed = r.number(m["speed"], "movers.speed");
-        if (!(mv.speed > 0.0))
-          r.fail(m["speed"], "'movers.speed' must be > 0 [m/s] (a mover that stands is a static obstacle)");
-      }
-      if (m["loop"]) mv.loop = r.boolean(m["loop"], "movers.loop");
-      if (m["phase"]) mv.phase = r.number(m["phase"], "movers.phase");
-      if (!m["waypoints"] || !m["waypoints"].IsSequence() || m["waypoints"].size() < 2) {
-        r.fail(m, "'movers.waypoints' must list at least two [x, y]");
-      }
-      for (const auto& w : m["waypoints"]) {
-        const auto xy = r.numbers(w, "movers.waypoints", 2);
-        mv.waypoints.push_back({xy[0], xy[1]});
-      }
-      try {
-        mv.validate();
-      } catch (const std::invalid_argument& e) {
-        r.fail(m, e.what());
-      }
-      s.world.movers.push_back(mv);
+  if (const YAML::Node rects = u["rects"]) {
+    if (!rects.IsSequence()) r.fail(rects, "'unknown.rects' must be a list of [x0, y0, x1, y1]");
+    for (const auto& c : rects) {
+      if (!c.IsSequence() || c.size() != 4) r.fail(c, "'unknown.rects' entries are [x0, y0, x1, y1]");
+      mark(c, integer(c[0]), integer(c[1]), integer(c[2]), integer(c[3]));
     }
   }
-  // Robot, DWA and navigator.
-  if (root["dwa"]) s.navigator.dwa = detail::parse_dwa_node(root["dwa"], name);
-  if (const YAML::Node pl = root["planner"]) {
-    r.only(pl, {"name", "pruning", "weight", "heuristic", "reopen", "fallback"}, "planner");
-    if (pl["name"]) {
-      s.navigator.planner = r.text(pl["name"], "planner.name");
-      const auto& known = plan::planner_names();
-      if (std::find(known.begin(), known.end(), s.navigator.planner) == known.end()) {
-        r.fail(pl["name"], "unknown planner '" + s.navigator.planner + "'");
-      }
+}
+
+void read_movers(const Reader& r, const YAML::Node& movers, Scenario& s) {
+  if (!movers.IsSequence()) r.fail(movers, "'movers' must be a list");
+  for (const auto& m : movers) {
+    r.only(m, {"shape", "radius", "half_extent", "speed", "waypoints", "loop", "phase"}, "movers");
+    sim::Mover mv;
+    if (m["shape"]) {
+      const std::string shape = r.text(m["shape"], "movers.shape");
+      if (shape != "disc" && shape != "box") r.fail(m["shape"], "'movers.shape' must be disc or box");
+      mv.box = shape == "box";
     }
-    auto& o = s.navigator.planner_options.improved;
-    if (pl["pruning"]) o.quadrant_pruning = r.boolean(pl["pruning"], "planner.pruning");
-    if (pl["reopen"]) o.reopen = r.boolean(pl["reopen"], "planner.reopen");
-    if (pl["fallback"])
-      o.fallback = s.navigator.planner_options.bijps.fallback = r.boolean(pl["fallback"], "planner.fallback");
-    if (pl["weight"]) o.weight = r.choice(pl["weight"], "planner.weight", plan::parse_weight_form);
-    if (pl["heuristic"])
-      o.heuristic = r.choice(pl["heuristic"], "planner.heuristic", plan::parse_base_heuristic);
-  }
-  if (const YAML::Node nv = root["navigator"]) {
-    const auto& table = sim::navigator_param_table();
-    std::set<std::string> keys;
-    for (const auto& f : table) keys.insert(f.name);
-    r.only(nv, keys, "navigator");
-    for (const auto& f : table) {
-      if (const YAML::Node v = nv[f.name])
-        detail::read_param(f, s.navigator, v, std::string("navigator.") + f.name, name);
+    if (m["radius"]) mv.radius = r.positive(m["radius"], "movers.radius");
+    if (m["half_extent"]) {
+      const auto h = r.numbers(m["half_extent"], "movers.half_extent", 2);
+      if (!(h[0] > 0 && h[1] > 0)) r.fail(m["half_extent"], "'movers.half_extent' must be > 0");
+      mv.half_extent = {h[0], h[1]};
+    }
+    if (m["speed"]) {
+      mv.speed = r.number(m["speed"], "movers.speed");
+      if (!(mv.speed > 0.0))
+        r.fail(m["speed"], "'movers.speed' must be > 0 [m/s] (a mover that stands is a static obstacle)");
+    }
+    if (m["loop"]) mv.loop = r.boolean(m["loop"], "movers.loop");
+    if (m["phase"]) mv.phase = r.number(m["phase"], "movers.phase");
+    if (!m["waypoints"] || !m["waypoints"].IsSequence() || m["waypoints"].size() < 2) {
+      r.fail(m, "'movers.waypoints' must list at least two [x, y]");
+    }
+    for (const auto& w : m["waypoints"]) {
+      const auto xy = r.numbers(w, "movers.waypoints", 2);
+      mv.waypoints.push_back({xy[0], xy[1]});
     }
     try {
-      s.navigator.validate();
+      mv.validate();
     } catch (const std::invalid_argument& e) {
-      r.fail(nv, e.what());
+      r.fail(m, e.what());
+    }
+    s.world.movers.push_back(mv);
+  }
+}
+
+// The global planner: its name and the improved JPS's switches.
+void read_planner(const Reader& r, const YAML::Node& pl, Scenario& s) {
+  r.only(pl, {"name", "pruning", "weight", "heuristic", "reopen", "fallback"}, "planner");
+  if (pl["name"]) {
+    s.navigator.planner = r.text(pl["name"], "planner.name");
+    const auto& known = plan::planner_names();
+    if (std::find(known.begin(), known.end(), s.navigator.planner) == known.end()) {
+      r.fail(pl["name"], "unknown planner '" + s.navigator.planner + "'");
     }
   }
+  auto& o = s.navigator.planner_options.improved;
+  if (pl["pruning"]) o.quadrant_pruning = r.boolean(pl["pruning"], "planner.pruning");
+  if (pl["reopen"]) o.reopen = r.boolean(pl["reopen"], "planner.reopen");
+  if (pl["fallback"])
+    o.fallback = s.navigator.planner_options.bijps.fallback = r.boolean(pl["fallback"], "planner.fallback");
+  if (pl["weight"]) o.weight = r.choice(pl["weight"], "planner.weight", plan::parse_weight_form);
+  if (pl["heuristic"])
+    o.heuristic = r.choice(pl["heuristic"], "planner.heuristic", plan::parse_base_heuristic);
+}
+
+// The navigator's keys, from its parameter table.
+void read_navigator(const Reader& r, const YAML::Node& nv, const std::string& name, Scenario& s) {
+  const auto& table = sim::navigator_param_table();
+  std::set<std::string> keys;
+  for (const auto& f : table) keys.insert(f.name);
+  r.only(nv, keys, "navigator");
+  for (const auto& f : table) {
+    if (const YAML::Node v = nv[f.name])
+      detail::read_param(f, s.navigator, v, std::string("navigator.") + f.name, name);
+  }
+  try {
+    s.navigator.validate();
+  } catch (const std::invalid_argument& e) {
+    r.fail(nv, e.what());
+  }
+}
+
+// Start, goal and the episode's limits; the start and the goal must be free for the robot.
+void read_episode(const Reader& r, const YAML::Node& root, Scenario& s) {
   const auto st = r.numbers(root["start"], "start", 3);
   const auto gl = r.numbers(root["goal"], "goal", 2);
   s.episode.start = {st[0], st[1], st[2]};
@@ -221,7 +215,9 @@ Scenario parse_scenario(std::string_view yaml, const std::string& name) {
   if (root["d_safe"]) s.episode.d_safe = r.number(root["d_safe"], "d_safe");
   if (root["seed"]) {
     const double v = r.number(root["seed"], "seed");
-    if (v < 0 || v != std::floor(v)) r.fail(root["seed"], "'seed' must be a non-negative integer");
+    // Every integer up to 2^53 is exact in a double (and fits the uint64 seed).
+    if (v < 0 || v != std::floor(v) || v > 9007199254740992.0)
+      r.fail(root["seed"], "'seed' must be an integer in 0..2^53");
     s.seed = uint64_t(v);
   }
   s.episode.seed = s.seed;
@@ -238,6 +234,30 @@ Scenario parse_scenario(std::string_view yaml, const std::string& name) {
   if (s.world.static_gap({gl[0], gl[1]}, 0.0, 1.0) <= 0.0) {
     r.fail(root["goal"], "the goal is inside an obstacle or outside the map");
   }
+}
+
+}  // namespace
+
+Scenario parse_scenario(std::string_view yaml, const std::string& name) {
+  const YAML::Node root = detail::load_yaml(yaml, name);
+  const Reader r{name};
+  if (!root.IsMap()) throw ParseError(name, 0, "expected a YAML mapping (map, start, goal, ...)");
+  r.only(root,
+         {"map", "resolution", "origin", "cell_shape", "start", "goal", "time_limit", "d_safe", "seed",
+          "sensor_noise", "dwa", "planner", "navigator", "unknown", "movers", "name"},
+         "");
+  for (const char* key : {"map", "start", "goal"}) {
+    if (!root[key]) throw ParseError(name, 0, std::string("missing key '") + key + "'");
+  }
+  Scenario s;
+  s.name = root["name"] ? r.text(root["name"], "name") : detail::basename(name);
+  read_world_map(r, root, name, s);
+  if (const YAML::Node u = root["unknown"]) read_unknown(r, u, s);
+  if (const YAML::Node movers = root["movers"]) read_movers(r, movers, s);
+  if (root["dwa"]) s.navigator.dwa = detail::parse_dwa_node(root["dwa"], name);
+  if (const YAML::Node pl = root["planner"]) read_planner(r, pl, s);
+  if (const YAML::Node nv = root["navigator"]) read_navigator(r, nv, name, s);
+  read_episode(r, root, s);
   return s;
 }
 

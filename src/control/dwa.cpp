@@ -5,13 +5,10 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numbers>
 #include <stdexcept>
 
 namespace gridnav::control {
 namespace {
-
-constexpr double kPi = std::numbers::pi;
 
 // Scales each admissible entry of raw into out by the chosen normalization.
 // sigma of a term: out = (raw - offset) / scale over the admissible rollouts, with the scale

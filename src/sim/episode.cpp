@@ -75,6 +75,52 @@ Contact describe_contact(const World& w, Pose2D a, control::Twist2D u, double t0
   return c;
 }
 
+// The control cycle's mean, max, p95 and p99 from out.cycle_us.
+void summarize_cycles(EpisodeResult& out) {
+  const std::vector<double>& cycle_us = out.cycle_us;
+  if (cycle_us.empty()) return;
+  double sum = 0.0;
+  for (const double c : cycle_us) sum += c;
+  out.mean_cycle_us = sum / double(cycle_us.size());
+  out.max_cycle_us = *std::max_element(cycle_us.begin(), cycle_us.end());
+  std::vector<double> sorted = cycle_us;
+  for (const auto& [q, value] : {std::pair{0.95, &out.p95_cycle_us}, std::pair{0.99, &out.p99_cycle_us}}) {
+    const size_t k = size_t(std::ceil(q * double(sorted.size()))) - 1;
+    std::nth_element(sorted.begin(), sorted.begin() + std::ptrdiff_t(k), sorted.end());
+    *value = sorted[k];
+  }
+}
+
+// One cycle of the trace: the pose reached, the command, the movers (true and tracked), and with
+// record_search an even subset of the cycle's DWA samples and the chosen one.
+TraceStep trace_step(const World& world, const NavigatorParams& params, double t, Pose2D pose, double gap,
+                     NavigatorStep& s, bool record_search) {
+  TraceStep step;
+  step.t = t;
+  step.pose = pose;
+  step.command = s.command;
+  step.wheels = control::to_wheels(s.command, params.dwa.robot.wheel_base);
+  step.subgoal = s.subgoal;
+  step.gap = gap;
+  step.replanned = s.replanned;
+  step.replan_reason = to_string(s.replan_reason);
+  step.revealed = std::move(s.revealed);
+  for (const Mover& m : world.movers) step.movers.push_back(m.position(t));
+  step.tracked = std::move(s.movers);
+  step.evasive = s.evasive;
+  step.holding = s.holding;
+  if (record_search) {
+    const control::DwaResult& d = s.dwa;
+    const size_t n = d.samples.size(), stride = std::max<size_t>(1, (n + kRolloutsKept - 1) / kRolloutsKept);
+    for (size_t i = 0; i < n; ++i) {
+      const bool chosen = int(i) == d.best;
+      if (i % stride != 0 && !chosen) continue;
+      step.rollouts.push_back({d.samples[i], d.admissible[i] != 0, chosen});
+    }
+  }
+  return step;
+}
+
 }  // namespace
 
 EpisodeResult run_episode(const World& world, const EpisodeSpec& spec, const NavigatorParams& params) {
@@ -139,34 +185,7 @@ EpisodeResult run_episode(const World& world, const EpisodeSpec& spec, const Nav
     velocity = s.command;
     t += dt;
     ++out.steps;
-    if (spec.record_trace) {
-      TraceStep step;
-      step.t = t;
-      step.pose = pose;
-      step.command = s.command;
-      step.wheels = control::to_wheels(s.command, params.dwa.robot.wheel_base);
-      step.subgoal = s.subgoal;
-      step.gap = g;
-      step.replanned = s.replanned;
-      step.replan_reason = to_string(s.replan_reason);
-      step.revealed = std::move(s.revealed);
-      for (const Mover& m : world.movers) step.movers.push_back(m.position(t));
-      step.tracked = std::move(s.movers);
-      step.evasive = s.evasive;
-      step.holding = s.holding;
-      if (spec.record_search) {
-        // The cycle's DWA samples seen from the pose it started at: an even subset and the chosen.
-        const control::DwaResult& d = s.dwa;
-        const size_t n = d.samples.size(),
-                     stride = std::max<size_t>(1, (n + kRolloutsKept - 1) / kRolloutsKept);
-        for (size_t i = 0; i < n; ++i) {
-          const bool chosen = int(i) == d.best;
-          if (i % stride != 0 && !chosen) continue;
-          step.rollouts.push_back({d.samples[i], d.admissible[i] != 0, chosen});
-        }
-      }
-      out.trace.push_back(std::move(step));
-    }
+    if (spec.record_trace) out.trace.push_back(trace_step(world, params, t, pose, g, s, spec.record_search));
     if (g <= 0.0) {
       out.collision = true;
       out.contacts.push_back(describe_contact(world, pose_before, s.command, t - dt, dt, r));
@@ -177,18 +196,7 @@ EpisodeResult run_episode(const World& world, const EpisodeSpec& spec, const Nav
   out.replans = nav.replans();
   // Ran out of time with no path to the goal on the map the robot knows.
   out.no_path = !out.success && !out.collision && !nav.has_path();
-  if (!cycle_us.empty()) {
-    double sum = 0.0;
-    for (const double c : cycle_us) sum += c;
-    out.mean_cycle_us = sum / double(cycle_us.size());
-    out.max_cycle_us = *std::max_element(cycle_us.begin(), cycle_us.end());
-    std::vector<double> sorted = cycle_us;
-    for (const auto& [q, value] : {std::pair{0.95, &out.p95_cycle_us}, std::pair{0.99, &out.p99_cycle_us}}) {
-      const size_t k = size_t(std::ceil(q * double(sorted.size()))) - 1;
-      std::nth_element(sorted.begin(), sorted.begin() + std::ptrdiff_t(k), sorted.end());
-      *value = sorted[k];
-    }
-  }
+  summarize_cycles(out);
   return out;
 }
 

@@ -35,6 +35,15 @@ TEST(ScenarioNames, EnumKeysNameFileLineAndChoices) {
             "s.yaml:5: 'normalization' must be none, sum or minmax, got 'max'");
 }
 
+TEST(ScenarioNames, ASeedBeyondTheExactIntegersIsRefused) {
+  // 1e20 does not fit the 64-bit seed (it became 0); 2^53 is the last exactly read integer.
+  EXPECT_EQ(error_of_scenario("seed: 1e20\n"), "s.yaml:5: 'seed' must be an integer in 0..2^53");
+  EXPECT_EQ(error_of_scenario("seed: -1\n"), "s.yaml:5: 'seed' must be an integer in 0..2^53");
+  Scenario s;
+  ASSERT_EQ(error_of_scenario("seed: 9007199254740992\n", &s), "");
+  EXPECT_EQ(s.seed, uint64_t(1) << 53);
+}
+
 TEST(ScenarioNames, EnumKeysAreRead) {
   Scenario s;
   ASSERT_EQ(error_of_scenario("cell_shape: disc\nplanner: {weight: linear, heuristic: octile}\n"
