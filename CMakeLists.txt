@@ -88,6 +88,7 @@ add_library(gridnav_sim
   src/sim/navigator.cpp
   src/sim/navigator_params.cpp
   src/sim/episode.cpp
+  src/sim/encounters.cpp
   src/sim/dynamic_worlds.cpp)
 target_link_libraries(gridnav_sim PUBLIC gridnav_plan gridnav_smooth gridnav_control
                       PRIVATE $<BUILD_INTERFACE:gridnav_warnings>)
@@ -121,25 +122,30 @@ pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 file(READ src/report/replay.html GRIDNAV_REPLAY_HTML)
 configure_file(src/report/replay_page.inc.in ${CMAKE_CURRENT_BINARY_DIR}/generated/replay_page.inc @ONLY)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS src/report/replay.html)
-add_library(gridnav_report src/report/trace.cpp src/report/render.cpp src/report/replay.cpp src/report/stats.cpp)
+# report: traces, summaries, statistics, encounters, the replay page (no Cairo).
+add_library(gridnav_report src/report/trace.cpp src/report/replay.cpp src/report/stats.cpp src/report/encounters.cpp)
 target_include_directories(gridnav_report PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(gridnav_report PUBLIC gridnav_config gridnav_io gridnav_sim
+                      PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> $<BUILD_INTERFACE:gridnav_warnings>)
+# render: the pictures (PNG and SVG with Cairo).
+add_library(gridnav_render src/report/render.cpp)
+target_link_libraries(gridnav_render PUBLIC gridnav_report
                       PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> PkgConfig::CAIRO
                               $<BUILD_INTERFACE:gridnav_warnings>)
 
 # The whole library as one target: gridnav::gridnav once installed (find_package(gridnav)).
 add_library(gridnav_all INTERFACE)
-target_link_libraries(gridnav_all INTERFACE gridnav_report gridnav_config gridnav_io gridnav_sim gridnav_control gridnav_smooth
+target_link_libraries(gridnav_all INTERFACE gridnav_render gridnav_report gridnav_config gridnav_io gridnav_sim gridnav_control gridnav_smooth
                       gridnav_plan gridnav_core)
 set_target_properties(gridnav_all PROPERTIES EXPORT_NAME gridnav)
-foreach(part core plan smooth control sim io config report)
+foreach(part core plan smooth control sim io config report render)
   set_target_properties(gridnav_${part} PROPERTIES EXPORT_NAME ${part})
 endforeach()
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 install(TARGETS gridnav_all gridnav_core gridnav_plan gridnav_smooth gridnav_control gridnav_sim gridnav_io gridnav_config
-                gridnav_report
+                gridnav_report gridnav_render
         EXPORT gridnavTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/gridnav DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT gridnavTargets NAMESPACE gridnav:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/gridnav)
@@ -169,7 +175,7 @@ if(GRIDNAV_BUILD_APPS)
     apps/gridnav/cmd_params.cpp
     apps/gridnav/paper.cpp
     apps/gridnav/common.cpp)
-  target_link_libraries(gridnav PRIVATE gridnav_report gridnav_config gridnav_plan gridnav_smooth gridnav_control gridnav_io CLI11::CLI11
+  target_link_libraries(gridnav PRIVATE gridnav_render gridnav_report gridnav_config gridnav_plan gridnav_smooth gridnav_control gridnav_io CLI11::CLI11
                         nlohmann_json::nlohmann_json fmt::fmt Threads::Threads gridnav_warnings)
   # CLI11 alone takes 6 s to compile in each subcommand's file: compile it (and json, fmt) once.
   target_precompile_headers(gridnav PRIVATE <CLI/CLI.hpp> <nlohmann/json.hpp> <fmt/core.h>)
@@ -182,7 +188,7 @@ if(GRIDNAV_BUILD_PYTHON)
   set(PYBIND11_FINDPYTHON ON)
   find_package(pybind11 CONFIG REQUIRED)
   pybind11_add_module(_gridnav NO_EXTRAS python/src/module.cpp)  # no LTO: a fast link
-  target_link_libraries(_gridnav PRIVATE gridnav_report gridnav_config gridnav_sim gridnav_plan gridnav_smooth
+  target_link_libraries(_gridnav PRIVATE gridnav_render gridnav_report gridnav_config gridnav_sim gridnav_plan gridnav_smooth
                         gridnav_control gridnav_io gridnav_warnings)
   # build/<preset>/python/gridnav is the package: PYTHONPATH=build/<preset>/python.
   set_target_properties(_gridnav PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python/gridnav)

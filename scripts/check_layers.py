@@ -22,7 +22,13 @@ ALLOWED = {
     "io": {"core"},
     "config": {"core", "io", "plan", "smooth", "control", "sim"},
     "report": {"core", "io", "config", "plan", "smooth", "control", "sim"},
+    # gridnav_render (src/report/render.cpp, Cairo) is a library of its own: pictures need it,
+    # summaries do not.
+    "render": {"core", "io", "config", "plan", "smooth", "control", "sim", "report"},
 }
+
+# External libraries a library must not link: summaries and traces need no Cairo.
+FORBIDDEN_LINKS = {"report": ["CAIRO", "cairo"]}
 
 INCLUDE = re.compile(r'^\s*#\s*include\s*[<"]gridnav/([a-z_]+)/')
 RELATIVE = re.compile(r'^\s*#\s*include\s*"\.\./([a-z_]+)/')
@@ -60,6 +66,9 @@ def link_violations(root):
         if lib not in ALLOWED:
             continue
         line = text.count("\n", 0, m.start()) + 1
+        for bad in FORBIDDEN_LINKS.get(lib, []):
+            if bad in m.group(2):
+                out.append(f"CMakeLists.txt:{line}: gridnav_{lib} links {bad} (it must not)")
         for used in re.findall(r"\bgridnav_([a-z_]+)\b", m.group(2)):
             if used in ALLOWED and used != lib and used not in ALLOWED[lib]:
                 out.append(f"CMakeLists.txt:{line}: gridnav_{lib} links gridnav_{used} "

@@ -21,6 +21,7 @@ add_executable(gridnav_tests
   control/rollout_test.cpp
   sim/sim_test.cpp
   sim/perception_test.cpp
+  sim/encounters_test.cpp
   io/movingai_test.cpp
   io/formats_test.cpp
   config/dwa_params_test.cpp
@@ -30,7 +31,7 @@ add_executable(gridnav_tests
 # White-box tests of internal pieces (the jump scanner) see src/plan.
 target_include_directories(gridnav_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/plan)
 find_package(nlohmann_json REQUIRED)
-target_link_libraries(gridnav_tests PRIVATE gridnav_report gridnav_config gridnav_sim gridnav_plan gridnav_smooth gridnav_control gridnav_io GTest::gtest_main
+target_link_libraries(gridnav_tests PRIVATE gridnav_render gridnav_report gridnav_config gridnav_sim gridnav_plan gridnav_smooth gridnav_control gridnav_io GTest::gtest_main
                       PkgConfig::CAIRO
                       nlohmann_json::nlohmann_json
                       gridnav_warnings)

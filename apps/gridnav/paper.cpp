@@ -10,6 +10,7 @@
 #include "gridnav/io/error.hpp"
 #include "gridnav/io/movingai.hpp"
 #include "gridnav/report/trace.hpp"
+#include "gridnav/sim/encounters.hpp"
 
 namespace gridnav::app {
 namespace {
@@ -176,7 +177,7 @@ DynamicRun dynamic_run(const std::string& experiments, const std::string& name, 
       out.reference_length += std::hypot(ref[i].x - ref[i - 1].x, ref[i].y - ref[i - 1].y);
     }
   }
-  out.encounters = report::mover_encounters(out.trace_json);
+  out.encounters = sim::mover_encounters(s.world, out.result, s.navigator.dwa.robot.radius);
   return out;
 }
 

@@ -1,5 +1,6 @@
 #include "gridnav/report/render.hpp"
-#include "gridnav/control/moving_obstacle.hpp"
+
+#include "trace_reading.hpp"
 
 #include <cairo-svg.h>
 #include <cairo.h>
@@ -323,30 +324,12 @@ void draw_trace(cairo_t* cr, const nlohmann::json& t, const RenderOptions& o, co
                {kMagenta, "replan point"}});
 }
 
-nlohmann::json parse_trace(const std::string& text) {
-  try {
-    return nlohmann::json::parse(text);
-  } catch (const nlohmann::json::exception& e) {
-    throw std::invalid_argument(std::string("not a trace (JSON): ") + e.what());
-  }
-}
-
-// Runs `body` turning the JSON library's errors (a missing field, a wrong type) into ours.
-template <class Body>
-auto reading_trace(Body&& body) {
-  try {
-    return body();
-  } catch (const nlohmann::json::exception& e) {
-    throw std::invalid_argument(std::string("not a gridnav trace: ") + e.what());
-  }
-}
-
 }  // namespace
 
 void render_trace(const std::string& trace_json_text, const std::string& out_path, const RenderOptions& o) {
   check_options(out_path, o);
-  const nlohmann::json t = parse_trace(trace_json_text);
-  reading_trace([&] {
+  const nlohmann::json t = detail::parse_trace(trace_json_text);
+  detail::reading_trace([&] {
     const nlohmann::json& w = t.at("world");
     const double res = w.at("resolution").get<double>();
     const MapLayout m = map_layout(w.at("origin").at(0).get<double>(), w.at("origin").at(1).get<double>(),
@@ -430,82 +413,11 @@ void render_plan(const PlanPicture& p, const std::string& out_path, const Render
 
 // ---- velocity profiles --------------------------------------------------------------------
 
-namespace {
-
-// Surface-to-surface distance from a disc robot at (x, y) to mover k at (mx, my): the one gap
-// rule (control::shape_gap) on the trace's mover.
-double mover_distance(const nlohmann::json& mover, double x, double y, double mx, double my, double r) {
-  control::MovingObstacle o;
-  o.box = mover.at("shape").get<std::string>() == "box";
-  if (o.box) {
-    o.half_extent = {mover.at("half_extent").at(0).get<double>(),
-                     mover.at("half_extent").at(1).get<double>()};
-  } else {
-    o.radius = mover.at("radius").get<double>();
-  }
-  return control::shape_gap(o, {mx, my}, {x, y}, r);
-}
-
-std::vector<Encounter> encounters_of(const nlohmann::json& t, double distance) {
-  const nlohmann::json& movers = t.at("world").at("movers");
-  const nlohmann::json& trace = t.at("trace");
-  const double r = t.value("robot_radius", 0.0);
-  std::vector<Encounter> out;
-  for (size_t k = 0; k < movers.size(); ++k) {
-    bool inside = false;
-    Encounter e;
-    for (size_t i = 0; i < trace.size(); ++i) {
-      const nlohmann::json& s = trace[i];
-      const nlohmann::json& at = s.at("movers").at(k);
-      const double d = mover_distance(movers[k], s.at("x").get<double>(), s.at("y").get<double>(),
-                                      at.at(0).get<double>(), at.at(1).get<double>(), r);
-      const double v = s.at("v").get<double>(), w = std::abs(s.at("omega").get<double>());
-      const double t_now = s.at("t").get<double>();
-      if (d < distance && !inside) {
-        inside = true;
-        e = Encounter{};
-        e.mover = int(k);
-        e.t_begin = t_now;
-        e.min_distance = d;
-        e.v_before = i > 0 ? trace[i - 1].at("v").get<double>() : v;
-        e.v_min = v;
-        e.omega_peak = w;
-      }
-      if (inside) {
-        e.t_end = t_now;
-        e.min_distance = std::min(e.min_distance, d);
-        e.v_min = std::min(e.v_min, v);
-        e.omega_peak = std::max(e.omega_peak, w);
-      }
-      if (inside && (d >= distance || i + 1 == trace.size())) {
-        inside = false;
-        e.slowed = e.v_min < 0.8 * e.v_before;
-        e.steered = e.omega_peak > 0.2;
-        out.push_back(e);
-      }
-    }
-  }
-  std::sort(out.begin(), out.end(), [](const Encounter& a, const Encounter& b) {
-    return a.t_begin != b.t_begin ? a.t_begin < b.t_begin : a.mover < b.mover;
-  });
-  return out;
-}
-
-}  // namespace
-
-std::vector<Encounter> mover_encounters(const std::string& trace_json_text, double distance) {
-  if (!(distance > 0.0 && std::isfinite(distance))) {
-    throw std::invalid_argument("the encounter distance must be a positive number [m]");
-  }
-  const nlohmann::json t = parse_trace(trace_json_text);
-  return reading_trace([&] { return encounters_of(t, distance); });
-}
-
 void render_velocity(const std::string& trace_json_text, const std::string& out_path,
                      const RenderOptions& o) {
   check_options(out_path, o);
-  const nlohmann::json t = parse_trace(trace_json_text);
-  reading_trace([&] {
+  const nlohmann::json t = detail::parse_trace(trace_json_text);
+  detail::reading_trace([&] {
     const nlohmann::json& trace = t.at("trace");
     std::vector<double> ts, vs, ws;
     for (const auto& s : trace) {
@@ -522,7 +434,7 @@ void render_velocity(const std::string& trace_json_text, const std::string& out_
         ws0.push_back(q.at(2).get<double>());
       }
     }
-    const std::vector<Encounter> enc = encounters_of(t, 2.0);
+    const std::vector<Encounter> enc = detail::encounters_of(t, 2.0);
     const double width = o.width_px, left = 70, right = 30, top = 40, panel = 190, gap = 56;
     const double height = top + 2 * panel + gap + 48;
     const double t_end = ts.empty() ? 1.0 : std::max(ts.back(), 1e-3);

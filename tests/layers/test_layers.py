@@ -20,10 +20,12 @@ with tempfile.TemporaryDirectory() as d:
     (fixture / "include" / "gridnav" / "plan" / "up.hpp").write_text("#include <gridnav/report/trace.hpp>\n")
     (fixture / "CMakeLists.txt").write_text("add_library(gridnav_io src/io/bad.cpp)\n"
                                             "target_link_libraries(gridnav_io PUBLIC gridnav_core\n"
-                                            "                      gridnav_control)\n")
+                                            "                      gridnav_control)\n"
+                                            "target_link_libraries(gridnav_report PRIVATE PkgConfig::CAIRO)\n")
     bad = subprocess.run([sys.executable, checker, str(fixture)], capture_output=True, text=True)
     assert bad.returncode == 1, bad
     for expected in ("src/io/bad.cpp:2: io includes sim", "include/gridnav/plan/up.hpp:1: plan includes report",
-                     "CMakeLists.txt:2: gridnav_io links gridnav_control", "3 layering violation(s)"):
+                     "CMakeLists.txt:2: gridnav_io links gridnav_control",
+                     "CMakeLists.txt:4: gridnav_report links CAIRO", "4 layering violation(s)"):
         assert expected in bad.stderr, f"missing {expected!r} in:\n{bad.stderr}"
-print("layers: the checkout passes, the fixture's 3 violations are caught")
+print("layers: the checkout passes, the fixture's 4 violations are caught")

@@ -6,6 +6,7 @@
 
 #include "gridnav/core/grid.hpp"
 #include "gridnav/core/types.hpp"
+#include "gridnav/report/encounters.hpp"
 
 namespace gridnav::report {
 
@@ -40,23 +41,6 @@ struct PlanPicture {
 /// jump points purple, start green, goal blue. Same errors as render_trace (std::invalid_argument
 /// for a missing map or a bad extension).
 void render_plan(const PlanPicture& picture, const std::string& out_path, const RenderOptions& options = {});
-
-/// A stretch of an episode when a mover was near the robot (surface to surface, within the
-/// distance mover_encounters was given), and how the robot drove through it.
-struct Encounter {
-  int mover = 0;            // index in the world's movers
-  double t_begin = 0.0;     // [s]
-  double t_end = 0.0;       // [s]
-  double min_distance = 0;  // [m] surface to surface
-  double v_before = 0.0;    // [m/s] at t_begin
-  double v_min = 0.0;       // [m/s] least during the stretch
-  double omega_peak = 0.0;  // [rad/s] largest |omega| during the stretch
-  bool slowed = false;      // v_min < 0.8 v_before
-  bool steered = false;     // omega_peak > 0.2 rad/s
-};
-
-/// The encounters of a trace (the JSON of trace_json), in time order.
-std::vector<Encounter> mover_encounters(const std::string& trace_json_text, double distance = 2.0);
 
 /// Linear and angular velocity over time (the paper's Figure 10) in two panels, the mover
 /// encounters shaded and labelled ("slows", "steers"). Same errors as render_trace.

@@ -1,0 +1,37 @@
+#pragma once
+// The episode's encounters with movers: the stretches when a mover came near the robot, and how
+// the robot drove through them (the paper's Figure 10 reads them as "slows" and "steers").
+#include <vector>
+
+#include "gridnav/control/moving_obstacle.hpp"
+#include "gridnav/sim/episode.hpp"
+#include "gridnav/sim/world.hpp"
+
+namespace gridnav::sim {
+
+/// A stretch of an episode when a mover was near the robot (surface to surface, within the
+/// distance mover_encounters was given), and how the robot drove through it.
+struct Encounter {
+  int mover = 0;            // index in the world's movers
+  double t_begin = 0.0;     // [s]
+  double t_end = 0.0;       // [s]
+  double min_distance = 0;  // [m] surface to surface
+  double v_before = 0.0;    // [m/s] at t_begin
+  double v_min = 0.0;       // [m/s] least during the stretch
+  double omega_peak = 0.0;  // [rad/s] largest |omega| during the stretch
+  bool slowed = false;      // v_min < 0.8 v_before
+  bool steered = false;     // omega_peak > 0.2 rad/s
+};
+
+/// The encounters of a trace, in time order: `outlines` are the movers' shapes (their positions
+/// are each step's TraceStep::movers), the robot a disc of robot_radius. Throws
+/// std::invalid_argument for a distance that is not a positive number, or a step with another
+/// number of movers than outlines.
+std::vector<Encounter> mover_encounters(const std::vector<control::MovingObstacle>& outlines,
+                                        const std::vector<TraceStep>& trace, double robot_radius,
+                                        double distance = 2.0);
+/// The same for an episode of `world` run with record_trace.
+std::vector<Encounter> mover_encounters(const World& world, const EpisodeResult& episode, double robot_radius,
+                                        double distance = 2.0);
+
+}  // namespace gridnav::sim

@@ -1,0 +1,42 @@
+#include "gridnav/report/encounters.hpp"
+
+#include <cmath>
+
+#include "trace_reading.hpp"
+
+namespace gridnav::report {
+
+std::vector<sim::Encounter> detail::encounters_of(const nlohmann::json& t, double distance) {
+  std::vector<control::MovingObstacle> outlines;
+  for (const nlohmann::json& m : t.at("world").at("movers")) {
+    control::MovingObstacle o;
+    o.box = m.at("shape").get<std::string>() == "box";
+    if (o.box) {
+      o.half_extent = {m.at("half_extent").at(0).get<double>(), m.at("half_extent").at(1).get<double>()};
+    } else {
+      o.radius = m.at("radius").get<double>();
+    }
+    outlines.push_back(o);
+  }
+  std::vector<sim::TraceStep> steps;
+  for (const nlohmann::json& s : t.at("trace")) {
+    sim::TraceStep step;
+    step.t = s.at("t").get<double>();
+    step.pose = {s.at("x").get<double>(), s.at("y").get<double>(), 0.0};
+    step.command = {s.at("v").get<double>(), s.at("omega").get<double>()};
+    for (const nlohmann::json& p : s.at("movers"))
+      step.movers.push_back({p.at(0).get<double>(), p.at(1).get<double>()});
+    steps.push_back(std::move(step));
+  }
+  return sim::mover_encounters(outlines, steps, t.value("robot_radius", 0.0), distance);
+}
+
+std::vector<Encounter> mover_encounters(const std::string& trace_json_text, double distance) {
+  if (!(distance > 0.0 && std::isfinite(distance))) {
+    throw std::invalid_argument("the encounter distance must be a positive number [m]");
+  }
+  const nlohmann::json t = detail::parse_trace(trace_json_text);
+  return detail::reading_trace([&] { return detail::encounters_of(t, distance); });
+}
+
+}  // namespace gridnav::report

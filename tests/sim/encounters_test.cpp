@@ -1,0 +1,58 @@
+#include "gridnav/sim/encounters.hpp"
+
+#include <gtest/gtest.h>
+
+#include "../support/room.hpp"
+#include "gridnav/report/encounters.hpp"
+#include "gridnav/report/trace.hpp"
+
+namespace gridnav::sim {
+namespace {
+
+TEST(Encounters, OneStretchWhileTheMoverIsNear) {
+  // The robot drives along y = 0 at 0.5 m/s, slowing to 0.2 while a disc of 0.3 m stands 1 m
+  // above its path at x = 2 (surface distance 1 - 0.3 - 0.2 = 0.5 m at the closest).
+  std::vector<TraceStep> trace;
+  for (int i = 0; i <= 40; ++i) {
+    TraceStep s;
+    s.t = 0.1 * i;
+    s.pose = {0.1 * i, 0.0, 0.0};
+    s.command = {std::abs(s.pose.x - 2.0) < 0.5 ? 0.2 : 0.5, 0.0};
+    s.movers = {{2.0, 1.0}};
+    trace.push_back(s);
+  }
+  const control::MovingObstacle disc{{0, 0}, {0, 0}, 0.3, false, {}};
+  const std::vector<Encounter> e = mover_encounters({disc}, trace, 0.2, 0.6);
+  ASSERT_EQ(e.size(), 1u);
+  EXPECT_NEAR(e[0].min_distance, 0.5, 1e-12);
+  EXPECT_NEAR(e[0].t_begin, 1.6, 1e-9);  // within 0.6 m when |x - 2| < 0.458
+  EXPECT_TRUE(e[0].slowed);
+  EXPECT_FALSE(e[0].steered);
+  EXPECT_TRUE(mover_encounters({disc}, trace, 0.2, 0.4).empty());
+  EXPECT_THROW(mover_encounters({disc}, trace, 0.2, 0.0), std::invalid_argument);
+  EXPECT_THROW(mover_encounters({}, trace, 0.2), std::invalid_argument);  // a step with a mover too many
+}
+
+TEST(Encounters, TheTraceReadBackGivesTheSame) {
+  config::Scenario s = test::room_scenario();
+  Mover m;
+  m.waypoints = {{15.0, 1.0}, {15.0, 9.0}};
+  m.speed = 0.4;
+  m.radius = 0.4;
+  s.world.movers.push_back(m);
+  s.navigator.sensor_range = 5.0;
+  const EpisodeResult r = run_episode(s.world, s.episode, s.navigator);
+  const std::vector<Encounter> direct = mover_encounters(s.world, r, s.navigator.dwa.robot.radius);
+  const std::vector<Encounter> read = report::mover_encounters(report::trace_json(s, r));
+  ASSERT_FALSE(direct.empty()) << r.steps << " steps, success " << r.success << ", trace " << r.trace.size();
+  ASSERT_EQ(direct.size(), read.size());
+  for (size_t i = 0; i < direct.size(); ++i) {
+    EXPECT_EQ(direct[i].mover, read[i].mover);
+    EXPECT_DOUBLE_EQ(direct[i].t_begin, read[i].t_begin);
+    EXPECT_DOUBLE_EQ(direct[i].min_distance, read[i].min_distance);
+    EXPECT_EQ(direct[i].slowed, read[i].slowed);
+  }
+}
+
+}  // namespace
+}  // namespace gridnav::sim
