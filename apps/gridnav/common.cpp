@@ -228,14 +228,19 @@ void write_case_trace(const std::string& dir, const std::string& name, const sim
   s.episode = spec;
   s.navigator = params;
   const fs::path file = fs::path(dir) / (name + ".json"), part = fs::path(dir) / (name + ".json.part");
+  std::error_code ec;
+  bool written = false;
   {
     std::ofstream out(part);
     out << report::trace_json(s, result);
-    if (!out.flush()) throw std::runtime_error(part.string() + ": cannot write the trace");
+    written = static_cast<bool>(out.flush());
   }
-  std::error_code ec;
-  fs::rename(part, file, ec);
-  if (ec) throw std::runtime_error(file.string() + ": cannot write the trace: " + ec.message());
+  if (written) fs::rename(part, file, ec);
+  if (!written || ec) {
+    std::error_code ignored;
+    fs::remove(part, ignored);  // no half-written trace left behind
+    throw std::runtime_error(file.string() + ": cannot write the trace" + (ec ? ": " + ec.message() : ""));
+  }
 }
 
 }  // namespace gridnav::app

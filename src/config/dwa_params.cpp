@@ -7,18 +7,11 @@
 #include <map>
 #include <stdexcept>
 
-#include "../io/text.hpp"
-#include "../io/yaml_nodes.hpp"
 #include "dwa_node.hpp"
-#include "gridnav/io/error.hpp"
+#include "io_shared.hpp"
 #include "param_yaml.hpp"
 
 namespace gridnav::config {
-
-using io::ParseError;
-namespace detail {
-using namespace io::detail;
-}  // namespace detail
 
 namespace {
 

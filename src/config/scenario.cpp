@@ -5,21 +5,15 @@
 #include <cmath>
 #include <set>
 
-#include "../io/text.hpp"
-#include "../io/yaml_nodes.hpp"
 #include "dwa_node.hpp"
-#include "gridnav/io/error.hpp"
 #include "gridnav/io/map.hpp"
+#include "io_shared.hpp"
 #include "param_yaml.hpp"
 
 namespace gridnav::config {
 
 using io::load_map;
 using io::MapData;
-using io::ParseError;
-namespace detail {
-using namespace io::detail;
-}  // namespace detail
 
 namespace {
 
@@ -110,7 +104,9 @@ void read_unknown(const Reader& r, const YAML::Node& u, Scenario& s) {
   };
   auto integer = [&](const YAML::Node& n) {
     const double v = r.number(n, "unknown");
-    if (v != std::floor(v)) r.fail(n, "'unknown' cells are integers");
+    // Beyond +-2^31 no cell of any map (and the cast would be undefined).
+    if (v != std::floor(v) || std::abs(v) > 2147483647.0)
+      r.fail(n, "'unknown' cells are integers (cell indices)");
     return int64_t(v);
   };
   if (const YAML::Node cells = u["cells"]) {

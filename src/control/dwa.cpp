@@ -93,7 +93,7 @@ double shape_gap(const MovingObstacle& o, Point2D centre, Point2D p, double robo
   return std::sqrt(ox * ox + oy * oy) - robot_radius;
 }
 
-DwaPlanner::DwaPlanner(const ClearanceMap& map, const DwaParams& params) : map_(map), params_(params) {
+DwaPlanner::DwaPlanner(const ClearanceMap& map, const DwaParams& params) : params_(params) {
   params_.validate();
   critics_ = make_critics(params_);  // once: the switches do not change
   clearance_ = ClearanceEstimator(map);

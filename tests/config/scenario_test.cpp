@@ -44,6 +44,14 @@ TEST(ScenarioNames, ASeedBeyondTheExactIntegersIsRefused) {
   EXPECT_EQ(s.seed, uint64_t(1) << 53);
 }
 
+TEST(ScenarioNames, AnUnknownCellFarOutsideIsRefused) {
+  // 1e300 used to be cast to an integer (undefined behaviour) before the bounds check.
+  EXPECT_EQ(error_of_scenario("unknown: {cells: [[1e300, 1]]}\n"),
+            "s.yaml:5: 'unknown' cells are integers (cell indices)");
+  EXPECT_NE(error_of_scenario("unknown: {cells: [[9, 1]]}\n").find("outside the 6 x 4 map"),
+            std::string::npos);
+}
+
 TEST(ScenarioNames, EnumKeysAreRead) {
   Scenario s;
   ASSERT_EQ(error_of_scenario("cell_shape: disc\nplanner: {weight: linear, heuristic: octile}\n"

@@ -167,7 +167,6 @@ class DwaPlanner {
   void score(const DwaInput& in, const std::vector<Rollout>& rollouts, DwaResult& out) const;
   bool evade(const DwaInput& in, const RolloutSetup& setup, DwaResult& out) const;
 
-  const ClearanceMap& map_;
   ClearanceEstimator clearance_;
   DwaParams params_;
   double cell_radius_;
