@@ -22,8 +22,7 @@ template <class P>
 Row row_of(const Param<P>& f, const std::string& prefix) {
   Row r{prefix + f.name, f.unit, "", "", "", "", f.help};
   if (f.kind == ParamKind::Number || f.kind == ParamKind::Integer) {
-    r.valid = f.range_text();
-    if (*f.unit) r.valid.resize(r.valid.size() - std::string(f.unit).size() - 3);  // the unit has its column
+    r.valid = f.range_text(false);  // the unit has its column
   } else {
     r.valid = f.kind == ParamKind::Flag ? "true or false" : f.choices;
   }

@@ -73,16 +73,8 @@ void PlannerFlags::add_to(CLI::App& app, bool planner_flag) {
 plan::PlannerOptions PlannerFlags::options() const {
   plan::PlannerOptions o;
   o.improved.quadrant_pruning = !no_pruning;
-  try {
-    o.improved.weight = plan::parse_weight_form(weight);
-  } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument(std::string("--weight ") + e.what());
-  }
-  try {
-    o.improved.heuristic = plan::parse_base_heuristic(heuristic);
-  } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument(std::string("--heuristic ") + e.what());
-  }
+  o.improved.weight = plan::parse_weight_form(weight, "--weight");
+  o.improved.heuristic = plan::parse_base_heuristic(heuristic, "--heuristic");
   o.improved.reopen = !no_reopen;
   o.improved.fallback = !no_fallback;
   o.bijps.fallback = !no_fallback;

@@ -154,21 +154,9 @@ void add_param_properties(py::class_<P>& cls, const std::vector<Param<P>>& table
   }
 }
 
-plan::WeightForm weight_of(const std::string& w) {
-  try {
-    return plan::parse_weight_form(w);
-  } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument(std::string("weight ") + e.what());
-  }
-}
+plan::WeightForm weight_of(const std::string& w) { return plan::parse_weight_form(w, "weight"); }
 
-plan::BaseHeuristic heuristic_of(const std::string& h) {
-  try {
-    return plan::parse_base_heuristic(h);
-  } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument(std::string("heuristic ") + e.what());
-  }
-}
+plan::BaseHeuristic heuristic_of(const std::string& h) { return plan::parse_base_heuristic(h, "heuristic"); }
 
 // The smoothed samples as an (n, 5) float array: x, y, yaw, s, curvature.
 py::array_t<double> samples_array(const std::vector<smooth::PathSample>& samples) {

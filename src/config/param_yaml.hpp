@@ -6,9 +6,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "../io/yaml_nodes.hpp"
 #include "gridnav/core/param_table.hpp"
-#include "gridnav/io/error.hpp"
+#include "io_shared.hpp"
 
 namespace gridnav::config::detail {
 
@@ -17,21 +16,19 @@ namespace gridnav::config::detail {
 template <class P>
 void read_param(const Param<P>& f, P& p, const YAML::Node& n, const std::string& key,
                 const std::string& file) {
-  const auto fail = [&](const std::string& what) {
-    throw io::ParseError(file, io::detail::line_of(n), what);
-  };
+  const auto fail = [&](const std::string& what) { throw ParseError(file, line_of(n), what); };
   switch (f.kind) {
     case ParamKind::Number: {
-      const double v = io::detail::yaml_number(n, key, file);
+      const double v = yaml_number(n, key, file);
       if (!f.in_range(v)) fail("'" + key + "' must be " + f.range_text());
       f.number(p) = v;
       return;
     }
     case ParamKind::Flag:
-      f.flag(p) = io::detail::yaml_bool(n, key, file);
+      f.flag(p) = yaml_bool(n, key, file);
       return;
     case ParamKind::Integer: {
-      const double v = io::detail::yaml_number(n, key, file);
+      const double v = yaml_number(n, key, file);
       if (v != std::floor(v) || !f.in_range(v)) fail("'" + key + "' must be " + f.range_text());
       f.integer(p) = int(v);
       return;

@@ -39,9 +39,9 @@ struct Reader {
   auto choice(const YAML::Node& n, const std::string& key, Parse parse) const {
     const std::string name = text(n, key);
     try {
-      return parse(name);
+      return parse(name, "'" + key + "'");
     } catch (const std::invalid_argument& e) {
-      fail(n, "'" + key + "' " + e.what());
+      fail(n, e.what());  // at the key's line
     }
   }
   std::string text(const YAML::Node& n, const std::string& key) const {

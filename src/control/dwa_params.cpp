@@ -124,22 +124,10 @@ void DwaParams::validate() const {
   // The ranges of the tables, then the rules between fields.
   check_ranges(robot_param_table(), robot, "DWA parameter", "robot.");
   require(robot.v_min <= robot.v_max, "robot.v_min", "<= v_max [m/s]", robot.v_min);
-  for (const Param<D>& f : dwa_param_table()) {
-    if (f.kind != ParamKind::Number && f.kind != ParamKind::Integer) continue;
-    const double v =
-        f.kind == ParamKind::Number ? f.number(const_cast<D&>(*this)) : f.integer(const_cast<D&>(*this));
-    const std::string name = f.name;
-    if (name == "predict_time") {
-      require(f.in_range(v) && v >= dt, "predict_time", "in [dt, 100] [s]", v);
-    } else if (name == "lambda_max") {
-      require(std::isfinite(v) && v >= lambda_min, "lambda_max", ">= lambda_min", v);
-    } else if (name == "d_far") {
-      require(std::isfinite(v) && (v <= 0.0 || v > d_safe), "d_far", "> d_safe [m] (or <= 0 for 2 d_safe)",
-              v);
-    } else {
-      require(f.in_range(v), f.name, f.range_text().c_str(), v);
-    }
-  }
+  check_ranges(dwa_param_table(), *this, "DWA parameter");
+  require(predict_time >= dt, "predict_time", "in [dt, 100] [s]", predict_time);
+  require(lambda_max >= lambda_min, "lambda_max", ">= lambda_min", lambda_max);
+  require(d_far <= 0.0 || d_far > d_safe, "d_far", "> d_safe [m] (or <= 0 for 2 d_safe)", d_far);
 }
 
 }  // namespace gridnav::control

@@ -14,7 +14,7 @@ namespace {
 template <class E, size_t N, class Parse>
 void round_trips(const EnumNames<E, N>& names, Parse parse) {
   for (const auto& [value, name] : names) {
-    EXPECT_EQ(parse(name), value) << name;
+    EXPECT_EQ(parse(name, ""), value) << name;
     EXPECT_STREQ(to_string(value), name);
   }
 }
@@ -42,6 +42,12 @@ TEST(EnumNames, AnUnknownNameListsTheChoices) {
   } catch (const std::invalid_argument& e) {
     // Shortened, and a control character shown as '?'.
     EXPECT_EQ(std::string(e.what()), "must be square or disc, got 'sq?uare" + std::string(33, 'x') + "'");
+  }
+  try {
+    plan::parse_base_heuristic("manhattan", "--heuristic");
+    FAIL() << "no throw";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "--heuristic must be euclidean or octile, got 'manhattan'");
   }
   EXPECT_THROW(control::parse_normalization(""), std::invalid_argument);
   EXPECT_THROW(plan::parse_base_heuristic("Euclidean"), std::invalid_argument);  // names are exact

@@ -37,8 +37,8 @@ inline constexpr EnumNames<Normalization, 3> kNormalizationNames{
     {{Normalization::None, "none"}, {Normalization::Sum, "sum"}, {Normalization::MinMax, "minmax"}}};
 inline const char* to_string(Normalization n) { return enum_name(kNormalizationNames, n); }
 /// Throws std::invalid_argument "must be none, sum or minmax, got '...'".
-inline Normalization parse_normalization(std::string_view name) {
-  return enum_parse(kNormalizationNames, name);
+inline Normalization parse_normalization(std::string_view name, const std::string& what = "") {
+  return enum_parse(kNormalizationNames, name, what);
 }
 
 /// DWA parameters. The defaults are the SPEC's common MATLAB / PythonRobotics set with the

@@ -32,10 +32,10 @@ const char* enum_name(const EnumNames<E, N>& names, E e) {
   return "";
 }
 
-/// The value named `text`; throws std::invalid_argument "must be a, b or c, got 'text'" (the
-/// caller puts the key or flag in front).
+/// The value named `text`; throws std::invalid_argument "<what> must be a, b or c, got 'text'"
+/// (`what`: the key or flag, if any).
 template <class E, size_t N>
-E enum_parse(const EnumNames<E, N>& names, std::string_view text) {
+E enum_parse(const EnumNames<E, N>& names, std::string_view text, const std::string& what = "") {
   for (const auto& [value, name] : names) {
     if (text == name) return value;
   }
@@ -43,7 +43,8 @@ E enum_parse(const EnumNames<E, N>& names, std::string_view text) {
   for (char& c : shown) {
     if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) >= 0x7f) c = '?';
   }
-  throw std::invalid_argument("must be " + enum_choices(names) + ", got '" + shown + "'");
+  throw std::invalid_argument((what.empty() ? "" : what + " ") + "must be " + enum_choices(names) +
+                              ", got '" + shown + "'");
 }
 
 }  // namespace gridnav

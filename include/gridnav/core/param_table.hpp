@@ -61,8 +61,8 @@ struct Param {
     return hi_open ? v < hi : v <= hi;
   }
   /// What in_range demands, as an error message says it: "> 0 [m/s]", "in (0, 10] [s]",
-  /// "an integer in 0..10000", "finite [m]".
-  std::string range_text() const {
+  /// "an integer in 0..10000", "finite [m]" (without the unit when with_unit is false).
+  std::string range_text(bool with_unit = true) const {
     auto num = [](double v) {
       char buf[32];
       std::snprintf(buf, sizeof buf, "%g", v);
@@ -80,7 +80,7 @@ struct Param {
     } else {
       out = std::string("in ") + (lo_open ? "(" : "[") + num(lo) + ", " + num(hi) + (hi_open ? ")" : "]");
     }
-    if (*unit) out += std::string(" [") + unit + "]";
+    if (with_unit && *unit) out += std::string(" [") + unit + "]";
     return out;
   }
   /// The field's value as text (for tables and messages).

@@ -91,10 +91,12 @@ inline constexpr EnumNames<BaseHeuristic, 2> kBaseHeuristicNames{
 inline const char* to_string(WeightForm w) { return enum_name(kWeightFormNames, w); }
 inline const char* to_string(BaseHeuristic h) { return enum_name(kBaseHeuristicNames, h); }
 /// Throws std::invalid_argument "must be one-plus-sine, sine, linear or none, got '...'".
-inline WeightForm parse_weight_form(std::string_view name) { return enum_parse(kWeightFormNames, name); }
+inline WeightForm parse_weight_form(std::string_view name, const std::string& what = "") {
+  return enum_parse(kWeightFormNames, name, what);
+}
 /// Throws std::invalid_argument "must be euclidean or octile, got '...'".
-inline BaseHeuristic parse_base_heuristic(std::string_view name) {
-  return enum_parse(kBaseHeuristicNames, name);
+inline BaseHeuristic parse_base_heuristic(std::string_view name, const std::string& what = "") {
+  return enum_parse(kBaseHeuristicNames, name, what);
 }
 
 /// Options of jps-improved; each improvement can be switched alone for an ablation.

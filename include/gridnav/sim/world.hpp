@@ -1,6 +1,7 @@
 #pragma once
 // The simulated world: static obstacles (known and unknown), moving obstacles, a range sensor,
 // and exact collision checks of a disc robot (SPEC sections 5 and 6).
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -17,7 +18,9 @@ inline constexpr EnumNames<CellShape, 2> kCellShapeNames{
     {{CellShape::Square, "square"}, {CellShape::Disc, "disc"}}};
 inline const char* to_string(CellShape c) { return enum_name(kCellShapeNames, c); }
 /// Throws std::invalid_argument "must be square or disc, got '...'".
-inline CellShape parse_cell_shape(std::string_view name) { return enum_parse(kCellShapeNames, name); }
+inline CellShape parse_cell_shape(std::string_view name, const std::string& what = "") {
+  return enum_parse(kCellShapeNames, name, what);
+}
 
 /// A moving obstacle: a disc or an axis-aligned box going along its waypoints at constant speed,
 /// back and forth (two waypoints: a segment) or round a loop.
