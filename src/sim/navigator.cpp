@@ -326,7 +326,7 @@ ReplanReason Navigator::lane_gate(Point2D p, double t, double v) {
       continue;
     }
     if (k.id == crossing_track_) crossing_track_ = -1;
-    const double s_hold = s_in - params_.lane_hold_distance;
+    const double s_hold = std::max(0.0, s_in - params_.lane_hold_distance);  // hold_s_ < 0 means "none"
     if (hold_s_ < 0.0 || s_hold < hold_s_) {
       hold_s_ = s_hold;
       hold_track_ = k.id;
