@@ -44,7 +44,8 @@ add_library(gridnav_core
   src/core/grid.cpp
   src/core/distance_field.cpp
   src/core/occupancy.cpp
-  src/core/clearance.cpp)
+  src/core/clearance.cpp
+  src/core/atomic_file.cpp)
 target_include_directories(gridnav_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(gridnav_core PRIVATE $<BUILD_INTERFACE:gridnav_warnings>)

@@ -6,6 +6,7 @@ add_executable(gridnav_tests
   core/distance_field_test.cpp
   core/clearance_test.cpp
   core/enum_names_test.cpp
+  core/atomic_file_test.cpp
   control/param_table_test.cpp
   config/scenario_test.cpp
   plan/jump_scanner_test.cpp

@@ -9,6 +9,7 @@
 
 #include "commands.hpp"
 #include "common.hpp"
+#include "gridnav/core/atomic_file.hpp"
 #include "gridnav/io/error.hpp"
 #include "gridnav/io/movingai.hpp"
 #include "suites.hpp"
@@ -122,15 +123,11 @@ int run_scen(const ScenArgs& a) {
     files.push_back(a.path);
   }
   const std::vector<Entry> planners = entries(a);
-  std::FILE* jsonl = nullptr;
-  if (!a.jsonl.empty()) {
-    jsonl = std::fopen(a.jsonl.c_str(), "w");
-    if (jsonl == nullptr) throw std::invalid_argument("--jsonl: cannot write " + a.jsonl);
-  }
+  std::string jsonl;  // written at the end, whole (a failed run leaves the old file)
   auto emit = [&](const std::string& scen, const Tally& t) {
     const std::string line = json_line(scen, t);
     if (a.json) fmt::print("{}\n", line);
-    if (jsonl != nullptr) fmt::print(jsonl, "{}\n", line);
+    jsonl += line + "\n";
   };
   std::vector<Tally> totals(planners.size());
   for (size_t i = 0; i < planners.size(); ++i) totals[i].planner = planners[i].label;
@@ -164,7 +161,7 @@ int run_scen(const ScenArgs& a) {
     for (const Tally& t : totals) emit("all", t);
     if (!a.json) print_table(fmt::format("all {} scenario files", files.size()), totals);
   }
-  if (jsonl != nullptr) std::fclose(jsonl);
+  if (!a.jsonl.empty()) write_file_atomic(a.jsonl, jsonl);
   if (!a.json) fmt::print("\npeak memory: {:.1f} MiB\n", peak_rss_mib());
   return bad ? kExitNoAnswer : kExitOk;
 }

@@ -4,13 +4,14 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <map>
+#include <sstream>
 #include <string>
 #include <vector>
 
 #include "commands.hpp"
 #include "common.hpp"
+#include "gridnav/core/atomic_file.hpp"
 #include "gridnav/report/render.hpp"
 #include "gridnav/report/replay.hpp"
 #include "paper.hpp"
@@ -52,31 +53,30 @@ constexpr PaperDynamic kPaperDynamic[] = {{"standard_dynamic", 160, 73.1, 350.0,
 
 double reduction(double before, double after) { return before > 0.0 ? 100.0 * (1.0 - after / before) : 0.0; }
 
-// A CSV file: fields with a comma or a quote are quoted.
+// A CSV file: fields with a comma or a quote are quoted. Written by save() (whole, or not at
+// all: a section that fails leaves no half table).
 class Csv {
  public:
-  Csv(const fs::path& path, const std::vector<std::string>& header) : path_(path), out_(path) {
-    if (!out_) throw std::runtime_error(path.string() + ": cannot write");
-    row(header);
-  }
+  Csv(const fs::path& path, const std::vector<std::string>& header) : path_(path) { row(header); }
   void row(const std::vector<std::string>& fields) {
     for (size_t i = 0; i < fields.size(); ++i) {
       const std::string& f = fields[i];
-      if (i > 0) out_ << ',';
+      if (i > 0) text_ += ',';
       if (f.find_first_of(",\"\n") == std::string::npos) {
-        out_ << f;
+        text_ += f;
       } else {
-        out_ << '"';
-        for (const char c : f) out_ << (c == '"' ? "\"\"" : std::string(1, c));
-        out_ << '"';
+        text_ += '"';
+        for (const char c : f) text_ += c == '"' ? std::string("\"\"") : std::string(1, c);
+        text_ += '"';
       }
     }
-    out_ << '\n';
+    text_ += '\n';
   }
+  void save() const { write_file_atomic(path_.string(), text_); }
 
  private:
   fs::path path_;
-  std::ofstream out_;
+  std::string text_;
 };
 
 // A Markdown table.
@@ -300,6 +300,8 @@ void paper_maps_section(const PaperArgs& a, const fs::path& out, Report& rep) {
       "alone on {} (faster on {}; ablation table).\n",
       verdict(prune_helps + weight_helps, 2), alone_nodes["jps-imp:prune"], alone_time["jps-imp:prune"],
       alone_nodes["jps-imp:weight"], alone_time["jps-imp:weight"]);
+  csv.save();
+  red.save();
 }
 
 // ---- Table 2 on Moving AI ----------------------------------------------------------------
@@ -372,6 +374,7 @@ void movingai_section(const PaperArgs& a, const fs::path& out, Report& rep) {
       "{:.2f}% longer than optimal on average, {:.1f}% at worst (the weighted heuristic is inadmissible).\n",
       verdict(std::min(nodes_hold, time_hold), n), nodes_hold, n, joined(fewer), time_hold, n, joined(faster),
       100.0 * (imp.mean_ratio() - 1.0), 100.0 * (imp.max_ratio - 1.0));
+  csv.save();
 }
 
 // ---- the dynamic runs ---------------------------------------------------------------------
@@ -537,6 +540,8 @@ void dynamic_section(const PaperArgs& a, const fs::path& out, Report& rep) {
         standard->cycle_us,
         standard->reference_points > 0 ? standard->run_ms / double(standard->reference_points) : 0.0);
   }
+  csv.save();
+  enc.save();
 }
 
 // ---- the paper's dynamic scenarios with random mover phases ------------------------------
@@ -618,6 +623,7 @@ void phases_section(const PaperArgs& a, const fs::path& out, Report& rep) {
       : reached > 0 ? "**Confirmed only in part**"
                     : "**Not confirmed**",
       reached, runs, runs > 0 ? 100.0 * reached / runs : 0.0, collisions, moving, joined(paired));
+  csv.save();
 }
 
 // ---- the suites ---------------------------------------------------------------------------
@@ -707,6 +713,19 @@ void suites_section(const PaperArgs& a, const fs::path& out, Report& rep) {
       "- *The improved DWA adapts better than the classic one* (tested here beyond the paper, on external "
       "suites). {}: improved vs classic success {}; as good or better on {} of {}.\n",
       verdict(better, n), joined(detail), better, n);
+  csv.save();
+}
+
+// --out names the report's directory, replaced whole by each run: refuse one that holds
+// something else (a home directory given by mistake).
+void refuse_foreign_directory(const std::string& dir) {
+  std::error_code ec;
+  if (!fs::exists(dir, ec)) return;
+  if (!fs::is_directory(dir, ec)) throw std::invalid_argument("--out " + dir + ": not a directory");
+  if (fs::is_empty(dir, ec) || fs::exists(fs::path(dir) / "report.md", ec)) return;
+  throw std::invalid_argument("--out " + dir +
+                              ": holds no report.md; not replacing it (name a new or empty directory, or an "
+                              "earlier report's)");
 }
 
 int run_paper(const PaperArgs& a) {
@@ -718,8 +737,11 @@ int run_paper(const PaperArgs& a) {
         a.experiments + ": no scenarios/ in it (run from the repository root, or pass --experiments DIR)");
   }
   const auto t0 = std::chrono::steady_clock::now();
-  const fs::path out(a.out);
-  fs::create_directories(out);
+  refuse_foreign_directory(a.out);
+  // Written into a staging directory and swapped in at the end: a failed or interrupted run
+  // leaves the last report whole, never half of each.
+  AtomicDirectory staged(a.out);
+  const fs::path out(staged.staging());
   Report rep;
   paper_maps_section(a, out, rep);
   movingai_section(a, out, rep);
@@ -727,7 +749,7 @@ int run_paper(const PaperArgs& a) {
   phases_section(a, out, rep);
   if (a.suites) suites_section(a, out, rep);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::ofstream md(out / "report.md");
+  std::ostringstream md;
   md << "# The paper reproduced: hybrid improved JPS and DWA\n\n"
      << "*Path Planning for Mobile Robots Based on a Hybrid-Improved JPS and DWA Algorithm* (Electronics "
         "2025, 14(16), 3221), reproduced by `gridnav paper`"
@@ -739,8 +761,9 @@ int run_paper(const PaperArgs& a) {
      << "## The paper's claims\n\n"
      << rep.claims << "\n"
      << rep.body;
-  if (!md) throw std::runtime_error((out / "report.md").string() + ": cannot write");
-  fmt::print("report: {} ({:.0f} s)\n", (out / "report.md").string(), wall);
+  write_file_atomic((out / "report.md").string(), md.str());
+  staged.publish();
+  fmt::print("report: {} ({:.0f} s)\n", (fs::path(a.out) / "report.md").string(), wall);
   return kExitOk;
 }
 
@@ -750,7 +773,10 @@ void add_paper_command(CLI::App& root, Action& run) {
   auto args = std::make_shared<PaperArgs>();
   CLI::App* sub = root.add_subcommand(
       "paper", "Reproduce the paper: Table 2, Figures 5-10, the dynamic runs, the suites -> DIR/report.md");
-  sub->add_option("--out", args->out, "Directory for report.md, the CSV tables, pictures and replay pages")
+  sub->add_option(
+         "--out", args->out,
+         "Directory for report.md, the CSV tables, pictures and replay pages (replaced whole at the end of a "
+         "run; a failed or interrupted run leaves the last one)")
       ->capture_default_str();
   sub->add_option("--runs", args->runs,
                   "Runs to average each search time and each dynamic run's compute time over")

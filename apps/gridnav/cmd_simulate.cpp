@@ -1,12 +1,12 @@
 // gridnav simulate: one scenario, one episode.
 #include <fmt/core.h>
 
-#include <fstream>
 #include <stdexcept>
 
 #include "commands.hpp"
 #include "common.hpp"
 #include "gridnav/config/scenario.hpp"
+#include "gridnav/core/atomic_file.hpp"
 #include "gridnav/report/render.hpp"
 #include "gridnav/report/replay.hpp"
 #include "gridnav/report/trace.hpp"
@@ -35,9 +35,7 @@ int run_simulate(const SimulateArgs& a) {
         s.world.movers.empty() ? sim::EpisodeResult{} : report::run_without_movers(s);
     const std::string trace = report::trace_json(s, r, alone.trace.empty() ? nullptr : &alone);
     if (!a.trace.empty()) {
-      std::ofstream out(a.trace, std::ios::binary | std::ios::trunc);
-      out << trace << "\n";
-      if (!out) throw std::runtime_error(a.trace + ": cannot write the trace");
+      write_file_atomic(a.trace, trace + "\n");
     }
     if (!a.picture.empty()) report::render_trace(trace, a.picture);
     if (!a.html.empty()) report::write_replay(trace, a.html);

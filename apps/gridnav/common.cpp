@@ -2,6 +2,7 @@
 
 #include "gridnav/config/dwa_params.hpp"
 #include "gridnav/config/scenario.hpp"
+#include "gridnav/core/atomic_file.hpp"
 #include "gridnav/report/trace.hpp"
 
 #include <fmt/core.h>
@@ -12,7 +13,6 @@
 #include <atomic>
 #include <charconv>
 #include <filesystem>
-#include <fstream>
 #include <mutex>
 #include <stdexcept>
 #include <thread>
@@ -219,20 +219,7 @@ void write_case_trace(const std::string& dir, const std::string& name, const sim
   s.world = world;
   s.episode = spec;
   s.navigator = params;
-  const fs::path file = fs::path(dir) / (name + ".json"), part = fs::path(dir) / (name + ".json.part");
-  std::error_code ec;
-  bool written = false;
-  {
-    std::ofstream out(part);
-    out << report::trace_json(s, result);
-    written = static_cast<bool>(out.flush());
-  }
-  if (written) fs::rename(part, file, ec);
-  if (!written || ec) {
-    std::error_code ignored;
-    fs::remove(part, ignored);  // no half-written trace left behind
-    throw std::runtime_error(file.string() + ": cannot write the trace" + (ec ? ": " + ec.message() : ""));
-  }
+  write_file_atomic((fs::path(dir) / (name + ".json")).string(), report::trace_json(s, result));
 }
 
 }  // namespace gridnav::app

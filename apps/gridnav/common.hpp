@@ -19,6 +19,7 @@ namespace gridnav::app {
 inline constexpr int kExitOk = 0;
 inline constexpr int kExitNoAnswer = 1;
 inline constexpr int kExitBadInput = 2;
+inline constexpr int kExitOutputFailed = 3;  // an output could not be written (the old one stays)
 
 /// Parses "X,Y" (integers); throws std::invalid_argument naming `what`.
 Cell parse_cell(const std::string& text, const std::string& what);

@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <system_error>
 
+#include "gridnav/core/atomic_file.hpp"
 #include "gridnav/io/error.hpp"
 
 namespace gridnav::io::detail {
@@ -32,13 +33,7 @@ std::string read_file(const std::string& path, uint64_t max_bytes) {
   return out;
 }
 
-void write_file(const std::string& path, std::string_view content) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) throw std::runtime_error(path + ": cannot open for writing: " + std::strerror(errno));
-  out.write(content.data(), std::streamsize(content.size()));
-  out.close();
-  if (!out) throw std::runtime_error(path + ": write failed");
-}
+void write_file(const std::string& path, std::string_view content) { write_file_atomic(path, content); }
 
 bool Lines::next(std::string_view& line) {
   if (pos_ >= text_.size()) return false;

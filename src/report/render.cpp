@@ -1,5 +1,7 @@
 #include "gridnav/report/render.hpp"
 
+#include "gridnav/core/atomic_file.hpp"
+
 #include "trace_reading.hpp"
 
 #include <cairo-svg.h>
@@ -40,10 +42,12 @@ struct Frame {
 // The picture's file: a PNG image surface or an SVG surface, written by finish().
 class Canvas {
  public:
-  Canvas(const std::string& path, int width_px, double height_px) : path_(path) {
+  // Drawn into a temporary file beside `path`, renamed over it by finish() (a failed picture
+  // leaves the old one).
+  Canvas(const std::string& path, int width_px, double height_px) : path_(path), file_(path) {
     png_ = extension(path) == "png";
     surface_.reset(png_ ? cairo_image_surface_create(CAIRO_FORMAT_ARGB32, width_px, int(height_px))
-                        : cairo_svg_surface_create(path.c_str(), width_px, height_px));
+                        : cairo_svg_surface_create(file_.temp_path().c_str(), width_px, height_px));
     if (cairo_surface_status(surface_.get()) != CAIRO_STATUS_SUCCESS) {
       throw std::runtime_error(path + ": cannot create the picture (" +
                                cairo_status_to_string(cairo_surface_status(surface_.get())) + ")");
@@ -57,7 +61,7 @@ class Canvas {
     cairo_surface_flush(surface_.get());
     cairo_status_t status = CAIRO_STATUS_SUCCESS;
     if (png_) {
-      status = cairo_surface_write_to_png(surface_.get(), path_.c_str());
+      status = cairo_surface_write_to_png(surface_.get(), file_.temp_path().c_str());
     } else {
       cairo_surface_finish(surface_.get());
       status = cairo_surface_status(surface_.get());
@@ -65,6 +69,7 @@ class Canvas {
     if (status != CAIRO_STATUS_SUCCESS) {
       throw std::runtime_error(path_ + ": cannot write the picture (" + cairo_status_to_string(status) + ")");
     }
+    file_.commit();
   }
   /// "png" or "svg"; throws std::invalid_argument for anything else.
   static std::string extension(const std::string& path) {
@@ -78,6 +83,7 @@ class Canvas {
 
  private:
   std::string path_;
+  AtomicOutput file_;  // before surface_: an SVG surface destroyed unfinished writes into it first
   bool png_ = true;
   std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)> surface_{nullptr,
                                                                               &cairo_surface_destroy};

@@ -1,7 +1,8 @@
 #include "gridnav/report/replay.hpp"
 
+#include "gridnav/core/atomic_file.hpp"
+
 #include <cmath>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string_view>
@@ -62,10 +63,7 @@ std::string replay_html(const std::string& trace_json_text) {
 }
 
 void write_replay(const std::string& trace_json_text, const std::string& out_path) {
-  const std::string page = replay_html(trace_json_text);
-  std::ofstream out(out_path, std::ios::binary | std::ios::trunc);
-  out << page;
-  if (!out) throw std::runtime_error(out_path + ": cannot write the replay page");
+  write_file_atomic(out_path, replay_html(trace_json_text));
 }
 
 }  // namespace gridnav::report

@@ -3,9 +3,11 @@ import csv
 import json
 import math
 import os
+import signal
 import subprocess
 import sys
 import tempfile
+import time
 import unittest
 
 GRIDNAV = sys.argv.pop(1)
@@ -621,6 +623,92 @@ class BenchScen(unittest.TestCase):
             code, _, err = run("bench", "scen", s)
             self.assertEqual(code, 2)
             self.assertIn("cannot find its map", err)
+
+
+class Outputs(unittest.TestCase):
+    """A failed, interrupted or concurrent run never leaves a half-written output in place of a good one."""
+
+    def setUp(self):
+        self.tmp = tempfile.TemporaryDirectory()
+        self.dir = self.tmp.name
+
+    def tearDown(self):
+        self.tmp.cleanup()
+
+    def path(self, name, content=None):
+        p = os.path.join(self.dir, name)
+        if content is not None:
+            with open(p, "w") as f:
+                f.write(content)
+        return p
+
+    def read(self, name):
+        with open(os.path.join(self.dir, name)) as f:
+            return f.read()
+
+    def test_a_failed_render_leaves_the_old_picture(self):
+        old = self.path("out.svg", "old picture")
+        bad = self.path("bad.json", '{"format": "gridnav-trace", "world": ')
+        code, _, err = run("render", bad, "-o", old)
+        self.assertEqual(code, 2, err)
+        self.assertEqual(self.read("out.svg"), "old picture")
+        self.assertEqual(sorted(os.listdir(self.dir)), ["bad.json", "out.svg"])  # no temporary left
+
+    def test_a_failed_bench_leaves_the_old_json_lines(self):
+        old = self.path("rows.jsonl", "old rows\n")
+        bad = self.path("bad.scen", "version 1\n0 arena.map 49 49 1 1 2 2 zz\n")
+        code, _, err = run("bench", "scen", bad, "--map", ARENA, "--jsonl", old)
+        self.assertEqual(code, 2, err)
+        self.assertEqual(self.read("rows.jsonl"), "old rows\n")
+
+    def test_a_full_disk_is_an_error(self):
+        with open("/dev/full", "w") as full:
+            p = subprocess.run([GRIDNAV, "params", "--markdown"], stdout=full, stderr=subprocess.PIPE,
+                               text=True, timeout=60)
+        self.assertEqual(p.returncode, 3, p.stderr)
+        self.assertIn("No space left on device", p.stderr)
+        code, _, err = run("bench", "scen", ARENA_SCEN, "--planners", "jps", "--jsonl", "/dev/full")
+        self.assertEqual(code, 3, err)
+        self.assertIn("/dev/full", err)
+
+    def paper(self, out):
+        return subprocess.Popen([GRIDNAV, "paper", "--no-suites", "--runs", "1", "--every", "2000",
+                                 "--phases", "2", "--out", out, "--experiments", EXPERIMENTS, "--data", SHARED],
+                                stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+
+    def wait_for(self, name, proc):
+        for _ in range(600):
+            if os.path.exists(self.path(name)) or proc.poll() is not None:
+                return
+            time.sleep(0.05)
+
+    def test_paper_interrupted_or_doubled_leaves_the_last_report_whole(self):
+        report = self.path("paper")
+        os.mkdir(report)
+        self.path(os.path.join("paper", "report.md"), "the last report")
+        first = self.paper(report)
+        self.wait_for(f"paper.partial-{first.pid}", first)
+        second = self.paper(report)  # into the same directory meanwhile: refused
+        _, err = second.communicate(timeout=120)
+        self.assertEqual(second.returncode, 3, err)
+        self.assertIn("another run is writing into it", err)
+        time.sleep(1.0)
+        first.send_signal(signal.SIGTERM)
+        _, err = first.communicate(timeout=120)
+        self.assertEqual(first.returncode, 128 + signal.SIGTERM, err)
+        self.assertIn("interrupted", err)
+        self.assertEqual(self.read(os.path.join("paper", "report.md")), "the last report")
+        self.assertEqual(os.listdir(report), ["report.md"])
+        self.assertEqual(os.listdir(self.dir), ["paper"])  # no staging directory or lock left
+
+    def test_paper_does_not_replace_a_directory_it_did_not_write(self):
+        home = self.path("home")
+        os.mkdir(home)
+        self.path(os.path.join("home", "notes.txt"), "mine")
+        code, _, err = run("paper", "--no-suites", "--out", home, "--experiments", EXPERIMENTS)
+        self.assertEqual(code, 2, err)
+        self.assertIn("holds no report.md; not replacing it", err)
+        self.assertEqual(os.listdir(home), ["notes.txt"])
 
 
 if __name__ == "__main__":
