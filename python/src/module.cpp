@@ -187,6 +187,16 @@ class PyDwa {
   std::unique_ptr<control::DwaPlanner> dwa_;
 };
 
+// For a long call with the GIL released: every `cycles` calls, take the GIL and let Python run its
+// signal handlers; KeyboardInterrupt (or any exception they raise) then propagates out.
+std::function<void()> check_signals_every(int cycles) {
+  return [cycles, n = 0]() mutable {
+    if (++n % cycles != 0) return;
+    py::gil_scoped_acquire gil;
+    if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+  };
+}
+
 template <class T>
 py::array_t<T> array_of(const std::vector<T>& v) {
   py::array_t<T> out(py::ssize_t(v.size()));
@@ -631,8 +641,9 @@ PYBIND11_MODULE(_gridnav, m) {
         sim::EpisodeSpec spec = s.episode;
         spec.record_trace = true;
         spec.record_search = record_search;
+        const auto interrupt = check_signals_every(50);  // Ctrl-C stops a long episode
         py::gil_scoped_release release;
-        return sim::run_episode(s.world, spec, s.navigator);
+        return sim::run_episode(s.world, spec, s.navigator, interrupt);
       },
       py::arg("scenario"), py::arg("record_search") = false,
       "Run the navigator through the scenario; the result holds the summary and the trace");

@@ -221,3 +221,27 @@ def test_file_errors_name_file_and_line(tmp_path):
     scenario.write_text("map: nowhere.txt\nstart: [0.5, 0.5, 0]\ngoal: [1.5, 0.5]\n")
     with pytest.raises(gridnav.ParseError, match="cannot open"):
         gridnav.read_scenario(str(scenario))
+
+
+def test_a_long_episode_stops_on_a_signal():
+    # The episode runs with the GIL released; Python's signal handlers still run (every 50
+    # cycles), and the exception one raises comes out of run_episode. (This checks the plumbing;
+    # that the check stops the episode between cycles is the C++ test
+    # Episode.AnInterruptCheckStopsItBetweenCycles.)
+    import signal
+
+    class Stop(Exception):
+        pass
+
+    def handler(signum, frame):
+        raise Stop()
+
+    s = gridnav.read_scenario(os.path.join(SCENARIOS, "complex_dynamic.yaml"))
+    old = signal.signal(signal.SIGALRM, handler)
+    try:
+        signal.setitimer(signal.ITIMER_REAL, 0.005)
+        with pytest.raises(Stop):
+            gridnav.run_episode(s)
+    finally:
+        signal.setitimer(signal.ITIMER_REAL, 0)
+        signal.signal(signal.SIGALRM, old)

@@ -123,7 +123,8 @@ TraceStep trace_step(const World& world, const NavigatorParams& params, double t
 
 }  // namespace
 
-EpisodeResult run_episode(const World& world, const EpisodeSpec& spec, const NavigatorParams& params) {
+EpisodeResult run_episode(const World& world, const EpisodeSpec& spec, const NavigatorParams& params,
+                          const std::function<void()>& interrupt_check) {
   world.validate();
   EpisodeResult out;
   Navigator nav(world, params);
@@ -162,6 +163,7 @@ EpisodeResult run_episode(const World& world, const EpisodeSpec& spec, const Nav
   std::vector<double>& cycle_us = out.cycle_us;
   double t = 0.0;
   while (true) {
+    if (interrupt_check) interrupt_check();
     if (std::hypot(spec.goal.x - pose.x, spec.goal.y - pose.y) <= params.goal_tolerance) {
       out.success = true;
       break;

@@ -94,6 +94,22 @@ TEST(Navigator, EscapesTheUTrap) {
   EXPECT_GT(r.min_clearance, 0.0);
 }
 
+TEST(Episode, AnInterruptCheckStopsItBetweenCycles) {
+  // Called before every control cycle; what it throws comes out of run_episode (Ctrl-C in the
+  // Python module). The U-trap takes hundreds of cycles: stopped at the 10th.
+  const World w = u_trap();
+  EpisodeSpec spec{{6.0, 10.0, 0.0}, {17.0, 10.0}, 200.0, 0.5, true};
+  int calls = 0;
+  auto interrupt = [&calls] {
+    if (++calls == 10) throw std::runtime_error("interrupted");
+  };
+  EXPECT_THROW(run_episode(w, spec, NavigatorParams{}, interrupt), std::runtime_error);
+  EXPECT_EQ(calls, 10);
+  calls = 0;
+  const EpisodeResult r = run_episode(w, spec, NavigatorParams{}, [&calls] { ++calls; });
+  EXPECT_EQ(size_t(calls), r.trace.size() + 1);  // and once more before the goal test ends it
+}
+
 TEST(Navigator, ReplansAroundAnUnknownWall) {
   // A wall across the straight route, unknown at the start, with a gap at the top.
   World w = open_world(40, 30, 0.5);

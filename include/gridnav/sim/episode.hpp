@@ -1,6 +1,7 @@
 #pragma once
 // One navigation episode in a simulated world, and its result and trace.
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -89,6 +90,9 @@ struct EpisodeResult {
 /// or runs out of time. The robot moves on exact arcs; collision is checked between steps by
 /// certified subdivision (free distance is 1-Lipschitz in time with the robot's and the
 /// movers' speeds). Deterministic: the same world and spec give the same trace.
-EpisodeResult run_episode(const World& world, const EpisodeSpec& spec, const NavigatorParams& params);
+/// `interrupt_check`, when set, is called before each control cycle; throwing stops the episode
+/// with that exception (the Python module checks for Ctrl-C there).
+EpisodeResult run_episode(const World& world, const EpisodeSpec& spec, const NavigatorParams& params,
+                          const std::function<void()>& interrupt_check = {});
 
 }  // namespace gridnav::sim
