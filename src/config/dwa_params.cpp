@@ -100,13 +100,14 @@ control::DwaParams detail::apply_dwa_node(control::DwaParams p, const YAML::Node
   try {
     p.validate();
   } catch (const std::invalid_argument& e) {
-    // The message names the key: point at its line when the file set it.
+    // The message names the key: point at its line when the file set it (else at the
+    // parameters' own line: a rule between several keys).
     const std::string what = e.what();
     const size_t a = what.find('\''), b = what.find('\'', a + 1);
     const std::string key =
         a != std::string::npos && b != std::string::npos ? what.substr(a + 1, b - a - 1) : "";
     const auto it = lines.find(key);
-    throw ParseError(name, it != lines.end() ? it->second : 0, what);
+    throw ParseError(name, it != lines.end() ? it->second : line_of(root), what);
   }
   return p;
 }

@@ -208,7 +208,15 @@ void read_episode(const Reader& r, const YAML::Node& root, Scenario& s) {
   s.episode.start = {st[0], st[1], st[2]};
   s.episode.goal = {gl[0], gl[1]};
   if (root["time_limit"]) s.episode.time_limit = r.positive(root["time_limit"], "time_limit");
-  if (root["d_safe"]) s.episode.d_safe = r.number(root["d_safe"], "d_safe");
+  if (root["d_safe"]) {
+    s.episode.d_safe = r.number(root["d_safe"], "d_safe");
+    if (!(s.episode.d_safe >= 0.0)) r.fail(root["d_safe"], "'d_safe' must be >= 0 [m]");
+  }
+  try {
+    sim::check_episode(s.episode, s.navigator);
+  } catch (const std::invalid_argument& e) {
+    r.fail(root["time_limit"] ? root["time_limit"] : root, e.what());
+  }
   if (root["seed"]) {
     const double v = r.number(root["seed"], "seed");
     // Every integer up to 2^53 is exact in a double (and fits the uint64 seed).
@@ -229,6 +237,11 @@ void read_episode(const Reader& r, const YAML::Node& root, Scenario& s) {
   }
   if (s.world.static_gap({gl[0], gl[1]}, 0.0, 1.0) <= 0.0) {
     r.fail(root["goal"], "the goal is inside an obstacle or outside the map");
+  }
+  // Reached within goal_tolerance: the robot disc must fit there or that close to it.
+  if (s.world.static_gap({gl[0], gl[1]}, radius, 1.0) + s.navigator.goal_tolerance <= 0.0) {
+    r.fail(root["goal"], "the goal is closer to an obstacle than the robot's radius (" + number_text(radius) +
+                             " m) less goal_tolerance (" + number_text(s.navigator.goal_tolerance) + " m)");
   }
 }
 

@@ -19,7 +19,41 @@ using Row = Param<D>;
 void require(bool ok, const char* key, const char* what, double value) {
   if (!ok) {
     throw std::invalid_argument(std::string("DWA parameter '") + key + "' must be " + what + ", got " +
-                                std::to_string(value));
+                                number_text(value));
+  }
+}
+
+// The work a cycle implies, bounded (a tiny dt or v_res would hang the tool or exhaust memory
+// before anything else failed): rollout steps, velocity samples, and their product.
+constexpr double kMaxSteps = 10000;          // predict_time / dt, stand_time / dt
+constexpr double kMaxSamples = 100000;       // velocities in the dynamic window
+constexpr double kMaxPoseChecks = 20000000;  // samples x (steps + stand steps)
+
+void check_work(const D& p) {
+  const double steps = std::round(p.predict_time / p.dt), stand = std::round(p.stand_time / p.dt);
+  auto refuse = [](const std::string& what) { throw std::invalid_argument("DWA parameters: " + what); };
+  if (steps > kMaxSteps) {
+    refuse("predict_time / dt = " + number_text(steps) + " rollout steps; at most " + number_text(kMaxSteps));
+  }
+  if (stand > kMaxSteps) {
+    refuse("stand_time / dt = " + number_text(stand) + " steps; at most " + number_text(kMaxSteps));
+  }
+  // The window spans at most 2 accel dt (2 alpha dt) and the speeds allowed (evading reverses to
+  // half of v_max, or evasion_reverse).
+  const R& r = p.robot;
+  const double reverse = p.evasion_reverse > 0.0 ? p.evasion_reverse : 0.5 * r.v_max;
+  const double v_span = std::min(2.0 * r.accel * p.dt, r.v_max - std::min(r.v_min, -reverse));
+  const double w_span = std::min(2.0 * r.alpha * p.dt, 2.0 * r.omega_max);
+  const double nv = p.v_samples > 0 ? p.v_samples : std::floor(v_span / p.v_res) + 1.0;
+  const double nw = p.omega_samples > 0 ? p.omega_samples : std::floor(w_span / p.omega_res) + 1.0;
+  if (nv * nw > kMaxSamples) {
+    refuse("the dynamic window holds up to " + number_text(nv) + " x " + number_text(nw) +
+           " velocity samples (v_res, omega_res, v_samples, omega_samples); at most " +
+           number_text(kMaxSamples));
+  }
+  if (nv * nw * (steps + stand) > kMaxPoseChecks) {
+    refuse(number_text(nv * nw) + " velocity samples x " + number_text(steps + stand) +
+           " steps a cycle; at most " + number_text(kMaxPoseChecks) + " poses to check");
   }
 }
 
@@ -126,6 +160,7 @@ void DwaParams::validate() const {
   require(robot.v_min <= robot.v_max, "robot.v_min", "<= v_max [m/s]", robot.v_min);
   check_ranges(dwa_param_table(), *this, "DWA parameter");
   require(predict_time >= dt, "predict_time", "in [dt, 100] [s]", predict_time);
+  check_work(*this);
   require(lambda_max >= lambda_min, "lambda_max", ">= lambda_min", lambda_max);
   require(d_far <= 0.0 || d_far > d_safe, "d_far", "> d_safe [m] (or <= 0 for 2 d_safe)", d_far);
 }

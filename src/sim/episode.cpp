@@ -123,9 +123,25 @@ TraceStep trace_step(const World& world, const NavigatorParams& params, double t
 
 }  // namespace
 
+void check_episode(const EpisodeSpec& spec, const NavigatorParams& params) {
+  if (!(spec.time_limit > 0.0) || !std::isfinite(spec.time_limit)) {
+    throw std::invalid_argument("time_limit must be a finite number > 0 [s]");
+  }
+  if (!(spec.d_safe >= 0.0) || !std::isfinite(spec.d_safe)) {
+    throw std::invalid_argument("d_safe must be a finite number >= 0 [m]");
+  }
+  const double cycles = std::ceil(spec.time_limit / params.dwa.dt);
+  if (cycles > kMaxEpisodeCycles) {
+    throw std::invalid_argument("time_limit " + number_text(spec.time_limit) + " s at dt " +
+                                number_text(params.dwa.dt) + " s is " + number_text(cycles) +
+                                " control cycles; at most " + number_text(kMaxEpisodeCycles));
+  }
+}
+
 EpisodeResult run_episode(const World& world, const EpisodeSpec& spec, const NavigatorParams& params,
                           const std::function<void()>& interrupt_check) {
   world.validate();
+  check_episode(spec, params);
   EpisodeResult out;
   Navigator nav(world, params);
   Sensor sensor(world, params.sensor(spec.sensor_noise, spec.seed));

@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "gridnav/core/param_table.hpp"
 #include "gridnav/smooth/bspline.hpp"
 
 namespace gridnav::smooth {
@@ -223,6 +224,14 @@ SmoothResult smooth_path(const std::vector<Cell>& waypoints, const ClearanceMap&
   }
   SmoothResult out;
   for (size_t i = 0; i + 1 < v.size(); ++i) out.polyline_length += dist(v[i], v[i + 1]);
+  // Bounded work: the samples (and the densified control points) of the path.
+  constexpr double kMaxSamples = 1e7;
+  if (out.polyline_length / o.sample_spacing > kMaxSamples ||
+      out.polyline_length / (o.densify * map.resolution()) > kMaxSamples) {
+    throw std::invalid_argument("smooth_path: a path of " + number_text(out.polyline_length) +
+                                " m sampled every " + number_text(o.sample_spacing) + " m (densify " +
+                                number_text(o.densify) + " cells) gives more than 1e7 points; raise them");
+  }
   if (v.size() == 1) {
     out.samples.push_back({{v[0].x, v[0].y, 0.0}, 0.0, 0.0});
     out.control = v;

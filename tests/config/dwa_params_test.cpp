@@ -51,6 +51,25 @@ TEST(DwaParamsYaml, ClearErrors) {
   EXPECT_NE(err("[1, 2]\n").find("expected a YAML mapping"), std::string::npos);
   EXPECT_NE(err("dt: [\n").find("invalid YAML"), std::string::npos);
   EXPECT_NE(err("predict_time: 0.05\n").find("'predict_time' must be in [dt, 100]"), std::string::npos);
+  EXPECT_EQ(err("predict_time: 1e-300\n"),
+            "p.yaml:1: DWA parameter 'predict_time' must be in [dt, 100] [s], got 1e-300");  // not 0.000000
+}
+
+TEST(DwaParamsYaml, TheWorkOfACycleIsBounded) {
+  // Values that passed every range but hung the tool or exhausted memory (issue 13).
+  auto err = [](const std::string& y) { return error_of([&] { parse_dwa_params(y, "p.yaml"); }); };
+  EXPECT_EQ(err("dt: 1e-300\n"),
+            "p.yaml:1: DWA parameters: predict_time / dt = 3e+300 rollout steps; at most 10000");
+  EXPECT_NE(err("dt: 0.001\nstand_time: 100\n").find("stand_time / dt = 100000 steps; at most 10000"),
+            std::string::npos);
+  // The window spans 2 accel dt = 0.04 m/s: 4e7 + 1 speeds; 2 alpha dt / omega_res + 1 = 11 turn rates.
+  EXPECT_NE(err("v_res: 1e-9\n").find("the dynamic window holds up to 4e+07 x 11 velocity samples"),
+            std::string::npos);
+  EXPECT_NE(err("v_samples: 10000\nomega_samples: 10000\n").find("10000 x 10000 velocity samples"),
+            std::string::npos);
+  EXPECT_NE(err("v_samples: 1000\nomega_samples: 100\npredict_time: 30\n").find("poses to check"),
+            std::string::npos);
+  EXPECT_EQ(err("v_samples: 300\nomega_samples: 300\n"), "");  // 90,000 samples x 60 steps: allowed
 }
 
 }  // namespace

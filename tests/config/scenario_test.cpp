@@ -52,6 +52,36 @@ TEST(ScenarioNames, AnUnknownCellFarOutsideIsRefused) {
             std::string::npos);
 }
 
+TEST(ScenarioLimits, EpisodesAndGoalsThatCannotWorkAreRefused) {
+  // time_limit / dt is the episode's cycles (and its trace): bounded.
+  EXPECT_EQ(error_of_scenario("time_limit: 1e9\n"),
+            "s.yaml:5: time_limit 1e+09 s at dt 0.1 s is 1e+10 control cycles; at most 1e+06");
+  EXPECT_EQ(error_of_scenario("time_limit: 100000\n"), "");
+  EXPECT_EQ(error_of_scenario("d_safe: -1\n"), "s.yaml:5: 'd_safe' must be >= 0 [m]");
+  EXPECT_EQ(error_of_scenario("navigator: {sample_spacing: 1e-300}\n"),
+            "s.yaml:5: 'navigator.sample_spacing' must be >= 0.001 [m]");
+}
+
+TEST(ScenarioLimits, AGoalTheRobotCannotReachIsRefused) {
+  // A 6 x 4 m room: a goal 0.1 m from its edge, for a robot of radius 0.5 m and goal_tolerance
+  // 0.3 m, can be come no closer to than 0.1 m; one 0.3 m from the edge can be reached.
+  auto with_goal = [](const std::string& goal) {
+    const std::filesystem::path dir = std::filesystem::temp_directory_path() / "gridnav_scenario_test";
+    std::filesystem::create_directories(dir);
+    std::ofstream(dir / "room.txt") << "......\n......\n......\n......\n";
+    return io::error_of([&] {
+      parse_scenario("map: " + (dir / "room.txt").string() +
+                         "\nresolution: 1.0\nstart: [1.0, 2.0, 0]\ngoal: " + goal +
+                         "\ndwa: {robot: {radius: 0.5}}\n",
+                     "s.yaml");
+    });
+  };
+  EXPECT_EQ(with_goal("[5.9, 2.0]"),
+            "s.yaml:4: the goal is closer to an obstacle than the robot's radius (0.5 m) less goal_tolerance "
+            "(0.3 m)");
+  EXPECT_EQ(with_goal("[5.7, 2.0]"), "");
+}
+
 TEST(ScenarioNames, EnumKeysAreRead) {
   Scenario s;
   ASSERT_EQ(error_of_scenario("cell_shape: disc\nplanner: {weight: linear, heuristic: octile}\n"

@@ -11,6 +11,13 @@
 
 namespace gridnav {
 
+/// A number as messages and tables print it: "%g" (1e-300, not 0.000000; 0.3, not 0.300000).
+inline std::string number_text(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
 enum class ParamKind { Number, Flag, Integer, Choice };
 
 template <class P>
@@ -63,11 +70,7 @@ struct Param {
   /// What in_range demands, as an error message says it: "> 0 [m/s]", "in (0, 10] [s]",
   /// "an integer in 0..10000", "finite [m]" (without the unit when with_unit is false).
   std::string range_text(bool with_unit = true) const {
-    auto num = [](double v) {
-      char buf[32];
-      std::snprintf(buf, sizeof buf, "%g", v);
-      return std::string(buf);
-    };
+    const auto num = number_text;
     std::string out;
     if (kind == ParamKind::Integer) {
       out = "an integer in " + num(lo) + ".." + num(hi);
@@ -87,11 +90,8 @@ struct Param {
   std::string value_text(const P& p) const {
     P& q = const_cast<P&>(p);  // the accessors are shared by reading and writing
     switch (kind) {
-      case ParamKind::Number: {
-        char buf[32];
-        std::snprintf(buf, sizeof buf, "%g", number(q));
-        return buf;
-      }
+      case ParamKind::Number:
+        return number_text(number(q));
       case ParamKind::Flag:
         return flag(q) ? "true" : "false";
       case ParamKind::Integer:
@@ -120,7 +120,7 @@ void check_ranges(const std::vector<Param<P>>& table, const P& p, const std::str
     }
     if (!f.in_range(v)) {
       throw std::invalid_argument(what + " '" + prefix + f.name + "' must be " + f.range_text() + ", got " +
-                                  std::to_string(v));
+                                  number_text(v));
     }
   }
 }

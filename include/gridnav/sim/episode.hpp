@@ -86,6 +86,13 @@ struct EpisodeResult {
   std::vector<PlanRecord> plans;  // recorded with the trace
 };
 
+/// At most this many control cycles an episode (time_limit / dt): a trace of a million cycles
+/// is about 0.5 GB.
+inline constexpr double kMaxEpisodeCycles = 1e6;
+/// Throws std::invalid_argument for an episode whose time_limit / dt exceeds kMaxEpisodeCycles
+/// ("time_limit ... at most ..."), or whose time_limit or d_safe is not a finite number > 0.
+void check_episode(const EpisodeSpec& spec, const NavigatorParams& params);
+
 /// Runs the navigator from spec.start until it is within goal_tolerance of the goal, collides,
 /// or runs out of time. The robot moves on exact arcs; collision is checked between steps by
 /// certified subdivision (free distance is 1-Lipschitz in time with the robot's and the
