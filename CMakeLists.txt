@@ -96,6 +96,7 @@ target_link_libraries(gridnav_sim PUBLIC gridnav_plan gridnav_smooth gridnav_con
 
 # io: map readers and writers.
 find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json REQUIRED)
 add_library(gridnav_io
   src/io/error.cpp
   src/io/text.cpp
@@ -106,15 +107,17 @@ add_library(gridnav_io
   src/io/rosmap.cpp
   src/io/map_loader.cpp
   src/io/mrpb.cpp
+  src/io/barn.cpp
   src/io/yaml_nodes.cpp)
-target_link_libraries(gridnav_io PUBLIC gridnav_core PRIVATE yaml-cpp $<BUILD_INTERFACE:gridnav_warnings>)
+target_link_libraries(gridnav_io PUBLIC gridnav_core
+                      PRIVATE yaml-cpp $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>
+                              $<BUILD_INTERFACE:gridnav_warnings>)
 
 # config: the DWA, navigator and scenario YAML (above io, control and sim).
 add_library(gridnav_config src/config/dwa_params.cpp src/config/scenario.cpp)
 target_link_libraries(gridnav_config PUBLIC gridnav_io gridnav_control gridnav_sim
                       PRIVATE yaml-cpp $<BUILD_INTERFACE:gridnav_warnings>)
 
-find_package(nlohmann_json REQUIRED)
 # report: results and traces as JSON.
 # render: pictures with Cairo (PNG and SVG).
 find_package(PkgConfig REQUIRED)

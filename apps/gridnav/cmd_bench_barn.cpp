@@ -4,11 +4,11 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
 #include "common.hpp"
+#include "gridnav/io/barn.hpp"
 #include "gridnav/io/error.hpp"
 #include "gridnav/io/npy.hpp"
 #include "gridnav/sim/episode.hpp"
@@ -70,15 +70,12 @@ struct Row {
 }  // namespace
 
 std::vector<nlohmann::json> barn_suite(const BarnArgs& a) {
-  const auto grids = io::read_npy_grids((fs::path(a.data) / "all_300_grids.npy").string());
-  const std::string meta_path = (fs::path(a.data) / "metadata.json").string();
-  std::ifstream in(meta_path);
-  if (!in) throw io::ParseError(meta_path, 0, "cannot open");
-  const nlohmann::json meta = nlohmann::json::parse(in);
   if (a.worlds != "all" && a.worlds != "eval") throw std::invalid_argument("--worlds must be all or eval");
+  const io::BarnData barn = io::read_barn((fs::path(a.data) / "all_300_grids.npy").string(),
+                                          (fs::path(a.data) / "metadata.json").string());
+  const std::vector<Grid>& grids = barn.fields;
   std::vector<int> worlds;
-  for (int w = 0; w < int(grids.size()) && w < int(meta.size()); w += a.worlds == "eval" ? 6 : 1)
-    worlds.push_back(w);
+  for (int w = 0; w < int(grids.size()); w += a.worlds == "eval" ? 6 : 1) worlds.push_back(w);
   std::vector<nlohmann::json> out;
   for (const Evaluation& e : dwa_evaluations(a.evaluation, a.ablation)) {
     const sim::NavigatorParams params = evaluation_navigator(e, barn_navigator, a.dwa_set);
@@ -90,7 +87,7 @@ std::vector<nlohmann::json> barn_suite(const BarnArgs& a) {
       const sim::World world = barn_world(grids[size_t(row.world)], a.known);
       const sim::EpisodeSpec spec{{3.0, 2.25, 0.0}, {13.0, 2.25}, 100.0, 0.1, false};
       row.result = sim::run_episode(world, spec, params);
-      row.optimal_time = meta[size_t(row.world)]["path_len_m"].get<double>() / 2.0;
+      row.optimal_time = barn.meta[size_t(row.world)].path_len_m / 2.0;
       const double t = std::clamp(row.result.time_s, 2.0 * row.optimal_time, 8.0 * row.optimal_time);
       row.score = row.result.success ? row.optimal_time / t : 0.0;
     });

@@ -5,12 +5,12 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
 #include "common.hpp"
 #include "gridnav/core/distance_field.hpp"
+#include "gridnav/io/barn.hpp"
 #include "gridnav/io/error.hpp"
 #include "gridnav/io/movingai.hpp"
 #include "gridnav/io/npy.hpp"
@@ -157,20 +157,18 @@ int run_smooth(const SmoothArgs& a) {
     all.push_back(total);
   }
   if (fs::exists(barn)) {
-    const auto grids = io::read_npy_grids(barn.string());
-    std::ifstream in((fs::path(a.data) / "barn" / "metadata.json").string());
-    if (!in) throw io::ParseError((fs::path(a.data) / "barn" / "metadata.json").string(), 0, "cannot open");
-    const nlohmann::json meta = nlohmann::json::parse(in);
+    const io::BarnData data =
+        io::read_barn(barn.string(), (fs::path(a.data) / "barn" / "metadata.json").string());
+    const std::vector<Grid>& grids = data.fields;
     Tally t;
     t.suite = "barn (300 worlds)";
     t.radius_cells = 2.0;  // the Jackal c-space radius, 0.30 m at 0.15 m cells
-    for (size_t w = 0; w < grids.size() && w < meta.size(); ++w) {
+    for (size_t w = 0; w < grids.size(); ++w) {
       const Grid planning = inflate(grids[w], t.radius_cells);
       const int32_t h = grids[w].height();
-      const Cell s{meta[w]["path_start_rc"][1].get<int32_t>(),
-                   h - 1 - meta[w]["path_start_rc"][0].get<int32_t>()};
-      const Cell g{meta[w]["path_goal_rc"][1].get<int32_t>(),
-                   h - 1 - meta[w]["path_goal_rc"][0].get<int32_t>()};
+      const io::BarnMeta& m = data.meta[w];
+      const Cell s{m.start_col, h - 1 - m.start_row};
+      const Cell g{m.goal_col, h - 1 - m.goal_row};
       const plan::PlanResult p = plan::make_planner(a.planner, planning)->plan({s, g, {}, {}});
       if (!p.ok()) continue;
       const ClearanceMap map(grids[w], 0.15);

@@ -1,11 +1,10 @@
 // gridnav render: a trace as a picture.
-#include <fstream>
 #include <memory>
-#include <sstream>
 #include <stdexcept>
 
 #include "commands.hpp"
 #include "common.hpp"
+#include "gridnav/io/file.hpp"
 #include "gridnav/report/render.hpp"
 #include "gridnav/report/replay.hpp"
 
@@ -21,20 +20,17 @@ struct RenderArgs {
 };
 
 int run_render(const RenderArgs& a) {
-  std::ifstream in(a.trace, std::ios::binary);
-  if (!in) throw std::invalid_argument(a.trace + ": cannot open");
-  std::stringstream text;
-  text << in.rdbuf();
+  const std::string text = io::read_text_file(a.trace, uint64_t(1) << 30);
   report::RenderOptions o;
   o.width_px = a.width;
   o.title = a.title;
   try {
     if (a.out.ends_with(".html")) {
-      report::write_replay(text.str(), a.out);
+      report::write_replay(text, a.out);
     } else if (a.velocity) {
-      report::render_velocity(text.str(), a.out, o);
+      report::render_velocity(text, a.out, o);
     } else {
-      report::render_trace(text.str(), a.out, o);
+      report::render_trace(text, a.out, o);
     }
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument(a.trace + ": " + e.what());

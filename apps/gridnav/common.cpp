@@ -89,27 +89,48 @@ double peak_rss_mib() {
 }
 
 unsigned thread_count(int jobs) {
+  if (jobs < 0 || jobs > 1024)
+    throw std::invalid_argument("--jobs must be 0 (all cores) .. 1024, got " + std::to_string(jobs));
   return jobs > 0 ? unsigned(jobs) : std::max(1u, std::thread::hardware_concurrency());
 }
 
 void parallel_for(size_t n, int jobs, const std::string& label, const std::function<void(size_t)>& task) {
+  // The first exception of a task stops the others and is rethrown here (one escaping a thread
+  // would end the process in std::terminate); so is a thread that cannot be started.
   const bool bar = isatty(fileno(stderr)) != 0;
   std::atomic<size_t> next{0}, done{0};
-  std::mutex print;
+  std::mutex lock;
+  std::exception_ptr failure;
+  auto fail = [&](std::exception_ptr e) {
+    const std::lock_guard<std::mutex> guard(lock);
+    if (!failure) failure = e;
+    next = n;  // no new task starts
+  };
   auto worker = [&] {
     for (size_t i; (i = next++) < n;) {
-      task(i);
+      try {
+        task(i);
+      } catch (...) {
+        fail(std::current_exception());
+        return;
+      }
       const size_t k = ++done;
       if (bar) {
-        std::lock_guard<std::mutex> lock(print);
+        const std::lock_guard<std::mutex> guard(lock);
         fmt::print(stderr, "\r{}: {}/{}", label, k, n);
       }
     }
   };
   std::vector<std::thread> pool;
-  for (unsigned k = 0; k < thread_count(jobs); ++k) pool.emplace_back(worker);
+  try {
+    for (unsigned k = 0; k < thread_count(jobs); ++k) pool.emplace_back(worker);
+  } catch (const std::system_error& e) {
+    fail(std::make_exception_ptr(std::runtime_error(
+        fmt::format("cannot start {} threads ({}); try fewer --jobs", thread_count(jobs), e.what()))));
+  }
   for (auto& t : pool) t.join();
   if (bar) fmt::print(stderr, "\n");
+  if (failure) std::rethrow_exception(failure);
 }
 
 std::vector<Evaluation> dwa_evaluations(const std::string& which, bool ablation) {

@@ -1,5 +1,7 @@
 #include "text.hpp"
 
+#include <sys/stat.h>
+
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -11,10 +13,21 @@
 
 #include "gridnav/core/atomic_file.hpp"
 #include "gridnav/io/error.hpp"
+#include "gridnav/io/file.hpp"
 
 namespace gridnav::io::detail {
 
 std::string read_file(const std::string& path, uint64_t max_bytes) {
+  // Regular files only: a FIFO would block the open, a device (/dev/zero) never end, a
+  // directory read as empty. The size is checked before anything is read.
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0)
+    throw ParseError(path, 0, std::string("cannot open: ") + std::strerror(errno));
+  if (S_ISDIR(st.st_mode)) throw ParseError(path, 0, "is a directory, not a file");
+  if (!S_ISREG(st.st_mode)) throw ParseError(path, 0, "is not a regular file (a pipe or a device)");
+  if (uint64_t(st.st_size) > max_bytes) {
+    throw ParseError(path, 0, "file is larger than " + std::to_string(max_bytes) + " bytes");
+  }
   std::FILE* f = std::fopen(path.c_str(), "rb");
   if (f == nullptr) throw ParseError(path, 0, std::string("cannot open: ") + std::strerror(errno));
   std::string out;
@@ -32,6 +45,16 @@ std::string read_file(const std::string& path, uint64_t max_bytes) {
   if (failed) throw ParseError(path, 0, "read error");
   return out;
 }
+
+}  // namespace gridnav::io::detail
+
+namespace gridnav::io {
+std::string read_text_file(const std::string& path, uint64_t max_bytes) {
+  return detail::read_file(path, max_bytes);
+}
+}  // namespace gridnav::io
+
+namespace gridnav::io::detail {
 
 void write_file(const std::string& path, std::string_view content) { write_file_atomic(path, content); }
 

@@ -711,5 +711,43 @@ class Outputs(unittest.TestCase):
         self.assertEqual(os.listdir(home), ["notes.txt"])
 
 
+class BarnInput(unittest.TestCase):
+    """A BARN directory with bad fields or metadata: refused with the file, the world and the key."""
+
+    def bench(self, fields, meta):
+        import numpy as np
+        with tempfile.TemporaryDirectory() as d:
+            np.save(os.path.join(d, "all_300_grids.npy"), np.asarray(fields, dtype=np.uint8))
+            with open(os.path.join(d, "metadata.json"), "w") as f:
+                f.write(meta if isinstance(meta, str) else json.dumps(meta))
+            return run("bench", "barn", "--data", d, "--jobs", "2", "--dwa", "improved", timeout=120)
+
+    def world(self, **over):
+        w = {"path_start_rc": [26, 0], "path_goal_rc": [18, 29], "path_len_m": 13.4}
+        w.update(over)
+        return w
+
+    def test_good_fields_run(self):
+        code, out, err = self.bench([[[0] * 30] * 30] * 2, [self.world(), self.world()])
+        self.assertIn(code, (0, 1), err)
+        self.assertIn("2 worlds", out + err)
+
+    def test_bad_input_is_named(self):
+        empty = [[[0] * 30] * 30] * 2
+        cases = [
+            ([[[0] * 2] * 2], [self.world()], "field 0 is 2 x 2; BARN's are 30 x 30"),
+            (empty, [self.world()], "expected a list of 2 objects"),
+            (empty, [self.world(), self.world(path_len_m="13.4")], "world 1: 'path_len_m' must be a number > 0"),
+            (empty, [self.world(path_goal_rc=[18, 30]), self.world()],
+             "world 0: 'path_goal_rc' must be [row, column], integers in 0..29"),
+            (empty, "[{\"path_start_rc\": [26, 0],\n oops}]", "metadata.json:2: invalid JSON"),
+        ]
+        for fields, meta, message in cases:
+            code, out, err = self.bench(fields, meta)
+            self.assertEqual(code, 2, (message, err))
+            self.assertIn(message, err)
+            self.assertNotIn("terminate", err)
+
+
 if __name__ == "__main__":
     unittest.main(verbosity=2)
