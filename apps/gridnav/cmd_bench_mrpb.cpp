@@ -92,7 +92,12 @@ std::vector<MrpbRun> mrpb_suite(const MrpbArgs& a) {
     std::vector<sim::EpisodeResult> results(cases.size());
     parallel_for(cases.size(), a.jobs, e.name + " DWA", [&](size_t i) {
       const sim::EpisodeSpec spec{cases[i].start, cases[i].goal, 300.0, 0.2, !a.traces.empty()};
-      results[i] = sim::run_episode(cases[i].world, spec, params);
+      try {
+        results[i] = sim::run_episode(cases[i].world, spec, params);
+      } catch (const std::invalid_argument& e) {
+        throw io::ParseError((root / cases[i].scene / "config.txt").string(), 0,
+                             fmt::format("test {}: {}", cases[i].test, e.what()));
+      }
       if (a.traces.empty()) return;
       write_case_trace(a.traces, fmt::format("{}_{}_{}", cases[i].scene, cases[i].test, e.name),
                        cases[i].world, spec, params, results[i]);

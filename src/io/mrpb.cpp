@@ -1,16 +1,52 @@
 #include "gridnav/io/mrpb.hpp"
 
 #include <map>
-#include <regex>
+#include <string_view>
 
 #include "gridnav/io/error.hpp"
 #include "text.hpp"
 
 namespace gridnav::io {
+namespace {
+
+// The value of attribute `key` in a tag's text (`key="value"`), or false. A scan, not a regex:
+// std::regex recurses once per character and overflowed the stack on a 50 KB line.
+bool attribute(std::string_view tag, std::string_view key, std::string_view& value) {
+  for (size_t at = tag.find(key); at != std::string_view::npos; at = tag.find(key, at + 1)) {
+    const bool starts = at == 0 || tag[at - 1] == ' ' || tag[at - 1] == '\t';
+    size_t i = at + key.size();
+    while (i < tag.size() && (tag[i] == ' ' || tag[i] == '\t')) ++i;
+    if (!starts || i >= tag.size() || tag[i] != '=') continue;
+    ++i;
+    while (i < tag.size() && (tag[i] == ' ' || tag[i] == '\t')) ++i;
+    if (i >= tag.size() || tag[i] != '"') continue;
+    const size_t end = tag.find('"', i + 1);
+    if (end == std::string_view::npos) return false;
+    value = tag.substr(i + 1, end - i - 1);
+    return true;
+  }
+  return false;
+}
+
+// <arg name="initial_pose_x" default="3.395"/>: the pose keys only.
+bool pose_arg(std::string_view line, std::string_view& name, std::string_view& value) {
+  const size_t open = line.find("<arg");
+  if (open == std::string_view::npos) return false;
+  const size_t close = line.find("/>", open);
+  const std::string_view tag =
+      line.substr(open + 4, close == std::string_view::npos ? line.npos : close - open - 4);
+  if (!attribute(tag, "name", name) || !attribute(tag, "default", value) || value.empty()) return false;
+  for (const char* k :
+       {"initial_pose_x", "initial_pose_y", "initial_pose_a", "goal_pose_x", "goal_pose_y", "goal_pose_a"}) {
+    if (name == k) return true;
+  }
+  return false;
+}
+
+}  // namespace
 
 std::vector<MrpbCase> read_mrpb_config(const std::string& path) {
   const std::string text = detail::read_file(path, 1 << 20);
-  const std::regex arg(R"re(<arg\s+name="(initial_pose_[xya]|goal_pose_[xya])"\s+default="([^"]+)"\s*/>)re");
   std::vector<MrpbCase> out;
   std::map<std::string, double> v;
   int64_t line = 0;
@@ -28,15 +64,13 @@ std::vector<MrpbCase> read_mrpb_config(const std::string& path) {
   };
   while (lines.next(l)) {
     line = lines.number();
-    const std::string s(l);
-    if (s.rfind("# Test", 0) == 0) flush();
-    std::smatch m;
-    if (std::regex_search(s, m, arg)) {
+    if (l.rfind("# Test", 0) == 0) flush();
+    std::string_view name, value;
+    if (pose_arg(l, name, value)) {
       double d = 0.0;
-      if (!detail::parse_double(m[2].str(), d)) {
-        throw ParseError(path, line, "'" + m[1].str() + "' must be a number");
-      }
-      v[m[1].str()] = d;
+      if (!detail::parse_double(value, d))
+        throw ParseError(path, line, "'" + std::string(name) + "' must be a number");
+      v[std::string(name)] = d;
     }
   }
   flush();

@@ -152,9 +152,16 @@ EpisodeResult run_episode(const World& world, const EpisodeSpec& spec, const Nav
   const double cap = 10.0;
   Pose2D pose = spec.start;
   control::Twist2D velocity;
+  if (!std::isfinite(pose.x) || !std::isfinite(pose.y) || !std::isfinite(pose.yaw) ||
+      world.static_gap({pose.x, pose.y}, r, cap) <= 0.0) {
+    // Bad input, not a collision (a suite would count it as one).
+    throw std::invalid_argument("the start (" + number_text(pose.x) + ", " + number_text(pose.y) +
+                                ") is inside an obstacle or off the map for a robot of radius " +
+                                number_text(r) + " m");
+  }
   out.min_clearance = world.gap({pose.x, pose.y}, r, 0.0, cap);
   if (out.min_clearance <= 0.0) {
-    out.collision = true;  // starts in collision
+    out.collision = true;  // a mover is there at t = 0
     return out;
   }
   auto record_plan = [&](double t, const std::string& reason, bool found) {

@@ -749,5 +749,24 @@ class BarnInput(unittest.TestCase):
             self.assertNotIn("terminate", err)
 
 
+class MrpbInput(unittest.TestCase):
+    def test_a_start_off_the_map_is_bad_input_not_a_collision(self):
+        with tempfile.TemporaryDirectory() as d:
+            scene = os.path.join(d, "move_base_benchmark", "map10cm", "room")
+            os.makedirs(scene)
+            with open(os.path.join(scene, "map.pgm"), "wb") as f:
+                f.write(b"P5\n40 40\n255\n" + bytes([254]) * 1600)  # 4 x 4 m, all free
+            with open(os.path.join(scene, "map.yaml"), "w") as f:
+                f.write("image: map.pgm\nresolution: 0.1\norigin: [0, 0, 0]\nnegate: 0\n"
+                        "occupied_thresh: 0.65\nfree_thresh: 0.196\n")
+            with open(os.path.join(scene, "config.txt"), "w") as f:
+                f.write("# Test 1\n" + "".join(f'<arg name="{k}" default="{v}"/>\n' for k, v in [
+                    ("initial_pose_x", 9.0), ("initial_pose_y", 2.0), ("initial_pose_a", 0.0),
+                    ("goal_pose_x", 3.0), ("goal_pose_y", 2.0), ("goal_pose_a", 0.0)]))
+            code, out, err = run("bench", "mrpb", "--data", d, "--dwa", "improved", "--jobs", "1", timeout=120)
+        self.assertEqual(code, 2, err)
+        self.assertIn("config.txt: test 1: the start (9, 2) is inside an obstacle or off the map", err)
+
+
 if __name__ == "__main__":
     unittest.main(verbosity=2)

@@ -11,6 +11,8 @@
 #include "../support/test_maps.hpp"
 #include "error_of.hpp"
 #include "gridnav/io/ascii.hpp"
+#include "gridnav/io/file.hpp"
+#include "gridnav/io/mrpb.hpp"
 #include "gridnav/io/npy.hpp"
 #include "gridnav/io/pgm.hpp"
 #include "gridnav/io/rosmap.hpp"
@@ -306,6 +308,41 @@ TEST(RosMap, WriteThenReadKeepsGridAndGeometry) {
   EXPECT_DOUBLE_EQ(m.resolution, 0.05);
   EXPECT_DOUBLE_EQ(m.origin.x, 1.5);
   EXPECT_DOUBLE_EQ(m.origin.y, -2.25);
+}
+
+TEST(MrpbConfig, ReadsTheCasesAndNamesBadLines) {
+  TempDir d;
+  d.write("config.txt",
+          "# Test 1\n<arg name=\"initial_pose_x\" default=\"3.395\"/>\n<arg name=\"initial_pose_y\" "
+          "default=\"6.140\"/>\n<arg  name = \"initial_pose_a\"   default=\"0.0\" />\n\n"
+          "<arg name=\"goal_pose_x\" default=\"-4.187\"/>\n<arg name=\"goal_pose_y\" default=\"-3.091\"/>\n"
+          "<arg name=\"goal_pose_a\" default=\"-3.140\"/>\n<arg name=\"map\" default=\"room\"/>\n");
+  const std::vector<MrpbCase> cases = read_mrpb_config(d.file("config.txt"));
+  ASSERT_EQ(cases.size(), 1u);
+  EXPECT_DOUBLE_EQ(cases[0].start.x, 3.395);
+  EXPECT_DOUBLE_EQ(cases[0].start.y, 6.140);
+  EXPECT_DOUBLE_EQ(cases[0].goal.x, -4.187);
+  EXPECT_DOUBLE_EQ(cases[0].goal.y, -3.091);
+  d.write("bad.txt", "# Test 1\n<arg name=\"initial_pose_x\" default=\"3.3.9\"/>\n");
+  EXPECT_EQ(error_of([&] { read_mrpb_config(d.file("bad.txt")); }),
+            d.file("bad.txt") + ":2: 'initial_pose_x' must be a number");
+  // One 50 KB line (std::regex overflowed the stack on it): 10^50000 is not a double.
+  d.write("long.txt",
+          "# Test 1\n<arg name=\"initial_pose_x\" default=\"" + std::string(50000, '1') + "\"/>\n");
+  EXPECT_EQ(error_of([&] { read_mrpb_config(d.file("long.txt")); }),
+            d.file("long.txt") + ":2: 'initial_pose_x' must be a number");
+}
+
+TEST(InputFiles, OnlyRegularFilesAreRead) {
+  // A FIFO blocked the open, /dev/zero was read to 2 GiB, a directory read as empty.
+  EXPECT_EQ(error_of([] { read_text_file("/dev/zero", 1 << 20); }),
+            "/dev/zero: is not a regular file (a pipe or a device)");
+  EXPECT_EQ(error_of([] { read_text_file("/tmp", 1 << 20); }), "/tmp: is a directory, not a file");
+  TempDir d;
+  d.write("big.txt", std::string(2000, 'x'));
+  EXPECT_EQ(error_of([&] { read_text_file(d.file("big.txt"), 1000); }),
+            d.file("big.txt") + ": file is larger than 1000 bytes");
+  EXPECT_EQ(read_text_file(d.file("big.txt"), 2000).size(), 2000u);
 }
 
 TEST(RosMap, ReadsAnMrpbMap) {
