@@ -134,6 +134,14 @@ def test_dwa_cycle_and_its_critics():
         gridnav.DwaPlanner(g, 0.25, (0.0, 0.0), bad)
     with pytest.raises(ValueError, match="classic, improved, paper"):
         gridnav.DwaParams.preset("fast")
+    # A mover at NaN was silently ignored (every comparison with NaN is false).
+    nan = gridnav.MovingObstacle((float("nan"), 5.0), (0.0, 0.0), radius=0.3)
+    with pytest.raises(ValueError, match="mover 0: position or velocity not finite"):
+        d.plan((2.0, 5.0, 0.0), (0.0, 0.0), (8.0, 5.0), movers=[nan])
+    with pytest.raises(ValueError, match="mover 0: its size must be finite and > 0"):
+        d.plan((2.0, 5.0, 0.0), (0.0, 0.0), (8.0, 5.0), movers=[gridnav.MovingObstacle((3.0, 5.0), radius=0.0)])
+    with pytest.raises(ValueError, match="the pose is not finite"):
+        d.plan((2.0, float("inf"), 0.0), (0.0, 0.0), (8.0, 5.0))
 
 
 def test_dwa_params_are_the_tables():

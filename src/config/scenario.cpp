@@ -87,6 +87,11 @@ void read_world_map(const Reader& r, const YAML::Node& root, const std::string& 
   if (root["cell_shape"])
     s.world.cell_shape = r.choice(root["cell_shape"], "cell_shape", sim::parse_cell_shape);
   s.world.known = s.world.truth;
+  try {
+    s.world.validate();
+  } catch (const std::invalid_argument& e) {
+    r.fail(root["resolution"] ? root["resolution"] : root["origin"] ? root["origin"] : root["map"], e.what());
+  }
 }
 
 // Unknown obstacles: blocked in the truth only.

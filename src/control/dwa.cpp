@@ -225,7 +225,33 @@ bool DwaPlanner::evade(const DwaInput& in, const RolloutSetup& setup, DwaResult&
   return true;
 }
 
+void DwaInput::validate() const {
+  auto finite = [](std::initializer_list<double> v) {
+    for (const double x : v) {
+      if (!std::isfinite(x)) return false;
+    }
+    return true;
+  };
+  auto refuse = [](const std::string& what) { throw std::invalid_argument("DWA input: " + what); };
+  if (!finite({pose.x, pose.y, pose.yaw})) refuse("the pose is not finite");
+  if (!finite({velocity.v, velocity.omega})) refuse("the velocity is not finite");
+  if (!finite({goal.x, goal.y, subgoal.x, subgoal.y})) refuse("the goal or sub-goal is not finite");
+  if (!(v_limit >= 0.0)) refuse("v_limit must be >= 0 (+inf: none)");
+  for (size_t i = 0; i < movers.size(); ++i) {
+    const MovingObstacle& o = movers[i];
+    const std::string name = "mover " + std::to_string(i);
+    if (!finite({o.position.x, o.position.y, o.velocity.x, o.velocity.y})) {
+      refuse(name + ": position or velocity not finite");
+    }
+    const bool sized =
+        o.box ? o.half_extent.x > 0.0 && o.half_extent.y > 0.0 && finite({o.half_extent.x, o.half_extent.y})
+              : o.radius > 0.0 && std::isfinite(o.radius);
+    if (!sized) refuse(name + ": its size must be finite and > 0");
+  }
+}
+
 DwaResult DwaPlanner::plan(const DwaInput& in) {
+  in.validate();
   const DwaParams& P = params_;
   const RobotParams& R = P.robot;
   DwaResult out;

@@ -46,6 +46,13 @@ class Canvas {
   // leaves the old one).
   Canvas(const std::string& path, int width_px, double height_px) : path_(path), file_(path) {
     png_ = extension(path) == "png";
+    // A tall world at a large width: bounded (4 bytes a pixel in memory).
+    constexpr double kMaxPixels = 5e7;
+    if (!(double(width_px) * height_px <= kMaxPixels)) {
+      throw std::invalid_argument(path + ": the picture would be " + std::to_string(width_px) + " x " +
+                                  std::to_string(int64_t(height_px)) +
+                                  " px; at most 50 million (a smaller --width)");
+    }
     surface_.reset(png_ ? cairo_image_surface_create(CAIRO_FORMAT_ARGB32, width_px, int(height_px))
                         : cairo_svg_surface_create(file_.temp_path().c_str(), width_px, height_px));
     if (cairo_surface_status(surface_.get()) != CAIRO_STATUS_SUCCESS) {

@@ -200,6 +200,12 @@ EpisodeResult run_episode(const World& world, const EpisodeSpec& spec, const Nav
     cycle_us.push_back(
         std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - c0).count());
     if (s.replanned) record_plan(t, to_string(s.replan_reason), !s.no_path);
+    if (s.no_path) {
+      // No path on the map the robot knows, where unknown cells count as free: sensing only adds
+      // obstacles, so there is none in the world either. Stop here, not at the time limit.
+      out.no_path = true;
+      break;
+    }
     const double g = swept_gap(world, pose, s.command, t, dt, r, std::abs(s.command.v) + mover_speed, cap);
     const Pose2D next = control::arc_pose(pose, s.command, dt);
     const Pose2D pose_before = pose;
@@ -220,7 +226,7 @@ EpisodeResult run_episode(const World& world, const EpisodeSpec& spec, const Nav
   out.time_s = t;
   out.replans = nav.replans();
   // Ran out of time with no path to the goal on the map the robot knows.
-  out.no_path = !out.success && !out.collision && !nav.has_path();
+  out.no_path = out.no_path || (!out.success && !out.collision && !nav.has_path());
   summarize_cycles(out);
   return out;
 }

@@ -48,8 +48,8 @@ void Mover::validate() const {
   if (waypoints.size() < 2) throw std::invalid_argument("a mover needs at least two waypoints");
   double length = 0.0;
   for (size_t i = 0; i < waypoints.size(); ++i) {
-    if (!std::isfinite(waypoints[i].x) || !std::isfinite(waypoints[i].y)) {
-      throw std::invalid_argument("a mover waypoint is not finite");
+    if (!(std::abs(waypoints[i].x) <= kMaxCoordinate) || !(std::abs(waypoints[i].y) <= kMaxCoordinate)) {
+      throw std::invalid_argument("a mover waypoint must be finite and within +-1e7 m");
     }
     if (i > 0) length += dist(waypoints[i - 1], waypoints[i]);
   }
@@ -131,8 +131,13 @@ void World::validate() const {
       }
     }
   }
-  if (!(resolution > 0.0) || !std::isfinite(resolution)) {
-    throw std::invalid_argument("world: resolution must be > 0");
+  if (!(resolution > 0.0) || !(resolution <= kMaxResolution)) {
+    throw std::invalid_argument("world: resolution must be in (0, 1000] m");
+  }
+  const double far_x = origin.x + truth.width() * resolution, far_y = origin.y + truth.height() * resolution;
+  for (const double v : {origin.x, origin.y, far_x, far_y}) {
+    if (!(std::abs(v) <= kMaxCoordinate))
+      throw std::invalid_argument("world: the map must lie within +-1e7 m");
   }
   for (const Mover& m : movers) m.validate();
 }

@@ -661,6 +661,15 @@ class Outputs(unittest.TestCase):
         self.assertEqual(code, 2, err)
         self.assertEqual(self.read("rows.jsonl"), "old rows\n")
 
+    def test_a_picture_too_large_is_refused_before_it_is_drawn(self):
+        trace = self.path("t.json")
+        code, _, err = run("simulate", os.path.join(EXPERIMENTS, "scenarios", "u_trap.yaml"), "--trace", trace)
+        self.assertEqual(code, 0, err)
+        code, _, err = run("render", trace, "-o", self.path("big.png"), "--width", "20000")
+        self.assertEqual(code, 2, err)
+        self.assertIn("px; at most 50 million (a smaller --width)", err)
+        self.assertFalse(os.path.exists(self.path("big.png")))
+
     def test_a_full_disk_is_an_error(self):
         with open("/dev/full", "w") as full:
             p = subprocess.run([GRIDNAV, "params", "--markdown"], stdout=full, stderr=subprocess.PIPE,

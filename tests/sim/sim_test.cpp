@@ -110,6 +110,27 @@ TEST(Episode, AnInterruptCheckStopsItBetweenCycles) {
   EXPECT_EQ(size_t(calls), r.trace.size() + 1);  // and once more before the goal test ends it
 }
 
+TEST(Navigator, AGoalWalledInByUnknownCellsIsNoPathOnceSeen) {
+  // A ring of unknown cells round the goal: once the sensor shows it, no path is left on the
+  // known map (unknown cells count as free, so none in the world either). The episode ends
+  // there as no_path; it used to run the full time limit and report a timeout.
+  World w = open_world(40, 30, 0.5);
+  for (int32_t x = 26; x <= 34; ++x) {
+    for (const int32_t y : {10, 18}) w.truth.set_blocked(x, y, true);
+  }
+  for (int32_t y = 10; y <= 18; ++y) {
+    for (const int32_t x : {26, 34}) w.truth.set_blocked(x, y, true);
+  }
+  EpisodeSpec spec{{2.0, 7.0, 0.0}, {15.0, 7.0}, 300.0, 0.5, true};
+  const EpisodeResult r = run_episode(w, spec, NavigatorParams{});
+  EXPECT_TRUE(r.no_path);
+  EXPECT_FALSE(r.timeout);
+  EXPECT_FALSE(r.collision);
+  EXPECT_LT(r.time_s, 100.0);
+  ASSERT_FALSE(r.plans.empty());
+  EXPECT_FALSE(r.plans.back().found);
+}
+
 TEST(Navigator, ReplansAroundAnUnknownWall) {
   // A wall across the straight route, unknown at the start, with a gap at the top.
   World w = open_world(40, 30, 0.5);

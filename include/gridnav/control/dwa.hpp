@@ -116,6 +116,9 @@ struct DwaInput {
   /// Choose among the rollouts that move forward (v > 0) when any of them is admissible: a
   /// navigator's recovery from a stall, where standing still scores best and goes nowhere.
   bool require_motion = false;
+  /// Throws std::invalid_argument naming the first field that is not finite (a mover at NaN
+  /// was ignored by every check), a mover size <= 0, or a v_limit that is NaN or < 0.
+  void validate() const;
 };
 
 /// The raw scores of one critic over the cycle's rollouts (kept for plotting).

@@ -35,14 +35,20 @@ struct Mover {
 
   Point2D position(double t) const;
   Point2D velocity(double t) const;
-  /// Throws std::invalid_argument for fewer than two waypoints, a zero-length route, or a
-  /// size <= 0, a speed <= 0 or anything non-finite.
+  /// Throws std::invalid_argument for fewer than two waypoints, a zero-length route, a waypoint
+  /// beyond kMaxCoordinate, or a size <= 0, a speed <= 0 or anything non-finite.
   void validate() const;
 };
 
 /// Free distance [m] between a disc robot (centre p, radius r) and the mover at time t; <= 0 is a
 /// collision.
 double mover_gap(const Mover& m, Point2D p, double r, double t);
+
+/// [m] Where a world may lie: every coordinate (origin, waypoints, the map's far corner) within
+/// +-1e7 m, a cell at most 1 km. Beyond, positions lose their precision (waypoints at +-1e308
+/// made a route of infinite length and a mover at NaN).
+inline constexpr double kMaxCoordinate = 1e7;
+inline constexpr double kMaxResolution = 1000.0;
 
 struct World {
   Grid truth;               // every static obstacle
@@ -62,7 +68,8 @@ struct World {
   /// min(static_gap, every mover's gap) at time t.
   double gap(Point2D p, double r, double t, double cap) const;
   /// Throws std::invalid_argument when the grids differ in size, known is not a subset of
-  /// truth, or a mover is invalid.
+  /// truth, the resolution is not in (0, kMaxResolution], the map reaches beyond kMaxCoordinate,
+  /// or a mover is invalid.
   void validate() const;
 };
 
