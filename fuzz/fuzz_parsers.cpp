@@ -1,18 +1,26 @@
 // libFuzzer targets, one per parser, chosen at compile time by GRIDNAV_FUZZ_TARGET.
-// A ParseError is the expected answer to bad input; anything else (another exception, a crash,
-// a leak, a sanitizer report) is a bug.
+// A ParseError (for a trace: std::invalid_argument, its documented error) is the expected
+// answer to bad input; anything else (another exception, a crash, a leak, a sanitizer report,
+// UBSan included: -fno-sanitize-recover) is a bug.
 #include <cstddef>
 #include <cstdint>
 #include <string>
 #include <string_view>
 
+#include <stdexcept>
+
 #include "gridnav/config/dwa_params.hpp"
+#include "gridnav/config/scenario.hpp"
 #include "gridnav/io/ascii.hpp"
+#include "gridnav/io/barn.hpp"
 #include "gridnav/io/error.hpp"
 #include "gridnav/io/movingai.hpp"
+#include "gridnav/io/mrpb.hpp"
 #include "gridnav/io/npy.hpp"
 #include "gridnav/io/pgm.hpp"
 #include "gridnav/io/rosmap.hpp"
+#include "gridnav/report/encounters.hpp"
+#include "gridnav/report/replay.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
@@ -36,10 +44,23 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     (void)parse_ros_map_yaml(text, "fuzz.yaml");
 #elif GRIDNAV_FUZZ_TARGET == 7
     (void)gridnav::config::parse_dwa_params(text, "fuzz.yaml");
+#elif GRIDNAV_FUZZ_TARGET == 8
+    (void)gridnav::config::parse_scenario(text, "fuzz.yaml");
+#elif GRIDNAV_FUZZ_TARGET == 9
+    (void)parse_mrpb_config(text, "config.txt");
+#elif GRIDNAV_FUZZ_TARGET == 10
+    (void)parse_barn_metadata(text, "metadata.json", 3);
+#elif GRIDNAV_FUZZ_TARGET == 11
+    const std::string trace(text);
+    (void)gridnav::report::replay_html(trace);
+    (void)gridnav::report::mover_encounters(trace);
 #else
-#error "GRIDNAV_FUZZ_TARGET must be 1..7"
+#error "GRIDNAV_FUZZ_TARGET must be 1..11"
 #endif
   } catch (const ParseError&) {
+#if GRIDNAV_FUZZ_TARGET == 11
+  } catch (const std::invalid_argument&) {
+#endif
   }
   return 0;
 }

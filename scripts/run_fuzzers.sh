@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Runs every parser fuzzer for a bounded time, seeded from the real data.
-# usage: scripts/run_fuzzers.sh FUZZ_BUILD_DIR [SECONDS_EACH]
+# usage: scripts/run_fuzzers.sh FUZZ_BUILD_DIR [SECONDS_EACH [GRIDNAV_BINARY]]
 set -euo pipefail
 build=$(cd "$1" && pwd)
 seconds=${2:-20}
@@ -31,8 +31,22 @@ printf 'image: m.pgm\nresolution: 0.05\norigin: [0, 0, 0]\nnegate: 0\noccupied_t
 mkdir -p "$work/dwa_yaml"
 printf 'preset: paper\nrobot:\n  radius: 0.25\n  accel: 0.5\npredict_time: 2.0\nnormalization: minmax\nv_samples: 20\n' > "$work/dwa_yaml/paper.yaml"
 
+# The scenario reader with its map found (an absolute path), an MRPB config, BARN metadata (the
+# target reads 3 worlds), and a trace written by the tool when it is built (ctest passes it).
+mkdir -p "$work/scenario"
+sed "s|^map: .*|map: $here/experiments/maps/simple.txt|" "$here/experiments/scenarios/simple_dynamic.yaml" \
+  > "$work/scenario/simple_dynamic.yaml"
+seed mrpb_config "$shared/mrpb/move_base_benchmark/map10cm/room02/config.txt"
+mkdir -p "$work/barn_metadata"
+/usr/bin/python3 -c "import json,sys; print(json.dumps(json.load(open(sys.argv[1]))[:3]))" \
+  "$shared/barn/metadata.json" > "$work/barn_metadata/three.json" 2>/dev/null || rm -f "$work/barn_metadata/three.json"
+mkdir -p "$work/trace"
+if [ -n "${3:-}" ] && [ -x "$3" ]; then
+  "$3" simulate "$here/experiments/scenarios/crossing_mover.yaml" --trace "$work/trace/crossing.json" > /dev/null || true
+fi
+
 status=0
-for name in movingai_map scen ascii npy pgm ros_yaml dwa_yaml; do
+for name in movingai_map scen ascii npy pgm ros_yaml dwa_yaml scenario mrpb_config barn_metadata trace; do
   bin="$build/fuzz/fuzz_$name"
   mkdir -p "$work/$name" "$work/$name-artifacts"
   if "$bin" -max_total_time="$seconds" -max_len=65536 -timeout=10 -rss_limit_mb=2048 \

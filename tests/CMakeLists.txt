@@ -95,6 +95,6 @@ set(GRIDNAV_FUZZ_DIR "" CACHE PATH "Build directory of the 'fuzz' preset, to run
 set(GRIDNAV_FUZZ_SECONDS 20 CACHE STRING "Seconds each fuzzer runs in the fuzz test")
 if(GRIDNAV_FUZZ_DIR)
   add_test(NAME fuzz COMMAND ${PROJECT_SOURCE_DIR}/scripts/run_fuzzers.sh ${GRIDNAV_FUZZ_DIR}
-                             ${GRIDNAV_FUZZ_SECONDS})
+                             ${GRIDNAV_FUZZ_SECONDS} $<$<TARGET_EXISTS:gridnav>:$<TARGET_FILE:gridnav>>)
   set_tests_properties(fuzz PROPERTIES TIMEOUT 900)
 endif()

@@ -15,7 +15,7 @@ namespace {
 using nlohmann::json;
 
 // A JSON syntax error at its line (nlohmann reports the byte).
-json parse_json(const std::string& text, const std::string& file) {
+json parse_json(std::string_view text, const std::string& file) {
   try {
     return json::parse(text);
   } catch (const json::parse_error& e) {
@@ -68,17 +68,22 @@ BarnData read_barn(const std::string& npy_path, const std::string& metadata_path
                            std::to_string(kBarnSide));
     }
   }
-  const json meta = parse_json(detail::read_file(metadata_path, uint64_t(1) << 26), metadata_path);
-  if (!meta.is_array() || meta.size() != out.fields.size()) {
-    throw ParseError(
-        metadata_path, 0,
-        "expected a list of " + std::to_string(out.fields.size()) + " objects, one per field of " + npy_path);
+  out.meta = parse_barn_metadata(detail::read_file(metadata_path, uint64_t(1) << 26), metadata_path,
+                                 out.fields.size());
+  return out;
+}
+
+std::vector<BarnMeta> parse_barn_metadata(std::string_view text, const std::string& path, size_t fields) {
+  const json meta = parse_json(text, path);
+  if (!meta.is_array() || meta.size() != fields) {
+    throw ParseError(path, 0, "expected a list of " + std::to_string(fields) + " objects, one per field");
   }
+  std::vector<BarnMeta> out;
   for (size_t i = 0; i < meta.size(); ++i) {
     try {
-      out.meta.push_back(read_world(meta[i], i));
+      out.push_back(read_world(meta[i], i));
     } catch (const std::invalid_argument& e) {
-      throw ParseError(metadata_path, 0, e.what());
+      throw ParseError(path, 0, e.what());
     }
   }
   return out;

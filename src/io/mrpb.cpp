@@ -46,7 +46,10 @@ bool pose_arg(std::string_view line, std::string_view& name, std::string_view& v
 }  // namespace
 
 std::vector<MrpbCase> read_mrpb_config(const std::string& path) {
-  const std::string text = detail::read_file(path, 1 << 20);
+  return parse_mrpb_config(detail::read_file(path, 1 << 20), path);
+}
+
+std::vector<MrpbCase> parse_mrpb_config(std::string_view text, const std::string& path) {
   std::vector<MrpbCase> out;
   std::map<std::string, double> v;
   int64_t line = 0;

@@ -3,6 +3,7 @@
 // occupancy fields in one .npy stack and their metadata.json (one object per world).
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "gridnav/core/grid.hpp"
@@ -30,5 +31,7 @@ inline constexpr int32_t kBarnSide = 30;  // cells of 0.15 m
 /// naming the file, the world and the key ("metadata.json: world 3: 'path_len_m' must be a
 /// number > 0").
 BarnData read_barn(const std::string& npy_path, const std::string& metadata_path);
+/// The metadata alone from its text (a list of `fields` objects); `path` names it in errors.
+std::vector<BarnMeta> parse_barn_metadata(std::string_view text, const std::string& path, size_t fields);
 
 }  // namespace gridnav::io
