@@ -108,6 +108,9 @@ void write_file_atomic(const std::string& path, std::string_view content) {
 
 AtomicDirectory::AtomicDirectory(std::string dir) : dir_(std::move(dir)) {
   while (dir_.size() > 1 && dir_.back() == '/') dir_.pop_back();
+  std::error_code made;
+  const fs::path parent = fs::path(dir_).parent_path();
+  if (!parent.empty()) fs::create_directories(parent, made);  // out/ of out/paper, on a fresh clone
   const std::string lock = dir_ + ".lock";
   lock_fd_ = ::open(lock.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
   if (lock_fd_ < 0) throw OutputError(dir_ + ": cannot make the lock " + lock + ": " + reason());

@@ -115,6 +115,9 @@ TEST(AtomicDirectory, UnpublishedLeavesTheOldOneAndASecondWriterIsRefused) {
   AtomicDirectory fresh((s.dir / "new").string());
   fresh.publish();
   EXPECT_TRUE(fs::is_directory(s.dir / "new"));
+  AtomicDirectory nested((s.dir / "out" / "paper").string());  // out/ does not exist yet
+  nested.publish();
+  EXPECT_TRUE(fs::is_directory(s.dir / "out" / "paper"));
 }
 
 }  // namespace
