@@ -501,7 +501,8 @@ class Params(unittest.TestCase):
         self.assertEqual(code, 0, err)
         self.assertIn("| `robot.v_max` | m/s | > 0 | 1 | 1 | 0.3 |", out)
         self.assertIn("| `normalization` |  | none, sum or minmax | sum |", out)
-        readme = open(os.path.join(os.path.dirname(DATA), "..", "README.md")).read()
+        with open(os.path.join(os.path.dirname(DATA), "..", "README.md")) as f:
+            readme = f.read()
         start = readme.index("<!-- gridnav params --markdown -->\n") + len("<!-- gridnav params --markdown -->\n")
         end = readme.index("<!-- end of gridnav params -->")
         self.assertEqual(readme[start:end], out, "README's parameter table is stale: rerun gridnav params --markdown")
@@ -723,10 +724,20 @@ class Outputs(unittest.TestCase):
 class BarnInput(unittest.TestCase):
     """A BARN directory with bad fields or metadata: refused with the file, the world and the key."""
 
+    @staticmethod
+    def save_npy(path, fields):
+        # A uint8 (n, h, w) array in NumPy's .npy format, written by hand: the interpreter that
+        # runs this test may have no numpy.
+        n, h, w = len(fields), len(fields[0]), len(fields[0][0])
+        header = "{'descr': '|u1', 'fortran_order': False, 'shape': (%d, %d, %d), }" % (n, h, w)
+        header += " " * (63 - (10 + len(header)) % 64) + "\n"
+        with open(path, "wb") as f:
+            f.write(b"\x93NUMPY\x01\x00" + len(header).to_bytes(2, "little") + header.encode("latin1"))
+            f.write(bytes(v for field in fields for row in field for v in row))
+
     def bench(self, fields, meta):
-        import numpy as np
         with tempfile.TemporaryDirectory() as d:
-            np.save(os.path.join(d, "all_300_grids.npy"), np.asarray(fields, dtype=np.uint8))
+            self.save_npy(os.path.join(d, "all_300_grids.npy"), fields)
             with open(os.path.join(d, "metadata.json"), "w") as f:
                 f.write(meta if isinstance(meta, str) else json.dumps(meta))
             return run("bench", "barn", "--data", d, "--jobs", "2", "--dwa", "improved", timeout=120)
