@@ -1,6 +1,7 @@
 #include "gridnav/config/scenario.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -11,13 +12,20 @@
 namespace gridnav::config {
 namespace {
 
-// A scenario on a 6 x 4 ASCII map written next to it, with `extra` appended.
-std::string error_of_scenario(const std::string& extra, Scenario* out = nullptr) {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "gridnav_scenario_test";
+// A 6 x 4 m free ASCII map, in a directory of this process's own (ctest runs the tests in
+// parallel processes: a shared file was read half written).
+std::string room_map() {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("gridnav_scenario_test-" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   std::ofstream(dir / "room.txt") << "......\n......\n......\n......\n";
-  const std::string yaml = "map: " + (dir / "room.txt").string() +
-                           "\nresolution: 1.0\nstart: [0.5, 0.5, 0]\ngoal: [5.5, 3.5]\n" + extra;
+  return (dir / "room.txt").string();
+}
+
+// A scenario on that map, with `extra` appended.
+std::string error_of_scenario(const std::string& extra, Scenario* out = nullptr) {
+  const std::string yaml =
+      "map: " + room_map() + "\nresolution: 1.0\nstart: [0.5, 0.5, 0]\ngoal: [5.5, 3.5]\n" + extra;
   return io::error_of([&] {
     Scenario s = parse_scenario(yaml, "s.yaml");
     if (out) *out = s;
@@ -66,12 +74,8 @@ TEST(ScenarioLimits, AGoalTheRobotCannotReachIsRefused) {
   // A 6 x 4 m room: a goal 0.1 m from its edge, for a robot of radius 0.5 m and goal_tolerance
   // 0.3 m, can be come no closer to than 0.1 m; one 0.3 m from the edge can be reached.
   auto with_goal = [](const std::string& goal) {
-    const std::filesystem::path dir = std::filesystem::temp_directory_path() / "gridnav_scenario_test";
-    std::filesystem::create_directories(dir);
-    std::ofstream(dir / "room.txt") << "......\n......\n......\n......\n";
     return io::error_of([&] {
-      parse_scenario("map: " + (dir / "room.txt").string() +
-                         "\nresolution: 1.0\nstart: [1.0, 2.0, 0]\ngoal: " + goal +
+      parse_scenario("map: " + room_map() + "\nresolution: 1.0\nstart: [1.0, 2.0, 0]\ngoal: " + goal +
                          "\ndwa: {robot: {radius: 0.5}}\n",
                      "s.yaml");
     });
