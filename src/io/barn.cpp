@@ -22,6 +22,8 @@ json parse_json(std::string_view text, const std::string& file) {
     const size_t at = std::min(text.size(), size_t(e.byte));
     const int64_t line = 1 + std::count(text.begin(), text.begin() + std::ptrdiff_t(at), '\n');
     throw ParseError(file, line, std::string("invalid JSON: ") + e.what());
+  } catch (const json::exception& e) {  // a number out of range (1e999) is not a parse_error
+    throw ParseError(file, 0, std::string("invalid JSON: ") + e.what());
   }
 }
 

@@ -761,6 +761,7 @@ class BarnInput(unittest.TestCase):
             (empty, [self.world(path_goal_rc=[18, 30]), self.world()],
              "world 0: 'path_goal_rc' must be [row, column], integers in 0..29"),
             (empty, "[{\"path_start_rc\": [26, 0],\n oops}]", "metadata.json:2: invalid JSON"),
+            (empty, "[{\"path_len_m\": 12e739}]", "invalid JSON: [json.exception.out_of_range.406]"),  # fuzzer
         ]
         for fields, meta, message in cases:
             code, out, err = self.bench(fields, meta)
