@@ -204,7 +204,7 @@ bool DwaPlanner::evade(const DwaInput& in, const RolloutSetup& setup, DwaResult&
   }
   if (!params_.evasion || !movers) return false;
   const RobotParams& R = params_.robot;
-  const double reverse = params_.evasion_reverse > 0.0 ? params_.evasion_reverse : 0.5 * R.v_max;
+  const double reverse = params_.evasion_reverse_speed();
   const VelocityWindow window = dynamic_window(params_, in.velocity, in.v_limit, std::min(R.v_min, -reverse));
   const std::vector<Rollout> rollouts = judge(window, setup);
   int best = -1;

@@ -41,7 +41,7 @@ void check_work(const D& p) {
   // The window spans at most 2 accel dt (2 alpha dt) and the speeds allowed (evading reverses to
   // half of v_max, or evasion_reverse).
   const R& r = p.robot;
-  const double reverse = p.evasion_reverse > 0.0 ? p.evasion_reverse : 0.5 * r.v_max;
+  const double reverse = p.evasion_reverse_speed();
   const double v_span = std::min(2.0 * r.accel * p.dt, r.v_max - std::min(r.v_min, -reverse));
   const double w_span = std::min(2.0 * r.alpha * p.dt, 2.0 * r.omega_max);
   const double nv = p.v_samples > 0 ? p.v_samples : std::floor(v_span / p.v_res) + 1.0;

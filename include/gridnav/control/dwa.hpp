@@ -81,7 +81,7 @@ struct DwaParams {
   double mover_time_weight = 0.2;
   bool evasion = false;          // no admissible rollout because of movers: drive the one that
                                  // meets them last (reversing down to -evasion_reverse)
-  double evasion_reverse = 0.0;  // [m/s] <= 0: half of v_max
+  double evasion_reverse = 0.0;  // [m/s] <= 0: half of v_max (evasion_reverse_speed())
   bool mover_braking = false;    // Va against the movers where they are now too: the robot can stop
                                  // before a mover that stops dead (or turns back) in front of it
 
@@ -94,6 +94,8 @@ struct DwaParams {
   static DwaParams paper();
   /// Throws std::invalid_argument naming the first parameter out of range (NaN included).
   void validate() const;
+  /// [m/s] How fast evasion may reverse: evasion_reverse, or half of v_max when that is <= 0.
+  double evasion_reverse_speed() const { return evasion_reverse > 0.0 ? evasion_reverse : 0.5 * robot.v_max; }
 };
 
 /// Every field of RobotParams and of DwaParams (but robot), once: name (the YAML key; robot
