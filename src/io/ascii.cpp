@@ -2,6 +2,7 @@
 
 #include <vector>
 
+#include "gridnav/core/atomic_file.hpp"
 #include "gridnav/io/error.hpp"
 #include "text.hpp"
 
@@ -87,7 +88,7 @@ std::string format_ascii_grid(const Grid& grid) {
 }
 
 void write_ascii_map(const std::string& path, const Grid& grid) {
-  detail::write_file(path, format_ascii_grid(grid));
+  write_file_atomic(path, format_ascii_grid(grid));
 }
 
 }  // namespace gridnav::io

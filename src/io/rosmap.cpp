@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "gridnav/core/atomic_file.hpp"
 #include "gridnav/io/error.hpp"
 #include "gridnav/io/pgm.hpp"
 #include "text.hpp"
@@ -175,7 +176,7 @@ void write_ros_map(const std::string& stem, const OccupancyGrid& map) {
                                                                                    : 205);
     }
   }
-  detail::write_file(stem + ".pgm", format_pgm(img));
+  write_file_atomic(stem + ".pgm", format_pgm(img));
   std::ostringstream yaml;
   yaml.precision(17);
   yaml << "image: " << detail::basename(stem) << ".pgm\n"
@@ -185,7 +186,7 @@ void write_ros_map(const std::string& stem, const OccupancyGrid& map) {
        << "negate: 0\n"
        << "occupied_thresh: 0.65\n"
        << "free_thresh: 0.196\n";
-  detail::write_file(stem + ".yaml", yaml.str());
+  write_file_atomic(stem + ".yaml", yaml.str());
 }
 
 }  // namespace gridnav::io

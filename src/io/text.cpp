@@ -11,7 +11,6 @@
 #include <stdexcept>
 #include <system_error>
 
-#include "gridnav/core/atomic_file.hpp"
 #include "gridnav/io/error.hpp"
 #include "gridnav/io/file.hpp"
 
@@ -55,8 +54,6 @@ std::string read_text_file(const std::string& path, uint64_t max_bytes) {
 }  // namespace gridnav::io
 
 namespace gridnav::io::detail {
-
-void write_file(const std::string& path, std::string_view content) { write_file_atomic(path, content); }
 
 bool Lines::next(std::string_view& line) {
   if (pos_ >= text_.size()) return false;

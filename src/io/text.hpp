@@ -9,8 +9,6 @@ namespace gridnav::io::detail {
 
 /// The whole file; throws ParseError when it cannot be opened or is larger than max_bytes.
 std::string read_file(const std::string& path, uint64_t max_bytes = uint64_t(1) << 31);
-/// Writes the whole file; throws std::runtime_error naming the file on failure.
-void write_file(const std::string& path, std::string_view content);
 
 /// The lines of a text, each without its "\n" or "\r\n".
 class Lines {
