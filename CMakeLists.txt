@@ -89,6 +89,7 @@ target_link_libraries(gridnav_control PUBLIC gridnav_core PRIVATE $<BUILD_INTERF
 add_library(gridnav_sim
   src/sim/world.cpp
   src/sim/sensor.cpp
+  src/sim/forecast.cpp
   src/sim/tracker.cpp
   src/sim/navigator.cpp
   src/sim/navigator_params.cpp

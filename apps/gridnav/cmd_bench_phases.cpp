@@ -32,13 +32,10 @@ std::vector<nlohmann::json> phases_suite(const PhasesArgs& a) {
     std::string first_name;
     for (const Evaluation& e : dwa_evaluations(a.evaluation, a.ablation)) {
       // The scenario's own navigator (its DWA: the paper preset); classic: the classic
-      // evaluation with the scenario's robot.
+      // evaluation with the scenario's robot, period and horizon.
       auto make = [&](bool improved) {
         sim::NavigatorParams p = s.navigator;
-        if (improved) return p;
-        const control::RobotParams robot = p.dwa.robot;
-        p.dwa = control::DwaParams::classic();
-        p.dwa.robot = robot;
+        if (!improved) p.dwa = control::DwaParams::classic_for(p.dwa);
         return p;
       };
       const sim::NavigatorParams params = evaluation_navigator(e, make, a.dwa_set, a.navigator_set);

@@ -146,12 +146,7 @@ DynamicRun dynamic_run(const std::string& experiments, const std::string& name, 
   config::Scenario s =
       config::read_scenario((fs::path(experiments) / "scenarios" / (name + ".yaml")).string());
   if (!improved) {
-    // The classic evaluation with the same robot, period and horizon.
-    control::DwaParams classic = control::DwaParams::classic();
-    classic.robot = s.navigator.dwa.robot;
-    classic.dt = s.navigator.dwa.dt;
-    classic.predict_time = s.navigator.dwa.predict_time;
-    s.navigator.dwa = classic;
+    s.navigator.dwa = control::DwaParams::classic_for(s.navigator.dwa);
   }
   DynamicRun out;
   out.scenario = name;

@@ -89,6 +89,9 @@ class TrackerParams:
     lifetime: float
     lane_spacing: float
     lane_max: int
+    forecast_time: float
+    history_time: float
+    match_radius: float
     def __init__(self) -> None: ...
     def validate(self) -> None: ...
 
@@ -112,6 +115,7 @@ class NavigatorParams:
     sensor_range: float
     line_of_sight: bool
     track_lifetime: float
+    track_forecast_time: float
     sensing_speed_limit: bool
     replan: bool
     lane_gate: bool

@@ -60,6 +60,14 @@ DwaParams DwaParams::classic() {
   return p;
 }
 
+DwaParams DwaParams::classic_for(const DwaParams& other) {
+  DwaParams p = classic();
+  p.robot = other.robot;
+  p.dt = other.dt;
+  p.predict_time = other.predict_time;
+  return p;
+}
+
 DwaParams DwaParams::improved() {
   DwaParams p;
   p.subgoal_heading = true;
@@ -77,11 +85,15 @@ DwaParams DwaParams::paper() {
   DwaParams p = improved();
   p.robot.v_max = 0.3;
   p.robot.omega_max = 0.3;
+  // [ours] A robot that turns at 0.3 rad/s needs 5 s to turn 90 degrees off a mover's line: a
+  // shorter horizon cannot tell turning away from backing along it (chosen on the phase draws of
+  // seeds 1-4: collisions 107 -> 46 of 1,200; held out: seed 11, README).
+  p.predict_time = 5.0;
   return p;
 }
 
 double gap(const MovingObstacle& o, Point2D p, double t, double robot_radius) {
-  return shape_gap(o, {o.position.x + o.velocity.x * t, o.position.y + o.velocity.y * t}, p, robot_radius);
+  return shape_gap(o, o.centre_at(t), p, robot_radius);
 }
 
 double shape_gap(const MovingObstacle& o, Point2D centre, Point2D p, double robot_radius) {
@@ -195,6 +207,21 @@ void DwaPlanner::score(const DwaInput& in, const std::vector<Rollout>& rollouts,
   out.lambda = VelocityCritic::lambda(P, out.d_near);
 }
 
+namespace {
+
+// The evasion's order: the later contact; at the same contact (none within the horizon, often),
+// the wider escape (a robot backing away from a faster mover on its line is caught after the
+// horizon; one that turns off the line is not); then the faster.
+bool escapes_better(const Rollout& r, const Rollout& b) {
+  if (r.mover_contact > b.mover_contact + 1e-9) return true;
+  if (r.mover_contact < b.mover_contact - 1e-9) return false;
+  if (r.least_escape > b.least_escape + 1e-6) return true;
+  if (r.least_escape < b.least_escape - 1e-6) return false;
+  return std::abs(r.command.v) > std::abs(b.command.v);
+}
+
+}  // namespace
+
 bool DwaPlanner::evade(const DwaInput& in, const RolloutSetup& setup, DwaResult& out) const {
   // Every rollout meets a predicted mover (or stops in one's way): drive the one that meets
   // them last, backing off too, among those that keep clear of the map and can stop before it.
@@ -214,10 +241,7 @@ bool DwaPlanner::evade(const DwaInput& in, const RolloutSetup& setup, DwaResult&
     if (!(r.least_static > 0.0) || std::abs(r.command.v) > std::sqrt(2.0 * r.least_static * R.accel))
       continue;
     const Rollout* b = best < 0 ? nullptr : &rollouts[size_t(best)];
-    if (!b || r.mover_contact > b->mover_contact + 1e-9 ||
-        (r.mover_contact > b->mover_contact - 1e-9 && std::abs(r.command.v) > std::abs(b->command.v))) {
-      best = i;
-    }
+    if (!b || escapes_better(r, *b)) best = i;
   }
   if (best < 0) return false;
   out.status = DwaResult::Status::Evasive;

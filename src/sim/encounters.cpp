@@ -61,7 +61,7 @@ std::vector<Encounter> mover_encounters(const World& world, const EpisodeResult&
                                         double distance) {
   std::vector<control::MovingObstacle> outlines;
   for (const Mover& m : world.movers)
-    outlines.push_back({{0.0, 0.0}, {0.0, 0.0}, m.radius, m.box, m.half_extent});
+    outlines.push_back(control::MovingObstacle::outline(m.radius, m.box, m.half_extent));
   return mover_encounters(outlines, episode.trace, robot_radius, distance);
 }
 

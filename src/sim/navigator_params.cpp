@@ -47,6 +47,10 @@ const std::vector<Param<NavigatorParams>>& navigator_param_table() {
                      [](N& n) -> bool& { return n.line_of_sight; }),
       Row::make_number("track_lifetime", "s", "a mover's track not seen for this long is dropped", 0.0, kInf,
                        false, false, [](N& n) -> double& { return n.tracker.lifetime; }),
+      Row::make_number("track_forecast_time", "s",
+                       "a mover is forecast this far by replaying its own past from the last time it passed "
+                       "here heading the same way (0: constant velocity)",
+                       0.0, 100.0, false, false, [](N& n) -> double& { return n.tracker.forecast_time; }),
       Row::make_flag("sensing_speed_limit", "v <= sqrt(2 a (sensor_range - radius - one cell))",
                      [](N& n) -> bool& { return n.sensing_speed_limit; }),
       Row::make_flag("replan", "false: plan once (the ablation 'DWA follows a fixed path')",

@@ -25,6 +25,14 @@ const std::vector<Param<TrackerParams>>& tracker_param_table() {
                        kInf, true, false, [](T& p) -> double& { return p.lane_spacing; }),
       Row::make_integer("lane_max", "positions remembered per track (the oldest go first)", 2, 100000,
                         [](T& p) -> int& { return p.lane_max; }),
+      Row::make_number("forecast_time", "s",
+                       "a track's motion is forecast this far by replaying its past from the last time it "
+                       "passed here heading the same way (0: constant velocity)",
+                       0.0, 100.0, false, false, [](T& p) -> double& { return p.forecast_time; }),
+      Row::make_number("history_time", "s", "past positions kept per mover (dropped tracks' too)", 0.0,
+                       3600.0, false, false, [](T& p) -> double& { return p.history_time; }),
+      Row::make_number("match_radius", "m", "a past position this close, heading the same way, is replayed",
+                       0.0, kInf, true, false, [](T& p) -> double& { return p.match_radius; }),
   };
   return table;
 }
@@ -40,7 +48,10 @@ void TrackerParams::validate() const {
 
 control::MovingObstacle Track::at(double t) const {
   const double dt = t - updated;
-  return {{position.x + velocity.x * dt, position.y + velocity.y * dt}, velocity, radius, box, half_extent};
+  control::MovingObstacle o = control::MovingObstacle::outline(radius, box, half_extent);
+  o.position = {position.x + velocity.x * dt, position.y + velocity.y * dt};
+  o.velocity = velocity;
+  return o;
 }
 
 MoverTracker::MoverTracker(const TrackerParams& params) : params_(params) { params_.validate(); }
@@ -73,6 +84,15 @@ void MoverTracker::correct(Track& k, const MoverDetection& d, double t) const {
     k.lane.push_back(d.position);
     if (int(k.lane.size()) > params_.lane_max) k.lane.erase(k.lane.begin());
   }
+  remember(k, d.position, t);
+}
+
+void MoverTracker::remember(Track& k, Point2D p, double t) const {
+  if (!(params_.forecast_time > 0.0)) return;
+  k.history.push_back({t, p});
+  const auto old = std::find_if(k.history.begin(), k.history.end(),
+                                [&](const TimedPoint& h) { return t - h.t <= params_.history_time; });
+  k.history.erase(k.history.begin(), old);
 }
 
 void MoverTracker::update(const std::vector<MoverDetection>& detections, double t) {
@@ -104,15 +124,32 @@ void MoverTracker::update(const std::vector<MoverDetection>& detections, double 
     k.updated = k.last_seen = t;
     k.hits = 1;
     k.lane = {m.position};
+    remember(k, m.position, t);
     tracks_.push_back(std::move(k));
   }
-  std::erase_if(tracks_, [&](const Track& k) { return t - k.last_seen > params_.lifetime; });
+  retire(t);
 }
 
-std::vector<control::MovingObstacle> MoverTracker::predicted(double t) const {
+void MoverTracker::retire(double t) {
+  for (Track& k : tracks_) {
+    if (t - k.last_seen > params_.lifetime && !k.history.empty()) retired_.push_back(std::move(k));
+  }
+  std::erase_if(tracks_, [&](const Track& k) { return t - k.last_seen > params_.lifetime; });
+  std::erase_if(retired_, [&](const Track& k) { return t - k.last_seen > params_.history_time; });
+}
+
+std::vector<control::MovingObstacle> MoverTracker::predicted(double t, double dt) const {
   std::vector<control::MovingObstacle> out;
   out.reserve(tracks_.size());
-  for (const Track& k : tracks_) out.push_back(k.at(t));
+  for (const Track& k : tracks_) {
+    control::MovingObstacle o = k.at(t);
+    std::vector<Point2D> f = forecast(k, t, dt);
+    if (!f.empty()) {
+      o.future = std::make_shared<const std::vector<Point2D>>(std::move(f));
+      o.future_dt = dt;
+    }
+    out.push_back(std::move(o));
+  }
   return out;
 }
 

@@ -77,8 +77,8 @@ Point2D Mover::velocity(double t) const {
 
 double mover_gap(const Mover& m, Point2D p, double r, double t) {
   // The same disc and box geometry the DWA predicts with.
-  const control::MovingObstacle o{m.position(t), {0.0, 0.0}, m.radius, m.box, m.half_extent};
-  return control::gap(o, p, 0.0, r);
+  return control::shape_gap(control::MovingObstacle::outline(m.radius, m.box, m.half_extent), m.position(t),
+                            p, r);
 }
 
 Cell World::cell_at(Point2D p) const { return gridnav::cell_at(p, origin, resolution); }

@@ -29,9 +29,10 @@ TEST(ParamTable, EveryFieldHasItsRow) {
   // A field added to the struct and not to its table fails here.
   EXPECT_EQ(field_count<RobotParams>(), robot_param_table().size());
   EXPECT_EQ(field_count<DwaParams>(), dwa_param_table().size() + 1);  // + robot
-  // + planner, planner_options, dwa and tracker, - track_lifetime (tracker.lifetime) and
-  // cost_multiplier (planner_options.cost.travel_multiplier)
-  EXPECT_EQ(field_count<sim::NavigatorParams>(), sim::navigator_param_table().size() + 4 - 2);
+  // + planner, planner_options, dwa and tracker, - track_lifetime (tracker.lifetime),
+  // track_forecast_time (tracker.forecast_time) and cost_multiplier
+  // (planner_options.cost.travel_multiplier)
+  EXPECT_EQ(field_count<sim::NavigatorParams>(), sim::navigator_param_table().size() + 4 - 3);
 }
 
 // Each row reaches its own field: changing one row's field changes no other row's value.

@@ -67,6 +67,28 @@ TEST(Rollout, AStopInAMoversWayIsNoRefuge) {
   EXPECT_FALSE(std::isfinite(go.mover_contact));
 }
 
+TEST(Rollout, LeastEscapeFavoursLeavingAMoversLine) {
+  // A mover on the robot's line closing at 0.1 m/s: standing, it does not arrive within the
+  // horizon and the stand (6 s), but it passes 0.4 m away; driving off its line leaves more.
+  RolloutSetup s;
+  s.start = {0, 0, M_PI / 2};
+  s.steps = 30;
+  s.stand_steps = 30;
+  s.start_gap = s.start_static = 1.0;
+  const std::vector<MovingObstacle> movers{{{1.6, 0.0}, {-0.1, 0.0}, 0.3}};
+  s.movers = &movers;
+  s.mover_speed = 0.1;
+  auto open = [](Point2D) { return 10.0; };
+  const Rollout stand = roll_out(s, {0.0, 0.0}, open);
+  const Rollout aside = roll_out(s, {0.15, 0.0}, open);
+  EXPECT_EQ(stand.verdict, RolloutVerdict::Admissible);
+  EXPECT_EQ(aside.verdict, RolloutVerdict::Admissible);
+  EXPECT_FALSE(std::isfinite(stand.mover_contact));
+  EXPECT_FALSE(std::isfinite(aside.mover_contact));
+  EXPECT_NEAR(stand.least_escape, 1.0 - 6.0 * 0.1, 1e-9);
+  EXPECT_GT(aside.least_escape, stand.least_escape + 0.3);
+}
+
 TEST(Dwa, SafeStopAndEvasion) {
   Open o;
   DwaParams p = DwaParams::improved();

@@ -186,3 +186,81 @@ TEST(LaneGate, WaitsBeforeAMoversLaneAndCrossesWhenItIsClear) {
 
 }  // namespace
 }  // namespace gridnav::sim
+
+namespace gridnav::sim {
+namespace {
+
+// Detections of a mover going back and forth between x = 0 and x = 4 at 0.5 m/s, every 0.1 s.
+void detect_back_and_forth(MoverTracker& tracker, double until, double phase = 0.0) {
+  const Mover m = [] {
+    Mover r;
+    r.waypoints = {{0.0, 2.0}, {4.0, 2.0}};
+    r.speed = 0.5;
+    r.radius = 0.3;
+    return r;
+  }();
+  for (int i = 0; double(i) * 0.1 <= until + 1e-9; ++i) {
+    const double t = double(i) * 0.1;
+    Mover at = m;
+    at.phase = phase;
+    tracker.update({MoverDetection{at.position(t), 0.3, false, {0.3, 0.3}}}, t);
+  }
+}
+
+TEST(Forecast, ConstantVelocityOnTheFirstPass) {
+  MoverTracker tracker;
+  detect_back_and_forth(tracker, 5.0);  // x = 2.5, heading +x: never been here this way before
+  ASSERT_EQ(tracker.tracks().size(), 1U);
+  EXPECT_TRUE(tracker.forecast(tracker.tracks()[0], 5.0, 0.1).empty());
+  EXPECT_FALSE(tracker.predicted(5.0)[0].future);
+}
+
+TEST(Forecast, ReplaysTheTurnAtTheLaneEnd) {
+  MoverTracker tracker;
+  detect_back_and_forth(tracker, 21.0);  // one 16 s cycle and 5 s: x = 2.5, heading +x again
+  ASSERT_EQ(tracker.tracks().size(), 1U);
+  const Track& k = tracker.tracks()[0];
+  EXPECT_NEAR(k.position.x, 2.5, 1e-6);
+  const std::vector<Point2D> f = tracker.forecast(k, 21.0, 0.1);
+  ASSERT_EQ(f.size(), 101U);  // forecast_time 10 s
+  EXPECT_NEAR(f[0].x, 2.5, 1e-6);
+  // It reaches x = 4 after 3 s and turns back: at 6 s it is at x = 2.5 again, heading -x.
+  EXPECT_NEAR(f[30].x, 4.0, 0.05);
+  EXPECT_NEAR(f[60].x, 2.5, 0.05);
+  EXPECT_LT(f[61].x, f[60].x);
+  // Constant velocity would put it at 5.5 (through the lane's end).
+  const std::vector<control::MovingObstacle> p = tracker.predicted(21.0);
+  ASSERT_TRUE(p[0].future);
+  EXPECT_NEAR(p[0].centre_at(6.0).x, 2.5, 0.05);
+  EXPECT_NEAR(control::gap(p[0], {2.5, 2.0}, 6.0, 0.3), -0.6, 0.06);
+}
+
+TEST(Forecast, OffWhenForecastTimeIsZero) {
+  TrackerParams params;
+  params.forecast_time = 0.0;
+  MoverTracker tracker(params);
+  detect_back_and_forth(tracker, 21.0);
+  EXPECT_TRUE(tracker.forecast(tracker.tracks()[0], 21.0, 0.1).empty());
+  EXPECT_TRUE(tracker.tracks()[0].history.empty());
+}
+
+TEST(Forecast, ADroppedTracksHistoryServesTheMoverSeenAgain) {
+  TrackerParams params;
+  MoverTracker tracker(params);
+  detect_back_and_forth(tracker, 12.0);  // a full pass each way seen (heading -x at x = 2)
+  // Out of sight for 5 s (the track is dropped), then seen again heading +x at x = 1.5 (t = 19).
+  tracker.update({}, 17.0);
+  EXPECT_TRUE(tracker.tracks().empty());
+  for (int i = 0; i <= 10; ++i) {
+    const double t = 18.0 + 0.1 * i;
+    tracker.update({MoverDetection{{1.0 + 0.05 * i, 2.0}, 0.3, false, {0.3, 0.3}}}, t);
+  }
+  ASSERT_EQ(tracker.tracks().size(), 1U);
+  const std::vector<Point2D> f = tracker.forecast(tracker.tracks()[0], 19.0, 0.1);
+  ASSERT_FALSE(f.empty());
+  EXPECT_NEAR(f[50].x, 4.0, 0.1);  // it turns at x = 4 as before
+  EXPECT_LT(f[80].x, 3.0);
+}
+
+}  // namespace
+}  // namespace gridnav::sim

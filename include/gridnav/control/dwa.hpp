@@ -87,6 +87,9 @@ struct DwaParams {
 
   /// The classic evaluation: the defaults, heading to the sub-goal (as Algorithm 1 hands it).
   static DwaParams classic();
+  /// The classic evaluation for the robot of `other`: its robot, control period and horizon
+  /// (a baseline sees as far ahead as the method it is compared with).
+  static DwaParams classic_for(const DwaParams& other);
   /// All four improvements on.
   static DwaParams improved();
   /// The SPEC's `paper` preset: the improved evaluation with the motion the paper shows

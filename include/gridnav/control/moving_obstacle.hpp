@@ -1,17 +1,48 @@
 #pragma once
 // A moving obstacle as the robot predicts it, and the free distance to it.
+#include <memory>
+#include <vector>
+
 #include "gridnav/core/types.hpp"
 
 namespace gridnav::control {
 
-/// A moving obstacle as the robot perceives it: a disc, or an axis-aligned box, with a constant
-/// velocity over the rollout.
+/// A moving obstacle as the robot perceives it: a disc, or an axis-aligned box, moving at a
+/// constant velocity over the rollout or along a forecast.
 struct MovingObstacle {
   Point2D position;     // [m] centre
   Point2D velocity;     // [m/s]
   double radius = 0.5;  // [m] disc radius (when !box)
   bool box = false;
   Point2D half_extent{0.5, 0.5};  // [m] box half sizes (when box)
+  /// Optional predicted centres at times k * future_dt from now; past its end, constant velocity.
+  std::shared_ptr<const std::vector<Point2D>> future = nullptr;
+  double future_dt = 0.1;
+  /// An obstacle of this outline, at rest at the origin.
+  static MovingObstacle outline(double radius, bool box, Point2D half_extent) {
+    MovingObstacle o;
+    o.radius = radius;
+    o.box = box;
+    o.half_extent = half_extent;
+    return o;
+  }
+  /// [m] its centre t seconds from now: the forecast, else constant velocity.
+  Point2D centre_at(double t) const {
+    if (future && !future->empty()) {
+      const double k = t / future_dt;
+      const size_t n = future->size();
+      if (k < double(n - 1)) {
+        const size_t i = size_t(k);
+        const double f = k - double(i);
+        const Point2D a = (*future)[i], b = (*future)[i + 1];
+        return {a.x + f * (b.x - a.x), a.y + f * (b.y - a.y)};
+      }
+      const Point2D e = future->back();
+      const double r = t - double(n - 1) * future_dt;
+      return {e.x + velocity.x * r, e.y + velocity.y * r};
+    }
+    return {position.x + velocity.x * t, position.y + velocity.y * t};
+  }
 };
 
 /// Free distance [m] between a robot disc of radius r at p and the obstacle at time t.

@@ -33,6 +33,9 @@ struct Rollout {
   /// [s] from now, the first time a predicted mover touches the robot: along the rollout, then
   /// braking to a stop and standing until the stand horizon; +inf: none.
   double mover_contact = std::numeric_limits<double>::infinity();
+  /// [m] the least gap to the predicted movers along the rollout and the continuation that meets
+  /// them later (the better way on): how narrowly it escapes them.
+  double least_escape = std::numeric_limits<double>::infinity();
   RolloutVerdict verdict = RolloutVerdict::Admissible;
 };
 
@@ -63,9 +66,10 @@ Rollout roll_out(const RolloutSetup& s, Twist2D u, const StaticGap& static_gap,
 /// [s] from now, when a mover touches the robot that goes on from `from` (at the horizon) with
 /// speed v and turn rate w, decelerating at `brake` (the curvature kept); +inf: not within the
 /// stand steps. Static obstacles end a continuation that does not brake (a contact at once).
+/// `least` takes the least mover gap on the way.
 template <class StaticGap, class MoversGap>
 double continue_after(const RolloutSetup& s, Pose2D from, double v, double w, double previous, double brake,
-                      const StaticGap& static_gap, const MoversGap& movers_gap) {
+                      const StaticGap& static_gap, const MoversGap& movers_gap, double& least) {
   const double dt = s.dt;
   double c = std::cos(from.yaw), sn = std::sin(from.yaw), x = from.x, y = from.y;
   double speed = std::abs(v), turn = w;
@@ -80,8 +84,12 @@ double continue_after(const RolloutSetup& s, Pose2D from, double v, double w, do
     const double sv = v < 0.0 ? -speed : speed;
     x += sv * dt * c;
     y += sv * dt * sn;
-    if (brake <= 0.0 && static_gap(Point2D{x, y}) <= 0.0) return (s.steps + 1) * dt;
+    if (brake <= 0.0 && static_gap(Point2D{x, y}) <= 0.0) {
+      least = -std::numeric_limits<double>::infinity();
+      return (s.steps + 1) * dt;
+    }
     const double g = movers_gap(x, y, t);
+    least = std::min(least, g);
     if (g <= 0.0 || (previous + g - (speed + s.mover_speed) * dt) / 2.0 <= 0.0) return t;
     previous = g;
   }
@@ -96,7 +104,7 @@ Rollout roll_out(const RolloutSetup& s, Twist2D u, const StaticGap& static_gap, 
   const double c_step = std::cos(w * dt), s_step = std::sin(w * dt);
   double c = std::cos(s.start.yaw), sn = std::sin(s.start.yaw);
   double x = s.start.x, y = s.start.y;
-  double previous = s.start_gap, previous_static = s.start_static;
+  double previous = s.start_gap, previous_static = s.start_static, least_mover = previous;
   auto movers_gap = [&](double px, double py, double t) {
     double g = std::numeric_limits<double>::infinity();
     if (s.movers) {
@@ -115,6 +123,7 @@ Rollout roll_out(const RolloutSetup& s, Twist2D u, const StaticGap& static_gap, 
     if (poses) poses->push_back({x, y, s.start.yaw + w * dt * k});
     const double gs = static_gap(Point2D{x, y});
     const double gm = movers_gap(x, y, k * dt);
+    least_mover = std::min(least_mover, gm);
     if (s.frozen_movers) r.least_frozen = std::min(r.least_frozen, movers_gap(x, y, 0.0));
     const double g = std::min(gs, gm);
     r.least_static = std::min({r.least_static, gs, (previous_static + gs - std::abs(v) * dt) / 2.0});
@@ -134,9 +143,12 @@ Rollout roll_out(const RolloutSetup& s, Twist2D u, const StaticGap& static_gap, 
   // After the horizon the robot has two ways on: brake to a stop on the same arc and stand, or
   // drive on straight at its speed. The rollout's contact time is that of the better one (a
   // robot chased down a corridor must not stop; one crossing before a mover must not go on).
-  const double stop = continue_after(s, r.end, v, w, previous, s.brake, static_gap, movers_gap);
-  const double go = continue_after(s, r.end, v, 0.0, previous, 0.0, static_gap, movers_gap);
+  double stop_least = least_mover, go_least = least_mover;
+  const double stop = continue_after(s, r.end, v, w, previous, s.brake, static_gap, movers_gap, stop_least);
+  const double go = continue_after(s, r.end, v, 0.0, previous, 0.0, static_gap, movers_gap, go_least);
   r.mover_contact = std::max(stop, go);
+  const bool by_stop = stop > go || (stop == go && stop_least >= go_least);
+  r.least_escape = by_stop ? stop_least : go_least;
   return r;
 }
 

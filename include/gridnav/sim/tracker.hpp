@@ -17,6 +17,11 @@ struct TrackerParams {
   double lifetime = 2.0;       // [s] a track not seen for this long is dropped (it coasts until then)
   double lane_spacing = 0.25;  // [m] between the remembered positions of a track (its lane)
   int lane_max = 400;          // positions remembered per track (the oldest go first)
+  /// [s] a track's motion is forecast this far by replaying its past (the last time it passed
+  /// here in this direction: its turn at a lane's end, a loop's corner); 0: constant velocity.
+  double forecast_time = 10.0;
+  double history_time = 300.0;  // [s] of past positions kept per mover, dropped tracks' too
+  double match_radius = 0.3;    // [m] a past position this close, heading the same way, is replayed
   /// Throws std::invalid_argument naming a bad value.
   void validate() const;
 };
@@ -24,6 +29,12 @@ struct TrackerParams {
 /// Every field of TrackerParams, once (name, unit, valid range, help): validate() and the
 /// Python properties are made from it.
 const std::vector<Param<TrackerParams>>& tracker_param_table();
+
+/// A detected position and when.
+struct TimedPoint {
+  double t = 0.0;  // [s]
+  Point2D p;       // [m]
+};
 
 /// One tracked mover: estimated state at `updated`, outline, and where it has been.
 struct Track {
@@ -39,7 +50,8 @@ struct Track {
   /// [m] where it has been seen: positions at least lane_spacing from each other (oldest first).
   /// A mover going back and forth or round a loop comes back along it.
   std::vector<Point2D> lane;
-  double lane_speed = 0.0;  // [m/s] the fastest speed estimated (from the fourth detection on)
+  double lane_speed = 0.0;          // [m/s] the fastest speed estimated (from the fourth detection on)
+  std::vector<TimedPoint> history;  // every detection associated, oldest first (history_time)
 
   /// The track coasted to time t (constant velocity) as DWA predicts with.
   control::MovingObstacle at(double t) const;
@@ -52,15 +64,25 @@ class MoverTracker {
   /// correct, start tracks for the rest, drop the stale ones.
   void update(const std::vector<MoverDetection>& detections, double t);
   const std::vector<Track>& tracks() const { return tracks_; }
-  /// Every live track as a moving obstacle at time t.
-  std::vector<control::MovingObstacle> predicted(double t) const;
-  void clear() { tracks_.clear(); }
+  /// Every live track as a moving obstacle at time t, with its forecast (forecast_time).
+  std::vector<control::MovingObstacle> predicted(double t, double dt = 0.1) const;
+  /// Where track k will be at t + i * dt (i = 0, 1, ...; forecast_time): its past replayed from
+  /// the last time it was within match_radius of here heading the same way (its own history, or
+  /// a dropped track's of the same outline); empty when it has not been here before.
+  std::vector<Point2D> forecast(const Track& k, double t, double dt) const;
+  void clear() {
+    tracks_.clear();
+    retired_.clear();
+  }
 
  private:
   void correct(Track& track, const MoverDetection& d, double t) const;
+  void remember(Track& track, Point2D p, double t) const;
+  void retire(double t);  // unseen for lifetime: into retired_ (its history kept history_time)
 
   TrackerParams params_;
   std::vector<Track> tracks_;
+  std::vector<Track> retired_;  // dropped tracks, for their history
   int next_id_ = 0;
 };
 
