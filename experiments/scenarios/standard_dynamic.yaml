@@ -11,7 +11,9 @@ time_limit: 600
 d_safe: 0.5
 seed: 1
 dwa: {preset: paper, robot: {radius: 0.3}}
-navigator: {inflation: 1.0, sensor_range: 5, line_of_sight: true}
+# follow_distance [ours]: the robot keeps 2.5 m behind a mover moving away on its line (it needs
+# 5 s to turn off the line; chosen on the phase draws of seeds 1-4, README).
+navigator: {inflation: 1.0, sensor_range: 5, line_of_sight: true, follow_distance: 2.5}
 unknown:
   cells: [[34, 13], [35, 13]]
   rects: [[15, 36, 16, 37], [20, 22, 21, 22]]

@@ -123,6 +123,7 @@ class NavigatorParams:
     lane_replan_time: float
     lane_hold_distance: float
     lane_clearance: float
+    follow_distance: float
     costmap: bool
     cost_inflation_radius: float
     cost_scaling_factor: float

@@ -87,7 +87,7 @@ DwaParams DwaParams::paper() {
   p.robot.omega_max = 0.3;
   // [ours] A robot that turns at 0.3 rad/s needs 5 s to turn 90 degrees off a mover's line: a
   // shorter horizon cannot tell turning away from backing along it (chosen on the phase draws of
-  // seeds 1-4: collisions 107 -> 46 of 1,200; held out: seed 11, README).
+  // seeds 1-4: collisions 110 -> 22 of 1,200; held out: seed 11, README).
   p.predict_time = 5.0;
   return p;
 }

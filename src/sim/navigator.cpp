@@ -388,6 +388,24 @@ double Navigator::speed_limit(Point2D p) const {
   return limit;
 }
 
+double follow_speed_limit(Pose2D pose, const std::vector<control::MovingObstacle>& movers,
+                          double robot_radius, double distance) {
+  constexpr double kNear = 0.3, kSide = 0.2;  // [m]
+  double limit = std::numeric_limits<double>::infinity();
+  if (!(distance > kNear)) return limit;
+  const double c = std::cos(pose.yaw), sn = std::sin(pose.yaw);
+  for (const control::MovingObstacle& o : movers) {
+    const double dx = o.position.x - pose.x, dy = o.position.y - pose.y;
+    const double ahead = dx * c + dy * sn, side = std::abs(dy * c - dx * sn);
+    const double size = o.box ? std::hypot(o.half_extent.x, o.half_extent.y) : o.radius;
+    const double gap = ahead - size - robot_radius;
+    if (ahead <= 0.0 || side > size + robot_radius + kSide || gap >= distance) continue;
+    const double away = std::max(0.0, o.velocity.x * c + o.velocity.y * sn);
+    limit = std::min(limit, away * std::clamp((gap - kNear) / (distance - kNear), 0.0, 1.0));
+  }
+  return limit;
+}
+
 double Navigator::arc_position(Point2D p) const {
   // The sample reached, plus how far the robot is past it along the path's direction there.
   const smooth::PathSample& r = reference_[progress_];
@@ -487,6 +505,12 @@ NavigatorStep Navigator::step(const Observation& obs, Pose2D pose, control::Twis
   control::DwaInput input{pose, velocity, goal_, out.subgoal, out.movers};
   input.v_limit = speed_limit(p);
   if (out.holding) input.v_limit = std::min(input.v_limit, hold_limit(p));
+  // The following distance stops the robot behind a mover that turns back and leaves the rest to
+  // the evasion; without the evasion (the classic evaluation) it stands in the mover's way.
+  if (params_.dwa.evasion) {
+    input.v_limit = std::min(input.v_limit, follow_speed_limit(pose, out.movers, params_.dwa.robot.radius,
+                                                               params_.follow_distance));
+  }
   input.path_clearance = path_clearance();
   input.require_motion = t < recover_until_;
   control::DwaResult r = dwa_->plan(input);

@@ -68,6 +68,10 @@ const std::vector<Param<NavigatorParams>>& navigator_param_table() {
       Row::make_number("lane_clearance", "m",
                        "lane gate: a path sample this close to a mover's lane is in it", 0.0, kInf, false,
                        false, [](N& n) -> double& { return n.lane_clearance; }),
+      Row::make_number("follow_distance", "m",
+                       "behind a mover ahead on its line moving away, closer than this, the robot is no "
+                       "faster than the mover (0: off; only with the DWA's evasion)",
+                       0.0, kInf, false, false, [](N& n) -> double& { return n.follow_distance; }),
       Row::make_flag("costmap",
                      "plan on nav2's inflation costs (astar and dijkstra add them; JPS ignores them)",
                      [](N& n) -> bool& { return n.costmap; }),

@@ -636,7 +636,7 @@ class Params(unittest.TestCase):
     def test_plain(self):
         code, out, _ = run("params")
         self.assertEqual(code, 0)
-        self.assertEqual(len(out.splitlines()), 63)  # 26 navigator, 7 robot and 30 other DWA rows
+        self.assertEqual(len(out.splitlines()), 64)  # 27 navigator, 7 robot and 30 other DWA rows
 
 
 class BenchPhases(unittest.TestCase):

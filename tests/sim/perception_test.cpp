@@ -264,3 +264,31 @@ TEST(Forecast, ADroppedTracksHistoryServesTheMoverSeenAgain) {
 
 }  // namespace
 }  // namespace gridnav::sim
+
+namespace gridnav::sim {
+namespace {
+
+TEST(FollowDistance, NoFasterThanAMoverAheadOnTheLine) {
+  // The robot at the origin heading +x, radius 0.3; a 0.5 m disc ahead moving away at 0.2 m/s.
+  const auto mover = [](Point2D at, Point2D v) {
+    control::MovingObstacle o = control::MovingObstacle::outline(0.5, false, {});
+    o.position = at;
+    o.velocity = v;
+    return o;
+  };
+  const Pose2D pose{0.0, 0.0, 0.0};
+  // Free distance 1.2 m of 2.5: (1.2 - 0.3) / (2.5 - 0.3) of its speed.
+  EXPECT_NEAR(follow_speed_limit(pose, {mover({2.0, 0.0}, {0.2, 0.0})}, 0.3, 2.5), 0.2 * 0.9 / 2.2, 1e-12);
+  // Beyond the distance, beside the line, behind the robot: no limit.
+  EXPECT_TRUE(std::isinf(follow_speed_limit(pose, {mover({4.0, 0.0}, {0.2, 0.0})}, 0.3, 2.5)));
+  EXPECT_TRUE(std::isinf(follow_speed_limit(pose, {mover({2.0, 1.1}, {0.2, 0.0})}, 0.3, 2.5)));
+  EXPECT_TRUE(std::isinf(follow_speed_limit(pose, {mover({-2.0, 0.0}, {0.2, 0.0})}, 0.3, 2.5)));
+  // Coming back, or standing: stop (the evasion may still back away).
+  EXPECT_DOUBLE_EQ(follow_speed_limit(pose, {mover({2.0, 0.0}, {-0.2, 0.0})}, 0.3, 2.5), 0.0);
+  // Off (0), and within 0.3 m: stop.
+  EXPECT_TRUE(std::isinf(follow_speed_limit(pose, {mover({2.0, 0.0}, {0.2, 0.0})}, 0.3, 0.0)));
+  EXPECT_DOUBLE_EQ(follow_speed_limit(pose, {mover({1.0, 0.0}, {0.2, 0.0})}, 0.3, 2.5), 0.0);
+}
+
+}  // namespace
+}  // namespace gridnav::sim

@@ -52,6 +52,13 @@ struct NavigatorParams {
   double lane_hold_distance = 0.5;  // [m] the robot waits this far before the lane (along the path)
   double lane_clearance = 0.2;      // [m] a path sample whose robot would come this close to a
                                     // mover on its lane is in the lane
+  // [ours] Following distance: behind a tracked mover ahead on the robot's line that moves away,
+  // closer than follow_distance, the robot is no faster than the mover (slower the closer), so
+  // that when the mover turns back it has room to turn off its line (the paper's robot needs
+  // 5 s to turn 90 degrees, a mover 1 m from it at 0.2 m/s is there in 5 s). 0: off. Only with
+  // the DWA's evasion, which backs the stopped robot away (without it, 51 of 100 draws of the
+  // standard map collided).
+  double follow_distance = 0.0;  // [m] free distance
   // [ours, nav2's] Plan on a costmap: the planning grid's cells keep their lethal meaning, and
   // astar / dijkstra add nav2's inflation costs (from the inflation out to cost_inflation_radius
   // from an obstacle, falling off at cost_scaling_factor), each move weighted by
@@ -69,6 +76,13 @@ struct NavigatorParams {
 /// unit, valid range, help; track_lifetime is tracker.lifetime). The scenario reader,
 /// validate(), the Python properties and `gridnav params` are made from it.
 const std::vector<Param<NavigatorParams>>& navigator_param_table();
+
+/// [m/s] The following distance's speed limit for a robot at `pose` (disc of robot_radius):
+/// the least over the movers ahead on its line (laterally within their size, the robot's radius
+/// and 0.2 m) moving away from it, with a free distance below `distance`, of their speed away
+/// times (gap - 0.3) / (distance - 0.3) clamped to [0, 1]; +inf when none (or distance <= 0.3).
+double follow_speed_limit(Pose2D pose, const std::vector<control::MovingObstacle>& movers,
+                          double robot_radius, double distance);
 
 /// Why the navigator plans again (SPEC section 5, step 5).
 enum class ReplanReason {
