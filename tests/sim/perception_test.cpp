@@ -143,12 +143,6 @@ TEST(TrackerParams, RejectsUnstableGains) {
   EXPECT_THROW(p.validate(), std::invalid_argument);
 }
 
-}  // namespace
-}  // namespace gridnav::sim
-
-namespace gridnav::sim {
-namespace {
-
 TEST(LaneGate, WaitsBeforeAMoversLaneAndCrossesWhenItIsClear) {
   // A disc crossing the robot's straight route at x = 6 m, back and forth over 7 m at 0.6 m/s,
   // seen from 8 m: with the gate the robot waits before the lane, outside it, until it has waited
@@ -184,14 +178,8 @@ TEST(LaneGate, WaitsBeforeAMoversLaneAndCrossesWhenItIsClear) {
   EXPECT_TRUE(held);
 }
 
-}  // namespace
-}  // namespace gridnav::sim
-
-namespace gridnav::sim {
-namespace {
-
 // Detections of a mover going back and forth between x = 0 and x = 4 at 0.5 m/s, every 0.1 s.
-void detect_back_and_forth(MoverTracker& tracker, double until, double phase = 0.0) {
+void detect_back_and_forth(MoverTracker& tracker, double until) {
   const Mover m = [] {
     Mover r;
     r.waypoints = {{0.0, 2.0}, {4.0, 2.0}};
@@ -201,9 +189,7 @@ void detect_back_and_forth(MoverTracker& tracker, double until, double phase = 0
   }();
   for (int i = 0; double(i) * 0.1 <= until + 1e-9; ++i) {
     const double t = double(i) * 0.1;
-    Mover at = m;
-    at.phase = phase;
-    tracker.update({MoverDetection{at.position(t), 0.3, false, {0.3, 0.3}}}, t);
+    tracker.update({MoverDetection{m.position(t), 0.3, false, {0.3, 0.3}}}, t);
   }
 }
 
@@ -261,12 +247,6 @@ TEST(Forecast, ADroppedTracksHistoryServesTheMoverSeenAgain) {
   EXPECT_NEAR(f[50].x, 4.0, 0.1);  // it turns at x = 4 as before
   EXPECT_LT(f[80].x, 3.0);
 }
-
-}  // namespace
-}  // namespace gridnav::sim
-
-namespace gridnav::sim {
-namespace {
 
 TEST(FollowDistance, NoFasterThanAMoverAheadOnTheLine) {
   // The robot at the origin heading +x, radius 0.3; a 0.5 m disc ahead moving away at 0.2 m/s.
