@@ -280,7 +280,7 @@ std::vector<Cell> Navigator::lane_cells(const Track& k) const {
   // The mover's outline inflated like the map. (Counting the gate's whole band, a detour in the
   // crossing-mover test ran into the lane's unseen part and collided: the seen lane is not all
   // of it, one reason the gate is off by default.)
-  const double size = k.box ? std::hypot(k.half_extent.x, k.half_extent.y) : k.radius;
+  const double size = control::MovingObstacle::outline(k.radius, k.box, k.half_extent).reach();
   const double reach = size + inflation_;
   const auto r = int32_t(std::ceil(reach / resolution_));
   std::vector<Cell> out;
@@ -397,7 +397,7 @@ double follow_speed_limit(Pose2D pose, const std::vector<control::MovingObstacle
   for (const control::MovingObstacle& o : movers) {
     const double dx = o.position.x - pose.x, dy = o.position.y - pose.y;
     const double ahead = dx * c + dy * sn, side = std::abs(dy * c - dx * sn);
-    const double size = o.box ? std::hypot(o.half_extent.x, o.half_extent.y) : o.radius;
+    const double size = o.reach();
     const double gap = ahead - size - robot_radius;
     if (ahead <= 0.0 || side > size + robot_radius + kSide || gap >= distance) continue;
     const double away = std::max(0.0, o.velocity.x * c + o.velocity.y * sn);

@@ -1,5 +1,6 @@
 #pragma once
 // A moving obstacle as the robot predicts it, and the free distance to it.
+#include <cmath>
 #include <memory>
 #include <vector>
 
@@ -26,6 +27,8 @@ struct MovingObstacle {
     o.half_extent = half_extent;
     return o;
   }
+  /// [m] the radius of the circle round its outline (a box's half diagonal).
+  double reach() const { return box ? std::hypot(half_extent.x, half_extent.y) : radius; }
   /// [m] its centre t seconds from now: the forecast, else constant velocity.
   Point2D centre_at(double t) const {
     if (future && !future->empty()) {
