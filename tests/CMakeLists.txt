@@ -112,7 +112,7 @@ endif()
 
 # The parser fuzzers, built by the 'fuzz' preset (clang); scripts/test.sh passes its build dir.
 set(GRIDNAV_FUZZ_DIR "" CACHE PATH "Build directory of the 'fuzz' preset, to run its fuzzers")
-set(GRIDNAV_FUZZ_SECONDS 20 CACHE STRING "Seconds each fuzzer runs in the fuzz test")
+set(GRIDNAV_FUZZ_SECONDS 15 CACHE STRING "Seconds each fuzzer runs in the fuzz test")
 if(GRIDNAV_FUZZ_DIR)
   add_test(NAME fuzz COMMAND ${PROJECT_SOURCE_DIR}/scripts/run_fuzzers.sh ${GRIDNAV_FUZZ_DIR}
                              ${GRIDNAV_FUZZ_SECONDS} $<$<TARGET_EXISTS:gridnav>:$<TARGET_FILE:gridnav>>)

@@ -30,6 +30,7 @@ struct PaperArgs {
   bool suites = true;
   int jobs = 0;
   int phases = 100;       // random mover phases per dynamic scenario
+  int worlds = 100;       // randomized dynamic worlds per level (bench dynamic --count)
   bool ablation = false;  // the ablations on BARN and MRPB too (always on the dynamic ones)
 };
 
@@ -643,8 +644,9 @@ void suites_section(const PaperArgs& a, const fs::path& out, Report& rep) {
   mrpb.jobs = a.jobs;
   mrpb.ablation = a.ablation;
   const std::vector<MrpbRun> mrpb_runs = mrpb_suite(mrpb);
-  fmt::print(stderr, "paper: randomized dynamic worlds, 100 a level\n");
+  fmt::print(stderr, "paper: randomized dynamic worlds, {} a level\n", a.worlds);
   DynamicArgs dyn;
+  dyn.count = a.worlds;
   dyn.jobs = a.jobs;
   dyn.ablation = true;
   std::vector<nlohmann::json> dyn_rows = dynamic_suite(dyn);
@@ -731,6 +733,7 @@ void refuse_foreign_directory(const std::string& dir) {
 int run_paper(const PaperArgs& a) {
   if (a.runs < 1 || a.runs > 1000) throw std::invalid_argument("--runs must be 1..1000");
   if (a.phases < 1 || a.phases > 100000) throw std::invalid_argument("--phases must be 1..100000");
+  if (a.worlds < 1 || a.worlds > 100000) throw std::invalid_argument("--worlds must be 1..100000");
   if (a.every < 1) throw std::invalid_argument("--every must be >= 1");
   if (!fs::is_directory(fs::path(a.experiments) / "scenarios")) {
     throw std::invalid_argument(
@@ -790,6 +793,8 @@ void add_paper_command(CLI::App& root, Action& run) {
       "Leave out the BARN, MRPB and randomized dynamic suites (about a minute)");
   sub->add_option("--jobs", args->jobs, "Threads for the suites (0: all cores)")->capture_default_str();
   sub->add_option("--phases", args->phases, "Random mover phases per dynamic scenario")
+      ->capture_default_str();
+  sub->add_option("--worlds", args->worlds, "Randomized dynamic worlds per level (bench dynamic --count)")
       ->capture_default_str();
   sub->add_flag("--ablation", args->ablation,
                 "Run the ablations on BARN and MRPB too (the dynamic ones always)");

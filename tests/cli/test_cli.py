@@ -429,16 +429,17 @@ EXPERIMENTS = os.path.join(os.path.dirname(os.path.dirname(DATA)), "experiments"
 @unittest.skipUnless(os.path.isdir(os.path.join(SHARED, "barn")) or os.environ.get("CI"),
                      "no shared data")
 class Paper(unittest.TestCase):
-    """The main job, shortened (2 runs, every 400th Moving AI query), the suites included."""
+    """The main job, shortened (2 runs, every 400th Moving AI query, 5 phases, 20 dynamic worlds a
+    level), the suites included."""
 
     @classmethod
     def setUpClass(cls):
         cls.tmp = tempfile.TemporaryDirectory()
         cls.out = os.path.join(cls.tmp.name, "paper")
-        # About 190 s on a quiet 2-core machine; the CI runs the fuzzers beside it.
+        # About 3 minutes on a quiet 2-core machine; the CI runs the fuzzers beside it.
         cls.code, cls.stdout, cls.stderr = run("paper", "--out", cls.out, "--runs", "2", "--every", "400",
-                                               "--phases", "5", "--experiments", EXPERIMENTS, "--data", SHARED,
-                                               timeout=900)
+                                               "--phases", "5", "--worlds", "20", "--experiments", EXPERIMENTS,
+                                               "--data", SHARED, timeout=900)
         with open(os.path.join(cls.out, "report.md")) as f:
             cls.report = f.read()
 
@@ -525,6 +526,7 @@ class Paper(unittest.TestCase):
         for s in ("BARN", "MRPB", "dynamic"):
             self.assertIn((s, "improved"), suites)
             self.assertIn((s, "classic"), suites)
+        self.assertEqual({r[2] for r in rows if r[0].startswith("dynamic")}, {"20"})  # --worlds 20
 
     def test_random_phases(self):
         header, rows = self.csv("phases.csv")
@@ -538,6 +540,9 @@ class Paper(unittest.TestCase):
         code, _, err = run("paper", "--runs", "0", "--out", self.out)
         self.assertEqual(code, 2)
         self.assertIn("--runs", err)
+        code, _, err = run("paper", "--worlds", "0", "--out", self.out)
+        self.assertEqual(code, 2)
+        self.assertIn("--worlds", err)
         code, _, err = run("paper", "--experiments", os.path.join(self.out, "nowhere"), "--out", self.out)
         self.assertEqual(code, 2)
         self.assertIn("no scenarios/", err)

@@ -1,7 +1,7 @@
 #!/bin/sh
 # `pip install .` as a Python user runs it: copies the checkout's files (no build tree), makes a
-# fresh venv (with Debian's numpy through --system-site-packages), installs the package offline
-# (--no-build-isolation: Debian's setuptools and wheel, not PyPI's), builds a wheel too, then
+# fresh venv (with Debian's numpy through --system-site-packages), builds the wheel offline
+# (--no-build-isolation: Debian's setuptools and wheel, not PyPI's) and installs it, then
 # imports it from another directory and type-checks a user's script against its installed stubs.
 # Usage: run.sh SOURCE_DIR WORK_DIR
 set -eu
@@ -13,13 +13,14 @@ mkdir -p "$work/src" "$work/elsewhere"
 /usr/bin/python3 -m venv --system-site-packages "$work/venv"
 py="$work/venv/bin/python"
 export GRIDNAV_JOBS="${GRIDNAV_JOBS:-2}"
-"$py" -m pip install --no-build-isolation --no-index "$work/src" > "$work/pip.log" 2>&1 ||
-  { tail -40 "$work/pip.log"; exit 1; }
+# `pip install .` builds a wheel (PEP 517) and installs it: the same two steps here, made once.
 "$py" -m pip wheel --no-build-isolation --no-index --no-deps -w "$work/wheel" "$work/src" > "$work/wheel.log" 2>&1 ||
   { tail -40 "$work/wheel.log"; exit 1; }
 version=$(sed -n 's/^project(gridnav VERSION \([0-9.]*\).*/\1/p' "$src/CMakeLists.txt")
 ls "$work/wheel/gridnav-$version-"*.whl
 "$py" -m zipfile -l "$work/wheel/gridnav-$version-"*.whl | grep -q "gridnav/_gridnav.pyi"
+"$py" -m pip install --no-index "$work/wheel/gridnav-$version-"*.whl > "$work/pip.log" 2>&1 ||
+  { tail -40 "$work/pip.log"; exit 1; }
 cd "$work/elsewhere"
 "$py" - "$work/venv" "$version" <<'PY'
 import os, sys
