@@ -89,6 +89,24 @@ TEST(Rollout, LeastEscapeFavoursLeavingAMoversLine) {
   EXPECT_GT(aside.least_escape, stand.least_escape + 0.3);
 }
 
+TEST(Rollout, LeastEscapeIsNotCappedByAWallAtTheStart) {
+  // The same mover, the robot starting 0.1 m from a wall (the start's gap): the wall is every
+  // rollout's, so the escape from the mover still tells standing from driving aside.
+  RolloutSetup s;
+  s.start = {0, 0, M_PI / 2};
+  s.steps = 30;
+  s.stand_steps = 30;
+  s.start_gap = s.start_static = 0.1;
+  const std::vector<MovingObstacle> movers{{{1.6, 0.0}, {-0.1, 0.0}, 0.3}};
+  s.movers = &movers;
+  s.mover_speed = 0.1;
+  auto open = [](Point2D) { return 10.0; };
+  const Rollout stand = roll_out(s, {0.0, 0.0}, open);
+  const Rollout aside = roll_out(s, {0.15, 0.0}, open);
+  EXPECT_NEAR(stand.least_escape, 1.0 - 6.0 * 0.1, 1e-9);
+  EXPECT_GT(aside.least_escape, stand.least_escape + 0.3);
+}
+
 TEST(Dwa, SafeStopAndEvasion) {
   Open o;
   DwaParams p = DwaParams::improved();

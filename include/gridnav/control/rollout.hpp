@@ -104,7 +104,9 @@ Rollout roll_out(const RolloutSetup& s, Twist2D u, const StaticGap& static_gap, 
   const double c_step = std::cos(w * dt), s_step = std::sin(w * dt);
   double c = std::cos(s.start.yaw), sn = std::sin(s.start.yaw);
   double x = s.start.x, y = s.start.y;
-  double previous = s.start_gap, previous_static = s.start_static, least_mover = previous;
+  double previous = s.start_gap, previous_static = s.start_static;
+  // From the first step on: the start is every rollout's, so it tells none apart.
+  double least_mover = std::numeric_limits<double>::infinity();
   auto movers_gap = [&](double px, double py, double t) {
     double g = std::numeric_limits<double>::infinity();
     if (s.movers) {
