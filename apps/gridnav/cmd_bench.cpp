@@ -68,6 +68,7 @@ std::string json_line(const std::string& scen, const Tally& t) {
   j["suboptimal"] = t.suboptimal;
   j["failed"] = t.failed;
   j["invalid"] = t.invalid;
+  j["optimum_wrong"] = t.optimum_wrong;
   j["fallbacks"] = t.fallbacks;
   j["max_ratio"] = t.max_ratio;
   j["mean_ratio"] = t.mean_ratio();
@@ -88,6 +89,16 @@ void print_table(const std::string& title, const std::vector<Tally>& tallies) {
         "{:>12.1f}\n",
         t.planner, t.queries, t.optimal, t.suboptimal, t.failed, t.invalid, t.fallbacks, t.max_ratio,
         t.mean_ratio(), t.mean_us(), t.p95_us(), t.mean_expanded());
+  }
+  for (const Tally& t : tallies) {
+    if (t.optimum_wrong == 0) continue;
+    std::string lines;
+    for (const int64_t l : t.optimum_wrong_lines) lines += (lines.empty() ? "" : ", ") + std::to_string(l);
+    fmt::print(
+        "{}: {} valid paths shorter than the file's optimum (the optimum in the file is wrong; "
+        "lines {}{})\n",
+        t.planner, t.optimum_wrong, lines,
+        t.optimum_wrong > int64_t(t.optimum_wrong_lines.size()) ? ", ..." : "");
   }
   const Tally* astar = nullptr;
   const Tally* jps = nullptr;
@@ -247,8 +258,11 @@ Tally run_planner(const Entry& entry, const Grid& grid, const std::vector<io::Sc
       continue;
     }
     const double tol = std::max(1e-4, 1e-4 * q.optimal);
-    if (!plan::path_is_valid(grid, r.cells, query.start, query.goal) || r.stats.length < q.optimal - tol) {
+    if (!plan::path_is_valid(grid, r.cells, query.start, query.goal)) {
       ++t.invalid;
+    } else if (r.stats.length < q.optimal - tol) {
+      ++t.optimum_wrong;  // a valid path can be no shorter than the true optimum
+      if (t.optimum_wrong_lines.size() < 5) t.optimum_wrong_lines.push_back(q.line);
     } else if (r.stats.length > q.optimal + tol) {
       ++t.suboptimal;
     } else {

@@ -39,17 +39,35 @@ struct PlanArgs {
   std::string csv;              // --csv FILE: the path's poses x, y, yaw [m, m, rad]
 };
 
-std::string describe(plan::PlanStatus s, Cell start, Cell goal, double radius) {
-  const std::string inflated = radius > 0.0 ? fmt::format(" (after inflating by {} m)", radius) : "";
+// Moving AI queries are written as .scen files write them: y counted down from the top row.
+struct Frame {
+  bool y_down = false;
+  int32_t height = 0;
+  Cell to_grid(Cell c) const { return y_down ? io::from_movingai(c, height) : c; }
+  Cell to_user(Cell c) const { return y_down ? io::to_movingai(c, height) : c; }
+};
+
+// Why a start or goal cell (the user's frame) cannot be planned from: unknown, an obstacle, or
+// too near one (or the map's edge) for the robot's radius.
+std::string blocked_endpoint(const char* which, Cell user, Cell c, const io::MapData& map, double radius) {
+  const std::string at = fmt::format("{} ({},{})", which, user.x, user.y);
+  if (map.unknown.in_bounds(c) && map.unknown.blocked(c))
+    return at + " is in unknown space (the map marks it unknown; unknown cells are blocked)";
+  if (map.grid.blocked(c)) return at + " is inside an obstacle";
+  return fmt::format("{} is within {} m of an obstacle or the map's edge (--radius)", at, radius);
+}
+
+std::string describe(plan::PlanStatus s, Cell start, Cell goal, const io::MapData& map, const Frame& f,
+                     double radius) {
   switch (s) {
     case plan::PlanStatus::StartOutOfBounds:
       return fmt::format("start ({},{}) is outside the map", start.x, start.y);
     case plan::PlanStatus::GoalOutOfBounds:
       return fmt::format("goal ({},{}) is outside the map", goal.x, goal.y);
     case plan::PlanStatus::StartOccupied:
-      return fmt::format("start ({},{}) is inside an obstacle{}", start.x, start.y, inflated);
+      return blocked_endpoint("start", start, f.to_grid(start), map, radius);
     case plan::PlanStatus::GoalOccupied:
-      return fmt::format("goal ({},{}) is inside an obstacle{}", goal.x, goal.y, inflated);
+      return blocked_endpoint("goal", goal, f.to_grid(goal), map, radius);
     case plan::PlanStatus::NoPath:
       return "no path between start and goal";
     case plan::PlanStatus::Timeout:
@@ -61,14 +79,6 @@ std::string describe(plan::PlanStatus s, Cell start, Cell goal, double radius) {
   }
   return "ok";
 }
-
-// Moving AI queries are written as .scen files write them: y counted down from the top row.
-struct Frame {
-  bool y_down = false;
-  int32_t height = 0;
-  Cell to_grid(Cell c) const { return y_down ? io::from_movingai(c, height) : c; }
-  Cell to_user(Cell c) const { return y_down ? io::to_movingai(c, height) : c; }
-};
 
 // A point in metres of the map frame as the user's cell; off the map: an error naming the map's extent.
 Cell world_cell(const Pose2D& p, const io::MapData& map, const Frame& f, const char* flag) {
@@ -98,8 +108,8 @@ Cell endpoint(const PlanArgs& a, const std::string& text, const std::optional<Ce
                               (std::string(flag) == "--start" ? "S" : "G") + "' marker)");
 }
 
-// The grid the planner searches: the map inflated by the radius, or with --costmap the costmap's
-// lethal cells (the same cells: inscribed = --radius) with the costs beside it.
+// The grid the planner searches: the map inflated by the radius, the map's edge counted as an
+// obstacle; with --costmap the costs beside it (its lethal cells are the same: inscribed = --radius).
 struct PlanningMap {
   Grid grid;
   std::optional<Costmap> costmap;
@@ -107,14 +117,11 @@ struct PlanningMap {
 
 PlanningMap planning_map(const PlanArgs& a, const io::MapData& map) {
   PlanningMap out;
-  if (!a.costmap) {
-    out.grid = inflate(map.grid, a.radius / map.resolution);
-    return out;
-  }
+  out.grid = inflate(map.grid, a.radius / map.resolution, true);  // the edge too, as the navigator
+  if (!a.costmap) return out;
   CostmapParams p = a.cost;
   p.inscribed_radius = a.radius;
   out.costmap.emplace(map.grid, map.resolution, p);
-  out.grid = out.costmap->lethal(false);
   if (!a.costmap_out.empty())
     io::write_ros_map(a.costmap_out, io::to_occupancy(*out.costmap, map.origin), io::RosMapMode::Raw);
   return out;
@@ -322,7 +329,7 @@ int run_plan(const PlanArgs& a) {
     fmt::print("{}\n", nav_path_json(poses).dump());
   } else if (a.json || a.format == "json") {
     nlohmann::json j = plan_json(a, map, f, r, planner->name());
-    if (!r.ok()) j["message"] = describe(r.status, start, goal, a.radius);
+    if (!r.ok()) j["message"] = describe(r.status, start, goal, map, f, a.radius);
     if (curve) j["smooth"] = curve_json(*curve, a.radius, map, f);
     j["frame"] = a.frame;
     j["origin"] = {map.origin.x, map.origin.y, map.origin.yaw};
@@ -334,7 +341,7 @@ int run_plan(const PlanArgs& a) {
     print_plan(r, map, f, curve, planner->name(), planning.costmap && plan::uses_costs(a.flags.planner));
   } else {
     fmt::print(stderr, "gridnav plan: {}: {}\n", plan::to_string(r.status),
-               describe(r.status, start, goal, a.radius));
+               describe(r.status, start, goal, map, f, a.radius));
   }
   return r.ok() ? kExitOk : kExitNoAnswer;
 }
@@ -378,6 +385,7 @@ void add_plan_command(CLI::App& root, Action& run) {
                   "Control point spacing along a segment: at least one every this many [cells]")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
+  args->flags.planner = "jps";  // exact: a new user gets the shortest path
   args->flags.add_to(*sub, true);
   sub->add_flag(
       "--costmap", args->costmap,

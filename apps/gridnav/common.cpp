@@ -75,7 +75,7 @@ void PlannerFlags::add_to(CLI::App& app, bool planner_flag) {
   if (planner_flag) {
     std::string names;
     for (const auto& n : plan::planner_names()) names += (names.empty() ? "" : ", ") + n;
-    app.add_option("--planner", planner, "Global planner: " + names)
+    app.add_option("--planner", planner, "Global planner: " + names + " (jps-improved: the paper's)")
         ->capture_default_str()
         ->check(CLI::IsMember(plan::planner_names()));
   }

@@ -23,6 +23,10 @@ struct Entry {
 struct Tally {
   std::string planner;
   int64_t queries = 0, optimal = 0, suboptimal = 0, failed = 0, invalid = 0, fallbacks = 0;
+  /// Valid paths shorter than the file's optimum: the optimum in the file is wrong (not counted
+  /// as optimal, nor invalid); the .scen lines of the first few.
+  int64_t optimum_wrong = 0;
+  std::vector<int64_t> optimum_wrong_lines;
   double max_ratio = 0.0, ratio_sum = 0.0, expanded_sum = 0.0;
   std::vector<double> times_us;
 
@@ -33,6 +37,7 @@ struct Tally {
     failed += o.failed;
     invalid += o.invalid;
     fallbacks += o.fallbacks;
+    optimum_wrong += o.optimum_wrong;
     max_ratio = std::max(max_ratio, o.max_ratio);
     ratio_sum += o.ratio_sum;
     expanded_sum += o.expanded_sum;

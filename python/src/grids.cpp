@@ -304,6 +304,8 @@ void bind_maps(py::module_& m) {
           "origin", [](const io::MapData& d) { return py::make_tuple(d.origin.x, d.origin.y, d.origin.yaw); },
           "(x [m], y [m], yaw [rad]) of the lower-left corner of cell (0, 0)")
       .def_readonly("source", &io::MapData::source, "the file it was read from")
+      .def_readonly("unknown", &io::MapData::unknown,
+                    "the cells the file marks unknown, blocked (Grid; 0 x 0 when the format has none)")
       .def_property_readonly(
           "format", [](const io::MapData& d) { return format_name(d.format); },
           "movingai, ascii, ros, npy or image (a bare PNG or PGM)")

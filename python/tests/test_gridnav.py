@@ -253,3 +253,25 @@ def test_a_long_episode_stops_on_a_signal():
     finally:
         signal.setitimer(signal.ITIMER_REAL, 0)
         signal.signal(signal.SIGALRM, old)
+
+
+def test_npy_file_row_zero_is_the_top_as_the_readme_says(tmp_path):
+    # One convention, written once (README, "The y convention"): a .npy file is read as a picture
+    # (row 0 at the top, flipped on reading); Grid.from_numpy takes an array already y up.
+    a = np.zeros((3, 4), dtype=bool)
+    a[0, 1] = True  # the file's first row: the top of the map
+    path = tmp_path / "m.npy"
+    np.save(path, a)
+    m = gridnav.load_map(str(path))
+    assert m.grid.blocked(1, 2) and not m.grid.blocked(1, 0)
+    assert np.array_equal(m.grid.to_numpy(), gridnav.Grid.from_numpy(np.flipud(a)).to_numpy())
+
+
+def test_unknown_cells_of_a_ros_map(tmp_path):
+    (tmp_path / "m.pgm").write_bytes(b"P5\n4 2\n255\n" + bytes([254, 254, 205, 0]) * 2)
+    (tmp_path / "m.yaml").write_text("image: m.pgm\nresolution: 0.5\norigin: [0, 0, 0]\nnegate: 0\n"
+                                     "occupied_thresh: 0.65\nfree_thresh: 0.196\n")
+    m = gridnav.load_map(str(tmp_path / "m.yaml"))
+    assert [m.unknown.blocked(x, 0) for x in range(4)] == [False, False, True, False]
+    assert [m.grid.blocked(x, 0) for x in range(4)] == [False, False, True, True]
+    assert gridnav.load_map(ARENA).unknown.width == 0

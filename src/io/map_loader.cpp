@@ -31,7 +31,9 @@ bool starts_with(std::string_view s, std::string_view prefix) { return s.substr(
 MapData read_image_map(const std::string& path) {
   const GreyImage image = parse_map_image(detail::read_file(path), path);
   MapData map;
-  map.grid = to_grid(to_occupancy(image, RosMapMeta{}, path));
+  const OccupancyGrid occ = to_occupancy(image, RosMapMeta{}, path);
+  map.grid = to_grid(occ);
+  map.unknown = to_grid(occ, 101, true);  // -1 only: no value reaches 101
   map.resolution = 1.0;
   map.format = MapFormat::Image;
   map.source = path;

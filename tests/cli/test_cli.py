@@ -151,6 +151,22 @@ class Plan(unittest.TestCase):
         self.assertEqual(code, 1)
         self.assertEqual(json.loads(out)["status"], "start_occupied")
 
+    def test_start_or_goal_in_unknown_space_is_named_so(self):
+        with tempfile.TemporaryDirectory() as d:
+            # A 6 x 4 map_server image: free (254), its right half unknown (205, trinary).
+            pgm = os.path.join(d, "m.pgm")
+            with open(pgm, "wb") as f:
+                f.write(b"P5\n6 4\n255\n" + (bytes([254] * 3 + [205] * 3)) * 4)
+            with open(os.path.join(d, "m.yaml"), "w") as f:
+                f.write("image: m.pgm\nresolution: 0.5\norigin: [0, 0, 0]\nnegate: 0\n"
+                        "occupied_thresh: 0.65\nfree_thresh: 0.196\n")
+            code, _, err = run("plan", "--map", os.path.join(d, "m.yaml"), "--start", "0,0", "--goal", "5,0")
+            self.assertEqual(code, 1)
+            self.assertIn("goal (5,0) is in unknown space", err)
+            code, _, err = run("plan", "--map", pgm, "--start", "4,1", "--goal", "0,0")
+            self.assertEqual(code, 1)
+            self.assertIn("start (4,1) is in unknown space", err)
+
     def test_out_of_bounds_and_bad_arguments(self):
         code, _, err = run("plan", "--map", ARENA, "--start", "3,3", "--goal", "60,1")
         self.assertEqual(code, 1)
@@ -218,16 +234,23 @@ class Plan(unittest.TestCase):
     def test_ascii_markers_and_radius(self):
         with tempfile.TemporaryDirectory() as d:
             m = os.path.join(d, "m.txt")
+            rows = ["." * 14] * 9
+            rows[4] = "...S......G..."
+            rows[6] = "......#......."
             with open(m, "w") as f:
-                f.write("..........\n.S......G.\n..........\n....#.....\n")
+                f.write("\n".join(rows) + "\n")
             code, out, err = run("plan", "--map", m, "--json")
             self.assertEqual(code, 0, err)
             self.assertAlmostEqual(json.loads(out)["length"], 7.0)
-            # Inflating by 1 cell blocks the cells beside the obstacle at (4, 0).
+            self.assertEqual(json.loads(out)["planner"], "jps")  # the default: exact
+            # Inflating by 2.1 cells blocks the cell two rows from the obstacle, on the line.
             code, out, err = run("plan", "--map", m, "--radius", "2.1", "--json")
             self.assertEqual(code, 0, err)
             self.assertGreater(json.loads(out)["length"], 7.0)
-
+            # The map's edge is an obstacle too, as in the navigator: a start 2 cells from it.
+            code, out, err = run("plan", "--map", m, "--radius", "2.1", "--start", "1,4", "--json")
+            self.assertEqual(code, 1)
+            self.assertIn("start (1,4) is within 2.1 m of an obstacle or the map's edge", json.loads(out)["message"])
 
 EXPERIMENTS = os.path.join(os.path.dirname(os.path.dirname(DATA)), "experiments")
 
@@ -773,6 +796,20 @@ class BenchScen(unittest.TestCase):
             code, _, err = run("bench", "scen", s)
             self.assertEqual(code, 2)
             self.assertIn("cannot find its map", err)
+
+    def test_a_wrong_optimum_in_the_file_is_named_apart_from_an_invalid_path(self):
+        with tempfile.TemporaryDirectory() as d:
+            s = os.path.join(d, "x.map.scen")
+            q = scen_queries(ARENA_SCEN)[-1]
+            with open(s, "w") as f:  # the last query twice: its true optimum, then twice it
+                f.write("version 1\n" + "\t".join(q) + "\n" + "\t".join(q[:8] + [str(float(q[8]) * 2)]) + "\n")
+            code, out, err = run("bench", "scen", s, "--map", ARENA, "--planners", "jps", "--json")
+            self.assertEqual(code, 0, err)
+            j = json.loads(out.splitlines()[0])
+            self.assertEqual((j["optimal"], j["optimum_wrong"], j["invalid"]), (1, 1, 0))
+            code, out, err = run("bench", "scen", s, "--map", ARENA, "--planners", "jps")
+            self.assertIn("jps: 1 valid paths shorter than the file's optimum (the optimum in the file is wrong; "
+                          "lines 3)", out)
 
 
 class Outputs(unittest.TestCase):

@@ -19,7 +19,10 @@ struct MapData {
   bool has_resolution = false;  // the file gives the resolution (ROS YAML); else 1 is a placeholder
   Pose2D origin;                // pose of cell (0, 0)'s lower-left corner in the map frame [m, rad]
   std::string source;           // the file it came from
-  std::optional<Cell> start;    // markers some formats carry (ASCII 'S' and 'G')
+  /// The cells the file marks unknown (blocked here, and in `grid`); 0 x 0 when the format has
+  /// no unknown value (only ROS maps and images do).
+  Grid unknown;
+  std::optional<Cell> start;  // markers some formats carry (ASCII 'S' and 'G')
   std::optional<Cell> goal;
 };
 
