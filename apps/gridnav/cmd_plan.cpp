@@ -37,7 +37,20 @@ struct PlanArgs {
   std::string frame = "cells";  // --start/--goal in cells, or metres in the map frame ("world")
   std::string format = "text";  // text, json (= --json) or nav-path
   std::string csv;              // --csv FILE: the path's poses x, y, yaw [m, m, rad]
+  std::optional<double> resolution, threshold;  // what a map file may not say itself
+  std::string origin;                           // --origin X,Y [m]
 };
+
+io::MapLoadOptions load_options(const PlanArgs& a) {
+  io::MapLoadOptions o;
+  o.resolution = a.resolution;
+  o.threshold = a.threshold;
+  if (!a.origin.empty()) {
+    const Pose2D p = parse_pose(a.origin, "--origin");
+    o.origin = Point2D{p.x, p.y};
+  }
+  return o;
+}
 
 // Moving AI queries are written as .scen files write them: y counted down from the top row.
 struct Frame {
@@ -284,7 +297,7 @@ void write_poses_csv(const std::string& path, const std::vector<Pose2D>& poses) 
 }
 
 int run_plan(const PlanArgs& a) {
-  const io::MapData map = io::load_map(a.map);
+  const io::MapData map = io::load_map(a.map, load_options(a));
   if (!std::isfinite(a.radius) || a.radius < 0.0) {
     throw std::invalid_argument("--radius must be a finite number >= 0 [m]");
   }
@@ -369,6 +382,14 @@ void add_plan_command(CLI::App& root, Action& run) {
       ->check(CLI::IsMember({"text", "json", "nav-path"}));
   sub->add_option("--csv", args->csv,
                   "Write the path's poses to this CSV file: x, y [m], yaw [rad] (map frame)");
+  sub->add_option(
+      "--resolution", args->resolution,
+      "[m / cell] for a map without one (.npy, .map, ASCII, a bare image; a ROS YAML gives its own)");
+  sub->add_option("--origin", args->origin,
+                  "X,Y [m]: cell (0, 0)'s lower-left corner, for a map without one");
+  sub->add_option(
+      "--threshold", args->threshold,
+      ".npy: a cell at or above this value is blocked (a float array needs it; default: nonzero)");
   sub->add_option("--radius", args->radius, "Robot radius [m]; the map is inflated by it")
       ->capture_default_str();
   sub->add_flag("--json", args->json, "Print one JSON object");

@@ -213,7 +213,13 @@ class MapData:
     @property
     def goal(self) -> Optional[Tuple[int, int]]: ...
 
-def load_map(path: str) -> MapData: ...
+def load_map(
+    path: str,
+    *,
+    resolution: Optional[float] = ...,
+    origin: Optional[Tuple[float, float]] = ...,
+    threshold: Optional[float] = ...,
+) -> MapData: ...
 
 class ScenQuery:
     @property

@@ -315,9 +315,22 @@ void bind_maps(py::module_& m) {
       .def_property_readonly(
           "goal", [](const io::MapData& d) { return optional_cell(d.goal); },
           "the goal cell (x, y) the file marks (ASCII 'G'), else None");
-  m.def("load_map", &io::load_map, py::arg("path"),
-        "Read a map by its extension: .map (Moving AI), .yaml (ROS map_server), .npy, else ASCII. Raises "
-        "gridnav.ParseError naming the file and line");
+  m.def(
+      "load_map",
+      [](const std::string& path, std::optional<double> resolution,
+         std::optional<std::pair<double, double>> origin, std::optional<double> threshold) {
+        io::MapLoadOptions o;
+        o.resolution = resolution;
+        if (origin) o.origin = Point2D{origin->first, origin->second};
+        o.threshold = threshold;
+        return io::load_map(path, o);
+      },
+      py::arg("path"), py::kw_only(), py::arg("resolution") = py::none(), py::arg("origin") = py::none(),
+      py::arg("threshold") = py::none(),
+      "Read a map, its format chosen by its first bytes, else its name: PNG/PGM, .npy, .map (Moving AI), "
+      ".yaml (ROS map_server), else ASCII. resolution [m/cell] and origin (x, y) [m] for a map without "
+      "them (not a ROS YAML), threshold for .npy (cells at or above it blocked; a float array needs it). "
+      "Raises gridnav.ParseError naming the file and line, ValueError for options the file contradicts");
 }
 
 void bind_scen(py::module_& m) {

@@ -275,3 +275,16 @@ def test_unknown_cells_of_a_ros_map(tmp_path):
     assert [m.unknown.blocked(x, 0) for x in range(4)] == [False, False, True, False]
     assert [m.grid.blocked(x, 0) for x in range(4)] == [False, False, True, True]
     assert gridnav.load_map(ARENA).unknown.width == 0
+
+
+def test_load_map_takes_what_the_file_does_not_say(tmp_path):
+    m = gridnav.load_map(ARENA, resolution=0.25, origin=(1.0, -2.0))
+    assert m.has_resolution and m.resolution == 0.25 and m.origin == (1.0, -2.0, 0.0)
+    p = tmp_path / "p.npy"
+    np.save(p, np.array([[0.9, 0.1], [0.0, 0.7]]))
+    with pytest.raises(gridnav.ParseError, match="give a threshold"):
+        gridnav.load_map(str(p))
+    g = gridnav.load_map(str(p), threshold=0.5).grid
+    assert [g.blocked(0, 1), g.blocked(1, 1), g.blocked(0, 0), g.blocked(1, 0)] == [True, False, False, True]
+    with pytest.raises(ValueError, match="resolution must be a finite number"):
+        gridnav.load_map(ARENA, resolution=float("nan"))

@@ -1,5 +1,8 @@
+#include <cmath>
 #include <fstream>
+#include <stdexcept>
 
+#include "gridnav/core/param_table.hpp"
 #include "gridnav/io/ascii.hpp"
 #include "gridnav/io/error.hpp"
 #include "gridnav/io/map.hpp"
@@ -40,18 +43,19 @@ MapData read_image_map(const std::string& path) {
   return map;
 }
 
-}  // namespace
-
-MapData load_map(const std::string& path) {
+MapData read_by_format(const std::string& path, std::optional<double> threshold) {
   // By the first bytes where the format has a signature, else by the name.
   const std::string head = head_of(path);
+  const bool npy =
+      starts_with(head, "\x93NUMPY") || (ends_with(path, ".npy") && !is_png(head) && !is_pgm(head));
+  if (threshold && !npy) throw ParseError(path, 0, "a threshold is for .npy maps only");
   if (is_png(head) || is_pgm(head)) return read_image_map(path);
-  if (starts_with(head, "\x93NUMPY")) return read_npy_map(path);
+  if (starts_with(head, "\x93NUMPY")) return read_npy_map(path, threshold);
   if (ends_with(path, ".yaml") || ends_with(path, ".yml")) return read_ros_map_data(path);
   if (ends_with(path, ".map") || starts_with(head, "type ") || starts_with(head, "height ")) {
     return read_movingai_map(path);
   }
-  if (ends_with(path, ".npy")) return read_npy_map(path);
+  if (ends_with(path, ".npy")) return read_npy_map(path, threshold);
   try {
     return read_ascii_map(path);
   } catch (const ParseError& e) {
@@ -60,6 +64,29 @@ MapData load_map(const std::string& path) {
                          " (read as an ASCII map: tried PNG, PGM and npy by their first bytes, a Moving "
                          "AI map by its header and a ROS map by a .yaml name)");
   }
+}
+
+}  // namespace
+
+MapData load_map(const std::string& path, const MapLoadOptions& options) {
+  if (options.resolution && !(std::isfinite(*options.resolution) && *options.resolution > 0.0)) {
+    throw std::invalid_argument("the map resolution must be a finite number > 0 [m / cell]");
+  }
+  if (options.origin && !(std::isfinite(options.origin->x) && std::isfinite(options.origin->y))) {
+    throw std::invalid_argument("the map origin must be two finite numbers [m]");
+  }
+  MapData map = read_by_format(path, options.threshold);
+  if ((options.resolution || options.origin) && map.has_resolution) {
+    throw ParseError(path, 0,
+                     "its YAML gives the resolution (" + number_text(map.resolution) +
+                         " m) and origin; a resolution or origin is for maps without one");
+  }
+  if (options.resolution) {
+    map.resolution = *options.resolution;
+    map.has_resolution = true;
+  }
+  if (options.origin) map.origin = {options.origin->x, options.origin->y, 0.0};
+  return map;
 }
 
 }  // namespace gridnav::io

@@ -1,7 +1,9 @@
 #include "gridnav/io/npy.hpp"
 
+#include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <optional>
 
 #include "gridnav/io/error.hpp"
 #include "text.hpp"
@@ -10,8 +12,9 @@ namespace gridnav::io {
 namespace {
 
 struct Header {
-  char kind = 0;  // 'b', 'u' or 'i'
-  int item = 0;   // bytes per item
+  char kind = 0;  // 'b', 'u', 'i' or 'f'
+  char order = '<';
+  int item = 0;  // bytes per item
   bool fortran = false;
   std::vector<int64_t> shape;
 };
@@ -49,17 +52,18 @@ Header parse_header(std::string_view dict, const std::string& name) {
   if (descr.size() < 5 || descr.front() != '\'' || descr.back() != '\'') {
     throw ParseError(name, 0, "npy descr " + detail::quote(descr) + " is not a simple dtype");
   }
-  const char order = descr[1];
+  h.order = descr[1];
   h.kind = descr[2];
   int64_t item = 0;
-  if ((order != '<' && order != '>' && order != '|' && order != '=') ||
-      (h.kind != 'b' && h.kind != 'u' && h.kind != 'i') ||
+  if ((h.order != '<' && h.order != '>' && h.order != '|' && h.order != '=') ||
+      (h.kind != 'b' && h.kind != 'u' && h.kind != 'i' && h.kind != 'f') ||
       !detail::parse_int(descr.substr(3, descr.size() - 4), item) ||
-      (item != 1 && item != 2 && item != 4 && item != 8) || (h.kind == 'b' && item != 1)) {
+      (item != 1 && item != 2 && item != 4 && item != 8) || (h.kind == 'b' && item != 1) ||
+      (h.kind == 'f' && item != 4 && item != 8)) {
     throw ParseError(name, 0,
                      "npy dtype " + std::string(descr) +
-                         " is not supported (expected bool, or a signed or unsigned "
-                         "integer of 1, 2, 4 or 8 bytes)");
+                         " is not supported (expected bool, a signed or unsigned "
+                         "integer of 1, 2, 4 or 8 bytes, or a float of 4 or 8)");
   }
   h.item = int(item);
   const std::string_view fortran = dict_value(dict, "fortran_order", name);
@@ -100,9 +104,52 @@ uint64_t element(const Header& h, int64_t count, int64_t k, int64_t r, int64_t c
   return (uint64_t(k) * rows + uint64_t(r)) * cols + uint64_t(c);
 }
 
+// The value of one item: its bytes in the file's order ('>' big-endian, else the little-endian
+// machines numpy writes on), as the dtype says.
+double item_value(const unsigned char* item, const Header& h) {
+  unsigned char b[8] = {};
+  for (int i = 0; i < h.item; ++i) b[i] = h.order == '>' ? item[h.item - 1 - i] : item[i];
+  uint64_t u = 0;
+  for (int i = h.item - 1; i >= 0; --i) u = u << 8 | b[i];
+  if (h.kind == 'f') {
+    if (h.item == 4) {
+      float f;
+      const auto u32 = uint32_t(u);
+      std::memcpy(&f, &u32, 4);
+      return f;
+    }
+    double d;
+    std::memcpy(&d, &u, 8);
+    return d;
+  }
+  if (h.kind == 'i' && h.item < 8 && (u >> (8 * h.item - 1)) != 0) u |= ~uint64_t(0) << (8 * h.item);
+  return h.kind == 'i' ? double(int64_t(u)) : double(u);
+}
+
+// Whether item (k, r, c) is blocked: nonzero, or with a threshold at least it; a float array needs
+// one, and no NaN.
+bool item_blocked(const unsigned char* item, const Header& h, std::optional<double> threshold, int64_t r,
+                  int64_t c, const std::string& name) {
+  if (h.kind == 'b' && item[0] > 1) {
+    throw ParseError(name, 0, "npy bool value " + std::to_string(item[0]) + " is not 0 or 1");
+  }
+  if (!threshold) {
+    bool nonzero = false;
+    for (int b = 0; b < h.item; ++b) nonzero |= item[b] != 0;  // byte order does not matter
+    return nonzero;
+  }
+  const double v = item_value(item, h);
+  if (std::isnan(v)) {
+    throw ParseError(name, 0,
+                     "npy value at row " + std::to_string(r) + ", column " + std::to_string(c) + " is NaN");
+  }
+  return v >= *threshold;
+}
+
 }  // namespace
 
-std::vector<Grid> parse_npy_grids(std::string_view bytes, const std::string& name) {
+std::vector<Grid> parse_npy_grids(std::string_view bytes, const std::string& name,
+                                  std::optional<double> threshold) {
   if (bytes.size() < 10 || std::memcmp(bytes.data(), "\x93NUMPY", 6) != 0) {
     throw ParseError(name, 0, "not a .npy file (expected the \\x93NUMPY magic)");
   }
@@ -124,6 +171,14 @@ std::vector<Grid> parse_npy_grids(std::string_view bytes, const std::string& nam
                          std::to_string(bytes.size() - offset) + " left");
   }
   const Header h = parse_header(bytes.substr(offset, header_len), name);
+  if (h.kind == 'f' && !threshold) {
+    throw ParseError(name, 0,
+                     "npy array of floats: give a threshold (cells at or above it are blocked; "
+                     "gridnav plan --threshold T)");
+  }
+  if (threshold && !std::isfinite(*threshold)) {
+    throw ParseError(name, 0, "the npy threshold must be a finite number");
+  }
   const std::string_view data = bytes.substr(offset + header_len);
   const int64_t count = h.shape.size() == 3 ? h.shape[0] : 1;
   const int64_t rows = h.shape[h.shape.size() - 2];
@@ -149,12 +204,8 @@ std::vector<Grid> parse_npy_grids(std::string_view bytes, const std::string& nam
     for (int64_t r = 0; r < rows; ++r) {
       for (int64_t c = 0; c < cols; ++c) {
         const unsigned char* item = p + element(h, count, k, r, c) * uint64_t(h.item);
-        bool nonzero = false;
-        for (int b = 0; b < h.item; ++b) nonzero |= item[b] != 0;  // byte order does not matter
-        if (h.kind == 'b' && item[0] > 1) {
-          throw ParseError(name, 0, "npy bool value " + std::to_string(item[0]) + " is not 0 or 1");
-        }
-        if (nonzero) g.set_blocked(int32_t(c), int32_t(rows - 1 - r), true);
+        if (item_blocked(item, h, threshold, r, c, name))
+          g.set_blocked(int32_t(c), int32_t(rows - 1 - r), true);
       }
     }
     out.push_back(std::move(g));
@@ -162,12 +213,12 @@ std::vector<Grid> parse_npy_grids(std::string_view bytes, const std::string& nam
   return out;
 }
 
-std::vector<Grid> read_npy_grids(const std::string& path) {
-  return parse_npy_grids(detail::read_file(path), path);
+std::vector<Grid> read_npy_grids(const std::string& path, std::optional<double> threshold) {
+  return parse_npy_grids(detail::read_file(path), path, threshold);
 }
 
-MapData read_npy_map(const std::string& path) {
-  std::vector<Grid> grids = read_npy_grids(path);
+MapData read_npy_map(const std::string& path, std::optional<double> threshold) {
+  std::vector<Grid> grids = read_npy_grids(path, threshold);
   if (grids.size() != 1) {
     throw ParseError(path, 0,
                      "holds a stack of " + std::to_string(grids.size()) + " grids; expected one 2-D array");

@@ -4,6 +4,7 @@ import json
 import math
 import os
 import signal
+import struct
 import subprocess
 import sys
 import tempfile
@@ -150,6 +151,52 @@ class Plan(unittest.TestCase):
         code, out, _ = run("plan", "--map", ARENA, "--start", "0,0", "--goal", "5,5", "--json")
         self.assertEqual(code, 1)
         self.assertEqual(json.loads(out)["status"], "start_occupied")
+
+    def test_resolution_origin_and_threshold_for_maps_without_them(self):
+        with tempfile.TemporaryDirectory() as d:
+            m = os.path.join(d, "m.txt")
+            with open(m, "w") as f:
+                f.write("..........\n..........\n")
+            code, out, err = run("plan", "--map", m, "--start", "0,0", "--goal", "9,0", "--json")
+            self.assertEqual(code, 0, err)
+            self.assertNotIn("length_m", json.loads(out))  # no resolution: no metres
+            code, out, err = run("plan", "--map", m, "--start", "0,0", "--goal", "9,0", "--json",
+                                 "--resolution", "0.15", "--origin", "-1,2")
+            self.assertEqual(code, 0, err)
+            j = json.loads(out)
+            self.assertAlmostEqual(j["length_m"], 9 * 0.15)
+            self.assertEqual(j["origin"][:2], [-1.0, 2.0])
+            self.assertAlmostEqual(j["poses_m"][0][0], -1.0 + 0.5 * 0.15)
+            code, out, err = run("plan", "--map", m, "--start", "0,0", "--goal", "9,0", "--resolution", "0.15")
+            self.assertIn("9.00000 cells (1.350 m)", out)
+            # A float .npy (row 0 at the top) needs a threshold; the refusals name the file.
+            npy = os.path.join(d, "p.npy")
+            header = "{'descr': '<f8', 'fortran_order': False, 'shape': (2, 3), }"
+            header += " " * (63 - len(header)) + "\n"
+            with open(npy, "wb") as f:
+                f.write(b"\x93NUMPY\x01\x00" + bytes([len(header), 0]) + header.encode() +
+                        struct.pack("<6d", 0.0, 0.9, 0.0, 0.0, 0.3, 0.0))
+            code, _, err = run("plan", "--map", npy, "--start", "0,0", "--goal", "2,0")
+            self.assertEqual(code, 2)
+            self.assertIn(f"{npy}: npy array of floats: give a threshold", err)
+            code, out, err = run("plan", "--map", npy, "--start", "0,0", "--goal", "2,0", "--threshold", "0.5",
+                                 "--json")
+            self.assertEqual(code, 0, err)
+            self.assertAlmostEqual(json.loads(out)["length"], 2.0)  # (1, 1) is blocked, (1, 0) is not
+            code, _, err = run("plan", "--map", npy, "--start", "0,1", "--goal", "2,1", "--threshold", "0.5")
+            self.assertEqual(code, 0, err)
+            code, _, err = run("plan", "--map", npy, "--start", "1,1", "--goal", "2,1", "--threshold", "0.5")
+            self.assertIn("start (1,1) is inside an obstacle", err)
+            code, _, err = run("plan", "--map", m, "--start", "0,0", "--goal", "9,0", "--threshold", "0.5")
+            self.assertEqual(code, 2)
+            self.assertIn("a threshold is for .npy maps only", err)
+            code, _, err = run("plan", "--map", m, "--start", "0,0", "--goal", "9,0", "--resolution", "-1")
+            self.assertEqual(code, 2)
+            self.assertIn("resolution must be a finite number > 0", err)
+            ros = os.path.join(DATA, "png", "room_rgba.yaml")
+            code, _, err = run("plan", "--map", ros, "--start", "1,1", "--goal", "2,2", "--resolution", "0.1")
+            self.assertEqual(code, 2)
+            self.assertIn("its YAML gives the resolution", err)
 
     def test_start_or_goal_in_unknown_space_is_named_so(self):
         with tempfile.TemporaryDirectory() as d:

@@ -131,6 +131,43 @@ TEST(Npy, DtypesOrdersAndFlip) {
       parse_npy_grids(npy("{'descr': '|u1', 'fortran_order': False, 'shape': (2, 3), }", u1, 2), "e")[0], a);
 }
 
+// The bytes of doubles (little-endian, as numpy writes them on these machines) and of big-endian
+// floats.
+std::string f8(std::initializer_list<double> values) {
+  std::string out;
+  for (const double v : values) out.append(reinterpret_cast<const char*>(&v), 8);
+  return out;
+}
+
+TEST(Npy, ThresholdsFloatsAndSignedValues) {
+  // 2 x 3 occupancy probabilities: row 0 = (0.9 0.1 0.65), row 1 = (0 0.2 0.7).
+  const std::string d = "{'descr': '<f8', 'fortran_order': False, 'shape': (2, 3), }";
+  const Grid g = parse_npy_grids(npy(d, f8({0.9, 0.1, 0.65, 0.0, 0.2, 0.7})), "p.npy", 0.65)[0];
+  EXPECT_TRUE(g.blocked(0, 1) && g.blocked(2, 1) && g.blocked(2, 0));  // at or above 0.65
+  EXPECT_EQ(g.count_blocked(), 3);
+  std::string be4(6 * 4, '\0');  // big-endian float32: 1.0 is 3f 80 00 00, at (0,0) and (1,1)
+  for (const int i : {0, 4}) be4[size_t(i) * 4] = '\x3f', be4[size_t(i) * 4 + 1] = '\x80';
+  const Grid b = parse_npy_grids(npy("{'descr': '>f4', 'fortran_order': False, 'shape': (2, 3), }", be4),
+                                 "b.npy", 0.5)[0];
+  EXPECT_TRUE(b.blocked(0, 1) && b.blocked(1, 0));
+  EXPECT_EQ(b.count_blocked(), 2);
+  // Signed integers with a threshold: -1 (ROS's unknown) is below 50, 100 at or above it.
+  const std::string i1("\xff\x64\x32\x00\x31\x00", 6);
+  const Grid s8 = parse_npy_grids(npy("{'descr': '|i1', 'fortran_order': False, 'shape': (2, 3), }", i1),
+                                  "i.npy", 50.0)[0];
+  EXPECT_TRUE(s8.blocked(1, 1) && s8.blocked(2, 1));
+  EXPECT_EQ(s8.count_blocked(), 2);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_TRUE(contains(error_of([&] {
+                         parse_npy_grids(npy(d, f8({0, 0, 0, 0, nan, 0})), "n.npy", 0.5);
+                       }),
+                       "n.npy: npy value at row 1, column 1 is NaN"));
+  EXPECT_TRUE(contains(error_of([&] {
+                         parse_npy_grids(npy(d, f8({0, 0, 0, 0, 0, 0})), "n.npy", nan);
+                       }),
+                       "threshold must be a finite number"));
+}
+
 TEST(Npy, StacksOfGrids) {
   std::string data(2 * 2 * 2, '\0');
   data[0] = 1;  // grid 0 (0,0)
@@ -156,7 +193,13 @@ TEST(Npy, ClearErrors) {
                                              std::string(8, '\0')),
                                          "x.npy");
                        }),
-                       "npy dtype '<f8' is not supported"));
+                       "x.npy: npy array of floats: give a threshold"));
+  EXPECT_TRUE(contains(error_of([] {
+                         parse_npy_grids(npy("{'descr': '<f2', 'fortran_order': False, 'shape': (1, 1), }",
+                                             std::string(2, '\0')),
+                                         "x.npy", 0.5);
+                       }),
+                       "npy dtype '<f2' is not supported"));
   EXPECT_TRUE(contains(
       error_of([] {
         parse_npy_grids(npy("{'descr': '|u1', 'fortran_order': False, 'shape': (4,), }", "abcd"), "x.npy");
@@ -374,6 +417,34 @@ TEST(LoadMap, DispatchesOnTheExtension) {
   EXPECT_EQ(load_map(dir.file("a.txt")).grid, load_map(dir.file("a.map")).grid);
   EXPECT_EQ(load_map(GRIDNAV_TEST_DATA "/barn/grid_0.npy").format, MapFormat::Npy);
   EXPECT_THROW(load_map(dir.file("none.yaml")), ParseError);
+}
+
+TEST(LoadMap, ResolutionOriginAndThresholdForMapsWithout) {
+  TempDir dir;
+  dir.write("a.map", "type octile\nheight 1\nwidth 2\nmap\n.@\n");
+  MapLoadOptions o;
+  o.resolution = 0.15;
+  o.origin = Point2D{-1.0, 2.5};
+  const MapData m = load_map(dir.file("a.map"), o);
+  EXPECT_TRUE(m.has_resolution);
+  EXPECT_DOUBLE_EQ(m.resolution, 0.15);
+  EXPECT_DOUBLE_EQ(m.origin.x, -1.0);
+  EXPECT_DOUBLE_EQ(m.origin.y, 2.5);
+  EXPECT_FALSE(load_map(dir.file("a.map")).has_resolution);
+  // A ROS YAML gives its own; a threshold is for .npy; nonsense values are refused.
+  const std::string ros = std::string(GRIDNAV_TEST_DATA) + "/png/room_rgba.yaml";
+  EXPECT_TRUE(contains(error_of([&] { load_map(ros, o); }), "its YAML gives the resolution"));
+  MapLoadOptions t;
+  t.threshold = 0.5;
+  EXPECT_TRUE(
+      contains(error_of([&] { load_map(dir.file("a.map"), t); }), "a threshold is for .npy maps only"));
+  EXPECT_EQ(load_map(GRIDNAV_TEST_DATA "/barn/grid_0.npy", t).grid,
+            load_map(GRIDNAV_TEST_DATA "/barn/grid_0.npy").grid);
+  for (const double bad : {0.0, -1.0, std::nan("")}) {
+    MapLoadOptions r;
+    r.resolution = bad;
+    EXPECT_THROW(load_map(dir.file("a.map"), r), std::invalid_argument);
+  }
 }
 
 }  // namespace

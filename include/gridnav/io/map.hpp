@@ -26,9 +26,18 @@ struct MapData {
   std::optional<Cell> goal;
 };
 
+/// What a map file may not say itself.
+struct MapLoadOptions {
+  std::optional<double> resolution;  // [m / cell] for a map without one (all but ROS YAML)
+  std::optional<Point2D> origin;     // [m] cell (0, 0)'s lower-left corner, the same
+  std::optional<double> threshold;   // .npy: a cell at or above it is blocked (floats need one)
+};
+
 /// Reads a map, its format chosen by its first bytes where it has a signature (PNG, PGM, npy, a
 /// Moving AI header), else by its name: .yaml/.yml (ROS map_server), .map (Moving AI), .npy,
-/// anything else as an ASCII grid. Throws ParseError naming the file, line and what was expected.
-MapData load_map(const std::string& path);
+/// anything else as an ASCII grid. Throws ParseError naming the file, line and what was expected
+/// (also for options the file contradicts: a resolution for a ROS map, which gives its own; a
+/// threshold for a map that is not .npy), std::invalid_argument for options not finite and > 0.
+MapData load_map(const std::string& path, const MapLoadOptions& options = {});
 
 }  // namespace gridnav::io
