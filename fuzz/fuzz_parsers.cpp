@@ -37,6 +37,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     (void)format_ascii_grid(m.grid);
 #elif GRIDNAV_FUZZ_TARGET == 4
     (void)parse_npy_grids(text, "fuzz.npy");
+    (void)parse_npy_grids(text, "fuzz.npy", 0.5);  // the threshold's decoding of every dtype
 #elif GRIDNAV_FUZZ_TARGET == 5
     const GreyImage img = parse_pgm(text, "fuzz.pgm");
     RosMapMeta meta;
