@@ -36,8 +36,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     const MapData m = parse_ascii_map(text, "fuzz.txt");
     (void)format_ascii_grid(m.grid);
 #elif GRIDNAV_FUZZ_TARGET == 4
-    (void)parse_npy_grids(text, "fuzz.npy");
-    (void)parse_npy_grids(text, "fuzz.npy", 0.5);  // the threshold's decoding of every dtype
+    // With a threshold first (it decodes every dtype's values, floats too), then without.
+    const size_t cells = parse_npy_grids(text, "fuzz.npy", 0.5).size();
+    if (cells != parse_npy_grids(text, "fuzz.npy").size()) __builtin_trap();
 #elif GRIDNAV_FUZZ_TARGET == 5
     const GreyImage img = parse_pgm(text, "fuzz.pgm");
     RosMapMeta meta;
