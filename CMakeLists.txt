@@ -122,7 +122,7 @@ target_link_libraries(gridnav_io PUBLIC gridnav_core
                               $<BUILD_INTERFACE:gridnav_warnings>)
 
 # config: the DWA, navigator and scenario YAML (above io, control and sim).
-add_library(gridnav_config src/config/dwa_params.cpp src/config/scenario.cpp)
+add_library(gridnav_config src/config/dwa_params.cpp src/config/ros_params.cpp src/config/scenario.cpp)
 target_link_libraries(gridnav_config PUBLIC gridnav_io gridnav_control gridnav_sim
                       PRIVATE yaml-cpp $<BUILD_INTERFACE:gridnav_warnings>)
 

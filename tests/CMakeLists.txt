@@ -27,6 +27,7 @@ add_executable(gridnav_tests
   io/movingai_test.cpp
   io/formats_test.cpp
   config/dwa_params_test.cpp
+  config/ros_params_test.cpp
   report/render_test.cpp
   report/replay_test.cpp
   report/stats_test.cpp)

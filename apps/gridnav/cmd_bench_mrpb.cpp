@@ -8,6 +8,7 @@
 
 #include "commands.hpp"
 #include "common.hpp"
+#include "gridnav/config/ros_params.hpp"
 #include "gridnav/core/occupancy.hpp"
 #include "gridnav/io/error.hpp"
 #include "gridnav/io/mrpb.hpp"
@@ -42,6 +43,27 @@ sim::NavigatorParams mrpb_navigator(bool improved) {
   p.goal_tolerance = 0.3;
   p.stall_time = 8.0;
   return p;
+}
+
+// Each evaluation's navigator, and with --ros-params the same again with the ROS parameter
+// files read over it ("NAME+ros"), beside it; what the files did is printed once.
+std::vector<std::pair<std::string, sim::NavigatorParams>> mrpb_settings(const MrpbArgs& a) {
+  std::vector<std::pair<std::string, sim::NavigatorParams>> out;
+  bool reported = false;
+  for (const Evaluation& e : dwa_evaluations(a.evaluation, a.ablation)) {
+    const sim::NavigatorParams ours = evaluation_navigator(e, mrpb_navigator, a.dwa_set, a.navigator_set);
+    out.emplace_back(e.name, ours);
+    if (a.ros_params.empty()) continue;
+    sim::NavigatorParams ros = ours;
+    const config::RosParamReport r = config::apply_ros_params(a.ros_params, ros);
+    if (!reported && !a.json) {
+      for (const std::string& l : r.applied) fmt::print(stderr, "gridnav bench mrpb: read {}\n", l);
+      for (const std::string& l : r.unmatched) fmt::print(stderr, "gridnav bench mrpb: ignored {}\n", l);
+      reported = true;
+    }
+    out.emplace_back(e.name + "+ros", std::move(ros));
+  }
+  return out;
 }
 
 }  // namespace
@@ -87,10 +109,9 @@ std::vector<MrpbRun> mrpb_suite(const MrpbArgs& a) {
   }
   if (!a.traces.empty()) fs::create_directories(a.traces);
   std::vector<MrpbRun> out;
-  for (const Evaluation& e : dwa_evaluations(a.evaluation, a.ablation)) {
-    const sim::NavigatorParams params = evaluation_navigator(e, mrpb_navigator, a.dwa_set, a.navigator_set);
+  for (const auto& [name, params] : mrpb_settings(a)) {
     std::vector<sim::EpisodeResult> results(cases.size());
-    parallel_for(cases.size(), a.jobs, e.name + " DWA", [&](size_t i) {
+    parallel_for(cases.size(), a.jobs, name + " DWA", [&](size_t i) {
       const sim::EpisodeSpec spec{cases[i].start, cases[i].goal, 300.0, 0.2, !a.traces.empty()};
       try {
         results[i] = sim::run_episode(cases[i].world, spec, params);
@@ -99,13 +120,13 @@ std::vector<MrpbRun> mrpb_suite(const MrpbArgs& a) {
                              fmt::format("test {}: {}", cases[i].test, e.what()));
       }
       if (a.traces.empty()) return;
-      write_case_trace(a.traces, fmt::format("{}_{}_{}", cases[i].scene, cases[i].test, e.name),
-                       cases[i].world, spec, params, results[i]);
+      write_case_trace(a.traces, fmt::format("{}_{}_{}", cases[i].scene, cases[i].test, name), cases[i].world,
+                       spec, params, results[i]);
       results[i].trace.clear();
       results[i].plans.clear();
     });
     MrpbRun run;
-    run.dwa = e.name;
+    run.dwa = name;
     std::vector<sim::EpisodeResult> tuning, held_out;
     for (size_t i = 0; i < cases.size(); ++i) (cases[i].test == 1 ? tuning : held_out).push_back(results[i]);
     run.summary = outcome_json(report::summarize(results));
@@ -185,6 +206,10 @@ void add_bench_mrpb_command(CLI::App& bench, Action& run) {
   sub->add_option("--jobs", args->jobs, "Threads (0: all cores)")->capture_default_str();
   sub->add_flag("--json", args->json, "One JSON object per case");
   sub->add_option("--traces", args->traces, "Write each case's trace (JSON) into this directory");
+  sub->add_option(
+      "--ros-params", args->ros_params,
+      "ROS parameter files (move_base DWAPlannerROS, nav2 DWB, costmap inflation): each evaluation "
+      "runs again with them over the suite's settings, as NAME+ros");
   sub->callback([args, &run] { run = [args] { return run_mrpb(*args); }; });
 }
 

@@ -102,7 +102,8 @@ struct MrpbArgs {
   std::string navigator_set;
   int jobs = 0;
   bool json = false;
-  std::string traces;  // a directory for one trace JSON per case, or empty
+  std::string traces;                   // a directory for one trace JSON per case, or empty
+  std::vector<std::string> ros_params;  // ROS parameter files: each evaluation again with them
 };
 
 struct MrpbRun {
