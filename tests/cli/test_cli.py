@@ -1004,22 +1004,46 @@ class BarnInput(unittest.TestCase):
 
 
 class MrpbInput(unittest.TestCase):
+    @staticmethod
+    def scene(d, start_x):
+        scene = os.path.join(d, "move_base_benchmark", "map10cm", "room")
+        os.makedirs(scene)
+        with open(os.path.join(scene, "map.pgm"), "wb") as f:
+            f.write(b"P5\n40 40\n255\n" + bytes([254]) * 1600)  # 4 x 4 m, all free
+        with open(os.path.join(scene, "map.yaml"), "w") as f:
+            f.write("image: map.pgm\nresolution: 0.1\norigin: [0, 0, 0]\nnegate: 0\n"
+                    "occupied_thresh: 0.65\nfree_thresh: 0.196\n")
+        with open(os.path.join(scene, "config.txt"), "w") as f:
+            f.write("# Test 1\n" + "".join(f'<arg name="{k}" default="{v}"/>\n' for k, v in [
+                ("initial_pose_x", start_x), ("initial_pose_y", 2.0), ("initial_pose_a", 0.0),
+                ("goal_pose_x", 3.0), ("goal_pose_y", 2.0), ("goal_pose_a", 0.0)]))
+
     def test_a_start_off_the_map_is_bad_input_not_a_collision(self):
         with tempfile.TemporaryDirectory() as d:
-            scene = os.path.join(d, "move_base_benchmark", "map10cm", "room")
-            os.makedirs(scene)
-            with open(os.path.join(scene, "map.pgm"), "wb") as f:
-                f.write(b"P5\n40 40\n255\n" + bytes([254]) * 1600)  # 4 x 4 m, all free
-            with open(os.path.join(scene, "map.yaml"), "w") as f:
-                f.write("image: map.pgm\nresolution: 0.1\norigin: [0, 0, 0]\nnegate: 0\n"
-                        "occupied_thresh: 0.65\nfree_thresh: 0.196\n")
-            with open(os.path.join(scene, "config.txt"), "w") as f:
-                f.write("# Test 1\n" + "".join(f'<arg name="{k}" default="{v}"/>\n' for k, v in [
-                    ("initial_pose_x", 9.0), ("initial_pose_y", 2.0), ("initial_pose_a", 0.0),
-                    ("goal_pose_x", 3.0), ("goal_pose_y", 2.0), ("goal_pose_a", 0.0)]))
+            self.scene(d, 9.0)
             code, out, err = run("bench", "mrpb", "--data", d, "--dwa", "improved", "--jobs", "1", timeout=120)
         self.assertEqual(code, 2, err)
         self.assertIn("config.txt: test 1: the start (9, 2) is inside an obstacle or off the map", err)
+
+    def test_ros_parameter_files_applied_listed_and_refused(self):
+        with tempfile.TemporaryDirectory() as d:
+            self.scene(d, 1.0)
+            params = os.path.join(d, "dwa.yaml")
+            with open(params, "w") as f:
+                f.write("DWAPlannerROS:\n  max_vel_x: 0.4\n  occdist_scale: 0.02\n")
+            code, out, err = run("bench", "mrpb", "--data", d, "--dwa", "improved", "--jobs", "1",
+                                 "--ros-params", params, timeout=120)
+            self.assertEqual(code, 0, err)
+            self.assertIn(f"read {params}:2: max_vel_x -> robot.v_max = 0.4", err)
+            self.assertIn(f"ignored {params}:3: occdist_scale: scoring bias", err)
+            self.assertIn("MRPB, improved+ros DWA: 1 of 1 cases reached", out)
+            with open(params, "w") as f:
+                f.write("DWAPlannerROS:\n  max_vel_x: [1, 2]\n")
+            code, out, err = run("bench", "mrpb", "--data", d, "--dwa", "improved", "--jobs", "1",
+                                 "--ros-params", params, timeout=120)
+            self.assertEqual(code, 2, err)
+            self.assertIn(f"{params}:2:", err)
+            self.assertIn("max_vel_x", err)
 
 
 if __name__ == "__main__":
