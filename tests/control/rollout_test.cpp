@@ -67,20 +67,25 @@ TEST(Rollout, AStopInAMoversWayIsNoRefuge) {
   EXPECT_FALSE(std::isfinite(go.mover_contact));
 }
 
-TEST(Rollout, LeastEscapeFavoursLeavingAMoversLine) {
-  // A mover on the robot's line closing at 0.1 m/s: standing, it does not arrive within the
-  // horizon and the stand (6 s), but it passes 0.4 m away; driving off its line leaves more.
+// A mover on the robot's line closing at 0.1 m/s, the robot facing across it, starting with the
+// free distance start_gap; standing and driving aside at 0.15 m/s for 3 s, then the stand (3 s).
+std::pair<Rollout, Rollout> stand_and_aside(double start_gap) {
   RolloutSetup s;
   s.start = {0, 0, M_PI / 2};
   s.steps = 30;
   s.stand_steps = 30;
-  s.start_gap = s.start_static = 1.0;
-  const std::vector<MovingObstacle> movers{{{1.6, 0.0}, {-0.1, 0.0}, 0.3}};
+  s.start_gap = s.start_static = start_gap;
+  static const std::vector<MovingObstacle> movers{{{1.6, 0.0}, {-0.1, 0.0}, 0.3}};
   s.movers = &movers;
   s.mover_speed = 0.1;
   auto open = [](Point2D) { return 10.0; };
-  const Rollout stand = roll_out(s, {0.0, 0.0}, open);
-  const Rollout aside = roll_out(s, {0.15, 0.0}, open);
+  return {roll_out(s, {0.0, 0.0}, open), roll_out(s, {0.15, 0.0}, open)};
+}
+
+TEST(Rollout, LeastEscapeFavoursLeavingAMoversLine) {
+  // Standing, the mover does not arrive within the horizon and the stand (6 s), but it passes
+  // 0.4 m away; driving off its line leaves more.
+  const auto [stand, aside] = stand_and_aside(1.0);
   EXPECT_EQ(stand.verdict, RolloutVerdict::Admissible);
   EXPECT_EQ(aside.verdict, RolloutVerdict::Admissible);
   EXPECT_FALSE(std::isfinite(stand.mover_contact));
@@ -90,19 +95,9 @@ TEST(Rollout, LeastEscapeFavoursLeavingAMoversLine) {
 }
 
 TEST(Rollout, LeastEscapeIsNotCappedByAWallAtTheStart) {
-  // The same mover, the robot starting 0.1 m from a wall (the start's gap): the wall is every
-  // rollout's, so the escape from the mover still tells standing from driving aside.
-  RolloutSetup s;
-  s.start = {0, 0, M_PI / 2};
-  s.steps = 30;
-  s.stand_steps = 30;
-  s.start_gap = s.start_static = 0.1;
-  const std::vector<MovingObstacle> movers{{{1.6, 0.0}, {-0.1, 0.0}, 0.3}};
-  s.movers = &movers;
-  s.mover_speed = 0.1;
-  auto open = [](Point2D) { return 10.0; };
-  const Rollout stand = roll_out(s, {0.0, 0.0}, open);
-  const Rollout aside = roll_out(s, {0.15, 0.0}, open);
+  // The robot starting 0.1 m from a wall (the start's gap): the wall is every rollout's, so the
+  // escape from the mover still tells standing from driving aside.
+  const auto [stand, aside] = stand_and_aside(0.1);
   EXPECT_NEAR(stand.least_escape, 1.0 - 6.0 * 0.1, 1e-9);
   EXPECT_GT(aside.least_escape, stand.least_escape + 0.3);
 }
