@@ -39,6 +39,7 @@ struct PlanArgs {
   std::string csv;              // --csv FILE: the path's poses x, y, yaw [m, m, rad]
   std::optional<double> resolution, threshold;  // what a map file may not say itself
   std::string origin;                           // --origin X,Y [m]
+  bool allow_unknown = false;                   // --allow-unknown: unknown cells are free to plan through
 };
 
 io::MapLoadOptions load_options(const PlanArgs& a) {
@@ -62,25 +63,27 @@ struct Frame {
 
 // Why a start or goal cell (the user's frame) cannot be planned from: unknown, an obstacle, or
 // too near one (or the map's edge) for the robot's radius.
-std::string blocked_endpoint(const char* which, Cell user, Cell c, const io::MapData& map, double radius) {
+std::string blocked_endpoint(const char* which, Cell user, Cell c, const io::MapData& map, double radius,
+                             bool allow_unknown) {
   const std::string at = fmt::format("{} ({},{})", which, user.x, user.y);
-  if (map.unknown.in_bounds(c) && map.unknown.blocked(c))
-    return at + " is in unknown space (the map marks it unknown; unknown cells are blocked)";
-  if (map.grid.blocked(c)) return at + " is inside an obstacle";
+  if (!allow_unknown && map.unknown.in_bounds(c) && map.unknown.blocked(c))
+    return at + " is in unknown space (the map marks it unknown; --allow-unknown plans through it)";
+  if (map.grid.blocked(c) && !(allow_unknown && map.unknown.in_bounds(c) && map.unknown.blocked(c)))
+    return at + " is inside an obstacle";
   return fmt::format("{} is within {} m of an obstacle or the map's edge (--radius)", at, radius);
 }
 
 std::string describe(plan::PlanStatus s, Cell start, Cell goal, const io::MapData& map, const Frame& f,
-                     double radius) {
+                     double radius, bool allow_unknown) {
   switch (s) {
     case plan::PlanStatus::StartOutOfBounds:
       return fmt::format("start ({},{}) is outside the map", start.x, start.y);
     case plan::PlanStatus::GoalOutOfBounds:
       return fmt::format("goal ({},{}) is outside the map", goal.x, goal.y);
     case plan::PlanStatus::StartOccupied:
-      return blocked_endpoint("start", start, f.to_grid(start), map, radius);
+      return blocked_endpoint("start", start, f.to_grid(start), map, radius, allow_unknown);
     case plan::PlanStatus::GoalOccupied:
-      return blocked_endpoint("goal", goal, f.to_grid(goal), map, radius);
+      return blocked_endpoint("goal", goal, f.to_grid(goal), map, radius, allow_unknown);
     case plan::PlanStatus::NoPath:
       return "no path between start and goal";
     case plan::PlanStatus::Timeout:
@@ -128,13 +131,25 @@ struct PlanningMap {
   std::optional<Costmap> costmap;
 };
 
+// The obstacles to plan round: the map's blocked cells, without its unknown ones when
+// --allow-unknown makes them free (nav2's allow_unknown; they are not inflated either).
+Grid obstacles(const PlanArgs& a, const io::MapData& map) {
+  if (!a.allow_unknown || map.unknown.width() == 0) return map.grid;
+  Grid g = map.grid;
+  for (int32_t y = 0; y < g.height(); ++y)
+    for (int32_t x = 0; x < g.width(); ++x)
+      if (map.unknown.blocked(x, y)) g.set_blocked(x, y, false);
+  return g;
+}
+
 PlanningMap planning_map(const PlanArgs& a, const io::MapData& map) {
   PlanningMap out;
-  out.grid = inflate(map.grid, a.radius / map.resolution, true);  // the edge too, as the navigator
+  const Grid blocked = obstacles(a, map);
+  out.grid = inflate(blocked, a.radius / map.resolution, true);  // the edge too, as the navigator
   if (!a.costmap) return out;
   CostmapParams p = a.cost;
   p.inscribed_radius = a.radius;
-  out.costmap.emplace(map.grid, map.resolution, p);
+  out.costmap.emplace(blocked, map.resolution, p);
   if (!a.costmap_out.empty())
     io::write_ros_map(a.costmap_out, io::to_occupancy(*out.costmap, map.origin), io::RosMapMode::Raw);
   return out;
@@ -342,7 +357,7 @@ int run_plan(const PlanArgs& a) {
     fmt::print("{}\n", nav_path_json(poses).dump());
   } else if (a.json || a.format == "json") {
     nlohmann::json j = plan_json(a, map, f, r, planner->name());
-    if (!r.ok()) j["message"] = describe(r.status, start, goal, map, f, a.radius);
+    if (!r.ok()) j["message"] = describe(r.status, start, goal, map, f, a.radius, a.allow_unknown);
     if (curve) j["smooth"] = curve_json(*curve, a.radius, map, f);
     j["frame"] = a.frame;
     j["origin"] = {map.origin.x, map.origin.y, map.origin.yaw};
@@ -354,7 +369,7 @@ int run_plan(const PlanArgs& a) {
     print_plan(r, map, f, curve, planner->name(), planning.costmap && plan::uses_costs(a.flags.planner));
   } else {
     fmt::print(stderr, "gridnav plan: {}: {}\n", plan::to_string(r.status),
-               describe(r.status, start, goal, map, f, a.radius));
+               describe(r.status, start, goal, map, f, a.radius, a.allow_unknown));
   }
   return r.ok() ? kExitOk : kExitNoAnswer;
 }
@@ -390,6 +405,8 @@ void add_plan_command(CLI::App& root, Action& run) {
   sub->add_option(
       "--threshold", args->threshold,
       ".npy: a cell at or above this value is blocked (a float array needs it; default: nonzero)");
+  sub->add_flag("--allow-unknown", args->allow_unknown,
+                "Plan through the cells the map marks unknown (nav2's allow_unknown; they are not inflated)");
   sub->add_option("--radius", args->radius, "Robot radius [m]; the map is inflated by it")
       ->capture_default_str();
   sub->add_flag("--json", args->json, "Print one JSON object");

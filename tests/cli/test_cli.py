@@ -213,6 +213,18 @@ class Plan(unittest.TestCase):
             code, _, err = run("plan", "--map", pgm, "--start", "4,1", "--goal", "0,0")
             self.assertEqual(code, 1)
             self.assertIn("start (4,1) is in unknown space", err)
+            # nav2's allow_unknown: through the unknown half of a 10 x 6 map, not inflated either.
+            with open(pgm, "wb") as f:
+                f.write(b"P5\n10 6\n255\n" + (bytes([254] * 5 + [205] * 5)) * 6)
+            for extra in ([], ["--costmap"]):
+                code, out, err = run("plan", "--map", os.path.join(d, "m.yaml"), "--start", "1,2", "--goal", "8,2",
+                                     "--allow-unknown", "--radius", "0.5", "--json", *extra)
+                self.assertEqual(code, 0, err)
+                self.assertAlmostEqual(json.loads(out)["length"], 7.0)
+            code, out, err = run("plan", "--map", os.path.join(d, "m.yaml"), "--start", "1,2", "--goal", "8,2",
+                                 "--radius", "0.5", "--json")
+            self.assertEqual(code, 1)
+            self.assertIn("goal (8,2) is in unknown space", json.loads(out)["message"])
 
     def test_out_of_bounds_and_bad_arguments(self):
         code, _, err = run("plan", "--map", ARENA, "--start", "3,3", "--goal", "60,1")
