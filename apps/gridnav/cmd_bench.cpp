@@ -92,13 +92,12 @@ void print_table(const std::string& title, const std::vector<Tally>& tallies) {
   }
   for (const Tally& t : tallies) {
     if (t.optimum_wrong == 0) continue;
-    std::string lines;
-    for (const int64_t l : t.optimum_wrong_lines) lines += (lines.empty() ? "" : ", ") + std::to_string(l);
-    fmt::print(
-        "{}: {} valid paths shorter than the file's optimum (the optimum in the file is wrong; "
-        "lines {}{})\n",
-        t.planner, t.optimum_wrong, lines,
-        t.optimum_wrong > int64_t(t.optimum_wrong_lines.size()) ? ", ..." : "");
+    std::string lines;  // the first few (a total over files has none: see each file's table)
+    for (const int64_t l : t.optimum_wrong_lines)
+      lines += (lines.empty() ? "; lines " : ", ") + std::to_string(l);
+    if (!lines.empty() && t.optimum_wrong > int64_t(t.optimum_wrong_lines.size())) lines += ", ...";
+    fmt::print("{}: {} valid paths shorter than the file's optimum (the optimum in the file is wrong{})\n",
+               t.planner, t.optimum_wrong, lines);
   }
   const Tally* astar = nullptr;
   const Tally* jps = nullptr;

@@ -867,8 +867,8 @@ class BenchScen(unittest.TestCase):
             j = json.loads(out.splitlines()[0])
             self.assertEqual((j["optimal"], j["optimum_wrong"], j["invalid"]), (1, 1, 0))
             code, out, err = run("bench", "scen", s, "--map", ARENA, "--planners", "jps")
-            self.assertIn("jps: 1 valid paths shorter than the file's optimum (the optimum in the file is wrong; "
-                          "lines 3)", out)
+            self.assertIn("jps: 1 valid paths shorter than the file's optimum (the optimum in the file is wrong"
+                          "; lines 3)", out)
 
 
 class Outputs(unittest.TestCase):
