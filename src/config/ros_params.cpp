@@ -14,21 +14,19 @@ namespace {
 
 using N = sim::NavigatorParams;
 
-// One counterpart: where the value goes, its unit check (the navigator's validate() checks
-// the rest), and how a ROS value becomes ours.
+// One counterpart: where the value goes and how a ROS value becomes ours (the navigator's
+// validate() then checks the whole).
 struct Counterpart {
   const char* ours;
   std::function<double(N&, double)> set;  // returns our value
-  bool positive = true;                   // the ROS value must be > 0 (else >= 0, or any sign for min_vel_x)
-  bool any_sign = false;
+  bool any_sign = false;                  // min_vel_x may be < 0 (reversing); the rest must be > 0
 };
 
 const std::map<std::string, Counterpart>& counterparts() {
   static const std::map<std::string, Counterpart> table{
       {"max_vel_x", {"robot.v_max", [](N& p, double v) { return double(p.dwa.robot.v_max = v); }}},
       {"max_speed_xy", {"robot.v_max", [](N& p, double v) { return double(p.dwa.robot.v_max = v); }}},
-      {"min_vel_x",
-       {"robot.v_min", [](N& p, double v) { return double(p.dwa.robot.v_min = v); }, false, true}},
+      {"min_vel_x", {"robot.v_min", [](N& p, double v) { return double(p.dwa.robot.v_min = v); }, true}},
       {"max_rot_vel", {"robot.omega_max", [](N& p, double v) { return double(p.dwa.robot.omega_max = v); }}},
       {"max_vel_theta",
        {"robot.omega_max", [](N& p, double v) { return double(p.dwa.robot.omega_max = v); }}},
@@ -53,22 +51,23 @@ const std::map<std::string, Counterpart>& counterparts() {
 
 // Why a key we read has no counterpart, when there is more to say than "none".
 std::string no_counterpart(const std::string& key) {
+  static const std::string bias =
+      "scoring bias: our critics score heading, clearance and velocity, normalized";
   static const std::map<std::string, std::string> why{
-      {"path_distance_bias", "scoring bias: our critics score heading, clearance and velocity, normalized"},
-      {"goal_distance_bias", "scoring bias: our critics score heading, clearance and velocity, normalized"},
-      {"occdist_scale", "scoring bias: our critics score heading, clearance and velocity, normalized"},
+      {"path_distance_bias", bias},
+      {"goal_distance_bias", bias},
+      {"occdist_scale", bias},
       {"footprint", "polygon footprints are not supported yet: give robot_radius (the disc used)"},
   };
   const auto it = why.find(key);
   return it != why.end() ? it->second : "no counterpart";
 }
 
-// The sample counts are whole numbers; the rest are finite, positive unless the row says not.
+// The sample counts are whole numbers; the rest are finite and positive unless the row says not.
 double ros_value(const YAML::Node& n, const std::string& key, const Counterpart& c, const std::string& file) {
   const double v = detail::yaml_number(n, key, file);
   const bool count = key.ends_with("_samples");
-  if ((count && (v != std::floor(v) || v < 1.0 || v > 10000.0)) ||
-      (!c.any_sign && (c.positive ? !(v > 0.0) : v < 0.0))) {
+  if ((count && (v != std::floor(v) || v < 1.0 || v > 10000.0)) || (!c.any_sign && !(v > 0.0))) {
     throw ParseError(file, detail::line_of(n),
                      "'" + key + "' must be " + (count ? "a whole number 1..10000" : "a number > 0"));
   }

@@ -43,19 +43,34 @@ MapData read_image_map(const std::string& path) {
   return map;
 }
 
-MapData read_by_format(const std::string& path, std::optional<double> threshold) {
-  // By the first bytes where the format has a signature, else by the name.
-  const std::string head = head_of(path);
-  const bool npy =
-      starts_with(head, "\x93NUMPY") || (ends_with(path, ".npy") && !is_png(head) && !is_pgm(head));
-  if (threshold && !npy) throw ParseError(path, 0, "a threshold is for .npy maps only");
-  if (is_png(head) || is_pgm(head)) return read_image_map(path);
-  if (starts_with(head, "\x93NUMPY")) return read_npy_map(path, threshold);
-  if (ends_with(path, ".yaml") || ends_with(path, ".yml")) return read_ros_map_data(path);
+// The format to read a file as: by the first bytes where the format has a signature, else by
+// the name, else ASCII.
+MapFormat format_of(const std::string& path, const std::string& head) {
+  if (is_png(head) || is_pgm(head)) return MapFormat::Image;
+  if (starts_with(head, "\x93NUMPY")) return MapFormat::Npy;
+  if (ends_with(path, ".yaml") || ends_with(path, ".yml")) return MapFormat::RosYaml;
   if (ends_with(path, ".map") || starts_with(head, "type ") || starts_with(head, "height ")) {
-    return read_movingai_map(path);
+    return MapFormat::MovingAi;
   }
-  if (ends_with(path, ".npy")) return read_npy_map(path, threshold);
+  if (ends_with(path, ".npy")) return MapFormat::Npy;
+  return MapFormat::Ascii;
+}
+
+MapData read_by_format(const std::string& path, std::optional<double> threshold) {
+  const MapFormat format = format_of(path, head_of(path));
+  if (threshold && format != MapFormat::Npy) throw ParseError(path, 0, "a threshold is for .npy maps only");
+  switch (format) {
+    case MapFormat::Image:
+      return read_image_map(path);
+    case MapFormat::Npy:
+      return read_npy_map(path, threshold);
+    case MapFormat::RosYaml:
+      return read_ros_map_data(path);
+    case MapFormat::MovingAi:
+      return read_movingai_map(path);
+    case MapFormat::Ascii:
+      break;
+  }
   try {
     return read_ascii_map(path);
   } catch (const ParseError& e) {
