@@ -13,4 +13,6 @@ Grid to_grid(const OccupancyGrid& map, int occupied_at, bool unknown_is_blocked)
   return grid;
 }
 
+Grid unknown_cells(const OccupancyGrid& map) { return to_grid(map, 101, true); }  // no value reaches 101
+
 }  // namespace gridnav

@@ -36,7 +36,7 @@ MapData read_image_map(const std::string& path) {
   MapData map;
   const OccupancyGrid occ = to_occupancy(image, RosMapMeta{}, path);
   map.grid = to_grid(occ);
-  map.unknown = to_grid(occ, 101, true);  // -1 only: no value reaches 101
+  map.unknown = unknown_cells(occ);
   map.resolution = 1.0;
   map.format = MapFormat::Image;
   map.source = path;

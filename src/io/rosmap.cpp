@@ -142,7 +142,7 @@ MapData read_ros_map_data(const std::string& yaml_path) {
   const OccupancyGrid occ = read_ros_map(yaml_path);
   MapData map;
   map.grid = to_grid(occ);
-  map.unknown = to_grid(occ, 101, true);  // -1 only: no value reaches 101
+  map.unknown = unknown_cells(occ);
   map.format = MapFormat::RosYaml;
   map.resolution = occ.resolution;
   map.has_resolution = true;

@@ -1041,18 +1041,19 @@ class MrpbInput(unittest.TestCase):
         with tempfile.TemporaryDirectory() as d:
             self.scene(d, 1.0)
             params = os.path.join(d, "dwa.yaml")
-            with open(params, "w") as f:
-                f.write("DWAPlannerROS:\n  max_vel_x: 0.4\n  occdist_scale: 0.02\n")
-            code, out, err = run("bench", "mrpb", "--data", d, "--dwa", "improved", "--jobs", "1",
-                                 "--ros-params", params, timeout=120)
+
+            def bench_with(text):
+                with open(params, "w") as f:
+                    f.write(text)
+                return run("bench", "mrpb", "--data", d, "--dwa", "improved", "--jobs", "1",
+                           "--ros-params", params, timeout=120)
+
+            code, out, err = bench_with("DWAPlannerROS:\n  max_vel_x: 0.4\n  occdist_scale: 0.02\n")
             self.assertEqual(code, 0, err)
             self.assertIn(f"read {params}:2: max_vel_x -> robot.v_max = 0.4", err)
             self.assertIn(f"ignored {params}:3: occdist_scale: scoring bias", err)
             self.assertIn("MRPB, improved+ros DWA: 1 of 1 cases reached", out)
-            with open(params, "w") as f:
-                f.write("DWAPlannerROS:\n  max_vel_x: [1, 2]\n")
-            code, out, err = run("bench", "mrpb", "--data", d, "--dwa", "improved", "--jobs", "1",
-                                 "--ros-params", params, timeout=120)
+            code, out, err = bench_with("DWAPlannerROS:\n  max_vel_x: [1, 2]\n")
             self.assertEqual(code, 2, err)
             self.assertIn(f"{params}:2:", err)
             self.assertIn("max_vel_x", err)

@@ -23,4 +23,7 @@ struct OccupancyGrid {
 /// (-1) and unknown_is_blocked.
 Grid to_grid(const OccupancyGrid& map, int occupied_at = 65, bool unknown_is_blocked = true);
 
+/// The unknown (-1) cells alone, blocked.
+Grid unknown_cells(const OccupancyGrid& map);
+
 }  // namespace gridnav
