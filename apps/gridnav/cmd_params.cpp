@@ -51,6 +51,11 @@ std::vector<Row> navigator_rows() {
     r.classic = f.value_text(defaults);
     rows.push_back(std::move(r));
   }
+  for (const auto& f : sim::tracker_param_table()) {  // navigator: {tracker: {...}}
+    Row r = row_of(f, "tracker.");
+    r.classic = f.value_text(defaults.tracker);
+    rows.push_back(std::move(r));
+  }
   return rows;
 }
 

@@ -85,6 +85,8 @@ class TrackerParams:
     names: ClassVar[list[str]]
     alpha: float
     beta: float
+    measurement_noise: float
+    process_noise: float
     gate: float
     lifetime: float
     lane_spacing: float
@@ -92,6 +94,7 @@ class TrackerParams:
     forecast_time: float
     history_time: float
     match_radius: float
+    maneuver_gate: float
     def __init__(self) -> None: ...
     def validate(self) -> None: ...
 

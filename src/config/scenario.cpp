@@ -190,6 +190,18 @@ void read_planner(const Reader& r, const YAML::Node& pl, Scenario& s) {
     o.heuristic = r.choice(pl["heuristic"], "planner.heuristic", plan::parse_base_heuristic);
 }
 
+// The mover tracker's keys (navigator.tracker), from its parameter table.
+void read_tracker(const Reader& r, const YAML::Node& tr, const std::string& name, sim::TrackerParams& p) {
+  const auto& table = sim::tracker_param_table();
+  std::set<std::string> keys;
+  for (const auto& f : table) keys.insert(f.name);
+  r.only(tr, keys, "navigator.tracker");
+  for (const auto& f : table) {
+    if (const YAML::Node v = tr[f.name])
+      detail::read_param(f, p, v, std::string("navigator.tracker.") + f.name, name);
+  }
+}
+
 // The navigator's keys, from its parameter table.
 // `extra_keys`: keys the caller reads itself (a suite's --navigator-set reads planner).
 void read_navigator(const Reader& r, const YAML::Node& nv, const std::string& name, Scenario& s,
@@ -197,11 +209,13 @@ void read_navigator(const Reader& r, const YAML::Node& nv, const std::string& na
   const auto& table = sim::navigator_param_table();
   std::set<std::string> keys = extra_keys;
   for (const auto& f : table) keys.insert(f.name);
+  keys.insert("tracker");
   r.only(nv, keys, "navigator");
   for (const auto& f : table) {
     if (const YAML::Node v = nv[f.name])
       detail::read_param(f, s.navigator, v, std::string("navigator.") + f.name, name);
   }
+  if (const YAML::Node tr = nv["tracker"]) read_tracker(r, tr, name, s.navigator.tracker);
   try {
     s.navigator.validate();
   } catch (const std::invalid_argument& e) {

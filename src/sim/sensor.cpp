@@ -38,7 +38,7 @@ Observation Sensor::observe(Point2D p, double t) {
     // In range when any of its body is: the free distance from a point robot.
     if (mover_gap(m, p, 0.0, t) > params_.range) continue;
     if (params_.line_of_sight && !line_of_sight(world_, p, c, none)) continue;
-    MoverDetection d{c, m.radius, m.box, m.half_extent};
+    MoverDetection d{c, m.radius, m.box, m.half_extent, params_.position_noise};
     if (params_.position_noise > 0.0) {
       d.position.x += params_.position_noise * gaussian();
       d.position.y += params_.position_noise * gaussian();

@@ -7,6 +7,9 @@
 #include <tuple>
 
 namespace gridnav::sim {
+namespace {
+constexpr double kInnovationGain = 0.1;  // of the running mean square innovation per detection
+}  // namespace
 
 const std::vector<Param<TrackerParams>>& tracker_param_table() {
   using T = TrackerParams;
@@ -17,6 +20,12 @@ const std::vector<Param<TrackerParams>>& tracker_param_table() {
                        [](T& p) -> double& { return p.alpha; }),
       Row::make_number("beta", "", "velocity gain (stable for beta < 4 - 2 alpha)", 0.0, 4.0, true, true,
                        [](T& p) -> double& { return p.beta; }),
+      Row::make_number("measurement_noise", "m",
+                       "position noise of the detections (0: each detection's stated sigma); when > 0 "
+                       "the gains are the steady-state Kalman gains instead of alpha and beta",
+                       0.0, kInf, false, false, [](T& p) -> double& { return p.measurement_noise; }),
+      Row::make_number("process_noise", "m/s^2", "standard deviation of a mover's acceleration (with noise)",
+                       0.0, kInf, true, false, [](T& p) -> double& { return p.process_noise; }),
       Row::make_number("gate", "m", "a detection farther than this from every prediction starts a new track",
                        0.0, kInf, true, false, [](T& p) -> double& { return p.gate; }),
       Row::make_number("lifetime", "s", "a track not seen for this long is dropped (it coasts until then)",
@@ -33,6 +42,10 @@ const std::vector<Param<TrackerParams>>& tracker_param_table() {
                        3600.0, false, false, [](T& p) -> double& { return p.history_time; }),
       Row::make_number("match_radius", "m", "a past position this close, heading the same way, is replayed",
                        0.0, kInf, true, false, [](T& p) -> double& { return p.match_radius; }),
+      Row::make_number("maneuver_gate", "m",
+                       "a detection this far from its prediction restarts the track's velocity from the "
+                       "last two detections (a mover turning back); 0: off",
+                       0.0, kInf, false, false, [](T& p) -> double& { return p.maneuver_gate; }),
   };
   return table;
 }
@@ -44,6 +57,15 @@ void TrackerParams::validate() const {
                                 number_text(4.0 - 2.0 * alpha) + ") for a stable filter, got " +
                                 number_text(beta));
   }
+}
+
+AlphaBeta steady_state_gains(double sigma, double accel, double dt) {
+  const double lambda = accel * dt * dt / sigma;  // the tracking index
+  const double r = (4.0 + lambda - std::sqrt(8.0 * lambda + lambda * lambda)) / 4.0;
+  AlphaBeta g;
+  g.alpha = 1.0 - r * r;
+  g.beta = 2.0 * (2.0 - g.alpha) - 4.0 * std::sqrt(1.0 - g.alpha);
+  return g;
 }
 
 control::MovingObstacle Track::at(double t) const {
@@ -58,22 +80,32 @@ MoverTracker::MoverTracker(const TrackerParams& params) : params_(params) { para
 
 void MoverTracker::correct(Track& k, const MoverDetection& d, double t) const {
   const double dt = t - k.updated;
-  if (k.hits == 1 && dt > 0.0) {
-    // Two-point start: the velocity from the first two detections.
-    k.velocity = {(d.position.x - k.position.x) / dt, (d.position.y - k.position.y) / dt};
+  const Point2D pred{k.position.x + k.velocity.x * dt, k.position.y + k.velocity.y * dt};
+  const Point2D r{d.position.x - pred.x, d.position.y - pred.y};
+  // A manoeuvre: farther from the prediction than the gate and than 4 times the track's usual
+  // innovation (a noisy sensor's scatter is no manoeuvre).
+  const double e = std::hypot(r.x, r.y);
+  const bool maneuver = params_.maneuver_gate > 0.0 && k.hits >= 3 &&
+                        e > std::max(params_.maneuver_gate, 4.0 * std::sqrt(k.innovation));
+  if (k.hits >= 2 && !maneuver) k.innovation += kInnovationGain * (e * e - k.innovation);
+  if ((k.hits == 1 || maneuver) && dt > 0.0) {
+    // Two-point start (and restart): the velocity from the last two detections.
+    k.velocity = {(d.position.x - k.detected.x) / dt, (d.position.y - k.detected.y) / dt};
     k.position = d.position;
   } else {
-    const Point2D pred{k.position.x + k.velocity.x * dt, k.position.y + k.velocity.y * dt};
-    const Point2D r{d.position.x - pred.x, d.position.y - pred.y};
-    k.position = {pred.x + params_.alpha * r.x, pred.y + params_.alpha * r.y};
+    const double sigma = params_.measurement_noise > 0.0 ? params_.measurement_noise : d.sigma;
+    const AlphaBeta g = sigma > 0.0 && dt > 0.0 ? steady_state_gains(sigma, params_.process_noise, dt)
+                                                : AlphaBeta{params_.alpha, params_.beta};
+    k.position = {pred.x + g.alpha * r.x, pred.y + g.alpha * r.y};
     if (dt > 0.0) {
-      k.velocity.x += params_.beta / dt * r.x;
-      k.velocity.y += params_.beta / dt * r.y;
+      k.velocity.x += g.beta / dt * r.x;
+      k.velocity.y += g.beta / dt * r.y;
     }
   }
   k.radius = d.radius;
   k.box = d.box;
   k.half_extent = d.half_extent;
+  k.detected = d.position;
   k.updated = k.last_seen = t;
   ++k.hits;
   if (k.hits >= 4) k.lane_speed = std::max(k.lane_speed, std::hypot(k.velocity.x, k.velocity.y));
@@ -117,7 +149,7 @@ void MoverTracker::update(const std::vector<MoverDetection>& detections, double 
     const MoverDetection& m = detections[d];
     Track k;
     k.id = next_id_++;
-    k.position = m.position;
+    k.position = k.detected = m.position;
     k.radius = m.radius;
     k.box = m.box;
     k.half_extent = m.half_extent;

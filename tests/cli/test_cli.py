@@ -701,9 +701,9 @@ class BenchDynamic(unittest.TestCase):
         got = {k: (round(r["success_rate"] * 20), round(r["collision_rate"] * 20), r["collisions_moving"])
                for k, r in rows.items()}
         # (2026-12-17: the evasion's wider escape and the replayed forecasts moved the hard
-        # sample from 18 to 14 reached; the 100 worlds of seeds 1 and 2 went 73 -> 70% and
-        # 73 -> 73%, within their intervals, README)
-        self.assertEqual(got, {"easy": (19, 0, 0), "medium": (19, 1, 1), "hard": (14, 4, 4)})
+        # sample from 18 to 14 reached; the tracker's manoeuvre restart from 14 to 15, its
+        # collisions driving into a mover 4 -> 1; README for the 100-world figures)
+        self.assertEqual(got, {"easy": (20, 0, 0), "medium": (20, 0, 0), "hard": (15, 4, 1)})
 
 
 class Params(unittest.TestCase):
@@ -723,7 +723,7 @@ class Params(unittest.TestCase):
     def test_plain(self):
         code, out, _ = run("params")
         self.assertEqual(code, 0)
-        self.assertEqual(len(out.splitlines()), 64)  # 27 navigator, 7 robot and 30 other DWA rows
+        self.assertEqual(len(out.splitlines()), 76)  # 27 navigator, 12 tracker, 7 robot and 30 other DWA rows
 
 
 class BenchPhases(unittest.TestCase):
@@ -736,14 +736,14 @@ class BenchPhases(unittest.TestCase):
         got = {(r["scenario"], r["dwa"]): (round(r["success_rate"] * 10), round(r["collision_rate"] * 10))
                for r in rows}
         self.assertEqual(got, {("simple_dynamic", "classic"): (9, 1), ("simple_dynamic", "improved"): (10, 0),
-                               ("standard_dynamic", "classic"): (9, 1), ("standard_dynamic", "improved"): (10, 0),
+                               ("standard_dynamic", "classic"): (10, 0), ("standard_dynamic", "improved"): (10, 0),
                                ("complex_dynamic", "classic"): (8, 2), ("complex_dynamic", "improved"): (10, 0)})
         improved = [r for r in rows if r["dwa"] == "improved"]
         self.assertTrue(all("McNemar" in r["paired"] for r in improved))
         self.assertEqual([f for r in improved for f in r["failures"]], [])
         classic = [r for r in rows if r["dwa"] == "classic"]
         self.assertEqual([f for r in classic for f in r["failures"]],
-                         [[2, "collision"], [5, "collision"], [4, "collision"], [6, "collision"]])
+                         [[2, "collision"], [4, "collision"], [6, "collision"]])
 
     def test_traces_of_the_draws_not_reached(self):
         with tempfile.TemporaryDirectory() as d:

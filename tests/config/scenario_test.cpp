@@ -86,6 +86,25 @@ TEST(ScenarioLimits, AGoalTheRobotCannotReachIsRefused) {
   EXPECT_EQ(with_goal("[5.7, 2.0]"), "");
 }
 
+TEST(ScenarioTracker, TheTrackersKeysAreReadAndCheckedWithFileAndLine) {
+  Scenario s;
+  EXPECT_EQ(error_of_scenario(
+                "navigator:\n  tracker: {alpha: 0.5, beta: 0.1, maneuver_gate: 0, process_noise: 1}\n", &s),
+            "");
+  EXPECT_DOUBLE_EQ(s.navigator.tracker.alpha, 0.5);
+  EXPECT_DOUBLE_EQ(s.navigator.tracker.beta, 0.1);
+  EXPECT_DOUBLE_EQ(s.navigator.tracker.maneuver_gate, 0.0);
+  EXPECT_DOUBLE_EQ(s.navigator.tracker.process_noise, 1.0);
+  EXPECT_EQ(error_of_scenario("navigator:\n  tracker: {gain: 1}\n"),
+            "s.yaml:6: unknown key 'navigator.tracker.gain'");
+  EXPECT_EQ(error_of_scenario("navigator:\n  tracker: {measurement_noise: -1}\n"),
+            "s.yaml:6: 'navigator.tracker.measurement_noise' must be >= 0 [m]");
+  EXPECT_EQ(error_of_scenario("navigator:\n  tracker: 3\n"),
+            "s.yaml:6: 'navigator.tracker' must be a mapping");
+  // The pair's stability is the tracker's own rule.
+  EXPECT_NE(error_of_scenario("navigator:\n  tracker: {beta: 3}\n").find("4 - 2 alpha"), std::string::npos);
+}
+
 TEST(ScenarioNames, EnumKeysAreRead) {
   Scenario s;
   ASSERT_EQ(error_of_scenario("cell_shape: disc\nplanner: {weight: linear, heuristic: octile}\n"

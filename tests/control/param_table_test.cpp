@@ -33,6 +33,7 @@ TEST(ParamTable, EveryFieldHasItsRow) {
   // track_forecast_time (tracker.forecast_time) and cost_multiplier
   // (planner_options.cost.travel_multiplier)
   EXPECT_EQ(field_count<sim::NavigatorParams>(), sim::navigator_param_table().size() + 4 - 3);
+  EXPECT_EQ(field_count<sim::TrackerParams>(), sim::tracker_param_table().size());
 }
 
 // Each row reaches its own field: changing one row's field changes no other row's value.

@@ -100,10 +100,7 @@ TEST(MoverTracker, ConvergesUnderNoiseAndAfterATurn) {
   World w = walled_world();
   w.movers = {mover_at({2, 8}, {8, 8}, 0.5)};
   Sensor s(w, {20.0, false, 0.05, 1});
-  TrackerParams p;  // gains for a noisy sensor: smoother, slower
-  p.alpha = 0.5;
-  p.beta = 0.1;
-  MoverTracker tracker(p);
+  MoverTracker tracker;  // the detections state their 5 cm: the gains for it, smoother and slower
   double worst_late = 0.0;
   for (int k = 0; k < 200; ++k) {  // 20 s: the turn at t = 12 s
     const double t = 0.1 * k;
@@ -113,6 +110,62 @@ TEST(MoverTracker, ConvergesUnderNoiseAndAfterATurn) {
     if (t > 14.0) worst_late = std::max(worst_late, std::hypot(v.x + 0.5, v.y));
   }
   EXPECT_LT(worst_late, 0.2);  // 2 s after the turn, within 0.2 m/s of (-0.5, 0)
+}
+
+// A mover on x at 0.8 m/s from x = 0 that turns back at x = 2 (t = 2.5 s), detected every 0.1 s
+// exactly; the tracker's velocity after the detections up to `until`.
+Point2D velocity_after_turn(const TrackerParams& p, double until) {
+  MoverTracker tracker(p);
+  for (int k = 0; 0.1 * k <= until + 1e-9; ++k) {
+    const double t = 0.1 * k, x = t <= 2.5 ? 0.8 * t : 2.0 - 0.8 * (t - 2.5);
+    tracker.update({{{x, 1.0}, 0.3, false, {}}}, t);
+  }
+  return tracker.tracks().at(0).velocity;
+}
+
+TEST(MoverTracker, AManoeuvreRestartsTheVelocityFromTheLastTwoDetections) {
+  // One detection after the turn the restarted track knows the new velocity; the filter alone
+  // (maneuver_gate 0) has come only half way (to 0 m/s).
+  const Point2D restarted = velocity_after_turn({}, 2.6);
+  EXPECT_NEAR(restarted.x, -0.8, 1e-9);
+  TrackerParams off;
+  off.maneuver_gate = 0.0;
+  EXPECT_GT(velocity_after_turn(off, 2.6).x, -0.4);
+  // Without a turn, no restart: a constant velocity stays exact.
+  EXPECT_NEAR(velocity_after_turn({}, 2.4).x, 0.8, 1e-9);
+}
+
+TEST(MoverTracker, ANoisySensorsScatterIsNoManoeuvre) {
+  // 5 cm noise is more than the 3 cm gate: the track's running innovation keeps it from
+  // restarting on every detection (a restart from two noisy detections is off by ~0.7 m/s).
+  World w = walled_world();
+  w.movers = {mover_at({2, 8}, {18, 8}, 0.5)};
+  Sensor s(w, {20.0, false, 0.05, 3});
+  MoverTracker tracker;
+  double worst = 0.0;
+  for (int k = 0; k < 200; ++k) {  // 20 s, one way (16 m at 0.5 m/s takes 32 s)
+    const double t = 0.1 * k;
+    tracker.update(s.observe({5, 5}, t).movers, t);
+    const Point2D v = tracker.tracks().at(0).velocity;
+    if (t > 5.0) worst = std::max(worst, std::hypot(v.x - 0.5, v.y));
+  }
+  EXPECT_LT(worst, 0.25);
+}
+
+TEST(SteadyStateGains, KalatasRelationAndItsLimits) {
+  for (const double sigma : {0.01, 0.05, 0.2}) {
+    const AlphaBeta g = steady_state_gains(sigma, 0.1, 0.1);
+    const double lambda = 0.1 * 0.01 / sigma;
+    EXPECT_NEAR(g.beta * g.beta / (1.0 - g.alpha), lambda * lambda,
+                1e-12);  // lambda^2 = beta^2 / (1 - alpha)
+    EXPECT_GT(g.alpha, 0.0);
+    EXPECT_LT(g.beta, 4.0 - 2.0 * g.alpha);  // stable
+  }
+  // More noise: smaller gains; almost none: the two-point difference (alpha 1, beta 2).
+  EXPECT_LT(steady_state_gains(0.2, 0.1, 0.1).alpha, steady_state_gains(0.01, 0.1, 0.1).alpha);
+  const AlphaBeta exact = steady_state_gains(1e-9, 0.1, 0.1);
+  EXPECT_NEAR(exact.alpha, 1.0, 1e-3);
+  EXPECT_NEAR(exact.beta, 2.0, 1e-2);
 }
 
 TEST(MoverTracker, AssociatesNearestAndDropsStaleTracks) {

@@ -28,6 +28,9 @@ struct MoverDetection {
   double radius = 0.5;
   bool box = false;
   Point2D half_extent{0.5, 0.5};
+  /// [m] the stated standard deviation of `position` in x and in y (a ROS detection's covariance);
+  /// 0: exact or not stated.
+  double sigma = 0.0;
 };
 
 /// What the robot perceives in one cycle.

@@ -10,8 +10,13 @@
 namespace gridnav::sim {
 
 struct TrackerParams {
-  double alpha = 0.8;          // position gain of the alpha-beta filter, in (0, 1]
-  double beta = 0.5;           // velocity gain, in (0, 2); the filter is stable for beta < 4 - 2 alpha
+  double alpha = 0.8;  // position gain of the alpha-beta filter, in (0, 1]
+  double beta = 0.5;   // velocity gain, in (0, 2); the filter is stable for beta < 4 - 2 alpha
+  /// [m] the detections' position noise (standard deviation); 0: each detection's stated sigma.
+  /// When it is > 0 the gains are the steady-state Kalman gains of a constant-velocity model with
+  /// process_noise (Kalata's tracking index) instead of alpha and beta.
+  double measurement_noise = 0.0;
+  double process_noise = 0.1;  // [m/s^2] standard deviation of a mover's acceleration
   double gate = 1.0;           // [m] a detection farther than this from a track's prediction starts
                                // a new track
   double lifetime = 2.0;       // [s] a track not seen for this long is dropped (it coasts until then)
@@ -22,9 +27,23 @@ struct TrackerParams {
   double forecast_time = 10.0;
   double history_time = 300.0;  // [s] of past positions kept per mover, dropped tracks' too
   double match_radius = 0.3;    // [m] a past position this close, heading the same way, is replayed
+  /// [m] a detection this far from its track's prediction (and 4 times farther than the track's
+  /// running RMS innovation, the sensor's scatter) is a manoeuvre, a mover turning back at its
+  /// lane's end: the velocity restarts from the last two detections instead of being filtered
+  /// towards the new one over several cycles; 0: off.
+  double maneuver_gate = 0.03;
   /// Throws std::invalid_argument naming a bad value.
   void validate() const;
 };
+
+/// The alpha-beta gains of a constant-velocity track, for detections every dt seconds with
+/// position noise sigma [m] (> 0) and movers accelerating with standard deviation accel
+/// [m/s^2]: the steady-state Kalman filter's (Kalata 1984, from the tracking index
+/// accel dt^2 / sigma).
+struct AlphaBeta {
+  double alpha = 1.0, beta = 2.0;
+};
+AlphaBeta steady_state_gains(double sigma, double accel, double dt);
 
 /// Every field of TrackerParams, once (name, unit, valid range, help): validate() and the
 /// Python properties are made from it.
@@ -39,8 +58,10 @@ struct TimedPoint {
 /// One tracked mover: estimated state at `updated`, outline, and where it has been.
 struct Track {
   int id = 0;
-  Point2D position;  // [m] filtered, at time `updated`
-  Point2D velocity;  // [m/s] estimated; zero until the second detection
+  Point2D position;         // [m] filtered, at time `updated`
+  Point2D velocity;         // [m/s] estimated; zero until the second detection
+  Point2D detected;         // [m] the last detection associated
+  double innovation = 0.0;  // [m^2] running mean square distance of its detections from prediction
   double radius = 0.5;
   bool box = false;
   Point2D half_extent{0.5, 0.5};
