@@ -46,7 +46,8 @@ add_library(gridnav_core
   src/core/occupancy.cpp
   src/core/clearance.cpp
   src/core/atomic_file.cpp
-  src/core/costmap.cpp)
+  src/core/costmap.cpp
+  src/core/footprint.cpp)
 # gridnav/version.hpp: the project's version, generated into the build tree.
 configure_file(cmake/version.hpp.in ${PROJECT_BINARY_DIR}/include/gridnav/version.hpp @ONLY)
 target_include_directories(gridnav_core PUBLIC

@@ -8,6 +8,7 @@ add_executable(gridnav_tests
   core/enum_names_test.cpp
   core/atomic_file_test.cpp
   core/costmap_test.cpp
+  core/footprint_test.cpp
   control/param_table_test.cpp
   config/scenario_test.cpp
   plan/jump_scanner_test.cpp
