@@ -41,6 +41,9 @@ class RobotParams:
     omega_max: float
     accel: float
     alpha: float
+    footprint: list[tuple[float, float]]
+    def inscribed_radius(self) -> float: ...
+    def bounding_radius(self) -> float: ...
     def __init__(self) -> None: ...
 
 class DwaParams:

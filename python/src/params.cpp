@@ -124,6 +124,25 @@ void bind_params(py::module_& m) {
           "names", [](const py::object&) { return param_names(control::robot_param_table()); },
           "the parameters' names, in the order of the C++ table");
   add_param_properties(robot, control::robot_param_table());
+  robot
+      .def_property(
+          "footprint",
+          [](const control::RobotParams& r) {
+            std::vector<std::pair<double, double>> out;
+            for (const Point2D& p : r.footprint) out.emplace_back(p.x, p.y);
+            return out;
+          },
+          [](control::RobotParams& r, const std::vector<std::pair<double, double>>& v) {
+            std::vector<Point2D> pts;
+            for (const auto& [x, y] : v) pts.push_back({x, y});
+            if (!pts.empty()) (void)Footprint::polygon(pts);  // ValueError for a bad polygon
+            r.footprint = std::move(pts);
+          },
+          "nav2's footprint: [(x, y), ...] in metres about the robot's centre (x forward); [] for the disc")
+      .def("inscribed_radius", &control::RobotParams::inscribed_radius,
+           "[m] the disc's radius, or the polygon's inscribed radius (what planning keeps)")
+      .def("bounding_radius", &control::RobotParams::bounding_radius,
+           "[m] the disc's radius, or the polygon's circumscribed radius");
 
   py::class_<control::DwaParams> dwa(m, "DwaParams",
                                      "DWA parameters; DwaParams.preset('classic'|'improved'|'paper')");

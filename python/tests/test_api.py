@@ -255,3 +255,17 @@ def test_one_version_everywhere():
     if cli:
         out = subprocess.run([cli, "--version"], capture_output=True, text=True, check=True).stdout
         assert out.strip() == "gridnav " + version
+
+
+def test_a_footprint_polygon_reads_back_and_a_bad_one_is_refused():
+    r = gridnav.RobotParams()
+    assert r.footprint == [] and r.inscribed_radius() == r.radius
+    r.footprint = [(0.254, 0.215), (-0.254, 0.215), (-0.254, -0.215), (0.254, -0.215)]
+    assert r.footprint[0] == pytest.approx((0.254, 0.215))
+    assert r.inscribed_radius() == pytest.approx(0.215)
+    assert r.bounding_radius() == pytest.approx(0.33277, abs=1e-5)
+    with pytest.raises(ValueError, match="at least 3 vertices"):
+        r.footprint = [(1.0, 0.0), (0.0, 1.0)]
+    with pytest.raises(ValueError, match="cross"):
+        r.footprint = [(1, 1), (-1, -1), (1, -1), (-1, 1)]
+    assert len(r.footprint) == 4  # the refused one left it as it was

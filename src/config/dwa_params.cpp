@@ -40,10 +40,45 @@ std::map<std::string, Setter> fields() {
   for (const auto& r : control::dwa_param_table()) {
     f[r.name] = setter(r, r.name, [](control::DwaParams& d) -> control::DwaParams& { return d; });
   }
+  f["robot.footprint"] = [](control::DwaParams& d, const YAML::Node& n, const std::string& file) {
+    d.robot.footprint = detail::read_footprint(n, "robot.footprint", file);
+  };
   return f;
 }
 
 }  // namespace
+
+std::vector<Point2D> detail::read_footprint(const YAML::Node& n, const std::string& key,
+                                            const std::string& file) {
+  // nav2 writes the footprint as a string, "[[x, y], ...]"; a YAML list of pairs is read too.
+  const auto fail = [&](const std::string& what) {
+    throw ParseError(file, line_of(n), "'" + key + "' " + what);
+  };
+  YAML::Node list = n;
+  if (n.IsScalar()) {
+    try {
+      list.reset(YAML::Load(n.Scalar()));  // reset: = would overwrite the node n refers to
+    } catch (const YAML::Exception&) {
+      fail("must be a list of [x, y] points in metres (the string is not one)");
+    }
+  }
+  if (!list.IsSequence())
+    fail("must be a list of [x, y] points in metres, e.g. [[0.25, 0.2], [-0.25, 0.2], ...]");
+  if (list.size() > Footprint::kMaxVertices)
+    fail("has more than " + std::to_string(Footprint::kMaxVertices) + " points");
+  std::vector<Point2D> out;
+  for (size_t i = 0; i < list.size(); ++i) {
+    const YAML::Node q = list[i];
+    if (!q.IsSequence() || q.size() != 2) fail("point " + std::to_string(i) + " must be a pair [x, y]");
+    out.push_back({yaml_number(q[0], key, file), yaml_number(q[1], key, file)});
+  }
+  try {
+    (void)Footprint::polygon(out);
+  } catch (const std::invalid_argument& e) {
+    fail(std::string("is not a usable polygon: ") + e.what());
+  }
+  return out;
+}
 
 control::DwaParams dwa_preset(std::string_view preset) {
   if (preset == "classic" || preset == "default") return control::DwaParams::classic();

@@ -1,5 +1,7 @@
 #include "gridnav/config/ros_params.hpp"
 
+#include "dwa_node.hpp"
+
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
@@ -57,7 +59,6 @@ std::string no_counterpart(const std::string& key) {
       {"path_distance_bias", bias},
       {"goal_distance_bias", bias},
       {"occdist_scale", bias},
-      {"footprint", "polygon footprints are not supported yet: give robot_radius (the disc used)"},
   };
   const auto it = why.find(key);
   return it != why.end() ? it->second : "no counterpart";
@@ -81,6 +82,11 @@ void walk(const YAML::Node& node, const std::string& file, N& p, RosParamReport&
     const std::string at = file + ":" + std::to_string(detail::line_of(v)) + ": " + key;
     if (v.IsMap()) {
       walk(v, file, p, out);  // a namespace: DWAPlannerROS, ros__parameters, inflation_layer, ...
+      continue;
+    }
+    if (key == "footprint") {  // nav2's string "[[x, y], ...]" or a list
+      p.dwa.robot.footprint = detail::read_footprint(v, key, file);
+      out.applied.push_back(at + " -> robot.footprint = " + p.dwa.robot.outline().describe());
       continue;
     }
     const auto it = counterparts().find(key);

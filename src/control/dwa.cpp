@@ -109,13 +109,51 @@ DwaPlanner::DwaPlanner(const ClearanceMap& map, const DwaParams& params) : param
   params_.validate();
   critics_ = make_critics(params_);  // once: the switches do not change
   clearance_ = ClearanceEstimator(map);
+  footprint_ = params_.robot.outline();
+  if (!footprint_.is_disc()) {
+    grid_ = map.grid();
+    resolution_ = map.resolution();
+    origin_ = map.origin();
+    border_ = map.border_is_obstacle();
+  }
   cell_radius_ = params_.obstacle_cell_radius < 0.0 ? 0.5 * map.resolution() : params_.obstacle_cell_radius;
   steps_ = std::max(1, int(std::lround(params_.predict_time / params_.dt)));
   const bool stand = params_.safe_stop || params_.mover_time_critic;
   stand_steps_ = stand ? int(std::lround(params_.stand_time / params_.dt)) : 0;
 }
 
-double DwaPlanner::static_gap(Point2D p) const { return clearance_(p) - cell_radius_ - params_.robot.radius; }
+double DwaPlanner::static_gap(Point2D p) const {
+  return clearance_(p) - cell_radius_ - footprint_.inscribed_radius();
+}
+
+double DwaPlanner::static_gap(Pose2D pose) const {
+  if (footprint_.is_disc()) return static_gap(Point2D{pose.x, pose.y});
+  // The nearest cell centre is d from the robot's centre: the polygon is at least d - R from it
+  // (R circumscribed) and at most d - r (r inscribed), so every cell that can be nearer than
+  // that lies within d + R - r of the centre.
+  const double d = clearance_({pose.x, pose.y});
+  const double R = footprint_.circumscribed_radius(), lower = d - R - cell_radius_;
+  if (lower >= kExactBand) return lower;
+  thread_local std::vector<Point2D> placed;  // no allocation per pose
+  footprint_.place(pose, placed);
+  const double reach = d + R - footprint_.inscribed_radius() + 1e-9;
+  const double lx = pose.x - origin_.x, ly = pose.y - origin_.y;
+  const auto x0 = int32_t(std::floor((lx - reach) / resolution_)),
+             x1 = int32_t(std::floor((lx + reach) / resolution_));
+  const auto y0 = int32_t(std::floor((ly - reach) / resolution_)),
+             y1 = int32_t(std::floor((ly + reach) / resolution_));
+  double best = std::numeric_limits<double>::infinity();
+  for (int32_t y = y0; y <= y1; ++y) {
+    for (int32_t x = x0; x <= x1; ++x) {
+      const bool blocked = grid_.in_bounds({x, y}) ? grid_.blocked(x, y) : border_;
+      if (!blocked) continue;
+      const Point2D c{origin_.x + (x + 0.5) * resolution_, origin_.y + (y + 0.5) * resolution_};
+      if (std::hypot(c.x - pose.x, c.y - pose.y) > reach) continue;
+      best = std::min(best, polygon_point_distance(placed, c) - cell_radius_);
+    }
+  }
+  return std::min(best, d - footprint_.inscribed_radius() - cell_radius_);
+}
 
 std::vector<Pose2D> DwaPlanner::rollout(Pose2D start, Twist2D command) const {
   RolloutSetup s;
@@ -138,7 +176,7 @@ RolloutSetup DwaPlanner::setup(const DwaInput& in, double d_near) const {
   s.steps = steps_;
   s.robot_radius = params_.robot.radius;
   s.start_gap = d_near;
-  s.start_static = static_gap({in.pose.x, in.pose.y});
+  s.start_static = static_gap(Point2D{in.pose.x, in.pose.y});
   for (const MovingObstacle& o : in.movers) {
     s.mover_speed = std::max(s.mover_speed, std::hypot(o.velocity.x, o.velocity.y));
   }
@@ -146,13 +184,17 @@ RolloutSetup DwaPlanner::setup(const DwaInput& in, double d_near) const {
   s.frozen_movers = params_.mover_braking;
   s.stand_steps = stand_steps_;
   s.brake = params_.robot.accel;  // the continuations brake as the robot can
+  if (!footprint_.is_disc()) {
+    s.footprint = &footprint_;
+    s.start_static = static_gap(in.pose);
+  }
   return s;
 }
 
 std::vector<Rollout> DwaPlanner::judge(const VelocityWindow& window, const RolloutSetup& setup) const {
   const RobotParams& R = params_.robot;
   const double horizon = steps_ * params_.dt, stand = stand_steps_ * params_.dt;
-  auto gap_of = [this](Point2D p) { return static_gap(p); };
+  auto gap_of = [this](Pose2D p) { return static_gap(p); };
   std::vector<Rollout> out(size_t(window.size()));
   for (int i = 0; i < window.size(); ++i) {
     Rollout& r = out[size_t(i)];
@@ -281,9 +323,9 @@ DwaResult DwaPlanner::plan(const DwaInput& in) {
   DwaResult out;
   // Free distance now, for lambda and the bound between the rollouts' first poses.
   const Point2D here{in.pose.x, in.pose.y};
-  out.d_near = static_gap(here);
-  for (const MovingObstacle& o : in.movers) out.d_near = std::min(out.d_near, gap(o, here, 0.0, R.radius));
-  const RolloutSetup s = setup(in, out.d_near);
+  RolloutSetup s = setup(in, 0.0);
+  out.d_near = std::min(static_gap(in.pose), movers_gap(s, here.x, here.y, in.pose.yaw, 0.0));
+  s.start_gap = out.d_near;
   const VelocityWindow window = dynamic_window(P, in.velocity, in.v_limit, R.v_min);
   const std::vector<Rollout> rollouts = judge(window, s);
   const size_t n = rollouts.size();

@@ -157,6 +157,13 @@ const std::vector<Param<DwaParams>>& dwa_param_table() {
 void DwaParams::validate() const {
   // The ranges of the tables, then the rules between fields.
   check_ranges(robot_param_table(), robot, "DWA parameter", "robot.");
+  if (!robot.footprint.empty()) {
+    try {
+      (void)robot.outline();
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(std::string("DWA parameter 'robot.footprint': ") + e.what());
+    }
+  }
   require(robot.v_min <= robot.v_max, "robot.v_min", "<= v_max [m/s]", robot.v_min);
   check_ranges(dwa_param_table(), *this, "DWA parameter");
   require(predict_time >= dt, "predict_time", "in [dt, 100] [s]", predict_time);

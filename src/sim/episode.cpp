@@ -13,14 +13,14 @@ namespace {
 // sub-times with gaps g0, g1 the gap cannot dip below (g0 + g1 - speed * span) / 2 (speed bounds
 // how fast the robot and the movers close in). Intervals that do not prove a positive gap are
 // halved, at most 64 times a step.
-double swept_gap(const World& w, Pose2D a, control::Twist2D u, double t0, double dt, double r, double speed,
-                 double cap) {
+double swept_gap(const World& w, Pose2D a, control::Twist2D u, double t0, double dt, const Footprint& r,
+                 double speed, double cap) {
   struct Probe {
     double s, g;
   };
   auto probe = [&](double s) {
     const Pose2D p = control::arc_pose(a, u, s);
-    return Probe{s, w.gap({p.x, p.y}, r, t0 + s, cap)};
+    return Probe{s, w.gap(p, r, t0 + s, cap)};
   };
   const Probe start = probe(0.0), end = probe(dt);
   double least = std::min(start.g, end.g);
@@ -39,12 +39,13 @@ double swept_gap(const World& w, Pose2D a, control::Twist2D u, double t0, double
 
 // The first contact within a step from pose a with command u (whose least gap is <= 0): when
 // (to 1/256 of the step), with what, and whether the robot's own motion closed the gap.
-Contact describe_contact(const World& w, Pose2D a, control::Twist2D u, double t0, double dt, double r) {
+Contact describe_contact(const World& w, Pose2D a, control::Twist2D u, double t0, double dt,
+                         const Footprint& r) {
   const double cap = 10.0;
   double s = dt;
   for (int k = 0; k <= 256; ++k) {
     const Pose2D p = control::arc_pose(a, u, dt * k / 256.0);
-    if (w.gap({p.x, p.y}, r, t0 + dt * k / 256.0, cap) <= 0.0) {
+    if (w.gap(p, r, t0 + dt * k / 256.0, cap) <= 0.0) {
       s = dt * k / 256.0;
       break;
     }
@@ -56,7 +57,8 @@ Contact describe_contact(const World& w, Pose2D a, control::Twist2D u, double t0
   c.robot_speed = std::abs(u.v);
   // What is nearest at the contact: the map or one of the movers.
   auto gap_to = [&](int mover, Point2D q) {
-    return mover < 0 ? w.static_gap(q, r, cap) : mover_gap(w.movers[size_t(mover)], q, r, t);
+    const Pose2D at{q.x, q.y, p.yaw};
+    return mover < 0 ? w.static_gap(at, r, cap) : mover_gap(w.movers[size_t(mover)], at, r, t);
   };
   double least = gap_to(-1, {p.x, p.y});
   for (int m = 0; m < int(w.movers.size()); ++m) {
@@ -146,20 +148,23 @@ EpisodeResult run_episode(const World& world, const EpisodeSpec& spec, const Nav
   Navigator nav(world, params);
   Sensor sensor(world, params.sensor(spec.sensor_noise, spec.seed));
   nav.record_search(spec.record_trace && spec.record_search);
-  const double dt = params.dwa.dt, r = params.dwa.robot.radius;
+  const double dt = params.dwa.dt;
+  const Footprint r = params.dwa.robot.outline();
+  // [m/s per rad/s] a polygon's corners move as it turns (the certified sweep's bound)
+  const double turn_reach = r.is_disc() ? 0.0 : r.circumscribed_radius();
   double mover_speed = 0.0;
   for (const Mover& m : world.movers) mover_speed = std::max(mover_speed, m.speed);
   const double cap = 10.0;
   Pose2D pose = spec.start;
   control::Twist2D velocity;
   if (!std::isfinite(pose.x) || !std::isfinite(pose.y) || !std::isfinite(pose.yaw) ||
-      world.static_gap({pose.x, pose.y}, r, cap) <= 0.0) {
+      world.static_gap(pose, r, cap) <= 0.0) {
     // Bad input, not a collision (a suite would count it as one).
     throw std::invalid_argument("the start (" + number_text(pose.x) + ", " + number_text(pose.y) +
-                                ") is inside an obstacle or off the map for a robot of radius " +
-                                number_text(r) + " m");
+                                ") is inside an obstacle or off the map for the robot (" + r.describe() +
+                                ")");
   }
-  out.min_clearance = world.gap({pose.x, pose.y}, r, 0.0, cap);
+  out.min_clearance = world.gap(pose, r, 0.0, cap);
   if (out.min_clearance <= 0.0) {
     out.collision = true;  // a mover is there at t = 0
     return out;
@@ -206,7 +211,8 @@ EpisodeResult run_episode(const World& world, const EpisodeSpec& spec, const Nav
       out.no_path = true;
       break;
     }
-    const double g = swept_gap(world, pose, s.command, t, dt, r, std::abs(s.command.v) + mover_speed, cap);
+    const double speed = std::abs(s.command.v) + std::abs(s.command.omega) * turn_reach + mover_speed;
+    const double g = swept_gap(world, pose, s.command, t, dt, r, speed, cap);
     const Pose2D next = control::arc_pose(pose, s.command, dt);
     const Pose2D pose_before = pose;
     out.path_length += std::abs(s.command.v) * dt;

@@ -38,7 +38,8 @@ Grid Navigator::inflated(double radius) const {
 }
 
 void Navigator::rebuild_maps() {
-  inflation_ = params_.inflation >= 0.0 ? params_.inflation : params_.dwa.robot.radius + 0.5 * resolution_;
+  inflation_ =
+      params_.inflation >= 0.0 ? params_.inflation : params_.dwa.robot.inscribed_radius() + 0.5 * resolution_;
   planning_ = inflated(inflation_);
   if (params_.costmap) {
     CostmapParams c;
@@ -320,7 +321,7 @@ ReplanReason Navigator::lane_gate(Point2D p, double t, double v) {
       const Point2D x = xy(reference_[i].pose);
       bool hit = false;
       for (const auto& [q, when] : places) {
-        if (control::shape_gap(o, q, x, robot.radius) > params_.lane_clearance) continue;
+        if (control::shape_gap(o, q, x, robot.bounding_radius()) > params_.lane_clearance) continue;
         hit = true;
         arrival = std::min(arrival, when);
       }
@@ -332,7 +333,7 @@ ReplanReason Navigator::lane_gate(Point2D p, double t, double v) {
     if (!std::isfinite(arrival)) continue;
     const double s_in = reference_[first].s, s_out = reference_[last].s;
     if (s_in - s_robot < stop) continue;  // in it, or too close to stop before it: go through
-    const double clear = travel_time(s_out - s_robot + robot.radius, v, robot.accel, v_cross);
+    const double clear = travel_time(s_out - s_robot + robot.bounding_radius(), v, robot.accel, v_cross);
     // The margin to start crossing; once started, enough to be through (no stop and go).
     const double margin = k.id == crossing_track_ ? 0.0 : params_.lane_margin_time;
     if (arrival >= clear + margin) {
@@ -360,7 +361,8 @@ Point2D Navigator::choose_subgoal(control::Twist2D velocity, double t) const {
   // lookahead metres along the reference from the robot's sample.
   if (reference_.empty()) return goal_;
   double ahead = params_.lookahead;
-  if (t < recover_until_) ahead = std::min(ahead, std::max(2.0 * resolution_, params_.dwa.robot.radius));
+  if (t < recover_until_)
+    ahead = std::min(ahead, std::max(2.0 * resolution_, params_.dwa.robot.bounding_radius()));
   // Far enough that a rollout at the current speed does not pass it (past the sub-goal the
   // heading term turns round and holds the robot back).
   if (params_.adaptive_lookahead)
@@ -382,7 +384,7 @@ double Navigator::speed_limit(Point2D p) const {
   // Never faster than it can stop within what the sensor sees: an unknown cell's centre appears
   // at sensor_range at the nearest, its body up to sqrt(1/2) cell closer (a cell of margin).
   if (params_.sensing_speed_limit) {
-    const double seen = params_.sensor_range - params_.dwa.robot.radius - resolution_;
+    const double seen = params_.sensor_range - params_.dwa.robot.bounding_radius() - resolution_;
     limit = std::min(limit, std::max(0.05, std::sqrt(2.0 * accel * std::max(0.0, seen))));
   }
   return limit;
@@ -435,7 +437,7 @@ double Navigator::path_clearance() const {
     const int n = int(std::ceil(dist(a, b) / (0.5 * resolution_)));
     for (int k = 1; k < n; ++k) {
       const double f = double(k) / n;
-      least = std::min(least, dwa_->static_gap({a.x + f * (b.x - a.x), a.y + f * (b.y - a.y)}));
+      least = std::min(least, dwa_->static_gap(Point2D{a.x + f * (b.x - a.x), a.y + f * (b.y - a.y)}));
     }
   }
   // At least 5 cm: the reference runs through cell centres and may pass a corner closer than
@@ -447,8 +449,8 @@ double Navigator::path_clearance() const {
 void Navigator::recover_by_turning(Pose2D pose, control::Twist2D velocity, Point2D subgoal,
                                    NavigatorStep& out) const {
   // Recovering and no forward arc is free: turn on the spot (always free of static obstacles
-  // for a disc) towards the heading, within 0.8 rad, with the most room straight ahead among
-  // those that still lead towards the sub-goal.
+  // for a disc, checked for a polygon) towards the heading, within 0.8 rad, with the most room straight ahead
+  // among those that still lead towards the sub-goal.
   const Point2D p = xy(pose);
   const Point2D to{subgoal.x - p.x, subgoal.y - p.y};
   const double len = std::max(1e-9, std::hypot(to.x, to.y));
@@ -460,7 +462,7 @@ void Navigator::recover_by_turning(Pose2D pose, control::Twist2D velocity, Point
     double room = std::numeric_limits<double>::infinity();
     for (int i = 1; i <= 6; ++i) {
       const double s = 0.05 * i;
-      room = std::min(room, dwa_->static_gap({p.x + s * cx, p.y + s * cy}));
+      room = std::min(room, dwa_->static_gap(Point2D{p.x + s * cx, p.y + s * cy}));
     }
     if (room > best + 1e-9) {
       best = room;
@@ -473,7 +475,13 @@ void Navigator::recover_by_turning(Pose2D pose, control::Twist2D velocity, Point
   // Within the window: |omega| <= omega_max and omega changes by at most alpha dt.
   const double lo = std::max(-robot.omega_max, velocity.omega - robot.alpha * dt);
   const double hi = std::min(robot.omega_max, velocity.omega + robot.alpha * dt);
-  if (lo <= hi) out.command = {0.0, std::clamp((best_yaw - pose.yaw) / dt, lo, hi)};
+  if (lo > hi) return;
+  const control::Twist2D turn{0.0, std::clamp((best_yaw - pose.yaw) / dt, lo, hi)};
+  // A polygon sweeps its corners round as it turns: only a turn that keeps them free.
+  for (int k = 1; k <= 8 && !params_.dwa.robot.footprint.empty(); ++k) {
+    if (dwa_->static_gap(Pose2D{p.x, p.y, pose.yaw + turn.omega * dt * k / 8.0}) <= 0.0) return;
+  }
+  out.command = turn;
 }
 
 NavigatorStep Navigator::step(const Observation& obs, Pose2D pose, control::Twist2D velocity) {
@@ -508,8 +516,9 @@ NavigatorStep Navigator::step(const Observation& obs, Pose2D pose, control::Twis
   // The following distance stops the robot behind a mover that turns back and leaves the rest to
   // the evasion; without the evasion (the classic evaluation) it stands in the mover's way.
   if (params_.dwa.evasion) {
-    input.v_limit = std::min(input.v_limit, follow_speed_limit(pose, out.movers, params_.dwa.robot.radius,
-                                                               params_.follow_distance));
+    input.v_limit = std::min(
+        input.v_limit,
+        follow_speed_limit(pose, out.movers, params_.dwa.robot.bounding_radius(), params_.follow_distance));
   }
   input.path_clearance = path_clearance();
   input.require_motion = t < recover_until_;

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -81,7 +82,51 @@ double mover_gap(const Mover& m, Point2D p, double r, double t) {
                             p, r);
 }
 
+double mover_gap(const Mover& m, Pose2D pose, const Footprint& f, double t) {
+  if (f.is_disc()) return mover_gap(m, Point2D{pose.x, pose.y}, f.inscribed_radius(), t);
+  return m.box ? footprint_box_gap(f, pose, m.position(t), m.half_extent)
+               : footprint_disc_gap(f, pose, m.position(t), m.radius);
+}
+
 Cell World::cell_at(Point2D p) const { return gridnav::cell_at(p, origin, resolution); }
+
+double World::static_gap(Pose2D pose, const Footprint& f, double cap) const {
+  if (f.is_disc()) return static_gap(Point2D{pose.x, pose.y}, f.inscribed_radius(), cap);
+  std::vector<Point2D> placed;
+  f.place(pose, placed);
+  // The map edge (a rectangle): the polygon's nearest point to it is a vertex.
+  const double w = truth.width() * resolution, h = truth.height() * resolution;
+  double best = std::numeric_limits<double>::infinity();
+  for (const Point2D v : placed) {
+    const double lx = v.x - origin.x, ly = v.y - origin.y;
+    best = std::min({best, lx, ly, w - lx, h - ly});
+  }
+  if (best <= 0.0) return best;
+  // Every blocked cell within reach of the circumscribed disc plus cap.
+  const double lx = pose.x - origin.x, ly = pose.y - origin.y;
+  const double reach = f.circumscribed_radius() + std::min(cap, best) + resolution;
+  const auto x0 = int32_t(std::floor((lx - reach) / resolution)),
+             x1 = int32_t(std::floor((lx + reach) / resolution));
+  const auto y0 = int32_t(std::floor((ly - reach) / resolution)),
+             y1 = int32_t(std::floor((ly + reach) / resolution));
+  const double half = 0.5 * resolution;
+  for (int32_t y = std::max(0, y0); y <= std::min(truth.height() - 1, y1); ++y) {
+    for (int32_t x = std::max(0, x0); x <= std::min(truth.width() - 1, x1); ++x) {
+      if (!truth.blocked(x, y)) continue;
+      const Point2D c = centre({x, y});
+      best = std::min(best, cell_shape == CellShape::Disc ? polygon_point_distance(placed, c) - half
+                                                          : polygon_box_distance(placed, c, {half, half}));
+    }
+  }
+  return std::min(best, cap);
+}
+
+double World::gap(Pose2D pose, const Footprint& f, double t, double cap) const {
+  if (f.is_disc()) return gap(Point2D{pose.x, pose.y}, f.inscribed_radius(), t, cap);
+  double g = static_gap(pose, f, cap);
+  for (const Mover& m : movers) g = std::min(g, mover_gap(m, pose, f, t));
+  return g;
+}
 
 double World::static_gap(Point2D p, double r, double cap) const {
   // The map edge: the robot must stay inside.

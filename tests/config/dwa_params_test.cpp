@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "../io/error_of.hpp"
 
 namespace gridnav::config {
@@ -53,6 +55,28 @@ TEST(DwaParamsYaml, ClearErrors) {
   EXPECT_NE(err("predict_time: 0.05\n").find("'predict_time' must be in [dt, 100]"), std::string::npos);
   EXPECT_EQ(err("predict_time: 1e-300\n"),
             "p.yaml:1: DWA parameter 'predict_time' must be in [dt, 100] [s], got 1e-300");  // not 0.000000
+}
+
+TEST(DwaParamsYaml, AFootprintPolygon) {
+  const control::DwaParams p = parse_dwa_params(
+      "robot:\n  footprint: [[0.254, 0.215], [-0.254, 0.215], [-0.254, -0.215], [0.254, -0.215]]\n",
+      "p.yaml");
+  ASSERT_EQ(p.robot.footprint.size(), 4u);
+  EXPECT_NEAR(p.robot.inscribed_radius(), 0.215, 1e-12);
+  EXPECT_NEAR(p.robot.bounding_radius(), std::hypot(0.254, 0.215), 1e-12);
+  auto err = [](const std::string& y) { return error_of([&] { parse_dwa_params(y, "p.yaml"); }); };
+  EXPECT_EQ(err("robot:\n  footprint: [[1, 0], [0, 1]]\n"),
+            "p.yaml:2: 'robot.footprint' is not a usable polygon: footprint: a polygon needs at least 3 "
+            "vertices, got 2");
+  EXPECT_EQ(err("robot:\n  footprint: [[1, 0], [0, 1], [x, 1]]\n")
+                .find("p.yaml:2: 'robot.footprint' must be a finite number"),
+            0u);
+  EXPECT_EQ(err("robot:\n  footprint: 0.3\n"),
+            "p.yaml:2: 'robot.footprint' must be a list of [x, y] points in metres, e.g. [[0.25, 0.2], "
+            "[-0.25, 0.2], "
+            "...]");
+  EXPECT_EQ(err("robot:\n  footprint: [[1, 0, 2], [0, 1], [-1, -1]]\n"),
+            "p.yaml:2: 'robot.footprint' point 0 must be a pair [x, y]");
 }
 
 TEST(DwaParamsYaml, TheWorkOfACycleIsBounded) {

@@ -59,14 +59,38 @@ TEST(RosParams, MoveBaseDwaAndCostmapFiles) {
   EXPECT_DOUBLE_EQ(p.dwa.robot.radius, 0.25);
   EXPECT_DOUBLE_EQ(p.cost_scaling_factor, 5.0);
   EXPECT_DOUBLE_EQ(p.cost_inflation_radius, 0.6);
-  EXPECT_EQ(r.applied.size(), 13u);
+  ASSERT_EQ(p.dwa.robot.footprint.size(), 4u);
+  EXPECT_NEAR(p.dwa.robot.outline().inscribed_radius(), 0.2, 1e-12);
+  EXPECT_EQ(r.applied.size(), 14u);
+  EXPECT_TRUE(any_contains(
+      r.applied, costmap.path + ":2: footprint -> robot.footprint = polygon of 4 vertices (inscribed 0.2 m, "
+                                "circumscribed 0.3606 m)"));
   EXPECT_TRUE(any_contains(r.applied,
                            dwa.path + ":10: controller_frequency -> dt (1 / controller_frequency) = 0.05"));
   EXPECT_TRUE(any_contains(r.unmatched, dwa.path + ":12: path_distance_bias: scoring bias"));
   EXPECT_TRUE(any_contains(r.unmatched, dwa.path + ":13: odom_topic: no counterpart"));
-  EXPECT_TRUE(
-      any_contains(r.unmatched, costmap.path + ":2: footprint: polygon footprints are not supported"));
-  EXPECT_EQ(r.unmatched.size(), 3u);
+  EXPECT_EQ(r.unmatched.size(), 2u);
+}
+
+TEST(RosParams, Nav2sFootprintStringAndABadPolygon) {
+  sim::NavigatorParams p;
+  const YamlFile good(
+      "local_costmap:\n  ros__parameters:\n    footprint: \"[[0.3, 0.2], [-0.3, 0.2], [-0.3, -0.2], [0.3, "
+      "-0.2]]\"\n");
+  apply_ros_params({good.path}, p);
+  EXPECT_EQ(p.dwa.robot.footprint.size(), 4u);
+  const YamlFile bowtie("footprint: [[1, 1], [-1, -1], [1, -1], [-1, 1]]\n");
+  try {
+    apply_ros_params({bowtie.path}, p);
+    ADD_FAILURE() << "a crossing polygon was read";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find(bowtie.path +
+                                         ":1: 'footprint' is not a usable polygon: footprint: edges 0"),
+              std::string::npos)
+        << e.what();
+  }
+  const YamlFile two("footprint: [[1, 1], [-1, -1]]\n");
+  EXPECT_THROW(apply_ros_params({two.path}, p), std::exception);
 }
 
 TEST(RosParams, Nav2DwbNamespaces) {

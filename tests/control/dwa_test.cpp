@@ -184,6 +184,52 @@ TEST(Dwa, PenaltyAsksNoMoreThanThePathKeeps) {
   EXPECT_TRUE(c.admissible[size_t(c.best)]);
 }
 
+TEST(Dwa, APolygonRobotFitsWhereItsCircumscribedDiscDoesNot) {
+  // A corridor whose free band is y in (0.1, 0.7) m (walls on rows 0 and 7 of 0.1 m cells,
+  // cells as discs of 0.05 m): a 0.8 x 0.3 m robot along it keeps 0.15 m either side; its
+  // circumscribed disc (0.43 m) cannot be there at all, its inscribed one (0.15 m) could turn.
+  Grid g{80, 8};
+  for (int32_t x = 0; x < 80; ++x) {
+    g.set_blocked(x, 0, true);
+    g.set_blocked(x, 7, true);
+  }
+  const ClearanceMap map(g, 0.1, {0.0, 0.0});
+  DwaParams p = DwaParams::improved();
+  p.robot.footprint = {{0.4, 0.15}, {-0.4, 0.15}, {-0.4, -0.15}, {0.4, -0.15}};
+  p.robot.accel = 1.0;
+  p.robot.omega_max = 1.5;
+  p.robot.alpha = 3.0;
+  p.obstacle_cell_radius = 0.05;
+  p.predict_time = 2.0;
+  DwaPlanner dwa(map, p);
+  EXPECT_NEAR(dwa.static_gap(Pose2D{2.0, 0.4, 0.0}), 0.15, 1e-9);
+  // Turned 30 degrees its corners reach 0.4 sin 30 + 0.15 cos 30 = 0.33 m from the axis: in the walls.
+  EXPECT_LT(dwa.static_gap(Pose2D{2.0, 0.4, 0.5236}), 0.0);
+  const DwaResult r = dwa.plan({{2.0, 0.4, 0.0}, {0.5, 0.0}, {7.0, 0.4}, {4.0, 0.4}, {}});
+  ASSERT_EQ(r.status, DwaResult::Status::Ok);
+  EXPECT_GT(r.command.v, 0.3);  // driving on along it
+  // Every admissible rollout keeps the polygon clear at every pose (checked against the exact
+  // polygon distance to each wall cell, at a finer step than the rollout's own).
+  for (size_t i = 0; i < r.samples.size(); ++i) {
+    if (!r.admissible[i]) continue;
+    for (const Pose2D q : dwa.rollout({2.0, 0.4, 0.0}, r.samples[i])) {
+      std::vector<Point2D> placed;
+      p.robot.outline().place(q, placed);
+      for (int32_t x = 0; x < 80; ++x) {
+        for (const int32_t y : {0, 7}) {
+          EXPECT_GT(polygon_point_distance(placed, {0.1 * x + 0.05, 0.1 * y + 0.05}) - 0.05, 0.0);
+        }
+      }
+    }
+  }
+  // The same robot as a disc of its circumscribed radius is refused at once.
+  DwaParams disc = p;
+  disc.robot.footprint.clear();
+  disc.robot.radius = p.robot.bounding_radius();
+  DwaPlanner round(map, disc);
+  EXPECT_LT(round.static_gap(Point2D{2.0, 0.4}), 0.0);
+}
+
 TEST(Dwa, CollidingRolloutsAreInadmissibleAndNoneMeansBrake) {
   // A wall right in front of a fast robot: the straight rollouts collide.
   Grid g{40, 40};

@@ -27,8 +27,8 @@ constexpr size_t field_count(A... a) {
 
 TEST(ParamTable, EveryFieldHasItsRow) {
   // A field added to the struct and not to its table fails here.
-  EXPECT_EQ(field_count<RobotParams>(), robot_param_table().size());
-  EXPECT_EQ(field_count<DwaParams>(), dwa_param_table().size() + 1);  // + robot
+  EXPECT_EQ(field_count<RobotParams>(), robot_param_table().size() + 1);  // + footprint (a list: its own key)
+  EXPECT_EQ(field_count<DwaParams>(), dwa_param_table().size() + 1);      // + robot
   // + planner, planner_options, dwa and tracker, - track_lifetime (tracker.lifetime),
   // track_forecast_time (tracker.forecast_time) and cost_multiplier
   // (planner_options.cost.travel_multiplier)

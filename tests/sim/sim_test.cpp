@@ -194,6 +194,60 @@ TEST(Navigator, PlansThroughAPassageOnlyTheBodyFits) {
   EXPECT_FALSE(without.has_path());
 }
 
+TEST(World, APolygonsGapIsItsCorners) {
+  // One blocked square cell of 1 m at (5, 5)-(6, 6); a 1 x 0.5 m robot at (3.5, 5.5).
+  World w = open_world(10, 10, 1.0);
+  w.truth.set_blocked(5, 5, true);
+  w.cell_shape = CellShape::Square;
+  const Footprint f = Footprint::polygon({{0.5, 0.25}, {-0.5, 0.25}, {-0.5, -0.25}, {0.5, -0.25}});
+  EXPECT_NEAR(w.static_gap(Pose2D{3.5, 5.5, 0.0}, f, 10.0), 1.0, 1e-12);        // nose 1 m from the cell
+  EXPECT_NEAR(w.static_gap(Pose2D{3.5, 5.5, M_PI / 2}, f, 10.0), 1.25, 1e-12);  // side on: 1.25 m
+  EXPECT_NEAR(w.static_gap(Pose2D{0.6, 5.5, M_PI / 2}, f, 10.0), 0.35, 1e-12);  // the map edge, side on
+  EXPECT_LE(w.static_gap(Pose2D{0.4, 5.5, 0.0}, f, 10.0), 0.0);                 // its tail off the map
+  // A disc outline is the disc geometry exactly.
+  EXPECT_EQ(w.static_gap(Pose2D{3.5, 5.5, 1.0}, Footprint::disc(0.3), 10.0),
+            w.static_gap({3.5, 5.5}, 0.3, 10.0));
+  // A mover box 0.2 m ahead of the nose.
+  Mover m;
+  m.waypoints = {{4.45, 5.5}, {4.45, 9.0}};
+  m.speed = 1.0;
+  m.box = true;
+  m.half_extent = {0.25, 0.25};
+  EXPECT_NEAR(mover_gap(m, Pose2D{3.5, 5.5, 0.0}, f, 0.0), 0.2, 1e-12);
+}
+
+TEST(Episode, APolygonRobotDrivesACorridorItsCircumscribedDiscCannot) {
+  // A corridor 0.6 m wide (0.1 m cells, square) for a 0.8 x 0.3 m robot (circumscribed 0.43 m):
+  // planned with its inscribed radius, driven and checked with its polygon.
+  World w = open_world(100, 12, 0.1);
+  for (int32_t x = 0; x < 100; ++x) {
+    for (int32_t y : {0, 1, 2, 9, 10, 11}) w.truth.set_blocked(x, y, true);
+  }
+  w.known = w.truth;
+  NavigatorParams p;
+  p.dwa = control::DwaParams::improved();
+  p.dwa.robot.footprint = {{0.4, 0.15}, {-0.4, 0.15}, {-0.4, -0.15}, {0.4, -0.15}};
+  p.dwa.robot.accel = 1.0;
+  p.dwa.robot.omega_max = 1.5;
+  p.dwa.robot.alpha = 3.0;
+  p.dwa.predict_time = 2.0;
+  p.dwa.v_res = 0.05;  // the suites' sampling
+  p.dwa.omega_res = 0.1;
+  const EpisodeResult r = run_episode(w, {{1.0, 0.6, 0.0}, {9.0, 0.6}, 60.0, 0.05, false}, p);
+  EXPECT_TRUE(r.success);
+  EXPECT_FALSE(r.collision);
+  EXPECT_GT(r.min_clearance, 0.0);
+  std::printf("polygon robot in a 0.6 m corridor: success %d in %.1f s, least gap %.3f m\n", int(r.success),
+              r.time_s, r.min_clearance);
+  // The start refused for a polygon that does not fit, naming the outline.
+  try {
+    run_episode(w, {{1.0, 0.6, M_PI / 2}, {9.0, 0.6}, 60.0, 0.05, false}, p);
+    ADD_FAILURE() << "a start across the corridor was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("polygon of 4 vertices"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Navigator, NeverFasterThanItCanStopWithinTheSensorRange) {
   World w = open_world(40, 30, 0.5);
   NavigatorParams p;

@@ -15,6 +15,7 @@
 #include "gridnav/control/rollout.hpp"
 #include "gridnav/core/clearance.hpp"
 #include "gridnav/core/enum_names.hpp"
+#include "gridnav/core/footprint.hpp"
 #include "gridnav/core/param_table.hpp"
 
 namespace gridnav::control {
@@ -28,6 +29,19 @@ struct RobotParams {
   double omega_max = 0.3490658503988659;  // [rad/s] = 20 deg/s, both ways
   double accel = 0.2;                     // [m/s^2] linear acceleration and braking
   double alpha = 0.8726646259971648;      // [rad/s^2] = 50 deg/s^2
+  /// nav2's footprint: a polygon about the robot's centre in the robot frame ([m], x forward,
+  /// y left); empty: the disc of `radius`. With a polygon, `radius` is not used: planning keeps
+  /// the inscribed radius, DWA and the simulator check the polygon.
+  std::vector<Point2D> footprint;
+  /// The outline: Footprint::polygon(footprint), or the disc. Throws std::invalid_argument for a
+  /// bad polygon.
+  Footprint outline() const {
+    return footprint.empty() ? Footprint::disc(radius) : Footprint::polygon(footprint);
+  }
+  /// [m] the radius planning keeps from obstacles: the disc's, or the polygon's inscribed one.
+  double inscribed_radius() const { return footprint.empty() ? radius : outline().inscribed_radius(); }
+  /// [m] the disc round the whole robot: the disc's, or the polygon's circumscribed one.
+  double bounding_radius() const { return footprint.empty() ? radius : outline().circumscribed_radius(); }
 };
 
 /// How each critic's raw scores are scaled over the cycle's admissible rollouts (the SPEC's
@@ -165,8 +179,14 @@ class DwaPlanner {
   /// The rollout of one command from a pose: predict_time / dt poses after the start (the same
   /// roll_out as plan's).
   std::vector<Pose2D> rollout(Pose2D start, Twist2D command) const;
-  /// Free distance [m] of the robot at p to static obstacles.
+  /// Free distance [m] of the robot disc at p to static obstacles (a polygon robot: its
+  /// inscribed disc).
   double static_gap(Point2D p) const;
+  /// Free distance [m] of the robot's outline at `pose` to static obstacles: the disc's, or the
+  /// polygon's, exact within kExactBand of the obstacles (beyond, the circumscribed disc's: a
+  /// lower bound).
+  double static_gap(Pose2D pose) const;
+  static constexpr double kExactBand = 0.25;  // [m]
 
  private:
   RolloutSetup setup(const DwaInput& in, double d_near) const;
@@ -176,6 +196,11 @@ class DwaPlanner {
   bool evade(const DwaInput& in, const RolloutSetup& setup, DwaResult& out) const;
 
   ClearanceEstimator clearance_;
+  Grid grid_;  // the map's blocked cells, for the polygon's exact gap
+  double resolution_ = 1.0;
+  Point2D origin_;
+  bool border_ = false;
+  Footprint footprint_;
   DwaParams params_;
   double cell_radius_;
   int steps_;

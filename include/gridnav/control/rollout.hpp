@@ -6,10 +6,12 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <type_traits>
 #include <vector>
 
 #include "gridnav/control/diff_drive.hpp"
 #include "gridnav/control/moving_obstacle.hpp"
+#include "gridnav/core/footprint.hpp"
 
 namespace gridnav::control {
 
@@ -51,7 +53,42 @@ struct RolloutSetup {
   bool frozen_movers = false;  // also the least gap to the movers held where they are now
   int stand_steps = 0;         // after the horizon: steps of braking, then standing (movers only)
   double brake = 1.0;          // [m/s^2] deceleration while braking (DwaPlanner: the robot's accel)
+  /// A polygon robot (nullptr or a disc: the disc of robot_radius): the movers' gaps are the
+  /// polygon's at each pose, and the bound between poses counts its corners' turning.
+  const Footprint* footprint = nullptr;
+  /// [m/s per rad/s] how fast the outline's farthest point moves as the robot turns (0 for a disc).
+  double turn_reach() const {
+    return footprint && !footprint->is_disc() ? footprint->circumscribed_radius() : 0.0;
+  }
 };
+
+/// Free distance [m] of the robot of setup s at (x, y, yaw) to the predicted movers at time t.
+inline double movers_gap(const RolloutSetup& s, double x, double y, double yaw, double t) {
+  double g = std::numeric_limits<double>::infinity();
+  if (!s.movers) return g;
+  const bool polygon = s.footprint && !s.footprint->is_disc();
+  for (const MovingObstacle& o : *s.movers) {
+    if (!polygon) {
+      g = std::min(g, gap(o, {x, y}, t, s.robot_radius));
+    } else {
+      const Point2D c = o.centre_at(t);
+      g = std::min(g, o.box ? footprint_box_gap(*s.footprint, {x, y, yaw}, c, o.half_extent)
+                            : footprint_disc_gap(*s.footprint, {x, y, yaw}, c, o.radius));
+    }
+  }
+  return g;
+}
+
+/// The static gap callable at a pose: one taking a Pose2D gets it, one taking a Point2D the
+/// position (a disc's gap does not turn).
+template <class StaticGap>
+double static_gap_at(const StaticGap& static_gap, double x, double y, double yaw) {
+  if constexpr (std::is_invocable_v<const StaticGap&, Pose2D>) {
+    return static_gap(Pose2D{x, y, yaw});
+  } else {
+    return static_gap(Point2D{x, y});
+  }
+}
 
 /// Rolls one command out with the SPEC's discrete model (step_pose; cos and sin advance by a
 /// fixed rotation each step). static_gap(Point2D) is the robot's free distance to the map.
@@ -84,13 +121,15 @@ double continue_after(const RolloutSetup& s, Pose2D from, double v, double w, do
     const double sv = v < 0.0 ? -speed : speed;
     x += sv * dt * c;
     y += sv * dt * sn;
-    if (brake <= 0.0 && static_gap(Point2D{x, y}) <= 0.0) {
+    const double yaw = std::atan2(sn, c);
+    if (brake <= 0.0 && static_gap_at(static_gap, x, y, yaw) <= 0.0) {
       least = -std::numeric_limits<double>::infinity();
       return (s.steps + 1) * dt;
     }
-    const double g = movers_gap(x, y, t);
+    const double g = movers_gap(x, y, yaw, t);
     least = std::min(least, g);
-    if (g <= 0.0 || (previous + g - (speed + s.mover_speed) * dt) / 2.0 <= 0.0) return t;
+    const double travel = (speed + std::abs(turn) * s.turn_reach() + s.mover_speed) * dt;
+    if (g <= 0.0 || (previous + g - travel) / 2.0 <= 0.0) return t;
     previous = g;
   }
   return std::numeric_limits<double>::infinity();
@@ -107,14 +146,11 @@ Rollout roll_out(const RolloutSetup& s, Twist2D u, const StaticGap& static_gap, 
   double previous = s.start_gap, previous_static = s.start_static;
   // From the first step on: the start is every rollout's, so it tells none apart.
   double least_mover = std::numeric_limits<double>::infinity();
-  auto movers_gap = [&](double px, double py, double t) {
-    double g = std::numeric_limits<double>::infinity();
-    if (s.movers) {
-      for (const MovingObstacle& o : *s.movers) g = std::min(g, gap(o, {px, py}, t, s.robot_radius));
-    }
-    return g;
+  auto movers_gap = [&](double px, double py, double yaw, double t) {
+    return control::movers_gap(s, px, py, yaw, t);
   };
-  const double travel = (std::abs(v) + s.mover_speed) * dt;
+  const double turning = std::abs(w) * s.turn_reach();  // [m/s] of the outline's corners
+  const double travel = (std::abs(v) + turning + s.mover_speed) * dt;
   int k = 1;
   for (; k <= s.steps; ++k) {
     const double c2 = c * c_step - sn * s_step;
@@ -122,13 +158,15 @@ Rollout roll_out(const RolloutSetup& s, Twist2D u, const StaticGap& static_gap, 
     c = c2;
     x += v * dt * c;
     y += v * dt * sn;
-    if (poses) poses->push_back({x, y, s.start.yaw + w * dt * k});
-    const double gs = static_gap(Point2D{x, y});
-    const double gm = movers_gap(x, y, k * dt);
+    const double yaw = s.start.yaw + w * dt * k;
+    if (poses) poses->push_back({x, y, yaw});
+    const double gs = static_gap_at(static_gap, x, y, yaw);
+    const double gm = movers_gap(x, y, yaw, k * dt);
     least_mover = std::min(least_mover, gm);
-    if (s.frozen_movers) r.least_frozen = std::min(r.least_frozen, movers_gap(x, y, 0.0));
+    if (s.frozen_movers) r.least_frozen = std::min(r.least_frozen, movers_gap(x, y, yaw, 0.0));
     const double g = std::min(gs, gm);
-    r.least_static = std::min({r.least_static, gs, (previous_static + gs - std::abs(v) * dt) / 2.0});
+    r.least_static =
+        std::min({r.least_static, gs, (previous_static + gs - (std::abs(v) + turning) * dt) / 2.0});
     r.least_gap = std::min({r.least_gap, g, (previous + g - travel) / 2.0});
     previous = g;
     previous_static = gs;

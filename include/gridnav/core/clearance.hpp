@@ -26,6 +26,8 @@ class ClearanceMap {
   Point2D origin() const { return origin_; }
   const Grid& grid() const { return grid_; }
   const DistanceField& field() const { return field_; }
+  /// Whether the cells beyond the map's edge count as blocked.
+  bool border_is_obstacle() const { return border_; }
 
   Point2D centre(Cell c) const {
     return {origin_.x + (c.x + 0.5) * resolution_, origin_.y + (c.y + 0.5) * resolution_};

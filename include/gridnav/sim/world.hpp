@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "gridnav/core/enum_names.hpp"
+#include "gridnav/core/footprint.hpp"
 #include "gridnav/core/grid.hpp"
 #include "gridnav/core/types.hpp"
 
@@ -43,6 +44,8 @@ struct Mover {
 /// Free distance [m] between a disc robot (centre p, radius r) and the mover at time t; <= 0 is a
 /// collision.
 double mover_gap(const Mover& m, Point2D p, double r, double t);
+/// The same for a robot of outline f at `pose` (a polygon exactly).
+double mover_gap(const Mover& m, Pose2D pose, const Footprint& f, double t);
 
 /// [m] Where a world may lie: every coordinate (origin, waypoints, the map's far corner) within
 /// +-1e7 m, a cell at most 1 km. Beyond, positions lose their precision (waypoints at +-1e308
@@ -65,6 +68,9 @@ struct World {
   double static_gap(Point2D p, double r, double cap) const;
   /// min(static_gap, every mover's gap) at time t.
   double gap(Point2D p, double r, double t, double cap) const;
+  /// The same two for a robot of outline f at `pose` (a polygon exactly; a disc as above).
+  double static_gap(Pose2D pose, const Footprint& f, double cap) const;
+  double gap(Pose2D pose, const Footprint& f, double t, double cap) const;
   /// Throws std::invalid_argument when the grids differ in size, known is not a subset of
   /// truth, the resolution is not in (0, kMaxResolution], the map reaches beyond kMaxCoordinate,
   /// or a mover is invalid.
