@@ -63,6 +63,9 @@ int run_params(bool markdown) {
   std::vector<Row> rows;
   add_rows(rows, control::robot_param_table(), "robot.",
            [](const control::DwaParams& d) -> const control::RobotParams& { return d.robot; });
+  // The one robot parameter that is a list, not a table row (its own reader, Footprint::polygon).
+  rows.push_back({"robot.footprint", "m", "[] or 3-256 [x, y] points", "[]", "[]", "[]",
+                  "nav2's polygon about the robot's centre (x forward); [] is the disc of robot.radius"});
   add_rows(rows, control::dwa_param_table(), "",
            [](const control::DwaParams& d) -> const control::DwaParams& { return d; });
   if (markdown) {

@@ -277,18 +277,23 @@ sim::NavigatorParams override_navigator_params(const sim::NavigatorParams& base,
 }
 
 std::string start_problem(const Scenario& s) {
-  const double radius = s.navigator.dwa.robot.radius;
+  const control::RobotParams& robot = s.navigator.dwa.robot;
   const Pose2D& p = s.episode.start;
   if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.yaw)) return "the start is not finite";
-  if (s.world.gap({p.x, p.y}, radius, 0.0, 1.0) <= 0.0) {
-    return "the start is inside an obstacle or the map edge for a robot of radius " + number_text(radius) +
-           " m";
+  if (robot.footprint.empty() && s.world.gap({p.x, p.y}, robot.radius, 0.0, 1.0) <= 0.0) {
+    return "the start is inside an obstacle or the map edge for a robot of radius " +
+           number_text(robot.radius) + " m";
+  }
+  if (!robot.footprint.empty() && s.world.gap(p, robot.outline(), 0.0, 1.0) <= 0.0) {
+    return "the start (at its yaw) is inside an obstacle or the map edge for the robot's footprint (" +
+           robot.outline().describe() + ")";
   }
   return "";
 }
 
 std::string goal_problem(const Scenario& s) {
-  const double radius = s.navigator.dwa.robot.radius;
+  // The robot may arrive at any heading: its inscribed disc must fit.
+  const double radius = s.navigator.dwa.robot.inscribed_radius();
   const Point2D& g = s.episode.goal;
   if (!std::isfinite(g.x) || !std::isfinite(g.y)) return "the goal is not finite";
   if (s.world.static_gap(g, 0.0, 1.0) <= 0.0) return "the goal is inside an obstacle or outside the map";

@@ -642,6 +642,21 @@ class BenchBarn(unittest.TestCase):
         rows = [json.loads(l) for l in out.splitlines()]
         self.assertEqual([(r["dwa"], r["worlds"]) for r in rows], [("improved", 50)])
 
+    def test_the_jackal_footprint(self):
+        # Issue 14: the Jackal's 0.508 x 0.430 m rectangle, checked as a polygon in DWA and in the
+        # simulator: no collision; 47 of the 50 evaluation worlds reached (the other three time out;
+        # README: 289 of 300 over all worlds).
+        jackal = "{robot: {footprint: [[0.254, 0.215], [-0.254, 0.215], [-0.254, -0.215], [0.254, -0.215]]}}"
+        code, out, err = run("bench", "barn", "--data", os.path.join(SHARED, "barn"), "--worlds", "eval",
+                             "--dwa", "improved", "--dwa-set", jackal, "--json")
+        self.assertIn(code, (0, 1), err)
+        (row,) = [json.loads(l) for l in out.splitlines()]
+        self.assertEqual((round(row["success_rate"] * 50), round(row["collision_rate"] * 50)), (47, 0))
+        code, _, err = run("bench", "barn", "--data", os.path.join(SHARED, "barn"), "--worlds", "eval",
+                           "--dwa-set", "{robot: {footprint: [[1, 1], [-1, -1], [1, -1], [-1, 1]]}}")
+        self.assertEqual(code, 2)
+        self.assertIn("--dwa-set:1: 'robot.footprint' is not a usable polygon", err)
+
 
 class BenchMrpbCostmap(unittest.TestCase):
     """Issue 14's pin: with nav2's costmap (its defaults: inflation 0.55 m, scaling 10 /m, travel
@@ -723,7 +738,7 @@ class Params(unittest.TestCase):
     def test_plain(self):
         code, out, _ = run("params")
         self.assertEqual(code, 0)
-        self.assertEqual(len(out.splitlines()), 76)  # 27 navigator, 12 tracker, 7 robot and 30 other DWA rows
+        self.assertEqual(len(out.splitlines()), 77)  # 27 navigator, 12 tracker, 8 robot and 30 other DWA rows
 
 
 class BenchPhases(unittest.TestCase):

@@ -105,6 +105,20 @@ TEST(ScenarioTracker, TheTrackersKeysAreReadAndCheckedWithFileAndLine) {
   EXPECT_NE(error_of_scenario("navigator:\n  tracker: {beta: 3}\n").find("4 - 2 alpha"), std::string::npos);
 }
 
+TEST(ScenarioFootprint, AStartThePolygonDoesNotFitIsRefused) {
+  // The room's start (0.5, 0.5): a 1.2 m long robot facing +x reaches 0.1 m off the map.
+  const std::string fp = "dwa:\n  robot: {footprint: [[0.6, 0.2], [-0.6, 0.2], [-0.6, -0.2], [0.6, -0.2]]}\n";
+  EXPECT_EQ(
+      error_of_scenario(fp),
+      "s.yaml:3: the start (at its yaw) is inside an obstacle or the map edge for the robot's footprint "
+      "(polygon of 4 vertices (inscribed 0.2 m, circumscribed 0.6325 m))");
+  Scenario s;
+  EXPECT_EQ(error_of_scenario(
+                "dwa:\n  robot: {footprint: [[0.3, 0.2], [-0.3, 0.2], [-0.3, -0.2], [0.3, -0.2]]}\n", &s),
+            "");
+  EXPECT_EQ(s.navigator.dwa.robot.footprint.size(), 4u);
+}
+
 TEST(ScenarioNames, EnumKeysAreRead) {
   Scenario s;
   ASSERT_EQ(error_of_scenario("cell_shape: disc\nplanner: {weight: linear, heuristic: octile}\n"
