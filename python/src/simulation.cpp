@@ -7,6 +7,7 @@
 #include <tuple>
 
 #include "bindings.hpp"
+#include "gridnav/config/ros_params.hpp"
 #include "gridnav/config/scenario.hpp"
 #include "gridnav/core/param_table.hpp"
 #include "gridnav/report/trace.hpp"
@@ -217,6 +218,16 @@ void bind_scenario(py::module_& m) {
       .def_readwrite("navigator", &Scenario::navigator, "the navigator's settings (NavigatorParams)");
   m.def("read_scenario", &config::read_scenario, py::arg("path"),
         "Read a scenario YAML file; raises gridnav.ParseError naming the file, line and key");
+  m.def(
+      "apply_ros_params",
+      [](const std::vector<std::string>& files, sim::NavigatorParams navigator) {
+        const config::RosParamReport r = config::apply_ros_params(files, navigator);
+        return std::make_tuple(navigator, r.applied, r.unmatched);
+      },
+      py::arg("files"), py::arg("navigator"),
+      "move_base / nav2 parameter files over a copy of navigator (NavigatorParams): returns (navigator, "
+      "applied, unmatched), the lists as `bench mrpb --ros-params` prints them ('FILE:LINE: key -> ours = "
+      "value', 'FILE:LINE: key: why'); raises gridnav.ParseError naming the file, line and key");
   m.def("parse_scenario", &config::parse_scenario, py::arg("yaml"), py::arg("name"),
         "A scenario from YAML text (its map path is relative to the current directory; name is used in "
         "errors)");

@@ -269,3 +269,21 @@ def test_a_footprint_polygon_reads_back_and_a_bad_one_is_refused():
     with pytest.raises(ValueError, match="cross"):
         r.footprint = [(1, 1), (-1, -1), (1, -1), (-1, 1)]
     assert len(r.footprint) == 4  # the refused one left it as it was
+
+
+def test_ros_parameter_files_as_the_cli_reads_them(tmp_path):
+    dwa = tmp_path / "dwa.yaml"
+    dwa.write_text("DWAPlannerROS:\n  max_vel_x: 0.55\n  acc_lim_x: 2.5\n  occdist_scale: 0.02\n")
+    costmap = tmp_path / "costmap.yaml"
+    costmap.write_text('footprint: "[[0.3, 0.2], [-0.3, 0.2], [-0.3, -0.2], [0.3, -0.2]]"\n')
+    base = gridnav.suite_navigator(True)
+    nav, applied, unmatched = gridnav.apply_ros_params([str(dwa), str(costmap)], base)
+    assert nav.dwa.robot.v_max == 0.55 and nav.dwa.robot.accel == 2.5
+    assert len(nav.dwa.robot.footprint) == 4
+    assert base.dwa.robot.v_max == 1.0  # a copy: the argument is left as it was
+    assert applied[0] == f"{dwa}:2: max_vel_x -> robot.v_max = 0.55"
+    assert unmatched == [f"{dwa}:4: occdist_scale: scoring bias: our critics score heading, clearance and velocity, normalized"]
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("max_vel_x: fast\n")
+    with pytest.raises(gridnav.ParseError, match="bad.yaml:1"):
+        gridnav.apply_ros_params([str(bad)], base)

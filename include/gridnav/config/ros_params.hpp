@@ -22,10 +22,10 @@ struct RosParamReport {
 /// sim_time -> predict_time, vx_samples -> v_samples, vth_samples / vtheta_samples ->
 /// omega_samples, controller_frequency -> dt = 1 / f, robot_radius -> robot.radius,
 /// xy_goal_tolerance -> goal_tolerance, inflation_radius -> cost_inflation_radius,
-/// cost_scaling_factor -> cost_scaling_factor. Every other key is reported, with the reason
-/// for the scoring biases and the footprint. Throws io::ParseError naming the file, line and key
-/// for a value of the wrong type or out of our range; std::invalid_argument when the result is
-/// inconsistent (NavigatorParams::validate).
+/// cost_scaling_factor -> cost_scaling_factor, footprint (a list or nav2's string) ->
+/// robot.footprint. Every other key is reported, with the reason for the scoring biases. Throws
+/// io::ParseError naming the file, line and key for a value of the wrong type or out of our range;
+/// std::invalid_argument when the result is inconsistent (NavigatorParams::validate).
 RosParamReport apply_ros_params(const std::vector<std::string>& files, sim::NavigatorParams& p);
 
 }  // namespace gridnav::config
