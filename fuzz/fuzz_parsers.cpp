@@ -46,7 +46,13 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
 #elif GRIDNAV_FUZZ_TARGET == 6
     (void)parse_ros_map_yaml(text, "fuzz.yaml");
 #elif GRIDNAV_FUZZ_TARGET == 7
-    (void)gridnav::config::parse_dwa_params(text, "fuzz.yaml");
+    const gridnav::control::DwaParams p = gridnav::config::parse_dwa_params(text, "fuzz.yaml");
+    if (!p.robot.footprint.empty()) {  // a polygon the reader accepted: its distances are numbers
+      const gridnav::Footprint f = p.robot.outline();
+      const double box = gridnav::footprint_box_gap(f, {0.5, -0.25, 0.7}, {1.0, 1.0}, {0.2, 0.3});
+      const double disc = gridnav::footprint_disc_gap(f, {0.5, -0.25, 0.7}, {1.0, 1.0}, 0.1);
+      if (box != box || disc != disc || !(f.inscribed_radius() > 0.0)) __builtin_trap();
+    }
 #elif GRIDNAV_FUZZ_TARGET == 8
     (void)gridnav::config::parse_scenario(text, "fuzz.yaml");
 #elif GRIDNAV_FUZZ_TARGET == 9

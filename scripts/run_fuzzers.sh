@@ -31,6 +31,7 @@ printf 'image: m.pgm\nresolution: 0.05\norigin: [0, 0, 0]\nnegate: 0\noccupied_t
 
 mkdir -p "$work/dwa_yaml"
 printf 'preset: paper\nrobot:\n  radius: 0.25\n  accel: 0.5\npredict_time: 2.0\nnormalization: minmax\nv_samples: 20\n' > "$work/dwa_yaml/paper.yaml"
+printf 'robot:\n  footprint: [[0.254, 0.215], [-0.254, 0.215], [-0.254, -0.215], [0.254, -0.215]]\n' > "$work/dwa_yaml/jackal.yaml"
 
 # The scenario reader with its map found (an absolute path), an MRPB config, BARN metadata (the
 # target reads 3 worlds), and a trace written by the tool when it is built (ctest passes it).
