@@ -280,15 +280,13 @@ std::string start_problem(const Scenario& s) {
   const control::RobotParams& robot = s.navigator.dwa.robot;
   const Pose2D& p = s.episode.start;
   if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.yaw)) return "the start is not finite";
-  if (robot.footprint.empty() && s.world.gap({p.x, p.y}, robot.radius, 0.0, 1.0) <= 0.0) {
+  if (s.world.gap(p, robot.outline(), 0.0, 1.0) > 0.0) return "";
+  if (robot.footprint.empty()) {
     return "the start is inside an obstacle or the map edge for a robot of radius " +
            number_text(robot.radius) + " m";
   }
-  if (!robot.footprint.empty() && s.world.gap(p, robot.outline(), 0.0, 1.0) <= 0.0) {
-    return "the start (at its yaw) is inside an obstacle or the map edge for the robot's footprint (" +
-           robot.outline().describe() + ")";
-  }
-  return "";
+  return "the start (at its yaw) is inside an obstacle or the map edge for the robot's footprint (" +
+         robot.outline().describe() + ")";
 }
 
 std::string goal_problem(const Scenario& s) {

@@ -13,12 +13,6 @@ double cross(Point2D o, Point2D a, Point2D b) {
   return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
 }
 
-double point_segment_distance(Point2D p, Point2D a, Point2D b) {
-  const double dx = b.x - a.x, dy = b.y - a.y, len2 = dx * dx + dy * dy;
-  const double t = len2 > 0.0 ? std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / len2, 0.0, 1.0) : 0.0;
-  return std::hypot(p.x - (a.x + t * dx), p.y - (a.y + t * dy));
-}
-
 // Whether segments ab and cd share a point (touching counts).
 bool segments_meet(Point2D a, Point2D b, Point2D c, Point2D d) {
   const double d1 = cross(c, d, a), d2 = cross(c, d, b), d3 = cross(a, b, c), d4 = cross(a, b, d);
@@ -85,6 +79,12 @@ void check_simple(const std::vector<Point2D>& v) {
 }
 
 }  // namespace
+
+double point_segment_distance(Point2D p, Point2D a, Point2D b) {
+  const double dx = b.x - a.x, dy = b.y - a.y, len2 = dx * dx + dy * dy;
+  const double t = len2 > 0.0 ? std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / len2, 0.0, 1.0) : 0.0;
+  return std::hypot(p.x - (a.x + t * dx), p.y - (a.y + t * dy));
+}
 
 Footprint Footprint::disc(double r) {
   if (!(r > 0.0) || !std::isfinite(r))

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <random>
 
+#include "gridnav/core/footprint.hpp"
+
 namespace gridnav::sim {
 namespace {
 
@@ -19,13 +21,6 @@ class Draw {
  private:
   std::mt19937_64 rng_;  // its sequence is fixed by the standard
 };
-
-double segment_distance(Point2D p, Point2D a, Point2D b) {
-  const double dx = b.x - a.x, dy = b.y - a.y;
-  const double len2 = dx * dx + dy * dy;
-  const double t = len2 > 0.0 ? std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / len2, 0.0, 1.0) : 0.0;
-  return std::hypot(p.x - (a.x + t * dx), p.y - (a.y + t * dy));
-}
 
 double route_length(const Mover& m) {
   double len = 0.0;
@@ -70,7 +65,8 @@ DynamicCase make_dynamic_case(const DynamicLevel& level, uint64_t seed) {
     for (int i = 0; i < n && clear; ++i) {
       const Point2D a = m.waypoints[size_t(i)], b = m.waypoints[size_t((i + 1) % n)];
       if (!m.loop && i == 1) break;
-      clear = segment_distance(kStart, a, b) >= kKeepOut && segment_distance(kGoal, a, b) >= kKeepOut;
+      clear =
+          point_segment_distance(kStart, a, b) >= kKeepOut && point_segment_distance(kGoal, a, b) >= kKeepOut;
     }
     if (!clear) continue;
     m.speed = d.uniform(level.speed_min, level.speed_max);

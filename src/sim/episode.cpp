@@ -150,8 +150,6 @@ EpisodeResult run_episode(const World& world, const EpisodeSpec& spec, const Nav
   nav.record_search(spec.record_trace && spec.record_search);
   const double dt = params.dwa.dt;
   const Footprint r = params.dwa.robot.outline();
-  // [m/s per rad/s] a polygon's corners move as it turns (the certified sweep's bound)
-  const double turn_reach = r.is_disc() ? 0.0 : r.circumscribed_radius();
   double mover_speed = 0.0;
   for (const Mover& m : world.movers) mover_speed = std::max(mover_speed, m.speed);
   const double cap = 10.0;
@@ -211,7 +209,7 @@ EpisodeResult run_episode(const World& world, const EpisodeSpec& spec, const Nav
       out.no_path = true;
       break;
     }
-    const double speed = std::abs(s.command.v) + std::abs(s.command.omega) * turn_reach + mover_speed;
+    const double speed = std::abs(s.command.v) + std::abs(s.command.omega) * r.turn_reach() + mover_speed;
     const double g = swept_gap(world, pose, s.command, t, dt, r, speed, cap);
     const Pose2D next = control::arc_pose(pose, s.command, dt);
     const Pose2D pose_before = pose;

@@ -25,6 +25,7 @@ Navigator::Navigator(const World& world, const NavigatorParams& params)
       belief_(world.known),
       tracker_(params.tracker) {
   params_.validate();
+  robot_reach_ = params_.dwa.robot.bounding_radius();
   // DWA sees blocked cells as discs: for squares, the circumscribed disc (never optimistic).
   params_.dwa.obstacle_cell_radius = resolution_ * (shape_ == CellShape::Square ? std::sqrt(0.5) : 0.5);
   rebuild_maps();
@@ -321,7 +322,7 @@ ReplanReason Navigator::lane_gate(Point2D p, double t, double v) {
       const Point2D x = xy(reference_[i].pose);
       bool hit = false;
       for (const auto& [q, when] : places) {
-        if (control::shape_gap(o, q, x, robot.bounding_radius()) > params_.lane_clearance) continue;
+        if (control::shape_gap(o, q, x, robot_reach_) > params_.lane_clearance) continue;
         hit = true;
         arrival = std::min(arrival, when);
       }
@@ -333,7 +334,7 @@ ReplanReason Navigator::lane_gate(Point2D p, double t, double v) {
     if (!std::isfinite(arrival)) continue;
     const double s_in = reference_[first].s, s_out = reference_[last].s;
     if (s_in - s_robot < stop) continue;  // in it, or too close to stop before it: go through
-    const double clear = travel_time(s_out - s_robot + robot.bounding_radius(), v, robot.accel, v_cross);
+    const double clear = travel_time(s_out - s_robot + robot_reach_, v, robot.accel, v_cross);
     // The margin to start crossing; once started, enough to be through (no stop and go).
     const double margin = k.id == crossing_track_ ? 0.0 : params_.lane_margin_time;
     if (arrival >= clear + margin) {
@@ -361,8 +362,7 @@ Point2D Navigator::choose_subgoal(control::Twist2D velocity, double t) const {
   // lookahead metres along the reference from the robot's sample.
   if (reference_.empty()) return goal_;
   double ahead = params_.lookahead;
-  if (t < recover_until_)
-    ahead = std::min(ahead, std::max(2.0 * resolution_, params_.dwa.robot.bounding_radius()));
+  if (t < recover_until_) ahead = std::min(ahead, std::max(2.0 * resolution_, robot_reach_));
   // Far enough that a rollout at the current speed does not pass it (past the sub-goal the
   // heading term turns round and holds the robot back).
   if (params_.adaptive_lookahead)
@@ -384,7 +384,7 @@ double Navigator::speed_limit(Point2D p) const {
   // Never faster than it can stop within what the sensor sees: an unknown cell's centre appears
   // at sensor_range at the nearest, its body up to sqrt(1/2) cell closer (a cell of margin).
   if (params_.sensing_speed_limit) {
-    const double seen = params_.sensor_range - params_.dwa.robot.bounding_radius() - resolution_;
+    const double seen = params_.sensor_range - robot_reach_ - resolution_;
     limit = std::min(limit, std::max(0.05, std::sqrt(2.0 * accel * std::max(0.0, seen))));
   }
   return limit;
@@ -516,9 +516,8 @@ NavigatorStep Navigator::step(const Observation& obs, Pose2D pose, control::Twis
   // The following distance stops the robot behind a mover that turns back and leaves the rest to
   // the evasion; without the evasion (the classic evaluation) it stands in the mover's way.
   if (params_.dwa.evasion) {
-    input.v_limit = std::min(
-        input.v_limit,
-        follow_speed_limit(pose, out.movers, params_.dwa.robot.bounding_radius(), params_.follow_distance));
+    input.v_limit =
+        std::min(input.v_limit, follow_speed_limit(pose, out.movers, robot_reach_, params_.follow_distance));
   }
   input.path_clearance = path_clearance();
   input.require_motion = t < recover_until_;

@@ -57,9 +57,7 @@ struct RolloutSetup {
   /// polygon's at each pose, and the bound between poses counts its corners' turning.
   const Footprint* footprint = nullptr;
   /// [m/s per rad/s] how fast the outline's farthest point moves as the robot turns (0 for a disc).
-  double turn_reach() const {
-    return footprint && !footprint->is_disc() ? footprint->circumscribed_radius() : 0.0;
-  }
+  double turn_reach() const { return footprint ? footprint->turn_reach() : 0.0; }
 };
 
 /// Free distance [m] of the robot of setup s at (x, y, yaw) to the predicted movers at time t.

@@ -28,6 +28,9 @@ class Footprint {
   double inscribed_radius() const { return inscribed_; }
   /// [m] the smallest disc about the centre holding the outline (nav2's circumscribed radius).
   double circumscribed_radius() const { return circumscribed_; }
+  /// [m/s per rad/s] how fast the outline's farthest point moves as the robot turns on the spot:
+  /// 0 for a disc (turning does not move it), the circumscribed radius for a polygon.
+  double turn_reach() const { return is_disc() ? 0.0 : circumscribed_; }
   /// The vertices placed at `pose`, in the world frame, into `out`.
   void place(Pose2D pose, std::vector<Point2D>& out) const;
   /// "disc of radius 0.3 m" or "polygon of 4 vertices (inscribed 0.215 m, circumscribed 0.333 m)".
@@ -38,6 +41,8 @@ class Footprint {
   double inscribed_ = 0.0, circumscribed_ = 0.0;
 };
 
+/// Distance [m] from p to the segment a-b.
+double point_segment_distance(Point2D p, Point2D a, Point2D b);
 /// Signed distance [m] from q to a polygon (placed vertices, counter-clockwise): > 0 outside,
 /// <= 0 inside or on it.
 double polygon_point_distance(const std::vector<Point2D>& polygon, Point2D q);

@@ -174,6 +174,7 @@ class Navigator {
   Grid planning_;
   std::unique_ptr<Costmap> costmap_;  // with params.costmap: the costs astar / dijkstra add
   double inflation_ = 0.0;
+  double robot_reach_ = 0.0;  // [m] the robot's bounding radius (a polygon's circumscribed), once
   std::unique_ptr<ClearanceMap> clearance_;
   std::unique_ptr<control::DwaPlanner> dwa_;
   Point2D goal_;
