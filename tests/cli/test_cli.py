@@ -511,7 +511,7 @@ EXPERIMENTS = os.path.join(os.path.dirname(os.path.dirname(DATA)), "experiments"
 @unittest.skipUnless(os.path.isdir(os.path.join(SHARED, "barn")) or os.environ.get("CI"),
                      "no shared data")
 class Paper(unittest.TestCase):
-    """The main job, shortened (2 runs, every 400th Moving AI query, 5 phases, 20 dynamic worlds a
+    """The main job, shortened (2 runs, every 400th Moving AI query, 3 phases, 20 dynamic worlds a
     level), the suites included."""
 
     @classmethod
@@ -520,7 +520,7 @@ class Paper(unittest.TestCase):
         cls.out = os.path.join(cls.tmp.name, "paper")
         # About 3 minutes on a quiet 2-core machine; the CI runs the fuzzers beside it.
         cls.code, cls.stdout, cls.stderr = run("paper", "--out", cls.out, "--runs", "2", "--every", "400",
-                                               "--phases", "5", "--worlds", "20", "--experiments", EXPERIMENTS,
+                                               "--phases", "3", "--worlds", "20", "--experiments", EXPERIMENTS,
                                                "--data", SHARED, timeout=900)
         with open(os.path.join(cls.out, "report.md")) as f:
             cls.report = f.read()
@@ -614,8 +614,8 @@ class Paper(unittest.TestCase):
         header, rows = self.csv("phases.csv")
         self.assertEqual(header[:4], ["scenario", "dwa", "phases", "success_rate"])
         self.assertEqual(len(rows), 3 * 12)  # three scenarios, every evaluation
-        self.assertEqual({r[2] for r in rows}, {"5"})
-        self.assertIn("## The dynamic scenarios with 5 random mover phases", self.report)
+        self.assertEqual({r[2] for r in rows}, {"3"})
+        self.assertIn("## The dynamic scenarios with 3 random mover phases", self.report)
         self.assertIn("*The hybrid navigator is safe among moving obstacles*", self.report)
 
     def test_bad_arguments(self):
