@@ -93,6 +93,11 @@ std::string trace_json(const config::Scenario& s, const sim::EpisodeResult& r,
   j["start"] = {s.episode.start.x, s.episode.start.y, s.episode.start.yaw};
   j["goal"] = {s.episode.goal.x, s.episode.goal.y};
   j["robot_radius"] = s.navigator.dwa.robot.radius;
+  if (!s.navigator.dwa.robot.footprint.empty()) {  // a polygon robot: its outline in the robot frame
+    nlohmann::json fp = nlohmann::json::array();
+    for (const Point2D& v : s.navigator.dwa.robot.footprint) fp.push_back({v.x, v.y});
+    j["robot_footprint"] = std::move(fp);
+  }
   j["navigator"] = {{"sensor_range", s.navigator.sensor_range},
                     {"lookahead", s.navigator.lookahead},
                     {"dt", s.navigator.dwa.dt},

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "gridnav/core/footprint.hpp"
 #include "gridnav/sim/encounters.hpp"
 
 namespace gridnav::report::detail {
@@ -29,6 +30,11 @@ auto reading_trace(Body&& body) {
     throw std::invalid_argument(std::string("not a gridnav trace: ") + e.what());
   }
 }
+
+/// The robot's outline of a read trace: its `robot_footprint` polygon (robot frame), or the disc
+/// of `robot_radius` (0.3 m when the trace has neither). std::invalid_argument "not a gridnav
+/// trace: robot_footprint: ..." for a polygon Footprint::polygon refuses.
+Footprint robot_outline(const nlohmann::json& t);
 
 /// sim::mover_encounters on a read trace (its world's movers, its steps).
 std::vector<sim::Encounter> encounters_of(const nlohmann::json& t, double distance);

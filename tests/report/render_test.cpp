@@ -89,6 +89,52 @@ TEST(Render, SvgAndErrors) {
   EXPECT_NE(message([&] { render_trace(trace, "out.png", narrow); }).find("200..20000"), std::string::npos);
 }
 
+// A long, narrow robot (1.2 x 0.4 m) round the room: the trace keeps its footprint, the picture
+// draws it (filled at the start, outlined along the way), and a
+// trace with a footprint that is no polygon is refused by name.
+TEST(Render, PolygonRobotIsDrawnAsItsFootprint) {
+  config::Scenario s = test::room_scenario();
+  s.navigator.dwa.robot.footprint = {{0.6, 0.2}, {-0.6, 0.2}, {-0.6, -0.2}, {0.6, -0.2}};
+  const sim::EpisodeResult r = sim::run_episode(s.world, s.episode, s.navigator);
+  nlohmann::json t = nlohmann::json::parse(trace_json(s, r));
+  ASSERT_TRUE(t.contains("robot_footprint"));
+  EXPECT_EQ(t["robot_footprint"].size(), 4u);
+  EXPECT_DOUBLE_EQ(t["robot_footprint"][0][0].get<double>(), 0.6);
+  EXPECT_FALSE(nlohmann::json::parse(room_trace()).contains("robot_footprint"));  // a disc: none
+  const std::string path = ::testing::TempDir() + "/gridnav_render_polygon.png";
+  RenderOptions o;
+  o.width_px = 700;
+  render_trace(t.dump(), path, o);
+  cairo_surface_t* png = cairo_image_surface_create_from_png(path.c_str());
+  ASSERT_EQ(cairo_surface_status(png), CAIRO_STATUS_SUCCESS);
+  const double scale = (700.0 - 60.0 - 190.0) / 20.0, map_h = 10.0 * scale;
+  const double x0 = s.episode.start.x, y0 = s.episode.start.y, yaw = s.episode.start.yaw;
+  // 0.5 m ahead and 0.15 m to the left: inside the polygon, off the trajectory's line, outside the
+  // 0.2 m disc the start of a disc robot would be.
+  const double fx = 0.5, fy = 0.15;
+  const double wx = x0 + fx * std::cos(yaw) - fy * std::sin(yaw),
+               wy = y0 + fx * std::sin(yaw) + fy * std::cos(yaw);
+  const Pixel corner = at(png, 60.0 + wx * scale, 36.0 + map_h - wy * scale);
+  EXPECT_GT(corner.g, 120);
+  EXPECT_LT(corner.r, 60);
+  cairo_surface_destroy(png);
+  std::remove(path.c_str());
+  auto message = [&](const nlohmann::json& footprint) {
+    nlohmann::json bad = t;
+    bad["robot_footprint"] = footprint;
+    try {
+      render_trace(bad.dump(), path, o);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(message({{0.0, 0.0}, {1.0, 0.0}}).find("robot_footprint"), std::string::npos);  // 2 vertices
+  EXPECT_NE(message(3).find("robot_footprint: a list of [x, y]"), std::string::npos);
+  EXPECT_NE(message({{0.0, "a"}, {1.0, 0.0}, {0.0, 1.0}}).find("each vertex is [x, y]"), std::string::npos);
+  EXPECT_FALSE(std::ifstream(path).good());  // a refused trace leaves no picture
+}
+
 // A hand-made trace: the robot drives along y = 5 at 0.5 m/s, t = 0.1 .. 10 s; a disc mover of
 // radius 0.5 m stands at (3, 6) (1 m from the line: within 2 m of the robot's surface while the
 // robot is near x = 3); there the robot slows to 0.2 m/s and turns at 0.4 rad/s.
