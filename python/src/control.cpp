@@ -10,6 +10,7 @@
 #include "bindings.hpp"
 #include "gridnav/control/dwa.hpp"
 #include "gridnav/core/clearance.hpp"
+#include "gridnav/core/costmap.hpp"
 #include "gridnav/core/param_table.hpp"
 
 namespace gridnav::python {
@@ -27,6 +28,7 @@ class PyDwa {
     return dwa_->plan(in);
   }
   const control::DwaParams& params() const { return dwa_->params(); }
+  void read_costmap(const Costmap& c) { dwa_->read_costmap(c.params()); }
 
  private:
   std::shared_ptr<ClearanceMap> map_;
@@ -150,7 +152,11 @@ void bind_dwa_planner(py::module_& m) {
           "admissible, "
           "verdict (why each rollout is or is not admissible), score, min_gap [m], mover_contact [s], "
           "critics "
-          "{name: (weight, raw, normalized)}, lambda, d_near [m], admissible_count");
+          "{name: (weight, raw, normalized)}, lambda, d_near [m], admissible_count")
+      .def("read_costmap", &PyDwa::read_costmap, py::arg("costmap"),
+           "From now on the clearance critic scores a rollout by the highest inflation cost it crosses "
+           "(nav2 DWB's BaseObstacle), with this Costmap's inscribed_radius, inflation_radius and "
+           "cost_scaling_factor");
 }
 
 }  // namespace

@@ -134,6 +134,15 @@ def test_dwa_cycle_and_its_critics():
         gridnav.DwaPlanner(g, 0.25, (0.0, 0.0), bad)
     with pytest.raises(ValueError, match="classic, improved, paper"):
         gridnav.DwaParams.preset("fast")
+    # With a costmap read, the clearance critic follows its inflation costs near a wall.
+    walled = gridnav.Grid(40, 40)
+    for x in range(40):
+        walled.set_blocked(x, 24, True)
+    plain, costed = gridnav.DwaPlanner(walled, 0.25), gridnav.DwaPlanner(walled, 0.25)
+    costed.read_costmap(gridnav.Costmap(walled, 0.25, inscribed_radius=0.4, inflation_radius=2.0, cost_scaling_factor=2.0))
+    a = plain.plan((2.0, 5.0, 0.5), (0.3, 0.0), (8.0, 5.0))["critics"]["clearance"][1]
+    b = costed.plan((2.0, 5.0, 0.5), (0.3, 0.0), (8.0, 5.0))["critics"]["clearance"][1]
+    assert len(a) == len(b) and not np.allclose(a, b)
     # A mover at NaN was silently ignored (every comparison with NaN is false).
     nan = gridnav.MovingObstacle((float("nan"), 5.0), (0.0, 0.0), radius=0.3)
     with pytest.raises(ValueError, match="mover 0: position or velocity not finite"):

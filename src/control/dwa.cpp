@@ -122,6 +122,11 @@ DwaPlanner::DwaPlanner(const ClearanceMap& map, const DwaParams& params) : param
   stand_steps_ = stand ? int(std::lround(params_.stand_time / params_.dt)) : 0;
 }
 
+void DwaPlanner::read_costmap(const CostmapParams& costmap) {
+  costmap.validate();
+  costmap_ = costmap;
+}
+
 double DwaPlanner::static_gap(Point2D p) const {
   return clearance_(p) - cell_radius_ - footprint_.inscribed_radius();
 }
@@ -225,7 +230,9 @@ void DwaPlanner::score(const DwaInput& in, const std::vector<Rollout>& rollouts,
                           out.d_near,
                           P.clearance_to_path ? std::min(P.clearance_cap, path) : P.clearance_cap,
                           P.penalty_to_path ? std::min(P.d_safe, path) : P.d_safe,
-                          (steps_ + stand_steps_) * P.dt};
+                          (steps_ + stand_steps_) * P.dt,
+                          costmap_ ? &*costmap_ : nullptr,
+                          cell_radius_ + footprint_.inscribed_radius()};
   const auto& critics = critics_;
   out.critics.clear();
   for (const auto& c : critics) {

@@ -73,7 +73,8 @@ const std::vector<Param<NavigatorParams>>& navigator_param_table() {
                        "faster than the mover (0: off; only with the DWA's evasion)",
                        0.0, kInf, false, false, [](N& n) -> double& { return n.follow_distance; }),
       Row::make_flag("costmap",
-                     "plan on nav2's inflation costs (astar and dijkstra add them; JPS ignores them)",
+                     "nav2's inflation costs: astar and dijkstra add them (JPS ignores them), DWA's "
+                     "clearance reads them",
                      [](N& n) -> bool& { return n.costmap; }),
       Row::make_number("cost_inflation_radius", "m", "costmap: costs fall off out to here from an obstacle",
                        0.0, kInf, false, false, [](N& n) -> double& { return n.cost_inflation_radius; }),

@@ -70,6 +70,33 @@ TEST(Critics, ClearanceIsCappedAndPenaltyCountsBelowDsafe) {
   EXPECT_STREQ(p.basis(), "clearance");
 }
 
+// With a costmap the static part follows nav2's inflation cost of the rollout's nearest approach
+// (least_static + centre_offset from an obstacle cell's centre); a mover nearer than the map
+// keeps its capped gap.
+TEST(Critics, ClearanceReadsTheCostmapsInflation) {
+  Case k;
+  k.add({0.5, 0}, {}, 0.3);  // map only: least_static = least_gap
+  k.rollouts.back().least_static = 0.3;
+  k.add({0.5, 0}, {}, 2.0);  // beyond the inflation: no cost
+  k.rollouts.back().least_static = 2.0;
+  k.add({0.5, 0}, {}, 0.1);  // a mover at 0.1 m, the map 0.6 m away
+  k.rollouts.back().least_static = 0.6;
+  CostmapParams cm;
+  cm.inscribed_radius = 0.35;
+  cm.inflation_radius = 1.0;
+  cm.cost_scaling_factor = 3.0;
+  const double offset = 0.35;  // half a cell and the robot's radius
+  CriticContext ctx = k.context();
+  ctx.costmap = &cm;
+  ctx.centre_offset = offset;
+  std::vector<double> raw(3, 0.0);
+  ClearanceCritic().score(ctx, raw);
+  EXPECT_NEAR(raw[0], 1.0 * (1.0 - inflation_cost(0.65, cm) / 252.0), 1e-12);
+  EXPECT_GT(inflation_cost(0.65, cm), 0);
+  EXPECT_DOUBLE_EQ(raw[1], 1.0);
+  EXPECT_DOUBLE_EQ(raw[2], 0.1);
+}
+
 TEST(Critics, VelocityWeightFollowsLambda) {
   Case k;
   k.add({0.3, 0}, {}, 1.0);

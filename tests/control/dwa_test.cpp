@@ -54,6 +54,41 @@ TEST(Dwa, WindowIsTheIntersection) {
   EXPECT_EQ(fixed.plan({{0, 0, 0}, {0.5, 0.0}, {5, 0}, {5, 0}, {}}).samples.size(), 1000u);
 }
 
+// A wall ahead-left: with the costmap read, rollouts nearer the wall score lower in clearance by
+// nav2's exponential (not the linear gap), and bad inflation parameters are refused.
+TEST(Dwa, ClearanceCriticReadsACostmap) {
+  Grid grid{40, 40};
+  for (int32_t x = 0; x < 40; ++x) grid.set_blocked(x, 14, true);  // y = 2.0 .. 2.5 m
+  ClearanceMap map{grid, 0.5, {-5.0, -5.0}};
+  DwaParams p = DwaParams::improved();
+  DwaPlanner plain(map, p), costed(map, p);
+  CostmapParams cm;
+  cm.inscribed_radius = 0.5;
+  cm.inflation_radius = 3.0;
+  cm.cost_scaling_factor = 2.0;
+  costed.read_costmap(cm);
+  const DwaInput in{{0, 0, 0}, {0.3, 0}, {10, 0}, {3, 0}, {}};
+  const DwaResult a = plain.plan(in), b = costed.plan(in);
+  auto clearance = [](const DwaResult& r) {
+    for (const CriticScores& c : r.critics) {
+      if (c.name == "clearance") return c.raw;
+    }
+    return std::vector<double>{};
+  };
+  const std::vector<double> ca = clearance(a), cb = clearance(b);
+  ASSERT_EQ(ca.size(), cb.size());
+  int differ = 0;
+  for (size_t i = 0; i < ca.size(); ++i) {
+    if (!b.admissible[i]) continue;
+    EXPECT_GE(cb[i], 0.0);
+    EXPECT_LE(cb[i], p.clearance_cap);
+    differ += std::abs(ca[i] - cb[i]) > 1e-9;
+  }
+  EXPECT_GT(differ, 0);
+  cm.cost_scaling_factor = -1.0;
+  EXPECT_THROW(costed.read_costmap(cm), std::invalid_argument);
+}
+
 TEST(Dwa, RolloutFollowsTheModel) {
   Open o;
   DwaPlanner dwa(o.map, {});

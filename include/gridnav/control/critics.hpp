@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "gridnav/control/rollout.hpp"
+#include "gridnav/core/costmap.hpp"
 
 namespace gridnav::control {
 
@@ -24,6 +25,10 @@ struct CriticContext {
   double clearance_cap = 0.0;              // [m] after clearance_to_path
   double d_safe = 0.0;                     // [m] after penalty_to_path
   double stand_horizon = 0.0;              // [s] of the rollouts' stand check
+  /// A costmap's inflation (DwaPlanner::read_costmap), else nullptr; with centre_offset [m], what
+  /// turns a rollout's least static gap into its distance to the nearest obstacle cell's centre.
+  const CostmapParams* costmap = nullptr;
+  double centre_offset = 0.0;
 };
 
 class Critic {
@@ -49,7 +54,10 @@ class HeadingCritic final : public Critic {
   void score(const CriticContext& c, std::vector<double>& raw) const override;
 };
 
-/// The rollout's least free distance, capped [m].
+/// The rollout's least free distance, capped [m]. With a costmap (nav2 DWB's BaseObstacle
+/// critic, which scores a trajectory by the highest cost it crosses): the static part is
+/// cap x (1 - cost / 252), the cost that of the rollout's nearest approach to an obstacle by the
+/// costmap's inflation formula (inflation_cost), the movers' part stays their capped gap.
 class ClearanceCritic final : public Critic {
  public:
   const char* name() const override { return "clearance"; }

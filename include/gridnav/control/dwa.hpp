@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -174,6 +175,9 @@ class DwaPlanner {
   DwaPlanner(const ClearanceMap& map, const DwaParams& params);
 
   const DwaParams& params() const { return params_; }
+  /// The clearance critic reads a costmap's inflation costs from now on (validated; the map's
+  /// obstacles are this planner's, so only the inflation's parameters are needed).
+  void read_costmap(const CostmapParams& costmap);
   /// One control cycle: sample the window, roll out, judge, score, choose.
   DwaResult plan(const DwaInput& input);
   /// The rollout of one command from a pose: predict_time / dt poses after the start (the same
@@ -206,6 +210,7 @@ class DwaPlanner {
   int steps_;
   int stand_steps_;
   std::vector<std::unique_ptr<Critic>> critics_;
+  std::optional<CostmapParams> costmap_;
 };
 
 }  // namespace gridnav::control

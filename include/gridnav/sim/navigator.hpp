@@ -62,7 +62,8 @@ struct NavigatorParams {
   // [ours, nav2's] Plan on a costmap: the planning grid's cells keep their lethal meaning, and
   // astar / dijkstra add nav2's inflation costs (from the inflation out to cost_inflation_radius
   // from an obstacle, falling off at cost_scaling_factor), each move weighted by
-  // planner_options.cost.travel_multiplier (the JPS family ignores the costs).
+  // planner_options.cost.travel_multiplier (the JPS family ignores the costs); the DWA's
+  // clearance critic reads the same inflation (DwaPlanner::read_costmap).
   bool costmap = false;
   double cost_inflation_radius = 0.55;  // [m] from the obstacles' centres (nav2's inflation_radius)
   double cost_scaling_factor = 10.0;    // [1/m]
