@@ -324,6 +324,7 @@ def smooth_path(
     radius: float = ...,
     sample_spacing: float = ...,
     densify: float = ...,
+    keep_path_clearance: float = ...,
 ) -> SmoothResult: ...
 
 # ---- the local planner ----

@@ -161,22 +161,25 @@ void bind_smoothing(py::module_& m) {
   m.def(
       "smooth_path",
       [](const py::object& waypoints, const Grid& grid, double resolution, std::pair<double, double> origin,
-         double radius, double sample_spacing, double densify) {
+         double radius, double sample_spacing, double densify, double keep_path_clearance) {
         const std::vector<Cell> w = cells_from(waypoints, "waypoints");
         const ClearanceMap map(grid, resolution, point_of(origin));
         smooth::SmoothOptions o;
         o.radius = radius;
         o.sample_spacing = sample_spacing;
         o.densify = densify;
+        o.keep_path_clearance = keep_path_clearance;
         py::gil_scoped_release release;
         return smooth::smooth_path(w, map, o);
       },
       py::arg("waypoints"), py::arg("grid"), py::arg("resolution") = 1.0,
       py::arg("origin") = std::pair{0.0, 0.0}, py::arg("radius") = 0.0, py::arg("sample_spacing") = 0.5,
-      py::arg("densify") = 2.0,
+      py::arg("densify") = 2.0, py::arg("keep_path_clearance") = 0.0,
       "A clamped cubic B-spline through the waypoints (cells) that keeps radius [m] from every blocked "
       "cell's "
-      "centre, resampled every sample_spacing [m]; resolution [m/cell], origin (x, y) [m], densify [cells]");
+      "centre, resampled every sample_spacing [m]; resolution [m/cell], origin (x, y) [m], densify [cells]; "
+      "keep_path_clearance [m] > 0: also the polyline's own least clearance, up to that (a costmap's "
+      "inflation_radius: no higher cost than the path)");
 }
 
 }  // namespace

@@ -130,6 +130,8 @@ void Navigator::adopt(const std::vector<Cell>& waypoints) {
   smooth::SmoothOptions o;
   o.sample_spacing = params_.sample_spacing;
   o.radius = 0.0;  // the inflated grid already keeps the robot clear; DWA checks the rest
+  // With a costmap the curve crosses no cost the planned path does not (up to the inflation).
+  if (params_.costmap) o.keep_path_clearance = std::max(inflation_, params_.cost_inflation_radius);
   reference_ = smooth::smooth_path(waypoints, *clearance_, o).samples;
   // The reference starts at the cell centre; the last sample is the goal itself.
   reference_.back().pose.x = goal_.x;

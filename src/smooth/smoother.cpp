@@ -205,6 +205,17 @@ void curve_samples(const BSpline& c, double spacing, SmoothResult& out) {
   sample_at(1.0, out.length);
 }
 
+// The polyline's least clearance: a segment can pass closer than both of its ends, so each
+// segment's own (exact below its ends' clearance, which bounds it from above).
+double polyline_clearance(const std::vector<Point2D>& v, const ClearanceMap& map) {
+  double least = std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i + 1 < v.size(); ++i) {
+    const double ends = std::min(map.clearance(v[i]), map.clearance(v[i + 1]));
+    least = std::min(least, map.segment_clearance(v[i], v[i + 1], ends + 1e-9));
+  }
+  return least;
+}
+
 }  // namespace
 
 SmoothResult smooth_path(const std::vector<Cell>& waypoints, const ClearanceMap& map,
@@ -212,10 +223,10 @@ SmoothResult smooth_path(const std::vector<Cell>& waypoints, const ClearanceMap&
   if (waypoints.empty()) throw std::invalid_argument("smooth_path: the path is empty");
   if (!(o.densify > 0.0) || !std::isfinite(o.densify) || !(o.sample_spacing > 0.0) ||
       !std::isfinite(o.sample_spacing) || !(o.radius >= 0.0) || !std::isfinite(o.radius) ||
-      o.max_repairs < 0) {
+      o.max_repairs < 0 || !(o.keep_path_clearance >= 0.0) || !std::isfinite(o.keep_path_clearance)) {
     throw std::invalid_argument(
-        "smooth_path: densify and sample_spacing must be finite and > 0, radius finite and >= 0, "
-        "max_repairs >= 0");
+        "smooth_path: densify and sample_spacing must be finite and > 0, radius and keep_path_clearance "
+        "finite and >= 0, max_repairs >= 0");
   }
   std::vector<Point2D> v;
   for (const Cell c : waypoints) {
@@ -240,10 +251,14 @@ SmoothResult smooth_path(const std::vector<Cell>& waypoints, const ClearanceMap&
   }
   std::vector<int> tightness(v.size(), 0);
   const double spacing = o.densify * map.resolution();
+  double radius = o.radius;
+  if (o.keep_path_clearance > 0.0) {
+    radius = std::max(radius, std::min(polyline_clearance(v, map), o.keep_path_clearance) - 1e-9);
+  }
   for (;;) {
     out.control = control_polygon(v, spacing, tightness);
     const BSpline curve(out.control);
-    const Check check = Certifier(curve, map, o.radius).run();
+    const Check check = Certifier(curve, map, radius).run();
     if (check.ok) {
       out.min_clearance = check.min_clearance;
       curve_samples(curve, o.sample_spacing, out);
@@ -260,13 +275,7 @@ SmoothResult smooth_path(const std::vector<Cell>& waypoints, const ClearanceMap&
       out.control = v;
       polyline_samples(v, o.sample_spacing, out);
       out.max_curvature = std::numeric_limits<double>::infinity();  // corners
-      // The polyline's least clearance: a segment can pass closer than both of its ends, so each
-      // segment's own (exact below its ends' clearance, which bounds it from above).
-      out.min_clearance = std::numeric_limits<double>::infinity();
-      for (size_t i = 0; i + 1 < v.size(); ++i) {
-        const double ends = std::min(map.clearance(v[i]), map.clearance(v[i + 1]));
-        out.min_clearance = std::min(out.min_clearance, map.segment_clearance(v[i], v[i + 1], ends + 1e-9));
-      }
+      out.min_clearance = polyline_clearance(v, map);
       break;
     }
     ++tightness[nearest];

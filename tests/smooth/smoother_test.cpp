@@ -135,6 +135,51 @@ TEST(Smoother, RandomMapsStayClearOfInflatedObstacles) {
   std::printf("%d paths, %d polyline fallbacks\n", paths, fallbacks);
 }
 
+// The polyline's least clearance, segment by segment (exact up to 2 m).
+double path_clearance(const std::vector<Cell>& cells, const ClearanceMap& m) {
+  double least = 1e300;
+  for (size_t i = 0; i + 1 < cells.size(); ++i) {
+    least = std::min(least, m.segment_clearance(m.centre(cells[i]), m.centre(cells[i + 1]), 2.0));
+  }
+  return least;
+}
+
+// keep_path_clearance (the costmap's rule): the curve comes no nearer an obstacle than the path
+// itself does (up to the given clearance), so it crosses no higher inflation cost; without it,
+// curves cut corners below the path's least clearance on some of these maps.
+TEST(Smoother, KeepsThePathsOwnClearanceWhenAsked) {
+  std::mt19937_64 rng(5);
+  int paths = 0, cut_without = 0, fallbacks = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    const Grid raw = test::random_grid(rng, 40, 40, 0.05 + 0.01 * (trial % 4), trial % 2 == 0);
+    const Grid g = inflate(raw, 1.5);
+    if (g.count_blocked() == g.cell_count()) continue;
+    auto planner = plan::make_planner("astar", g);
+    const Cell s = test::random_free_cell(rng, g), t = test::random_free_cell(rng, g);
+    const plan::PlanResult p = planner->plan({s, t, {}, {}});
+    if (!p.ok() || p.waypoints.size() < 3) continue;
+    const ClearanceMap m(raw, 0.1);
+    const double path = path_clearance(p.waypoints, m);
+    SmoothOptions o;
+    o.radius = 0.15;
+    const SmoothResult plain = smooth_path(p.waypoints, m, o);
+    cut_without += plain.min_clearance < std::min(path, 0.5) - 1e-6;
+    o.keep_path_clearance = 0.5;
+    const SmoothResult kept = smooth_path(p.waypoints, m, o);
+    ++paths;
+    fallbacks += kept.fallback;
+    const double want = std::max(o.radius, std::min(path, o.keep_path_clearance));
+    ASSERT_GE(kept.min_clearance, want - 1e-6) << "trial " << trial;
+    ASSERT_GE(dense_min_clearance(kept, m), want - 1e-6) << "trial " << trial;
+  }
+  EXPECT_GT(paths, 100);
+  EXPECT_GT(cut_without, 0);  // the option changes something
+  EXPECT_LT(fallbacks, paths / 4);
+  std::printf(
+      "%d paths, %d cut below the path's clearance without the option, %d polyline fallbacks with it\n",
+      paths, cut_without, fallbacks);
+}
+
 TEST(Smoother, RejectsBadInput) {
   const Grid g{5, 5};
   const ClearanceMap m(g, 1.0);
@@ -144,6 +189,9 @@ TEST(Smoother, RejectsBadInput) {
   EXPECT_THROW(smooth_path({{0, 0}, {4, 4}}, m, o), std::invalid_argument);
   o = {};
   o.radius = NAN;
+  EXPECT_THROW(smooth_path({{0, 0}, {4, 4}}, m, o), std::invalid_argument);
+  o = {};
+  o.keep_path_clearance = -1.0;
   EXPECT_THROW(smooth_path({{0, 0}, {4, 4}}, m, o), std::invalid_argument);
   const SmoothResult one = smooth_path({{2, 2}}, m);
   EXPECT_EQ(one.samples.size(), 1u);

@@ -12,6 +12,10 @@ struct SmoothOptions {
   double sample_spacing = 0.5;  // [m] arc-length spacing of the output path
   double radius = 0.0;          // [m] clearance the curve must keep (the robot radius)
   int max_repairs = 8;          // tightening rounds at a corner before the polyline fallback
+  /// [m] > 0: the curve must also keep the polyline's own least clearance, up to this much (with
+  /// a costmap its inflation_radius: the curve then crosses no cost the planned path does not,
+  /// the costs falling with the clearance). 0: only `radius`.
+  double keep_path_clearance = 0.0;
 };
 
 /// One sample of the smoothed reference path.
