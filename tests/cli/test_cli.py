@@ -658,6 +658,21 @@ class BenchBarn(unittest.TestCase):
         self.assertIn("--dwa-set:1: 'robot.footprint' is not a usable polygon", err)
 
 
+class BenchBarnCostmap(unittest.TestCase):
+    """Issue 14: with nav2's costmap (planner and DWA's clearance critic) the 50 evaluation worlds
+    are all reached without a collision (README: 300 of 300 over all worlds), and the figures a
+    costmap is judged by are printed."""
+
+    def test_costmap_reaches_every_evaluation_world(self):
+        code, out, err = run("bench", "barn", "--data", os.path.join(SHARED, "barn"), "--worlds", "eval",
+                             "--dwa", "improved", "--navigator-set", "{planner: astar, costmap: true}", "--json")
+        self.assertEqual(code, 0, err)
+        (row,) = [json.loads(l) for l in out.splitlines()]
+        self.assertEqual((round(row["success_rate"] * 50), round(row["collision_rate"] * 50)), (50, 0))
+        self.assertGreater(row["mean_min_clearance"], 0.0)
+        self.assertIn("mean_time_below_safe_s", row)
+
+
 class BenchMrpbCostmap(unittest.TestCase):
     """Issue 14's pin: with nav2's costmap (its defaults: inflation 0.55 m, scaling 10 /m, travel
     multiplier 2) the robot spends at most half the time within 0.2 m of an obstacle that the
