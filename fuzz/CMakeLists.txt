@@ -2,7 +2,7 @@
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "GRIDNAV_FUZZ needs clang (use the 'fuzz' preset)")
 endif()
-set(GRIDNAV_FUZZERS movingai_map scen ascii npy pgm ros_yaml dwa_yaml scenario mrpb_config barn_metadata trace png)
+set(GRIDNAV_FUZZERS movingai_map scen ascii npy pgm ros_yaml dwa_yaml scenario mrpb_config barn_metadata trace png ros_params)
 set(index 1)
 foreach(name IN LISTS GRIDNAV_FUZZERS)
   add_executable(fuzz_${name} fuzz_parsers.cpp)

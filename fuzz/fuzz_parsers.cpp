@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "gridnav/config/dwa_params.hpp"
+#include "gridnav/config/ros_params.hpp"
 #include "gridnav/config/scenario.hpp"
 #include "gridnav/io/ascii.hpp"
 #include "gridnav/io/barn.hpp"
@@ -68,11 +69,19 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     RosMapMeta meta;
     meta.mode = "scale";
     (void)to_occupancy(img, meta, "fuzz.png");
+#elif GRIDNAV_FUZZ_TARGET == 13
+    // A move_base / nav2 parameter file over the improved navigator; a result that validates
+    // must be one the DWA accepts.
+    gridnav::sim::NavigatorParams p;
+    gridnav::config::RosParamReport report;
+    gridnav::config::apply_ros_params_text(std::string(text), "fuzz.yaml", p, report);
+    p.validate();
+    (void)p.dwa.robot.outline();
 #else
-#error "GRIDNAV_FUZZ_TARGET must be 1..12"
+#error "GRIDNAV_FUZZ_TARGET must be 1..13"
 #endif
   } catch (const ParseError&) {
-#if GRIDNAV_FUZZ_TARGET == 11
+#if GRIDNAV_FUZZ_TARGET == 11 || GRIDNAV_FUZZ_TARGET == 13
   } catch (const std::invalid_argument&) {
 #endif
   }

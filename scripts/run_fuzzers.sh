@@ -39,6 +39,10 @@ mkdir -p "$work/scenario"
 sed "s|^map: .*|map: $here/experiments/maps/simple.txt|" "$here/experiments/scenarios/simple_dynamic.yaml" \
   > "$work/scenario/simple_dynamic.yaml"
 seed mrpb_config "$shared/mrpb/move_base_benchmark/map10cm/room02/config.txt"
+seed ros_params "$shared/mrpb/move_base_benchmark/params/dwa_local_planner_params.yaml" \
+  "$shared/mrpb/move_base_benchmark/params/costmap_common_params.yaml"
+printf 'controller_server:\n  ros__parameters:\n    FollowPath:\n      max_vel_x: 0.5\n      footprint: "[[0.3, 0.2], [-0.3, 0.2], [-0.3, -0.2], [0.3, -0.2]]"\n' \
+  > "$work/ros_params/nav2.yaml"
 mkdir -p "$work/barn_metadata"
 /usr/bin/python3 -c "import json,sys; print(json.dumps(json.load(open(sys.argv[1]))[:3]))" \
   "$shared/barn/metadata.json" > "$work/barn_metadata/three.json" 2>/dev/null || rm -f "$work/barn_metadata/three.json"
@@ -48,7 +52,7 @@ if [ -n "${3:-}" ] && [ -x "$3" ]; then
 fi
 
 status=0
-for name in movingai_map scen ascii npy pgm ros_yaml dwa_yaml scenario mrpb_config barn_metadata trace png; do
+for name in movingai_map scen ascii npy pgm ros_yaml dwa_yaml scenario mrpb_config barn_metadata trace png ros_params; do
   bin="$build/fuzz/fuzz_$name"
   mkdir -p "$work/$name" "$work/$name-artifacts"
   if "$bin" -max_total_time="$seconds" -max_len=65536 -timeout=10 -rss_limit_mb=2048 \

@@ -77,6 +77,9 @@ double ros_value(const YAML::Node& n, const std::string& key, const Counterpart&
 
 void walk(const YAML::Node& node, const std::string& file, N& p, RosParamReport& out) {
   for (const auto& kv : node) {
+    if (!kv.first.IsScalar()) {  // YAML allows a list or a mapping as a key ("? [a, b]: 1")
+      throw ParseError(file, detail::line_of(kv.first), "a parameter's name must be a plain word");
+    }
     const std::string key = kv.first.as<std::string>();
     const YAML::Node& v = kv.second;
     const std::string at = file + ":" + std::to_string(detail::line_of(v)) + ": " + key;
@@ -101,13 +104,17 @@ void walk(const YAML::Node& node, const std::string& file, N& p, RosParamReport&
 
 }  // namespace
 
+void apply_ros_params_text(const std::string& text, const std::string& name, sim::NavigatorParams& p,
+                           RosParamReport& report) {
+  const YAML::Node root = detail::load_yaml(text, name);
+  if (!root.IsMap()) throw ParseError(name, 0, "expected a YAML mapping of ROS parameters");
+  walk(root, name, p, report);
+}
+
 RosParamReport apply_ros_params(const std::vector<std::string>& files, sim::NavigatorParams& p) {
   RosParamReport out;
-  for (const std::string& file : files) {
-    const YAML::Node root = detail::load_yaml(detail::read_file(file, uint64_t(1) << 24), file);
-    if (!root.IsMap()) throw ParseError(file, 0, "expected a YAML mapping of ROS parameters");
-    walk(root, file, p, out);
-  }
+  for (const std::string& file : files)
+    apply_ros_params_text(detail::read_file(file, uint64_t(1) << 24), file, p, out);
   p.validate();
   return out;
 }

@@ -119,6 +119,10 @@ TEST(RosParams, BadValuesNameFileLineAndKey) {
   const YamlFile list("- 1\n- 2\n");
   EXPECT_TRUE(contains(error_of([&] { apply_ros_params({list.path}, p); }), "expected a YAML mapping"));
   EXPECT_FALSE(error_of([&] { apply_ros_params({"/nonexistent/dwa.yaml"}, p); }).empty());
+  // A key that is a list (YAML's "? [a, b]") escaped as yaml-cpp's bad conversion (the fuzzer).
+  const YamlFile complex_key("DWAPlannerROS:\n  max_vel_x: 0.5\n  ? [a, b]\n  : 1\n");
+  EXPECT_TRUE(contains(error_of([&] { apply_ros_params({complex_key.path}, p); }),
+                       complex_key.path + ":3: a parameter's name must be a plain word"));
   // Consistent values only: v_min above v_max is refused by the navigator's own check.
   const YamlFile crossed("max_vel_x: 0.2\nmin_vel_x: 0.5\n");
   EXPECT_THROW(apply_ros_params({crossed.path}, p), std::invalid_argument);

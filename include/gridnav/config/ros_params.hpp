@@ -27,5 +27,9 @@ struct RosParamReport {
 /// io::ParseError naming the file, line and key for a value of the wrong type or out of our range;
 /// std::invalid_argument when the result is inconsistent (NavigatorParams::validate).
 RosParamReport apply_ros_params(const std::vector<std::string>& files, sim::NavigatorParams& p);
+/// One file's text (named `name` in errors) applied over `p`, its keys added to `report`; no
+/// validate() (apply_ros_params validates once after all the files).
+void apply_ros_params_text(const std::string& text, const std::string& name, sim::NavigatorParams& p,
+                           RosParamReport& report);
 
 }  // namespace gridnav::config
