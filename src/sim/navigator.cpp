@@ -45,7 +45,9 @@ void Navigator::rebuild_maps() {
   CostmapParams c;
   if (params_.costmap) {
     c.inscribed_radius = inflation_;  // the planning grid's cells: lethal for the planner anyway
-    c.inflation_radius = std::max(inflation_, params_.cost_inflation_radius);
+    // nav2's rule: the costs reach at least the circumscribed radius, so a polygon robot's plan
+    // pays for passing where its corners would come near a wall.
+    c.inflation_radius = std::max({inflation_, params_.cost_inflation_radius, robot_reach_});
     c.cost_scaling_factor = params_.cost_scaling_factor;
     costmap_ = std::make_unique<Costmap>(belief_, resolution_, c);
   }
@@ -131,7 +133,7 @@ void Navigator::adopt(const std::vector<Cell>& waypoints) {
   o.sample_spacing = params_.sample_spacing;
   o.radius = 0.0;  // the inflated grid already keeps the robot clear; DWA checks the rest
   // With a costmap the curve crosses no cost the planned path does not (up to the inflation).
-  if (params_.costmap) o.keep_path_clearance = std::max(inflation_, params_.cost_inflation_radius);
+  if (costmap_) o.keep_path_clearance = costmap_->params().inflation_radius;
   reference_ = smooth::smooth_path(waypoints, *clearance_, o).samples;
   // The reference starts at the cell centre; the last sample is the goal itself.
   reference_.back().pose.x = goal_.x;
