@@ -142,21 +142,13 @@ double DwaPlanner::static_gap(Pose2D pose) const {
   thread_local std::vector<Point2D> placed;  // no allocation per pose
   footprint_.place(pose, placed);
   const double reach = d + R - footprint_.inscribed_radius() + 1e-9;
-  const double lx = pose.x - origin_.x, ly = pose.y - origin_.y;
-  const auto x0 = int32_t(std::floor((lx - reach) / resolution_)),
-             x1 = int32_t(std::floor((lx + reach) / resolution_));
-  const auto y0 = int32_t(std::floor((ly - reach) / resolution_)),
-             y1 = int32_t(std::floor((ly + reach) / resolution_));
   double best = std::numeric_limits<double>::infinity();
-  for (int32_t y = y0; y <= y1; ++y) {
-    for (int32_t x = x0; x <= x1; ++x) {
-      const bool blocked = grid_.in_bounds({x, y}) ? grid_.blocked(x, y) : border_;
-      if (!blocked) continue;
-      const Point2D c{origin_.x + (x + 0.5) * resolution_, origin_.y + (y + 0.5) * resolution_};
-      if (std::hypot(c.x - pose.x, c.y - pose.y) > reach) continue;
-      best = std::min(best, polygon_point_distance(placed, c) - cell_radius_);
-    }
-  }
+  for_blocked_cells_near(
+      grid_, resolution_, origin_, {pose.x, pose.y}, reach, border_, [&](int32_t x, int32_t y) {
+        const Point2D c{origin_.x + (x + 0.5) * resolution_, origin_.y + (y + 0.5) * resolution_};
+        if (std::hypot(c.x - pose.x, c.y - pose.y) > reach) return;
+        best = std::min(best, polygon_point_distance(placed, c) - cell_radius_);
+      });
   return std::min(best, d - footprint_.inscribed_radius() - cell_radius_);
 }
 

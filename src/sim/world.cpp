@@ -103,21 +103,14 @@ double World::static_gap(Pose2D pose, const Footprint& f, double cap) const {
   }
   if (best <= 0.0) return best;
   // Every blocked cell within reach of the circumscribed disc plus cap.
-  const double lx = pose.x - origin.x, ly = pose.y - origin.y;
   const double reach = f.circumscribed_radius() + std::min(cap, best) + resolution;
-  const auto x0 = int32_t(std::floor((lx - reach) / resolution)),
-             x1 = int32_t(std::floor((lx + reach) / resolution));
-  const auto y0 = int32_t(std::floor((ly - reach) / resolution)),
-             y1 = int32_t(std::floor((ly + reach) / resolution));
   const double half = 0.5 * resolution;
-  for (int32_t y = std::max(0, y0); y <= std::min(truth.height() - 1, y1); ++y) {
-    for (int32_t x = std::max(0, x0); x <= std::min(truth.width() - 1, x1); ++x) {
-      if (!truth.blocked(x, y)) continue;
-      const Point2D c = centre({x, y});
-      best = std::min(best, cell_shape == CellShape::Disc ? polygon_point_distance(placed, c) - half
-                                                          : polygon_box_distance(placed, c, {half, half}));
-    }
-  }
+  for_blocked_cells_near(
+      truth, resolution, origin, {pose.x, pose.y}, reach, false, [&](int32_t x, int32_t y) {
+        const Point2D c = centre({x, y});
+        best = std::min(best, cell_shape == CellShape::Disc ? polygon_point_distance(placed, c) - half
+                                                            : polygon_box_distance(placed, c, {half, half}));
+      });
   return std::min(best, cap);
 }
 
@@ -136,25 +129,18 @@ double World::static_gap(Point2D p, double r, double cap) const {
   if (best <= 0.0) return best;
   // Every blocked cell within reach of the disc plus cap.
   const double reach = r + std::min(cap, best) + resolution;
-  const auto x0 = int32_t(std::floor((lx - reach) / resolution));
-  const auto x1 = int32_t(std::floor((lx + reach) / resolution));
-  const auto y0 = int32_t(std::floor((ly - reach) / resolution));
-  const auto y1 = int32_t(std::floor((ly + reach) / resolution));
   const double half = 0.5 * resolution;
-  for (int32_t y = std::max(0, y0); y <= std::min(truth.height() - 1, y1); ++y) {
-    for (int32_t x = std::max(0, x0); x <= std::min(truth.width() - 1, x1); ++x) {
-      if (!truth.blocked(x, y)) continue;
-      const double cx = (x + 0.5) * resolution, cy = (y + 0.5) * resolution;
-      double d = 0.0;
-      if (cell_shape == CellShape::Disc) {
-        d = std::hypot(lx - cx, ly - cy) - half;
-      } else {
-        const double ex = std::abs(lx - cx) - half, ey = std::abs(ly - cy) - half;
-        d = ex <= 0.0 && ey <= 0.0 ? std::max(ex, ey) : std::hypot(std::max(ex, 0.0), std::max(ey, 0.0));
-      }
-      best = std::min(best, d - r);
+  for_blocked_cells_near(truth, resolution, origin, p, reach, false, [&](int32_t x, int32_t y) {
+    const double cx = (x + 0.5) * resolution, cy = (y + 0.5) * resolution;
+    double d = 0.0;
+    if (cell_shape == CellShape::Disc) {
+      d = std::hypot(lx - cx, ly - cy) - half;
+    } else {
+      const double ex = std::abs(lx - cx) - half, ey = std::abs(ly - cy) - half;
+      d = ex <= 0.0 && ey <= 0.0 ? std::max(ex, ey) : std::hypot(std::max(ex, 0.0), std::max(ey, 0.0));
     }
-  }
+    best = std::min(best, d - r);
+  });
   return std::min(best, cap);
 }
 

@@ -1,5 +1,7 @@
 #pragma once
 // The occupancy grid every planner works on.
+#include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -72,5 +74,31 @@ class Grid {
   std::vector<uint64_t> rows_;
   std::vector<uint64_t> cols_;
 };
+
+/// Calls visit(x, y) for every blocked cell of `grid` in the square window of half-size `reach`
+/// [m] round `p`, cells `resolution` [m] wide with cell (0, 0)'s lower-left corner at `origin`:
+/// x from floor((p.x - origin.x - reach) / resolution) to floor((p.x - origin.x + reach) /
+/// resolution), y alike. Cells outside the grid are visited as blocked when outside_blocked,
+/// else skipped. The one copy of the window the simulator's and DWA's exact gaps search.
+template <class Visit>
+void for_blocked_cells_near(const Grid& grid, double resolution, Point2D origin, Point2D p, double reach,
+                            bool outside_blocked, Visit&& visit) {
+  const double lx = p.x - origin.x, ly = p.y - origin.y;
+  auto x0 = int32_t(std::floor((lx - reach) / resolution)),
+       x1 = int32_t(std::floor((lx + reach) / resolution));
+  auto y0 = int32_t(std::floor((ly - reach) / resolution)),
+       y1 = int32_t(std::floor((ly + reach) / resolution));
+  if (!outside_blocked) {
+    x0 = std::max(x0, int32_t(0));
+    y0 = std::max(y0, int32_t(0));
+    x1 = std::min(x1, grid.width() - 1);
+    y1 = std::min(y1, grid.height() - 1);
+  }
+  for (int32_t y = y0; y <= y1; ++y) {
+    for (int32_t x = x0; x <= x1; ++x) {
+      if (grid.in_bounds(x, y) ? grid.blocked(x, y) : outside_blocked) visit(x, y);
+    }
+  }
+}
 
 }  // namespace gridnav
