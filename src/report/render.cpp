@@ -174,18 +174,33 @@ void disc(cairo_t* cr, double x, double y, double radius_px) {
   cairo_fill(cr);
 }
 
-// The robot's outline placed at `pose`: a polygon footprint's, or the disc's.
-void robot_at(cairo_t* cr, const Frame& f, const Footprint& robot, Pose2D pose) {
-  if (robot.is_disc()) {
-    cairo_new_sub_path(cr);
-    cairo_arc(cr, f.px(pose.x), f.py(pose.y), robot.inscribed_radius() * f.scale, 0, 2 * kPi);
-    return;
-  }
+// The path of a polygon robot's outline placed at `pose`.
+void footprint_at(cairo_t* cr, const Frame& f, const Footprint& robot, Pose2D pose) {
   std::vector<Point2D> placed;
   robot.place(pose, placed);
   cairo_move_to(cr, f.px(placed[0].x), f.py(placed[0].y));
   for (size_t i = 1; i < placed.size(); ++i) cairo_line_to(cr, f.px(placed[i].x), f.py(placed[i].y));
   cairo_close_path(cr);
+}
+
+// A polygon robot: filled at the start, outlined along the trajectory each time it has moved its
+// own size (whether the footprint fits the gaps it drove through), and at the end.
+void draw_footprints(cairo_t* cr, const Frame& f, const Footprint& robot, const nlohmann::json& start,
+                     const nlohmann::json& trace) {
+  const double yaw = start.size() > 2 ? start.at(2).get<double>() : 0.0;
+  Pose2D last{start.at(0).get<double>(), start.at(1).get<double>(), yaw};
+  footprint_at(cr, f, robot, last);
+  cairo_fill(cr);
+  cairo_set_line_width(cr, 1.0);
+  const double spacing = 2.0 * robot.circumscribed_radius();
+  for (size_t i = 0; i < trace.size(); ++i) {
+    const nlohmann::json& s = trace[i];
+    const Pose2D p{s.at("x").get<double>(), s.at("y").get<double>(), s.at("yaw").get<double>()};
+    if (std::hypot(p.x - last.x, p.y - last.y) < spacing && i + 1 < trace.size()) continue;
+    footprint_at(cr, f, robot, p);
+    last = p;
+  }
+  cairo_stroke(cr);
 }
 
 // The map's outline and its axes in metres, ticks at a round step.
@@ -340,22 +355,7 @@ void draw_trace(cairo_t* cr, const nlohmann::json& t, const RenderOptions& o, co
   if (robot.is_disc()) {
     disc(cr, f.px(start.at(0).get<double>()), f.py(start.at(1).get<double>()), mark);
   } else {
-    // A polygon robot: filled at the start, outlined along the trajectory each time it has moved
-    // its own size (whether the footprint fits the gaps it drove through), and at the end.
-    const double yaw = start.size() > 2 ? start.at(2).get<double>() : 0.0;
-    Pose2D last{start.at(0).get<double>(), start.at(1).get<double>(), yaw};
-    robot_at(cr, f, robot, last);
-    cairo_fill(cr);
-    cairo_set_line_width(cr, 1.0);
-    const double spacing = 2.0 * robot.circumscribed_radius();
-    for (size_t i = 0; i < trace.size(); ++i) {
-      const nlohmann::json& s = trace[i];
-      const Pose2D p{s.at("x").get<double>(), s.at("y").get<double>(), s.at("yaw").get<double>()};
-      if (std::hypot(p.x - last.x, p.y - last.y) < spacing && i + 1 < trace.size()) continue;
-      robot_at(cr, f, robot, p);
-      last = p;
-    }
-    cairo_stroke(cr);
+    draw_footprints(cr, f, robot, start, trace);
   }
   colour(cr, kBlue);
   disc(cr, f.px(goal.at(0).get<double>()), f.py(goal.at(1).get<double>()), mark);
