@@ -1,14 +1,22 @@
 #!/usr/bin/env bash
-# Runs every parser fuzzer for a bounded time, seeded from the real data.
+# Runs every parser fuzzer for a bounded time, seeded from the real data and from the corpora a
+# campaign kept (fuzz/corpus/NAME.tar.gz, scripts/fuzz_campaign.sh).
 # usage: scripts/run_fuzzers.sh FUZZ_BUILD_DIR [SECONDS_EACH [GRIDNAV_BINARY]]
+# With GRIDNAV_FUZZ_WORK=DIR the corpora grow in DIR/NAME and are kept (the campaign's way);
+# without, in a temporary directory removed at the end.
 set -euo pipefail
 build=$(cd "$1" && pwd)
 seconds=${2:-20}
 here=$(cd "$(dirname "$0")/.." && pwd)
 shared="$here/../shared/data"
 fixtures="$here/tests/data"
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
+if [ -n "${GRIDNAV_FUZZ_WORK:-}" ]; then
+  mkdir -p "$GRIDNAV_FUZZ_WORK"
+  work=$(cd "$GRIDNAV_FUZZ_WORK" && pwd)
+else
+  work=$(mktemp -d)
+  trap 'rm -rf "$work"' EXIT
+fi
 
 seed() {  # seed NAME FILE...: copy the files that exist into NAME's corpus
   local name=$1; shift
@@ -50,6 +58,14 @@ mkdir -p "$work/trace"
 if [ -n "${3:-}" ] && [ -x "$3" ]; then
   "$3" simulate "$here/experiments/scenarios/crossing_mover.yaml" --trace "$work/trace/crossing.json" > /dev/null || true
 fi
+
+# The kept corpora of earlier campaigns.
+for kept in "$here"/fuzz/corpus/*.tar.gz; do
+  [ -f "$kept" ] || continue
+  name=$(basename "$kept" .tar.gz)
+  mkdir -p "$work/$name"
+  tar -xzf "$kept" -C "$work/$name"
+done
 
 status=0
 for name in movingai_map scen ascii npy pgm ros_yaml dwa_yaml scenario mrpb_config barn_metadata trace png ros_params; do
