@@ -42,8 +42,8 @@ void Navigator::rebuild_maps() {
   inflation_ =
       params_.inflation >= 0.0 ? params_.inflation : params_.dwa.robot.inscribed_radius() + 0.5 * resolution_;
   planning_ = inflated(inflation_);
-  CostmapParams c;
   if (params_.costmap) {
+    CostmapParams c;
     c.inscribed_radius = inflation_;  // the planning grid's cells: lethal for the planner anyway
     // nav2's rule: the costs reach at least the circumscribed radius, so a polygon robot's plan
     // pays for passing where its corners would come near a wall.
@@ -54,7 +54,7 @@ void Navigator::rebuild_maps() {
   // The map edge is an obstacle for the robot (leaving the map is a collision).
   clearance_ = std::make_unique<ClearanceMap>(belief_, resolution_, origin_, true);
   dwa_ = std::make_unique<control::DwaPlanner>(*clearance_, params_.dwa);
-  if (params_.costmap) dwa_->read_costmap(c);  // the clearance critic reads the same inflation
+  if (costmap_) dwa_->read_costmap(costmap_->params());  // the clearance critic reads the same inflation
 }
 
 Cell Navigator::free_cell_near(Cell c) const {
