@@ -76,6 +76,7 @@ target_link_libraries(gridnav_smooth PUBLIC gridnav_core PRIVATE $<BUILD_INTERFA
 add_library(gridnav_control
   src/control/diff_drive.cpp
   src/control/dynamic_window.cpp
+  src/control/contingency.cpp
   src/control/dwa.cpp
   src/control/dwa_params.cpp
   src/control/critics/heading.cpp

@@ -22,6 +22,7 @@ add_executable(gridnav_tests
   control/dwa_test.cpp
   control/critics_test.cpp
   control/rollout_test.cpp
+  control/contingency_test.cpp
   sim/sim_test.cpp
   sim/perception_test.cpp
   sim/encounters_test.cpp

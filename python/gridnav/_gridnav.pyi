@@ -79,6 +79,11 @@ class DwaParams:
     evasion: bool
     evasion_reverse: float
     mover_braking: bool
+    evasion_manoeuvres: bool
+    contingency: bool
+    contingency_reaction: float
+    contingency_time: float
+    contingency_candidates: int
     def __init__(self) -> None: ...
     @staticmethod
     def preset(name: str) -> DwaParams: ...

@@ -78,6 +78,7 @@ DwaParams DwaParams::improved() {
   p.mover_time_critic = true;
   p.evasion = true;
   p.mover_braking = true;
+  p.evasion_manoeuvres = true;
   return p;
 }
 
@@ -169,6 +170,7 @@ std::vector<Pose2D> DwaPlanner::rollout(Pose2D start, Twist2D command) const {
 RolloutSetup DwaPlanner::setup(const DwaInput& in, double d_near) const {
   RolloutSetup s;
   s.start = in.pose;
+  s.velocity = in.velocity;
   s.dt = params_.dt;
   s.steps = steps_;
   s.robot_radius = params_.robot.radius;
@@ -274,7 +276,10 @@ bool DwaPlanner::evade(const DwaInput& in, const RolloutSetup& setup, DwaResult&
   const RobotParams& R = params_.robot;
   const double reverse = params_.evasion_reverse_speed();
   const VelocityWindow window = dynamic_window(params_, in.velocity, in.v_limit, std::min(R.v_min, -reverse));
-  const std::vector<Rollout> rollouts = judge(window, setup);
+  std::vector<Rollout> rollouts = judge(window, setup);
+  if (params_.evasion_manoeuvres) {
+    for (Rollout& r : escape_rollouts(setup)) rollouts.push_back(std::move(r));
+  }
   int best = -1;
   for (int i = 0; i < int(rollouts.size()); ++i) {
     const Rollout& r = rollouts[size_t(i)];
@@ -358,6 +363,7 @@ DwaResult DwaPlanner::plan(const DwaInput& in) {
     out.score[i] = g;
     if (out.best < 0 || g > out.score[size_t(out.best)]) out.best = int(i);
   }
+  if (out.best >= 0 && P.contingency) keep_way_out(in, s, out);
   if (out.best >= 0) {
     out.status = DwaResult::Status::Ok;
     out.command = out.samples[size_t(out.best)];

@@ -38,6 +38,11 @@ void check_work(const D& p) {
   if (stand > kMaxSteps) {
     refuse("stand_time / dt = " + number_text(stand) + " steps; at most " + number_text(kMaxSteps));
   }
+  const double escape = std::round((p.contingency_reaction + p.contingency_time) / p.dt);
+  if (escape > kMaxSteps) {
+    refuse("(contingency_reaction + contingency_time) / dt = " + number_text(escape) + " steps; at most " +
+           number_text(kMaxSteps));
+  }
   // The window spans at most 2 accel dt (2 alpha dt) and the speeds allowed (evading reverses to
   // half of v_max, or evasion_reverse).
   const R& r = p.robot;
@@ -148,8 +153,22 @@ const std::vector<Param<DwaParams>>& dwa_param_table() {
                      [](D& p) -> bool& { return p.evasion; }),
       Row::make_number("evasion_reverse", "m/s", "reversing speed allowed when evading; <= 0: half of v_max",
                        -kInf, kInf, false, false, [](D& p) -> double& { return p.evasion_reverse; }),
+      Row::make_flag("evasion_manoeuvres",
+                     "evading, also weigh braking, turning and reversing manoeuvres within the accelerations",
+                     [](D& p) -> bool& { return p.evasion_manoeuvres; }),
       Row::make_flag("mover_braking", "Va against the movers where they are now too",
                      [](D& p) -> bool& { return p.mover_braking; }),
+      Row::make_flag(
+          "contingency",
+          "the command keeps an escape should a mover forecast at constant velocity turn back or aside now",
+          [](D& p) -> bool& { return p.contingency; }),
+      Row::make_number("contingency_reaction", "s",
+                       "contingency: the command is driven this long before the escape", 0, 10, false, false,
+                       [](D& p) -> double& { return p.contingency_reaction; }),
+      Row::make_number("contingency_time", "s", "contingency: the escape keeps clear this long", 0, 100, true,
+                       false, [](D& p) -> double& { return p.contingency_time; }),
+      Row::make_integer("contingency_candidates", "contingency: the best-scored commands tried, in order", 1,
+                        1000, [](D& p) -> int& { return p.contingency_candidates; }),
   };
   return table;
 }

@@ -9,6 +9,7 @@
 #include <string_view>
 #include <vector>
 
+#include "gridnav/control/contingency.hpp"
 #include "gridnav/control/critics.hpp"
 #include "gridnav/control/diff_drive.hpp"
 #include "gridnav/control/dynamic_window.hpp"
@@ -94,11 +95,19 @@ struct DwaParams {
   double stand_time = 3.0;         // [s] after the horizon, braking and then standing
   bool mover_time_critic = false;  // a cost for a short time to collision (rollout + stop)
   double mover_time_weight = 0.2;
-  bool evasion = false;          // no admissible rollout because of movers: drive the one that
-                                 // meets them last (reversing down to -evasion_reverse)
-  double evasion_reverse = 0.0;  // [m/s] <= 0: half of v_max (evasion_reverse_speed())
-  bool mover_braking = false;    // Va against the movers where they are now too: the robot can stop
-                                 // before a mover that stops dead (or turns back) in front of it
+  bool evasion = false;               // no admissible rollout because of movers: drive the one that
+                                      // meets them last (reversing down to -evasion_reverse)
+  double evasion_reverse = 0.0;       // [m/s] <= 0: half of v_max (evasion_reverse_speed())
+  bool evasion_manoeuvres = false;    // the evasion also weighs manoeuvres: braking, turning or
+                                      // reversing towards a target speed within the accelerations
+                                      // (a constant command cannot brake within the horizon)
+  bool mover_braking = false;         // Va against the movers where they are now too: the robot can stop
+                                      // before a mover that stops dead (or turns back) in front of it
+  bool contingency = false;           // the command keeps an escape should a mover forecast at constant
+                                      // velocity turn back or aside now (control/contingency.hpp)
+  double contingency_reaction = 0.2;  // [s] the robot drives the command this long before it escapes
+  double contingency_time = 3.0;      // [s] the escape keeps clear this long
+  int contingency_candidates = 30;    // the best-scored commands tried, in order
 
   /// The classic evaluation: the defaults, heading to the sub-goal (as Algorithm 1 hands it).
   static DwaParams classic();
@@ -166,6 +175,9 @@ struct DwaResult {
   double lambda = 1.0;                  // the velocity weight factor used
   double d_near = 0.0;                  // [m] free distance at the current pose
   int admissible_count = 0;
+  /// With DwaParams::contingency: false when none of the best-scored commands kept an escape
+  /// from every turn hypothesis (the best as scored was chosen).
+  bool way_out = true;
 };
 
 /// One DWA planner for one static map; its buffers are reused across cycles.
@@ -198,6 +210,17 @@ class DwaPlanner {
   std::vector<Rollout> judge(const VelocityWindow& window, const RolloutSetup& setup) const;
   void score(const DwaInput& in, const std::vector<Rollout>& rollouts, DwaResult& out) const;
   bool evade(const DwaInput& in, const RolloutSetup& setup, DwaResult& out) const;
+  /// Contingency: among the best-scored commands, the first that keeps a way out of every turn
+  /// hypothesis becomes the best (src/control/contingency.cpp).
+  void keep_way_out(const DwaInput& in, const RolloutSetup& setup, DwaResult& out) const;
+  bool keeps_way_out(const RolloutSetup& setup, Twist2D u,
+                     const std::vector<TurnHypothesis>& hypotheses) const;
+  /// An escape manoeuvre against the predicted movers: from the current velocity towards
+  /// `target` within the accelerations, over the horizon and the stand steps; its command is the
+  /// velocity after the first step.
+  Rollout escape_rollout(const RolloutSetup& setup, Twist2D target) const;
+  /// The escapes the evasion weighs beside the window's constant commands.
+  std::vector<Rollout> escape_rollouts(const RolloutSetup& setup) const;
 
   ClearanceEstimator clearance_;
   Grid grid_;  // the map's blocked cells, for the polygon's exact gap

@@ -43,6 +43,7 @@ struct Rollout {
 
 struct RolloutSetup {
   Pose2D start;
+  Twist2D velocity;           // the robot's now (escape manoeuvres start from it)
   double dt = 0.1;            // [s]
   int steps = 30;             // the horizon is steps * dt
   double robot_radius = 0.3;  // [m]

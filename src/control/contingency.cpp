@@ -1,0 +1,164 @@
+#include "gridnav/control/contingency.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "gridnav/control/dwa.hpp"
+
+namespace gridnav::control {
+namespace {
+
+constexpr double kMinSpeed = 0.05;  // [m/s] a slower mover turning cannot surprise the robot
+
+Point2D rotated(Point2D v, double angle) {
+  const double c = std::cos(angle), s = std::sin(angle);
+  return {c * v.x - s * v.y, s * v.x + c * v.y};
+}
+
+double toward(double from, double to, double step) {
+  return from < to ? std::min(to, from + step) : std::max(to, from - step);
+}
+
+}  // namespace
+
+std::vector<TurnHypothesis> turn_hypotheses(const std::vector<MovingObstacle>& movers, Point2D robot,
+                                            double robot_radius, double robot_speed, double time) {
+  std::vector<TurnHypothesis> out;
+  for (size_t i = 0; i < movers.size(); ++i) {
+    const MovingObstacle& o = movers[i];
+    const double speed = std::hypot(o.velocity.x, o.velocity.y);
+    if (o.future || !(speed > kMinSpeed)) continue;
+    const double apart =
+        std::hypot(o.position.x - robot.x, o.position.y - robot.y) - o.reach() - robot_radius;
+    if (apart > (speed + robot_speed) * time) continue;
+    for (const double angle : {M_PI, 0.5 * M_PI, -0.5 * M_PI}) {
+      TurnHypothesis h{int(i), o};
+      h.obstacle.velocity = rotated(o.velocity, angle);
+      out.push_back(std::move(h));
+    }
+  }
+  return out;
+}
+
+std::vector<Twist2D> escape_targets(const RobotParams& robot, double v_now) {
+  std::vector<Twist2D> out;
+  for (const double v : {v_now, 0.0, robot.v_min, robot.v_max}) {
+    for (const double w : {0.0, robot.omega_max, -robot.omega_max}) {
+      const bool seen =
+          std::any_of(out.begin(), out.end(), [&](Twist2D t) { return t.v == v && t.omega == w; });
+      if (!seen) out.push_back({v, w});
+    }
+  }
+  return out;
+}
+
+void escape_step(Pose2D& pose, Twist2D& speed, Twist2D target, const RobotParams& robot, double dt) {
+  speed.v = toward(speed.v, target.v, robot.accel * dt);
+  speed.omega = toward(speed.omega, target.omega, robot.alpha * dt);
+  pose = step_pose(pose, speed, dt);
+}
+
+}  // namespace gridnav::control
+
+namespace gridnav::control {
+
+bool DwaPlanner::keeps_way_out(const RolloutSetup& s, Twist2D u,
+                               const std::vector<TurnHypothesis>& hypotheses) const {
+  const RobotParams& R = params_.robot;
+  const double dt = params_.dt;
+  const int reaction = int(std::lround(params_.contingency_reaction / dt));
+  const int horizon = std::max(1, int(std::lround(params_.contingency_time / dt)));
+  // The command's first poses, until the robot reacts.
+  std::vector<Pose2D> first{s.start};
+  for (int k = 1; k <= reaction; ++k) first.push_back(step_pose(first.back(), u, dt));
+  const std::vector<Twist2D> escapes = escape_targets(R, u.v);
+  RolloutSetup one = s;
+  std::vector<MovingObstacle> single(1);
+  one.movers = &single;
+  for (const TurnHypothesis& h : hypotheses) {
+    single[0] = h.obstacle;
+    const double speed = std::hypot(h.obstacle.velocity.x, h.obstacle.velocity.y);
+    // Between samples the gap cannot close by more than both speeds times a step.
+    const double margin = 0.5 * (std::max(std::abs(R.v_min), R.v_max) + speed) * dt;
+    auto clear = [&](Pose2D p, double t) { return movers_gap(one, p.x, p.y, p.yaw, t) > margin; };
+    bool reacts = true;
+    for (int k = 1; k <= reaction && reacts; ++k) reacts = clear(first[size_t(k)], k * dt);
+    if (!reacts) return false;
+    bool escaped = false;
+    for (size_t e = 0; e < escapes.size() && !escaped; ++e) {
+      Pose2D p = first.back();
+      Twist2D v = u;
+      escaped = true;
+      for (int j = 1; j <= horizon && escaped; ++j) {
+        escape_step(p, v, escapes[e], R, dt);
+        escaped = static_gap(p) > 0.0 && clear(p, (reaction + j) * dt);
+      }
+    }
+    if (!escaped) return false;
+  }
+  return true;
+}
+
+Rollout DwaPlanner::escape_rollout(const RolloutSetup& s, Twist2D target) const {
+  const RobotParams& R = params_.robot;
+  const double dt = params_.dt;
+  Rollout r;
+  Pose2D p = s.start;
+  Twist2D speed = s.velocity;
+  double previous = s.start_gap;
+  for (int j = 1; j <= steps_ + stand_steps_; ++j) {
+    escape_step(p, speed, target, R, dt);
+    if (j == 1) r.command = speed;
+    const double gs = static_gap(p);
+    r.least_static = std::min(r.least_static, gs);
+    if (gs <= 0.0) {
+      r.verdict = RolloutVerdict::CollisionStatic;
+      break;
+    }
+    const double gm = movers_gap(s, p.x, p.y, p.yaw, j * dt);
+    r.least_escape = std::min(r.least_escape, gm);
+    const double travel = (std::abs(speed.v) + std::abs(speed.omega) * s.turn_reach() + s.mover_speed) * dt;
+    if (gm <= 0.0 || (previous + gm - travel) / 2.0 <= 0.0) {
+      r.mover_contact = j * dt;
+      r.verdict = RolloutVerdict::CollisionMover;
+      break;
+    }
+    previous = gm;
+  }
+  r.end = p;
+  r.least_gap = std::min(r.least_static, r.least_escape);
+  return r;
+}
+
+std::vector<Rollout> DwaPlanner::escape_rollouts(const RolloutSetup& s) const {
+  const RobotParams& R = params_.robot;
+  std::vector<Rollout> out;
+  for (const double v : {std::min(R.v_min, -params_.evasion_reverse_speed()), 0.0, s.velocity.v, R.v_max}) {
+    for (const double f : {-1.0, -0.5, 0.0, 0.5, 1.0}) out.push_back(escape_rollout(s, {v, f * R.omega_max}));
+  }
+  return out;
+}
+
+void DwaPlanner::keep_way_out(const DwaInput& in, const RolloutSetup& s, DwaResult& out) const {
+  const RobotParams& R = params_.robot;
+  const double reach = params_.contingency_reaction + params_.contingency_time;
+  const std::vector<TurnHypothesis> hypotheses =
+      turn_hypotheses(in.movers, {in.pose.x, in.pose.y}, R.bounding_radius(), R.v_max, reach);
+  if (hypotheses.empty()) return;
+  std::vector<int> order;
+  for (int i = 0; i < int(out.score.size()); ++i) {
+    if (std::isfinite(out.score[size_t(i)])) order.push_back(i);
+  }
+  std::stable_sort(order.begin(), order.end(),
+                   [&](int a, int b) { return out.score[size_t(a)] > out.score[size_t(b)]; });
+  const size_t tries = std::min(order.size(), size_t(params_.contingency_candidates));
+  for (size_t k = 0; k < tries; ++k) {
+    if (keeps_way_out(s, out.samples[size_t(order[k])], hypotheses)) {
+      out.best = order[k];
+      return;
+    }
+  }
+  out.way_out = false;  // none of the best keeps one: the best as scored
+}
+
+}  // namespace gridnav::control
