@@ -732,8 +732,10 @@ class BenchDynamic(unittest.TestCase):
                for k, r in rows.items()}
         # (2026-12-17: the evasion's wider escape and the replayed forecasts moved the hard
         # sample from 18 to 14 reached; the tracker's manoeuvre restart from 14 to 15, its
-        # collisions driving into a mover 4 -> 1; README for the 100-world figures)
-        self.assertEqual(got, {"easy": (20, 0, 0), "medium": (20, 0, 0), "hard": (15, 4, 1)})
+        # collisions driving into a mover 4 -> 1; 2026-12-20: the evasion's manoeuvres and its
+        # tie-break for rollouts that meet a mover: hard 15 -> 12 reached, collisions 4 -> 1, one
+        # easy world a timeout; README for the 100-world figures)
+        self.assertEqual(got, {"easy": (19, 0, 0), "medium": (20, 0, 0), "hard": (12, 1, 1)})
 
 
 class Params(unittest.TestCase):

@@ -99,12 +99,12 @@ namespace {
 // Encounters round a robot driving at 1 m/s along +x: a disc mover at 0.8 m/s from each point of
 // a grid ahead and beside it, in each of 8 directions, turning back after `turn` seconds (never
 // when turn is infinite). Counts the encounters that end in contact.
-int contacts(const DwaParams& p, double turn) {
+int contacts(const DwaParams& p, double turn, double speed = 0.8) {
   int hits = 0;
   for (double x = 0.8; x <= 2.4; x += 0.5) {
     for (double y = -1.5; y <= 1.5; y += 0.5) {
       for (int a = 0; a < 8; ++a) {
-        const Point2D v{0.8 * std::cos(a * M_PI / 4), 0.8 * std::sin(a * M_PI / 4)};
+        const Point2D v{speed * std::cos(a * M_PI / 4), speed * std::sin(a * M_PI / 4)};
         auto mover = [&](double t) {
           const double ahead = std::min(t, turn), back = std::max(0.0, t - turn);
           const double sign = t < turn ? 1.0 : -1.0;
@@ -122,12 +122,16 @@ int contacts(const DwaParams& p, double turn) {
 }  // namespace
 
 TEST(Evasion, ManoeuvresMeetFewerMovers) {
-  // A constant command cannot brake within the horizon; a manoeuvre can (braking, turning or
-  // reversing within the accelerations).
+  // A fast mover that turns back surprises the robot; a constant command cannot brake within the
+  // horizon, a manoeuvre can (braking, turning or reversing within the accelerations).
   DwaParams with = agile(), without = agile();
   without.evasion_manoeuvres = false;
-  const int a = contacts(with, INFINITY), b = contacts(without, INFINITY);
-  std::printf("movers at constant velocity: %d contacts with the evasion's manoeuvres, %d without\n", a, b);
+  const int a = contacts(with, 0.5, 1.0) + contacts(with, 1.5, 1.0);
+  const int b = contacts(without, 0.5, 1.0) + contacts(without, 1.5, 1.0);
+  std::printf(
+      "movers at 1 m/s turning back after 0.5 or 1.5 s: %d contacts with the evasion's manoeuvres, %d "
+      "without\n",
+      a, b);
   EXPECT_LT(a, b);
 }
 

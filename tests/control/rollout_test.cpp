@@ -94,6 +94,23 @@ TEST(Rollout, LeastEscapeFavoursLeavingAMoversLine) {
   EXPECT_GT(aside.least_escape, stand.least_escape + 0.3);
 }
 
+TEST(Rollout, AMoverContactKeepsHowNarrowlyItMet) {
+  // The evasion's tie-break between rollouts that meet a mover at the same time: one that
+  // collided must not look like an open escape (+inf).
+  RolloutSetup s;
+  s.start = {0, 0, 0};
+  s.steps = 30;
+  s.start_gap = s.start_static = 1.0;
+  const std::vector<MovingObstacle> movers{{{1.5, 0.0}, {-1.0, 0.0}, 0.3}};
+  s.movers = &movers;
+  s.mover_speed = 1.0;
+  auto open = [](Point2D) { return 5.0; };
+  const Rollout r = roll_out(s, {1.0, 0.0}, open);
+  EXPECT_EQ(r.verdict, RolloutVerdict::CollisionMover);
+  EXPECT_TRUE(std::isfinite(r.least_escape));
+  EXPECT_LT(r.least_escape, 0.5);
+}
+
 TEST(Rollout, LeastEscapeIsNotCappedByAWallAtTheStart) {
   // The robot starting 0.1 m from a wall (the start's gap): the wall is every rollout's, so the
   // escape from the mover still tells standing from driving aside.

@@ -172,7 +172,10 @@ Rollout roll_out(const RolloutSetup& s, Twist2D u, const StaticGap& static_gap, 
     if (r.least_gap <= 0.0) {
       const bool mover = r.least_static > 0.0;
       r.verdict = mover ? RolloutVerdict::CollisionMover : RolloutVerdict::CollisionStatic;
-      if (mover) r.mover_contact = k * dt;
+      if (mover) {
+        r.mover_contact = k * dt;
+        r.least_escape = least_mover;  // how narrowly it meets them (the evasion's tie-break)
+      }
       break;
     }
   }
