@@ -64,6 +64,7 @@ py::dict dwa_result_dict(const control::DwaResult& r) {
   out["lambda"] = r.lambda;
   out["d_near"] = r.d_near;
   out["admissible_count"] = r.admissible_count;
+  out["way_out"] = r.way_out;
   return out;
 }
 
@@ -152,7 +153,8 @@ void bind_dwa_planner(py::module_& m) {
           "admissible, "
           "verdict (why each rollout is or is not admissible), score, min_gap [m], mover_contact [s], "
           "critics "
-          "{name: (weight, raw, normalized)}, lambda, d_near [m], admissible_count")
+          "{name: (weight, raw, normalized)}, lambda, d_near [m], admissible_count, way_out (False when "
+          "none of the best commands kept an escape from a mover's unseen turn, with contingency on)")
       .def("read_costmap", &PyDwa::read_costmap, py::arg("costmap"),
            "From now on the clearance critic scores a rollout by the highest inflation cost it crosses "
            "(nav2 DWB's BaseObstacle), with this Costmap's inscribed_radius, inflation_radius and "

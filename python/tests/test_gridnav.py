@@ -132,6 +132,7 @@ def test_dwa_cycle_and_its_critics():
     mover = gridnav.MovingObstacle((2.6, 5.0), (-0.5, 0.0), radius=0.3)
     blocked = d.plan((2.0, 5.0, 0.0), (0.0, 0.0), (8.0, 5.0), movers=[mover])
     assert blocked["admissible_count"] < out["admissible_count"]
+    assert out["way_out"] and params.contingency and params.evasion_manoeuvres
     bad = gridnav.DwaParams.preset("classic")
     bad.dt = float("nan")
     with pytest.raises(ValueError, match="dt"):

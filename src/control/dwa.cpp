@@ -79,6 +79,7 @@ DwaParams DwaParams::improved() {
   p.evasion = true;
   p.mover_braking = true;
   p.evasion_manoeuvres = true;
+  p.contingency = true;
   return p;
 }
 

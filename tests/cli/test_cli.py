@@ -733,9 +733,9 @@ class BenchDynamic(unittest.TestCase):
         # (2026-12-17: the evasion's wider escape and the replayed forecasts moved the hard
         # sample from 18 to 14 reached; the tracker's manoeuvre restart from 14 to 15, its
         # collisions driving into a mover 4 -> 1; 2026-12-20: the evasion's manoeuvres and its
-        # tie-break for rollouts that meet a mover: hard 15 -> 12 reached, collisions 4 -> 1, one
-        # easy world a timeout; README for the 100-world figures)
-        self.assertEqual(got, {"easy": (19, 0, 0), "medium": (20, 0, 0), "hard": (12, 1, 1)})
+        # tie-break for rollouts that meet a mover, the contingency against unseen turns: hard 15
+        # reached, collisions 4 -> 1, one easy world a timeout; README for the 100-world figures)
+        self.assertEqual(got, {"easy": (19, 0, 0), "medium": (20, 0, 0), "hard": (15, 1, 1)})
 
 
 class Params(unittest.TestCase):
@@ -755,7 +755,7 @@ class Params(unittest.TestCase):
     def test_plain(self):
         code, out, _ = run("params")
         self.assertEqual(code, 0)
-        self.assertEqual(len(out.splitlines()), 77)  # 27 navigator, 12 tracker, 8 robot and 30 other DWA rows
+        self.assertEqual(len(out.splitlines()), 82)  # 27 navigator, 12 tracker, 8 robot and 35 other DWA rows
 
 
 class BenchPhases(unittest.TestCase):

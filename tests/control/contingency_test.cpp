@@ -125,6 +125,7 @@ TEST(Evasion, ManoeuvresMeetFewerMovers) {
   // A fast mover that turns back surprises the robot; a constant command cannot brake within the
   // horizon, a manoeuvre can (braking, turning or reversing within the accelerations).
   DwaParams with = agile(), without = agile();
+  with.contingency = without.contingency = false;  // the manoeuvres alone
   without.evasion_manoeuvres = false;
   const int a = contacts(with, 0.5, 1.0) + contacts(with, 1.5, 1.0);
   const int b = contacts(without, 0.5, 1.0) + contacts(without, 1.5, 1.0);
@@ -137,7 +138,7 @@ TEST(Evasion, ManoeuvresMeetFewerMovers) {
 
 TEST(Contingency, FewerContactsWhenAMoverTurnsBack) {
   DwaParams with = agile(), without = agile();
-  with.contingency = true;
+  without.contingency = false;
   const int a = contacts(with, 1.0), b = contacts(without, 1.0);
   std::printf("movers turning back after 1 s: %d contacts with the contingency, %d without\n", a, b);
   EXPECT_LT(a, b);
@@ -146,7 +147,7 @@ TEST(Contingency, FewerContactsWhenAMoverTurnsBack) {
 TEST(Contingency, ChangesNothingWithoutAMoverInReach) {
   Open o;
   DwaParams with = agile(), without = agile();
-  with.contingency = true;
+  without.contingency = false;
   const std::vector<MovingObstacle> far{{{9.0, 9.0}, {0.5, 0.0}, 0.3}};
   DwaPlanner a(o.map, with), b(o.map, without);
   const DwaInput in{{0, 0, 0}, {0.5, 0.0}, {8, 0}, {8, 0}, far};
@@ -164,7 +165,7 @@ TEST(Contingency, SaysWhenNoCommandKeepsAWayOut) {
   }
   const ClearanceMap map{g, 0.25, {-10.0, -10.0}};
   DwaParams p = agile();
-  p.contingency = true;
+  p.contingency_time = 3.0;
   DwaPlanner dwa(map, p);
   const std::vector<MovingObstacle> ahead{{{1.6, 0.125}, {0.6, 0.0}, 0.3}};
   const DwaResult r = dwa.plan({{0, 0.125, 0}, {0.4, 0.0}, {8, 0.125}, {8, 0.125}, ahead});

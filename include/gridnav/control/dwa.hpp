@@ -105,8 +105,8 @@ struct DwaParams {
                                       // before a mover that stops dead (or turns back) in front of it
   bool contingency = false;           // the command keeps an escape should a mover forecast at constant
                                       // velocity turn back or aside now (control/contingency.hpp)
-  double contingency_reaction = 0.2;  // [s] the robot drives the command this long before it escapes
-  double contingency_time = 3.0;      // [s] the escape keeps clear this long
+  double contingency_reaction = 0.3;  // [s] the robot drives the command this long before it escapes
+  double contingency_time = 1.5;      // [s] the escape keeps clear this long
   int contingency_candidates = 30;    // the best-scored commands tried, in order
 
   /// The classic evaluation: the defaults, heading to the sub-goal (as Algorithm 1 hands it).
