@@ -68,7 +68,9 @@ for kept in "$here"/fuzz/corpus/*.tar.gz; do
 done
 
 status=0
-for name in movingai_map scen ascii npy pgm ros_yaml dwa_yaml scenario mrpb_config barn_metadata trace png ros_params; do
+mapfile -t names < <(grep -E '^[a-z_]+$' "$here/fuzz/targets.txt")  # the names, once
+[ "${#names[@]}" -gt 0 ] || { echo "run_fuzzers.sh: no fuzzer named in fuzz/targets.txt" >&2; exit 2; }
+for name in "${names[@]}"; do
   bin="$build/fuzz/fuzz_$name"
   mkdir -p "$work/$name" "$work/$name-artifacts"
   if "$bin" -max_total_time="$seconds" -max_len=65536 -timeout=10 -rss_limit_mb=2048 \
