@@ -58,9 +58,7 @@ void escape_step(Pose2D& pose, Twist2D& speed, Twist2D target, const RobotParams
   pose = step_pose(pose, speed, dt);
 }
 
-}  // namespace gridnav::control
-
-namespace gridnav::control {
+// The planner's side: the contingency's check and the evasion's manoeuvres.
 
 bool DwaPlanner::keeps_way_out(const RolloutSetup& s, Twist2D u,
                                const std::vector<TurnHypothesis>& hypotheses) const {
@@ -78,8 +76,10 @@ bool DwaPlanner::keeps_way_out(const RolloutSetup& s, Twist2D u,
   for (const TurnHypothesis& h : hypotheses) {
     single[0] = h.obstacle;
     const double speed = std::hypot(h.obstacle.velocity.x, h.obstacle.velocity.y);
-    // Between samples the gap cannot close by more than both speeds times a step.
-    const double margin = 0.5 * (std::max(std::abs(R.v_min), R.v_max) + speed) * dt;
+    // Between samples the gap cannot close by more than both speeds (a polygon's corners
+    // turning too) times a step.
+    const double robot_speed = std::max(std::abs(R.v_min), R.v_max) + R.omega_max * s.turn_reach();
+    const double margin = 0.5 * (robot_speed + speed) * dt;
     auto clear = [&](Pose2D p, double t) { return movers_gap(one, p.x, p.y, p.yaw, t) > margin; };
     bool reacts = true;
     for (int k = 1; k <= reaction && reacts; ++k) reacts = clear(first[size_t(k)], k * dt);

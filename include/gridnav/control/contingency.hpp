@@ -1,11 +1,11 @@
 #pragma once
 // [ours] Contingency against a mover's unseen turn. A mover the robot has no history for is
 // forecast at constant velocity, and that forecast is wrong the moment it turns at a waypoint
-// the robot has not seen it use: every collision left in `bench dynamic` came within about 2 s
-// of such a turn (README). A careful driver keeps a way out should the mover ahead turn back
-// or aside now: the command chosen must leave the robot, after its reaction time, one escape
-// (a braking, turning, reversing or accelerating manoeuvre within its limits) that keeps clear
-// of the turned mover and the map for the contingency horizon.
+// the robot has not seen it use: each of the 15 collisions of `bench dynamic --seed 3` hard came
+// within 2.2 s of such a turn before this was built (README). A careful driver keeps a way out should the
+// mover ahead turn back or aside now: the command chosen must leave the robot, after its reaction time, one
+// escape (a braking, turning, reversing or accelerating manoeuvre within its limits) that keeps clear of the
+// turned mover and the map for the contingency horizon.
 #include <vector>
 
 #include "gridnav/control/diff_drive.hpp"
