@@ -66,7 +66,7 @@ void check_work(const D& p) {
 
 const std::vector<Param<RobotParams>>& robot_param_table() {
   static const std::vector<Param<R>> table{
-      RobotRow::make_number("radius", "m", "radius of the robot's disc", 0.0, kInf, false, false,
+      RobotRow::make_number("radius", "m", "radius of the robot's disc", 0.0, kInf, true, false,
                             [](R& r) -> double& { return r.radius; }),
       RobotRow::make_number("wheel_base", "m", "distance between the wheels (for the wheel speeds)", 0.0,
                             kInf, true, false, [](R& r) -> double& { return r.wheel_base; }),

@@ -86,6 +86,18 @@ TEST(ScenarioLimits, AGoalTheRobotCannotReachIsRefused) {
   EXPECT_EQ(with_goal("[5.7, 2.0]"), "");
 }
 
+TEST(ScenarioLimits, ARobotOfNoSizeIsRefused) {
+  // Found by fuzz_scenario: radius 0 passed the range check and threw from the footprint.
+  const std::string e = io::error_of([&] {
+    parse_scenario("map: " + room_map() + "\nresolution: 1.0\nstart: [1.0, 2.0, 0]\ngoal: [4.0, 2.0]\n" +
+                       "dwa: {robot: {radius: 0}}\n",
+                   "s.yaml");
+  });
+  EXPECT_NE(e.find("s.yaml:"), std::string::npos) << e;
+  EXPECT_NE(e.find("robot.radius"), std::string::npos) << e;
+  EXPECT_NE(e.find("> 0"), std::string::npos) << e;
+}
+
 TEST(ScenarioTracker, TheTrackersKeysAreReadAndCheckedWithFileAndLine) {
   Scenario s;
   EXPECT_EQ(error_of_scenario(
