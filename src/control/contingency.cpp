@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 
 #include "gridnav/control/dwa.hpp"
 
@@ -17,6 +18,19 @@ Point2D rotated(Point2D v, double angle) {
 
 double toward(double from, double to, double step) {
   return from < to ? std::min(to, from + step) : std::max(to, from - step);
+}
+
+// Every (v, omega) of the two lists, each pair once, v major: the targets of the escapes.
+std::vector<Twist2D> distinct_targets(std::initializer_list<double> vs, std::initializer_list<double> ws) {
+  std::vector<Twist2D> out;
+  for (const double v : vs) {
+    for (const double w : ws) {
+      const bool seen =
+          std::any_of(out.begin(), out.end(), [&](Twist2D t) { return t.v == v && t.omega == w; });
+      if (!seen) out.push_back({v, w});
+    }
+  }
+  return out;
 }
 
 }  // namespace
@@ -41,15 +55,7 @@ std::vector<TurnHypothesis> turn_hypotheses(const std::vector<MovingObstacle>& m
 }
 
 std::vector<Twist2D> escape_targets(const RobotParams& robot, double v_now) {
-  std::vector<Twist2D> out;
-  for (const double v : {v_now, 0.0, robot.v_min, robot.v_max}) {
-    for (const double w : {0.0, robot.omega_max, -robot.omega_max}) {
-      const bool seen =
-          std::any_of(out.begin(), out.end(), [&](Twist2D t) { return t.v == v && t.omega == w; });
-      if (!seen) out.push_back({v, w});
-    }
-  }
-  return out;
+  return distinct_targets({v_now, 0.0, robot.v_min, robot.v_max}, {0.0, robot.omega_max, -robot.omega_max});
 }
 
 void escape_step(Pose2D& pose, Twist2D& speed, Twist2D target, const RobotParams& robot, double dt) {
@@ -73,12 +79,12 @@ bool DwaPlanner::keeps_way_out(const RolloutSetup& s, Twist2D u,
   RolloutSetup one = s;
   std::vector<MovingObstacle> single(1);
   one.movers = &single;
+  // Between samples the gap cannot close by more than both speeds (a polygon's corners turning
+  // too) times a step.
+  const double robot_speed = std::max(std::abs(R.v_min), R.v_max) + R.omega_max * s.turn_reach();
   for (const TurnHypothesis& h : hypotheses) {
     single[0] = h.obstacle;
     const double speed = std::hypot(h.obstacle.velocity.x, h.obstacle.velocity.y);
-    // Between samples the gap cannot close by more than both speeds (a polygon's corners
-    // turning too) times a step.
-    const double robot_speed = std::max(std::abs(R.v_min), R.v_max) + R.omega_max * s.turn_reach();
     const double margin = 0.5 * (robot_speed + speed) * dt;
     auto clear = [&](Pose2D p, double t) { return movers_gap(one, p.x, p.y, p.yaw, t) > margin; };
     bool reacts = true;
@@ -133,8 +139,11 @@ Rollout DwaPlanner::escape_rollout(const RolloutSetup& s, Twist2D target) const 
 std::vector<Rollout> DwaPlanner::escape_rollouts(const RolloutSetup& s) const {
   const RobotParams& R = params_.robot;
   std::vector<Rollout> out;
-  for (const double v : {std::min(R.v_min, -params_.evasion_reverse_speed()), 0.0, s.velocity.v, R.v_max}) {
-    for (const double f : {-1.0, -0.5, 0.0, 0.5, 1.0}) out.push_back(escape_rollout(s, {v, f * R.omega_max}));
+  const double w = R.omega_max;
+  for (const Twist2D target :
+       distinct_targets({std::min(R.v_min, -params_.evasion_reverse_speed()), 0.0, s.velocity.v, R.v_max},
+                        {-w, -0.5 * w, 0.0, 0.5 * w, w})) {
+    out.push_back(escape_rollout(s, target));
   }
   return out;
 }
