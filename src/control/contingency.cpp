@@ -79,6 +79,7 @@ bool DwaPlanner::keeps_way_out(const RolloutSetup& s, Twist2D u,
   RolloutSetup one = s;
   std::vector<MovingObstacle> single(1);
   one.movers = &single;
+  one.centres = nullptr;  // the hypotheses' own centres
   // Between samples the gap cannot close by more than both speeds (a polygon's corners turning
   // too) times a step.
   const double robot_speed = std::max(std::abs(R.v_min), R.v_max) + R.omega_max * s.turn_reach();
@@ -121,7 +122,7 @@ Rollout DwaPlanner::escape_rollout(const RolloutSetup& s, Twist2D target) const 
       r.verdict = RolloutVerdict::CollisionStatic;
       break;
     }
-    const double gm = movers_gap(s, p.x, p.y, p.yaw, j * dt);
+    const double gm = movers_gap_step(s, p.x, p.y, p.yaw, j);
     r.least_escape = std::min(r.least_escape, gm);
     const double travel = (std::abs(speed.v) + std::abs(speed.omega) * s.turn_reach() + s.mover_speed) * dt;
     if (gm <= 0.0 || (previous + gm - travel) / 2.0 <= 0.0) {

@@ -94,19 +94,6 @@ DwaParams DwaParams::paper() {
   return p;
 }
 
-double gap(const MovingObstacle& o, Point2D p, double t, double robot_radius) {
-  return shape_gap(o, o.centre_at(t), p, robot_radius);
-}
-
-double shape_gap(const MovingObstacle& o, Point2D centre, Point2D p, double robot_radius) {
-  const double dx = p.x - centre.x, dy = p.y - centre.y;
-  if (!o.box) return std::sqrt(dx * dx + dy * dy) - o.radius - robot_radius;
-  const double ex = std::abs(dx) - o.half_extent.x, ey = std::abs(dy) - o.half_extent.y;
-  if (ex <= 0.0 && ey <= 0.0) return std::max(ex, ey) - robot_radius;  // inside: penetration
-  const double ox = std::max(ex, 0.0), oy = std::max(ey, 0.0);
-  return std::sqrt(ox * ox + oy * oy) - robot_radius;
-}
-
 DwaPlanner::DwaPlanner(const ClearanceMap& map, const DwaParams& params) : params_(params) {
   params_.validate();
   critics_ = make_critics(params_);  // once: the switches do not change
@@ -329,6 +316,7 @@ DwaResult DwaPlanner::plan(const DwaInput& in) {
   // Free distance now, for lambda and the bound between the rollouts' first poses.
   const Point2D here{in.pose.x, in.pose.y};
   RolloutSetup s = setup(in, 0.0);
+  tabulate_centres(s, steps_ + stand_steps_, centres_);
   out.d_near = std::min(static_gap(in.pose), movers_gap(s, here.x, here.y, in.pose.yaw, 0.0));
   s.start_gap = out.d_near;
   const VelocityWindow window = dynamic_window(P, in.velocity, in.v_limit, R.v_min);

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <memory>
+
 #include "gridnav/control/dwa.hpp"
 #include "gridnav/control/dynamic_window.hpp"
 
@@ -159,6 +161,44 @@ TEST(Dwa, SafeStopAndEvasion) {
       EXPECT_EQ(s.verdict[i], RolloutVerdict::MoverAfterStop);
     }
   }
+}
+
+TEST(Rollout, TheCycleTableOfCentresChangesNothing) {
+  // Movers on a constant velocity, along a forecast that runs out, and a box: the rollouts with
+  // the centres tabulated once a cycle equal those computing them per step, bit for bit.
+  auto future =
+      std::make_shared<const std::vector<Point2D>>(std::vector<Point2D>{{2, 1}, {2.1, 0.9}, {2.2, 0.7}});
+  MovingObstacle box{{1.5, -1.0}, {0.0, 0.4}, 0.3, true, {0.3, 0.2}};
+  MovingObstacle along{{2, 1}, {0.3, -0.5}, 0.25};
+  along.future = future;
+  const std::vector<MovingObstacle> movers{{{3.0, 0.5}, {-0.6, 0.0}, 0.3}, box, along};
+  RolloutSetup plain;
+  plain.start = {0, 0, 0.2};
+  plain.steps = 20;
+  plain.stand_steps = 25;
+  plain.brake = 1.0;
+  plain.start_gap = plain.start_static = 1.0;
+  plain.mover_speed = 0.6;
+  plain.movers = &movers;
+  plain.frozen_movers = true;
+  RolloutSetup tabled = plain;
+  std::vector<Point2D> centres;
+  tabulate_centres(tabled, plain.steps + plain.stand_steps, centres);
+  ASSERT_EQ(centres.size(), size_t(46 * 3));
+  auto open = [](Point2D) { return 5.0; };
+  for (const Twist2D u : {Twist2D{0.0, 0.0}, Twist2D{0.5, 0.3}, Twist2D{1.0, -0.4}, Twist2D{-0.2, 0.0}}) {
+    const Rollout a = roll_out(plain, u, open), b = roll_out(tabled, u, open);
+    EXPECT_EQ(a.verdict, b.verdict);
+    EXPECT_EQ(a.mover_contact, b.mover_contact);
+    EXPECT_EQ(a.least_gap, b.least_gap);
+    EXPECT_EQ(a.least_frozen, b.least_frozen);
+    EXPECT_EQ(a.least_escape, b.least_escape);
+  }
+  for (int k = 0; k <= 45; ++k) {
+    EXPECT_EQ(movers_gap_step(tabled, 1.0, 0.2, 0.0, k), movers_gap(plain, 1.0, 0.2, 0.0, k * plain.dt));
+  }
+  // Past the table: computed when asked.
+  EXPECT_EQ(movers_gap_step(tabled, 1.0, 0.2, 0.0, 60), movers_gap(plain, 1.0, 0.2, 0.0, 60 * plain.dt));
 }
 
 }  // namespace

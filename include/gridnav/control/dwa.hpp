@@ -233,6 +233,7 @@ class DwaPlanner {
   int steps_;
   int stand_steps_;
   std::vector<std::unique_ptr<Critic>> critics_;
+  std::vector<Point2D> centres_;  // the movers' centres at every step of this cycle (plan)
   std::optional<CostmapParams> costmap_;
 };
 

@@ -1,5 +1,6 @@
 #pragma once
 // A moving obstacle as the robot predicts it, and the free distance to it.
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <vector>
@@ -48,9 +49,20 @@ struct MovingObstacle {
   }
 };
 
-/// Free distance [m] between a robot disc of radius r at p and the obstacle at time t.
-double gap(const MovingObstacle& o, Point2D p, double t, double robot_radius);
-/// The same with the obstacle's outline centred at `centre` (a place on its lane, say).
-double shape_gap(const MovingObstacle& o, Point2D centre, Point2D p, double robot_radius);
+/// Free distance [m] between a robot disc of radius r at p and the obstacle's outline centred at
+/// `centre` (where it is at some time, or a place on its lane); inside a box: minus the
+/// penetration. Inline: the rollouts ask it for every mover at every step.
+inline double shape_gap(const MovingObstacle& o, Point2D centre, Point2D p, double robot_radius) {
+  const double dx = p.x - centre.x, dy = p.y - centre.y;
+  if (!o.box) return std::sqrt(dx * dx + dy * dy) - o.radius - robot_radius;
+  const double ex = std::abs(dx) - o.half_extent.x, ey = std::abs(dy) - o.half_extent.y;
+  if (ex <= 0.0 && ey <= 0.0) return std::max(ex, ey) - robot_radius;  // inside: penetration
+  const double ox = std::max(ex, 0.0), oy = std::max(ey, 0.0);
+  return std::sqrt(ox * ox + oy * oy) - robot_radius;
+}
+/// The same with the obstacle where it is predicted at time t.
+inline double gap(const MovingObstacle& o, Point2D p, double t, double robot_radius) {
+  return shape_gap(o, o.centre_at(t), p, robot_radius);
+}
 
 }  // namespace gridnav::control

@@ -51,6 +51,11 @@ struct RolloutSetup {
   double start_static = 0.0;  // [m] the same to the map alone
   double mover_speed = 0.0;   // [m/s] the fastest predicted mover
   const std::vector<MovingObstacle>* movers = nullptr;
+  /// Optional: the movers' centres at steps k = 0..centre_steps (time k * dt), movers->size() a
+  /// step (mover m of step k at k * size + m): the same values as centre_at(k * dt), computed once
+  /// a cycle instead of once a rollout (DwaPlanner::plan).
+  const Point2D* centres = nullptr;
+  int centre_steps = -1;
   bool frozen_movers = false;  // also the least gap to the movers held where they are now
   int stand_steps = 0;         // after the horizon: steps of braking, then standing (movers only)
   double brake = 1.0;          // [m/s^2] deceleration while braking (DwaPlanner: the robot's accel)
@@ -61,21 +66,44 @@ struct RolloutSetup {
   double turn_reach() const { return footprint ? footprint->turn_reach() : 0.0; }
 };
 
+/// Free distance [m] of the robot of setup s at (x, y, yaw) to mover o centred at c.
+inline double mover_gap_at(const RolloutSetup& s, const MovingObstacle& o, Point2D c, double x, double y,
+                           double yaw) {
+  if (!s.footprint || s.footprint->is_disc()) return shape_gap(o, c, {x, y}, s.robot_radius);
+  return o.box ? footprint_box_gap(*s.footprint, {x, y, yaw}, c, o.half_extent)
+               : footprint_disc_gap(*s.footprint, {x, y, yaw}, c, o.radius);
+}
+
 /// Free distance [m] of the robot of setup s at (x, y, yaw) to the predicted movers at time t.
 inline double movers_gap(const RolloutSetup& s, double x, double y, double yaw, double t) {
   double g = std::numeric_limits<double>::infinity();
   if (!s.movers) return g;
-  const bool polygon = s.footprint && !s.footprint->is_disc();
-  for (const MovingObstacle& o : *s.movers) {
-    if (!polygon) {
-      g = std::min(g, gap(o, {x, y}, t, s.robot_radius));
-    } else {
-      const Point2D c = o.centre_at(t);
-      g = std::min(g, o.box ? footprint_box_gap(*s.footprint, {x, y, yaw}, c, o.half_extent)
-                            : footprint_disc_gap(*s.footprint, {x, y, yaw}, c, o.radius));
-    }
-  }
+  for (const MovingObstacle& o : *s.movers) g = std::min(g, mover_gap_at(s, o, o.centre_at(t), x, y, yaw));
   return g;
+}
+
+/// The same at step k (time k * dt), from the setup's table of centres where it has one.
+inline double movers_gap_step(const RolloutSetup& s, double x, double y, double yaw, int k) {
+  if (!s.centres || k < 0 || k > s.centre_steps) return movers_gap(s, x, y, yaw, k * s.dt);
+  double g = std::numeric_limits<double>::infinity();
+  const size_t n = s.movers->size();
+  const Point2D* c = s.centres + size_t(k) * n;
+  for (size_t m = 0; m < n; ++m) g = std::min(g, mover_gap_at(s, (*s.movers)[m], c[m], x, y, yaw));
+  return g;
+}
+
+/// Fills `centres` with the movers' centres at steps 0..steps of setup s and points s at it.
+inline void tabulate_centres(RolloutSetup& s, int steps, std::vector<Point2D>& centres) {
+  centres.clear();
+  s.centres = nullptr;
+  s.centre_steps = -1;
+  if (!s.movers || s.movers->empty()) return;
+  centres.reserve(size_t(steps + 1) * s.movers->size());
+  for (int k = 0; k <= steps; ++k) {
+    for (const MovingObstacle& o : *s.movers) centres.push_back(o.centre_at(k * s.dt));
+  }
+  s.centres = centres.data();
+  s.centre_steps = steps;
 }
 
 /// The static gap callable at a pose: one taking a Pose2D gets it, one taking a Point2D the
@@ -109,23 +137,28 @@ double continue_after(const RolloutSetup& s, Pose2D from, double v, double w, do
   const double dt = s.dt;
   double c = std::cos(from.yaw), sn = std::sin(from.yaw), x = from.x, y = from.y;
   double speed = std::abs(v), turn = w;
+  const bool polygon = s.footprint && !s.footprint->is_disc();  // only a polygon's gaps turn
   for (int j = 1; j <= s.stand_steps; ++j) {
-    const double t = (s.steps + j) * dt;
+    const int k = s.steps + j;
+    const double t = k * dt;
     const double slower = std::max(0.0, speed - brake * dt);
     if (speed > 0.0) turn *= slower / speed;
     speed = slower;
-    const double c2 = c * std::cos(turn * dt) - sn * std::sin(turn * dt);
-    sn = sn * std::cos(turn * dt) + c * std::sin(turn * dt);
-    c = c2;
+    if (turn != 0.0) {
+      const double ct = std::cos(turn * dt), st = std::sin(turn * dt);
+      const double c2 = c * ct - sn * st;
+      sn = sn * ct + c * st;
+      c = c2;
+    }
     const double sv = v < 0.0 ? -speed : speed;
     x += sv * dt * c;
     y += sv * dt * sn;
-    const double yaw = std::atan2(sn, c);
+    const double yaw = polygon ? std::atan2(sn, c) : from.yaw;
     if (brake <= 0.0 && static_gap_at(static_gap, x, y, yaw) <= 0.0) {
       least = -std::numeric_limits<double>::infinity();
       return (s.steps + 1) * dt;
     }
-    const double g = movers_gap(x, y, yaw, t);
+    const double g = movers_gap(x, y, yaw, k);
     least = std::min(least, g);
     const double travel = (speed + std::abs(turn) * s.turn_reach() + s.mover_speed) * dt;
     if (g <= 0.0 || (previous + g - travel) / 2.0 <= 0.0) return t;
@@ -145,8 +178,8 @@ Rollout roll_out(const RolloutSetup& s, Twist2D u, const StaticGap& static_gap, 
   double previous = s.start_gap, previous_static = s.start_static;
   // From the first step on: the start is every rollout's, so it tells none apart.
   double least_mover = std::numeric_limits<double>::infinity();
-  auto movers_gap = [&](double px, double py, double yaw, double t) {
-    return control::movers_gap(s, px, py, yaw, t);
+  auto movers_gap = [&](double px, double py, double yaw, int step) {
+    return control::movers_gap_step(s, px, py, yaw, step);
   };
   const double turning = std::abs(w) * s.turn_reach();  // [m/s] of the outline's corners
   const double travel = (std::abs(v) + turning + s.mover_speed) * dt;
@@ -160,9 +193,9 @@ Rollout roll_out(const RolloutSetup& s, Twist2D u, const StaticGap& static_gap, 
     const double yaw = s.start.yaw + w * dt * k;
     if (poses) poses->push_back({x, y, yaw});
     const double gs = static_gap_at(static_gap, x, y, yaw);
-    const double gm = movers_gap(x, y, yaw, k * dt);
+    const double gm = movers_gap(x, y, yaw, k);
     least_mover = std::min(least_mover, gm);
-    if (s.frozen_movers) r.least_frozen = std::min(r.least_frozen, movers_gap(x, y, yaw, 0.0));
+    if (s.frozen_movers) r.least_frozen = std::min(r.least_frozen, movers_gap(x, y, yaw, 0));
     const double g = std::min(gs, gm);
     r.least_static =
         std::min({r.least_static, gs, (previous_static + gs - (std::abs(v) + turning) * dt) / 2.0});
