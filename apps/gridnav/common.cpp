@@ -184,6 +184,7 @@ std::vector<Evaluation> dwa_evaluations(const std::string& which, bool ablation)
   out.push_back({"improved-no-mover-braking", true, [](N& p) { p.dwa.mover_braking = false; }});
   out.push_back({"improved-no-manoeuvres", true, [](N& p) { p.dwa.evasion_manoeuvres = false; }});
   out.push_back({"improved-no-contingency", true, [](N& p) { p.dwa.contingency = false; }});
+  out.push_back({"improved-no-arrival", true, [](N& p) { p.dwa.goal_arrival = false; }});
   out.push_back({"improved-lane-gate", true, [](N& p) { p.lane_gate = true; }});  // a switch, off by default
   return out;
 }

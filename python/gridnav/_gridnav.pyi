@@ -84,6 +84,7 @@ class DwaParams:
     contingency_reaction: float
     contingency_time: float
     contingency_candidates: int
+    goal_arrival: bool
     def __init__(self) -> None: ...
     @staticmethod
     def preset(name: str) -> DwaParams: ...
@@ -370,6 +371,7 @@ class DwaPlanner:
         v_limit: float = ...,
         path_clearance: float = ...,
         require_motion: bool = ...,
+        goal_tolerance: float = ...,
     ) -> dict[str, Any]: ...
 
 # ---- scenarios, the navigator, episodes ----

@@ -129,7 +129,7 @@ void bind_dwa_planner(py::module_& m) {
           [](PyDwa& d, std::tuple<double, double, double> pose, std::pair<double, double> velocity,
              std::pair<double, double> goal, std::optional<std::pair<double, double>> subgoal,
              const std::vector<control::MovingObstacle>& movers, double v_limit, double path_clearance,
-             bool require_motion) {
+             bool require_motion, double goal_tolerance) {
             control::DwaInput in;
             in.pose = {std::get<0>(pose), std::get<1>(pose), std::get<2>(pose)};
             in.velocity = {velocity.first, velocity.second};
@@ -139,17 +139,19 @@ void bind_dwa_planner(py::module_& m) {
             in.v_limit = v_limit;
             in.path_clearance = path_clearance;
             in.require_motion = require_motion;
+            in.goal_tolerance = goal_tolerance;
             return dwa_result_dict(d.plan(in));
           },
           py::arg("pose"), py::arg("velocity"), py::arg("goal"), py::arg("subgoal") = py::none(),
           py::arg("movers") = std::vector<control::MovingObstacle>{},
           py::arg("v_limit") = std::numeric_limits<double>::infinity(),
           py::arg("path_clearance") = std::numeric_limits<double>::infinity(),
-          py::arg("require_motion") = false,
+          py::arg("require_motion") = false, py::arg("goal_tolerance") = 0.0,
           "One control cycle from pose (x [m], y [m], yaw [rad]) at velocity (v [m/s], omega [rad/s]) "
           "towards "
           "subgoal (else goal) [m], with a speed limit v_limit [m/s] and the global path's clearance ahead "
-          "path_clearance [m]: a dict with ok, evasive, command (v, omega), best, samples (n, 2), "
+          "path_clearance [m] (goal_tolerance [m]: the goal is reached this near, for goal_arrival; 0: not "
+          "known): a dict with ok, evasive, command (v, omega), best, samples (n, 2), "
           "admissible, "
           "verdict (why each rollout is or is not admissible), score, min_gap [m], mover_contact [s], "
           "critics "

@@ -133,6 +133,14 @@ def test_dwa_cycle_and_its_critics():
     blocked = d.plan((2.0, 5.0, 0.0), (0.0, 0.0), (8.0, 5.0), movers=[mover])
     assert blocked["admissible_count"] < out["admissible_count"]
     assert out["way_out"] and params.contingency and params.evasion_manoeuvres
+    # goal_arrival: at 0.6 m/s, 1 m before the goal, the rollouts through it score the best heading
+    score = lambda r: r["critics"]["heading"][1]  # noqa: E731 (raw)
+    unknown = d.plan((7.0, 5.0, 0.0), (0.6, 0.0), (8.0, 5.0))
+    arrives = d.plan((7.0, 5.0, 0.0), (0.6, 0.0), (8.0, 5.0), goal_tolerance=0.3)
+    assert params.goal_arrival and (score(arrives) > score(unknown) + 1e-9).any()  # some arrive
+    assert (score(arrives) >= score(unknown) - 1e-12).all()  # and none scores worse
+    with pytest.raises(ValueError, match="goal_tolerance"):
+        d.plan((7.0, 5.0, 0.0), (0.6, 0.0), (8.0, 5.0), goal_tolerance=-1.0)
     bad = gridnav.DwaParams.preset("classic")
     bad.dt = float("nan")
     with pytest.raises(ValueError, match="dt"):

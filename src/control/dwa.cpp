@@ -80,6 +80,7 @@ DwaParams DwaParams::improved() {
   p.mover_braking = true;
   p.evasion_manoeuvres = true;
   p.contingency = true;
+  p.goal_arrival = true;
   return p;
 }
 
@@ -295,6 +296,8 @@ void DwaInput::validate() const {
   if (!finite({velocity.v, velocity.omega})) refuse("the velocity is not finite");
   if (!finite({goal.x, goal.y, subgoal.x, subgoal.y})) refuse("the goal or sub-goal is not finite");
   if (!(v_limit >= 0.0)) refuse("v_limit must be >= 0 (+inf: none)");
+  if (!(goal_tolerance >= 0.0) || !std::isfinite(goal_tolerance))
+    refuse("goal_tolerance must be finite and >= 0");
   for (size_t i = 0; i < movers.size(); ++i) {
     const MovingObstacle& o = movers[i];
     const std::string name = "mover " + std::to_string(i);

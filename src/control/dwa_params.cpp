@@ -169,6 +169,10 @@ const std::vector<Param<DwaParams>>& dwa_param_table() {
                        false, [](D& p) -> double& { return p.contingency_time; }),
       Row::make_integer("contingency_candidates", "contingency: the best-scored commands tried, in order", 1,
                         1000, [](D& p) -> int& { return p.contingency_candidates; }),
+      Row::make_flag("goal_arrival",
+                     "a rollout that passes within the goal tolerance scores the best heading (its end, past "
+                     "the goal, points away from it)",
+                     [](D& p) -> bool& { return p.goal_arrival; }),
   };
   return table;
 }

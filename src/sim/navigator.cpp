@@ -526,6 +526,7 @@ NavigatorStep Navigator::step(const Observation& obs, Pose2D pose, control::Twis
   }
   input.path_clearance = path_clearance();
   input.require_motion = t < recover_until_;
+  input.goal_tolerance = params_.goal_tolerance;
   control::DwaResult r = dwa_->plan(input);
   out.command = r.command;
   out.evasive = r.status == control::DwaResult::Status::Evasive;

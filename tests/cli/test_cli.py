@@ -603,8 +603,8 @@ class Paper(unittest.TestCase):
         mrpb = by[("MRPB", "improved")]
         self.assertEqual((mrpb[2], pct(mrpb[3]), pct(mrpb[4])), ("25", 100.0, 0.0))  # every case
         suites = set(by)
-        # BARN, MRPB: 2 evaluations; dynamic: 14 (with the ablations) on 3 levels, and 2 held out
-        self.assertEqual(len(rows), 2 + 2 + 14 * 3 + 2 * 3)
+        # BARN, MRPB: 2 evaluations; dynamic: 15 (with the ablations) on 3 levels, and 2 held out
+        self.assertEqual(len(rows), 2 + 2 + 15 * 3 + 2 * 3)
         for s in ("BARN", "MRPB", "dynamic"):
             self.assertIn((s, "improved"), suites)
             self.assertIn((s, "classic"), suites)
@@ -613,7 +613,7 @@ class Paper(unittest.TestCase):
     def test_random_phases(self):
         header, rows = self.csv("phases.csv")
         self.assertEqual(header[:4], ["scenario", "dwa", "phases", "success_rate"])
-        self.assertEqual(len(rows), 3 * 14)  # three scenarios, every evaluation
+        self.assertEqual(len(rows), 3 * 15)  # three scenarios, every evaluation
         self.assertEqual({r[2] for r in rows}, {"3"})
         self.assertIn("## The dynamic scenarios with 3 random mover phases", self.report)
         self.assertIn("*The hybrid navigator is safe among moving obstacles*", self.report)
@@ -755,7 +755,7 @@ class Params(unittest.TestCase):
     def test_plain(self):
         code, out, _ = run("params")
         self.assertEqual(code, 0)
-        self.assertEqual(len(out.splitlines()), 82)  # 27 navigator, 12 tracker, 8 robot and 35 other DWA rows
+        self.assertEqual(len(out.splitlines()), 83)  # 27 navigator, 12 tracker, 8 robot and 36 other DWA rows
 
 
 class BenchPhases(unittest.TestCase):

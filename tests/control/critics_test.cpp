@@ -54,6 +54,26 @@ TEST(Critics, HeadingAimsAtTheSubgoalOrTheGoal) {
   EXPECT_EQ(h.basis(), nullptr);
 }
 
+TEST(Critics, ARolloutThroughTheGoalHasArrived) {
+  // The goal 1.5 m ahead: at 1 m/s the rollout ends 1.5 m past it, facing away from it.
+  Case k;
+  k.input.goal = k.input.subgoal = {1.5, 0.0};
+  k.add({1.0, 0.0}, {3.0, 0.0, 0.0}, 1.0);                            // through the goal
+  k.add({0.3, 0.0}, {0.9, 0.0, 0.0}, 1.0);                            // short of it, facing it
+  k.add({1.0, 1.0}, {std::sin(3.0), 1.0 - std::cos(3.0), 3.0}, 1.0);  // a circle of 1 m: misses it
+  HeadingCritic h;
+  const auto before = k.score(h);  // the goal tolerance not known: the end's heading alone
+  EXPECT_NEAR(before[0], 0.0, 1e-12);
+  EXPECT_NEAR(before[1], std::numbers::pi, 1e-12);
+  k.input.goal_tolerance = 0.5;
+  const auto after = k.score(h);
+  EXPECT_NEAR(after[0], std::numbers::pi, 1e-12);
+  EXPECT_NEAR(after[1], std::numbers::pi, 1e-12);
+  EXPECT_NEAR(after[2], before[2], 1e-12);  // nearest at (1, 1): 1.1 m from the goal
+  k.params.goal_arrival = false;
+  EXPECT_NEAR(k.score(h)[0], 0.0, 1e-12);
+}
+
 TEST(Critics, ClearanceIsCappedAndPenaltyCountsBelowDsafe) {
   Case k;
   k.add({0.5, 0}, {}, 0.2);

@@ -108,6 +108,9 @@ struct DwaParams {
   double contingency_reaction = 0.3;  // [s] the robot drives the command this long before it escapes
   double contingency_time = 1.5;      // [s] the escape keeps clear this long
   int contingency_candidates = 30;    // the best-scored commands tried, in order
+  // --- [ours] the goal ---
+  bool goal_arrival = false;  // a rollout that passes within the goal tolerance scores the best
+                              // heading (its end, past the goal, points away from it)
 
   /// The classic evaluation: the defaults, heading to the sub-goal (as Algorithm 1 hands it).
   static DwaParams classic();
@@ -145,8 +148,11 @@ struct DwaInput {
   /// Choose among the rollouts that move forward (v > 0) when any of them is admissible: a
   /// navigator's recovery from a stall, where standing still scores best and goes nowhere.
   bool require_motion = false;
+  /// [m] the goal is reached this near (DwaParams::goal_arrival); 0: not known.
+  double goal_tolerance = 0.0;
   /// Throws std::invalid_argument naming the first field that is not finite (a mover at NaN
-  /// was ignored by every check), a mover size <= 0, or a v_limit that is NaN or < 0.
+  /// was ignored by every check), a mover size <= 0, a v_limit that is NaN or < 0, or a
+  /// goal_tolerance < 0.
   void validate() const;
 };
 

@@ -106,6 +106,23 @@ inline void tabulate_centres(RolloutSetup& s, int steps, std::vector<Point2D>& c
   s.centre_steps = steps;
 }
 
+/// [m] how near the rollout of command u from `start` comes to p within `steps` steps of dt (the
+/// discrete model of roll_out).
+inline double nearest_approach(Pose2D start, Twist2D u, double dt, int steps, Point2D p) {
+  const double c_step = std::cos(u.omega * dt), s_step = std::sin(u.omega * dt);
+  double c = std::cos(start.yaw), sn = std::sin(start.yaw), x = start.x, y = start.y;
+  double best = std::hypot(p.x - x, p.y - y);
+  for (int k = 1; k <= steps; ++k) {
+    const double c2 = c * c_step - sn * s_step;
+    sn = sn * c_step + c * s_step;
+    c = c2;
+    x += u.v * dt * c;
+    y += u.v * dt * sn;
+    best = std::min(best, std::hypot(p.x - x, p.y - y));
+  }
+  return best;
+}
+
 /// The static gap callable at a pose: one taking a Pose2D gets it, one taking a Point2D the
 /// position (a disc's gap does not turn).
 template <class StaticGap>

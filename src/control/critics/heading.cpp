@@ -1,8 +1,10 @@
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
 #include "gridnav/control/critics.hpp"
 #include "gridnav/control/dwa.hpp"
+#include "gridnav/control/rollout.hpp"
 
 namespace gridnav::control {
 
@@ -10,9 +12,22 @@ double HeadingCritic::weight(const CriticContext& c) const { return c.params.hea
 
 void HeadingCritic::score(const CriticContext& c, std::vector<double>& raw) const {
   const Point2D target = c.params.subgoal_heading ? c.input.subgoal : c.input.goal;
+  const DwaParams& P = c.params;
+  const int steps = std::max(1, int(std::lround(P.predict_time / P.dt)));
+  const double tolerance = c.input.goal_tolerance, horizon = steps * P.dt;
+  const Pose2D& at = c.input.pose;
+  // Arrival: the goal within the reach of the fastest rollout.
+  const bool arrival = P.goal_arrival && tolerance > 0.0 &&
+                       std::hypot(c.input.goal.x - at.x, c.input.goal.y - at.y) <=
+                           std::max(std::abs(P.robot.v_min), P.robot.v_max) * horizon + tolerance;
   for (size_t i = 0; i < raw.size(); ++i) {
     if (!c.admissible[i]) continue;
-    const Pose2D& e = c.rollouts[i].end;
+    const Rollout& r = c.rollouts[i];
+    if (arrival && nearest_approach(at, r.command, P.dt, steps, c.input.goal) <= tolerance) {
+      raw[i] = std::numbers::pi;
+      continue;
+    }
+    const Pose2D& e = r.end;
     const double to_target = std::atan2(target.y - e.y, target.x - e.x);
     raw[i] = std::numbers::pi - std::abs(wrap_angle(to_target - e.yaw));
   }
