@@ -53,6 +53,9 @@ if(GRIDNAV_BUILD_APPS)
   find_package(Python3 REQUIRED COMPONENTS Interpreter)
   add_test(NAME cli COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.py
                             $<TARGET_FILE:gridnav> ${CMAKE_CURRENT_SOURCE_DIR}/data)
+  # Hostile input end to end (issue 13): each case bounded in time and memory.
+  add_test(NAME hostile COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_hostile.py
+                                $<TARGET_FILE:gridnav> ${PROJECT_SOURCE_DIR}/experiments)
 endif()
 
 # The replay page in a real browser: headless Chromium driven by playwright-core (npm ci in

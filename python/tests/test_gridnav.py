@@ -114,6 +114,8 @@ def test_smoothing_keeps_its_clearance():
     assert s.length == pytest.approx(s.polyline_length * (1 + s.length_increase))
     with pytest.raises(ValueError, match="sample_spacing"):
         gridnav.smooth_path(r.waypoints, m.grid, sample_spacing=0)
+    with pytest.raises(ValueError, match="more than 1e7 points"):  # it hung (issue 13)
+        gridnav.smooth_path(r.waypoints, m.grid, sample_spacing=1e-300)
     kept = gridnav.smooth_path(r.waypoints, m.grid, radius=0.7072, keep_path_clearance=2.0)
     assert kept.min_clearance >= 0.7072 and np.allclose(kept.samples[-1, :2], [45.5, 40.5])
     with pytest.raises(ValueError, match="keep_path_clearance"):

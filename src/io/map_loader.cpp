@@ -1,3 +1,5 @@
+#include <sys/stat.h>
+
 #include <cmath>
 #include <fstream>
 #include <stdexcept>
@@ -19,8 +21,11 @@ bool ends_with(const std::string& s, std::string_view suffix) {
   return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
-// The file's first bytes ("" when it cannot be opened: the reader then says why).
+// The file's first bytes ("" when it is no regular file or cannot be opened: the reader then
+// says why). Not opened unless regular: opening a FIFO blocks until someone writes to it.
 std::string head_of(const std::string& path) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0 || !S_ISREG(st.st_mode)) return "";
   std::ifstream f(path, std::ios::binary);
   char buf[16] = {};
   f.read(buf, sizeof buf);

@@ -77,6 +77,12 @@ std::vector<MrpbCase> parse_mrpb_config(std::string_view text, const std::string
     }
   }
   flush();
+  // A config without a case would make a suite of none, reported as run.
+  if (out.empty()) {
+    throw ParseError(path, 0,
+                     "no test case: expected the lines <arg name=\"initial_pose_x\" default=\"...\"/> (and "
+                     "initial_pose_y, initial_pose_a, goal_pose_x, goal_pose_y)");
+  }
   return out;
 }
 

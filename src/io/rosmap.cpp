@@ -2,6 +2,7 @@
 
 #include "gridnav/io/png.hpp"
 
+#include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
@@ -126,9 +127,8 @@ OccupancyGrid read_ros_map(const std::string& yaml_path) {
     const std::string dir = detail::dirname(yaml_path);
     if (!dir.empty()) image = dir + "/" + image;
   }
-  if (std::FILE* f = std::fopen(image.c_str(), "rb")) {
-    std::fclose(f);
-  } else {
+  // access(), not an open: opening a FIFO would block (read_file refuses what is not a file).
+  if (::access(image.c_str(), R_OK) != 0) {
     throw ParseError(yaml_path, 0,
                      "names the image '" + meta.image +
                          "', which cannot be "

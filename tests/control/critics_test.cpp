@@ -72,6 +72,11 @@ TEST(Critics, ARolloutThroughTheGoalHasArrived) {
   EXPECT_NEAR(after[2], before[2], 1e-12);  // nearest at (1, 1): 1.1 m from the goal
   k.params.goal_arrival = false;
   EXPECT_NEAR(k.score(h)[0], 0.0, 1e-12);
+  // Passing 0.4 m off is within the tolerance but not within half of it: no arrival (a robot
+  // choosing such grazing rollouts cycle after cycle drifted out and orbited the goal).
+  k.params.goal_arrival = true;
+  k.input.goal = k.input.subgoal = {1.5, 0.4};
+  EXPECT_LT(k.score(h)[0], 0.5);
 }
 
 TEST(Critics, ClearanceIsCappedAndPenaltyCountsBelowDsafe) {

@@ -375,6 +375,10 @@ TEST(MrpbConfig, ReadsTheCasesAndNamesBadLines) {
           "# Test 1\n<arg name=\"initial_pose_x\" default=\"" + std::string(50000, '1') + "\"/>\n");
   EXPECT_EQ(error_of([&] { read_mrpb_config(d.file("long.txt")); }),
             d.file("long.txt") + ":2: 'initial_pose_x' must be a number");
+  // No case at all (a 50 KB line that is no argument): not a suite of nothing, reported as run.
+  d.write("none.txt", "# Test 1\n<arg name=\"" + std::string(50000, 'x') + "\n");
+  EXPECT_NE(error_of([&] { read_mrpb_config(d.file("none.txt")); }).find("none.txt: no test case"),
+            std::string::npos);
 }
 
 TEST(InputFiles, OnlyRegularFilesAreRead) {

@@ -7,6 +7,13 @@
 #include "gridnav/control/rollout.hpp"
 
 namespace gridnav::control {
+namespace {
+// A rollout arrives when it passes within this share of the goal tolerance: the robot drives
+// the chosen command one cycle only, and with the whole tolerance each cycle's choice could
+// graze its edge a little further out until none arrived (traced: a robot orbiting the goal of
+// complex_dynamic 0.5 m off, with a tolerance of 0.5 m).
+constexpr double kArrivalShare = 0.5;
+}  // namespace
 
 double HeadingCritic::weight(const CriticContext& c) const { return c.params.heading_weight; }
 
@@ -23,7 +30,7 @@ void HeadingCritic::score(const CriticContext& c, std::vector<double>& raw) cons
   for (size_t i = 0; i < raw.size(); ++i) {
     if (!c.admissible[i]) continue;
     const Rollout& r = c.rollouts[i];
-    if (arrival && nearest_approach(at, r.command, P.dt, steps, c.input.goal) <= tolerance) {
+    if (arrival && nearest_approach(at, r.command, P.dt, steps, c.input.goal) <= kArrivalShare * tolerance) {
       raw[i] = std::numbers::pi;
       continue;
     }
