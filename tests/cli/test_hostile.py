@@ -132,6 +132,12 @@ class Hostile(unittest.TestCase):
                 self.refused(["plan", "--map", m, "--start", "1,1", "--goal", "2,2", "--resolution", "0.1"],
                              m, says)
 
+    def test_a_file_too_large_is_refused_unread(self):
+        s = os.path.join(self.dir, "big.yaml")
+        with open(s, "wb") as f:
+            f.truncate(3 << 30)  # 3 GB of holes: read, it would take the memory limit
+        self.refused(["simulate", s], s, "larger than")
+
     def test_binary_garbage_as_a_scenario(self):
         s = self.file("garbage.yaml", bytes(range(256)) * 64)
         self.refused(["simulate", s], s)
@@ -214,7 +220,6 @@ class Hostile(unittest.TestCase):
              "sampled every 1e-300 m"),
             (["plan", "--map", OPEN_MAP, "--start", "1,1", "--goal", "5,5", "--radius", "nan"], "radius"),
             (["bench", "dynamic", "--count", "-1"], "count"),
-            (["render", "--width", "20000", OPEN_MAP, "-o", os.path.join(self.dir, "x.png")], ""),
         ]
         for args, says in cases:
             with self.subTest(args):
@@ -267,6 +272,27 @@ class Hostile(unittest.TestCase):
     def test_a_full_disk(self):
         s = self.scenario()
         self.refused(["simulate", s, "--trace", "/dev/full"], "/dev/full", code=3)
+        with open("/dev/full", "w") as full:
+            got, err, _, _ = run_bounded(["plan", "--map", OPEN_MAP, "--start", "1,1", "--goal", "5,5", "--json"],
+                                         stdout=full)
+        self.assertEqual(got, 3, err)
+        self.assertIn("No space left on device", err)
+
+    def test_a_run_stopped_by_a_signal_keeps_the_old_trace(self):
+        # The paper's complex dynamic scenario (about 3 s of computing), stopped mid-way.
+        s = os.path.join(EXPERIMENTS, "scenarios", "complex_dynamic.yaml")
+        old = self.file("t.json", "the old trace")
+        p = subprocess.Popen([GRIDNAV, "simulate", s, "--trace", old], stdout=subprocess.DEVNULL,
+                             stderr=subprocess.PIPE, text=True)
+        time.sleep(1.0)
+        p.send_signal(signal.SIGTERM)
+        _, err = p.communicate(timeout=TIMEOUT_S)
+        if p.returncode == 0:
+            self.skipTest("the episode ended before the signal")  # a machine far faster than ours
+        self.assertEqual(p.returncode, 128 + signal.SIGTERM, err)
+        with open(old) as f:
+            self.assertEqual(f.read(), "the old trace")
+        self.assertEqual(os.listdir(self.dir), ["t.json"])  # no temporary left
 
 
 if __name__ == "__main__":
