@@ -142,9 +142,11 @@ add_library(gridnav_report src/report/trace.cpp src/report/replay.cpp src/report
 target_include_directories(gridnav_report PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(gridnav_report PUBLIC gridnav_config gridnav_io gridnav_sim
                       PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> $<BUILD_INTERFACE:gridnav_warnings>)
-# experiments: the suites' worlds, robots and scores (BARN so far), for the CLI and Python.
-add_library(gridnav_experiments src/experiments/barn.cpp)
-target_link_libraries(gridnav_experiments PUBLIC gridnav_sim PRIVATE $<BUILD_INTERFACE:gridnav_warnings>)
+# experiments: the suites (their worlds, robots, scores and typed results: BARN, the dynamic
+# worlds), the evaluations they compare and their thread pool, for the CLI and Python.
+add_library(gridnav_experiments src/experiments/barn.cpp src/experiments/suite.cpp src/experiments/dynamic.cpp)
+target_link_libraries(gridnav_experiments PUBLIC gridnav_report gridnav_config gridnav_sim
+                      PRIVATE $<BUILD_INTERFACE:gridnav_warnings>)
 # render: the pictures (PNG and SVG with Cairo).
 add_library(gridnav_render src/report/render.cpp)
 target_link_libraries(gridnav_render PUBLIC gridnav_report

@@ -32,11 +32,12 @@ add_executable(gridnav_tests
   config/ros_params_test.cpp
   report/render_test.cpp
   report/replay_test.cpp
-  report/stats_test.cpp)
+  report/stats_test.cpp
+  experiments/suite_test.cpp)
 # White-box tests of internal pieces (the jump scanner) see src/plan.
 target_include_directories(gridnav_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/plan)
 find_package(nlohmann_json REQUIRED)
-target_link_libraries(gridnav_tests PRIVATE gridnav_render gridnav_report gridnav_config gridnav_sim gridnav_plan gridnav_smooth gridnav_control gridnav_io GTest::gtest_main
+target_link_libraries(gridnav_tests PRIVATE gridnav_experiments gridnav_render gridnav_report gridnav_config gridnav_sim gridnav_plan gridnav_smooth gridnav_control gridnav_io GTest::gtest_main
                       PkgConfig::CAIRO
                       nlohmann_json::nlohmann_json
                       gridnav_warnings)

@@ -1,9 +1,8 @@
-// gridnav bench dynamic: randomized worlds of moving obstacles at three densities.
+// gridnav bench dynamic: randomized worlds of moving obstacles at three densities
+// (experiments/dynamic.hpp runs them; this prints them).
 #include <fmt/core.h>
 
-#include <chrono>
 #include <filesystem>
-#include <fstream>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -11,77 +10,46 @@
 
 #include "commands.hpp"
 #include "common.hpp"
-#include "gridnav/config/scenario.hpp"
-#include "gridnav/report/trace.hpp"
-#include "gridnav/sim/dynamic_worlds.hpp"
+#include "gridnav/experiments/dynamic.hpp"
 #include "suites.hpp"
 
 namespace gridnav::app {
 namespace fs = std::filesystem;
-namespace {
 
-sim::NavigatorParams dynamic_navigator(bool improved) {
-  sim::NavigatorParams p = suite_navigator(improved);
-  auto& r = p.dwa.robot;
-  r.radius = 0.25;
-  r.v_max = 1.0;
-  r.v_min = -0.3;  // backing off is the only answer to a mover coming straight on
-  p.dwa.d_safe = 0.3;
-  p.goal_tolerance = 0.5;
-  // In the open the sub-goal must stay ahead of the rollouts (improved, 100 worlds a level,
-  // measured once with it off: easy 82% -> 94%, medium 46% -> 78%, hard 22% -> 42%).
-  p.adaptive_lookahead = true;
-  return p;
+nlohmann::json dynamic_level_json(const experiments::DynamicLevelResult& r) {
+  nlohmann::json j = outcome_json(r.summary);
+  j["dwa"] = r.evaluation;
+  j["level"] = r.level.name;
+  j["movers"] = r.level.movers;
+  j["speed_min"] = r.level.speed_min;
+  j["speed_max"] = r.level.speed_max;
+  j["seed"] = r.seed;
+  j["reached"] = r.summary.reached;
+  if (r.paired) j["paired"] = r.paired->text(r.paired_with, r.evaluation);
+  j["wall_s"] = r.wall_s;
+  j["threads"] = r.threads;
+  return j;
 }
 
-}  // namespace
-
 std::vector<nlohmann::json> dynamic_suite(const DynamicArgs& a) {
-  if (a.count < 1) throw std::invalid_argument("--count must be at least 1");
-  const auto& levels = sim::dynamic_levels();
-  const unsigned jobs = thread_count(a.jobs);
-  if (!a.traces.empty()) fs::create_directories(a.traces);
+  experiments::DynamicSuiteOptions o;
+  o.count = a.count;
+  o.seed = a.seed;
+  o.jobs = a.jobs;
+  o.progress = progress_line;
+  if (!a.traces.empty()) {
+    o.record_traces = true;
+    o.on_miss = [&](const experiments::DynamicMiss& m) {
+      fs::create_directories(a.traces);  // at the first miss: a refused run makes none
+      write_case_trace(a.traces, m.name, m.world->world, m.world->spec, *m.navigator, *m.result);
+    };
+  }
+  auto navigator = [&](const Evaluation& e) {
+    return evaluation_navigator(e, experiments::dynamic_navigator, a.dwa_set, a.navigator_set);
+  };
   std::vector<nlohmann::json> out;
-  std::vector<std::vector<bool>> first(levels.size());  // the first evaluation's outcomes
-  for (const Evaluation& e : dwa_evaluations(a.evaluation, a.ablation)) {
-    const sim::NavigatorParams params =
-        evaluation_navigator(e, dynamic_navigator, a.dwa_set, a.navigator_set);
-    for (size_t l = 0; l < levels.size(); ++l) {
-      const sim::DynamicLevel& level = levels[l];
-      std::vector<sim::EpisodeResult> results(size_t(a.count));
-      const auto t0 = std::chrono::steady_clock::now();
-      parallel_for(results.size(), a.jobs, fmt::format("{} DWA, {}", e.name, level.name), [&](size_t i) {
-        // One world per (seed, level, index), the same for every evaluation.
-        const uint64_t seed = a.seed * 1000003ULL + l * 10007ULL + i;
-        sim::DynamicCase c = sim::make_dynamic_case(level, seed);
-        c.spec.record_trace = !a.traces.empty();
-        results[i] = sim::run_episode(c.world, c.spec, params);
-        if (!a.traces.empty() && !results[i].success) {
-          write_case_trace(a.traces, fmt::format("{}_{}_{}", level.name, i, e.name), c.world, c.spec, params,
-                           results[i]);
-        }
-        results[i].trace.clear();
-        results[i].plans.clear();
-      });
-      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      const report::OutcomeSummary s = report::summarize(results);
-      nlohmann::json j = outcome_json(s);
-      j["dwa"] = e.name;
-      j["level"] = level.name;
-      j["movers"] = level.movers;
-      j["speed_min"] = level.speed_min;
-      j["speed_max"] = level.speed_max;
-      j["seed"] = a.seed;
-      j["reached"] = s.reached;
-      if (first[l].empty()) {
-        first[l] = s.reached;
-      } else {
-        j["paired"] = paired_text(out.front()["dwa"].get<std::string>(), first[l], e.name, s.reached);
-      }
-      j["wall_s"] = wall;
-      j["threads"] = jobs;
-      out.push_back(std::move(j));
-    }
+  for (const auto& r : experiments::dynamic_suite(dwa_evaluations(a.evaluation, a.ablation), navigator, o)) {
+    out.push_back(dynamic_level_json(r));
   }
   return out;
 }

@@ -9,6 +9,7 @@
 
 #include "gridnav/core/types.hpp"
 #include "gridnav/experiments/barn.hpp"
+#include "gridnav/experiments/suite.hpp"
 #include "gridnav/plan/planner.hpp"
 #include "gridnav/report/stats.hpp"
 #include "gridnav/sim/episode.hpp"
@@ -48,27 +49,20 @@ struct PlannerFlags {
 /// Peak resident memory of this process [MiB].
 double peak_rss_mib();
 
-/// Runs task(i) for i in [0, n) on `jobs` threads (0: all cores), drawing a progress line on
-/// stderr when it is a terminal. Tasks must not share mutable state.
+/// experiments::parallel_for drawing a progress line "LABEL: k/n" on stderr when it is a terminal.
 void parallel_for(size_t n, int jobs, const std::string& label, const std::function<void(size_t)>& task);
-/// One DWA evaluation a suite runs: a name, the preset it starts from, and what its ablation
-/// turns off.
-struct Evaluation {
-  std::string name;  // classic, improved, classic-goal, improved-no-<part>
-  bool improved = false;
-  std::function<void(sim::NavigatorParams&)> ablate;  // empty: none
-};
-/// --dwa classic|improved|both; --ablation adds classic-goal (the classic evaluation aiming at
-/// the final goal) and the improved one without each of its terms (subgoal, penalty,
-/// normalization, lambda) and of its safety mechanisms (safe-stop, ttc, evasion, mover-braking), and with the
-/// lane gate switched on (improved-lane-gate; off by default).
-/// Throws std::invalid_argument for an unknown --dwa.
-std::vector<Evaluation> dwa_evaluations(const std::string& which, bool ablation = false);
-/// The navigator of one evaluation: make(improved), its ablation, then the --dwa-set YAML (DWA
-/// keys, e.g. "{stand_time: 2}") on top.
-sim::NavigatorParams evaluation_navigator(const Evaluation& e,
-                                          const std::function<sim::NavigatorParams(bool)>& make,
-                                          const std::string& dwa_set, const std::string& navigator_set);
+/// The progress line of parallel_for, for the experiments' own progress callbacks; `finish`
+/// (after the last) ends the line.
+void progress_line(const std::string& label, size_t done, size_t n);
+
+// The suites' evaluations and threads (experiments/suite.hpp).
+using experiments::Evaluation;
+using experiments::evaluation_navigator;
+using experiments::thread_count;
+/// experiments::evaluations for --dwa and --ablation.
+inline std::vector<Evaluation> dwa_evaluations(const std::string& which, bool ablation = false) {
+  return experiments::evaluations(which, ablation, "--dwa");
+}
 /// Adds --dwa, --ablation and --dwa-set to a suite's subcommand.
 /// And --navigator-set (the scenario's navigator: keys and planner, over the suite's).
 void add_evaluation_flags(CLI::App& sub, std::string& dwa, bool& ablation, std::string& dwa_set,
@@ -94,8 +88,5 @@ std::string paired_text(const std::string& a, const std::vector<bool>& ra, const
 void write_case_trace(const std::string& dir, const std::string& name, const sim::World& world,
                       const sim::EpisodeSpec& spec, const sim::NavigatorParams& params,
                       const sim::EpisodeResult& result);
-
-/// The number of threads parallel_for uses for `jobs`.
-unsigned thread_count(int jobs);
 
 }  // namespace gridnav::app

@@ -7,9 +7,106 @@
 #include "bindings.hpp"
 #include "gridnav/config/scenario.hpp"
 #include "gridnav/experiments/barn.hpp"
+#include "gridnav/experiments/dynamic.hpp"
 #include "gridnav/io/barn.hpp"
 
 namespace gridnav::python {
+namespace {
+
+void bind_dynamic_suite(py::module_& m) {
+  using R = experiments::DynamicLevelResult;
+  py::class_<R>(m, "DynamicLevelResult", "One evaluation on one level of the dynamic worlds (dynamic_suite)")
+      .def_readonly("evaluation", &R::evaluation, "classic, improved or an ablation's name")
+      .def_property_readonly(
+          "level", [](const R& r) { return r.level.name; }, "easy, medium or hard")
+      .def_property_readonly(
+          "movers", [](const R& r) { return r.level.movers; }, "movers a world")
+      .def_property_readonly(
+          "speeds", [](const R& r) { return std::make_pair(r.level.speed_min, r.level.speed_max); },
+          "[m/s] the movers' speeds are drawn in this range (lo, hi)")
+      .def_readonly("seed", &R::seed, "of the world generator")
+      .def_property_readonly(
+          "worlds", [](const R& r) { return r.summary.success.n; }, "worlds run")
+      .def_property_readonly(
+          "success_rate", [](const R& r) { return r.summary.success.value; }, "the share of worlds reached")
+      .def_property_readonly(
+          "success_ci", [](const R& r) { return std::make_pair(r.summary.success.lo, r.summary.success.hi); },
+          "Wilson 95% interval")
+      .def_property_readonly(
+          "collision_rate", [](const R& r) { return r.summary.collision.value; },
+          "the share of worlds ending in a collision")
+      .def_property_readonly(
+          "collision_ci",
+          [](const R& r) { return std::make_pair(r.summary.collision.lo, r.summary.collision.hi); },
+          "Wilson 95% interval")
+      .def_property_readonly(
+          "timeout_rate", [](const R& r) { return r.summary.timeout.value; },
+          "the share of worlds out of time (or without a path)")
+      .def_property_readonly(
+          "collisions_moving", [](const R& r) { return r.summary.collisions_moving; },
+          "collisions where the robot drove into the obstacle")
+      .def_property_readonly(
+          "collisions_hit", [](const R& r) { return r.summary.collisions_hit; },
+          "collisions where the robot stood or moved away and was hit")
+      .def_property_readonly(
+          "mean_time_s", [](const R& r) { return r.summary.mean_time_s; }, "of the worlds reached")
+      .def_property_readonly(
+          "cycle_us",
+          [](const R& r) {
+            return py::make_tuple(r.summary.cycle.mean, r.summary.cycle.p99, r.summary.cycle.max);
+          },
+          "the control cycle's (mean, p99, max) [us]")
+      .def_property_readonly(
+          "reached", [](const R& r) { return r.summary.reached; }, "per world")
+      .def_property_readonly(
+          "paired",
+          [](const R& r) -> std::optional<std::string> {
+            if (!r.paired) return std::nullopt;
+            return r.paired->text(r.paired_with, r.evaluation);
+          },
+          "McNemar's test against the first evaluation on the same worlds (None for the first)")
+      .def_property_readonly(
+          "mcnemar_p",
+          [](const R& r) -> std::optional<double> {
+            if (!r.paired) return std::nullopt;
+            return r.paired->p;
+          },
+          "the paired test's exact two-sided p-value (None for the first)")
+      .def_readonly("wall_s", &R::wall_s, "[s] of wall-clock time for this evaluation and level");
+  m.def("dynamic_navigator", &experiments::dynamic_navigator, py::arg("improved") = true,
+        "The suites' navigator with the dynamic worlds' robot: radius 0.25 m, v in [-0.3, 1] m/s, d_safe 0.3 "
+        "m, "
+        "success within 0.5 m");
+  m.def(
+      "dynamic_suite",
+      [](int count, uint64_t seed, const std::string& dwa, bool ablation, const std::string& dwa_set,
+         const std::string& navigator_set, int jobs) {
+        const std::vector<experiments::Evaluation> evaluations =
+            experiments::evaluations(dwa, ablation, "dwa");
+        auto navigator = [&](const experiments::Evaluation& e) {
+          return experiments::evaluation_navigator(e, experiments::dynamic_navigator, dwa_set, navigator_set);
+        };
+        for (const auto& e : evaluations) navigator(e);  // bad YAML raises before any world runs
+        experiments::DynamicSuiteOptions o;
+        o.count = count;
+        o.seed = seed;
+        o.jobs = jobs;
+        o.progress = [](const std::string&, size_t, size_t) {  // Ctrl-C stops the suite
+          py::gil_scoped_acquire gil;
+          if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+        };
+        py::gil_scoped_release release;
+        return experiments::dynamic_suite(evaluations, navigator, o);
+      },
+      py::arg("count") = 100, py::arg("seed") = 1, py::arg("dwa") = "both", py::arg("ablation") = false,
+      py::arg("dwa_set") = "", py::arg("navigator_set") = "", py::arg("jobs") = 0,
+      "The randomized dynamic worlds as `gridnav bench dynamic` runs them: count worlds a level (easy, "
+      "medium, "
+      "hard) from seed, for dwa (classic, improved or both; with ablation every ablation too), dwa_set and "
+      "navigator_set YAML over the suite's; a DynamicLevelResult per evaluation and level. Ctrl-C stops it");
+}
+
+}  // namespace
 
 void bind_experiments(py::module_& m) {
   py::class_<io::BarnData>(m, "BarnData", "The BARN benchmark's 300 fields and their metadata")
@@ -45,6 +142,7 @@ void bind_experiments(py::module_& m) {
       "barn` "
       "runs it; navigator defaults to barn_navigator(improved=True); with known the field is known from the "
       "start");
+  bind_dynamic_suite(m);
   m.def("barn_score", &experiments::barn_score, py::arg("success"), py::arg("time_s"), py::arg("path_len_m"),
         "BARN's score of one run: optimal_time / clamp(time_s, 2, 8 x optimal_time) on success, else 0 "
         "(optimal_time = path_len_m / 2 m/s)");

@@ -1,6 +1,7 @@
 """The Python API's contract: safe numpy conversions, parity with the C++ parameter structs,
 docstrings everywhere, scenarios built in Python, the .scen reader, and one version."""
 import inspect
+import json
 import os
 import re
 import subprocess
@@ -287,3 +288,37 @@ def test_ros_parameter_files_as_the_cli_reads_them(tmp_path):
     bad.write_text("max_vel_x: fast\n")
     with pytest.raises(gridnav.ParseError, match="bad.yaml:1"):
         gridnav.apply_ros_params([str(bad)], base)
+
+
+def test_the_dynamic_suite_runs_from_python_as_the_command_line_does():
+    rs = gridnav.dynamic_suite(count=3, seed=2, dwa="both", jobs=2)
+    assert [(r.evaluation, r.level) for r in rs] == [
+        (e, l) for e in ("classic", "improved") for l in ("easy", "medium", "hard")]
+    first = rs[0]
+    assert first.paired is None and rs[3].paired.startswith("improved alone on")
+    assert first.worlds == 3 and len(first.reached) == 3 and first.movers == 5
+    assert isinstance(first, gridnav.DynamicLevelResult)
+    lo, hi = first.success_ci
+    assert lo <= first.success_rate <= hi
+    assert first.collision_ci[0] <= first.collision_rate <= first.collision_ci[1]
+    assert first.success_rate + first.collision_rate + first.timeout_rate == pytest.approx(1.0)
+    assert first.speeds == (0.2, 0.5) and first.mean_time_s > 0.0 and first.wall_s > 0.0
+    assert first.mcnemar_p is None and 0.0 <= rs[3].mcnemar_p <= 1.0
+    assert rs[5].cycle_us[0] > 0.0 and rs[5].cycle_us[0] <= rs[5].cycle_us[2]
+    cli = os.environ.get("GRIDNAV_CLI")
+    if cli:  # the same worlds, the same outcomes
+        out = subprocess.run([cli, "bench", "dynamic", "--count", "3", "--seed", "2", "--json", "--jobs", "2"],
+                             capture_output=True, text=True, check=True).stdout
+        rows = [json.loads(line) for line in out.splitlines()]
+        for row, r in zip(rows, rs):
+            assert (row["dwa"], row["level"]) == (r.evaluation, r.level)
+            assert row["success_rate"] == r.success_rate and row["collision_rate"] == r.collision_rate
+            assert (row["collisions_moving"], row["collisions_hit"]) == (r.collisions_moving, r.collisions_hit)
+            assert row.get("paired") == r.paired
+    with pytest.raises(ValueError, match="dwa must be classic, improved or both"):
+        gridnav.dynamic_suite(count=1, dwa="best")
+    with pytest.raises(ValueError, match="count must be at least 1"):
+        gridnav.dynamic_suite(count=0)
+    with pytest.raises(ValueError, match="--dwa-set"):
+        gridnav.dynamic_suite(count=1, dwa_set="{stand_tim: 2}")
+    assert gridnav.dynamic_navigator(True).dwa.robot.radius == 0.25

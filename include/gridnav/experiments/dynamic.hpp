@@ -1,0 +1,63 @@
+#pragma once
+// The randomized dynamic worlds (DynaBARN-like, sim::make_dynamic_case) as an experiment: the
+// robot they are run with, and the suite of every evaluation on every level with typed results.
+// `gridnav bench dynamic`, `gridnav paper` and Python's dynamic_suite run it from here.
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "gridnav/experiments/suite.hpp"
+#include "gridnav/report/stats.hpp"
+#include "gridnav/sim/dynamic_worlds.hpp"
+#include "gridnav/sim/episode.hpp"
+
+namespace gridnav::experiments {
+
+/// suite_navigator with the dynamic worlds' robot: radius 0.25 m, v in [-0.3, 1] m/s (backing
+/// off is the only answer to a mover coming straight on), d_safe 0.3 m, success within 0.5 m,
+/// and the adaptive look-ahead (in the open the sub-goal must stay ahead of the rollouts;
+/// measured once with it off: easy 82% -> 94%, medium 46% -> 78%, hard 22% -> 42%).
+sim::NavigatorParams dynamic_navigator(bool improved);
+
+/// One world that was not reached, for a caller that keeps its trace.
+struct DynamicMiss {
+  std::string name;  // LEVEL_INDEX_EVALUATION
+  const sim::DynamicCase* world = nullptr;
+  const sim::NavigatorParams* navigator = nullptr;
+  const sim::EpisodeResult* result = nullptr;  // with its trace when record_traces
+};
+
+struct DynamicSuiteOptions {
+  int count = 100;             // worlds a level
+  uint64_t seed = 1;           // of the world generator: world i of a level is the same for every evaluation
+  int jobs = 0;                // threads (0: all cores)
+  bool record_traces = false;  // the misses' results keep their traces
+  std::function<void(const DynamicMiss&)> on_miss;  // each world not reached (from a worker)
+  /// Progress of one evaluation and level: (label "EVALUATION DWA, LEVEL", done, count).
+  std::function<void(const std::string&, size_t, size_t)> progress;
+};
+
+/// One evaluation on one level.
+struct DynamicLevelResult {
+  std::string evaluation;
+  sim::DynamicLevel level;
+  uint64_t seed = 0;
+  report::OutcomeSummary summary;  // with `reached` per world
+  /// Against the first evaluation on the same worlds (none for the first).
+  std::optional<report::Paired> paired;
+  std::string paired_with;  // the first evaluation's name
+  double wall_s = 0.0;
+  unsigned threads = 0;
+};
+
+/// Every evaluation (in order) on every level (easy, medium, hard); navigator(e) gives an
+/// evaluation's navigator (evaluation_navigator over dynamic_navigator, say). Throws
+/// std::invalid_argument for a count below 1 and what the episodes or on_miss throw.
+std::vector<DynamicLevelResult> dynamic_suite(
+    const std::vector<Evaluation>& evaluations,
+    const std::function<sim::NavigatorParams(const Evaluation&)>& navigator,
+    const DynamicSuiteOptions& options);
+
+}  // namespace gridnav::experiments

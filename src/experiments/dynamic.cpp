@@ -1,0 +1,84 @@
+#include "gridnav/experiments/dynamic.hpp"
+
+#include <chrono>
+#include <stdexcept>
+
+#include "gridnav/experiments/barn.hpp"
+
+namespace gridnav::experiments {
+
+sim::NavigatorParams dynamic_navigator(bool improved) {
+  sim::NavigatorParams p = suite_navigator(improved);
+  auto& r = p.dwa.robot;
+  r.radius = 0.25;
+  r.v_max = 1.0;
+  r.v_min = -0.3;
+  p.dwa.d_safe = 0.3;
+  p.goal_tolerance = 0.5;
+  p.adaptive_lookahead = true;
+  return p;
+}
+
+namespace {
+
+// One evaluation on one level: its worlds on the pool, summarized.
+DynamicLevelResult run_level(const Evaluation& e, const sim::NavigatorParams& params, size_t l,
+                             const DynamicSuiteOptions& o) {
+  const sim::DynamicLevel& level = sim::dynamic_levels()[l];
+  std::vector<sim::EpisodeResult> results(size_t(o.count));
+  const std::string label = e.name + " DWA, " + level.name;
+  const auto t0 = std::chrono::steady_clock::now();
+  parallel_for(
+      results.size(), o.jobs,
+      [&](size_t i) {
+        // One world per (seed, level, index), the same for every evaluation.
+        const uint64_t seed = o.seed * 1000003ULL + l * 10007ULL + i;
+        const sim::DynamicCase c = sim::make_dynamic_case(level, seed);
+        sim::EpisodeSpec spec = c.spec;
+        spec.record_trace = o.record_traces;
+        results[i] = sim::run_episode(c.world, spec, params);
+        if (o.on_miss && !results[i].success) {
+          const sim::DynamicCase traced{c.world, spec};
+          o.on_miss({level.name + "_" + std::to_string(i) + "_" + e.name, &traced, &params, &results[i]});
+        }
+        results[i].trace.clear();
+        results[i].plans.clear();
+      },
+      [&](size_t done, size_t n) {
+        if (o.progress) o.progress(label, done, n);
+      });
+  DynamicLevelResult r;
+  r.evaluation = e.name;
+  r.level = level;
+  r.seed = o.seed;
+  r.summary = report::summarize(results);
+  r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  r.threads = thread_count(o.jobs);
+  return r;
+}
+
+}  // namespace
+
+std::vector<DynamicLevelResult> dynamic_suite(
+    const std::vector<Evaluation>& evaluations,
+    const std::function<sim::NavigatorParams(const Evaluation&)>& navigator,
+    const DynamicSuiteOptions& options) {
+  if (options.count < 1) throw std::invalid_argument("--count must be at least 1");
+  const size_t levels = sim::dynamic_levels().size();
+  std::vector<DynamicLevelResult> out;
+  for (const Evaluation& e : evaluations) {
+    const sim::NavigatorParams params = navigator(e);
+    for (size_t l = 0; l < levels; ++l) {
+      DynamicLevelResult r = run_level(e, params, l, options);
+      if (out.size() >= levels) {  // the first evaluation's result on this level
+        const DynamicLevelResult& first = out[l];
+        r.paired = report::mcnemar(first.summary.reached, r.summary.reached);
+        r.paired_with = first.evaluation;
+      }
+      out.push_back(std::move(r));
+    }
+  }
+  return out;
+}
+
+}  // namespace gridnav::experiments

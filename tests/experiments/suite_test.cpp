@@ -1,0 +1,109 @@
+// The suites as a library: the evaluations they compare, the thread pool, and the dynamic
+// worlds' suite with typed results.
+#include "gridnav/experiments/suite.hpp"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <stdexcept>
+
+#include "gridnav/experiments/dynamic.hpp"
+
+namespace gridnav::experiments {
+namespace {
+
+TEST(Evaluations, NamesPresetsAndAblations) {
+  const auto both = evaluations("both");
+  ASSERT_EQ(both.size(), 2u);
+  EXPECT_EQ(both[0].name, "classic");
+  EXPECT_FALSE(both[0].improved);
+  EXPECT_EQ(both[1].name, "improved");
+  EXPECT_TRUE(both[1].improved);
+  const auto all = evaluations("improved", true);
+  EXPECT_EQ(all.front().name, "improved");
+  EXPECT_EQ(all.back().name, "improved-lane-gate");
+  EXPECT_EQ(all.size(), 14u);  // improved, classic-goal, 11 without a part, the lane gate
+  // Each ablation turns off what its name says, on the preset it names.
+  for (const Evaluation& e : all) {
+    const sim::NavigatorParams p = evaluation_navigator(e, dynamic_navigator);
+    if (e.name == "improved-no-arrival") EXPECT_FALSE(p.dwa.goal_arrival);
+    if (e.name == "improved-no-contingency") EXPECT_FALSE(p.dwa.contingency);
+    if (e.name == "classic-goal") EXPECT_FALSE(p.dwa.subgoal_heading || p.dwa.safe_stop);
+    if (e.name == "improved-lane-gate") EXPECT_TRUE(p.lane_gate && p.dwa.goal_arrival);
+  }
+  try {
+    evaluations("best", false, "dwa");
+    FAIL() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "dwa must be classic, improved or both");
+  }
+  // The YAML on top names its flag.
+  EXPECT_DOUBLE_EQ(evaluation_navigator(both[1], dynamic_navigator, "{stand_time: 2}").dwa.stand_time, 2.0);
+  EXPECT_THROW(evaluation_navigator(both[1], dynamic_navigator, "{stand_tim: 2}"), std::exception);
+}
+
+TEST(ParallelFor, RunsEveryTaskOnceAndCarriesTheFirstFailureBack) {
+  std::vector<std::atomic<int>> runs(200);
+  size_t last = 0;
+  parallel_for(
+      runs.size(), 2, [&](size_t i) { ++runs[i]; },
+      [&](size_t done, size_t n) {
+        EXPECT_EQ(n, 200u);
+        EXPECT_EQ(done, last + 1);  // one call at a time, in order of completion
+        last = done;
+      });
+  for (const auto& r : runs) EXPECT_EQ(r.load(), 1);
+  EXPECT_EQ(last, 200u);
+  // A task's exception (and a progress callback's: a caller's interrupt) stops the pool and is
+  // rethrown here, not in a worker (where it would end the process).
+  std::atomic<int> started{0};
+  EXPECT_THROW(parallel_for(1000, 2,
+                            [&](size_t i) {
+                              ++started;
+                              if (i == 3) throw std::runtime_error("world 3");
+                            }),
+               std::runtime_error);
+  EXPECT_LT(started.load(), 1000);
+  EXPECT_THROW(parallel_for(
+                   10, 1, [](size_t) {}, [](size_t, size_t) { throw std::runtime_error("stop"); }),
+               std::runtime_error);
+  EXPECT_THROW(parallel_for(1, 5000, [](size_t) {}), std::invalid_argument);  // --jobs out of range
+}
+
+TEST(DynamicSuite, TypedResultsPairedOnTheSameWorlds) {
+  DynamicSuiteOptions o;
+  o.count = 2;
+  o.seed = 5;
+  o.jobs = 2;
+  std::atomic<int> misses{0};
+  o.on_miss = [&](const DynamicMiss& m) {
+    EXPECT_FALSE(m.result->success);
+    EXPECT_NE(m.name.find('_'), std::string::npos);
+    ++misses;  // from the workers
+  };
+  auto navigator = [](const Evaluation& e) { return evaluation_navigator(e, dynamic_navigator); };
+  const auto r = dynamic_suite(evaluations("both"), navigator, o);
+  ASSERT_EQ(r.size(), 6u);  // two evaluations x easy, medium, hard
+  EXPECT_EQ(r[0].evaluation, "classic");
+  EXPECT_EQ(r[0].level.name, "easy");
+  EXPECT_EQ(r[5].level.name, "hard");
+  EXPECT_FALSE(r[0].paired.has_value());
+  ASSERT_TRUE(r[3].paired.has_value());
+  EXPECT_EQ(r[3].paired_with, "classic");
+  int not_reached = 0;
+  for (const auto& x : r) {
+    for (const bool reached : x.summary.reached) not_reached += !reached;
+    EXPECT_EQ(x.summary.success.n, 2);
+    EXPECT_EQ(x.summary.reached.size(), 2u);
+    EXPECT_EQ(x.seed, 5u);
+  }
+  EXPECT_EQ(misses.load(), not_reached);
+  // The same worlds give the same outcomes (the improved run again, alone).
+  const auto again = dynamic_suite(evaluations("improved"), navigator, o);
+  for (size_t l = 0; l < 3; ++l) EXPECT_EQ(again[l].summary.reached, r[3 + l].summary.reached);
+  o.count = 0;
+  EXPECT_THROW(dynamic_suite(evaluations("both"), navigator, o), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace gridnav::experiments
