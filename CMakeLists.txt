@@ -144,7 +144,8 @@ target_link_libraries(gridnav_report PUBLIC gridnav_config gridnav_io gridnav_si
                       PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> $<BUILD_INTERFACE:gridnav_warnings>)
 # experiments: the suites (their worlds, robots, scores and typed results: BARN, the dynamic
 # worlds), the evaluations they compare and their thread pool, for the CLI and Python.
-add_library(gridnav_experiments src/experiments/barn.cpp src/experiments/suite.cpp src/experiments/dynamic.cpp)
+add_library(gridnav_experiments src/experiments/barn.cpp src/experiments/suite.cpp src/experiments/dynamic.cpp
+                                src/experiments/phases.cpp)
 target_link_libraries(gridnav_experiments PUBLIC gridnav_report gridnav_config gridnav_sim
                       PRIVATE $<BUILD_INTERFACE:gridnav_warnings>)
 # render: the pictures (PNG and SVG with Cairo).

@@ -43,7 +43,8 @@ target_link_libraries(gridnav_tests PRIVATE gridnav_experiments gridnav_render g
                       gridnav_warnings)
 target_compile_definitions(gridnav_tests PRIVATE
   GRIDNAV_SHARED_DATA="${GRIDNAV_SHARED_DATA}"
-  GRIDNAV_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  GRIDNAV_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  GRIDNAV_EXPERIMENTS="${PROJECT_SOURCE_DIR}/experiments")
 gtest_discover_tests(gridnav_tests DISCOVERY_TIMEOUT 60)
 
 # The layering rule (scripts/check_layers.py): which library may include and link which.

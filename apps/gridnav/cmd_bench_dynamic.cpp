@@ -39,9 +39,9 @@ std::vector<nlohmann::json> dynamic_suite(const DynamicArgs& a) {
   o.progress = progress_line;
   if (!a.traces.empty()) {
     o.record_traces = true;
-    o.on_miss = [&](const experiments::DynamicMiss& m) {
+    o.on_miss = [&](const experiments::SuiteMiss& m) {
       fs::create_directories(a.traces);  // at the first miss: a refused run makes none
-      write_case_trace(a.traces, m.name, m.world->world, m.world->spec, *m.navigator, *m.result);
+      write_case_trace(a.traces, m.name, *m.world, *m.spec, *m.navigator, *m.result);
     };
   }
   auto navigator = [&](const Evaluation& e) {

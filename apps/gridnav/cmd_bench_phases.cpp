@@ -1,8 +1,8 @@
 // gridnav bench phases: the paper's dynamic scenarios with their movers started at random points
-// of their tracks, every evaluation on the same draws.
+// of their tracks, every evaluation on the same draws (experiments/phases.hpp runs them; this
+// prints them).
 #include <fmt/core.h>
 
-#include <chrono>
 #include <filesystem>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -12,69 +12,55 @@
 #include "commands.hpp"
 #include "common.hpp"
 #include "gridnav/config/scenario.hpp"
-#include "gridnav/sim/dynamic_worlds.hpp"
+#include "gridnav/experiments/phases.hpp"
 #include "suites.hpp"
 
 namespace gridnav::app {
 
+nlohmann::json phases_json(const experiments::PhasesResult& r) {
+  nlohmann::json j = outcome_json(r.summary);
+  j["scenario"] = r.scenario;
+  j["dwa"] = r.evaluation;
+  j["phases"] = r.phases;
+  j["seed"] = r.seed;
+  j["reached"] = r.summary.reached;
+  nlohmann::json failures = nlohmann::json::array();
+  for (const auto& [draw, why] : r.failures) failures.push_back({draw, why});
+  j["failures"] = std::move(failures);
+  if (r.paired) j["paired"] = r.paired->text(r.paired_with, r.evaluation);
+  j["wall_s"] = r.wall_s;
+  return j;
+}
+
 std::vector<nlohmann::json> phases_suite(const PhasesArgs& a) {
-  if (a.phases < 1 || a.phases > 100000) throw std::invalid_argument("--phases must be 1..100000");
   std::vector<std::string> files = a.scenarios;
   if (files.empty()) {
     for (const char* m : {"simple", "standard", "complex"})
       files.push_back(a.experiments + "/scenarios/" + m + "_dynamic.yaml");
   }
-  if (!a.traces.empty()) std::filesystem::create_directories(a.traces);
+  std::vector<config::Scenario> scenarios;
+  for (const std::string& file : files) scenarios.push_back(config::read_scenario(file));
+  experiments::PhasesOptions o;
+  o.phases = a.phases;
+  o.seed = a.seed;
+  o.jobs = a.jobs;
+  o.progress = progress_line;
+  if (!a.traces.empty()) {
+    o.record_traces = true;
+    o.on_miss = [&](const experiments::SuiteMiss& m) {
+      std::filesystem::create_directories(a.traces);  // at the first miss: a refused run makes none
+      write_case_trace(a.traces, m.name, *m.world, *m.spec, *m.navigator, *m.result);
+    };
+  }
+  auto navigator = [&](const config::Scenario& s, const Evaluation& e) {
+    return evaluation_navigator(
+        e, [&](bool improved) { return experiments::scenario_navigator(s, improved); }, a.dwa_set,
+        a.navigator_set);
+  };
   std::vector<nlohmann::json> out;
-  for (const std::string& file : files) {
-    const config::Scenario s = config::read_scenario(file);
-    std::vector<bool> first;
-    std::string first_name;
-    for (const Evaluation& e : dwa_evaluations(a.evaluation, a.ablation)) {
-      // The scenario's own navigator (its DWA: the paper preset); classic: the classic
-      // evaluation with the scenario's robot, period and horizon.
-      auto make = [&](bool improved) {
-        sim::NavigatorParams p = s.navigator;
-        if (!improved) p.dwa = control::DwaParams::classic_for(p.dwa);
-        return p;
-      };
-      const sim::NavigatorParams params = evaluation_navigator(e, make, a.dwa_set, a.navigator_set);
-      std::vector<sim::EpisodeResult> results(size_t(a.phases));
-      const auto t0 = std::chrono::steady_clock::now();
-      parallel_for(results.size(), a.jobs, fmt::format("{}, {} DWA", s.name, e.name), [&](size_t i) {
-        sim::World w = s.world;
-        sim::randomize_phases(w, a.seed * 1000003ULL + i);  // the same draws for every evaluation
-        sim::EpisodeSpec spec = s.episode;
-        spec.record_trace = !a.traces.empty();
-        results[i] = sim::run_episode(w, spec, params);
-        if (!a.traces.empty() && !results[i].success) {
-          write_case_trace(a.traces, fmt::format("{}_{}_{}", s.name, i, e.name), w, spec, params, results[i]);
-        }
-        results[i].trace.clear();
-        results[i].plans.clear();
-      });
-      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      const report::OutcomeSummary sum = report::summarize(results);
-      nlohmann::json j = outcome_json(sum);
-      j["scenario"] = s.name;
-      j["dwa"] = e.name;
-      j["phases"] = a.phases;
-      j["seed"] = a.seed;
-      j["reached"] = sum.reached;
-      nlohmann::json failures = nlohmann::json::array();
-      for (size_t i = 0; i < results.size(); ++i) {
-        if (!results[i].success) failures.push_back({i, results[i].collision ? "collision" : "timeout"});
-      }
-      j["failures"] = std::move(failures);
-      if (first.empty()) {
-        first = sum.reached;
-        first_name = e.name;
-      } else {
-        j["paired"] = paired_text(first_name, first, e.name, sum.reached);
-      }
-      j["wall_s"] = wall;
-      out.push_back(std::move(j));
-    }
+  for (const auto& r :
+       experiments::phases_suite(scenarios, dwa_evaluations(a.evaluation, a.ablation), navigator, o)) {
+    out.push_back(phases_json(r));
   }
   return out;
 }

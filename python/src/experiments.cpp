@@ -8,10 +8,17 @@
 #include "gridnav/config/scenario.hpp"
 #include "gridnav/experiments/barn.hpp"
 #include "gridnav/experiments/dynamic.hpp"
+#include "gridnav/experiments/phases.hpp"
 #include "gridnav/io/barn.hpp"
 
 namespace gridnav::python {
 namespace {
+
+// Ctrl-C stops a suite: checked after each episode.
+void check_signals(const std::string&, size_t, size_t) {
+  py::gil_scoped_acquire gil;
+  if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+}
 
 void bind_dynamic_suite(py::module_& m) {
   using R = experiments::DynamicLevelResult;
@@ -91,10 +98,7 @@ void bind_dynamic_suite(py::module_& m) {
         o.count = count;
         o.seed = seed;
         o.jobs = jobs;
-        o.progress = [](const std::string&, size_t, size_t) {  // Ctrl-C stops the suite
-          py::gil_scoped_acquire gil;
-          if (PyErr_CheckSignals() != 0) throw py::error_already_set();
-        };
+        o.progress = check_signals;
         py::gil_scoped_release release;
         return experiments::dynamic_suite(evaluations, navigator, o);
       },
@@ -104,6 +108,65 @@ void bind_dynamic_suite(py::module_& m) {
       "medium, "
       "hard) from seed, for dwa (classic, improved or both; with ablation every ablation too), dwa_set and "
       "navigator_set YAML over the suite's; a DynamicLevelResult per evaluation and level. Ctrl-C stops it");
+}
+
+void bind_phases_suite(py::module_& m) {
+  using R = experiments::PhasesResult;
+  py::class_<R>(m, "PhasesResult", "One evaluation on one scenario's random mover phases (phases_suite)")
+      .def_readonly("scenario", &R::scenario, "the scenario's name")
+      .def_readonly("evaluation", &R::evaluation, "classic, improved or an ablation's name")
+      .def_readonly("phases", &R::phases, "draws run")
+      .def_readonly("seed", &R::seed, "of the draws")
+      .def_property_readonly(
+          "success_rate", [](const R& r) { return r.summary.success.value; }, "the share of draws reached")
+      .def_property_readonly(
+          "success_ci", [](const R& r) { return std::make_pair(r.summary.success.lo, r.summary.success.hi); },
+          "Wilson 95% interval")
+      .def_property_readonly(
+          "collisions_moving", [](const R& r) { return r.summary.collisions_moving; },
+          "collisions where the robot drove into the obstacle")
+      .def_property_readonly(
+          "collisions_hit", [](const R& r) { return r.summary.collisions_hit; },
+          "collisions where the robot stood or moved away and was hit")
+      .def_property_readonly(
+          "reached", [](const R& r) { return r.summary.reached; }, "per draw")
+      .def_readonly("failures", &R::failures, "(draw, 'collision' or 'timeout') of each draw not reached")
+      .def_property_readonly(
+          "paired",
+          [](const R& r) -> std::optional<std::string> {
+            if (!r.paired) return std::nullopt;
+            return r.paired->text(r.paired_with, r.evaluation);
+          },
+          "McNemar's test against the first evaluation on the same draws (None for the first)");
+  m.def(
+      "phases_suite",
+      [](const std::vector<config::Scenario>& scenarios, int phases, uint64_t seed, const std::string& dwa,
+         bool ablation, const std::string& dwa_set, const std::string& navigator_set, int jobs) {
+        const std::vector<experiments::Evaluation> evaluations =
+            experiments::evaluations(dwa, ablation, "dwa");
+        auto navigator = [&](const config::Scenario& s, const experiments::Evaluation& e) {
+          return experiments::evaluation_navigator(
+              e, [&](bool improved) { return experiments::scenario_navigator(s, improved); }, dwa_set,
+              navigator_set);
+        };
+        for (const auto& s : scenarios) {
+          for (const auto& e : evaluations) navigator(s, e);  // bad YAML raises before any draw runs
+        }
+        experiments::PhasesOptions o;
+        o.phases = phases;
+        o.seed = seed;
+        o.jobs = jobs;
+        o.progress = check_signals;
+        py::gil_scoped_release release;
+        return experiments::phases_suite(scenarios, evaluations, navigator, o);
+      },
+      py::arg("scenarios"), py::arg("phases") = 100, py::arg("seed") = 1, py::arg("dwa") = "both",
+      py::arg("ablation") = false, py::arg("dwa_set") = "", py::arg("navigator_set") = "",
+      py::arg("jobs") = 0,
+      "The scenarios (read_scenario's) with their movers started at random points of their tracks, as "
+      "`gridnav "
+      "bench phases` runs them: phases draws from seed for dwa (classic: the classic DWA with the scenario's "
+      "robot; improved: the scenario's own), a PhasesResult per scenario and evaluation. Ctrl-C stops it");
 }
 
 }  // namespace
@@ -143,6 +206,7 @@ void bind_experiments(py::module_& m) {
       "runs it; navigator defaults to barn_navigator(improved=True); with known the field is known from the "
       "start");
   bind_dynamic_suite(m);
+  bind_phases_suite(m);
   m.def("barn_score", &experiments::barn_score, py::arg("success"), py::arg("time_s"), py::arg("path_len_m"),
         "BARN's score of one run: optimal_time / clamp(time_s, 2, 8 x optimal_time) on success, else 0 "
         "(optimal_time = path_len_m / 2 m/s)");

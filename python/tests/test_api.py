@@ -322,3 +322,24 @@ def test_the_dynamic_suite_runs_from_python_as_the_command_line_does():
     with pytest.raises(ValueError, match="--dwa-set"):
         gridnav.dynamic_suite(count=1, dwa_set="{stand_tim: 2}")
     assert gridnav.dynamic_navigator(True).dwa.robot.radius == 0.25
+
+
+def test_the_phase_draws_run_from_python_as_the_command_line_does():
+    s = gridnav.read_scenario(os.path.join(SCENARIOS, "simple_dynamic.yaml"))
+    rs = gridnav.phases_suite([s], phases=2, seed=3, dwa="both", jobs=2)
+    assert [(r.scenario, r.evaluation) for r in rs] == [("simple_dynamic", "classic"), ("simple_dynamic", "improved")]
+    assert isinstance(rs[0], gridnav.PhasesResult) and rs[0].paired is None and rs[1].paired
+    for r in rs:
+        assert r.phases == 2 and r.seed == 3 and len(r.reached) == 2
+        assert r.success_ci[0] <= r.success_rate <= r.success_ci[1]
+        assert [d for d, _ in r.failures] == [i for i, ok in enumerate(r.reached) if not ok]
+        assert r.collisions_moving + r.collisions_hit == sum(why == "collision" for _, why in r.failures)
+    cli = os.environ.get("GRIDNAV_CLI")
+    if cli:
+        out = subprocess.run([cli, "bench", "phases", os.path.join(SCENARIOS, "simple_dynamic.yaml"), "--phases", "2",
+                              "--seed", "3", "--json", "--jobs", "2"], capture_output=True, text=True, check=True).stdout
+        rows = [json.loads(line) for line in out.splitlines()]
+        assert [(row["success_rate"], row.get("paired")) for row in rows] == [(r.success_rate, r.paired) for r in rs]
+        assert [[tuple(f) for f in row["failures"]] for row in rows] == [r.failures for r in rs]
+    with pytest.raises(ValueError, match="phases must be 1..100000"):
+        gridnav.phases_suite([s], phases=0)

@@ -25,28 +25,16 @@ namespace {
 DynamicLevelResult run_level(const Evaluation& e, const sim::NavigatorParams& params, size_t l,
                              const DynamicSuiteOptions& o) {
   const sim::DynamicLevel& level = sim::dynamic_levels()[l];
-  std::vector<sim::EpisodeResult> results(size_t(o.count));
-  const std::string label = e.name + " DWA, " + level.name;
   const auto t0 = std::chrono::steady_clock::now();
-  parallel_for(
-      results.size(), o.jobs,
+  const std::vector<sim::EpisodeResult> results = run_episodes(
+      size_t(o.count),
       [&](size_t i) {
         // One world per (seed, level, index), the same for every evaluation.
-        const uint64_t seed = o.seed * 1000003ULL + l * 10007ULL + i;
-        const sim::DynamicCase c = sim::make_dynamic_case(level, seed);
-        sim::EpisodeSpec spec = c.spec;
-        spec.record_trace = o.record_traces;
-        results[i] = sim::run_episode(c.world, spec, params);
-        if (o.on_miss && !results[i].success) {
-          const sim::DynamicCase traced{c.world, spec};
-          o.on_miss({level.name + "_" + std::to_string(i) + "_" + e.name, &traced, &params, &results[i]});
-        }
-        results[i].trace.clear();
-        results[i].plans.clear();
+        sim::DynamicCase c = sim::make_dynamic_case(level, o.seed * 1000003ULL + l * 10007ULL + i);
+        return WorldCase{std::move(c.world), c.spec};
       },
-      [&](size_t done, size_t n) {
-        if (o.progress) o.progress(label, done, n);
-      });
+      params, e.name + " DWA, " + level.name,
+      [&](size_t i) { return level.name + "_" + std::to_string(i) + "_" + e.name; }, o);
   DynamicLevelResult r;
   r.evaluation = e.name;
   r.level = level;

@@ -87,4 +87,26 @@ void parallel_for(size_t n, int jobs, const std::function<void(size_t)>& task, c
   if (failure) std::rethrow_exception(failure);
 }
 
+std::vector<sim::EpisodeResult> run_episodes(size_t n, const std::function<WorldCase(size_t)>& world_of,
+                                             const sim::NavigatorParams& navigator, const std::string& label,
+                                             const std::function<std::string(size_t)>& name_of,
+                                             const RunOptions& o) {
+  std::vector<sim::EpisodeResult> results(n);
+  parallel_for(
+      n, o.jobs,
+      [&](size_t i) {
+        WorldCase c = world_of(i);
+        c.spec.record_trace = o.record_traces;
+        results[i] = sim::run_episode(c.world, c.spec, navigator);
+        if (o.on_miss && !results[i].success)
+          o.on_miss({name_of(i), &c.world, &c.spec, &navigator, &results[i]});
+        results[i].trace.clear();
+        results[i].plans.clear();
+      },
+      [&](size_t done, size_t all) {
+        if (o.progress) o.progress(label, done, all);
+      });
+  return results;
+}
+
 }  // namespace gridnav::experiments

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "gridnav/experiments/dynamic.hpp"
+#include "gridnav/experiments/phases.hpp"
 
 namespace gridnav::experiments {
 namespace {
@@ -76,7 +77,7 @@ TEST(DynamicSuite, TypedResultsPairedOnTheSameWorlds) {
   o.seed = 5;
   o.jobs = 2;
   std::atomic<int> misses{0};
-  o.on_miss = [&](const DynamicMiss& m) {
+  o.on_miss = [&](const SuiteMiss& m) {
     EXPECT_FALSE(m.result->success);
     EXPECT_NE(m.name.find('_'), std::string::npos);
     ++misses;  // from the workers
@@ -103,6 +104,41 @@ TEST(DynamicSuite, TypedResultsPairedOnTheSameWorlds) {
   for (size_t l = 0; l < 3; ++l) EXPECT_EQ(again[l].summary.reached, r[3 + l].summary.reached);
   o.count = 0;
   EXPECT_THROW(dynamic_suite(evaluations("both"), navigator, o), std::invalid_argument);
+}
+
+TEST(PhasesSuite, EveryEvaluationOnTheSameDraws) {
+  const config::Scenario s = config::read_scenario(GRIDNAV_EXPERIMENTS "/scenarios/crossing_mover.yaml");
+  PhasesOptions o;
+  o.phases = 4;
+  o.seed = 2;
+  o.jobs = 2;
+  auto navigator = [](const config::Scenario& sc, const Evaluation& e) {
+    return evaluation_navigator(e, [&](bool improved) { return scenario_navigator(sc, improved); });
+  };
+  const auto r = phases_suite({s, s}, evaluations("both"), navigator, o);
+  ASSERT_EQ(r.size(), 4u);  // two scenarios x two evaluations, each paired with its own first
+  EXPECT_EQ(r[0].evaluation, "classic");
+  EXPECT_FALSE(r[0].paired.has_value());
+  EXPECT_FALSE(r[2].paired.has_value());
+  ASSERT_TRUE(r[3].paired.has_value());
+  EXPECT_EQ(r[3].paired_with, "classic");
+  EXPECT_EQ(r[2].summary.reached, r[0].summary.reached);  // the same scenario, the same draws
+  for (const PhasesResult& x : r) {
+    size_t k = 0;
+    for (size_t i = 0; i < x.summary.reached.size(); ++i) {
+      if (x.summary.reached[i]) continue;
+      ASSERT_LT(k, x.failures.size());
+      EXPECT_EQ(x.failures[k++].first, i);
+    }
+    EXPECT_EQ(k, x.failures.size());
+  }
+  // The classic evaluation keeps the scenario's robot, period and horizon.
+  const sim::NavigatorParams classic = scenario_navigator(s, false);
+  EXPECT_EQ(classic.dwa.robot.v_max, s.navigator.dwa.robot.v_max);
+  EXPECT_EQ(classic.dwa.predict_time, s.navigator.dwa.predict_time);
+  EXPECT_FALSE(classic.dwa.safe_stop);
+  o.phases = 0;
+  EXPECT_THROW(phases_suite({s}, evaluations("both"), navigator, o), std::invalid_argument);
 }
 
 }  // namespace

@@ -11,7 +11,6 @@
 #include "gridnav/experiments/suite.hpp"
 #include "gridnav/report/stats.hpp"
 #include "gridnav/sim/dynamic_worlds.hpp"
-#include "gridnav/sim/episode.hpp"
 
 namespace gridnav::experiments {
 
@@ -21,22 +20,9 @@ namespace gridnav::experiments {
 /// measured once with it off: easy 82% -> 94%, medium 46% -> 78%, hard 22% -> 42%).
 sim::NavigatorParams dynamic_navigator(bool improved);
 
-/// One world that was not reached, for a caller that keeps its trace.
-struct DynamicMiss {
-  std::string name;  // LEVEL_INDEX_EVALUATION
-  const sim::DynamicCase* world = nullptr;
-  const sim::NavigatorParams* navigator = nullptr;
-  const sim::EpisodeResult* result = nullptr;  // with its trace when record_traces
-};
-
-struct DynamicSuiteOptions {
-  int count = 100;             // worlds a level
-  uint64_t seed = 1;           // of the world generator: world i of a level is the same for every evaluation
-  int jobs = 0;                // threads (0: all cores)
-  bool record_traces = false;  // the misses' results keep their traces
-  std::function<void(const DynamicMiss&)> on_miss;  // each world not reached (from a worker)
-  /// Progress of one evaluation and level: (label "EVALUATION DWA, LEVEL", done, count).
-  std::function<void(const std::string&, size_t, size_t)> progress;
+struct DynamicSuiteOptions : RunOptions {
+  int count = 100;    // worlds a level
+  uint64_t seed = 1;  // of the world generator: world i of a level is the same for every evaluation
 };
 
 /// One evaluation on one level.
@@ -53,8 +39,9 @@ struct DynamicLevelResult {
 };
 
 /// Every evaluation (in order) on every level (easy, medium, hard); navigator(e) gives an
-/// evaluation's navigator (evaluation_navigator over dynamic_navigator, say). Throws
-/// std::invalid_argument for a count below 1 and what the episodes or on_miss throw.
+/// evaluation's navigator (evaluation_navigator over dynamic_navigator, say). Misses are named
+/// LEVEL_INDEX_EVALUATION. Throws std::invalid_argument for a count below 1 and what the
+/// episodes or the callbacks throw.
 std::vector<DynamicLevelResult> dynamic_suite(
     const std::vector<Evaluation>& evaluations,
     const std::function<sim::NavigatorParams(const Evaluation&)>& navigator,

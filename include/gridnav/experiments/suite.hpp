@@ -6,7 +6,9 @@
 #include <string>
 #include <vector>
 
+#include "gridnav/sim/episode.hpp"
 #include "gridnav/sim/navigator.hpp"
+#include "gridnav/sim/world.hpp"
 
 namespace gridnav::experiments {
 
@@ -45,5 +47,36 @@ using Progress = std::function<void(size_t, size_t)>;
 /// state. The first exception of a task stops the others and is rethrown here (one escaping a
 /// thread would end the process), and so is a thread that cannot be started.
 void parallel_for(size_t n, int jobs, const std::function<void(size_t)>& task, const Progress& progress = {});
+
+/// One episode that did not reach the goal, for a caller that keeps its trace.
+struct SuiteMiss {
+  std::string name;  // e.g. LEVEL_INDEX_EVALUATION or SCENARIO_DRAW_EVALUATION
+  const sim::World* world = nullptr;
+  const sim::EpisodeSpec* spec = nullptr;
+  const sim::NavigatorParams* navigator = nullptr;
+  const sim::EpisodeResult* result = nullptr;  // with its trace when record_traces
+};
+
+/// How a suite runs its episodes.
+struct RunOptions {
+  int jobs = 0;                                   // threads (0: all cores)
+  bool record_traces = false;                     // the misses' results keep their traces
+  std::function<void(const SuiteMiss&)> on_miss;  // each episode not reached (from a worker)
+  /// Progress of one evaluation on one set of worlds: (label, done, count); may throw to stop.
+  std::function<void(const std::string&, size_t, size_t)> progress;
+};
+
+/// A world and its episode.
+struct WorldCase {
+  sim::World world;
+  sim::EpisodeSpec spec;
+};
+
+/// Episodes i in [0, n) with one navigator on the pool: world_of(i) makes world i, name_of(i)
+/// names it for on_miss; the results in order, their traces and plans dropped.
+std::vector<sim::EpisodeResult> run_episodes(size_t n, const std::function<WorldCase(size_t)>& world_of,
+                                             const sim::NavigatorParams& navigator, const std::string& label,
+                                             const std::function<std::string(size_t)>& name_of,
+                                             const RunOptions& options);
 
 }  // namespace gridnav::experiments
