@@ -1,8 +1,7 @@
-// gridnav bench barn: the BARN protocol (SPEC 6) on the 300 reconstructed worlds.
+// gridnav bench barn: the BARN protocol (SPEC 6) on the 300 reconstructed worlds
+// (experiments/barn.hpp runs them; this prints them).
 #include <fmt/core.h>
 
-#include <algorithm>
-#include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
@@ -10,67 +9,42 @@
 #include "common.hpp"
 #include "gridnav/experiments/barn.hpp"
 #include "gridnav/io/barn.hpp"
-#include "gridnav/io/error.hpp"
-#include "gridnav/io/npy.hpp"
-#include "gridnav/sim/episode.hpp"
 #include "suites.hpp"
 
 namespace gridnav::app {
-namespace {
 
-namespace fs = std::filesystem;
-
-struct Row {
-  int world = 0;
-  sim::EpisodeResult result;
-  double score = 0.0;
-};
-
-}  // namespace
+nlohmann::json barn_json(const experiments::BarnResult& r) {
+  nlohmann::json j = outcome_json(r.summary);
+  j["dwa"] = r.evaluation;
+  j["known"] = r.known;
+  j["score"] = r.score;
+  j["tuning"] = outcome_json(r.tuning);
+  j["held_out"] = outcome_json(r.held_out);
+  j["wall_s"] = r.wall_s;
+  j["threads"] = r.threads;
+  nlohmann::json failures = nlohmann::json::array();
+  for (const auto& [world, why] : r.failures) failures.push_back({world, why});
+  j["failures"] = std::move(failures);
+  return j;
+}
 
 std::vector<nlohmann::json> barn_suite(const BarnArgs& a) {
+  namespace fs = std::filesystem;
   if (a.worlds != "all" && a.worlds != "eval") throw std::invalid_argument("--worlds must be all or eval");
   const io::BarnData barn = io::read_barn((fs::path(a.data) / "all_300_grids.npy").string(),
                                           (fs::path(a.data) / "metadata.json").string());
-  const std::vector<Grid>& grids = barn.fields;
-  std::vector<int> worlds;
-  for (int w = 0; w < int(grids.size()); w += a.worlds == "eval" ? 6 : 1) worlds.push_back(w);
+  experiments::BarnSuiteOptions o;
+  o.known = a.known;
+  o.evaluation_only = a.worlds == "eval";
+  o.jobs = a.jobs;
+  o.progress = progress_line;
+  auto navigator = [&](const Evaluation& e) {
+    return evaluation_navigator(e, experiments::barn_navigator, a.dwa_set, a.navigator_set);
+  };
   std::vector<nlohmann::json> out;
-  for (const Evaluation& e : dwa_evaluations(a.evaluation, a.ablation)) {
-    const sim::NavigatorParams params =
-        evaluation_navigator(e, experiments::barn_navigator, a.dwa_set, a.navigator_set);
-    std::vector<Row> rows(worlds.size());
-    const auto t0 = std::chrono::steady_clock::now();
-    parallel_for(worlds.size(), a.jobs, e.name + " DWA", [&](size_t i) {
-      Row& row = rows[i];
-      row.world = worlds[i];
-      const sim::World world = experiments::barn_world(grids[size_t(row.world)], a.known);
-      sim::EpisodeSpec spec = experiments::barn_episode();
-      spec.record_trace = false;
-      row.result = sim::run_episode(world, spec, params);
-      row.score = experiments::barn_score(row.result.success, row.result.time_s,
-                                          barn.meta[size_t(row.world)].path_len_m);
-    });
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    double score = 0.0;
-    nlohmann::json failures = nlohmann::json::array();
-    std::vector<sim::EpisodeResult> all, tuning, held_out;
-    for (Row& r : rows) {
-      score += r.score;
-      if (!r.result.success) failures.push_back({r.world, r.result.collision ? "collision" : "timeout"});
-      (r.world % 2 == 0 ? tuning : held_out).push_back(r.result);
-      all.push_back(std::move(r.result));
-    }
-    nlohmann::json j = outcome_json(report::summarize(all));
-    j["dwa"] = e.name;
-    j["known"] = a.known;
-    j["score"] = rows.empty() ? 0.0 : score / double(rows.size());
-    j["tuning"] = outcome_json(report::summarize(tuning));
-    j["held_out"] = outcome_json(report::summarize(held_out));
-    j["wall_s"] = wall;
-    j["threads"] = thread_count(a.jobs);
-    j["failures"] = std::move(failures);
-    out.push_back(std::move(j));
+  for (const auto& r :
+       experiments::barn_suite(barn, dwa_evaluations(a.evaluation, a.ablation), navigator, o)) {
+    out.push_back(barn_json(r));
   }
   return out;
 }

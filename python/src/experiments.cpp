@@ -169,6 +169,54 @@ void bind_phases_suite(py::module_& m) {
       "robot; improved: the scenario's own), a PhasesResult per scenario and evaluation. Ctrl-C stops it");
 }
 
+void bind_barn_suite(py::module_& m) {
+  using R = experiments::BarnResult;
+  py::class_<R>(m, "BarnResult", "One evaluation on the BARN worlds (barn_suite)")
+      .def_readonly("evaluation", &R::evaluation, "classic, improved or an ablation's name")
+      .def_readonly("known", &R::known, "the fields were known from the start")
+      .def_readonly("worlds", &R::worlds, "the world indices run, in order")
+      .def_property_readonly(
+          "success_rate", [](const R& r) { return r.summary.success.value; }, "the share of worlds reached")
+      .def_property_readonly(
+          "success_ci", [](const R& r) { return std::make_pair(r.summary.success.lo, r.summary.success.hi); },
+          "Wilson 95% interval")
+      .def_property_readonly(
+          "collision_rate", [](const R& r) { return r.summary.collision.value; },
+          "the share of worlds ending in a collision")
+      .def_property_readonly(
+          "tuning_success_rate", [](const R& r) { return r.tuning.success.value; },
+          "over the even worlds, where the suites' parameters were chosen")
+      .def_property_readonly(
+          "held_out_success_rate", [](const R& r) { return r.held_out.success.value; }, "over the odd worlds")
+      .def_readonly("score", &R::score, "the mean of barn_score over the worlds")
+      .def_property_readonly(
+          "reached", [](const R& r) { return r.summary.reached; }, "per world of `worlds`")
+      .def_readonly("failures", &R::failures, "(world, 'collision' or 'timeout') of each world not reached");
+  m.def(
+      "barn_suite",
+      [](const io::BarnData& data, const std::string& dwa, bool ablation, bool known, bool evaluation_only,
+         const std::string& dwa_set, const std::string& navigator_set, int jobs) {
+        const std::vector<experiments::Evaluation> evaluations =
+            experiments::evaluations(dwa, ablation, "dwa");
+        auto navigator = [&](const experiments::Evaluation& e) {
+          return experiments::evaluation_navigator(e, experiments::barn_navigator, dwa_set, navigator_set);
+        };
+        for (const auto& e : evaluations) navigator(e);  // bad YAML raises before any world runs
+        experiments::BarnSuiteOptions o;
+        o.known = known;
+        o.evaluation_only = evaluation_only;
+        o.jobs = jobs;
+        o.progress = check_signals;
+        py::gil_scoped_release release;
+        return experiments::barn_suite(data, evaluations, navigator, o);
+      },
+      py::arg("data"), py::arg("dwa") = "both", py::arg("ablation") = false, py::arg("known") = false,
+      py::arg("evaluation_only") = false, py::arg("dwa_set") = "", py::arg("navigator_set") = "",
+      py::arg("jobs") = 0,
+      "The BARN worlds of data (read_barn's) as `gridnav bench barn` runs them: every world, or with "
+      "evaluation_only the 50 worlds 0, 6, ..., 294; a BarnResult per evaluation. Ctrl-C stops it");
+}
+
 }  // namespace
 
 void bind_experiments(py::module_& m) {
@@ -207,6 +255,7 @@ void bind_experiments(py::module_& m) {
       "start");
   bind_dynamic_suite(m);
   bind_phases_suite(m);
+  bind_barn_suite(m);
   m.def("barn_score", &experiments::barn_score, py::arg("success"), py::arg("time_s"), py::arg("path_len_m"),
         "BARN's score of one run: optimal_time / clamp(time_s, 2, 8 x optimal_time) on success, else 0 "
         "(optimal_time = path_len_m / 2 m/s)");

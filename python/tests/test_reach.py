@@ -1,8 +1,10 @@
 """Every public function, class and property of the module is exercised here or in the other
 tests (the last test checks that none is left out), with a check of what it returns."""
 import glob
+import json
 import os
 import re
+import subprocess
 
 import numpy as np
 import pytest
@@ -221,3 +223,24 @@ def test_a_costmap_keeps_astar_off_the_walls():
     assert same.stats["cost"] == pytest.approx(costed.stats["cost"])
     with pytest.raises(ValueError, match="size"):
         gridnav.Planner("astar", gridnav.Grid(5, 5), costmap=c)
+
+
+@pytest.mark.skipif(not os.path.isdir(BARN), reason="the shared BARN data is not beside the checkout")
+def test_barn_suite_runs_the_evaluation_worlds_as_the_command_line_does():
+    barn = gridnav.read_barn(os.path.join(BARN, "all_300_grids.npy"), os.path.join(BARN, "metadata.json"))
+    rs = gridnav.barn_suite(barn, dwa="improved", evaluation_only=True, jobs=2)
+    assert len(rs) == 1 and isinstance(rs[0], gridnav.BarnResult)
+    r = rs[0]
+    assert r.evaluation == "improved" and not r.known and r.worlds == list(range(0, 300, 6))
+    assert len(r.reached) == 50 and r.success_ci[0] <= r.success_rate <= r.success_ci[1]
+    assert [w for w, _ in r.failures] == [w for w, ok in zip(r.worlds, r.reached) if not ok]
+    assert r.collision_rate == sum(why == "collision" for _, why in r.failures) / 50
+    assert 0.0 < r.score <= 0.5  # at most optimal / (2 optimal)
+    assert 0.0 <= r.tuning_success_rate <= 1.0 and 0.0 <= r.held_out_success_rate <= 1.0
+    cli = os.environ.get("GRIDNAV_CLI")
+    if cli:
+        out = subprocess.run([cli, "bench", "barn", "--data", BARN, "--worlds", "eval", "--dwa", "improved", "--json",
+                              "--jobs", "2"], capture_output=True, text=True).stdout
+        row = json.loads(out.splitlines()[0])
+        assert (row["success_rate"], row["score"]) == (r.success_rate, r.score)
+        assert [tuple(f) for f in row["failures"]] == r.failures

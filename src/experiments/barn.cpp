@@ -1,6 +1,7 @@
 #include "gridnav/experiments/barn.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <stdexcept>
 #include <string>
 
@@ -87,6 +88,43 @@ double barn_score(bool success, double time_s, double path_len_m) {
   if (!success) return 0.0;
   const double optimal_time = path_len_m / 2.0;
   return optimal_time / std::clamp(time_s, 2.0 * optimal_time, 8.0 * optimal_time);
+}
+
+std::vector<BarnResult> barn_suite(const io::BarnData& data, const std::vector<Evaluation>& evaluations,
+                                   const std::function<sim::NavigatorParams(const Evaluation&)>& navigator,
+                                   const BarnSuiteOptions& o) {
+  std::vector<int> worlds;
+  for (int w = 0; w < int(data.fields.size()); w += o.evaluation_only ? 6 : 1) worlds.push_back(w);
+  std::vector<BarnResult> out;
+  for (const Evaluation& e : evaluations) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const std::vector<sim::EpisodeResult> results = run_episodes(
+        worlds.size(),
+        [&](size_t i) {
+          return WorldCase{barn_world(data.fields[size_t(worlds[i])], o.known), barn_episode()};
+        },
+        navigator(e), e.name + " DWA", [&](size_t i) { return std::to_string(worlds[i]) + "_" + e.name; }, o);
+    BarnResult r;
+    r.evaluation = e.name;
+    r.known = o.known;
+    r.worlds = worlds;
+    std::vector<sim::EpisodeResult> tuning, held_out;
+    double score = 0.0;
+    for (size_t i = 0; i < results.size(); ++i) {
+      const sim::EpisodeResult& x = results[i];
+      score += barn_score(x.success, x.time_s, data.meta[size_t(worlds[i])].path_len_m);
+      if (!x.success) r.failures.emplace_back(worlds[i], x.collision ? "collision" : "timeout");
+      (worlds[i] % 2 == 0 ? tuning : held_out).push_back(x);
+    }
+    r.summary = report::summarize(results);
+    r.tuning = report::summarize(tuning);
+    r.held_out = report::summarize(held_out);
+    r.score = results.empty() ? 0.0 : score / double(results.size());
+    r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    r.threads = thread_count(o.jobs);
+    out.push_back(std::move(r));
+  }
+  return out;
 }
 
 }  // namespace gridnav::experiments

@@ -7,6 +7,7 @@
 #include <atomic>
 #include <stdexcept>
 
+#include "gridnav/experiments/barn.hpp"
 #include "gridnav/experiments/dynamic.hpp"
 #include "gridnav/experiments/phases.hpp"
 
@@ -139,6 +140,30 @@ TEST(PhasesSuite, EveryEvaluationOnTheSameDraws) {
   EXPECT_FALSE(classic.dwa.safe_stop);
   o.phases = 0;
   EXPECT_THROW(phases_suite({s}, evaluations("both"), navigator, o), std::invalid_argument);
+}
+
+TEST(BarnSuite, ScoresAndSplitsTheWorlds) {
+  // Two open fields and one with a wall across it: the robot reaches the open ones.
+  io::BarnData data;
+  Grid wall(io::kBarnSide, io::kBarnSide);
+  for (int32_t y = 0; y < io::kBarnSide; ++y) wall.set_blocked(15, y, true);
+  data.fields = {Grid(io::kBarnSide, io::kBarnSide), Grid(io::kBarnSide, io::kBarnSide), wall};
+  data.meta.assign(3, io::BarnMeta{26, 0, 18, 29, 10.0});
+  BarnSuiteOptions o;
+  o.jobs = 2;
+  auto navigator = [](const Evaluation& e) { return evaluation_navigator(e, barn_navigator); };
+  const auto r = barn_suite(data, evaluations("improved"), navigator, o);
+  ASSERT_EQ(r.size(), 1u);
+  EXPECT_EQ(r[0].worlds, (std::vector<int>{0, 1, 2}));
+  EXPECT_EQ(r[0].summary.reached, (std::vector<bool>{true, true, false}));
+  ASSERT_EQ(r[0].failures.size(), 1u);
+  EXPECT_EQ(r[0].failures[0].first, 2);
+  EXPECT_EQ(r[0].tuning.success.n, 2);  // worlds 0 and 2
+  EXPECT_EQ(r[0].held_out.success.n, 1);
+  EXPECT_GT(r[0].score, 0.0);
+  EXPECT_LT(r[0].score, 2.0 / 3.0 * 0.5 + 1e-12);  // each reached world scores at most 1/2
+  o.evaluation_only = true;
+  EXPECT_EQ(barn_suite(data, evaluations("improved"), navigator, o)[0].worlds, (std::vector<int>{0}));
 }
 
 }  // namespace

@@ -2,7 +2,14 @@
 // The BARN benchmark as an experiment (Perille et al. 2020): the world built round one of its
 // fields, the episode, the robot and navigator it is run with, and the benchmark's score. The
 // command line's `bench barn` and the Python module run the same worlds from here.
+#include <string>
+#include <utility>
+#include <vector>
+
 #include "gridnav/core/grid.hpp"
+#include "gridnav/experiments/suite.hpp"
+#include "gridnav/io/barn.hpp"
+#include "gridnav/report/stats.hpp"
 #include "gridnav/sim/episode.hpp"
 #include "gridnav/sim/navigator.hpp"
 #include "gridnav/sim/world.hpp"
@@ -35,5 +42,30 @@ sim::NavigatorParams barn_navigator(bool improved);
 /// The benchmark's score of one run: optimal_time / clamp(time, 2 optimal_time, 8 optimal_time)
 /// when it succeeded, else 0, where optimal_time = path_len_m / 2 m/s (the data's path length).
 double barn_score(bool success, double time_s, double path_len_m);
+
+struct BarnSuiteOptions : RunOptions {
+  bool known = false;            // the field's obstacles known from the start
+  bool evaluation_only = false;  // the 50 evaluation worlds 0, 6, ..., 294 instead of all
+};
+
+/// One evaluation on the BARN worlds.
+struct BarnResult {
+  std::string evaluation;
+  bool known = false;
+  std::vector<int> worlds;                  // the world indices run, in order
+  report::OutcomeSummary summary;           // of all of them
+  report::OutcomeSummary tuning, held_out;  // the even worlds (where parameters were chosen), the odd
+  double score = 0.0;                       // the mean of barn_score over the worlds
+  std::vector<std::pair<int, std::string>> failures;  // (world, "collision" or "timeout")
+  double wall_s = 0.0;
+  unsigned threads = 0;
+};
+
+/// Every evaluation (in order) on the worlds of `data` (all, or the evaluation worlds);
+/// navigator(e) gives an evaluation's navigator (evaluation_navigator over barn_navigator, say).
+/// Misses are named WORLD_EVALUATION. Throws what the episodes or the callbacks throw.
+std::vector<BarnResult> barn_suite(const io::BarnData& data, const std::vector<Evaluation>& evaluations,
+                                   const std::function<sim::NavigatorParams(const Evaluation&)>& navigator,
+                                   const BarnSuiteOptions& options);
 
 }  // namespace gridnav::experiments
