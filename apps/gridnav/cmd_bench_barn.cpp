@@ -34,10 +34,9 @@ std::vector<nlohmann::json> barn_suite(const BarnArgs& a) {
   const io::BarnData barn = io::read_barn((fs::path(a.data) / "all_300_grids.npy").string(),
                                           (fs::path(a.data) / "metadata.json").string());
   experiments::BarnSuiteOptions o;
+  static_cast<experiments::RunOptions&>(o) = run_options(a.jobs, "");
   o.known = a.known;
   o.evaluation_only = a.worlds == "eval";
-  o.jobs = a.jobs;
-  o.progress = progress_line;
   auto navigator = [&](const Evaluation& e) {
     return evaluation_navigator(e, experiments::barn_navigator, a.dwa_set, a.navigator_set);
   };

@@ -2,7 +2,6 @@
 // (experiments/dynamic.hpp runs them; this prints them).
 #include <fmt/core.h>
 
-#include <filesystem>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -14,7 +13,6 @@
 #include "suites.hpp"
 
 namespace gridnav::app {
-namespace fs = std::filesystem;
 
 nlohmann::json dynamic_level_json(const experiments::DynamicLevelResult& r) {
   nlohmann::json j = outcome_json(r.summary);
@@ -33,17 +31,9 @@ nlohmann::json dynamic_level_json(const experiments::DynamicLevelResult& r) {
 
 std::vector<nlohmann::json> dynamic_suite(const DynamicArgs& a) {
   experiments::DynamicSuiteOptions o;
+  static_cast<experiments::RunOptions&>(o) = run_options(a.jobs, a.traces);
   o.count = a.count;
   o.seed = a.seed;
-  o.jobs = a.jobs;
-  o.progress = progress_line;
-  if (!a.traces.empty()) {
-    o.record_traces = true;
-    o.on_miss = [&](const experiments::SuiteMiss& m) {
-      fs::create_directories(a.traces);  // at the first miss: a refused run makes none
-      write_case_trace(a.traces, m.name, *m.world, *m.spec, *m.navigator, *m.result);
-    };
-  }
   auto navigator = [&](const Evaluation& e) {
     return evaluation_navigator(e, experiments::dynamic_navigator, a.dwa_set, a.navigator_set);
   };

@@ -3,7 +3,6 @@
 // prints them).
 #include <fmt/core.h>
 
-#include <filesystem>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -41,17 +40,9 @@ std::vector<nlohmann::json> phases_suite(const PhasesArgs& a) {
   std::vector<config::Scenario> scenarios;
   for (const std::string& file : files) scenarios.push_back(config::read_scenario(file));
   experiments::PhasesOptions o;
+  static_cast<experiments::RunOptions&>(o) = run_options(a.jobs, a.traces);
   o.phases = a.phases;
   o.seed = a.seed;
-  o.jobs = a.jobs;
-  o.progress = progress_line;
-  if (!a.traces.empty()) {
-    o.record_traces = true;
-    o.on_miss = [&](const experiments::SuiteMiss& m) {
-      std::filesystem::create_directories(a.traces);  // at the first miss: a refused run makes none
-      write_case_trace(a.traces, m.name, *m.world, *m.spec, *m.navigator, *m.result);
-    };
-  }
   auto navigator = [&](const config::Scenario& s, const Evaluation& e) {
     return evaluation_navigator(
         e, [&](bool improved) { return experiments::scenario_navigator(s, improved); }, a.dwa_set,

@@ -122,6 +122,20 @@ void progress_line(const std::string& label, size_t done, size_t n) {
   fmt::print(stderr, "\r{}: {}/{}{}", label, done, n, done == n ? "\n" : "");
 }
 
+experiments::RunOptions run_options(int jobs, const std::string& traces) {
+  experiments::RunOptions o;
+  o.jobs = jobs;
+  o.progress = progress_line;
+  if (!traces.empty()) {
+    o.record_traces = true;
+    o.on_miss = [traces](const experiments::SuiteMiss& m) {
+      std::filesystem::create_directories(traces);  // at the first miss: a refused run makes none
+      write_case_trace(traces, m.name, *m.world, *m.spec, *m.navigator, *m.result);
+    };
+  }
+  return o;
+}
+
 void parallel_for(size_t n, int jobs, const std::string& label, const std::function<void(size_t)>& task) {
   experiments::parallel_for(n, jobs, task, [&](size_t done, size_t all) { progress_line(label, done, all); });
 }

@@ -20,10 +20,70 @@ void check_signals(const std::string&, size_t, size_t) {
   if (PyErr_CheckSignals() != 0) throw py::error_already_set();
 }
 
+// The summary's figures, the same properties on every suite's result (its `summary`).
+template <class R>
+void def_summary(py::class_<R>& c, const char* unit) {
+  const std::string u(unit);
+  c.def_property_readonly(
+       "success_rate", [](const R& r) { return r.summary.success.value; },
+       ("the share of " + u + " reached").c_str())
+      .def_property_readonly(
+          "success_ci", [](const R& r) { return std::make_pair(r.summary.success.lo, r.summary.success.hi); },
+          "Wilson 95% interval")
+      .def_property_readonly(
+          "collision_rate", [](const R& r) { return r.summary.collision.value; },
+          ("the share of " + u + " ending in a collision").c_str())
+      .def_property_readonly(
+          "collision_ci",
+          [](const R& r) { return std::make_pair(r.summary.collision.lo, r.summary.collision.hi); },
+          "Wilson 95% interval")
+      .def_property_readonly(
+          "timeout_rate", [](const R& r) { return r.summary.timeout.value; },
+          ("the share of " + u + " out of time (or without a path)").c_str())
+      .def_property_readonly(
+          "collisions_moving", [](const R& r) { return r.summary.collisions_moving; },
+          "collisions where the robot drove into the obstacle")
+      .def_property_readonly(
+          "collisions_hit", [](const R& r) { return r.summary.collisions_hit; },
+          "collisions where the robot stood or moved away and was hit")
+      .def_property_readonly(
+          "mean_time_s", [](const R& r) { return r.summary.mean_time_s; },
+          ("[s] of the " + u + " reached").c_str())
+      .def_property_readonly(
+          "cycle_us",
+          [](const R& r) {
+            return py::make_tuple(r.summary.cycle.mean, r.summary.cycle.p99, r.summary.cycle.max);
+          },
+          "the control cycle's (mean, p99, max) [us]")
+      .def_property_readonly(
+          "reached", [](const R& r) { return r.summary.reached; },
+          ("per " + u.substr(0, u.size() - 1)).c_str());
+}
+
+// McNemar's test against the first evaluation on the same worlds: its text and p (None for the first).
+template <class R>
+void def_paired(py::class_<R>& c) {
+  c.def_property_readonly(
+       "paired",
+       [](const R& r) -> std::optional<std::string> {
+         if (!r.paired) return std::nullopt;
+         return r.paired->text(r.paired_with, r.evaluation);
+       },
+       "McNemar's test against the first evaluation on the same worlds (None for the first)")
+      .def_property_readonly(
+          "mcnemar_p",
+          [](const R& r) -> std::optional<double> {
+            if (!r.paired) return std::nullopt;
+            return r.paired->p;
+          },
+          "the paired test's exact two-sided p-value (None for the first)");
+}
+
 void bind_dynamic_suite(py::module_& m) {
   using R = experiments::DynamicLevelResult;
-  py::class_<R>(m, "DynamicLevelResult", "One evaluation on one level of the dynamic worlds (dynamic_suite)")
-      .def_readonly("evaluation", &R::evaluation, "classic, improved or an ablation's name")
+  py::class_<R> c(m, "DynamicLevelResult",
+                  "One evaluation on one level of the dynamic worlds (dynamic_suite)");
+  c.def_readonly("evaluation", &R::evaluation, "classic, improved or an ablation's name")
       .def_property_readonly(
           "level", [](const R& r) { return r.level.name; }, "easy, medium or hard")
       .def_property_readonly(
@@ -34,52 +94,9 @@ void bind_dynamic_suite(py::module_& m) {
       .def_readonly("seed", &R::seed, "of the world generator")
       .def_property_readonly(
           "worlds", [](const R& r) { return r.summary.success.n; }, "worlds run")
-      .def_property_readonly(
-          "success_rate", [](const R& r) { return r.summary.success.value; }, "the share of worlds reached")
-      .def_property_readonly(
-          "success_ci", [](const R& r) { return std::make_pair(r.summary.success.lo, r.summary.success.hi); },
-          "Wilson 95% interval")
-      .def_property_readonly(
-          "collision_rate", [](const R& r) { return r.summary.collision.value; },
-          "the share of worlds ending in a collision")
-      .def_property_readonly(
-          "collision_ci",
-          [](const R& r) { return std::make_pair(r.summary.collision.lo, r.summary.collision.hi); },
-          "Wilson 95% interval")
-      .def_property_readonly(
-          "timeout_rate", [](const R& r) { return r.summary.timeout.value; },
-          "the share of worlds out of time (or without a path)")
-      .def_property_readonly(
-          "collisions_moving", [](const R& r) { return r.summary.collisions_moving; },
-          "collisions where the robot drove into the obstacle")
-      .def_property_readonly(
-          "collisions_hit", [](const R& r) { return r.summary.collisions_hit; },
-          "collisions where the robot stood or moved away and was hit")
-      .def_property_readonly(
-          "mean_time_s", [](const R& r) { return r.summary.mean_time_s; }, "of the worlds reached")
-      .def_property_readonly(
-          "cycle_us",
-          [](const R& r) {
-            return py::make_tuple(r.summary.cycle.mean, r.summary.cycle.p99, r.summary.cycle.max);
-          },
-          "the control cycle's (mean, p99, max) [us]")
-      .def_property_readonly(
-          "reached", [](const R& r) { return r.summary.reached; }, "per world")
-      .def_property_readonly(
-          "paired",
-          [](const R& r) -> std::optional<std::string> {
-            if (!r.paired) return std::nullopt;
-            return r.paired->text(r.paired_with, r.evaluation);
-          },
-          "McNemar's test against the first evaluation on the same worlds (None for the first)")
-      .def_property_readonly(
-          "mcnemar_p",
-          [](const R& r) -> std::optional<double> {
-            if (!r.paired) return std::nullopt;
-            return r.paired->p;
-          },
-          "the paired test's exact two-sided p-value (None for the first)")
       .def_readonly("wall_s", &R::wall_s, "[s] of wall-clock time for this evaluation and level");
+  def_summary(c, "worlds");
+  def_paired(c);
   m.def("dynamic_navigator", &experiments::dynamic_navigator, py::arg("improved") = true,
         "The suites' navigator with the dynamic worlds' robot: radius 0.25 m, v in [-0.3, 1] m/s, d_safe 0.3 "
         "m, "
@@ -112,32 +129,15 @@ void bind_dynamic_suite(py::module_& m) {
 
 void bind_phases_suite(py::module_& m) {
   using R = experiments::PhasesResult;
-  py::class_<R>(m, "PhasesResult", "One evaluation on one scenario's random mover phases (phases_suite)")
-      .def_readonly("scenario", &R::scenario, "the scenario's name")
+  py::class_<R> c(m, "PhasesResult", "One evaluation on one scenario's random mover phases (phases_suite)");
+  c.def_readonly("scenario", &R::scenario, "the scenario's name")
       .def_readonly("evaluation", &R::evaluation, "classic, improved or an ablation's name")
       .def_readonly("phases", &R::phases, "draws run")
       .def_readonly("seed", &R::seed, "of the draws")
-      .def_property_readonly(
-          "success_rate", [](const R& r) { return r.summary.success.value; }, "the share of draws reached")
-      .def_property_readonly(
-          "success_ci", [](const R& r) { return std::make_pair(r.summary.success.lo, r.summary.success.hi); },
-          "Wilson 95% interval")
-      .def_property_readonly(
-          "collisions_moving", [](const R& r) { return r.summary.collisions_moving; },
-          "collisions where the robot drove into the obstacle")
-      .def_property_readonly(
-          "collisions_hit", [](const R& r) { return r.summary.collisions_hit; },
-          "collisions where the robot stood or moved away and was hit")
-      .def_property_readonly(
-          "reached", [](const R& r) { return r.summary.reached; }, "per draw")
       .def_readonly("failures", &R::failures, "(draw, 'collision' or 'timeout') of each draw not reached")
-      .def_property_readonly(
-          "paired",
-          [](const R& r) -> std::optional<std::string> {
-            if (!r.paired) return std::nullopt;
-            return r.paired->text(r.paired_with, r.evaluation);
-          },
-          "McNemar's test against the first evaluation on the same draws (None for the first)");
+      .def_readonly("wall_s", &R::wall_s, "[s] of wall-clock time for this evaluation and scenario");
+  def_summary(c, "draws");
+  def_paired(c);
   m.def(
       "phases_suite",
       [](const std::vector<config::Scenario>& scenarios, int phases, uint64_t seed, const std::string& dwa,
@@ -171,27 +171,19 @@ void bind_phases_suite(py::module_& m) {
 
 void bind_barn_suite(py::module_& m) {
   using R = experiments::BarnResult;
-  py::class_<R>(m, "BarnResult", "One evaluation on the BARN worlds (barn_suite)")
-      .def_readonly("evaluation", &R::evaluation, "classic, improved or an ablation's name")
+  py::class_<R> c(m, "BarnResult", "One evaluation on the BARN worlds (barn_suite)");
+  c.def_readonly("evaluation", &R::evaluation, "classic, improved or an ablation's name")
       .def_readonly("known", &R::known, "the fields were known from the start")
       .def_readonly("worlds", &R::worlds, "the world indices run, in order")
-      .def_property_readonly(
-          "success_rate", [](const R& r) { return r.summary.success.value; }, "the share of worlds reached")
-      .def_property_readonly(
-          "success_ci", [](const R& r) { return std::make_pair(r.summary.success.lo, r.summary.success.hi); },
-          "Wilson 95% interval")
-      .def_property_readonly(
-          "collision_rate", [](const R& r) { return r.summary.collision.value; },
-          "the share of worlds ending in a collision")
       .def_property_readonly(
           "tuning_success_rate", [](const R& r) { return r.tuning.success.value; },
           "over the even worlds, where the suites' parameters were chosen")
       .def_property_readonly(
           "held_out_success_rate", [](const R& r) { return r.held_out.success.value; }, "over the odd worlds")
       .def_readonly("score", &R::score, "the mean of barn_score over the worlds")
-      .def_property_readonly(
-          "reached", [](const R& r) { return r.summary.reached; }, "per world of `worlds`")
-      .def_readonly("failures", &R::failures, "(world, 'collision' or 'timeout') of each world not reached");
+      .def_readonly("failures", &R::failures, "(world, 'collision' or 'timeout') of each world not reached")
+      .def_readonly("wall_s", &R::wall_s, "[s] of wall-clock time for this evaluation");
+  def_summary(c, "worlds");
   m.def(
       "barn_suite",
       [](const io::BarnData& data, const std::string& dwa, bool ablation, bool known, bool evaluation_only,
