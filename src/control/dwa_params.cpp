@@ -170,8 +170,8 @@ const std::vector<Param<DwaParams>>& dwa_param_table() {
       Row::make_integer("contingency_candidates", "contingency: the best-scored commands tried, in order", 1,
                         1000, [](D& p) -> int& { return p.contingency_candidates; }),
       Row::make_flag("goal_arrival",
-                     "a rollout that passes within the goal tolerance scores the best heading (its end, past "
-                     "the goal, points away from it)",
+                     "a rollout that passes within half the goal tolerance scores the best heading (its end, "
+                     "past the goal, points away from it)",
                      [](D& p) -> bool& { return p.goal_arrival; }),
   };
   return table;

@@ -109,8 +109,8 @@ struct DwaParams {
   double contingency_time = 1.5;      // [s] the escape keeps clear this long
   int contingency_candidates = 30;    // the best-scored commands tried, in order
   // --- [ours] the goal ---
-  bool goal_arrival = false;  // a rollout that passes within the goal tolerance scores the best
-                              // heading (its end, past the goal, points away from it)
+  bool goal_arrival = false;  // a rollout that passes within half the goal tolerance scores the
+                              // best heading (its end, past the goal, points away from it)
 
   /// The classic evaluation: the defaults, heading to the sub-goal (as Algorithm 1 hands it).
   static DwaParams classic();
