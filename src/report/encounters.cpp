@@ -28,7 +28,7 @@ std::vector<sim::Encounter> detail::encounters_of(const nlohmann::json& t, doubl
       step.movers.push_back({p.at(0).get<double>(), p.at(1).get<double>()});
     steps.push_back(std::move(step));
   }
-  return sim::mover_encounters(outlines, steps, t.value("robot_radius", 0.0), distance);
+  return sim::mover_encounters(outlines, steps, detail::robot_radius(t), distance);
 }
 
 std::vector<Encounter> mover_encounters(const std::string& trace_json_text, double distance) {

@@ -1,5 +1,9 @@
 #include "trace_reading.hpp"
 
+#include <cmath>
+
+#include "gridnav/control/dwa.hpp"
+
 namespace gridnav::report {
 
 namespace {
@@ -10,14 +14,17 @@ namespace {
 
 }  // namespace
 
-Footprint detail::robot_outline(const nlohmann::json& t) {
-  if (!t.contains("robot_footprint")) {
-    try {
-      return Footprint::disc(t.value("robot_radius", 0.3));
-    } catch (const std::invalid_argument& e) {
-      refuse("robot_radius", e.what());
-    }
+double detail::robot_radius(const nlohmann::json& t) {
+  if (!t.contains("robot_radius")) return control::RobotParams{}.radius;
+  const nlohmann::json& r = t.at("robot_radius");
+  if (!r.is_number() || !std::isfinite(r.get<double>()) || !(r.get<double>() > 0.0)) {
+    refuse("robot_radius", "a number > 0 [m]");
   }
+  return r.get<double>();
+}
+
+Footprint detail::robot_outline(const nlohmann::json& t) {
+  if (!t.contains("robot_footprint")) return Footprint::disc(robot_radius(t));
   const nlohmann::json& fp = t.at("robot_footprint");
   if (!fp.is_array()) refuse("robot_footprint", "a list of [x, y] vertices in metres");
   std::vector<Point2D> vertices;

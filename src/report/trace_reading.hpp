@@ -32,9 +32,13 @@ auto reading_trace(Body&& body) {
 }
 
 /// The robot's outline of a read trace: its `robot_footprint` polygon (robot frame), or the disc
-/// of `robot_radius` (0.3 m when the trace has neither). std::invalid_argument "not a gridnav
+/// of robot_radius() (RobotParams' default when the trace has neither). std::invalid_argument "not a gridnav
 /// trace: robot_footprint: ..." for a polygon Footprint::polygon refuses.
 Footprint robot_outline(const nlohmann::json& t);
+/// [m] the trace's robot_radius: a traced robot's disc (the pictures, the encounters); a trace
+/// without one is of a robot of RobotParams' default radius. Throws std::invalid_argument for one
+/// that is not a finite number > 0.
+double robot_radius(const nlohmann::json& t);
 
 /// sim::mover_encounters on a read trace (its world's movers, its steps).
 std::vector<sim::Encounter> encounters_of(const nlohmann::json& t, double distance);

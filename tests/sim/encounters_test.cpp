@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include "../support/room.hpp"
 #include "gridnav/report/encounters.hpp"
 #include "gridnav/report/trace.hpp"
@@ -51,6 +53,21 @@ TEST(Encounters, TheTraceReadBackGivesTheSame) {
     EXPECT_DOUBLE_EQ(direct[i].t_begin, read[i].t_begin);
     EXPECT_DOUBLE_EQ(direct[i].min_distance, read[i].min_distance);
     EXPECT_EQ(direct[i].slowed, read[i].slowed);
+  }
+  // One rule for the robot's radius of a read trace (the pictures' too): without the key, the
+  // default robot's; a radius that is no number > 0 is refused by name.
+  nlohmann::json j = nlohmann::json::parse(report::trace_json(s, r));
+  ASSERT_DOUBLE_EQ(j.at("robot_radius").get<double>(), control::RobotParams{}.radius);  // the room's robot
+  j.erase("robot_radius");
+  const std::vector<Encounter> unsized = report::mover_encounters(j.dump());
+  ASSERT_EQ(unsized.size(), direct.size());
+  EXPECT_DOUBLE_EQ(unsized[0].min_distance, direct[0].min_distance);
+  j["robot_radius"] = -1.0;
+  try {
+    report::mover_encounters(j.dump());
+    FAIL() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "not a gridnav trace: robot_radius: a number > 0 [m]");
   }
 }
 
