@@ -185,11 +185,6 @@ std::string outcome_text(const nlohmann::json& j) {
       j["cycle_max_us"].get<double>());
 }
 
-std::string paired_text(const std::string& a, const std::vector<bool>& ra, const std::string& b,
-                        const std::vector<bool>& rb) {
-  return report::mcnemar(ra, rb).text(a, b);
-}
-
 void write_case_trace(const std::string& dir, const std::string& name, const sim::World& world,
                       const sim::EpisodeSpec& spec, const sim::NavigatorParams& params,
                       const sim::EpisodeResult& result) {

@@ -55,8 +55,8 @@ void parallel_for(size_t n, int jobs, const std::string& label, const std::funct
 /// line, and with `traces` (a directory, or empty) the trace of every episode not reached
 /// written there (the directory made at the first).
 experiments::RunOptions run_options(int jobs, const std::string& traces);
-/// The progress line of parallel_for, for the experiments' own progress callbacks; `finish`
-/// (after the last) ends the line.
+/// The progress line of parallel_for, for the experiments' own progress callbacks (the last,
+/// done == n, ends the line).
 void progress_line(const std::string& label, size_t done, size_t n);
 
 // The suites' evaluations and threads (experiments/suite.hpp).
@@ -82,9 +82,6 @@ nlohmann::json outcome_json(const report::OutcomeSummary& s);
 /// "success 97.0% [93.2, 98.7], collision 1.0% [...] (1 driving into it, 0 hit), timeout ...,
 /// cycle 150 / 900 / 2000 us (mean / p99 / max)".
 std::string outcome_text(const nlohmann::json& j);
-/// One line per evaluation after the first: its success against the first's on the same worlds.
-std::string paired_text(const std::string& a, const std::vector<bool>& ra, const std::string& b,
-                        const std::vector<bool>& rb);
 
 /// Writes a case's trace (report::trace_json) as dir/name.json, through a temporary file renamed
 /// into place (a failed write leaves no half-written trace). Throws std::runtime_error naming

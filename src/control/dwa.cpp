@@ -107,7 +107,7 @@ DwaPlanner::DwaPlanner(const ClearanceMap& map, const DwaParams& params) : param
     border_ = map.border_is_obstacle();
   }
   cell_radius_ = params_.obstacle_cell_radius < 0.0 ? 0.5 * map.resolution() : params_.obstacle_cell_radius;
-  steps_ = std::max(1, int(std::lround(params_.predict_time / params_.dt)));
+  steps_ = params_.horizon_steps();
   const bool stand = params_.safe_stop || params_.mover_time_critic;
   stand_steps_ = stand ? int(std::lround(params_.stand_time / params_.dt)) : 0;
 }

@@ -1,6 +1,8 @@
 #pragma once
 // The Dynamic Window Approach for a differential-drive robot: the classic evaluation and the
 // paper's improved one (SPEC section 4), each improvement a switch.
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <memory>
@@ -113,6 +115,8 @@ struct DwaParams {
                               // best heading (its end, past the goal, points away from it)
 
   /// The classic evaluation: the defaults, heading to the sub-goal (as Algorithm 1 hands it).
+  /// The rollouts' steps over the horizon: predict_time / dt, at least one.
+  int horizon_steps() const { return std::max(1, int(std::lround(predict_time / dt))); }
   static DwaParams classic();
   /// The classic evaluation for the robot of `other`: its robot, control period and horizon
   /// (a baseline sees as far ahead as the method it is compared with).

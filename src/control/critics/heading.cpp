@@ -20,7 +20,7 @@ double HeadingCritic::weight(const CriticContext& c) const { return c.params.hea
 void HeadingCritic::score(const CriticContext& c, std::vector<double>& raw) const {
   const Point2D target = c.params.subgoal_heading ? c.input.subgoal : c.input.goal;
   const DwaParams& P = c.params;
-  const int steps = std::max(1, int(std::lround(P.predict_time / P.dt)));
+  const int steps = P.horizon_steps();
   const double tolerance = c.input.goal_tolerance, horizon = steps * P.dt;
   const Pose2D& at = c.input.pose;
   // Arrival: the goal within the reach of the fastest rollout.
