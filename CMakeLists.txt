@@ -142,10 +142,24 @@ add_library(gridnav_report src/report/trace.cpp src/report/replay.cpp src/report
 target_include_directories(gridnav_report PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(gridnav_report PUBLIC gridnav_config gridnav_io gridnav_sim
                       PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> $<BUILD_INTERFACE:gridnav_warnings>)
-# experiments: the suites (their worlds, robots, scores and typed results: BARN, the dynamic
-# worlds), the evaluations they compare and their thread pool, for the CLI and Python.
+# experiments: the suites (their worlds, robots, scores and typed results: Moving AI, BARN, the
+# dynamic worlds, the paper's scenarios and measurements), the evaluations they compare and their
+# thread pool, for the CLI and Python.
+# The suites' robots (experiments/robots/*.yaml), compiled in as raw strings.
+file(GLOB GRIDNAV_ROBOT_FILES ${CMAKE_CURRENT_SOURCE_DIR}/experiments/robots/*.yaml)
+set(GRIDNAV_ROBOT_PRESETS "")
+foreach(robot_file ${GRIDNAV_ROBOT_FILES})
+  get_filename_component(robot_name ${robot_file} NAME_WE)
+  file(READ ${robot_file} robot_text)
+  string(APPEND GRIDNAV_ROBOT_PRESETS "{\"${robot_name}\", R\"GRIDNAV_YAML(${robot_text})GRIDNAV_YAML\"},\n")
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${robot_file})
+endforeach()
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/experiments/robots)
+configure_file(src/experiments/robot_presets.inc.in ${CMAKE_CURRENT_BINARY_DIR}/generated/robot_presets.inc @ONLY)
 add_library(gridnav_experiments src/experiments/barn.cpp src/experiments/suite.cpp src/experiments/dynamic.cpp
-                                src/experiments/phases.cpp)
+                                src/experiments/phases.cpp src/experiments/movingai.cpp src/experiments/paper.cpp
+                                src/experiments/mrpb.cpp src/experiments/robots.cpp)
+target_include_directories(gridnav_experiments PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(gridnav_experiments PUBLIC gridnav_report gridnav_config gridnav_sim
                       PRIVATE $<BUILD_INTERFACE:gridnav_warnings>)
 # render: the pictures (PNG and SVG with Cairo).
@@ -195,7 +209,6 @@ if(GRIDNAV_BUILD_APPS)
     apps/gridnav/cmd_render.cpp
     apps/gridnav/cmd_paper.cpp
     apps/gridnav/cmd_params.cpp
-    apps/gridnav/paper.cpp
     apps/gridnav/common.cpp)
   target_link_libraries(gridnav PRIVATE gridnav_experiments gridnav_render gridnav_report gridnav_config gridnav_plan gridnav_smooth gridnav_control gridnav_io CLI11::CLI11
                         nlohmann_json::nlohmann_json fmt::fmt Threads::Threads gridnav_warnings)
@@ -226,7 +239,7 @@ if(GRIDNAV_BUILD_PYTHON)
   find_package(pybind11 CONFIG REQUIRED)
   pybind11_add_module(_gridnav NO_EXTRAS  # no LTO: a fast link
                       python/src/module.cpp python/src/params.cpp python/src/grids.cpp python/src/planning.cpp
-                      python/src/control.cpp python/src/simulation.cpp python/src/experiments.cpp)
+                      python/src/control.cpp python/src/simulation.cpp python/src/experiments.cpp python/src/paper.cpp)
   target_link_libraries(_gridnav PRIVATE gridnav_experiments gridnav_report gridnav_config gridnav_sim gridnav_plan gridnav_smooth
                         gridnav_control gridnav_io gridnav_warnings)
   # build/<preset>/python/gridnav is the package: PYTHONPATH=build/<preset>/python.

@@ -33,7 +33,9 @@ add_executable(gridnav_tests
   report/render_test.cpp
   report/replay_test.cpp
   report/stats_test.cpp
-  experiments/suite_test.cpp)
+  experiments/suite_test.cpp
+  experiments/movingai_test.cpp
+  experiments/robots_test.cpp)
 # White-box tests of internal pieces (the jump scanner) see src/plan.
 target_include_directories(gridnav_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/plan)
 find_package(nlohmann_json REQUIRED)

@@ -1,4 +1,5 @@
-// gridnav bench scen: run Moving AI scenario files and compare with their optimal lengths.
+// gridnav bench scen: run Moving AI scenario files and compare with their optimal lengths
+// (experiments/movingai.hpp runs them; this prints them).
 #include <fmt/core.h>
 
 #include <algorithm>
@@ -10,14 +11,15 @@
 #include "commands.hpp"
 #include "common.hpp"
 #include "gridnav/core/atomic_file.hpp"
+#include "gridnav/experiments/movingai.hpp"
 #include "gridnav/io/error.hpp"
-#include "gridnav/io/movingai.hpp"
-#include "suites.hpp"
 
 namespace gridnav::app {
 namespace {
 
 namespace fs = std::filesystem;
+using experiments::PlannerEntry;
+using experiments::Tally;
 
 struct ScenArgs {
   std::string path;
@@ -42,8 +44,8 @@ std::vector<std::string> split_list(const std::string& s) {
 
 /// The planners to run: --planners, and with --ablation the improved JPS with each improvement
 /// alone and with neither (SPEC 2.2, 2.3).
-std::vector<Entry> entries(const ScenArgs& a) {
-  std::vector<Entry> out;
+std::vector<PlannerEntry> entries(const ScenArgs& a) {
+  std::vector<PlannerEntry> out;
   const plan::PlannerOptions base = a.flags.options();
   const auto& known = plan::planner_names();
   for (const std::string& p : split_list(a.planners)) {
@@ -53,7 +55,7 @@ std::vector<Entry> entries(const ScenArgs& a) {
     out.push_back({p, p, base});
   }
   if (a.ablation) {
-    for (Entry& e : ablation_entries(base)) out.push_back(std::move(e));
+    for (PlannerEntry& e : experiments::ablation_entries(base)) out.push_back(std::move(e));
   }
   if (out.empty()) throw std::invalid_argument("--planners: no planner named");
   return out;
@@ -119,44 +121,12 @@ void print_table(const std::string& title, const std::vector<Tally>& tallies) {
   }
 }
 
-std::vector<std::string> scen_files(const ScenArgs& a) {
-  std::vector<std::string> files;
-  if (!fs::is_directory(a.path)) return {a.path};
-  for (const auto& e : fs::recursive_directory_iterator(a.path)) {
-    if (e.is_regular_file() && e.path().extension() == ".scen") files.push_back(e.path().string());
-  }
-  std::sort(files.begin(), files.end());
-  if (files.empty()) throw std::invalid_argument("no .scen file under " + a.path);
-  if (!a.map.empty()) throw std::invalid_argument("--map needs a single .scen file");
-  return files;
-}
-
-// Every planner on every query of one file; throws ParseError for a bad file or a query that
-// does not fit its map.
-std::vector<Tally> run_file(const ScenArgs& a, const std::string& file, const std::vector<Entry>& planners,
-                            std::string& title) {
-  const std::vector<io::ScenQuery> queries = io::read_scen(file);
-  const std::string map_path = a.map.empty() ? find_map(file, queries) : a.map;
-  const Grid grid = io::read_movingai_map(map_path).grid;
-  for (const io::ScenQuery& q : queries) {
-    if (q.map_width != grid.width() || q.map_height != grid.height()) {
-      throw io::ParseError(file, q.line,
-                           fmt::format("query is for a {} x {} map, {} is {} x {}", q.map_width, q.map_height,
-                                       map_path, grid.width(), grid.height()));
-    }
-  }
-  std::vector<Tally> tallies;
-  for (const Entry& p : planners)
-    tallies.push_back(run_planner(p, grid, queries, a.every, a.flags.timeout_ms));
-  title = fmt::format("{} ({} x {}, {} queries)", fs::path(file).filename().string(), grid.width(),
-                      grid.height(), queries.size());
-  return tallies;
-}
-
 int run_scen(const ScenArgs& a) {
   if (a.every < 1) throw std::invalid_argument("--every must be >= 1");
-  const std::vector<std::string> files = scen_files(a);
-  const std::vector<Entry> planners = entries(a);
+  const std::vector<std::string> files = experiments::scen_files(a.path);
+  if (fs::is_directory(a.path) && !a.map.empty())
+    throw std::invalid_argument("--map needs a single .scen file");
+  const std::vector<PlannerEntry> planners = entries(a);
   std::string jsonl;  // written at the end, whole (a failed run leaves the old file)
   auto emit = [&](const std::string& scen, const Tally& t) {
     const std::string line = json_line(scen, t);
@@ -168,10 +138,9 @@ int run_scen(const ScenArgs& a) {
   bool bad = false;
   std::vector<std::string> skipped;  // a directory goes on after a bad file, and says so
   for (const std::string& file : files) {
-    std::string title;
-    std::vector<Tally> tallies;
+    experiments::ScenFileResult r;
     try {
-      tallies = run_file(a, file, planners, title);
+      r = experiments::run_scen_file(file, a.map, planners, a.every, a.flags.timeout_ms);
     } catch (const io::ParseError& e) {
       if (files.size() == 1) throw;
       fmt::print(stderr, "gridnav bench scen: skipped: {}\n", e.what());
@@ -179,11 +148,15 @@ int run_scen(const ScenArgs& a) {
       continue;
     }
     for (size_t i = 0; i < planners.size(); ++i) {
-      totals[i].add(tallies[i]);
-      bad = bad || tallies[i].invalid > 0;
+      totals[i].add(r.tallies[i]);
+      bad = bad || r.tallies[i].invalid > 0;
     }
-    for (const Tally& t : tallies) emit(fs::path(file).filename().string(), t);
-    if (!a.json) print_table(title, tallies);
+    for (const Tally& t : r.tallies) emit(fs::path(file).filename().string(), t);
+    if (!a.json) {
+      print_table(fmt::format("{} ({} x {}, {} queries)", fs::path(file).filename().string(), r.width,
+                              r.height, r.queries),
+                  r.tallies);
+    }
     std::fflush(stdout);
   }
   if (files.size() > 1) {
@@ -203,76 +176,6 @@ int run_scen(const ScenArgs& a) {
 }
 
 }  // namespace
-
-std::vector<Entry> ablation_entries(const plan::PlannerOptions& base) {
-  plan::PlannerOptions prune = base, weight = base, none = base;
-  prune.improved.weight = plan::WeightForm::None;
-  weight.improved.quadrant_pruning = false;
-  none.improved.weight = plan::WeightForm::None;
-  none.improved.quadrant_pruning = false;
-  return {{"jps-imp:prune", "jps-improved", prune},
-          {"jps-imp:weight", "jps-improved", weight},
-          {"jps-imp:none", "jps-improved", none}};
-}
-
-std::string find_map(const std::string& scen, const std::vector<io::ScenQuery>& queries) {
-  const fs::path dir = fs::path(scen).parent_path();
-  std::vector<fs::path> tried;
-  if (!queries.empty()) {
-    const std::string base = fs::path(queries.front().map).filename().string();
-    tried.push_back(dir / base);
-  }
-  std::string stem = fs::path(scen).filename().string();
-  if (stem.size() > 5 && stem.ends_with(".scen")) tried.push_back(dir / stem.substr(0, stem.size() - 5));
-  for (const auto& p : tried) {
-    if (fs::is_regular_file(p)) return p.string();
-  }
-  std::string list;
-  for (const auto& p : tried) {
-    list += ' ';  // not " " + p.string(): GCC 12 warns falsely on that (-Wstringop-overflow)
-    list += p.string();
-  }
-  throw io::ParseError(scen, 0, "cannot find its map (looked for" + list + "); pass --map");
-}
-
-Tally run_planner(const Entry& entry, const Grid& grid, const std::vector<io::ScenQuery>& queries,
-                  int64_t every, double timeout_ms) {
-  auto planner = plan::make_planner(entry.planner, grid, entry.options);
-  Tally t;
-  t.planner = entry.label;
-  t.times_us.reserve(queries.size());
-  for (size_t i = 0; i < queries.size(); i += size_t(every)) {
-    const io::ScenQuery& q = queries[i];
-    plan::PlanQuery query;
-    query.start = io::from_movingai(q.start, grid.height());
-    query.goal = io::from_movingai(q.goal, grid.height());
-    query.time_budget = std::chrono::microseconds(int64_t(timeout_ms * 1000.0));
-    const plan::PlanResult r = planner->plan(query);
-    ++t.queries;
-    t.times_us.push_back(r.stats.search_us);
-    t.expanded_sum += double(r.stats.expanded);
-    t.fallbacks += r.stats.fallback ? 1 : 0;
-    if (!r.ok()) {
-      ++t.failed;
-      continue;
-    }
-    const double tol = std::max(1e-4, 1e-4 * q.optimal);
-    if (!plan::path_is_valid(grid, r.cells, query.start, query.goal)) {
-      ++t.invalid;
-    } else if (r.stats.length < q.optimal - tol) {
-      ++t.optimum_wrong;  // a valid path can be no shorter than the true optimum
-      if (t.optimum_wrong_lines.size() < 5) t.optimum_wrong_lines.push_back(q.line);
-    } else if (r.stats.length > q.optimal + tol) {
-      ++t.suboptimal;
-    } else {
-      ++t.optimal;
-    }
-    const double ratio = q.optimal > 0.0 ? r.stats.length / q.optimal : 1.0;
-    t.max_ratio = std::max(t.max_ratio, ratio);
-    t.ratio_sum += ratio;
-  }
-  return t;
-}
 
 void add_bench_command(CLI::App& root, Action& run) {
   CLI::App* bench = root.add_subcommand("bench", "Benchmark suites");

@@ -12,12 +12,19 @@
 #include "commands.hpp"
 #include "common.hpp"
 #include "gridnav/core/atomic_file.hpp"
+#include "gridnav/experiments/paper.hpp"
 #include "gridnav/report/render.hpp"
 #include "gridnav/report/replay.hpp"
-#include "paper.hpp"
+#include "suites.hpp"
 
 namespace gridnav::app {
 namespace {
+
+using experiments::DynamicRun;
+using experiments::MapTable;
+using experiments::PlannerRun;
+using experiments::SetTable;
+using experiments::Tally;
 
 namespace fs = std::filesystem;
 
@@ -134,7 +141,7 @@ void paper_maps_section(const PaperArgs& a, const fs::path& out, Report& rep) {
   std::vector<MapTable> tables;
   for (const PaperMap& pm : kPaperMaps) {
     fmt::print(stderr, "paper: Table 2 on the {} map ({} runs)\n", pm.name, a.runs);
-    tables.push_back(map_table(a.experiments, pm.name, a.runs));
+    tables.push_back(experiments::map_table(a.experiments, pm.name, a.runs));
   }
   std::string& b = rep.body;
   b += "## Table 2: the paper's three maps\n\n";
@@ -310,7 +317,7 @@ void paper_maps_section(const PaperArgs& a, const fs::path& out, Report& rep) {
 void movingai_section(const PaperArgs& a, const fs::path& out, Report& rep) {
   const std::string dir = (fs::path(a.data) / "movingai").string();
   fmt::print(stderr, "paper: Table 2 on the Moving AI sets (every {}th query)\n", a.every);
-  const std::vector<SetTable> sets = movingai_tables(dir, a.every);
+  const std::vector<SetTable> sets = experiments::movingai_tables(dir, a.every);
   std::string& b = rep.body;
   b += fmt::format(
       "## Table 2 on the Moving AI sets\n\nEvery {}th query of every `.scen` file under `{}` (maps of 512 x "
@@ -387,7 +394,7 @@ void dynamic_section(const PaperArgs& a, const fs::path& out, Report& rep) {
       // The classic evaluation once: it is there for its outcome, and it runs to the time limit.
       const int n = improved ? a.runs : 1;
       fmt::print(stderr, "paper: {} with the {} DWA ({} runs)\n", name, improved ? "improved" : "classic", n);
-      runs.push_back(dynamic_run(a.experiments, name, improved, n));
+      runs.push_back(experiments::dynamic_run(a.experiments, name, improved, n));
     }
   }
   std::string& b = rep.body;

@@ -55,5 +55,6 @@ void bind_planning(py::module_& m);  // PlanResult, Planner, path_length, smooth
 void bind_control(py::module_& m);   // RobotParams, DwaParams, MovingObstacle, DwaPlanner
 void bind_experiments(py::module_& m);  // BARN data, worlds, robot and score; the suites' navigator
 void bind_simulation(py::module_& m);   // Mover, Scenario, Navigator, episodes
+void bind_paper(py::module_& m);        // Moving AI tallies, the paper's map tables and dynamic runs
 
 }  // namespace gridnav::python

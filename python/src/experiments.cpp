@@ -8,7 +8,9 @@
 #include "gridnav/config/scenario.hpp"
 #include "gridnav/experiments/barn.hpp"
 #include "gridnav/experiments/dynamic.hpp"
+#include "gridnav/experiments/mrpb.hpp"
 #include "gridnav/experiments/phases.hpp"
+#include "gridnav/experiments/robots.hpp"
 #include "gridnav/io/barn.hpp"
 
 namespace gridnav::python {
@@ -209,6 +211,48 @@ void bind_barn_suite(py::module_& m) {
       "evaluation_only the 50 worlds 0, 6, ..., 294; a BarnResult per evaluation. Ctrl-C stops it");
 }
 
+void bind_mrpb_suite(py::module_& m) {
+  using R = experiments::MrpbResult;
+  py::class_<R> c(m, "MrpbResult", "One evaluation on every MRPB case (mrpb_suite)");
+  c.def_readonly("evaluation", &R::evaluation, "classic, improved or an ablation's name")
+      .def_readonly("results", &R::results, "an EpisodeResult per case, in order (without traces)")
+      .def_readonly("success", &R::success, "cases reached")
+      .def_readonly("collision", &R::collision, "cases ending in a collision")
+      .def_property_readonly(
+          "tuning_success_rate", [](const R& r) { return r.tuning.success.value; },
+          "over the cases of test 1, where the suites' parameters were chosen")
+      .def_property_readonly(
+          "held_out_success_rate", [](const R& r) { return r.held_out.success.value; },
+          "over the cases of tests 2 and 3")
+      .def_readonly("wall_s", &R::wall_s, "[s] of wall-clock time for this evaluation");
+  def_summary(c, "cases");
+  m.def("mrpb_navigator", &experiments::mrpb_navigator, py::arg("improved") = true,
+        "The suites' navigator on MRPB's Pioneer 3-DX: radius 0.25 m, v in [-0.2, 0.55] m/s, success within "
+        "0.3 m");
+  m.def(
+      "mrpb_suite",
+      [](const std::string& data, const std::vector<std::string>& scenes, const std::string& dwa,
+         bool ablation, const std::string& dwa_set, const std::string& navigator_set, int jobs) {
+        const std::vector<experiments::MrpbCase> cases = experiments::mrpb_cases(data, scenes);
+        std::vector<std::pair<std::string, sim::NavigatorParams>> settings;
+        for (const auto& e : experiments::evaluations(dwa, ablation, "dwa")) {
+          settings.emplace_back(e.name, experiments::evaluation_navigator(e, experiments::mrpb_navigator,
+                                                                          dwa_set, navigator_set));
+        }
+        experiments::RunOptions o;
+        o.jobs = jobs;
+        o.progress = check_signals;
+        py::gil_scoped_release release;
+        return experiments::mrpb_suite(cases, settings, o);
+      },
+      py::arg("data"), py::arg("scenes") = std::vector<std::string>{}, py::arg("dwa") = "both",
+      py::arg("ablation") = false, py::arg("dwa_set") = "", py::arg("navigator_set") = "",
+      py::arg("jobs") = 0,
+      "Every start and goal of the MRPB data directory (the partially unknown maps with the full maps as "
+      "their hidden truth), or of the scenes named, as `gridnav bench mrpb` runs them: an MrpbResult per "
+      "evaluation. Ctrl-C stops it");
+}
+
 }  // namespace
 
 void bind_experiments(py::module_& m) {
@@ -224,6 +268,13 @@ void bind_experiments(py::module_& m) {
           "[m] each world's planned path length (the score's optimal time is half of it, in s)");
   m.def("read_barn", &io::read_barn, py::arg("npy_path"), py::arg("metadata_path"),
         "The BARN data: all_300_grids.npy and metadata.json; raises gridnav.ParseError naming the file");
+  m.def("robot_preset_names", &experiments::robot_preset_names,
+        "The suites' robot presets compiled in (experiments/robots/*.yaml): barn, dynamic, mrpb, suite");
+  m.def("robot_preset_text", &experiments::robot_preset_text, py::arg("name"),
+        "One robot preset's YAML, its reasons as comments; raises ValueError naming the presets there are");
+  m.def("robot_preset", &experiments::robot_preset, py::arg("name"), py::arg("improved") = true,
+        "A robot preset's navigator for the improved (or classic) evaluation: that DWA preset, then the "
+        "preset's base, then its own keys");
   m.def("suite_navigator", &experiments::suite_navigator, py::arg("improved") = true,
         "The navigator settings the external suites (BARN, MRPB, dynamic worlds) start from");
   m.def("barn_navigator", &experiments::barn_navigator, py::arg("improved") = true,
@@ -248,6 +299,7 @@ void bind_experiments(py::module_& m) {
   bind_dynamic_suite(m);
   bind_phases_suite(m);
   bind_barn_suite(m);
+  bind_mrpb_suite(m);
   m.def("barn_score", &experiments::barn_score, py::arg("success"), py::arg("time_s"), py::arg("path_len_m"),
         "BARN's score of one run: optimal_time / clamp(time_s, 2, 8 x optimal_time) on success, else 0 "
         "(optimal_time = path_len_m / 2 m/s)");

@@ -42,4 +42,5 @@ PYBIND11_MODULE(_gridnav, m) {
   python::bind_control(m);
   python::bind_simulation(m);
   python::bind_experiments(m);
+  python::bind_paper(m);
 }

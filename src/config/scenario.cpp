@@ -276,6 +276,47 @@ sim::NavigatorParams override_navigator_params(const sim::NavigatorParams& base,
   return s.navigator;
 }
 
+namespace {
+
+// One `dwa:` / `navigator:` pair of a robot preset over s.navigator.
+void apply_preset_block(const Reader& r, const YAML::Node& block, const std::string& name, Scenario& s,
+                        const std::string& where) {
+  if (const YAML::Node d = block["dwa"]) {
+    if (d.IsMap() && d["preset"]) {
+      r.fail(d["preset"],
+             "'" + where + "dwa.preset': a robot preset sets parameters over the evaluation's preset");
+    }
+    s.navigator.dwa = detail::apply_dwa_node(s.navigator.dwa, d, name);
+  }
+  if (const YAML::Node nv = block["navigator"]) read_navigator(r, nv, name, s);
+}
+
+}  // namespace
+
+sim::NavigatorParams apply_robot_preset(const sim::NavigatorParams& base, std::string_view yaml,
+                                        const std::string& name, bool improved) {
+  const YAML::Node root = detail::load_yaml(yaml, name);
+  const Reader r{name};
+  if (root.IsNull()) return base;
+  if (!root.IsMap()) throw ParseError(name, 0, "expected a YAML mapping (base, dwa, navigator, improved)");
+  r.only(root, {"base", "dwa", "navigator", "improved"}, "");
+  Scenario s;
+  s.navigator = base;
+  apply_preset_block(r, root, name, s, "");
+  if (const YAML::Node imp = root["improved"]) {
+    r.only(imp, {"dwa", "navigator"}, "improved");
+    Scenario checked = s;  // a bad value there is refused for the classic evaluation too
+    apply_preset_block(r, imp, name, improved ? s : checked, "improved.");
+  }
+  return s.navigator;
+}
+
+std::string robot_preset_base(std::string_view yaml, const std::string& name) {
+  const YAML::Node root = detail::load_yaml(yaml, name);
+  if (!root.IsMap() || !root["base"]) return "";
+  return Reader{name}.text(root["base"], "base");
+}
+
 std::string start_problem(const Scenario& s) {
   const control::RobotParams& robot = s.navigator.dwa.robot;
   const Pose2D& p = s.episode.start;

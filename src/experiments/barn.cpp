@@ -5,32 +5,12 @@
 #include <stdexcept>
 #include <string>
 
+#include "gridnav/experiments/robots.hpp"
 #include "gridnav/io/barn.hpp"
 
 namespace gridnav::experiments {
 
-sim::NavigatorParams suite_navigator(bool improved) {
-  sim::NavigatorParams p;
-  p.dwa = improved ? control::DwaParams::improved() : control::DwaParams::classic();
-  auto& r = p.dwa.robot;
-  r.accel = 1.0;
-  r.omega_max = 1.5;
-  r.alpha = 3.0;
-  p.dwa.v_res = 0.05;
-  p.dwa.omega_res = 0.1;
-  p.dwa.predict_time = 2.0;
-  p.dwa.clearance_cap = 1.0;
-  p.dwa.heading_weight = 0.1;
-  p.sensor_range = 6.0;  // BARN's Jackal laser reaches 30 m; 6 m with line of sight
-  p.line_of_sight = true;
-  p.lookahead = 1.0;
-  // A fixed 1 m sub-goal (the default): the adaptive one (|v| T + 0.5 m) was faster on BARN but
-  // reached fewer worlds when it was tried (score 0.218 -> 0.316, 98.3% -> 96.7%; MRPB 15 -> 14
-  // of 25, with the DWA of that time; no command reruns that comparison). The dynamic suite
-  // turns it on.
-  p.deviation = 0.6;
-  return p;
-}
+sim::NavigatorParams suite_navigator(bool improved) { return robot_preset("suite", improved); }
 
 sim::World barn_world(const Grid& field, bool known) {
   if (field.width() != io::kBarnSide || field.height() != io::kBarnSide) {
@@ -70,19 +50,7 @@ sim::EpisodeSpec barn_episode() {
   return s;
 }
 
-sim::NavigatorParams barn_navigator(bool improved) {
-  sim::NavigatorParams p = suite_navigator(improved);
-  auto& r = p.dwa.robot;
-  r.radius = 0.225;  // with the 0.075 m cylinders: the data's 2-cell (0.30 m) c-space
-  r.v_max = 1.0;
-  r.v_min = -0.3;  // the Jackal reverses: the way out of a dead end the sensor showed late
-  p.dwa.d_safe = 0.1;
-  p.inflation = 0.3;
-  p.square_inflation = true;  // the data's c-space: a 5 x 5 window
-  p.goal_tolerance = 1.0;     // BARN: success within 1 m
-  p.stall_time = 6.0;
-  return p;
-}
+sim::NavigatorParams barn_navigator(bool improved) { return robot_preset("barn", improved); }
 
 double barn_score(bool success, double time_s, double path_len_m) {
   if (!success) return 0.0;

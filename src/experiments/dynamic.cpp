@@ -4,20 +4,11 @@
 #include <stdexcept>
 
 #include "gridnav/experiments/barn.hpp"
+#include "gridnav/experiments/robots.hpp"
 
 namespace gridnav::experiments {
 
-sim::NavigatorParams dynamic_navigator(bool improved) {
-  sim::NavigatorParams p = suite_navigator(improved);
-  auto& r = p.dwa.robot;
-  r.radius = 0.25;
-  r.v_max = 1.0;
-  r.v_min = -0.3;
-  p.dwa.d_safe = 0.3;
-  p.goal_tolerance = 0.5;
-  p.adaptive_lookahead = true;
-  return p;
-}
+sim::NavigatorParams dynamic_navigator(bool improved) { return robot_preset("dynamic", improved); }
 
 namespace {
 

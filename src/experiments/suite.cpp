@@ -98,7 +98,7 @@ std::vector<sim::EpisodeResult> run_episodes(size_t n, const std::function<World
         WorldCase c = world_of(i);
         c.spec.record_trace = o.record_traces;
         results[i] = sim::run_episode(c.world, c.spec, navigator);
-        if (o.on_miss && !results[i].success)
+        if (o.on_miss && (o.all_episodes || !results[i].success))
           o.on_miss({name_of(i), &c.world, &c.spec, &navigator, &results[i]});
         results[i].trace.clear();
         results[i].plans.clear();

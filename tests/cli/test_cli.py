@@ -1069,6 +1069,19 @@ class MrpbInput(unittest.TestCase):
         self.assertEqual(code, 2, err)
         self.assertIn("config.txt: test 1: the start (9, 2) is inside an obstacle or off the map", err)
 
+    def test_some_scenes_only_and_a_scene_that_is_not_there(self):
+        with tempfile.TemporaryDirectory() as d:
+            self.scene(d, 1.0)
+            code, out, err = run("bench", "mrpb", "--data", d, "--scenes", "room", "--dwa", "improved", "--json",
+                                 "--jobs", "1", timeout=120)
+            self.assertEqual(code, 0, err)
+            rows = [json.loads(line) for line in out.splitlines()]
+            self.assertEqual([(r["scene"], r["test"], r["success"]) for r in rows], [("room", 1, True)])
+            code, _, err = run("bench", "mrpb", "--data", d, "--scenes", "room,hall", "--jobs", "1")
+        self.assertEqual(code, 2, err)
+        self.assertIn("no MRPB scene 'hall' under", err)
+        self.assertIn("(there are room)", err)
+
     def test_ros_parameter_files_applied_listed_and_refused(self):
         with tempfile.TemporaryDirectory() as d:
             self.scene(d, 1.0)

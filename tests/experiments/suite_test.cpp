@@ -28,10 +28,18 @@ TEST(Evaluations, NamesPresetsAndAblations) {
   // Each ablation turns off what its name says, on the preset it names.
   for (const Evaluation& e : all) {
     const sim::NavigatorParams p = evaluation_navigator(e, dynamic_navigator);
-    if (e.name == "improved-no-arrival") EXPECT_FALSE(p.dwa.goal_arrival);
-    if (e.name == "improved-no-contingency") EXPECT_FALSE(p.dwa.contingency);
-    if (e.name == "classic-goal") EXPECT_FALSE(p.dwa.subgoal_heading || p.dwa.safe_stop);
-    if (e.name == "improved-lane-gate") EXPECT_TRUE(p.lane_gate && p.dwa.goal_arrival);
+    if (e.name == "improved-no-arrival") {
+      EXPECT_FALSE(p.dwa.goal_arrival);
+    }
+    if (e.name == "improved-no-contingency") {
+      EXPECT_FALSE(p.dwa.contingency);
+    }
+    if (e.name == "classic-goal") {
+      EXPECT_FALSE(p.dwa.subgoal_heading || p.dwa.safe_stop);
+    }
+    if (e.name == "improved-lane-gate") {
+      EXPECT_TRUE(p.lane_gate && p.dwa.goal_arrival);
+    }
   }
   try {
     evaluations("best", false, "dwa");

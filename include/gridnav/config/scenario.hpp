@@ -50,6 +50,16 @@ Scenario read_scenario(const std::string& path);
 sim::NavigatorParams override_navigator_params(const sim::NavigatorParams& base, std::string_view yaml,
                                                const std::string& name);
 
+/// A robot preset (experiments/robots/*.yaml): `base: NAME` (the preset it builds on, which the
+/// caller applies first: robot_preset_base), `dwa:` (DWA keys, the robot's nested under `robot:`;
+/// no `preset:`, the evaluation chooses it) and `navigator:` (a scenario's navigator keys) over
+/// `base`, then for the improved evaluation the `improved:` block's `dwa:` and `navigator:`.
+/// ParseError naming `name`, the line and the key otherwise.
+sim::NavigatorParams apply_robot_preset(const sim::NavigatorParams& base, std::string_view yaml,
+                                        const std::string& name, bool improved);
+/// The `base:` of a robot preset, or "" when it has none.
+std::string robot_preset_base(std::string_view yaml, const std::string& name);
+
 /// Why the episode's start (or goal) cannot be used in the scenario's world, or "" when it can:
 /// the start must leave the robot disc free of the static obstacles, the map edge and the movers
 /// at t = 0; the goal must be free and the disc must fit within goal_tolerance of it. One rule,

@@ -16,12 +16,11 @@
 
 namespace gridnav::experiments {
 
-/// The navigator settings the benchmark suites (BARN, MRPB, dynamic worlds) share: the classic
-/// or improved evaluation, a window sampled at 0.05 m/s x 0.1 rad/s over 2 s, accelerations of
-/// 1 m/s^2 and 3 rad/s^2, omega up to 1.5 rad/s, heading weight 0.1 (twice the MATLAB weight:
-/// following the sub-goal matters more than clearance on these narrow paths; BARN 95.0% ->
-/// 97.3%), a 6 m line-of-sight sensor, a fixed 1 m look-ahead and 0.6 m deviation. Each suite
-/// sets its robot.
+/// The navigator settings the benchmark suites (BARN, MRPB, dynamic worlds) share
+/// (experiments/robots/suite.yaml, with its reasons): the classic or improved evaluation, a
+/// window sampled at 0.05 m/s x 0.1 rad/s over 2 s, accelerations of 1 m/s^2 and 3 rad/s^2,
+/// omega up to 1.5 rad/s, heading weight 0.1, a 6 m line-of-sight sensor, a fixed 1 m look-ahead
+/// and 0.6 m deviation. Each suite's robot file builds on it.
 sim::NavigatorParams suite_navigator(bool improved);
 
 /// The BARN world in our frame: x = Gazebo y (forward), y = -Gazebo x, origin (0, 0), 0.15 m
@@ -35,8 +34,9 @@ sim::World barn_world(const Grid& field, bool known);
 /// The BARN episode: from (3, 2.25) facing +x to (13, 2.25), 100 s, d_safe 0.1 m.
 sim::EpisodeSpec barn_episode();
 
-/// suite_navigator for the Jackal: radius 0.225 m (with the 0.075 m cylinders, the data's 2-cell
-/// c-space), v in [-0.3, 1] m/s, a 5 x 5 square inflation, success within 1 m, 6 s stalls.
+/// suite_navigator for the Jackal (experiments/robots/barn.yaml): radius 0.225 m (with the 0.075 m
+/// cylinders, the data's 2-cell c-space), v in [-0.3, 1] m/s, a 5 x 5 square inflation, success
+/// within 1 m, 6 s stalls.
 sim::NavigatorParams barn_navigator(bool improved);
 
 /// The benchmark's score of one run: optimal_time / clamp(time, 2 optimal_time, 8 optimal_time)

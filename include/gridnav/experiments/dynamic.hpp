@@ -14,10 +14,9 @@
 
 namespace gridnav::experiments {
 
-/// suite_navigator with the dynamic worlds' robot: radius 0.25 m, v in [-0.3, 1] m/s (backing
-/// off is the only answer to a mover coming straight on), d_safe 0.3 m, success within 0.5 m,
-/// and the adaptive look-ahead (in the open the sub-goal must stay ahead of the rollouts;
-/// measured once with it off: easy 82% -> 94%, medium 46% -> 78%, hard 22% -> 42%).
+/// The dynamic worlds' robot (experiments/robots/dynamic.yaml, with its reasons) on the suites'
+/// settings: radius 0.25 m, v in [-0.3, 1] m/s, d_safe 0.3 m, success within 0.5 m, the adaptive
+/// look-ahead.
 sim::NavigatorParams dynamic_navigator(bool improved);
 
 struct DynamicSuiteOptions : RunOptions {

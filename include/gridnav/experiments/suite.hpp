@@ -62,6 +62,7 @@ struct RunOptions {
   int jobs = 0;                                   // threads (0: all cores)
   bool record_traces = false;                     // the misses' results keep their traces
   std::function<void(const SuiteMiss&)> on_miss;  // each episode not reached (from a worker)
+  bool all_episodes = false;                      // on_miss for the episodes reached too
   /// Progress of one evaluation on one set of worlds: (label, done, count); may throw to stop.
   std::function<void(const std::string&, size_t, size_t)> progress;
 };

@@ -1,17 +1,18 @@
 #pragma once
-// The measurements of `gridnav paper`: the paper's Table 2 on its three maps and on the Moving AI
-// sets, and its dynamic runs. cmd_paper.cpp turns them into the report.
+// The measurements of `gridnav paper` as an experiment: the paper's Table 2 on its three maps and
+// on the Moving AI sets, and its dynamic runs. The command's report (apps/gridnav/cmd_paper.cpp)
+// and Python's paper_map_table, movingai_tables and paper_dynamic_run are made from them.
 #include <string>
 #include <vector>
 
 #include "gridnav/config/scenario.hpp"
+#include "gridnav/experiments/movingai.hpp"
 #include "gridnav/plan/planner.hpp"
-#include "gridnav/report/render.hpp"
+#include "gridnav/sim/encounters.hpp"
 #include "gridnav/sim/episode.hpp"
 #include "gridnav/smooth/smoother.hpp"
-#include "suites.hpp"
 
-namespace gridnav::app {
+namespace gridnav::experiments {
 
 /// One planner on one map: its answer (kept for the pictures) and its search time.
 struct PlannerRun {
@@ -62,9 +63,9 @@ struct DynamicRun {
   double reference_length = 0.0;  // [m]
   double cycle_us = 0.0;          // mean control cycle over the runs
   double run_ms = 0.0;            // mean compute time of a whole run (navigator steps only)
-  std::vector<report::Encounter> encounters;
+  std::vector<sim::Encounter> encounters;
 };
 
 DynamicRun dynamic_run(const std::string& experiments, const std::string& name, bool improved, int runs);
 
-}  // namespace gridnav::app
+}  // namespace gridnav::experiments

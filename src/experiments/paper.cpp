@@ -1,4 +1,4 @@
-#include "paper.hpp"
+#include "gridnav/experiments/paper.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -12,16 +12,16 @@
 #include "gridnav/report/trace.hpp"
 #include "gridnav/sim/encounters.hpp"
 
-namespace gridnav::app {
+namespace gridnav::experiments {
 namespace {
 
 namespace fs = std::filesystem;
 
 // The planners of the paper's Table 2 and the ablation, with the default options.
-std::vector<Entry> table_entries() {
-  std::vector<Entry> out;
+std::vector<PlannerEntry> table_entries() {
+  std::vector<PlannerEntry> out;
   for (const char* name : {"astar", "jps", "bijps", "jps-improved"}) out.push_back({name, name, {}});
-  for (Entry& e : ablation_entries({})) out.push_back(std::move(e));
+  for (PlannerEntry& e : ablation_entries({})) out.push_back(std::move(e));
   return out;
 }
 
@@ -74,7 +74,7 @@ MapTable map_table(const std::string& experiments, const std::string& name, int 
                              std::string(plan::to_string(optimum.status)) + ")");
   }
   t.optimal_m = optimum.stats.length * w.resolution;
-  for (const Entry& e : table_entries()) {
+  for (const PlannerEntry& e : table_entries()) {
     auto planner = plan::make_planner(e.planner, grid, e.options);
     PlannerRun run;
     run.label = e.label;
@@ -106,7 +106,7 @@ std::vector<SetTable> movingai_tables(const std::string& movingai, int64_t every
     if (e.is_directory()) sets.push_back(e.path());
   }
   std::sort(sets.begin() + 1, sets.end());
-  const std::vector<Entry> entries = table_entries();
+  const std::vector<PlannerEntry> entries = table_entries();
   std::vector<SetTable> out;
   SetTable all{"all", 0, {}};
   auto named = [](const std::string& label) {
@@ -114,7 +114,7 @@ std::vector<SetTable> movingai_tables(const std::string& movingai, int64_t every
     t.planner = label;
     return t;
   };
-  for (const Entry& e : entries) all.tallies.push_back(named(e.label));
+  for (const PlannerEntry& e : entries) all.tallies.push_back(named(e.label));
   for (const fs::path& set : sets) {
     std::vector<std::string> files;
     for (const auto& e : fs::directory_iterator(set)) {
@@ -124,7 +124,7 @@ std::vector<SetTable> movingai_tables(const std::string& movingai, int64_t every
     std::sort(files.begin(), files.end());
     SetTable table{fs::path(set).lexically_normal().filename().string(), int(files.size()), {}};
     if (table.name.empty()) table.name = fs::path(set).lexically_normal().parent_path().filename().string();
-    for (const Entry& e : entries) table.tallies.push_back(named(e.label));
+    for (const PlannerEntry& e : entries) table.tallies.push_back(named(e.label));
     for (const std::string& file : files) {
       const std::vector<io::ScenQuery> queries = io::read_scen(file);
       const Grid grid = io::read_movingai_map(find_map(file, queries)).grid;
@@ -176,4 +176,4 @@ DynamicRun dynamic_run(const std::string& experiments, const std::string& name, 
   return out;
 }
 
-}  // namespace gridnav::app
+}  // namespace gridnav::experiments

@@ -1,0 +1,138 @@
+#include "gridnav/experiments/mrpb.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <stdexcept>
+
+#include "gridnav/core/occupancy.hpp"
+#include "gridnav/experiments/barn.hpp"
+#include "gridnav/experiments/robots.hpp"
+#include "gridnav/io/error.hpp"
+#include "gridnav/io/mrpb.hpp"
+#include "gridnav/io/rosmap.hpp"
+
+namespace gridnav::experiments {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kPartial = "_partially_unknown";
+
+bool partially_unknown(const std::string& scene) {
+  return scene.size() > kPartial.size() && scene.ends_with(kPartial);
+}
+
+// The world of one scene. A full map's unknown cells are outside the building: blocked. A
+// partially unknown map's are what the robot has not seen yet: free to plan through until the
+// sensor shows them; its truth is the full map of the same scene.
+sim::World scene_world(const fs::path& root, const std::string& scene) {
+  const OccupancyGrid known = io::read_ros_map((root / scene / "map.yaml").string());
+  const bool partial = partially_unknown(scene);
+  sim::World w;
+  w.known = to_grid(known, 65, !partial);
+  w.truth = w.known;
+  w.resolution = known.resolution;
+  w.origin = {known.origin.x, known.origin.y};
+  if (!partial) return w;
+  const std::string full = scene.substr(0, scene.size() - kPartial.size());
+  const Grid truth = to_grid(io::read_ros_map((root / full / "map.yaml").string()));
+  if (truth.width() != w.known.width() || truth.height() != w.known.height()) {
+    throw io::ParseError((root / full / "map.yaml").string(), 0, "differs in size from " + scene);
+  }
+  for (int32_t y = 0; y < truth.height(); ++y) {
+    for (int32_t x = 0; x < truth.width(); ++x) {
+      if (truth.blocked(x, y)) w.truth.set_blocked(x, y, true);
+    }
+  }
+  return w;
+}
+
+// One setting on every case, on the pool.
+MrpbResult run_setting(const std::vector<MrpbCase>& cases, const std::string& name,
+                       const sim::NavigatorParams& params, const RunOptions& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  MrpbResult run;
+  run.evaluation = name;
+  run.results.resize(cases.size());
+  parallel_for(
+      cases.size(), o.jobs,
+      [&](size_t i) {
+        const MrpbCase& c = cases[i];
+        sim::EpisodeSpec spec = mrpb_episode(c);
+        spec.record_trace = o.record_traces;
+        sim::EpisodeResult& r = run.results[i];
+        try {
+          r = sim::run_episode(c.world, spec, params);
+        } catch (const std::invalid_argument& e) {
+          throw io::ParseError(c.config, 0, "test " + std::to_string(c.test) + ": " + e.what());
+        }
+        if (o.on_miss && (o.all_episodes || !r.success)) {
+          o.on_miss({c.scene + "_" + std::to_string(c.test) + "_" + name, &c.world, &spec, &params, &r});
+        }
+        r.trace.clear();
+        r.plans.clear();
+      },
+      [&](size_t done, size_t all) {
+        if (o.progress) o.progress(name + " DWA", done, all);
+      });
+  std::vector<sim::EpisodeResult> tuning, held_out;
+  for (size_t i = 0; i < cases.size(); ++i) {
+    (cases[i].test == 1 ? tuning : held_out).push_back(run.results[i]);
+    run.success += run.results[i].success;
+    run.collision += run.results[i].collision;
+  }
+  run.summary = report::summarize(run.results);
+  run.tuning = report::summarize(tuning);
+  run.held_out = report::summarize(held_out);
+  run.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return run;
+}
+
+}  // namespace
+
+sim::NavigatorParams mrpb_navigator(bool improved) { return robot_preset("mrpb", improved); }
+
+std::vector<MrpbCase> mrpb_cases(const std::string& data, const std::vector<std::string>& only) {
+  const fs::path root = fs::path(data) / "move_base_benchmark" / "map10cm";
+  if (!fs::is_directory(root)) throw std::invalid_argument("no move_base_benchmark/map10cm under " + data);
+  std::vector<std::string> scenes;
+  for (const auto& e : fs::directory_iterator(root)) {
+    if (fs::exists(e.path() / "map.yaml") && fs::exists(e.path() / "config.txt")) {
+      scenes.push_back(e.path().filename().string());
+    }
+  }
+  std::sort(scenes.begin(), scenes.end());
+  for (const std::string& name : only) {
+    if (std::find(scenes.begin(), scenes.end(), name) != scenes.end()) continue;
+    std::string list;
+    for (const std::string& s : scenes) list += (list.empty() ? "" : ", ") + s;
+    throw std::invalid_argument("no MRPB scene '" + name + "' under " + root.string() + " (there are " +
+                                list + ")");
+  }
+  if (!only.empty()) {
+    std::erase_if(scenes,
+                  [&](const std::string& s) { return std::find(only.begin(), only.end(), s) == only.end(); });
+  }
+  std::vector<MrpbCase> cases;
+  for (const std::string& scene : scenes) {
+    const sim::World w = scene_world(root, scene);
+    const std::string config = (root / scene / "config.txt").string();
+    const auto tests = io::read_mrpb_config(config);
+    for (size_t k = 0; k < tests.size(); ++k)
+      cases.push_back({scene, config, int(k + 1), tests[k].start, tests[k].goal, w});
+  }
+  return cases;
+}
+
+sim::EpisodeSpec mrpb_episode(const MrpbCase& c) { return {c.start, c.goal, 300.0, 0.2, false}; }
+
+std::vector<MrpbResult> mrpb_suite(const std::vector<MrpbCase>& cases,
+                                   const std::vector<std::pair<std::string, sim::NavigatorParams>>& settings,
+                                   const RunOptions& options) {
+  std::vector<MrpbResult> out;
+  for (const auto& [name, params] : settings) out.push_back(run_setting(cases, name, params, options));
+  return out;
+}
+
+}  // namespace gridnav::experiments
