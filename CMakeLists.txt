@@ -138,6 +138,7 @@ configure_file(src/report/replay_page.inc.in ${CMAKE_CURRENT_BINARY_DIR}/generat
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS src/report/replay.html)
 # report: traces, summaries, statistics, encounters, the replay page (no Cairo).
 add_library(gridnav_report src/report/trace.cpp src/report/replay.cpp src/report/stats.cpp src/report/encounters.cpp
+                           src/report/tables.cpp src/report/claims.cpp
                            src/report/trace_reading.cpp)
 target_include_directories(gridnav_report PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(gridnav_report PUBLIC gridnav_config gridnav_io gridnav_sim

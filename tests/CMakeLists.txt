@@ -33,6 +33,7 @@ add_executable(gridnav_tests
   report/render_test.cpp
   report/replay_test.cpp
   report/stats_test.cpp
+  report/claims_test.cpp
   experiments/suite_test.cpp
   experiments/movingai_test.cpp
   experiments/robots_test.cpp)

@@ -10,6 +10,7 @@
 #include "commands.hpp"
 #include "common.hpp"
 #include "gridnav/core/distance_field.hpp"
+#include "gridnav/experiments/movingai.hpp"
 #include "gridnav/io/barn.hpp"
 #include "gridnav/io/error.hpp"
 #include "gridnav/io/movingai.hpp"
@@ -104,6 +105,69 @@ void print(const Tally& t, bool json) {
              fmt::format("{:.4f}", t.least_margin), fmt::format("{:.3f}", Tally::quantile(t.curvature, 0.5)));
 }
 
+// Every every-th query of each .scen file under `movingai` (each file's row printed as it ends),
+// smoothed for a point robot; the total.
+Tally smooth_movingai(const SmoothArgs& a, const fs::path& movingai) {
+  std::vector<std::string> files;
+  for (const auto& e : fs::recursive_directory_iterator(movingai)) {
+    if (e.path().extension() == ".scen") files.push_back(e.path().string());
+  }
+  std::sort(files.begin(), files.end());
+  Tally total;
+  total.suite = "movingai (all files)";
+  // A point robot: the curve must keep more than sqrt(2)/2 cell from blocked cell centres,
+  // i.e. never enter a blocked cell (the polyline keeps at least 1 cell).
+  total.radius_cells = std::sqrt(0.5) + 1e-9;
+  for (const std::string& file : files) {
+    const auto queries = io::read_scen(file);
+    if (queries.empty()) continue;
+    const Grid grid = io::read_movingai_map(experiments::find_map(file, queries)).grid;
+    const ClearanceMap map(grid, 1.0);
+    auto planner = plan::make_planner(a.planner, grid);
+    smooth::SmoothOptions o;
+    o.radius = total.radius_cells;
+    Tally t;
+    t.suite = fs::path(file).stem().stem().string();
+    t.radius_cells = total.radius_cells;
+    for (size_t i = 0; i < queries.size(); i += size_t(a.every)) {
+      const Cell s = io::from_movingai(queries[i].start, grid.height());
+      const Cell g = io::from_movingai(queries[i].goal, grid.height());
+      const plan::PlanResult p = planner->plan({s, g, {}, {}});
+      if (!p.ok()) continue;
+      const smooth::SmoothResult r = smooth::smooth_path(p.waypoints, map, o);
+      t.add(r, map);
+      total.add(r, map);
+    }
+    print(t, a.json);
+    std::fflush(stdout);
+  }
+  return total;
+}
+
+// Every BARN world's path, smoothed for the Jackal's c-space radius.
+Tally smooth_barn(const SmoothArgs& a, const fs::path& barn) {
+  const io::BarnData data =
+      io::read_barn(barn.string(), (fs::path(a.data) / "barn" / "metadata.json").string());
+  const std::vector<Grid>& grids = data.fields;
+  Tally t;
+  t.suite = "barn (300 worlds)";
+  t.radius_cells = 2.0;  // the Jackal c-space radius, 0.30 m at 0.15 m cells
+  for (size_t w = 0; w < grids.size(); ++w) {
+    const Grid planning = inflate(grids[w], t.radius_cells);
+    const int32_t h = grids[w].height();
+    const io::BarnMeta& m = data.meta[w];
+    const Cell s{m.start_col, h - 1 - m.start_row};
+    const Cell g{m.goal_col, h - 1 - m.goal_row};
+    const plan::PlanResult p = plan::make_planner(a.planner, planning)->plan({s, g, {}, {}});
+    if (!p.ok()) continue;
+    const ClearanceMap map(grids[w], 0.15);
+    smooth::SmoothOptions o;
+    o.radius = t.radius_cells * 0.15;
+    t.add(smooth::smooth_path(p.waypoints, map, o), map);
+  }
+  return t;
+}
+
 int run_smooth(const SmoothArgs& a) {
   if (a.every < 1) throw std::invalid_argument("--every must be >= 1");
   const fs::path movingai = fs::path(a.data) / "movingai";
@@ -117,67 +181,8 @@ int run_smooth(const SmoothArgs& a) {
                "median_max_k");
   }
   std::vector<Tally> all;
-  if (fs::is_directory(movingai)) {
-    std::vector<std::string> files;
-    for (const auto& e : fs::recursive_directory_iterator(movingai)) {
-      if (e.path().extension() == ".scen") files.push_back(e.path().string());
-    }
-    std::sort(files.begin(), files.end());
-    Tally total;
-    total.suite = "movingai (all files)";
-    // A point robot: the curve must keep more than sqrt(2)/2 cell from blocked cell centres,
-    // i.e. never enter a blocked cell (the polyline keeps at least 1 cell).
-    total.radius_cells = std::sqrt(0.5) + 1e-9;
-    for (const std::string& file : files) {
-      const auto queries = io::read_scen(file);
-      if (queries.empty()) continue;
-      const Grid grid =
-          io::read_movingai_map(
-              (fs::path(file).parent_path() / fs::path(queries.front().map).filename()).string())
-              .grid;
-      const ClearanceMap map(grid, 1.0);
-      auto planner = plan::make_planner(a.planner, grid);
-      smooth::SmoothOptions o;
-      o.radius = total.radius_cells;
-      Tally t;
-      t.suite = fs::path(file).stem().stem().string();
-      t.radius_cells = total.radius_cells;
-      for (size_t i = 0; i < queries.size(); i += size_t(a.every)) {
-        const Cell s = io::from_movingai(queries[i].start, grid.height());
-        const Cell g = io::from_movingai(queries[i].goal, grid.height());
-        const plan::PlanResult p = planner->plan({s, g, {}, {}});
-        if (!p.ok()) continue;
-        const smooth::SmoothResult r = smooth::smooth_path(p.waypoints, map, o);
-        t.add(r, map);
-        total.add(r, map);
-      }
-      print(t, a.json);
-      std::fflush(stdout);
-    }
-    all.push_back(total);
-  }
-  if (fs::exists(barn)) {
-    const io::BarnData data =
-        io::read_barn(barn.string(), (fs::path(a.data) / "barn" / "metadata.json").string());
-    const std::vector<Grid>& grids = data.fields;
-    Tally t;
-    t.suite = "barn (300 worlds)";
-    t.radius_cells = 2.0;  // the Jackal c-space radius, 0.30 m at 0.15 m cells
-    for (size_t w = 0; w < grids.size(); ++w) {
-      const Grid planning = inflate(grids[w], t.radius_cells);
-      const int32_t h = grids[w].height();
-      const io::BarnMeta& m = data.meta[w];
-      const Cell s{m.start_col, h - 1 - m.start_row};
-      const Cell g{m.goal_col, h - 1 - m.goal_row};
-      const plan::PlanResult p = plan::make_planner(a.planner, planning)->plan({s, g, {}, {}});
-      if (!p.ok()) continue;
-      const ClearanceMap map(grids[w], 0.15);
-      smooth::SmoothOptions o;
-      o.radius = t.radius_cells * 0.15;
-      t.add(smooth::smooth_path(p.waypoints, map, o), map);
-    }
-    all.push_back(t);
-  }
+  if (fs::is_directory(movingai)) all.push_back(smooth_movingai(a, movingai));
+  if (fs::exists(barn)) all.push_back(smooth_barn(a, barn));
   if (!a.json) fmt::print("\n");
   int64_t violations = 0;
   for (const Tally& t : all) {

@@ -13,8 +13,10 @@
 #include "common.hpp"
 #include "gridnav/core/atomic_file.hpp"
 #include "gridnav/experiments/paper.hpp"
+#include "gridnav/report/claims.hpp"
 #include "gridnav/report/render.hpp"
 #include "gridnav/report/replay.hpp"
+#include "gridnav/report/tables.hpp"
 #include "suites.hpp"
 
 namespace gridnav::app {
@@ -61,46 +63,11 @@ constexpr PaperDynamic kPaperDynamic[] = {{"standard_dynamic", 160, 73.1, 350.0,
 
 double reduction(double before, double after) { return before > 0.0 ? 100.0 * (1.0 - after / before) : 0.0; }
 
-// A CSV file: fields with a comma or a quote are quoted. Written by save() (whole, or not at
-// all: a section that fails leaves no half table).
-class Csv {
- public:
-  Csv(const fs::path& path, const std::vector<std::string>& header) : path_(path) { row(header); }
-  void row(const std::vector<std::string>& fields) {
-    for (size_t i = 0; i < fields.size(); ++i) {
-      const std::string& f = fields[i];
-      if (i > 0) text_ += ',';
-      if (f.find_first_of(",\"\n") == std::string::npos) {
-        text_ += f;
-      } else {
-        text_ += '"';
-        for (const char c : f) text_ += c == '"' ? std::string("\"\"") : std::string(1, c);
-        text_ += '"';
-      }
-    }
-    text_ += '\n';
-  }
-  void save() const { write_file_atomic(path_.string(), text_); }
+using Csv = report::CsvTable;
 
- private:
-  fs::path path_;
-  std::string text_;
-};
-
-// A Markdown table.
 std::string md_table(const std::vector<std::string>& header,
                      const std::vector<std::vector<std::string>>& rows) {
-  auto line = [](const std::vector<std::string>& cells) {
-    std::string s = "|";
-    for (const std::string& c : cells) s += " " + c + " |";
-    return s + "\n";
-  };
-  std::string s = line(header);
-  s += "|";
-  for (size_t i = 0; i < header.size(); ++i) s += " --- |";
-  s += "\n";
-  for (const auto& r : rows) s += line(r);
-  return s + "\n";
+  return report::markdown_table(header, rows);
 }
 
 std::string f1(double v) { return fmt::format("{:.1f}", v); }
@@ -116,13 +83,6 @@ std::string joined(const std::vector<std::string>& parts) {
   return s;
 }
 
-// "confirmed", "confirmed only in part" or "not confirmed", by how many of `n` cases hold.
-std::string verdict(int holds, int n) {
-  if (holds == n) return "**Confirmed**";
-  if (holds == 0) return "**Not confirmed**";
-  return "**Confirmed only in part**";
-}
-
 // Both a PNG (for the report) and an SVG of each picture.
 template <class Draw>
 void both_formats(const fs::path& dir, const std::string& stem, Draw&& draw) {
@@ -131,18 +91,15 @@ void both_formats(const fs::path& dir, const std::string& stem, Draw&& draw) {
 }
 
 struct Report {
-  std::string claims;  // the verdicts, first in the report
+  std::vector<report::Claim> claims;  // the verdicts, first in the report
   std::string body;
 };
 
 // ---- Table 2 on the paper's maps ---------------------------------------------------------
 
-void paper_maps_section(const PaperArgs& a, const fs::path& out, Report& rep) {
-  std::vector<MapTable> tables;
-  for (const PaperMap& pm : kPaperMaps) {
-    fmt::print(stderr, "paper: Table 2 on the {} map ({} runs)\n", pm.name, a.runs);
-    tables.push_back(experiments::map_table(a.experiments, pm.name, a.runs));
-  }
+// Table 2 on each map: every planner's length, expanded nodes and times (table2.csv).
+void table2_tables(const PaperArgs& a, const std::vector<MapTable>& tables, const fs::path& out,
+                   Report& rep) {
   std::string& b = rep.body;
   b += "## Table 2: the paper's three maps\n\n";
   b += fmt::format(
@@ -183,51 +140,110 @@ void paper_maps_section(const PaperArgs& a, const fs::path& out, Report& rep) {
                p.result.stats.fallback ? "yes" : "no"});
     }
   }
-  // The reductions beside the paper's.
+  csv.save();
+}
+
+// The improved JPS against original JPS on one map, beside the paper's figures.
+struct MapReduction {
+  double nodes, time, paper_nodes, paper_time;  // reductions [%]
+  double length;                                // length change against JPS [%]
+  double spline;                                // the curve's length change against its polyline [%]
+  double bijps_longer;                          // bijps's length against the improved JPS's [%]
+  bool bijps_worse;                             // bijps both longer and slower
+};
+
+MapReduction map_reduction(const MapTable& t, const PaperMap& pm) {
+  const PlannerRun& jps = t.run("jps");
+  const PlannerRun& imp = t.run("jps-improved");
+  const PlannerRun& bi = t.run("bijps");
+  return {reduction(double(jps.result.stats.expanded), double(imp.result.stats.expanded)),
+          reduction(jps.time_us, imp.time_us),
+          reduction(pm.jps_nodes, pm.improved_nodes),
+          reduction(pm.jps_s, pm.improved_s),
+          100.0 * (imp.length_m / jps.length_m - 1.0),
+          100.0 * t.curve.length_increase,
+          100.0 * (bi.length_m / imp.length_m - 1.0),
+          bi.length_m > imp.length_m + 1e-9 && bi.time_us > imp.time_us};
+}
+
+// The reductions table beside the paper's (table2_reductions.csv).
+void reductions_table(const std::vector<MapTable>& tables, const fs::path& out, std::string& b) {
   b += "### Improved JPS against original JPS, beside the paper\n\n";
   std::vector<std::vector<std::string>> rows;
   Csv red(out / "table2_reductions.csv",
           {"map", "jps_expanded", "improved_expanded", "nodes_reduction_pct", "paper_nodes_reduction_pct",
            "jps_time_us", "improved_time_us", "time_reduction_pct", "paper_time_reduction_pct",
            "length_change_pct"});
-  int nodes_hold = 0, time_hold = 0, length_same = 0, spline_small = 0, bijps_worse = 0;
-  std::vector<std::string> length_notes, spline_notes;
   for (size_t i = 0; i < tables.size(); ++i) {
     const MapTable& t = tables[i];
     const PaperMap& pm = kPaperMaps[i];
     const PlannerRun& jps = t.run("jps");
     const PlannerRun& imp = t.run("jps-improved");
-    const PlannerRun& bi = t.run("bijps");
-    const double nodes = reduction(double(jps.result.stats.expanded), double(imp.result.stats.expanded));
-    const double time = reduction(jps.time_us, imp.time_us);
-    const double paper_nodes = reduction(pm.jps_nodes, pm.improved_nodes);
-    const double paper_time = reduction(pm.jps_s, pm.improved_s);
-    const double length = 100.0 * (imp.length_m / jps.length_m - 1.0);
-    nodes_hold += nodes > 0.0;
-    time_hold += time > 0.0;
-    length_same += std::abs(length) < 1e-6;
-    spline_small += std::abs(t.curve.length_increase) < 0.02;
-    bijps_worse += bi.length_m > imp.length_m + 1e-9 && bi.time_us > imp.time_us;
-    length_notes.push_back(fmt::format("{} {:+.2f}%", t.name, length));
-    spline_notes.push_back(fmt::format("{} {:+.2f}%", t.name, 100.0 * t.curve.length_increase));
+    const MapReduction r = map_reduction(t, pm);
     rows.push_back(
-        {t.name, fmt::format("{} -> {}", jps.result.stats.expanded, imp.result.stats.expanded), pct(nodes),
-         fmt::format("{} -> {}: {}", pm.jps_nodes, pm.improved_nodes, pct(paper_nodes)),
-         fmt::format("{} -> {} us", f2(jps.time_us), f2(imp.time_us)), pct(time),
-         fmt::format("{} -> {} s: {}", pm.jps_s, pm.improved_s, pct(paper_time)), signed_pct(length)});
+        {t.name, fmt::format("{} -> {}", jps.result.stats.expanded, imp.result.stats.expanded), pct(r.nodes),
+         fmt::format("{} -> {}: {}", pm.jps_nodes, pm.improved_nodes, pct(r.paper_nodes)),
+         fmt::format("{} -> {} us", f2(jps.time_us), f2(imp.time_us)), pct(r.time),
+         fmt::format("{} -> {} s: {}", pm.jps_s, pm.improved_s, pct(r.paper_time)), signed_pct(r.length)});
     red.row({t.name, std::to_string(jps.result.stats.expanded), std::to_string(imp.result.stats.expanded),
-             f2(nodes), f2(paper_nodes), f3(jps.time_us), f3(imp.time_us), f2(time), f2(paper_time),
-             f3(length)});
+             f2(r.nodes), f2(r.paper_nodes), f3(jps.time_us), f3(imp.time_us), f2(r.time), f2(r.paper_time),
+             f3(r.length)});
   }
   b += md_table({"map", "expanded (ours)", "reduction (ours)", "paper", "time (ours)", "reduction (ours)",
                  "paper", "length change (ours)"},
                 rows);
-  // The ablation: each improvement alone.
+  red.save();
+}
+
+// The claims of section 5.1 on the three maps, case by case.
+void table2_claims(const std::vector<MapTable>& tables, Report& rep) {
+  std::vector<report::ClaimCase> nodes_cases, time_cases, length_cases, spline_cases, bijps_cases;
+  std::vector<std::string> length_notes, spline_notes;
+  for (size_t i = 0; i < tables.size(); ++i) {
+    const std::string& name = tables[i].name;
+    const MapReduction r = map_reduction(tables[i], kPaperMaps[i]);
+    nodes_cases.push_back({name, r.nodes, r.paper_nodes, r.nodes > 0.0});
+    time_cases.push_back({name, r.time, r.paper_time, r.time > 0.0});
+    length_cases.push_back({name, r.length, NAN, std::abs(r.length) < 1e-6});
+    spline_cases.push_back({name, r.spline, NAN, std::abs(r.spline) < 2.0});
+    bijps_cases.push_back({name, r.bijps_longer, NAN, r.bijps_worse});
+    length_notes.push_back(fmt::format("{} {:+.2f}%", name, r.length));
+    spline_notes.push_back(fmt::format("{} {:+.2f}%", name, r.spline));
+  }
+  // The claims.
+  rep.claims.push_back(
+      {"The improved JPS expands fewer nodes than the original JPS (paper: 33.3%, 75.6%, 73.7% "
+       "fewer on the three maps).",
+       "", "fewer expanded nodes than JPS on the map", nodes_cases, "see the reductions table.",
+       "expanded-node reduction against JPS [%]"});
+  rep.claims.push_back({"It searches faster (paper: 38.1%, 36.9%, 35.2% less time).", "",
+                        "less mean search time than JPS on the map", time_cases, "see the reductions table.",
+                        "search-time reduction against JPS [%]"});
+  rep.claims.push_back({"It preserves path quality, with overall shorter paths.", "",
+                        "as long as JPS's path on the map", length_cases,
+                        "length against original JPS (which is optimal, so nothing can be shorter): " +
+                            joined(length_notes) + ".",
+                        "length change against JPS [%]"});
+  rep.claims.push_back({"The B-spline changes the path length by less than 2%.", "",
+                        "the curve within 2% of the jump-point polyline's length", spline_cases,
+                        joined(spline_notes) +
+                            " against the jump-point polyline (the curve cuts corners, so it is "
+                            "shorter).",
+                        "length change of the curve against the polyline [%]"});
+  rep.claims.push_back(
+      {"Wang et al.'s bidirectional JPS gives longer paths and longer searches than the improved JPS.", "",
+       "both longer and slower on the map", bijps_cases, "see Table 2.",
+       "bijps's length against the improved JPS's [% longer]"});
+}
+
+// The ablation on the three maps: each improvement alone, and its claim.
+void ablation_table(const std::vector<MapTable>& tables, Report& rep) {
+  std::string& b = rep.body;
+  std::vector<std::vector<std::string>> rows;
   b += "### Ablation: each improvement alone\n\n"
        "`jps-imp:prune` is the quadrant pruning with the plain Euclidean heuristic, `jps-imp:weight` the "
        "sine-weighted heuristic without pruning, `jps-imp:none` neither (the improved planner's code with "
        "both off: JPS with the Euclidean heuristic). Reductions against original JPS.\n\n";
-  rows.clear();
   std::map<std::string, int> alone_nodes, alone_time;
   for (const MapTable& t : tables) {
     const PlannerRun& jps = t.run("jps");
@@ -244,7 +260,26 @@ void paper_maps_section(const PaperArgs& a, const fs::path& out, Report& rep) {
   b += md_table({"map", "variant", "expanded", "nodes vs JPS", "time [us]", "time vs JPS",
                  "length vs optimum", "fallback search"},
                 rows);
-  // Figures 5-7.
+  // Judged by the expanded nodes, which repeat exactly; a few microseconds of search time on these
+  // maps can go either way when the machine is busy, so the times are only reported.
+  rep.claims.push_back(
+      {"Each improvement helps on its own",
+       "(the paper shows only both together).",
+       "fewer expanded nodes than JPS on all three maps",
+       {{"quadrant pruning alone", double(alone_nodes["jps-imp:prune"]), NAN,
+         alone_nodes["jps-imp:prune"] == 3},
+        {"sine weight alone", double(alone_nodes["jps-imp:weight"]), NAN,
+         alone_nodes["jps-imp:weight"] == 3}},
+       fmt::format(
+           "pruning alone expands fewer nodes than JPS on {} of 3 maps (and is faster on {}); the sine "
+           "weight alone on {} (faster on {}; ablation table).",
+           alone_nodes["jps-imp:prune"], alone_time["jps-imp:prune"], alone_nodes["jps-imp:weight"],
+           alone_time["jps-imp:weight"]),
+       "maps (of 3) with fewer expanded nodes than JPS"});
+}
+
+// Figures 5-7: each map with the searches of JPS, bijps and the improved JPS (PNG and SVG).
+void figures_5_to_7(const std::vector<MapTable>& tables, const fs::path& out, std::string& b) {
   b += "## Figures 5-7: the searches on the three maps\n\n"
        "Start green, goal blue, obstacles black, expanded nodes yellow, jump points purple, the raw path "
        "red, the B-spline blue (on the improved planner's picture). SVG beside each PNG.\n\n";
@@ -276,40 +311,19 @@ void paper_maps_section(const PaperArgs& a, const fs::path& out, Report& rep) {
     b += "\n";
     ++figure;
   }
-  // The claims.
-  std::string& c = rep.claims;
-  c += fmt::format(
-      "- *The improved JPS expands fewer nodes than the original JPS (paper: 33.3%, 75.6%, 73.7% fewer on "
-      "the three maps).* {} on our maps: {} of 3 maps, see the reductions table.\n",
-      verdict(nodes_hold, 3), nodes_hold);
-  c += fmt::format(
-      "- *It searches faster (paper: 38.1%, 36.9%, 35.2% less time).* {} on our maps: faster on {} of 3 "
-      "maps.\n",
-      verdict(time_hold, 3), time_hold);
-  c += fmt::format(
-      "- *It preserves path quality, with overall shorter paths.* {}: length against original JPS (which is "
-      "optimal, so nothing can be shorter): {} on our maps.\n",
-      verdict(length_same, 3), joined(length_notes));
-  c += fmt::format(
-      "- *The B-spline changes the path length by less than 2%.* {}: {} against the jump-point polyline (the "
-      "curve cuts corners, so it is shorter).\n",
-      verdict(spline_small, 3), joined(spline_notes));
-  c += fmt::format(
-      "- *Wang et al.'s bidirectional JPS gives longer paths and longer searches than the improved JPS.* {}: "
-      "both longer and slower on {} of 3 maps.\n",
-      verdict(bijps_worse, 3), bijps_worse);
-  // Judged by the expanded nodes, which repeat exactly; a few microseconds of search time on these
-  // maps can go either way when the machine is busy, so the times are only reported.
-  const int prune_helps = alone_nodes["jps-imp:prune"] == 3;
-  const int weight_helps = alone_nodes["jps-imp:weight"] == 3;
-  c += fmt::format(
-      "- *Each improvement helps on its own* (the paper shows only both together). {} by the expanded nodes: "
-      "pruning alone expands fewer nodes than JPS on {} of 3 maps (and is faster on {}); the sine weight "
-      "alone on {} (faster on {}; ablation table).\n",
-      verdict(prune_helps + weight_helps, 2), alone_nodes["jps-imp:prune"], alone_time["jps-imp:prune"],
-      alone_nodes["jps-imp:weight"], alone_time["jps-imp:weight"]);
-  csv.save();
-  red.save();
+}
+
+void paper_maps_section(const PaperArgs& a, const fs::path& out, Report& rep) {
+  std::vector<MapTable> tables;
+  for (const PaperMap& pm : kPaperMaps) {
+    fmt::print(stderr, "paper: Table 2 on the {} map ({} runs)\n", pm.name, a.runs);
+    tables.push_back(experiments::map_table(a.experiments, pm.name, a.runs));
+  }
+  table2_tables(a, tables, out, rep);
+  reductions_table(tables, out, rep.body);
+  table2_claims(tables, rep);
+  ablation_table(tables, rep);  // the body's next table, and the claim after section 5.1's
+  figures_5_to_7(tables, out, rep.body);
 }
 
 // ---- Table 2 on Moving AI ----------------------------------------------------------------
@@ -365,6 +379,7 @@ void movingai_section(const PaperArgs& a, const fs::path& out, Report& rep) {
                 rows);
   int nodes_hold = 0, time_hold = 0, n = 0;
   std::vector<std::string> fewer, faster;
+  std::vector<report::ClaimCase> cases;
   for (const SetTable& s : sets) {
     if (s.name == "all") continue;
     ++n;
@@ -372,32 +387,32 @@ void movingai_section(const PaperArgs& a, const fs::path& out, Report& rep) {
     const double time = reduction(s.tally("jps").mean_us(), s.tally("jps-improved").mean_us());
     nodes_hold += nodes > 0.0;
     time_hold += time > 0.0;
+    cases.push_back({s.name, nodes, NAN, nodes > 0.0 && time > 0.0});
     fewer.push_back(fmt::format("{} {:.1f}%", s.name, nodes));
     faster.push_back(fmt::format("{} {:.1f}%", s.name, time));
   }
   const Tally& imp = all.tally("jps-improved");
-  rep.claims += fmt::format(
-      "- *On larger maps the improved JPS keeps its advantage* (the paper tests only its three maps). {} on "
-      "the Moving AI sets: fewer nodes on {} of {} sets ({}), less time on {} of {} ({}); its paths are "
-      "{:.2f}% longer than optimal on average, {:.1f}% at worst (the weighted heuristic is inadmissible).\n",
-      verdict(std::min(nodes_hold, time_hold), n), nodes_hold, n, joined(fewer), time_hold, n, joined(faster),
-      100.0 * (imp.mean_ratio() - 1.0), 100.0 * (imp.max_ratio - 1.0));
+  rep.claims.push_back(
+      {"On larger maps the improved JPS keeps its advantage", "(the paper tests only its three maps).",
+       "fewer nodes and less time than JPS on the Moving AI set", cases,
+       fmt::format(
+           "fewer nodes on {} of {} sets ({}), less time on {} of {} ({}); its paths are {:.2f}% longer "
+           "than optimal on average, {:.1f}% at worst (the weighted heuristic is inadmissible).",
+           nodes_hold, n, joined(fewer), time_hold, n, joined(faster), 100.0 * (imp.mean_ratio() - 1.0),
+           100.0 * (imp.max_ratio - 1.0)),
+       "expanded-node reduction against JPS [%]"});
   csv.save();
 }
 
 // ---- the dynamic runs ---------------------------------------------------------------------
 
-void dynamic_section(const PaperArgs& a, const fs::path& out, Report& rep) {
-  std::vector<DynamicRun> runs;
-  for (const char* name : {"simple_dynamic", "standard_dynamic", "complex_dynamic"}) {
-    for (const bool improved : {true, false}) {
-      // The classic evaluation once: it is there for its outcome, and it runs to the time limit.
-      const int n = improved ? a.runs : 1;
-      fmt::print(stderr, "paper: {} with the {} DWA ({} runs)\n", name, improved ? "improved" : "classic", n);
-      runs.push_back(experiments::dynamic_run(a.experiments, name, improved, n));
-    }
-  }
-  std::string& b = rep.body;
+const char* outcome_of(const sim::EpisodeResult& r) {
+  return r.success ? "reached" : r.collision ? "collision" : r.no_path ? "no path" : "timeout";
+}
+
+// The dynamic runs' table beside the paper's figures (dynamic_runs.csv).
+void dynamic_runs_table(const PaperArgs& a, const std::vector<DynamicRun>& runs, const fs::path& out,
+                        std::string& b) {
   b += "## The dynamic runs (Figures 8-10)\n\n";
   b += fmt::format(
       "The scenarios `experiments/scenarios/<map>_dynamic.yaml`: unknown static cells (gray) revealed by a 5 "
@@ -416,13 +431,10 @@ void dynamic_section(const PaperArgs& a, const fs::path& out, Report& rep) {
   for (const DynamicRun& d : runs) {
     const sim::EpisodeResult& r = d.result;
     const double per_point = d.reference_points > 0 ? d.run_ms / double(d.reference_points) : 0.0;
-    const char* outcome = r.success     ? "reached"
-                          : r.collision ? "collision"
-                          : r.no_path   ? "no path"
-                                        : "timeout";
-    rows.push_back({d.scenario, d.dwa, outcome, std::to_string(r.steps), std::to_string(d.reference_points),
-                    f1(d.reference_length), f1(r.path_length), f1(r.time_s), f1(d.cycle_us), f1(d.run_ms),
-                    fmt::format("{:.3f} ms", per_point), f3(r.min_clearance), std::to_string(r.replans)});
+    rows.push_back({d.scenario, d.dwa, outcome_of(r), std::to_string(r.steps),
+                    std::to_string(d.reference_points), f1(d.reference_length), f1(r.path_length),
+                    f1(r.time_s), f1(d.cycle_us), f1(d.run_ms), fmt::format("{:.3f} ms", per_point),
+                    f3(r.min_clearance), std::to_string(r.replans)});
     csv.row({d.scenario, d.dwa, r.success ? "1" : "0", r.collision ? "1" : "0", std::to_string(r.steps),
              std::to_string(d.reference_points), f3(d.reference_length), f3(r.path_length), f2(r.time_s),
              f2(d.cycle_us), f3(d.run_ms), fmt::format("{:.5f}", per_point), f3(r.min_clearance),
@@ -437,7 +449,11 @@ void dynamic_section(const PaperArgs& a, const fs::path& out, Report& rep) {
       {"scenario", "DWA", "outcome", "control cycles", "points", "plan [m]", "driven [m]", "time [s]",
        "cycle [us]", "compute per run [ms]", "per point", "least clearance [m]", "replans"},
       rows);
-  // Figures 8 and 9 (and the simple map), the replay pages.
+  csv.save();
+}
+
+// Figures 8 and 9 (and the simple map's run), and every run's replay page.
+void figures_8_9(const std::vector<DynamicRun>& runs, const fs::path& out, std::string& b) {
   const std::map<std::string, int> figure_of{{"standard_dynamic", 8}, {"complex_dynamic", 9}};
   for (const DynamicRun& d : runs) {
     const std::string stem = fmt::format("{}_{}", d.scenario, d.dwa);
@@ -459,18 +475,19 @@ void dynamic_section(const PaperArgs& a, const fs::path& out, Report& rep) {
         "[replay_{}_classic.html](replay_{}_classic.html)).\n\n![{}](traj_{}.png)\n\n",
         o.title, stem, stem, d.scenario, d.scenario, o.title, stem);
   }
-  // Figure 10.
+}
+
+// Figure 10: the improved runs' velocities with the mover encounters (encounters.csv).
+void figure_10(const std::vector<DynamicRun>& runs, const fs::path& out, std::string& b) {
   b += "### Figure 10: velocities and the movers\n\n"
        "Linear (blue) and angular (purple) velocity of the improved runs; shaded where a mover is within 2 m "
        "of the robot (surface to surface), labelled when the robot slows (v falls below 80% of its speed on "
        "entry) or steers (|omega| above 0.2 rad/s).\n\n";
-  rows.clear();
+  std::vector<std::vector<std::string>> rows;
   Csv enc(out / "encounters.csv", {"scenario", "mover", "t_begin_s", "t_end_s", "min_distance_m", "v_before",
                                    "v_min", "omega_peak", "slowed", "steered"});
-  const DynamicRun* standard = nullptr;
   for (const DynamicRun& d : runs) {
     if (d.dwa != "improved") continue;
-    if (d.scenario == "standard_dynamic") standard = &d;
     const std::string stem = fmt::format("fig10_{}", d.scenario);
     report::RenderOptions o;
     o.title = d.scenario;
@@ -494,62 +511,99 @@ void dynamic_section(const PaperArgs& a, const fs::path& out, Report& rep) {
   b += "The paper: for the mover (18,40) -> (10,40) the robot slows from 0.27 to 0.16 m/s at about t = 48 s; "
        "for (20,11) -> (20,29) it turns, the peak angular velocity rising from 0.14 to 0.20 rad/s, at about "
        "t = 123 s. Movers 1 and 2 of `standard_dynamic` are those two.\n\n";
-  // The claims.
-  int reached = 0, collisions = 0, improved_runs = 0, improved_better = 0, compared = 0;
+  enc.save();
+}
+
+// The claims of section 5.2 on the dynamic runs, case by case.
+void dynamic_claims(const std::vector<DynamicRun>& runs, Report& rep) {
+  const DynamicRun* standard = nullptr;
+  for (const DynamicRun& d : runs) {
+    if (d.dwa == "improved" && d.scenario == "standard_dynamic") standard = &d;
+  }
+  int reached = 0, collisions = 0, improved_runs = 0;
   std::vector<std::string> classic_outcomes;
-  auto outcome_of = [](const sim::EpisodeResult& r) {
-    return r.success ? "reached" : r.collision ? "collision" : r.no_path ? "no path" : "timeout";
-  };
+  std::vector<report::ClaimCase> safe_cases, better_cases;
   for (size_t i = 0; i + 1 < runs.size(); ++i) {
     if (runs[i].dwa != "improved") continue;
+    const sim::EpisodeResult& r = runs[i].result;
     ++improved_runs;
-    reached += runs[i].result.success;
-    collisions += runs[i].result.collision;
-    const DynamicRun& classic = runs[i + 1];  // the same scenario with the classic DWA
-    ++compared;
-    improved_better += (runs[i].result.success && !classic.result.success) ||
-                       (runs[i].result.success == classic.result.success &&
-                        runs[i].result.min_clearance >= classic.result.min_clearance);
-    classic_outcomes.push_back(fmt::format("{} {}", classic.scenario, outcome_of(classic.result)));
+    reached += r.success;
+    collisions += r.collision;
+    safe_cases.push_back({runs[i].scenario, r.min_clearance, NAN, r.success && !r.collision});
+    const sim::EpisodeResult& classic = runs[i + 1].result;  // the same scenario with the classic DWA
+    better_cases.push_back({runs[i].scenario, r.min_clearance - classic.min_clearance, NAN,
+                            (r.success && !classic.success) ||
+                                (r.success == classic.success && r.min_clearance >= classic.min_clearance)});
+    classic_outcomes.push_back(fmt::format("{} {}", runs[i + 1].scenario, outcome_of(classic)));
   }
-  rep.claims += fmt::format(
-      "- *The hybrid navigator reaches the goal among unknown and moving obstacles without collision.* {}: "
-      "{} of {} dynamic scenarios reached, {} collisions.\n",
-      verdict(collisions == 0 ? reached : 0, improved_runs), reached, improved_runs, collisions);
+  rep.claims.push_back(
+      {"The hybrid navigator reaches the goal among unknown and moving obstacles without collision.", "",
+       "reached without a collision", safe_cases,
+       fmt::format("{} of {} dynamic scenarios reached, {} collisions.", reached, improved_runs, collisions),
+       "least clearance [m]"});
   if (standard != nullptr) {
     bool slowed = false, steered = false;
+    double least_v = NAN, peak_omega = NAN;
     std::vector<std::string> seen;
     for (const report::Encounter& e : standard->encounters) {
       if (e.mover == 0 && e.slowed) slowed = true;
       if (e.mover == 1 && e.steered) steered = true;
+      if (e.mover == 0) least_v = std::isnan(least_v) ? e.v_min : std::min(least_v, e.v_min);
+      if (e.mover == 1)
+        peak_omega = std::isnan(peak_omega) ? e.omega_peak : std::max(peak_omega, e.omega_peak);
       if (e.mover <= 1) {
         seen.push_back(
             fmt::format("mover {} at t = {:.0f}-{:.0f} s: v {:.2f} -> {:.2f} m/s, peak omega {:.2f} rad/s",
                         e.mover + 1, e.t_begin, e.t_end, e.v_before, e.v_min, e.omega_peak));
       }
     }
-    rep.claims += fmt::format(
-        "- *The robot slows for the horizontal mover and steers round the vertical one (Figure 10).* {}: "
-        "{}\n",
-        verdict(int(slowed) + int(steered), 2),
-        seen.empty() ? std::string("no encounter with movers 1 and 2.") : joined(seen) + ".");
+    rep.claims.push_back(
+        {"The robot slows for the horizontal mover and steers round the vertical one (Figure 10).",
+         "",
+         "on standard_dynamic, below 80% of its speed near mover 1; turning faster than 0.2 rad/s near mover "
+         "2",
+         {{"slows for mover 1", least_v, NAN, slowed}, {"steers round mover 2", peak_omega, NAN, steered}},
+         seen.empty() ? std::string("no encounter with movers 1 and 2.") : joined(seen) + ".",
+         "least speed near mover 1 [m/s]; peak |omega| near mover 2 [rad/s]"});
   }
-  rep.claims += fmt::format(
-      "- *The improved DWA is safer than the classic one on the paper's maps* (the scenarios as published: "
-      "one setting each). {}: the improved evaluation reaches the goal where the classic does not, or as "
-      "often with at least its clearance, on {} of {} dynamic scenarios (the classic: {}). Both head for "
-      "the sub-goal (Algorithm 1); the random phases below are the fair test.\n",
-      verdict(improved_better, compared), improved_better, compared, joined(classic_outcomes));
+  rep.claims.push_back(
+      {"The improved DWA is safer than the classic one on the paper's maps",
+       "(the scenarios as published: one setting each).",
+       "reached where the classic is not, or as often with at least its clearance", better_cases,
+       fmt::format(
+           "the classic: {}. Both head for the sub-goal (Algorithm 1); the random phases below are the fair "
+           "test.",
+           joined(classic_outcomes)),
+       "least clearance, improved less classic [m]"});
   if (standard != nullptr) {
-    rep.claims += fmt::format(
-        "- *Real-time use* (the paper: 2.19 s and 3.07 s per step in MATLAB). Not a claim we can confirm or "
-        "refute by comparison: our navigator takes {:.0f} us per 0.1 s control cycle on the standard map "
-        "({:.3f} ms per trajectory point), in C++ on this machine.\n",
-        standard->cycle_us,
-        standard->reference_points > 0 ? standard->run_ms / double(standard->reference_points) : 0.0);
+    rep.claims.push_back(
+        {"Real-time use",
+         "(the paper: 2.19 s and 3.07 s per step in MATLAB).",
+         "",
+         {},
+         fmt::format(
+             "our navigator takes {:.0f} us per 0.1 s control cycle on the standard map ({:.3f} ms per "
+             "trajectory point), in C++ on this machine.",
+             standard->cycle_us,
+             standard->reference_points > 0 ? standard->run_ms / double(standard->reference_points) : 0.0),
+         "control cycle [us]"});
   }
-  csv.save();
-  enc.save();
+}
+
+void dynamic_section(const PaperArgs& a, const fs::path& out, Report& rep) {
+  std::vector<DynamicRun> runs;
+  for (const char* name : {"simple_dynamic", "standard_dynamic", "complex_dynamic"}) {
+    for (const bool improved : {true, false}) {
+      // The classic evaluation once: it is there for its outcome, and it runs to the time limit.
+      const int n = improved ? a.runs : 1;
+      fmt::print(stderr, "paper: {} with the {} DWA ({} runs)\n", name, improved ? "improved" : "classic", n);
+      runs.push_back(experiments::dynamic_run(a.experiments, name, improved, n));
+    }
+  }
+  dynamic_runs_table(a, runs, out, rep.body);
+  figures_8_9(runs, out, rep.body);
+  figure_10(runs, out, rep.body);
+  dynamic_claims(runs, rep);
 }
 
 // ---- the paper's dynamic scenarios with random mover phases ------------------------------
@@ -621,25 +675,31 @@ void phases_section(const PaperArgs& a, const fs::path& out, Report& rep) {
       a.phases);
   b += md_table(
       {"scenario", "DWA", "reached", "collisions", "driving / hit", "cycle [us]", "against classic"}, table);
-  const bool safe = collisions == 0 && runs > 0 && reached >= int(std::ceil(0.98 * runs));
-  rep.claims += fmt::format(
-      "- *The hybrid navigator is safe among moving obstacles* (tested here with {} random mover phases per "
-      "dynamic scenario). {}: the improved navigator reaches the goal in {} of {} runs ({:.1f}%) with {} "
-      "collisions ({} of them driving into the mover; the target is >= 98% and none); against the classic "
-      "evaluation on the same draws: {}.\n",
-      a.phases,
-      safe          ? "**Confirmed**"
-      : reached > 0 ? "**Confirmed only in part**"
-                    : "**Not confirmed**",
-      reached, runs, runs > 0 ? 100.0 * reached / runs : 0.0, collisions, moving, joined(paired));
+  const double share = runs > 0 ? 100.0 * reached / runs : 0.0;
+  rep.claims.push_back(
+      {"The hybrid navigator is safe among moving obstacles",
+       fmt::format("(tested here with {} random mover phases per dynamic scenario).", a.phases),
+       "the target: >= 98% of the runs reached, no collision",
+       {{"reached >= 98%", share, NAN, runs > 0 && reached >= int(std::ceil(0.98 * runs))},
+        {"no collision", double(collisions), NAN, collisions == 0}},
+       fmt::format(
+           "the improved navigator reaches the goal in {} of {} runs ({:.1f}%) with {} collisions ({} of "
+           "them driving into the mover); against the classic evaluation on the same draws: {}.",
+           reached, runs, share, collisions, moving, joined(paired)),
+       "runs reached [%]; collisions"});
   csv.save();
 }
 
 // ---- the suites ---------------------------------------------------------------------------
 
-void suites_section(const PaperArgs& a, const fs::path& out, Report& rep) {
-  std::string& b = rep.body;
-  b += "## The suites: classic against improved DWA in the navigator\n\n";
+// The suites' rows of the report table, and each evaluation's success rate by "suite:evaluation".
+struct SuiteRows {
+  std::vector<std::vector<std::string>> rows;
+  std::map<std::string, double> success;
+};
+
+// BARN, MRPB and the dynamic worlds (seed 1, and seed 2 held out) as `gridnav bench` runs them.
+SuiteRows run_suites(const PaperArgs& a) {
   fmt::print(stderr, "paper: BARN, 300 worlds, both evaluations\n");
   BarnArgs barn;
   barn.data = (fs::path(a.data) / "barn").string();
@@ -668,9 +728,9 @@ void suites_section(const PaperArgs& a, const fs::path& out, Report& rep) {
     dyn_rows.push_back(std::move(j));
   }
 
-  Csv csv(out / "suites.csv", {"suite", "dwa", "cases", "success_rate", "collision_rate", "detail"});
-  std::vector<std::vector<std::string>> rows;
-  std::map<std::string, double> success;
+  SuiteRows out;
+  std::vector<std::vector<std::string>>& rows = out.rows;
+  std::map<std::string, double>& success = out.success;
   auto split = [](const nlohmann::json& j, const char* tuning, const char* held) {
     return fmt::format("{}: {:.1f}% of {}; {}: {:.1f}% of {}", tuning,
                        100 * j["tuning"]["success_rate"].get<double>(), j["tuning"]["worlds"].get<int>(),
@@ -704,6 +764,31 @@ void suites_section(const PaperArgs& a, const fs::path& out, Report& rep) {
                                 j["cycle_mean_us"].get<double>(), j["cycle_p99_us"].get<double>(),
                                 j.value("paired", std::string("")))});
   }
+  return out;
+}
+
+// The claim that the improved DWA adapts better, suite by suite.
+void suites_claim(const std::map<std::string, double>& success, Report& rep) {
+  std::vector<std::string> detail;
+  std::vector<report::ClaimCase> cases;
+  for (const std::string suite : {"barn", "mrpb", "dynamic-easy", "dynamic-medium", "dynamic-hard"}) {
+    const double imp = success.at(suite + ":improved"), cls = success.at(suite + ":classic");
+    cases.push_back({suite, 100.0 * (imp - cls), NAN, imp >= cls});
+    detail.push_back(fmt::format("{} {:.0f}% vs {:.0f}%", suite, 100.0 * imp, 100.0 * cls));
+  }
+  rep.claims.push_back({"The improved DWA adapts better than the classic one",
+                        "(tested here beyond the paper, on external suites).",
+                        "as good a success rate as the classic or better", cases,
+                        "improved vs classic success " + joined(detail) + ".",
+                        "success rate, improved less classic [points]"});
+}
+
+void suites_section(const PaperArgs& a, const fs::path& out, Report& rep) {
+  std::string& b = rep.body;
+  b += "## The suites: classic against improved DWA in the navigator\n\n";
+  const SuiteRows suites = run_suites(a);
+  const std::vector<std::vector<std::string>>& rows = suites.rows;
+  Csv csv(out / "suites.csv", {"suite", "dwa", "cases", "success_rate", "collision_rate", "detail"});
   for (const auto& r : rows) csv.row(r);
   b += "The navigator settings of `gridnav bench barn`, `bench mrpb` and `bench dynamic` (README), every "
        "evaluation heading for the sub-goal (Algorithm 1); `classic-goal` and `improved-no-X` are the "
@@ -711,18 +796,7 @@ void suites_section(const PaperArgs& a, const fs::path& out, Report& rep) {
        "split (the even BARN worlds, MRPB's test 1): the held-out split is the honest figure. The dynamic "
        "worlds' paired comparison is against the classic evaluation on the same worlds (McNemar).\n\n";
   b += md_table({"suite", "DWA", "cases", "success", "collision", ""}, rows);
-  int better = 0, n = 0;
-  std::vector<std::string> detail;
-  for (const std::string suite : {"barn", "mrpb", "dynamic-easy", "dynamic-medium", "dynamic-hard"}) {
-    const double imp = success[suite + ":improved"], cls = success[suite + ":classic"];
-    ++n;
-    better += imp >= cls;
-    detail.push_back(fmt::format("{} {:.0f}% vs {:.0f}%", suite, 100.0 * imp, 100.0 * cls));
-  }
-  rep.claims += fmt::format(
-      "- *The improved DWA adapts better than the classic one* (tested here beyond the paper, on external "
-      "suites). {}: improved vs classic success {}; as good or better on {} of {}.\n",
-      verdict(better, n), joined(detail), better, n);
+  suites_claim(suites.success, rep);
   csv.save();
 }
 
@@ -770,8 +844,11 @@ int run_paper(const PaperArgs& a) {
         "our numbers are ours, set beside the paper's. Tables are also written as CSV beside this file, "
         "pictures as PNG and SVG.\n\n"
      << "## The paper's claims\n\n"
-     << rep.claims << "\n"
-     << rep.body;
+     << "Each claim with the rule a case is judged by and how many cases hold (every one: confirmed; some: "
+        "confirmed only in part; none: not confirmed); the cases and their values are in claims.csv.\n\n";
+  for (const report::Claim& c : rep.claims) md << report::claim_markdown(c);
+  md << "\n" << rep.body;
+  write_file_atomic((out / "claims.csv").string(), report::claims_csv(rep.claims));
   write_file_atomic((out / "report.md").string(), md.str());
   staged.publish();
   fmt::print("report: {} ({:.0f} s)\n", (fs::path(a.out) / "report.md").string(), wall);

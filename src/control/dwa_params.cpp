@@ -84,6 +84,8 @@ const std::vector<Param<RobotParams>>& robot_param_table() {
   return table;
 }
 
+// One row per parameter, in the struct's order: the longest function in src/ on purpose (a table
+// read row by row; split, it would no longer read as the struct does).
 const std::vector<Param<DwaParams>>& dwa_param_table() {
   static const std::vector<Param<D>> table{
       Row::make_number("v_res", "m/s", "sampling step of v in the window", 0, kInf, true, false,

@@ -271,9 +271,8 @@ void draw_legend(cairo_t* cr, double right, double top, const std::vector<Legend
 
 // ---- traces -------------------------------------------------------------------------------
 
-void draw_trace(cairo_t* cr, const nlohmann::json& t, const RenderOptions& o, const MapLayout& m) {
-  const Frame& f = m.frame;
-  const nlohmann::json& w = t.at("world");
+// The known obstacles black, the unknown ones gray.
+void draw_trace_cells(cairo_t* cr, const nlohmann::json& w, const Frame& f) {
   const double res = w.at("resolution").get<double>();
   auto cells = [&](const nlohmann::json& list, Rgb c) {
     colour(cr, c);
@@ -285,8 +284,11 @@ void draw_trace(cairo_t* cr, const nlohmann::json& t, const RenderOptions& o, co
   };
   cells(w.at("known_cells"), kBlack);
   cells(w.at("unknown_cells"), kGray);
-  // Movers: their tracks dashed, their bodies where the trace ends.
-  const nlohmann::json& movers = w.at("movers");
+}
+
+// Movers: their tracks dashed, their bodies where the trace ends.
+void draw_trace_movers(cairo_t* cr, const nlohmann::json& t, const Frame& f) {
+  const nlohmann::json& movers = t.at("world").at("movers");
   const nlohmann::json& trace = t.at("trace");
   const double dashes[] = {6.0, 4.0};
   cairo_set_line_width(cr, 1.5);
@@ -314,7 +316,11 @@ void draw_trace(cairo_t* cr, const nlohmann::json& t, const RenderOptions& o, co
       }
     }
   }
-  // Plans: the first blue with its jump points, replans cyan.
+}
+
+// Plans: the first blue with its jump points, replans cyan.
+void draw_trace_plans(cairo_t* cr, const nlohmann::json& t, const Frame& f) {
+  const double res = t.at("world").at("resolution").get<double>();
   const nlohmann::json& plans = t.at("plans");
   for (size_t i = plans.size(); i-- > 0;) {
     colour(cr, i == 0 ? kBlue : kCyan, i == 0 ? 0.9 : 0.6);
@@ -329,7 +335,10 @@ void draw_trace(cairo_t* cr, const nlohmann::json& t, const RenderOptions& o, co
       disc(cr, f.px(x), f.py(y), 3.0);
     }
   }
-  // The trajectory, the replans on it, start and goal.
+}
+
+// The trajectory green, the replan points on it magenta.
+void draw_trace_path(cairo_t* cr, const nlohmann::json& trace, const Frame& f) {
   colour(cr, kGreen);
   cairo_set_line_width(cr, 2.5);
   cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
@@ -347,6 +356,11 @@ void draw_trace(cairo_t* cr, const nlohmann::json& t, const RenderOptions& o, co
     cairo_line_to(cr, x + 4, y - 4);
   }
   cairo_stroke(cr);
+}
+
+// The start (the robot's outline along the way for a polygon robot) and the goal.
+void draw_trace_ends(cairo_t* cr, const nlohmann::json& t, const Frame& f) {
+  const nlohmann::json& trace = t.at("trace");
   const nlohmann::json& start = t.at("start");
   const nlohmann::json& goal = t.at("goal");
   const Footprint robot = detail::robot_outline(t);
@@ -359,6 +373,15 @@ void draw_trace(cairo_t* cr, const nlohmann::json& t, const RenderOptions& o, co
   }
   colour(cr, kBlue);
   disc(cr, f.px(goal.at(0).get<double>()), f.py(goal.at(1).get<double>()), mark);
+}
+
+void draw_trace(cairo_t* cr, const nlohmann::json& t, const RenderOptions& o, const MapLayout& m) {
+  const Frame& f = m.frame;
+  draw_trace_cells(cr, t.at("world"), f);
+  draw_trace_movers(cr, t, f);
+  draw_trace_plans(cr, t, f);
+  draw_trace_path(cr, t.at("trace"), f);
+  draw_trace_ends(cr, t, f);
   draw_axes(cr, m);
   draw_title(cr, f.left, o.title.empty() ? t.value("scenario", std::string("trace")) : o.title);
   draw_legend(cr, m.width_px - 20, f.top,

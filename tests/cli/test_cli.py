@@ -546,6 +546,20 @@ class Paper(unittest.TestCase):
         for b in bullets:
             self.assertTrue(any(v in b for v in verdicts), b)
 
+    def test_the_claims_as_data_agree_with_their_cases(self):
+        header, rows = self.csv("claims.csv")
+        self.assertEqual(header, ["claim", "verdict", "rule", "case", "measure", "measured", "paper", "holds"])
+        by_claim = {}
+        for r in rows:
+            by_claim.setdefault(r[0], []).append(r)
+        self.assertGreaterEqual(len(by_claim), 10)
+        for claim, lines in by_claim.items():
+            holds = [r[7] == "yes" for r in lines if r[3]]
+            expected = ("not judged" if not holds else "confirmed" if all(holds)
+                        else "not confirmed" if not any(holds) else "confirmed only in part")
+            self.assertEqual({r[1] for r in lines}, {expected}, claim)
+            self.assertIn("*" + claim + "*", self.report)  # each claim is in the report too
+
     def test_table2_on_the_three_maps(self):
         header, rows = self.csv("table2.csv")
         self.assertEqual(header[:5], ["map", "planner", "length_m", "length_ratio", "expanded"])
