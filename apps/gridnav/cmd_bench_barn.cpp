@@ -22,9 +22,7 @@ nlohmann::json barn_json(const experiments::BarnResult& r) {
   j["held_out"] = outcome_json(r.held_out);
   j["wall_s"] = r.wall_s;
   j["threads"] = r.threads;
-  nlohmann::json failures = nlohmann::json::array();
-  for (const auto& [world, why] : r.failures) failures.push_back({world, why});
-  j["failures"] = std::move(failures);
+  j["failures"] = failures_json(r.failures);
   return j;
 }
 

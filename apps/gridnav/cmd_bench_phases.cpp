@@ -23,9 +23,7 @@ nlohmann::json phases_json(const experiments::PhasesResult& r) {
   j["phases"] = r.phases;
   j["seed"] = r.seed;
   j["reached"] = r.summary.reached;
-  nlohmann::json failures = nlohmann::json::array();
-  for (const auto& [draw, why] : r.failures) failures.push_back({draw, why});
-  j["failures"] = std::move(failures);
+  j["failures"] = failures_json(r.failures);
   if (r.paired) j["paired"] = r.paired->text(r.paired_with, r.evaluation);
   j["wall_s"] = r.wall_s;
   return j;

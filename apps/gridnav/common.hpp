@@ -79,6 +79,13 @@ using experiments::suite_navigator;
 /// (*_ci: [lo, hi]), collisions_moving / collisions_hit, mean_time_s, mean_min_clearance, and the
 /// control cycle (cycle_mean_us, cycle_p99_us, cycle_max_us).
 nlohmann::json outcome_json(const report::OutcomeSummary& s);
+/// A suite's failures, [[index, "collision"|"timeout"], ...].
+template <class Index>
+nlohmann::json failures_json(const std::vector<std::pair<Index, std::string>>& failures) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& [index, why] : failures) out.push_back({index, why});
+  return out;
+}
 /// "success 97.0% [93.2, 98.7], collision 1.0% [...] (1 driving into it, 0 hit), timeout ...,
 /// cycle 150 / 900 / 2000 us (mean / p99 / max)".
 std::string outcome_text(const nlohmann::json& j);

@@ -1,7 +1,6 @@
 #include "gridnav/experiments/barn.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <stdexcept>
 #include <string>
 
@@ -65,7 +64,7 @@ std::vector<BarnResult> barn_suite(const io::BarnData& data, const std::vector<E
   for (int w = 0; w < int(data.fields.size()); w += o.evaluation_only ? 6 : 1) worlds.push_back(w);
   std::vector<BarnResult> out;
   for (const Evaluation& e : evaluations) {
-    const auto t0 = std::chrono::steady_clock::now();
+    const WallClock clock;
     const std::vector<sim::EpisodeResult> results = run_episodes(
         worlds.size(),
         [&](size_t i) {
@@ -81,14 +80,14 @@ std::vector<BarnResult> barn_suite(const io::BarnData& data, const std::vector<E
     for (size_t i = 0; i < results.size(); ++i) {
       const sim::EpisodeResult& x = results[i];
       score += barn_score(x.success, x.time_s, data.meta[size_t(worlds[i])].path_len_m);
-      if (!x.success) r.failures.emplace_back(worlds[i], x.collision ? "collision" : "timeout");
+      if (!x.success) r.failures.emplace_back(worlds[i], miss_reason(x));
       (worlds[i] % 2 == 0 ? tuning : held_out).push_back(x);
     }
     r.summary = report::summarize(results);
     r.tuning = report::summarize(tuning);
     r.held_out = report::summarize(held_out);
     r.score = results.empty() ? 0.0 : score / double(results.size());
-    r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    r.wall_s = clock.seconds();
     r.threads = thread_count(o.jobs);
     out.push_back(std::move(r));
   }

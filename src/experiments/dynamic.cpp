@@ -1,6 +1,5 @@
 #include "gridnav/experiments/dynamic.hpp"
 
-#include <chrono>
 #include <stdexcept>
 
 #include "gridnav/experiments/barn.hpp"
@@ -16,7 +15,7 @@ namespace {
 DynamicLevelResult run_level(const Evaluation& e, const sim::NavigatorParams& params, size_t l,
                              const DynamicSuiteOptions& o) {
   const sim::DynamicLevel& level = sim::dynamic_levels()[l];
-  const auto t0 = std::chrono::steady_clock::now();
+  const WallClock clock;
   const std::vector<sim::EpisodeResult> results = run_episodes(
       size_t(o.count),
       [&](size_t i) {
@@ -31,7 +30,7 @@ DynamicLevelResult run_level(const Evaluation& e, const sim::NavigatorParams& pa
   r.level = level;
   r.seed = o.seed;
   r.summary = report::summarize(results);
-  r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  r.wall_s = clock.seconds();
   r.threads = thread_count(o.jobs);
   return r;
 }

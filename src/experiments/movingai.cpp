@@ -1,6 +1,7 @@
 #include "gridnav/experiments/movingai.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <stdexcept>

@@ -1,7 +1,6 @@
 #include "gridnav/experiments/mrpb.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <filesystem>
 #include <stdexcept>
 
@@ -51,7 +50,7 @@ sim::World scene_world(const fs::path& root, const std::string& scene) {
 // One setting on every case, on the pool.
 MrpbResult run_setting(const std::vector<MrpbCase>& cases, const std::string& name,
                        const sim::NavigatorParams& params, const RunOptions& o) {
-  const auto t0 = std::chrono::steady_clock::now();
+  const WallClock clock;
   MrpbResult run;
   run.evaluation = name;
   run.results.resize(cases.size());
@@ -85,7 +84,7 @@ MrpbResult run_setting(const std::vector<MrpbCase>& cases, const std::string& na
   run.summary = report::summarize(run.results);
   run.tuning = report::summarize(tuning);
   run.held_out = report::summarize(held_out);
-  run.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  run.wall_s = clock.seconds();
   return run;
 }
 

@@ -1,6 +1,5 @@
 #include "gridnav/experiments/phases.hpp"
 
-#include <chrono>
 #include <stdexcept>
 
 #include "gridnav/sim/dynamic_worlds.hpp"
@@ -17,7 +16,7 @@ namespace {
 
 PhasesResult run_draws(const config::Scenario& s, const Evaluation& e, const sim::NavigatorParams& params,
                        const PhasesOptions& o) {
-  const auto t0 = std::chrono::steady_clock::now();
+  const WallClock clock;
   const std::vector<sim::EpisodeResult> results = run_episodes(
       size_t(o.phases),
       [&](size_t i) {
@@ -34,9 +33,9 @@ PhasesResult run_draws(const config::Scenario& s, const Evaluation& e, const sim
   r.seed = o.seed;
   r.summary = report::summarize(results);
   for (size_t i = 0; i < results.size(); ++i) {
-    if (!results[i].success) r.failures.emplace_back(i, results[i].collision ? "collision" : "timeout");
+    if (!results[i].success) r.failures.emplace_back(i, miss_reason(results[i]));
   }
-  r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  r.wall_s = clock.seconds();
   return r;
 }
 

@@ -87,6 +87,8 @@ void parallel_for(size_t n, int jobs, const std::function<void(size_t)>& task, c
   if (failure) std::rethrow_exception(failure);
 }
 
+const char* miss_reason(const sim::EpisodeResult& r) { return r.collision ? "collision" : "timeout"; }
+
 std::vector<sim::EpisodeResult> run_episodes(size_t n, const std::function<WorldCase(size_t)>& world_of,
                                              const sim::NavigatorParams& navigator, const std::string& label,
                                              const std::function<std::string(size_t)>& name_of,

@@ -106,19 +106,42 @@ inline void tabulate_centres(RolloutSetup& s, int steps, std::vector<Point2D>& c
   s.centre_steps = steps;
 }
 
+/// The SPEC's discrete model along one constant command: each step turns the heading by
+/// omega dt, then moves v dt along it. The heading's cosine and sine are rotated by the step's
+/// angle (one sin/cos a rollout, not a step); roll_out and nearest_approach step with it.
+class ArcStepper {
+ public:
+  ArcStepper(Pose2D start, Twist2D u, double dt)
+      : c_step_(std::cos(u.omega * dt)),
+        s_step_(std::sin(u.omega * dt)),
+        c_(std::cos(start.yaw)),
+        s_(std::sin(start.yaw)),
+        v_dt_(u.v * dt),
+        x(start.x),
+        y(start.y) {}
+  void step() {
+    const double c2 = c_ * c_step_ - s_ * s_step_;
+    s_ = s_ * c_step_ + c_ * s_step_;
+    c_ = c2;
+    x += v_dt_ * c_;
+    y += v_dt_ * s_;
+  }
+
+ private:
+  double c_step_, s_step_, c_, s_, v_dt_;
+
+ public:
+  double x, y;  // [m] the position after the steps so far
+};
+
 /// [m] how near the rollout of command u from `start` comes to p within `steps` steps of dt (the
 /// discrete model of roll_out).
 inline double nearest_approach(Pose2D start, Twist2D u, double dt, int steps, Point2D p) {
-  const double c_step = std::cos(u.omega * dt), s_step = std::sin(u.omega * dt);
-  double c = std::cos(start.yaw), sn = std::sin(start.yaw), x = start.x, y = start.y;
-  double best = std::hypot(p.x - x, p.y - y);
+  ArcStepper arc(start, u, dt);
+  double best = std::hypot(p.x - arc.x, p.y - arc.y);
   for (int k = 1; k <= steps; ++k) {
-    const double c2 = c * c_step - sn * s_step;
-    sn = sn * c_step + c * s_step;
-    c = c2;
-    x += u.v * dt * c;
-    y += u.v * dt * sn;
-    best = std::min(best, std::hypot(p.x - x, p.y - y));
+    arc.step();
+    best = std::min(best, std::hypot(p.x - arc.x, p.y - arc.y));
   }
   return best;
 }
@@ -189,9 +212,7 @@ Rollout roll_out(const RolloutSetup& s, Twist2D u, const StaticGap& static_gap, 
   Rollout r;
   r.command = u;
   const double v = u.v, w = u.omega, dt = s.dt;
-  const double c_step = std::cos(w * dt), s_step = std::sin(w * dt);
-  double c = std::cos(s.start.yaw), sn = std::sin(s.start.yaw);
-  double x = s.start.x, y = s.start.y;
+  ArcStepper arc(s.start, u, dt);
   double previous = s.start_gap, previous_static = s.start_static;
   // From the first step on: the start is every rollout's, so it tells none apart.
   double least_mover = std::numeric_limits<double>::infinity();
@@ -202,11 +223,8 @@ Rollout roll_out(const RolloutSetup& s, Twist2D u, const StaticGap& static_gap, 
   const double travel = (std::abs(v) + turning + s.mover_speed) * dt;
   int k = 1;
   for (; k <= s.steps; ++k) {
-    const double c2 = c * c_step - sn * s_step;
-    sn = sn * c_step + c * s_step;
-    c = c2;
-    x += v * dt * c;
-    y += v * dt * sn;
+    arc.step();
+    const double x = arc.x, y = arc.y;
     const double yaw = s.start.yaw + w * dt * k;
     if (poses) poses->push_back({x, y, yaw});
     const double gs = static_gap_at(static_gap, x, y, yaw);
@@ -229,7 +247,7 @@ Rollout roll_out(const RolloutSetup& s, Twist2D u, const StaticGap& static_gap, 
       break;
     }
   }
-  r.end = {x, y, s.start.yaw + w * dt * std::min(k, s.steps)};
+  r.end = {arc.x, arc.y, s.start.yaw + w * dt * std::min(k, s.steps)};
   if (r.verdict != RolloutVerdict::Admissible || !s.movers || s.movers->empty() || s.stand_steps <= 0)
     return r;
   // After the horizon the robot has two ways on: brake to a stop on the same arc and stand, or

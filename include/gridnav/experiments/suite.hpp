@@ -1,6 +1,7 @@
 #pragma once
 // What every suite shares: the DWA evaluations it compares (the classic and improved ones and the
 // ablations), the navigator of one evaluation, and the worlds run on a pool of threads.
+#include <chrono>
 #include <cstddef>
 #include <functional>
 #include <string>
@@ -47,6 +48,21 @@ using Progress = std::function<void(size_t, size_t)>;
 /// state. The first exception of a task stops the others and is rethrown here (one escaping a
 /// thread would end the process), and so is a thread that cannot be started.
 void parallel_for(size_t n, int jobs, const std::function<void(size_t)>& task, const Progress& progress = {});
+
+/// Why an episode did not reach the goal, as the suites' failure lists say it: "collision", or
+/// "timeout" (no path counts as one).
+const char* miss_reason(const sim::EpisodeResult& r);
+
+/// Wall-clock time since it was made: a suite's wall_s.
+class WallClock {
+ public:
+  double seconds() const {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  }
+
+ private:
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+};
 
 /// One episode that did not reach the goal, for a caller that keeps its trace.
 struct SuiteMiss {
