@@ -546,6 +546,22 @@ class Paper(unittest.TestCase):
         for b in bullets:
             self.assertTrue(any(v in b for v in verdicts), b)
 
+    def test_every_deterministic_figure_is_the_pinned_one(self):
+        """The CSV tables' columns that do not depend on the clock, against tests/data/paper_figures.json
+        (made by tests/cli/paper_figures.py from a run with these arguments: rerun it with --pin after a
+        change that is meant to alter a figure, and say so in the commit)."""
+        sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+        import paper_figures
+        with open(os.path.join(DATA, "paper_figures.json")) as f:
+            pinned = json.load(f)
+        self.assertEqual(pinned["columns"], paper_figures.COLUMNS)
+        got = paper_figures.figures(self.out)
+        self.assertEqual(sorted(got), sorted(pinned["tables"]))
+        for table, rows in pinned["tables"].items():
+            self.assertEqual(len(got[table]), len(rows), table)
+            for want, have in zip(rows, got[table]):
+                self.assertEqual(have, want, f"{table}: {dict(zip(paper_figures.COLUMNS[table], have))}")
+
     def test_the_claims_as_data_agree_with_their_cases(self):
         header, rows = self.csv("claims.csv")
         self.assertEqual(header, ["claim", "verdict", "rule", "case", "measure", "measured", "paper", "holds"])
@@ -972,36 +988,6 @@ class Outputs(unittest.TestCase):
         self.assertEqual(code, 3, err)
         self.assertIn("/dev/full", err)
 
-    def paper(self, out):
-        return subprocess.Popen([GRIDNAV, "paper", "--no-suites", "--runs", "1", "--every", "2000",
-                                 "--phases", "2", "--out", out, "--experiments", EXPERIMENTS, "--data", SHARED],
-                                stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-
-    def wait_for(self, name, proc):
-        for _ in range(600):
-            if os.path.exists(self.path(name)) or proc.poll() is not None:
-                return
-            time.sleep(0.05)
-
-    def test_paper_interrupted_or_doubled_leaves_the_last_report_whole(self):
-        report = self.path("paper")
-        os.mkdir(report)
-        self.path(os.path.join("paper", "report.md"), "the last report")
-        first = self.paper(report)
-        self.wait_for(f"paper.partial-{first.pid}", first)
-        second = self.paper(report)  # into the same directory meanwhile: refused
-        _, err = second.communicate(timeout=120)
-        self.assertEqual(second.returncode, 3, err)
-        self.assertIn("another run is writing into it", err)
-        time.sleep(1.0)
-        first.send_signal(signal.SIGTERM)
-        _, err = first.communicate(timeout=120)
-        self.assertEqual(first.returncode, 128 + signal.SIGTERM, err)
-        self.assertIn("interrupted", err)
-        self.assertEqual(self.read(os.path.join("paper", "report.md")), "the last report")
-        self.assertEqual(os.listdir(report), ["report.md"])
-        self.assertEqual(os.listdir(self.dir), ["paper"])  # no staging directory or lock left
-
     def test_paper_does_not_replace_a_directory_it_did_not_write(self):
         home = self.path("home")
         os.mkdir(home)
@@ -1010,55 +996,6 @@ class Outputs(unittest.TestCase):
         self.assertEqual(code, 2, err)
         self.assertIn("holds no report.md; not replacing it", err)
         self.assertEqual(os.listdir(home), ["notes.txt"])
-
-
-class BarnInput(unittest.TestCase):
-    """A BARN directory with bad fields or metadata: refused with the file, the world and the key."""
-
-    @staticmethod
-    def save_npy(path, fields):
-        # A uint8 (n, h, w) array in NumPy's .npy format, written by hand: the interpreter that
-        # runs this test may have no numpy.
-        n, h, w = len(fields), len(fields[0]), len(fields[0][0])
-        header = "{'descr': '|u1', 'fortran_order': False, 'shape': (%d, %d, %d), }" % (n, h, w)
-        header += " " * (63 - (10 + len(header)) % 64) + "\n"
-        with open(path, "wb") as f:
-            f.write(b"\x93NUMPY\x01\x00" + len(header).to_bytes(2, "little") + header.encode("latin1"))
-            f.write(bytes(v for field in fields for row in field for v in row))
-
-    def bench(self, fields, meta):
-        with tempfile.TemporaryDirectory() as d:
-            self.save_npy(os.path.join(d, "all_300_grids.npy"), fields)
-            with open(os.path.join(d, "metadata.json"), "w") as f:
-                f.write(meta if isinstance(meta, str) else json.dumps(meta))
-            return run("bench", "barn", "--data", d, "--jobs", "2", "--dwa", "improved", timeout=120)
-
-    def world(self, **over):
-        w = {"path_start_rc": [26, 0], "path_goal_rc": [18, 29], "path_len_m": 13.4}
-        w.update(over)
-        return w
-
-    def test_good_fields_run(self):
-        code, out, err = self.bench([[[0] * 30] * 30] * 2, [self.world(), self.world()])
-        self.assertIn(code, (0, 1), err)
-        self.assertIn("2 worlds", out + err)
-
-    def test_bad_input_is_named(self):
-        empty = [[[0] * 30] * 30] * 2
-        cases = [
-            ([[[0] * 2] * 2], [self.world()], "field 0 is 2 x 2; BARN's are 30 x 30"),
-            (empty, [self.world()], "expected a list of 2 objects"),
-            (empty, [self.world(), self.world(path_len_m="13.4")], "world 1: 'path_len_m' must be a number > 0"),
-            (empty, [self.world(path_goal_rc=[18, 30]), self.world()],
-             "world 0: 'path_goal_rc' must be [row, column], integers in 0..29"),
-            (empty, "[{\"path_start_rc\": [26, 0],\n oops}]", "metadata.json:2: invalid JSON"),
-            (empty, "[{\"path_len_m\": 12e739}]", "invalid JSON: [json.exception.out_of_range.406]"),  # fuzzer
-        ]
-        for fields, meta, message in cases:
-            code, out, err = self.bench(fields, meta)
-            self.assertEqual(code, 2, (message, err))
-            self.assertIn(message, err)
-            self.assertNotIn("terminate", err)
 
 
 class MrpbInput(unittest.TestCase):

@@ -20,6 +20,7 @@ import unittest
 GRIDNAV = sys.argv.pop(1)
 EXPERIMENTS = os.path.abspath(sys.argv.pop(1))
 OPEN_MAP = os.path.join(EXPERIMENTS, "maps", "open.txt")
+SHARED = os.path.join(os.path.dirname(os.path.dirname(EXPERIMENTS)), "shared", "data")
 
 TIMEOUT_S = 60           # a hang is a failure, not a slow test
 PEAK_BYTES = 1 << 30     # resident memory of any rejected input
@@ -28,12 +29,14 @@ CRASH_WORDS = ("terminate called", "Segmentation fault", "AddressSanitizer", "ru
                "std::bad_alloc", "what():")
 
 
+def limits():
+    """The child's bounds: its address space, and no core file."""
+    resource.setrlimit(resource.RLIMIT_AS, (LIMIT_BYTES, LIMIT_BYTES))
+    resource.setrlimit(resource.RLIMIT_CORE, (0, 0))
+
+
 def run_bounded(args, stdout=None):
     """(exit code, stderr, peak resident bytes, seconds) of gridnav ARGS in a bounded child."""
-
-    def limits():
-        resource.setrlimit(resource.RLIMIT_AS, (LIMIT_BYTES, LIMIT_BYTES))
-        resource.setrlimit(resource.RLIMIT_CORE, (0, 0))
 
     with tempfile.TemporaryFile() as err, open(os.devnull, "w") as null:
         t0 = time.monotonic()
@@ -293,6 +296,94 @@ class Hostile(unittest.TestCase):
         with open(old) as f:
             self.assertEqual(f.read(), "the old trace")
         self.assertEqual(os.listdir(self.dir), ["t.json"])  # no temporary left
+
+    # ---- a report interrupted, a second run into the same directory ----
+
+    def test_paper_interrupted_or_doubled_leaves_the_last_report_whole(self):
+        if not os.path.isdir(os.path.join(SHARED, "movingai")):
+            self.skipTest("no shared Moving AI data beside the checkout")
+        report = os.path.join(self.dir, "paper")
+        self.file(os.path.join("paper", "report.md"), "the last report")
+
+        def paper():
+            return subprocess.Popen([GRIDNAV, "paper", "--no-suites", "--runs", "1", "--every", "2000",
+                                     "--phases", "2", "--out", report, "--experiments", EXPERIMENTS, "--data",
+                                     SHARED], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                                    preexec_fn=limits)
+
+        first = paper()
+        staging = os.path.join(self.dir, f"paper.partial-{first.pid}")
+        for _ in range(600):
+            if os.path.exists(staging) or first.poll() is not None:
+                break
+            time.sleep(0.05)
+        second = paper()  # into the same directory meanwhile: refused
+        _, err = second.communicate(timeout=TIMEOUT_S)
+        self.assertEqual(second.returncode, 3, err)
+        self.assertIn("another run is writing into it", err)
+        time.sleep(1.0)
+        first.send_signal(signal.SIGTERM)
+        _, err = first.communicate(timeout=TIMEOUT_S)
+        self.assertEqual(first.returncode, 128 + signal.SIGTERM, err)
+        self.assertIn("interrupted", err)
+        for w in CRASH_WORDS:
+            self.assertNotIn(w, err)
+        with open(os.path.join(report, "report.md")) as f:
+            self.assertEqual(f.read(), "the last report")
+        self.assertEqual(os.listdir(report), ["report.md"])
+        self.assertEqual(os.listdir(self.dir), ["paper"])  # no staging directory or lock left
+
+    # ---- a BARN directory with bad fields or metadata ----
+
+    @staticmethod
+    def save_npy(path, fields):
+        # A uint8 (n, h, w) array in NumPy's .npy format, written by hand: the interpreter that
+        # runs this test may have no numpy.
+        n, h, w = len(fields), len(fields[0]), len(fields[0][0])
+        header = "{'descr': '|u1', 'fortran_order': False, 'shape': (%d, %d, %d), }" % (n, h, w)
+        header += " " * (63 - (10 + len(header)) % 64) + "\n"
+        with open(path, "wb") as f:
+            f.write(b"\x93NUMPY\x01\x00" + len(header).to_bytes(2, "little") + header.encode("latin1"))
+            f.write(bytes(v for field in fields for row in field for v in row))
+
+    def barn_dir(self, fields, meta):
+        d = tempfile.mkdtemp(dir=self.dir)
+        self.save_npy(os.path.join(d, "all_300_grids.npy"), fields)
+        with open(os.path.join(d, "metadata.json"), "w") as f:
+            f.write(meta if isinstance(meta, str) else json.dumps(meta))
+        return d
+
+    @staticmethod
+    def barn_world(**over):
+        w = {"path_start_rc": [26, 0], "path_goal_rc": [18, 29], "path_len_m": 13.4}
+        w.update(over)
+        return w
+
+    def test_good_barn_fields_run(self):
+        d = self.barn_dir([[[0] * 30] * 30] * 2, [self.barn_world(), self.barn_world()])
+        with tempfile.TemporaryFile(mode="w+") as out:
+            code, err, peak, _ = run_bounded(["bench", "barn", "--data", d, "--jobs", "2", "--dwa", "improved"],
+                                             stdout=out)
+            out.seek(0)
+            text = out.read()
+        self.assertIn(code, (0, 1), err)
+        self.assertIn("2 worlds", text + err)
+        self.assertLess(peak, PEAK_BYTES)
+
+    def test_bad_barn_fields_and_metadata_are_named(self):
+        empty = [[[0] * 30] * 30] * 2
+        w = self.barn_world
+        cases = [
+            ([[[0] * 2] * 2], [w()], "field 0 is 2 x 2; BARN's are 30 x 30"),
+            (empty, [w()], "expected a list of 2 objects"),
+            (empty, [w(), w(path_len_m="13.4")], "world 1: 'path_len_m' must be a number > 0"),
+            (empty, [w(path_goal_rc=[18, 30]), w()], "world 0: 'path_goal_rc' must be [row, column], integers in 0..29"),
+            (empty, "[{\"path_start_rc\": [26, 0],\n oops}]", "metadata.json:2: invalid JSON"),
+            (empty, "[{\"path_len_m\": 12e739}]", "invalid JSON: [json.exception.out_of_range.406]"),  # fuzzer
+        ]
+        for fields, meta, message in cases:
+            d = self.barn_dir(fields, meta)
+            self.refused(["bench", "barn", "--data", d, "--jobs", "2", "--dwa", "improved"], message)
 
 
 if __name__ == "__main__":
