@@ -653,7 +653,7 @@ void phases_section(const PaperArgs& a, const fs::path& out, Report& rep) {
       collisions += int(std::lround(j["collision_rate"].get<double>() * n));
       moving += j["collisions_moving"].get<int>();
       runs += n;
-      paired.push_back(scenario + ": " + pair);
+      paired.push_back(fmt::format("{}: {}", scenario, pair));
     }
   }
   std::string& b = rep.body;

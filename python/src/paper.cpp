@@ -48,6 +48,7 @@ void bind_movingai(py::module_& m) {
          const plan::PlannerOptions& options, bool ablation, const std::string& map, int64_t every,
          double timeout_ms) {
         std::vector<experiments::PlannerEntry> entries;
+        entries.reserve(planners.size() + 3);
         for (const std::string& p : planners) entries.push_back({p, p, options});
         if (ablation) {
           for (auto& e : experiments::ablation_entries(options)) entries.push_back(std::move(e));

@@ -92,29 +92,35 @@ MrpbResult run_setting(const std::vector<MrpbCase>& cases, const std::string& na
 
 sim::NavigatorParams mrpb_navigator(bool improved) { return robot_preset("mrpb", improved); }
 
-std::vector<MrpbCase> mrpb_cases(const std::string& data, const std::vector<std::string>& only) {
+std::vector<MrpbCase> mrpb_cases(const std::string& data, const std::vector<std::string>& scenes) {
   const fs::path root = fs::path(data) / "move_base_benchmark" / "map10cm";
   if (!fs::is_directory(root)) throw std::invalid_argument("no move_base_benchmark/map10cm under " + data);
-  std::vector<std::string> scenes;
+  std::vector<std::string> found;  // the scene directories there are
   for (const auto& e : fs::directory_iterator(root)) {
     if (fs::exists(e.path() / "map.yaml") && fs::exists(e.path() / "config.txt")) {
-      scenes.push_back(e.path().filename().string());
+      found.push_back(e.path().filename().string());
     }
   }
-  std::sort(scenes.begin(), scenes.end());
-  for (const std::string& name : only) {
-    if (std::find(scenes.begin(), scenes.end(), name) != scenes.end()) continue;
-    std::string list;
-    for (const std::string& s : scenes) list += (list.empty() ? "" : ", ") + s;
-    throw std::invalid_argument("no MRPB scene '" + name + "' under " + root.string() + " (there are " +
-                                list + ")");
+  std::sort(found.begin(), found.end());
+  for (const std::string& name : scenes) {
+    if (std::find(found.begin(), found.end(), name) != found.end()) continue;
+    std::string message = "no MRPB scene '" + name + "' under ";
+    message += root.string();
+    message += " (there are ";
+    for (size_t i = 0; i < found.size(); ++i) {
+      if (i > 0) message += ", ";
+      message += found[i];
+    }
+    message += ")";
+    throw std::invalid_argument(message);
   }
-  if (!only.empty()) {
-    std::erase_if(scenes,
-                  [&](const std::string& s) { return std::find(only.begin(), only.end(), s) == only.end(); });
+  if (!scenes.empty()) {
+    std::erase_if(found, [&](const std::string& s) {
+      return std::find(scenes.begin(), scenes.end(), s) == scenes.end();
+    });
   }
   std::vector<MrpbCase> cases;
-  for (const std::string& scene : scenes) {
+  for (const std::string& scene : found) {
     const sim::World w = scene_world(root, scene);
     const std::string config = (root / scene / "config.txt").string();
     const auto tests = io::read_mrpb_config(config);
@@ -130,6 +136,7 @@ std::vector<MrpbResult> mrpb_suite(const std::vector<MrpbCase>& cases,
                                    const std::vector<std::pair<std::string, sim::NavigatorParams>>& settings,
                                    const RunOptions& options) {
   std::vector<MrpbResult> out;
+  out.reserve(settings.size());
   for (const auto& [name, params] : settings) out.push_back(run_setting(cases, name, params, options));
   return out;
 }

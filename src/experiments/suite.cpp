@@ -58,7 +58,7 @@ void parallel_for(size_t n, int jobs, const std::function<void(size_t)>& task, c
   size_t done = 0;
   std::mutex lock;
   std::exception_ptr failure;
-  auto fail = [&](std::exception_ptr e) {
+  auto fail = [&](const std::exception_ptr& e) {
     const std::lock_guard<std::mutex> guard(lock);
     if (!failure) failure = e;
     next = n;  // no new task starts
