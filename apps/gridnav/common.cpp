@@ -136,10 +136,6 @@ experiments::RunOptions run_options(int jobs, const std::string& traces) {
   return o;
 }
 
-void parallel_for(size_t n, int jobs, const std::string& label, const std::function<void(size_t)>& task) {
-  experiments::parallel_for(n, jobs, task, [&](size_t done, size_t all) { progress_line(label, done, all); });
-}
-
 void add_evaluation_flags(CLI::App& sub, std::string& dwa, bool& ablation, std::string& dwa_set,
                           std::string& navigator_set) {
   sub.add_option("--dwa", dwa, "classic, improved or both")->capture_default_str();

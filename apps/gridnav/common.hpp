@@ -49,14 +49,12 @@ struct PlannerFlags {
 /// Peak resident memory of this process [MiB].
 double peak_rss_mib();
 
-/// experiments::parallel_for drawing a progress line "LABEL: k/n" on stderr when it is a terminal.
-void parallel_for(size_t n, int jobs, const std::string& label, const std::function<void(size_t)>& task);
 /// How the suites run their episodes from the command line: on `jobs` threads with the progress
 /// line, and with `traces` (a directory, or empty) the trace of every episode not reached
 /// written there (the directory made at the first).
 experiments::RunOptions run_options(int jobs, const std::string& traces);
-/// The progress line of parallel_for, for the experiments' own progress callbacks (the last,
-/// done == n, ends the line).
+/// The progress line "LABEL: k/n" on stderr when it is a terminal, for the experiments' progress
+/// callbacks (the last, done == n, ends the line).
 void progress_line(const std::string& label, size_t done, size_t n);
 
 // The suites' evaluations and threads (experiments/suite.hpp).

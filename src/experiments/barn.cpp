@@ -68,7 +68,7 @@ std::vector<BarnResult> barn_suite(const io::BarnData& data, const std::vector<E
     const std::vector<sim::EpisodeResult> results = run_episodes(
         worlds.size(),
         [&](size_t i) {
-          return WorldCase{barn_world(data.fields[size_t(worlds[i])], o.known), barn_episode()};
+          return WorldCase{barn_world(data.fields[size_t(worlds[i])], o.known), barn_episode(), "", ""};
         },
         navigator(e), e.name + " DWA", [&](size_t i) { return std::to_string(worlds[i]) + "_" + e.name; }, o);
     BarnResult r;

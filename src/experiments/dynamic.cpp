@@ -21,7 +21,7 @@ DynamicLevelResult run_level(const Evaluation& e, const sim::NavigatorParams& pa
       [&](size_t i) {
         // One world per (seed, level, index), the same for every evaluation.
         sim::DynamicCase c = sim::make_dynamic_case(level, o.seed * 1000003ULL + l * 10007ULL + i);
-        return WorldCase{std::move(c.world), c.spec};
+        return WorldCase{std::move(c.world), c.spec, "", ""};
       },
       params, e.name + " DWA, " + level.name,
       [&](size_t i) { return level.name + "_" + std::to_string(i) + "_" + e.name; }, o);

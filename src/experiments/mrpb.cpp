@@ -53,28 +53,16 @@ MrpbResult run_setting(const std::vector<MrpbCase>& cases, const std::string& na
   const WallClock clock;
   MrpbResult run;
   run.evaluation = name;
-  run.results.resize(cases.size());
-  parallel_for(
-      cases.size(), o.jobs,
+  auto case_name = [&](size_t i) {
+    return cases[i].scene + "_" + std::to_string(cases[i].test) + "_" + name;
+  };
+  run.results = run_episodes(
+      cases.size(),
       [&](size_t i) {
         const MrpbCase& c = cases[i];
-        sim::EpisodeSpec spec = mrpb_episode(c);
-        spec.record_trace = o.record_traces;
-        sim::EpisodeResult& r = run.results[i];
-        try {
-          r = sim::run_episode(c.world, spec, params);
-        } catch (const std::invalid_argument& e) {
-          throw io::ParseError(c.config, 0, "test " + std::to_string(c.test) + ": " + e.what());
-        }
-        if (o.on_miss && (o.all_episodes || !r.success)) {
-          o.on_miss({c.scene + "_" + std::to_string(c.test) + "_" + name, &c.world, &spec, &params, &r});
-        }
-        r.trace.clear();
-        r.plans.clear();
+        return WorldCase{c.world, mrpb_episode(c), c.config, "test " + std::to_string(c.test)};
       },
-      [&](size_t done, size_t all) {
-        if (o.progress) o.progress(name + " DWA", done, all);
-      });
+      params, name + " DWA", case_name, o);
   std::vector<sim::EpisodeResult> tuning, held_out;
   for (size_t i = 0; i < cases.size(); ++i) {
     (cases[i].test == 1 ? tuning : held_out).push_back(run.results[i]);

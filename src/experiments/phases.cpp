@@ -20,7 +20,7 @@ PhasesResult run_draws(const config::Scenario& s, const Evaluation& e, const sim
   const std::vector<sim::EpisodeResult> results = run_episodes(
       size_t(o.phases),
       [&](size_t i) {
-        WorldCase c{s.world, s.episode};
+        WorldCase c{s.world, s.episode, "", ""};
         sim::randomize_phases(c.world, o.seed * 1000003ULL + i);  // the same draws for every evaluation
         return c;
       },

@@ -9,6 +9,7 @@
 
 #include "gridnav/config/dwa_params.hpp"
 #include "gridnav/config/scenario.hpp"
+#include "gridnav/io/error.hpp"
 
 namespace gridnav::experiments {
 
@@ -99,7 +100,12 @@ std::vector<sim::EpisodeResult> run_episodes(size_t n, const std::function<World
       [&](size_t i) {
         WorldCase c = world_of(i);
         c.spec.record_trace = o.record_traces;
-        results[i] = sim::run_episode(c.world, c.spec, navigator);
+        try {
+          results[i] = sim::run_episode(c.world, c.spec, navigator);
+        } catch (const std::invalid_argument& e) {
+          if (c.source.empty()) throw;
+          throw io::ParseError(c.source, 0, c.part.empty() ? e.what() : c.part + ": " + e.what());
+        }
         if (o.on_miss && (o.all_episodes || !results[i].success))
           o.on_miss({name_of(i), &c.world, &c.spec, &navigator, &results[i]});
         results[i].trace.clear();

@@ -83,14 +83,18 @@ struct RunOptions {
   std::function<void(const std::string&, size_t, size_t)> progress;
 };
 
-/// A world and its episode.
+/// A world and its episode, and where it was read from.
 struct WorldCase {
   sim::World world;
   sim::EpisodeSpec spec;
+  std::string source;  // the file it comes from, or empty: an episode it cannot start names it
+  std::string part;    // which case of that file, e.g. "test 2"
 };
 
 /// Episodes i in [0, n) with one navigator on the pool: world_of(i) makes world i, name_of(i)
-/// names it for on_miss; the results in order, their traces and plans dropped.
+/// names it for on_miss; the results in order, their traces and plans dropped. An episode that
+/// refuses its case (a start in a wall: std::invalid_argument) throws io::ParseError naming the
+/// case's source and part when it has a source, and the episode's own error when not.
 std::vector<sim::EpisodeResult> run_episodes(size_t n, const std::function<WorldCase(size_t)>& world_of,
                                              const sim::NavigatorParams& navigator, const std::string& label,
                                              const std::function<std::string(size_t)>& name_of,
