@@ -65,15 +65,19 @@ TEST(ParallelFor, RunsEveryTaskOnceAndCarriesTheFirstFailureBack) {
   for (const auto& r : runs) EXPECT_EQ(r.load(), 1);
   EXPECT_EQ(last, 200u);
   // A task's exception (and a progress callback's: a caller's interrupt) stops the pool and is
-  // rethrown here, not in a worker (where it would end the process).
-  std::atomic<int> started{0};
-  EXPECT_THROW(parallel_for(1000, 2,
-                            [&](size_t i) {
-                              ++started;
-                              if (i == 3) throw std::runtime_error("world 3");
-                            }),
-               std::runtime_error);
-  EXPECT_LT(started.load(), 1000);
+  // rethrown here, not in a worker (where it would end the process). With one worker no task
+  // starts after the failing one; with two the other worker may finish any number of tasks while
+  // the exception unwinds (CI once saw all 1,000), so only the rethrow is asserted there.
+  for (const int jobs : {1, 2}) {
+    std::atomic<int> started{0};
+    EXPECT_THROW(parallel_for(1000, jobs,
+                              [&](size_t i) {
+                                ++started;
+                                if (i == 3) throw std::runtime_error("world 3");
+                              }),
+                 std::runtime_error);
+    if (jobs == 1) EXPECT_EQ(started.load(), 4);
+  }
   EXPECT_THROW(parallel_for(
                    10, 1, [](size_t) {}, [](size_t, size_t) { throw std::runtime_error("stop"); }),
                std::runtime_error);
