@@ -94,6 +94,7 @@ add_library(gridnav_sim
   src/sim/forecast.cpp
   src/sim/tracker.cpp
   src/sim/navigator.cpp
+  src/sim/spacetime.cpp
   src/sim/navigator_params.cpp
   src/sim/episode.cpp
   src/sim/encounters.cpp

@@ -26,6 +26,7 @@ add_executable(gridnav_tests
   sim/sim_test.cpp
   sim/perception_test.cpp
   sim/encounters_test.cpp
+  sim/spacetime_test.cpp
   io/movingai_test.cpp
   io/formats_test.cpp
   config/dwa_params_test.cpp

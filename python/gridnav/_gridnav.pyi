@@ -136,6 +136,11 @@ class NavigatorParams:
     lane_hold_distance: float
     lane_clearance: float
     follow_distance: float
+    spacetime: bool
+    spacetime_horizon: float
+    spacetime_lead: float
+    spacetime_margin: float
+    spacetime_growth: float
     costmap: bool
     cost_inflation_radius: float
     cost_scaling_factor: float

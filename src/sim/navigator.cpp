@@ -54,6 +54,7 @@ void Navigator::rebuild_maps() {
   // The map edge is an obstacle for the robot (leaving the map is a collision).
   clearance_ = std::make_unique<ClearanceMap>(belief_, resolution_, origin_, true);
   dwa_ = std::make_unique<control::DwaPlanner>(*clearance_, params_.dwa);
+  spacetime_stale_ = true;
   if (costmap_) dwa_->read_costmap(costmap_->params());  // the clearance critic reads the same inflation
 }
 
@@ -117,6 +118,7 @@ bool Navigator::replan_from(Pose2D pose, const std::vector<Cell>& closed) {
     // passages and nothing else. The tighter grid is kept until the known map changes; DWA
     // checks every rollout.
     planning_ = inflated(std::max(0.0, inflation_ - 0.01 * resolution_));
+    spacetime_stale_ = true;
     planner = planner_on(planning_);
     r = planner->plan(query);
   }
@@ -395,6 +397,27 @@ double Navigator::speed_limit(Point2D p) const {
   return limit;
 }
 
+bool Navigator::spacetime_subgoal(Point2D p, NavigatorStep& out) {
+  if (!params_.spacetime || out.movers.empty()) return false;
+  if (!spacetime_) spacetime_ = std::make_unique<SpaceTimePlanner>(planning_, origin_, resolution_);
+  if (spacetime_stale_) {
+    spacetime_->set_goal(goal_, params_.goal_tolerance);
+    spacetime_stale_ = false;
+  }
+  SpaceTimeParams st;
+  st.horizon = params_.spacetime_horizon;
+  st.speed = 0.9 * params_.dwa.robot.v_max;
+  st.margin = params_.spacetime_margin;
+  st.growth = params_.spacetime_growth;
+  st.spacing = std::max(resolution_, 0.2);
+  st.robot_radius = robot_reach_;
+  const SpaceTimePath path = spacetime_->plan(p, out.movers, st);
+  if (!path.ok || !path.constrained) return false;
+  out.subgoal = path.at(params_.spacetime_lead);
+  out.spacetime = true;
+  return true;
+}
+
 double follow_speed_limit(Pose2D pose, const std::vector<control::MovingObstacle>& movers,
                           double robot_radius, double distance) {
   constexpr double kNear = 0.3, kSide = 0.2;  // [m]
@@ -515,6 +538,7 @@ NavigatorStep Navigator::step(const Observation& obs, Pose2D pose, control::Twis
   out.holding = hold_s_ >= 0.0 && !out.replanned;
   // 4. The sub-goal, and 5. DWA towards it.
   out.subgoal = choose_subgoal(velocity, t);
+  spacetime_subgoal(p, out);
   control::DwaInput input{pose, velocity, goal_, out.subgoal, out.movers};
   input.v_limit = speed_limit(p);
   if (out.holding) input.v_limit = std::min(input.v_limit, hold_limit(p));

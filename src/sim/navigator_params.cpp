@@ -76,6 +76,20 @@ const std::vector<Param<NavigatorParams>>& navigator_param_table() {
                      "nav2's inflation costs: astar and dijkstra add them (JPS ignores them), DWA's "
                      "clearance reads them",
                      [](N& n) -> bool& { return n.costmap; }),
+      Row::make_flag("spacetime",
+                     "with a tracked mover in the way, the sub-goal is where a space-time search over "
+                     "the predicted movers puts the robot spacetime_lead ahead",
+                     [](N& n) -> bool& { return n.spacetime; }),
+      Row::make_number("spacetime_horizon", "s", "space-time search: the movers are planned against this far",
+                       0.5, 10.0, false, false, [](N& n) -> double& { return n.spacetime_horizon; }),
+      Row::make_number("spacetime_lead", "s", "space-time search: the sub-goal is its point this far ahead",
+                       0.0, 10.0, true, false, [](N& n) -> double& { return n.spacetime_lead; }),
+      Row::make_number("spacetime_margin", "m",
+                       "space-time search: kept from a mover's outline beyond the robot's radius", 0.0, 5.0,
+                       false, false, [](N& n) -> double& { return n.spacetime_margin; }),
+      Row::make_number("spacetime_growth", "m/s",
+                       "space-time search: the margin grows by this per second of prediction", 0.0, 5.0,
+                       false, false, [](N& n) -> double& { return n.spacetime_growth; }),
       Row::make_number("cost_inflation_radius", "m", "costmap: costs fall off out to here from an obstacle",
                        0.0, kInf, false, false, [](N& n) -> double& { return n.cost_inflation_radius; }),
       Row::make_number("cost_scaling_factor", "1/m", "costmap: the costs' exponential fall-off rate", 0.0,
@@ -91,6 +105,12 @@ void NavigatorParams::validate() const {
   check_ranges(navigator_param_table(), *this, "navigator parameter");
   tracker.validate();
   dwa.validate();
+  // The space-time lattice (0.2 m at the finest) stays within its bound of states.
+  if (spacetime && spacetime_horizon * 0.9 * dwa.robot.v_max / 0.2 > 100.0)
+    throw std::invalid_argument(
+        "navigator parameter 'spacetime_horizon' x 0.9 v_max must be <= 20 m (the "
+        "space-time lattice's reach), got " +
+        number_text(spacetime_horizon * 0.9 * dwa.robot.v_max) + " m");
 }
 
 }  // namespace gridnav::sim

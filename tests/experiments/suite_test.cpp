@@ -76,7 +76,9 @@ TEST(ParallelFor, RunsEveryTaskOnceAndCarriesTheFirstFailureBack) {
                                 if (i == 3) throw std::runtime_error("world 3");
                               }),
                  std::runtime_error);
-    if (jobs == 1) EXPECT_EQ(started.load(), 4);
+    if (jobs == 1) {
+      EXPECT_EQ(started.load(), 4);
+    }
   }
   EXPECT_THROW(parallel_for(
                    10, 1, [](size_t) {}, [](size_t, size_t) { throw std::runtime_error("stop"); }),

@@ -12,6 +12,7 @@
 #include "gridnav/core/clearance.hpp"
 #include "gridnav/plan/planner.hpp"
 #include "gridnav/sim/sensor.hpp"
+#include "gridnav/sim/spacetime.hpp"
 #include "gridnav/sim/tracker.hpp"
 #include "gridnav/sim/world.hpp"
 #include "gridnav/smooth/smoother.hpp"
@@ -65,6 +66,15 @@ struct NavigatorParams {
   // planner_options.cost.travel_multiplier (the JPS family ignores the costs); the DWA's
   // clearance critic reads the same inflation (DwaPlanner::read_costmap).
   bool costmap = false;
+  // [ours] Space-time sub-goal (sim/spacetime.hpp): with a tracked mover in the way, a
+  // time-expanded search over the next spacetime_horizon seconds (the movers predicted by their
+  // tracks, the margin growing by spacetime_growth per second) says where the robot can be out of
+  // every predicted sweep; the sub-goal is its point spacetime_lead seconds ahead.
+  bool spacetime = false;
+  double spacetime_horizon = 4.0;       // [s]
+  double spacetime_lead = 1.0;          // [s]
+  double spacetime_margin = 0.1;        // [m] beyond the robot's radius
+  double spacetime_growth = 0.1;        // [m/s]
   double cost_inflation_radius = 0.55;  // [m] from the obstacles' centres (nav2's inflation_radius)
   double cost_scaling_factor = 10.0;    // [1/m]
   /// Throws std::invalid_argument naming a bad value.
@@ -108,6 +118,7 @@ struct NavigatorStep {
   bool no_path = false;                         // a replan found no path (the robot brakes)
   bool evasive = false;                         // DWA evaded the movers (no admissible rollout)
   bool holding = false;                         // waiting before a mover's lane
+  bool spacetime = false;                       // the sub-goal is the space-time search's
   std::vector<control::MovingObstacle> movers;  // the tracked movers DWA avoided (at this cycle's t)
   control::DwaResult dwa;                       // this cycle's DWA: every sampled (v, omega), its score
 };
@@ -152,6 +163,8 @@ class Navigator {
   void replan(ReplanReason why, Pose2D pose, double t, NavigatorStep& out);
   Point2D choose_subgoal(control::Twist2D velocity, double t) const;
   double speed_limit(Point2D p) const;
+  /// The space-time search's sub-goal when a tracked mover is in the way (else false).
+  bool spacetime_subgoal(Point2D p, NavigatorStep& out);
   double path_clearance() const;
   void recover_by_turning(Pose2D pose, control::Twist2D velocity, Point2D subgoal, NavigatorStep& out) const;
 
@@ -191,6 +204,8 @@ class Navigator {
   double recover_until_ = -1.0;
   double stall_best_ = 1e300;
   MoverTracker tracker_;
+  std::unique_ptr<SpaceTimePlanner> spacetime_;  // on planning_, with the goal's cost to go
+  bool spacetime_stale_ = true;                  // planning_ changed: the cost to go is old
   double hold_s_ = -1.0;      // [m] along the reference: wait here (< 0: no lane to wait for)
   double hold_since_ = -1.0;  // [s]
   int hold_track_ = -1;       // the track whose lane the robot waits for

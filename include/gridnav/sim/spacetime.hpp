@@ -1,0 +1,78 @@
+#pragma once
+// [ours] A space-time search for the first seconds of the way to the goal: a time-expanded A*
+// over a lattice of the planning grid's cells round the robot, where a state is a cell at a time
+// and a move either waits or goes to one of the 8 neighbours, and every state is checked against
+// the tracked movers where they are predicted at that time (their outline, the robot's radius, a
+// margin that grows with the prediction's age). Past the horizon the movers are not known well
+// enough to plan against: a state at the horizon ends the search, scored by its time plus the
+// static cost to go (Dijkstra from the goal on the planning grid) at the planning speed. The
+// result says where the robot can be at each time in the next seconds, out of every predicted
+// sweep, and still make the most progress; the navigator aims at its point `lead` seconds ahead.
+// (Safe-interval path planning, Phillips and Likhachev 2011, keeps intervals instead of time
+// steps; over a 4 s horizon the time-expanded lattice is small, so the plain one is used.)
+#include <cstdint>
+#include <vector>
+
+#include "gridnav/control/moving_obstacle.hpp"
+#include "gridnav/core/grid.hpp"
+#include "gridnav/core/types.hpp"
+
+namespace gridnav::sim {
+
+struct SpaceTimeParams {
+  double horizon = 4.0;        // [s] the movers are planned against this far ahead
+  double speed = 0.9;          // [m/s] of a straight move (a diagonal one at 0.94 of it)
+  double margin = 0.1;         // [m] kept from a mover's outline beyond the robot's radius
+  double growth = 0.1;         // [m/s] the margin grows by this per second of prediction
+  double spacing = 0.2;        // [m] the lattice's spacing, at least one cell (a whole number of them)
+  double robot_radius = 0.25;  // [m]
+  /// Throws std::invalid_argument naming a bad value.
+  void validate() const;
+};
+
+/// Where the robot is to be: point k at time k * step [s] from now (the last at the horizon or
+/// at the goal).
+struct SpaceTimePath {
+  bool ok = false;
+  std::vector<Point2D> points;
+  double step = 0.0;         // [s]
+  double cost = 0.0;         // [s] the time at its end plus the cost to go from there
+  size_t expanded = 0;       // states taken from the queue
+  bool constrained = false;  // a mover closed a state the search looked at
+  /// The point `t` seconds from now (the last point after the end).
+  Point2D at(double t) const;
+};
+
+class SpaceTimePlanner {
+ public:
+  /// On the (inflated) planning grid: passable cells are free for the robot's centre.
+  SpaceTimePlanner(const Grid& planning, Point2D origin, double resolution);
+  /// The static cost to go [m] to `goal` (octile Dijkstra on the planning grid, from the goal's
+  /// cell; reached within `tolerance` of the goal): computed here, once per goal and grid.
+  void set_goal(Point2D goal, double tolerance);
+  /// [m] the cost to go from cell c (+inf where the goal cannot be reached).
+  double cost_to_go(Cell c) const;
+  /// The best way from `start` (its cell need not be passable: the robot may sit in the
+  /// inflation) among `movers` predicted from now, or !ok when every way meets one.
+  SpaceTimePath plan(Point2D start, const std::vector<control::MovingObstacle>& movers,
+                     const SpaceTimeParams& p);
+
+ private:
+  Cell cell_of(Point2D q) const;
+  Point2D centre(Cell c) const;
+
+  const Grid& grid_;
+  Point2D origin_;
+  double resolution_;
+  Point2D goal_;
+  double tolerance_ = 0.0;
+  std::vector<float> to_go_;  // per cell, [m]
+  // The search's memory, kept between calls (the lattice's states: node * steps + k).
+  std::vector<double> g_;
+  std::vector<int32_t> parent_;
+  std::vector<uint32_t> stamp_;
+  std::vector<uint8_t> verdict_;
+  uint32_t generation_ = 0;
+};
+
+}  // namespace gridnav::sim
