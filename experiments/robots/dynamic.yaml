@@ -10,3 +10,11 @@ navigator:
   # The sub-goal |v| T + 0.5 m ahead: in the open it must stay ahead of the rollouts (measured
   # once with it off: easy 82% -> 94%, medium 46% -> 78%, hard 22% -> 42%).
   adaptive_lookahead: true
+improved:
+  navigator:
+    # The space-time sub-goal (the first 5 s planned against the tracked movers, aimed at the
+    # plan's point 5 s ahead). Chosen on seeds 3-8 of `bench dynamic` (hard: 85.2% -> 94.8%
+    # reached, collisions 3.2% -> 3.0%) and held out on seeds 1, 2, 9-12 (85.0% -> 93.5%,
+    # 3.8% -> 3.5%); the ablation improved-no-spacetime turns it off, classic-spacetime gives it
+    # to the classic DWA.
+    spacetime: true

@@ -141,6 +141,7 @@ class NavigatorParams:
     spacetime_lead: float
     spacetime_margin: float
     spacetime_growth: float
+    spacetime_period: float
     costmap: bool
     cost_inflation_radius: float
     cost_scaling_factor: float

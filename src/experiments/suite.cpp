@@ -21,6 +21,8 @@ std::vector<Evaluation> evaluations(const std::string& which, bool ablation, con
   if (!ablation) return out;
   using N = sim::NavigatorParams;
   out.push_back({"classic-goal", false, [](N& p) { p.dwa.subgoal_heading = false; }});
+  // The space-time sub-goal is the navigator's, not the DWA's: what it gives the classic DWA.
+  out.push_back({"classic-spacetime", false, [](N& p) { p.spacetime = true; }});
   out.push_back({"improved-no-subgoal", true, [](N& p) { p.dwa.subgoal_heading = false; }});
   out.push_back({"improved-no-penalty", true, [](N& p) { p.dwa.safety_penalty = false; }});
   out.push_back(
@@ -33,6 +35,7 @@ std::vector<Evaluation> evaluations(const std::string& which, bool ablation, con
   out.push_back({"improved-no-manoeuvres", true, [](N& p) { p.dwa.evasion_manoeuvres = false; }});
   out.push_back({"improved-no-contingency", true, [](N& p) { p.dwa.contingency = false; }});
   out.push_back({"improved-no-arrival", true, [](N& p) { p.dwa.goal_arrival = false; }});
+  out.push_back({"improved-no-spacetime", true, [](N& p) { p.spacetime = false; }});
   out.push_back({"improved-lane-gate", true, [](N& p) { p.lane_gate = true; }});  // a switch, off by default
   return out;
 }

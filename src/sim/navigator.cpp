@@ -397,8 +397,23 @@ double Navigator::speed_limit(Point2D p) const {
   return limit;
 }
 
-bool Navigator::spacetime_subgoal(Point2D p, NavigatorStep& out) {
-  if (!params_.spacetime || out.movers.empty()) return false;
+bool Navigator::spacetime_subgoal(Point2D p, double t, NavigatorStep& out) {
+  if (!params_.spacetime || out.movers.empty()) {
+    spacetime_at_ = -1e300;
+    return false;
+  }
+  // Searched at most every spacetime_period; between, the last plan's point as far ahead.
+  if (t - spacetime_at_ >= params_.spacetime_period - 1e-9) {
+    spacetime_path_ = search_spacetime(p, out.movers);
+    spacetime_at_ = t;
+  }
+  if (!spacetime_path_.ok) return false;
+  out.subgoal = spacetime_path_.at(t - spacetime_at_ + params_.spacetime_lead);
+  out.spacetime = true;
+  return true;
+}
+
+SpaceTimePath Navigator::search_spacetime(Point2D p, const std::vector<control::MovingObstacle>& movers) {
   if (!spacetime_) spacetime_ = std::make_unique<SpaceTimePlanner>(planning_, origin_, resolution_);
   if (spacetime_stale_) {
     spacetime_->set_goal(goal_, params_.goal_tolerance);
@@ -411,11 +426,9 @@ bool Navigator::spacetime_subgoal(Point2D p, NavigatorStep& out) {
   st.growth = params_.spacetime_growth;
   st.spacing = std::max(resolution_, 0.2);
   st.robot_radius = robot_reach_;
-  const SpaceTimePath path = spacetime_->plan(p, out.movers, st);
-  if (!path.ok || !path.constrained) return false;
-  out.subgoal = path.at(params_.spacetime_lead);
-  out.spacetime = true;
-  return true;
+  SpaceTimePath path = spacetime_->plan(p, movers, st);
+  if (!path.constrained) path.ok = false;  // no mover in the way: the reference's sub-goal
+  return path;
 }
 
 double follow_speed_limit(Pose2D pose, const std::vector<control::MovingObstacle>& movers,
@@ -538,7 +551,7 @@ NavigatorStep Navigator::step(const Observation& obs, Pose2D pose, control::Twis
   out.holding = hold_s_ >= 0.0 && !out.replanned;
   // 4. The sub-goal, and 5. DWA towards it.
   out.subgoal = choose_subgoal(velocity, t);
-  spacetime_subgoal(p, out);
+  spacetime_subgoal(p, t, out);
   control::DwaInput input{pose, velocity, goal_, out.subgoal, out.movers};
   input.v_limit = speed_limit(p);
   if (out.holding) input.v_limit = std::min(input.v_limit, hold_limit(p));

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <new>
 #include <queue>
 #include <stdexcept>
 #include <string>
@@ -102,128 +103,180 @@ void SpaceTimePlanner::set_goal(Point2D goal, double tolerance) {
   }
 }
 
-SpaceTimePath SpaceTimePlanner::plan(Point2D start, const std::vector<control::MovingObstacle>& movers,
-                                     const SpaceTimeParams& p) {
-  p.validate();
-  SpaceTimePath out;
-  const int32_t stride = std::max(1, int32_t(std::lround(p.spacing / resolution_)));
-  const double h = stride * resolution_;
-  const double tau = h / (2.0 * p.speed);  // a straight move takes 2 units, a diagonal 3, a wait 1
-  const auto steps = int32_t(std::ceil(p.horizon / tau));
-  const int32_t reach = steps / 2 + 1;  // nodes from the start in each direction
-  const int32_t side = 2 * reach + 1;
-  const size_t layers = size_t(steps) + 1;
-  const size_t states = size_t(side) * size_t(side) * layers;
-  out.step = tau;
-  const Cell origin = cell_of(start);
-  if (!grid_.in_bounds(origin)) return out;
-  // The movers that can come near the lattice within the horizon.
+// One search's lattice: its geometry, each node's cell, centre and heuristic, and the movers near
+// it tabulated at every time unit.
+struct SpaceTimePlanner::Lattice {
+  int32_t stride = 1, steps = 0, reach = 0, side = 0;
+  size_t layers = 0;
+  double tau = 0.0;  // [s] a straight move takes 2 units, a diagonal 3, a wait 1
+  Cell origin;
+  std::vector<Point2D> centres;  // per node
+  std::vector<double> h;         // per node: the cost to go [s] at the planning speed (+inf: closed)
   std::vector<const control::MovingObstacle*> near;
-  const double extent = reach * h * std::sqrt(2.0) + p.robot_radius + p.margin + p.growth * p.horizon;
+  std::vector<Point2D> mover_at;  // layer * near.size() + j: mover j's centre at that time
+
+  size_t state(int32_t node, int32_t k) const { return size_t(node) * layers + size_t(std::min(k, steps)); }
+  int32_t node_of(size_t s) const { return int32_t(s / layers); }
+  int32_t layer_of(size_t s) const { return int32_t(s % layers); }
+  Cell cell(int32_t node) const {
+    return {origin.x + (node % side - reach) * stride, origin.y + (node / side - reach) * stride};
+  }
+};
+
+SpaceTimePlanner::Lattice SpaceTimePlanner::lattice(Point2D start,
+                                                    const std::vector<control::MovingObstacle>& movers,
+                                                    const SpaceTimeParams& p) const {
+  Lattice L;
+  L.stride = std::max(1, int32_t(std::lround(p.spacing / resolution_)));
+  const double h = L.stride * resolution_;
+  L.tau = h / (2.0 * p.speed);
+  L.steps = int32_t(std::ceil(p.horizon / L.tau));
+  L.reach = L.steps / 2 + 1;  // nodes from the start in each direction
+  L.side = 2 * L.reach + 1;
+  L.layers = size_t(L.steps) + 1;
+  L.origin = cell_of(start);
+  const auto nodes = size_t(L.side) * size_t(L.side);
+  L.centres.resize(nodes);
+  L.h.resize(nodes);
+  for (size_t n = 0; n < nodes; ++n) {
+    const Cell c = L.cell(int32_t(n));
+    L.centres[n] = centre(c);
+    L.h[n] = cost_to_go(c) / p.speed;
+  }
+  // The movers that can come near the lattice within the horizon, where they are predicted.
+  const double extent = L.reach * h * std::sqrt(2.0) + p.robot_radius + p.margin + p.growth * p.horizon;
   for (const auto& o : movers) {
     const double speed = std::hypot(o.velocity.x, o.velocity.y);
     if (std::hypot(o.position.x - start.x, o.position.y - start.y) - o.reach() - 2.0 * speed * p.horizon <=
         extent)
-      near.push_back(&o);
+      L.near.push_back(&o);
   }
-  if (g_.size() < states) {
-    g_.assign(states, std::numeric_limits<double>::infinity());
-    parent_.assign(states, -1);
-    stamp_.assign(states, 0);
+  L.mover_at.resize(L.layers * L.near.size());
+  for (size_t k = 0; k < L.layers; ++k) {
+    for (size_t j = 0; j < L.near.size(); ++j)
+      L.mover_at[k * L.near.size() + j] = L.near[j]->centre_at(double(k) * L.tau);
   }
-  // g_ and parent_ hold for a state whose stamp is this call's generation.
+  return L;
+}
+
+bool SpaceTimePlanner::free_at(const Lattice& L, size_t s, const SpaceTimeParams& p, SpaceTimePath& out) {
+  // Cached per state: no mover (where predicted then) within the margin of the node's centre.
+  if (verdict_stamp_[s] != generation_) {
+    const auto k = size_t(L.layer_of(s));
+    const Point2D x = L.centres[size_t(L.node_of(s))];
+    const double keep = p.margin + p.growth * double(k) * L.tau;
+    bool ok = true;
+    for (size_t j = 0; j < L.near.size() && ok; ++j)
+      ok = control::shape_gap(*L.near[j], L.mover_at[k * L.near.size() + j], x, p.robot_radius) >= keep;
+    verdict_stamp_[s] = generation_;
+    verdict_[s] = ok;
+    if (!ok) out.constrained = true;
+  }
+  return verdict_[s] != 0;
+}
+
+bool SpaceTimePlanner::passable_move(const Lattice& L, Cell c, int32_t dx, int32_t dy) const {
+  // The cells it passes (a lattice wider than a cell) and the node, free of the walls; no
+  // corner cut.
+  for (int32_t j = 1; j <= L.stride; ++j) {
+    if (!grid_.passable({c.x + dx * j, c.y + dy * j})) return false;
+  }
+  return dx == 0 || dy == 0 || (grid_.passable({c.x + dx, c.y}) && grid_.passable({c.x, c.y + dy}));
+}
+
+void SpaceTimePlanner::expand(const Lattice& L, size_t s, const SpaceTimeParams& p, SpaceTimePath& out) {
+  const int32_t node = L.node_of(s), k = L.layer_of(s);
+  const Cell c = L.cell(node);
+  const int32_t nx = node % L.side, ny = node / L.side;
+  for (int32_t dy = -1; dy <= 1; ++dy) {
+    for (int32_t dx = -1; dx <= 1; ++dx) {
+      const bool wait = dx == 0 && dy == 0;
+      const int32_t dk = wait ? 1 : (dx != 0 && dy != 0) ? 3 : 2;
+      if (nx + dx < 0 || ny + dy < 0 || nx + dx >= L.side || ny + dy >= L.side) continue;
+      const int32_t next = node + dy * L.side + dx;
+      if (!wait && (!std::isfinite(L.h[size_t(next)]) || !passable_move(L, c, dx, dy))) continue;
+      // Free of the movers: the node left until half-way, the node reached from half-way on.
+      const size_t sn = L.state(next, k + dk);
+      if (!free_at(L, sn, p, out)) continue;
+      if (!wait && !free_at(L, L.state(node, k + (dk + 1) / 2), p, out)) continue;
+      if (dk == 3 && !free_at(L, L.state(next, k + 2), p, out)) continue;
+      const double gn = g_[s] + double(std::min(L.steps, k + dk) - k) * L.tau;
+      if (stamp_[sn] == generation_ && g_[sn] <= gn) continue;
+      stamp_[sn] = generation_;
+      g_[sn] = gn;
+      parent_[sn] = int64_t(s);
+      open_.emplace_back(gn + L.h[size_t(next)], sn);
+      std::push_heap(open_.begin(), open_.end(), std::greater<>());
+    }
+  }
+}
+
+namespace {
+template <class T>
+T* allocate(size_t n, bool zeroed) {
+  void* q = zeroed ? std::calloc(n, sizeof(T)) : std::malloc(n * sizeof(T));
+  if (!q) throw std::bad_alloc();
+  return static_cast<T*>(q);
+}
+}  // namespace
+
+void SpaceTimePlanner::prepare(size_t states) {
+  if (capacity_ < states) {
+    g_.reset(allocate<double>(states, false));
+    parent_.reset(allocate<int64_t>(states, false));
+    verdict_.reset(allocate<uint8_t>(states, false));
+    stamp_.reset(allocate<uint32_t>(states, true));
+    verdict_stamp_.reset(allocate<uint32_t>(states, true));
+    capacity_ = states;
+  }
   if (++generation_ == 0) {  // wrapped
-    std::fill(stamp_.begin(), stamp_.end(), 0u);
+    std::fill(stamp_.get(), stamp_.get() + capacity_, 0u);
+    std::fill(verdict_stamp_.get(), verdict_stamp_.get() + capacity_, 0u);
     generation_ = 1;
   }
-  const uint32_t gen = generation_;
-  verdict_.assign(states, 0);  // 0 unknown, 1 free, 2 blocked (by a mover)
-  auto& verdict = verdict_;
-  auto node_cell = [&](int32_t node) {
-    return Cell{origin.x + (node % side - reach) * stride, origin.y + (node / side - reach) * stride};
-  };
-  auto free_at = [&](size_t s) {
-    if (verdict[s] == 0) {
-      const int32_t node = int32_t(s / layers);
-      const double t = double(s % layers) * tau;
-      const Point2D x = centre(node_cell(node));
-      bool ok = true;
-      for (const auto* o : near) {
-        if (control::gap(*o, x, t, p.robot_radius) < p.margin + p.growth * t) {
-          ok = false;
-          break;
-        }
-      }
-      verdict[s] = ok ? 1 : 2;
-      if (!ok) out.constrained = true;
-    }
-    return verdict[s] == 1;
-  };
-  auto heuristic = [&](int32_t node) { return cost_to_go(node_cell(node)) / p.speed; };
-  using Item = std::pair<double, int64_t>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
-  const int32_t start_node = reach * side + reach;
-  const auto s0 = size_t(start_node) * layers;
+  open_.clear();
+}
+
+SpaceTimePath SpaceTimePlanner::plan(Point2D start, const std::vector<control::MovingObstacle>& movers,
+                                     const SpaceTimeParams& p) {
+  p.validate();
+  SpaceTimePath out;
+  if (!grid_.in_bounds(cell_of(start))) return out;
+  const Lattice L = lattice(start, movers, p);
+  out.step = L.tau;
+  prepare(L.layers * L.centres.size());
+  const int32_t start_node = L.reach * L.side + L.reach;
+  const size_t s0 = L.state(start_node, 0);
   g_[s0] = 0.0;
-  stamp_[s0] = gen;
+  stamp_[s0] = generation_;
   parent_[s0] = -1;
-  open.emplace(heuristic(start_node), int64_t(s0));
+  open_.emplace_back(L.h[size_t(start_node)], s0);
   int64_t end = -1;
-  while (!open.empty()) {
-    const auto [f, s] = open.top();
-    open.pop();
-    const auto su = size_t(s);
-    const int32_t node = int32_t(su / layers);
-    const auto k = int32_t(su % layers);
-    const double g = g_[su];
-    if (f > g + heuristic(node) + 1e-9) continue;  // stale
-    ++out.expanded;
-    const Cell c = node_cell(node);
-    if (k == steps || cost_to_go(c) <= 0.0) {
-      if (std::isfinite(f)) end = s;  // else walled in: only waiting was left
+  while (!open_.empty()) {
+    std::pop_heap(open_.begin(), open_.end(), std::greater<>());
+    const auto [f, s] = open_.back();
+    open_.pop_back();
+    const int32_t node = L.node_of(s);
+    if (f > g_[s] + L.h[size_t(node)] + 1e-9) continue;  // stale
+    if (++out.expanded > p.max_expanded) break;          // given up: !ok
+    // The horizon, or the goal: done (the first such state taken is the best, h being exact there).
+    if (L.layer_of(s) == L.steps || cost_to_go(L.cell(node)) <= 0.0) {
+      if (std::isfinite(f)) end = int64_t(s);  // else walled in: only waiting was left
       out.cost = f;
       break;
     }
-    const int32_t nx = node % side, ny = node / side;
-    for (int32_t dy = -1; dy <= 1; ++dy) {
-      for (int32_t dx = -1; dx <= 1; ++dx) {
-        const bool wait = dx == 0 && dy == 0, diagonal = dx != 0 && dy != 0;
-        const int32_t dk = wait ? 1 : diagonal ? 3 : 2;
-        const int32_t kn = std::min(steps, k + dk);
-        if (nx + dx < 0 || ny + dy < 0 || nx + dx >= side || ny + dy >= side) continue;
-        const int32_t next = node + dy * side + dx;
-        const Cell nc = node_cell(next);
-        if (!wait) {
-          // The cells it passes (a lattice wider than a cell) and the node, free of the walls;
-          // no corner cut.
-          bool clear = std::isfinite(cost_to_go(nc));
-          for (int32_t j = 1; j <= stride && clear; ++j) clear = grid_.passable({c.x + dx * j, c.y + dy * j});
-          if (diagonal && clear) clear = grid_.passable({c.x + dx, c.y}) && grid_.passable({c.x, c.y + dy});
-          if (!clear) continue;
-        }
-        // Free of the movers: the node left until half-way, the node reached from half-way on.
-        const auto sn = size_t(next) * layers + size_t(kn);
-        const auto half = size_t(std::min(steps, k + (dk + 1) / 2));
-        if (!free_at(sn)) continue;
-        if (!wait && !free_at(size_t(node) * layers + half)) continue;
-        if (!wait && dk == 3 && !free_at(size_t(next) * layers + size_t(std::min(steps, k + 2)))) continue;
-        const double gn = g + (kn - k) * tau;
-        if (stamp_[sn] == gen && g_[sn] <= gn) continue;
-        stamp_[sn] = gen;
-        g_[sn] = gn;
-        parent_[sn] = int32_t(s);
-        open.emplace(gn + heuristic(next), int64_t(sn));
-      }
-    }
+    expand(L, s, p, out);
   }
-  if (end < 0) return out;
-  // Back from the end: one point per time unit (a move's points interpolated).
+  if (end >= 0) trace_back(L, size_t(end), start, out);
+  return out;
+}
+
+void SpaceTimePlanner::trace_back(const Lattice& L, size_t end, Point2D start, SpaceTimePath& out) const {
+  // One point per time unit, a move's points interpolated; the first is the start itself.
   std::vector<std::pair<int32_t, Point2D>> chain;  // (k, where)
-  for (int64_t s = end; s >= 0; s = parent_[size_t(s)]) {
-    const auto su = size_t(s);
-    chain.emplace_back(int32_t(su % layers),
-                       s == int64_t(s0) ? start : centre(node_cell(int32_t(su / layers))));
-    if (s == int64_t(s0)) break;
+  for (int64_t s = int64_t(end); s >= 0; s = parent_[size_t(s)]) {
+    const bool first = parent_[size_t(s)] < 0;
+    chain.emplace_back(L.layer_of(size_t(s)), first ? start : L.centres[size_t(L.node_of(size_t(s)))]);
   }
   std::reverse(chain.begin(), chain.end());
   out.points.push_back(chain.front().second);
@@ -236,7 +289,6 @@ SpaceTimePath SpaceTimePlanner::plan(Point2D start, const std::vector<control::M
     }
   }
   out.ok = true;
-  return out;
 }
 
 }  // namespace gridnav::sim

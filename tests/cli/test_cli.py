@@ -633,8 +633,8 @@ class Paper(unittest.TestCase):
         mrpb = by[("MRPB", "improved")]
         self.assertEqual((mrpb[2], pct(mrpb[3]), pct(mrpb[4])), ("25", 100.0, 0.0))  # every case
         suites = set(by)
-        # BARN, MRPB: 2 evaluations; dynamic: 15 (with the ablations) on 3 levels, and 2 held out
-        self.assertEqual(len(rows), 2 + 2 + 15 * 3 + 2 * 3)
+        # BARN, MRPB: 2 evaluations; dynamic: 17 (with the ablations) on 3 levels, and 2 held out
+        self.assertEqual(len(rows), 2 + 2 + 17 * 3 + 2 * 3)
         for s in ("BARN", "MRPB", "dynamic"):
             self.assertIn((s, "improved"), suites)
             self.assertIn((s, "classic"), suites)
@@ -643,7 +643,7 @@ class Paper(unittest.TestCase):
     def test_random_phases(self):
         header, rows = self.csv("phases.csv")
         self.assertEqual(header[:4], ["scenario", "dwa", "phases", "success_rate"])
-        self.assertEqual(len(rows), 3 * 15)  # three scenarios, every evaluation
+        self.assertEqual(len(rows), 3 * 17)  # three scenarios, every evaluation
         self.assertEqual({r[2] for r in rows}, {"3"})
         self.assertIn("## The dynamic scenarios with 3 random mover phases", self.report)
         self.assertIn("*The hybrid navigator is safe among moving obstacles*", self.report)
@@ -764,8 +764,10 @@ class BenchDynamic(unittest.TestCase):
         # sample from 18 to 14 reached; the tracker's manoeuvre restart from 14 to 15, its
         # collisions driving into a mover 4 -> 1; 2026-12-20: the evasion's manoeuvres and its
         # tie-break for rollouts that meet a mover, the contingency against unseen turns: hard 15
-        # reached, collisions 4 -> 1, one easy world a timeout; README for the 100-world figures)
-        self.assertEqual(got, {"easy": (19, 0, 0), "medium": (20, 0, 0), "hard": (15, 1, 1)})
+        # reached, collisions 4 -> 1, one easy world a timeout; 2026-12-21: the space-time
+        # sub-goal, hard 17 reached, collisions 1 -> 2 (within this sample's noise: on the 600
+        # held-out worlds 3.8% -> 2.8%), the easy timeout gone; README for the 100-world figures)
+        self.assertEqual(got, {"easy": (20, 0, 0), "medium": (20, 0, 0), "hard": (17, 2, 1)})
 
 
 class Params(unittest.TestCase):
@@ -785,7 +787,7 @@ class Params(unittest.TestCase):
     def test_plain(self):
         code, out, _ = run("params")
         self.assertEqual(code, 0)
-        self.assertEqual(len(out.splitlines()), 83)  # 27 navigator, 12 tracker, 8 robot and 36 other DWA rows
+        self.assertEqual(len(out.splitlines()), 89)  # 33 navigator, 12 tracker, 8 robot and 36 other DWA rows
 
 
 class BenchPhases(unittest.TestCase):

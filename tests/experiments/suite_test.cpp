@@ -24,7 +24,8 @@ TEST(Evaluations, NamesPresetsAndAblations) {
   const auto all = evaluations("improved", true);
   EXPECT_EQ(all.front().name, "improved");
   EXPECT_EQ(all.back().name, "improved-lane-gate");
-  EXPECT_EQ(all.size(), 14u);  // improved, classic-goal, 11 without a part, the lane gate
+  // improved, classic-goal, classic-spacetime, 12 without a part, the lane gate
+  EXPECT_EQ(all.size(), 16u);
   // Each ablation turns off what its name says, on the preset it names.
   for (const Evaluation& e : all) {
     const sim::NavigatorParams p = evaluation_navigator(e, dynamic_navigator);
@@ -36,6 +37,12 @@ TEST(Evaluations, NamesPresetsAndAblations) {
     }
     if (e.name == "classic-goal") {
       EXPECT_FALSE(p.dwa.subgoal_heading || p.dwa.safe_stop);
+    }
+    if (e.name == "improved" || e.name == "classic-spacetime") {
+      EXPECT_TRUE(p.spacetime) << e.name;  // the dynamic suite's improved block, or the ablation
+    }
+    if (e.name == "improved-no-spacetime" || e.name == "classic") {
+      EXPECT_FALSE(p.spacetime) << e.name;
     }
     if (e.name == "improved-lane-gate") {
       EXPECT_TRUE(p.lane_gate && p.dwa.goal_arrival);

@@ -123,6 +123,28 @@ TEST(SpaceTime, NoWayWhenWalledInAndTheSameAnswerTwice) {
   }
 }
 
+TEST(SpaceTime, ASearchWithEveryWayClosedGivesUpWithinItsBudget) {
+  const Grid g = floor_grid();
+  SpaceTimePlanner st(g, {0.0, 0.0}, 0.2);
+  st.set_goal({19.0, 5.0}, 0.5);
+  // A ring of movers closing in on the robot: no state at the horizon is free.
+  std::vector<control::MovingObstacle> ring;
+  for (int i = 0; i < 12; ++i) {
+    const double a = i * M_PI / 6.0;
+    ring.push_back(
+        disc({10.0 + 2.0 * std::cos(a), 5.0 + 2.0 * std::sin(a)}, {-0.4 * std::cos(a), -0.4 * std::sin(a)}));
+  }
+  auto p = params();
+  p.max_expanded = 1000000;
+  const auto all = st.plan({10.0, 5.0}, ring, p);
+  EXPECT_FALSE(all.ok);
+  EXPECT_GT(all.expanded, 300u);  // it looked at every reachable state
+  p.max_expanded = 100;
+  const auto capped = st.plan({10.0, 5.0}, ring, p);
+  EXPECT_FALSE(capped.ok);
+  EXPECT_EQ(capped.expanded, 101u);
+}
+
 TEST(SpaceTime, BadParametersAreRefused) {
   const Grid g = floor_grid();
   SpaceTimePlanner st(g, {0.0, 0.0}, 0.2);

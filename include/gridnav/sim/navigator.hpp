@@ -69,12 +69,17 @@ struct NavigatorParams {
   // [ours] Space-time sub-goal (sim/spacetime.hpp): with a tracked mover in the way, a
   // time-expanded search over the next spacetime_horizon seconds (the movers predicted by their
   // tracks, the margin growing by spacetime_growth per second) says where the robot can be out of
-  // every predicted sweep; the sub-goal is its point spacetime_lead seconds ahead.
+  // every predicted sweep; the sub-goal is its point spacetime_lead seconds ahead (5 and 5 s
+  // chosen on the dynamic suite's tuning seeds, README; a nearer lead, 1 s, held the robot back
+  // behind a sub-goal its rollouts passed: 53% of the hard worlds reached). Off by default, on in
+  // the dynamic suite's improved evaluation; on the paper's maps of 1 m cells the lattice is too
+  // coarse (standard_dynamic: 95 of 100 draws reached instead of 100).
   bool spacetime = false;
-  double spacetime_horizon = 4.0;       // [s]
-  double spacetime_lead = 1.0;          // [s]
+  double spacetime_horizon = 5.0;       // [s]
+  double spacetime_lead = 5.0;          // [s]
   double spacetime_margin = 0.1;        // [m] beyond the robot's radius
   double spacetime_growth = 0.1;        // [m/s]
+  double spacetime_period = 0.2;        // [s] searched at most this often; between, the last plan
   double cost_inflation_radius = 0.55;  // [m] from the obstacles' centres (nav2's inflation_radius)
   double cost_scaling_factor = 10.0;    // [1/m]
   /// Throws std::invalid_argument naming a bad value.
@@ -164,7 +169,8 @@ class Navigator {
   Point2D choose_subgoal(control::Twist2D velocity, double t) const;
   double speed_limit(Point2D p) const;
   /// The space-time search's sub-goal when a tracked mover is in the way (else false).
-  bool spacetime_subgoal(Point2D p, NavigatorStep& out);
+  bool spacetime_subgoal(Point2D p, double t, NavigatorStep& out);
+  SpaceTimePath search_spacetime(Point2D p, const std::vector<control::MovingObstacle>& movers);
   double path_clearance() const;
   void recover_by_turning(Pose2D pose, control::Twist2D velocity, Point2D subgoal, NavigatorStep& out) const;
 
@@ -206,6 +212,8 @@ class Navigator {
   MoverTracker tracker_;
   std::unique_ptr<SpaceTimePlanner> spacetime_;  // on planning_, with the goal's cost to go
   bool spacetime_stale_ = true;                  // planning_ changed: the cost to go is old
+  SpaceTimePath spacetime_path_;                 // the last search's plan (ok and constrained, or none)
+  double spacetime_at_ = -1e300;                 // [s] when it was searched
   double hold_s_ = -1.0;      // [m] along the reference: wait here (< 0: no lane to wait for)
   double hold_since_ = -1.0;  // [s]
   int hold_track_ = -1;       // the track whose lane the robot waits for

@@ -10,7 +10,11 @@
 // sweep, and still make the most progress; the navigator aims at its point `lead` seconds ahead.
 // (Safe-interval path planning, Phillips and Likhachev 2011, keeps intervals instead of time
 // steps; over a 4 s horizon the time-expanded lattice is small, so the plain one is used.)
+#include <cstddef>
 #include <cstdint>
+#include <cstdlib>
+#include <memory>
+#include <utility>
 #include <vector>
 
 #include "gridnav/control/moving_obstacle.hpp"
@@ -26,6 +30,9 @@ struct SpaceTimeParams {
   double growth = 0.1;         // [m/s] the margin grows by this per second of prediction
   double spacing = 0.2;        // [m] the lattice's spacing, at least one cell (a whole number of them)
   double robot_radius = 0.25;  // [m]
+  /// States taken from the queue before the search gives up (!ok): with every way closed it
+  /// would look at all of the lattice's states (about 100,000 over 5 s, 10 ms) before saying so.
+  size_t max_expanded = 20000;
   /// Throws std::invalid_argument naming a bad value.
   void validate() const;
 };
@@ -58,8 +65,16 @@ class SpaceTimePlanner {
                      const SpaceTimeParams& p);
 
  private:
+  struct Lattice;
   Cell cell_of(Point2D q) const;
   Point2D centre(Cell c) const;
+  Lattice lattice(Point2D start, const std::vector<control::MovingObstacle>& movers,
+                  const SpaceTimeParams& p) const;
+  void prepare(size_t states);
+  bool free_at(const Lattice& L, size_t s, const SpaceTimeParams& p, SpaceTimePath& out);
+  bool passable_move(const Lattice& L, Cell c, int32_t dx, int32_t dy) const;
+  void expand(const Lattice& L, size_t s, const SpaceTimeParams& p, SpaceTimePath& out);
+  void trace_back(const Lattice& L, size_t end, Point2D start, SpaceTimePath& out) const;
 
   const Grid& grid_;
   Point2D origin_;
@@ -67,11 +82,21 @@ class SpaceTimePlanner {
   Point2D goal_;
   double tolerance_ = 0.0;
   std::vector<float> to_go_;  // per cell, [m]
-  // The search's memory, kept between calls (the lattice's states: node * steps + k).
-  std::vector<double> g_;
-  std::vector<int32_t> parent_;
-  std::vector<uint32_t> stamp_;
-  std::vector<uint8_t> verdict_;
+  // The search's memory, kept between calls (the lattice's states: node * layers + k). Left
+  // uninitialised but for the stamps (zeroed pages from the system, touched only where a search
+  // goes): a state's g_, parent_ and verdict_ hold only where its stamp is this call's (making
+  // and clearing 2.5 MB took 6 ms of a robot's first cycle).
+  struct FreeDeleter {
+    void operator()(void* q) const { std::free(q); }
+  };
+  template <class T>
+  using Buffer = std::unique_ptr<T[], FreeDeleter>;
+  size_t capacity_ = 0;
+  Buffer<double> g_;
+  Buffer<int64_t> parent_;
+  Buffer<uint32_t> stamp_, verdict_stamp_;
+  Buffer<uint8_t> verdict_;                      // 1: free of the movers
+  std::vector<std::pair<double, size_t>> open_;  // a binary heap on f
   uint32_t generation_ = 0;
 };
 
