@@ -83,6 +83,10 @@ void PlannerFlags::add_to(CLI::App& app, bool planner_flag) {
   app.add_option("--heuristic", heuristic, "jps-improved base heuristic")
       ->capture_default_str()
       ->check(CLI::IsMember(names_of(plan::kBaseHeuristicNames)));
+  app.add_option("--weight-scale", weight_scale,
+                 "jps-improved: k, the weight's scale (w = 1 + k sin(min(alpha / beta, pi / 2)))")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 10.0));
   app.add_flag("--no-reopen", no_reopen, "jps-improved: never reopen closed nodes");
   app.add_flag("--no-fallback", no_fallback,
                "jps-improved/bijps: no complete fallback search (report the failure)");
@@ -102,6 +106,7 @@ plan::PlannerOptions PlannerFlags::options() const {
   plan::PlannerOptions o;
   o.improved.quadrant_pruning = !no_pruning;
   o.improved.weight = plan::parse_weight_form(weight, "--weight");
+  o.improved.weight_scale = weight_scale;
   o.improved.heuristic = plan::parse_base_heuristic(heuristic, "--heuristic");
   o.improved.reopen = !no_reopen;
   o.improved.fallback = !no_fallback;

@@ -24,6 +24,7 @@ class ParseError(ValueError):
 class PlannerOptions:
     pruning: bool
     weight: str
+    weight_scale: float
     heuristic: str
     reopen: bool
     fallback: bool

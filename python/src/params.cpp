@@ -82,6 +82,15 @@ void bind_planner_options(py::module_& m) {
           },
           "jps-improved: the heuristic's weight form (SPEC 2.2), e.g. one-plus-sine or one")
       .def_property(
+          "weight_scale", [](const PlannerOptions& o) { return o.improved.weight_scale; },
+          [](PlannerOptions& o, double v) {
+            plan::ImprovedJpsOptions checked = o.improved;
+            checked.weight_scale = v;
+            checked.validate();
+            o.improved = checked;
+          },
+          "jps-improved: k, the weight's scale: w = 1 + k sin(min(alpha / beta, pi / 2)) (SPEC 2.2)")
+      .def_property(
           "heuristic",
           [](const PlannerOptions& o) { return std::string(plan::to_string(o.improved.heuristic)); },
           [](PlannerOptions& o, const std::string& v) {

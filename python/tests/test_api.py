@@ -206,6 +206,16 @@ def test_planner_options_drive_the_planner():
     a = gridnav.Planner("jps-improved", g, options=o).plan((5, 5), (45, 40))
     b = gridnav.Planner("jps-improved", g, weight="none").plan((5, 5), (45, 40))
     assert a.length == b.length and a.stats["expanded"] == b.stats["expanded"]
+    # The sine weight's scale k: 0 leaves the Euclidean heuristic alone (as weight "none").
+    k = gridnav.PlannerOptions()
+    assert k.weight_scale == 1.0
+    k.weight_scale = 0.0
+    c = gridnav.Planner("jps-improved", g, options=k).plan((5, 5), (45, 40))
+    assert c.length == b.length and c.stats["expanded"] == b.stats["expanded"]
+    for bad in (-1.0, 11.0, float("nan")):
+        with pytest.raises(ValueError, match="weight_scale must be in"):
+            k.weight_scale = bad
+    assert k.weight_scale == 0.0  # a refused value leaves it as it was
     n = gridnav.NavigatorParams()
     n.planner_options.pruning = False
     n.tracker.gate = 2.0

@@ -172,7 +172,7 @@ void read_movers(const Reader& r, const YAML::Node& movers, Scenario& s) {
 
 // The global planner: its name and the improved JPS's switches.
 void read_planner(const Reader& r, const YAML::Node& pl, Scenario& s) {
-  r.only(pl, {"name", "pruning", "weight", "heuristic", "reopen", "fallback"}, "planner");
+  r.only(pl, {"name", "pruning", "weight", "weight_scale", "heuristic", "reopen", "fallback"}, "planner");
   if (pl["name"]) {
     s.navigator.planner = r.text(pl["name"], "planner.name");
     const auto& known = plan::planner_names();
@@ -186,6 +186,14 @@ void read_planner(const Reader& r, const YAML::Node& pl, Scenario& s) {
   if (pl["fallback"])
     o.fallback = s.navigator.planner_options.bijps.fallback = r.boolean(pl["fallback"], "planner.fallback");
   if (pl["weight"]) o.weight = r.choice(pl["weight"], "planner.weight", plan::parse_weight_form);
+  if (pl["weight_scale"]) {
+    o.weight_scale = r.number(pl["weight_scale"], "planner.weight_scale");
+    try {
+      o.validate();
+    } catch (const std::invalid_argument& e) {
+      r.fail(pl["weight_scale"], std::string("planner.") + e.what());
+    }
+  }
   if (pl["heuristic"])
     o.heuristic = r.choice(pl["heuristic"], "planner.heuristic", plan::parse_base_heuristic);
 }

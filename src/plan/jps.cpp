@@ -39,6 +39,7 @@ class ImprovedJpsPlanner final : public GlobalPlanner {
     JpsConfig config;
     config.quadrant_pruning = options_.quadrant_pruning;
     config.weight = options_.weight;
+    config.weight_scale = options_.weight_scale;
     config.heuristic = options_.heuristic;
     config.reopen = options_.reopen;
     result.stats.searches = 0;

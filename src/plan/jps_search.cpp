@@ -37,13 +37,13 @@ double JpsSearch::key(Cell c, double g) const {
   double w = 1.0;
   switch (config_.weight) {
     case WeightForm::OnePlusSine:
-      w = 1.0 + std::sin(std::min(ratio, std::numbers::pi / 2));
+      w = 1.0 + config_.weight_scale * std::sin(std::min(ratio, std::numbers::pi / 2));
       break;
     case WeightForm::Sine:
-      w = std::sin(std::min(ratio, std::numbers::pi / 2));
+      w = config_.weight_scale * std::sin(std::min(ratio, std::numbers::pi / 2));
       break;
     case WeightForm::Linear:
-      w = 1.0 + ratio;
+      w = 1.0 + config_.weight_scale * ratio;
       break;
     case WeightForm::None:
       break;

@@ -13,6 +13,7 @@ namespace gridnav::plan::detail {
 struct JpsConfig {
   bool quadrant_pruning = false;         // SPEC 2.3 filter on forced and start successors
   WeightForm weight = WeightForm::None;  // SPEC 2.2 weight on h
+  double weight_scale = 1.0;             // k: the weight's varying part scaled
   BaseHeuristic heuristic = BaseHeuristic::Octile;
   bool reopen = false;        // reopen closed nodes reached more cheaply
   double turn_penalty = 0.0;  // [cells] per direction change (bijps)

@@ -1,6 +1,7 @@
 #include "gridnav/plan/planner.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <stdexcept>
 #include <string>
@@ -54,6 +55,14 @@ void check_costs(const Grid& grid, const CostOptions& cost) {
 
 }  // namespace
 
+void ImprovedJpsOptions::validate() const {
+  if (!(weight_scale >= 0.0 && weight_scale <= 10.0)) {  // NaN too
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g", weight_scale);
+    throw std::invalid_argument(std::string("weight_scale must be in [0, 10], got ") + buf);
+  }
+}
+
 std::unique_ptr<GlobalPlanner> make_planner(std::string_view name, const Grid& grid,
                                             const PlannerOptions& options) {
   if (grid.empty()) throw std::invalid_argument("make_planner: the grid is empty");
@@ -61,7 +70,10 @@ std::unique_ptr<GlobalPlanner> make_planner(std::string_view name, const Grid& g
   if (name == "dijkstra") return detail::make_dijkstra(grid, options.cost);
   if (name == "astar") return detail::make_astar(grid, options.cost);
   if (name == "jps") return detail::make_jps(grid);
-  if (name == "jps-improved") return detail::make_improved_jps(grid, options.improved);
+  if (name == "jps-improved") {
+    options.improved.validate();
+    return detail::make_improved_jps(grid, options.improved);
+  }
   if (name == "bijps") return detail::make_bijps(grid, options.bijps);
   std::string known;
   for (const auto& n : planner_names()) known += (known.empty() ? "" : ", ") + n;

@@ -37,6 +37,8 @@ TEST(ScenarioNames, EnumKeysNameFileLineAndChoices) {
             "s.yaml:5: 'planner.weight' must be one-plus-sine, sine, linear or none, got 'cosine'");
   EXPECT_EQ(error_of_scenario("planner: {heuristic: manhattan}\n"),
             "s.yaml:5: 'planner.heuristic' must be euclidean or octile, got 'manhattan'");
+  EXPECT_EQ(error_of_scenario("planner: {weight_scale: -0.5}\n"),
+            "s.yaml:5: planner.weight_scale must be in [0, 10], got -0.5");
   EXPECT_EQ(error_of_scenario("cell_shape: hexagon\n"),
             "s.yaml:5: 'cell_shape' must be square or disc, got 'hexagon'");
   EXPECT_EQ(error_of_scenario("dwa: {normalization: max}\n"),
@@ -141,6 +143,8 @@ TEST(ScenarioNames, EnumKeysAreRead) {
   EXPECT_EQ(s.navigator.planner_options.improved.weight, plan::WeightForm::Linear);
   EXPECT_EQ(s.navigator.planner_options.improved.heuristic, plan::BaseHeuristic::Octile);
   EXPECT_EQ(s.navigator.dwa.normalization, control::Normalization::MinMax);
+  ASSERT_EQ(error_of_scenario("planner: {weight_scale: 0.4}\n", &s), "");
+  EXPECT_DOUBLE_EQ(s.navigator.planner_options.improved.weight_scale, 0.4);
 }
 
 }  // namespace

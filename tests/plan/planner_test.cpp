@@ -220,6 +220,40 @@ TEST(ImprovedJps, AllWeightFormsFindValidPaths) {
   }
 }
 
+TEST(ImprovedJps, WeightScaleZeroIsOptimalAndTheScaleIsChecked) {
+  // k = 0 leaves the Euclidean heuristic alone (admissible): without the quadrant pruning (which
+  // alone can lose the optimum) optimal on every query, as Dijkstra; a larger k can only lengthen
+  // the path and expands no more nodes than k = 0 on the sum of the queries.
+  std::mt19937_64 rng(23);
+  const Grid g = test::random_grid(rng, 80, 80, 0.2);
+  PlannerOptions zero, half;
+  zero.improved.weight_scale = 0.0;
+  zero.improved.quadrant_pruning = false;
+  half.improved.weight_scale = 0.5;
+  int64_t expanded_zero = 0, expanded_one = 0;
+  for (int q = 0; q < 30; ++q) {
+    const Cell s = test::random_free_cell(rng, g), t = test::random_free_cell(rng, g);
+    const PlanResult d = run("dijkstra", g, s, t);
+    const PlanResult r0 = run("jps-improved", g, s, t, zero);
+    const PlanResult r5 = run("jps-improved", g, s, t, half);
+    const PlanResult r1 = run("jps-improved", g, s, t);
+    ASSERT_EQ(d.ok(), r0.ok());
+    if (!d.ok()) continue;
+    EXPECT_NEAR(r0.stats.length, d.stats.length, 1e-9);
+    EXPECT_TRUE(path_is_valid(g, r5.cells, s, t));
+    EXPECT_GE(r5.stats.length, d.stats.length - 1e-9);
+    expanded_zero += r0.stats.expanded;
+    expanded_one += r1.stats.expanded;
+  }
+  EXPECT_LE(expanded_one, expanded_zero);
+  for (const double bad : {-0.1, 10.5, double(NAN), double(INFINITY)}) {
+    PlannerOptions o;
+    o.improved.weight_scale = bad;
+    EXPECT_THROW(make_planner("jps-improved", g, o), std::invalid_argument) << bad;
+    EXPECT_NO_THROW(make_planner("jps", g, o));  // only jps-improved reads it
+  }
+}
+
 TEST(PathHelpers, LengthAndValidity) {
   const Grid g = test::grid_from_rows({"...", ".#.", "..."});
   const std::vector<Cell> p{{0, 0}, {1, 0}, {2, 1}, {2, 2}};

@@ -105,8 +105,14 @@ inline BaseHeuristic parse_base_heuristic(std::string_view name, const std::stri
 
 /// Options of jps-improved; each improvement can be switched alone for an ablation.
 struct ImprovedJpsOptions {
-  bool quadrant_pruning = true;                        // SPEC 2.3
-  WeightForm weight = WeightForm::OnePlusSine;         // SPEC 2.2
+  bool quadrant_pruning = true;                 // SPEC 2.3
+  WeightForm weight = WeightForm::OnePlusSine;  // SPEC 2.2
+  /// k, the scale of the weight's varying part (SPEC 2.2; the equation is lost in the paper's
+  /// text, so its scale is free): w = 1 + k sin(min(alpha / beta, pi / 2)) (Linear: 1 + k ratio,
+  /// Sine: k sin). 1 is the literal reading; 0 leaves the base heuristic alone. In [0, 10].
+  double weight_scale = 1.0;
+  /// Throws std::invalid_argument "weight_scale must be in [0, 10], got ..." for a bad k.
+  void validate() const;
   BaseHeuristic heuristic = BaseHeuristic::Euclidean;  // SPEC 2.2: the paper's Euclidean h
   /// Reopen a closed node when a cheaper route to it is found (the weighted heuristic is not
   /// consistent, so this can happen).
