@@ -58,8 +58,6 @@ double SpaceTimePlanner::cost_to_go(Cell c) const {
 void SpaceTimePlanner::set_goal(Point2D goal, double tolerance) {
   // Octile Dijkstra from every passable cell within the tolerance of the goal (the goal's own
   // cell always: it may sit in the inflation).
-  goal_ = goal;
-  tolerance_ = tolerance;
   const int32_t w = grid_.width(), h = grid_.height();
   to_go_.assign(size_t(w) * size_t(h), kInf);
   using Item = std::pair<float, int32_t>;

@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "gridnav/sim/navigator.hpp"
 #include "gridnav/sim/spacetime.hpp"
 
 using namespace gridnav;
@@ -143,6 +144,21 @@ TEST(SpaceTime, ASearchWithEveryWayClosedGivesUpWithinItsBudget) {
   const auto capped = st.plan({10.0, 5.0}, ring, p);
   EXPECT_FALSE(capped.ok);
   EXPECT_EQ(capped.expanded, 101u);
+}
+
+TEST(SpaceTime, TheNavigatorRefusesALatticeTooLargeToSearch) {
+  NavigatorParams n;
+  n.spacetime = true;
+  n.spacetime_horizon = 10.0;
+  n.dwa.robot.v_max = 3.0;  // 27 m of reach at 0.2 m: more states than the bound
+  EXPECT_THROW(n.validate(), std::invalid_argument);
+  n.spacetime = false;  // off: its settings are not searched with
+  EXPECT_NO_THROW(n.validate());
+  n.spacetime = true;
+  n.spacetime_horizon = 5.0;
+  EXPECT_NO_THROW(n.validate());
+  n.spacetime_lead = NAN;
+  EXPECT_THROW(n.validate(), std::invalid_argument);
 }
 
 TEST(SpaceTime, BadParametersAreRefused) {

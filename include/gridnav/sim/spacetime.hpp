@@ -79,8 +79,6 @@ class SpaceTimePlanner {
   const Grid& grid_;
   Point2D origin_;
   double resolution_;
-  Point2D goal_;
-  double tolerance_ = 0.0;
   std::vector<float> to_go_;  // per cell, [m]
   // The search's memory, kept between calls (the lattice's states: node * layers + k). Left
   // uninitialised but for the stamps (zeroed pages from the system, touched only where a search
