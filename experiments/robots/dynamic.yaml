@@ -13,8 +13,8 @@ navigator:
 improved:
   navigator:
     # The space-time sub-goal (the first 5 s planned against the tracked movers, aimed at the
-    # plan's point 5 s ahead). Chosen on seeds 3-8 of `bench dynamic` (hard: 85.2% -> 94.8%
-    # reached, collisions 3.2% -> 3.0%) and held out on seeds 1, 2, 9-12 (85.0% -> 93.5%,
-    # 3.8% -> 3.5%); the ablation improved-no-spacetime turns it off, classic-spacetime gives it
-    # to the classic DWA.
+    # plan's point 5 s ahead, searched every 0.2 s). Chosen on seeds 3-8 of `bench dynamic`
+    # (hard: 85.2% -> 95.5% reached, collisions 3.2% -> 2.7%) and held out on seeds 1, 2, 9-12
+    # (85.0% -> 95.2%, 3.8% -> 2.8%); the ablation improved-no-spacetime turns it off,
+    # classic-spacetime gives it to the classic DWA.
     spacetime: true

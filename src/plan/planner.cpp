@@ -1,11 +1,11 @@
 #include "gridnav/plan/planner.hpp"
 
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
 #include <stdexcept>
 #include <string>
 
+#include "gridnav/core/param_table.hpp"
 #include "planners.hpp"
 #include "search_common.hpp"
 
@@ -56,11 +56,8 @@ void check_costs(const Grid& grid, const CostOptions& cost) {
 }  // namespace
 
 void ImprovedJpsOptions::validate() const {
-  if (!(weight_scale >= 0.0 && weight_scale <= 10.0)) {  // NaN too
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%g", weight_scale);
-    throw std::invalid_argument(std::string("weight_scale must be in [0, 10], got ") + buf);
-  }
+  if (!(weight_scale >= 0.0 && weight_scale <= 10.0))  // NaN too
+    throw std::invalid_argument("weight_scale must be in [0, 10], got " + number_text(weight_scale));
 }
 
 std::unique_ptr<GlobalPlanner> make_planner(std::string_view name, const Grid& grid,

@@ -414,19 +414,13 @@ bool Navigator::spacetime_subgoal(Point2D p, double t, NavigatorStep& out) {
 }
 
 SpaceTimePath Navigator::search_spacetime(Point2D p, const std::vector<control::MovingObstacle>& movers) {
-  if (!spacetime_) spacetime_ = std::make_unique<SpaceTimePlanner>(planning_, origin_, resolution_);
+  if (!spacetime_) spacetime_ = std::make_unique<SpaceTimePlanner>(origin_, resolution_);
   if (spacetime_stale_) {
-    spacetime_->set_goal(goal_, params_.goal_tolerance);
+    spacetime_->set_goal(planning_, goal_, params_.goal_tolerance);
     spacetime_stale_ = false;
   }
-  SpaceTimeParams st;
-  st.horizon = params_.spacetime_horizon;
-  st.speed = 0.9 * params_.dwa.robot.v_max;
-  st.margin = params_.spacetime_margin;
-  st.growth = params_.spacetime_growth;
-  st.spacing = std::max(resolution_, 0.2);
-  st.robot_radius = robot_reach_;
-  SpaceTimePath path = spacetime_->plan(p, movers, st);
+  SpaceTimePath path =
+      spacetime_->plan(planning_, p, movers, params_.spacetime_search(resolution_, robot_reach_));
   if (!path.constrained) path.ok = false;  // no mover in the way: the reference's sub-goal
   return path;
 }

@@ -1,5 +1,6 @@
 // The navigator's parameters described once (sim/navigator.hpp: navigator_param_table), and
 // their validation.
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -104,16 +105,30 @@ const std::vector<Param<NavigatorParams>>& navigator_param_table() {
   return table;
 }
 
+SpaceTimeParams NavigatorParams::spacetime_search(double resolution, double robot_radius) const {
+  SpaceTimeParams st;
+  st.horizon = spacetime_horizon;
+  st.speed = 0.9 * dwa.robot.v_max;
+  st.margin = spacetime_margin;
+  st.growth = spacetime_growth;
+  st.spacing = std::max(resolution, 0.2);
+  st.robot_radius = robot_radius;
+  return st;
+}
+
 void NavigatorParams::validate() const {
   check_ranges(navigator_param_table(), *this, "navigator parameter");
   tracker.validate();
   dwa.validate();
-  // The space-time lattice (0.2 m at the finest) stays within its bound of states.
-  if (spacetime && spacetime_horizon * 0.9 * dwa.robot.v_max / 0.2 > 100.0)
-    throw std::invalid_argument(
-        "navigator parameter 'spacetime_horizon' x 0.9 v_max must be <= 20 m (the "
-        "space-time lattice's reach), got " +
-        number_text(spacetime_horizon * 0.9 * dwa.robot.v_max) + " m");
+  // The space-time lattice stays within its bound of states on the finest lattice (0.2 m).
+  if (spacetime) {
+    try {
+      spacetime_search(0.0, 0.0).validate();
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(std::string("navigator parameter 'spacetime_horizon' with v_max ") +
+                                  number_text(dwa.robot.v_max) + ": " + e.what());
+    }
+  }
 }
 
 }  // namespace gridnav::sim

@@ -8,6 +8,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "gridnav/core/param_table.hpp"
+
 namespace gridnav::sim {
 namespace {
 constexpr float kInf = std::numeric_limits<float>::infinity();
@@ -29,7 +31,7 @@ void SpaceTimeParams::validate() const {
     throw std::invalid_argument(
         "space-time search: horizon x speed / spacing must be <= 100 (the lattice's "
         "size), got " +
-        std::to_string(horizon * speed / spacing));
+        number_text(horizon * speed / spacing));
 }
 
 Point2D SpaceTimePath::at(double t) const {
@@ -43,22 +45,24 @@ Point2D SpaceTimePath::at(double t) const {
           points[i].y + f * (points[i + 1].y - points[i].y)};
 }
 
-SpaceTimePlanner::SpaceTimePlanner(const Grid& planning, Point2D origin, double resolution)
-    : grid_(planning), origin_(origin), resolution_(resolution) {}
+SpaceTimePlanner::SpaceTimePlanner(Point2D origin, double resolution)
+    : origin_(origin), resolution_(resolution) {}
 
 Cell SpaceTimePlanner::cell_of(Point2D q) const { return cell_at(q, origin_, resolution_); }
 
 Point2D SpaceTimePlanner::centre(Cell c) const { return cell_centre(c, origin_, resolution_); }
 
 double SpaceTimePlanner::cost_to_go(Cell c) const {
-  if (!grid_.in_bounds(c) || to_go_.empty()) return std::numeric_limits<double>::infinity();
-  return to_go_[size_t(c.y) * size_t(grid_.width()) + size_t(c.x)];
+  if (c.x < 0 || c.y < 0 || c.x >= width_ || c.y >= height_) return std::numeric_limits<double>::infinity();
+  return to_go_[size_t(c.y) * size_t(width_) + size_t(c.x)];
 }
 
-void SpaceTimePlanner::set_goal(Point2D goal, double tolerance) {
+void SpaceTimePlanner::set_goal(const Grid& grid, Point2D goal, double tolerance) {
   // Octile Dijkstra from every passable cell within the tolerance of the goal (the goal's own
   // cell always: it may sit in the inflation).
-  const int32_t w = grid_.width(), h = grid_.height();
+  const int32_t w = grid.width(), h = grid.height();
+  width_ = w;
+  height_ = h;
   to_go_.assign(size_t(w) * size_t(h), kInf);
   using Item = std::pair<float, int32_t>;
   std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
@@ -69,8 +73,8 @@ void SpaceTimePlanner::set_goal(Point2D goal, double tolerance) {
       const Cell c{g.x + dx, g.y + dy};
       const Point2D q = centre(c);
       const bool own = dx == 0 && dy == 0;
-      if (!grid_.in_bounds(c) ||
-          (!own && (grid_.blocked(c) || std::hypot(q.x - goal.x, q.y - goal.y) > tolerance)))
+      if (!grid.in_bounds(c) ||
+          (!own && (grid.blocked(c) || std::hypot(q.x - goal.x, q.y - goal.y) > tolerance)))
         continue;
       const auto i = c.y * w + c.x;
       to_go_[size_t(i)] = 0.0f;
@@ -86,9 +90,9 @@ void SpaceTimePlanner::set_goal(Point2D goal, double tolerance) {
     for (int32_t dy = -1; dy <= 1; ++dy) {
       for (int32_t dx = -1; dx <= 1; ++dx) {
         const Cell n{c.x + dx, c.y + dy};
-        if ((dx == 0 && dy == 0) || !grid_.passable(n)) continue;
+        if ((dx == 0 && dy == 0) || !grid.passable(n)) continue;
         // No corner cutting: a diagonal step needs both of its side cells free.
-        if (dx != 0 && dy != 0 && (!grid_.passable({c.x + dx, c.y}) || !grid_.passable({c.x, c.y + dy})))
+        if (dx != 0 && dy != 0 && (!grid.passable({c.x + dx, c.y}) || !grid.passable({c.x, c.y + dy})))
           continue;
         const float nd = d + (dx != 0 && dy != 0 ? diag : straight);
         const auto j = n.y * w + n.x;
@@ -177,9 +181,9 @@ bool SpaceTimePlanner::passable_move(const Lattice& L, Cell c, int32_t dx, int32
   // The cells it passes (a lattice wider than a cell) and the node, free of the walls; no
   // corner cut.
   for (int32_t j = 1; j <= L.stride; ++j) {
-    if (!grid_.passable({c.x + dx * j, c.y + dy * j})) return false;
+    if (!grid_->passable({c.x + dx * j, c.y + dy * j})) return false;
   }
-  return dx == 0 || dy == 0 || (grid_.passable({c.x + dx, c.y}) && grid_.passable({c.x, c.y + dy}));
+  return dx == 0 || dy == 0 || (grid_->passable({c.x + dx, c.y}) && grid_->passable({c.x, c.y + dy}));
 }
 
 void SpaceTimePlanner::expand(const Lattice& L, size_t s, const SpaceTimeParams& p, SpaceTimePath& out) {
@@ -235,11 +239,15 @@ void SpaceTimePlanner::prepare(size_t states) {
   open_.clear();
 }
 
-SpaceTimePath SpaceTimePlanner::plan(Point2D start, const std::vector<control::MovingObstacle>& movers,
+SpaceTimePath SpaceTimePlanner::plan(const Grid& planning, Point2D start,
+                                     const std::vector<control::MovingObstacle>& movers,
                                      const SpaceTimeParams& p) {
   p.validate();
+  if (planning.width() != width_ || planning.height() != height_)
+    throw std::invalid_argument("space-time search: the grid is not the size set_goal was given");
+  grid_ = &planning;
   SpaceTimePath out;
-  if (!grid_.in_bounds(cell_of(start))) return out;
+  if (!grid_->in_bounds(cell_of(start))) return out;
   const Lattice L = lattice(start, movers, p);
   out.step = L.tau;
   prepare(L.layers * L.centres.size());

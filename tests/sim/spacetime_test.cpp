@@ -54,10 +54,10 @@ double least_spare(const SpaceTimePath& path, const std::vector<control::MovingO
 
 TEST(SpaceTime, WithNothingNearItGoesStraightAtThePlanningSpeed) {
   const Grid g = floor_grid();
-  SpaceTimePlanner st(g, {0.0, 0.0}, 0.2);
-  st.set_goal({19.0, 5.0}, 0.5);
+  SpaceTimePlanner st({0.0, 0.0}, 0.2);
+  st.set_goal(g, {19.0, 5.0}, 0.5);
   EXPECT_NEAR(st.cost_to_go({5, 25}), 19.0 - 1.1 - 0.4, 0.21);  // to within the tolerance
-  const auto path = st.plan({1.1, 5.1}, {}, params());
+  const auto path = st.plan(g, {1.1, 5.1}, {}, params());
   ASSERT_TRUE(path.ok);
   EXPECT_FALSE(path.constrained);
   EXPECT_NEAR(path.points.front().x, 1.1, 1e-12);
@@ -70,12 +70,12 @@ TEST(SpaceTime, WithNothingNearItGoesStraightAtThePlanningSpeed) {
 
 TEST(SpaceTime, ACrossingMoverIsLetThroughOrPassedBehindNeverMet) {
   const Grid g = floor_grid();
-  SpaceTimePlanner st(g, {0.0, 0.0}, 0.2);
-  st.set_goal({19.0, 5.0}, 0.5);
+  SpaceTimePlanner st({0.0, 0.0}, 0.2);
+  st.set_goal(g, {19.0, 5.0}, 0.5);
   // A mover crossing the robot's line 2 m ahead, arriving there as the robot would.
   const std::vector<control::MovingObstacle> movers{disc({3.1, 3.1}, {0.0, 0.9}, 0.4)};
   const auto p = params();
-  const auto path = st.plan({1.1, 5.1}, movers, p);
+  const auto path = st.plan(g, {1.1, 5.1}, movers, p);
   ASSERT_TRUE(path.ok);
   EXPECT_TRUE(path.constrained);
   // Kept clear at every point (up to the half lattice diagonal between checked points).
@@ -86,11 +86,11 @@ TEST(SpaceTime, ACrossingMoverIsLetThroughOrPassedBehindNeverMet) {
 
 TEST(SpaceTime, AMoverComingStraightOnIsStoodAsideFrom) {
   const Grid g = floor_grid();
-  SpaceTimePlanner st(g, {0.0, 0.0}, 0.2);
-  st.set_goal({19.0, 5.0}, 0.5);
+  SpaceTimePlanner st({0.0, 0.0}, 0.2);
+  st.set_goal(g, {19.0, 5.0}, 0.5);
   const std::vector<control::MovingObstacle> movers{disc({5.1, 5.1}, {-1.0, 0.0}, 0.4)};
   const auto p = params();
-  const auto path = st.plan({1.1, 5.1}, movers, p);
+  const auto path = st.plan(g, {1.1, 5.1}, movers, p);
   ASSERT_TRUE(path.ok);
   EXPECT_GE(least_spare(path, movers, p), -0.15);
   double off = 0.0;
@@ -101,16 +101,17 @@ TEST(SpaceTime, AMoverComingStraightOnIsStoodAsideFrom) {
 TEST(SpaceTime, NoWayWhenWalledInAndTheSameAnswerTwice) {
   Grid g = floor_grid();
   for (int y = 0; y < 50; ++y) g.set_blocked(20, y, true);  // a wall across the floor at x = 4 m
-  SpaceTimePlanner st(g, {0.0, 0.0}, 0.2);
-  st.set_goal({19.0, 5.0}, 0.5);
+  SpaceTimePlanner st({0.0, 0.0}, 0.2);
+  st.set_goal(g, {19.0, 5.0}, 0.5);
   EXPECT_TRUE(std::isinf(st.cost_to_go({5, 25})));
-  EXPECT_FALSE(st.plan({1.1, 5.1}, {}, params()).ok);
-  EXPECT_FALSE(st.plan({-5.0, 5.1}, {}, params()).ok);  // off the map
+  EXPECT_FALSE(st.plan(g, {1.1, 5.1}, {}, params()).ok);
+  EXPECT_FALSE(st.plan(g, {-5.0, 5.1}, {}, params()).ok);                                // off the map
+  EXPECT_THROW(st.plan(Grid(10, 10), {1.1, 1.1}, {}, params()), std::invalid_argument);  // not set_goal's
   g.set_blocked(20, 25, false);
-  st.set_goal({19.0, 5.0}, 0.5);
+  st.set_goal(g, {19.0, 5.0}, 0.5);
   const std::vector<control::MovingObstacle> movers{disc({4.1, 3.0}, {0.0, 0.5})};
-  const auto a = st.plan({1.1, 5.1}, movers, params());
-  const auto b = st.plan({1.1, 5.1}, movers, params());
+  const auto a = st.plan(g, {1.1, 5.1}, movers, params());
+  const auto b = st.plan(g, {1.1, 5.1}, movers, params());
   ASSERT_TRUE(a.ok);
   ASSERT_EQ(a.points.size(), b.points.size());
   for (size_t i = 0; i < a.points.size(); ++i) {
@@ -126,8 +127,8 @@ TEST(SpaceTime, NoWayWhenWalledInAndTheSameAnswerTwice) {
 
 TEST(SpaceTime, ASearchWithEveryWayClosedGivesUpWithinItsBudget) {
   const Grid g = floor_grid();
-  SpaceTimePlanner st(g, {0.0, 0.0}, 0.2);
-  st.set_goal({19.0, 5.0}, 0.5);
+  SpaceTimePlanner st({0.0, 0.0}, 0.2);
+  st.set_goal(g, {19.0, 5.0}, 0.5);
   // A ring of movers closing in on the robot: no state at the horizon is free.
   std::vector<control::MovingObstacle> ring;
   for (int i = 0; i < 12; ++i) {
@@ -137,11 +138,11 @@ TEST(SpaceTime, ASearchWithEveryWayClosedGivesUpWithinItsBudget) {
   }
   auto p = params();
   p.max_expanded = 1000000;
-  const auto all = st.plan({10.0, 5.0}, ring, p);
+  const auto all = st.plan(g, {10.0, 5.0}, ring, p);
   EXPECT_FALSE(all.ok);
   EXPECT_GT(all.expanded, 300u);  // it looked at every reachable state
   p.max_expanded = 100;
-  const auto capped = st.plan({10.0, 5.0}, ring, p);
+  const auto capped = st.plan(g, {10.0, 5.0}, ring, p);
   EXPECT_FALSE(capped.ok);
   EXPECT_EQ(capped.expanded, 101u);
 }
@@ -163,15 +164,15 @@ TEST(SpaceTime, TheNavigatorRefusesALatticeTooLargeToSearch) {
 
 TEST(SpaceTime, BadParametersAreRefused) {
   const Grid g = floor_grid();
-  SpaceTimePlanner st(g, {0.0, 0.0}, 0.2);
-  st.set_goal({19.0, 5.0}, 0.5);
+  SpaceTimePlanner st({0.0, 0.0}, 0.2);
+  st.set_goal(g, {19.0, 5.0}, 0.5);
   auto p = params();
   p.horizon = NAN;
-  EXPECT_THROW(st.plan({1.1, 5.1}, {}, p), std::invalid_argument);
+  EXPECT_THROW(st.plan(g, {1.1, 5.1}, {}, p), std::invalid_argument);
   p = params();
   p.horizon = 100.0;  // 450 lattice steps: too many states
-  EXPECT_THROW(st.plan({1.1, 5.1}, {}, p), std::invalid_argument);
+  EXPECT_THROW(st.plan(g, {1.1, 5.1}, {}, p), std::invalid_argument);
   p = params();
   p.margin = -1.0;
-  EXPECT_THROW(st.plan({1.1, 5.1}, {}, p), std::invalid_argument);
+  EXPECT_THROW(st.plan(g, {1.1, 5.1}, {}, p), std::invalid_argument);
 }

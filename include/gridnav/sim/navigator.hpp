@@ -84,6 +84,9 @@ struct NavigatorParams {
   double cost_scaling_factor = 10.0;    // [1/m]
   /// Throws std::invalid_argument naming a bad value.
   void validate() const;
+  /// The space-time search these settings ask for on a grid of this resolution: at 0.9 v_max, on a
+  /// lattice of at least 0.2 m, for a robot of this radius.
+  SpaceTimeParams spacetime_search(double resolution, double robot_radius) const;
   /// The sensor of a robot with these settings (range and line of sight), with the given noise.
   SensorParams sensor(double position_noise = 0.0, uint64_t seed = 0) const;
 };
@@ -210,7 +213,7 @@ class Navigator {
   double recover_until_ = -1.0;
   double stall_best_ = 1e300;
   MoverTracker tracker_;
-  std::unique_ptr<SpaceTimePlanner> spacetime_;  // on planning_, with the goal's cost to go
+  std::unique_ptr<SpaceTimePlanner> spacetime_;  // with the goal's cost to go on planning_
   bool spacetime_stale_ = true;                  // planning_ changed: the cost to go is old
   SpaceTimePath spacetime_path_;                 // the last search's plan (ok and constrained, or none)
   double spacetime_at_ = -1e300;                 // [s] when it was searched

@@ -9,7 +9,7 @@
 // result says where the robot can be at each time in the next seconds, out of every predicted
 // sweep, and still make the most progress; the navigator aims at its point `lead` seconds ahead.
 // (Safe-interval path planning, Phillips and Likhachev 2011, keeps intervals instead of time
-// steps; over a 4 s horizon the time-expanded lattice is small, so the plain one is used.)
+// steps; over a 5 s horizon the time-expanded lattice is small, so the plain one is used.)
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
@@ -24,7 +24,7 @@
 namespace gridnav::sim {
 
 struct SpaceTimeParams {
-  double horizon = 4.0;        // [s] the movers are planned against this far ahead
+  double horizon = 5.0;        // [s] the movers are planned against this far ahead
   double speed = 0.9;          // [m/s] of a straight move (a diagonal one at 0.94 of it)
   double margin = 0.1;         // [m] kept from a mover's outline beyond the robot's radius
   double growth = 0.1;         // [m/s] the margin grows by this per second of prediction
@@ -52,16 +52,18 @@ struct SpaceTimePath {
 
 class SpaceTimePlanner {
  public:
-  /// On the (inflated) planning grid: passable cells are free for the robot's centre.
-  SpaceTimePlanner(const Grid& planning, Point2D origin, double resolution);
-  /// The static cost to go [m] to `goal` (octile Dijkstra on the planning grid, from the goal's
-  /// cell; reached within `tolerance` of the goal): computed here, once per goal and grid.
-  void set_goal(Point2D goal, double tolerance);
+  /// For grids of this origin and resolution. The (inflated) planning grid is handed to each
+  /// call, not kept: its passable cells are free for the robot's centre.
+  SpaceTimePlanner(Point2D origin, double resolution);
+  /// The static cost to go [m] to `goal` on `planning` (octile Dijkstra from the goal's cell;
+  /// reached within `tolerance` of the goal): computed here, once per goal and grid.
+  void set_goal(const Grid& planning, Point2D goal, double tolerance);
   /// [m] the cost to go from cell c (+inf where the goal cannot be reached).
   double cost_to_go(Cell c) const;
   /// The best way from `start` (its cell need not be passable: the robot may sit in the
-  /// inflation) among `movers` predicted from now, or !ok when every way meets one.
-  SpaceTimePath plan(Point2D start, const std::vector<control::MovingObstacle>& movers,
+  /// inflation) among `movers` predicted from now, or !ok when every way meets one, on the grid
+  /// set_goal was given (std::invalid_argument for one of another size).
+  SpaceTimePath plan(const Grid& planning, Point2D start, const std::vector<control::MovingObstacle>& movers,
                      const SpaceTimeParams& p);
 
  private:
@@ -76,7 +78,8 @@ class SpaceTimePlanner {
   void expand(const Lattice& L, size_t s, const SpaceTimeParams& p, SpaceTimePath& out);
   void trace_back(const Lattice& L, size_t end, Point2D start, SpaceTimePath& out) const;
 
-  const Grid& grid_;
+  const Grid* grid_ = nullptr;      // the grid of the call under way
+  int32_t width_ = 0, height_ = 0;  // of set_goal's grid
   Point2D origin_;
   double resolution_;
   std::vector<float> to_go_;  // per cell, [m]
