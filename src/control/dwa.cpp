@@ -117,12 +117,7 @@ void DwaPlanner::read_costmap(const CostmapParams& costmap) {
   costmap_ = costmap;
 }
 
-double DwaPlanner::static_gap(Point2D p) const {
-  return clearance_(p) - cell_radius_ - footprint_.inscribed_radius();
-}
-
-double DwaPlanner::static_gap(Pose2D pose) const {
-  if (footprint_.is_disc()) return static_gap(Point2D{pose.x, pose.y});
+double DwaPlanner::polygon_static_gap(Pose2D pose) const {
   // The nearest cell centre is d from the robot's centre: the polygon is at least d - R from it
   // (R circumscribed) and at most d - r (r inscribed), so every cell that can be nearer than
   // that lies within d + R - r of the centre.

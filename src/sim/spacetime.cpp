@@ -168,8 +168,20 @@ bool SpaceTimePlanner::free_at(const Lattice& L, size_t s, const SpaceTimeParams
     const Point2D x = L.centres[size_t(L.node_of(s))];
     const double keep = p.margin + p.growth * double(k) * L.tau;
     bool ok = true;
-    for (size_t j = 0; j < L.near.size() && ok; ++j)
-      ok = control::shape_gap(*L.near[j], L.mover_at[k * L.near.size() + j], x, p.robot_radius) >= keep;
+    for (size_t j = 0; j < L.near.size() && ok; ++j) {
+      const control::MovingObstacle& o = *L.near[j];
+      const Point2D c = L.mover_at[k * L.near.size() + j];
+      if (!o.box) {  // a disc well clear of or well within the margin: no square root
+        const double dx = x.x - c.x, dy = x.y - c.y, d2 = dx * dx + dy * dy;
+        const double within = keep + o.radius + p.robot_radius, w2 = within * within;
+        if (d2 > w2 * (1.0 + 1e-12)) continue;
+        if (d2 < w2 * (1.0 - 1e-12)) {
+          ok = false;
+          continue;
+        }
+      }
+      ok = control::shape_gap(o, c, x, p.robot_radius) >= keep;
+    }
     verdict_stamp_[s] = generation_;
     verdict_[s] = ok;
     if (!ok) out.constrained = true;

@@ -207,14 +207,17 @@ class DwaPlanner {
   std::vector<Pose2D> rollout(Pose2D start, Twist2D command) const;
   /// Free distance [m] of the robot disc at p to static obstacles (a polygon robot: its
   /// inscribed disc).
-  double static_gap(Point2D p) const;
+  double static_gap(Point2D p) const { return clearance_(p) - cell_radius_ - footprint_.inscribed_radius(); }
   /// Free distance [m] of the robot's outline at `pose` to static obstacles: the disc's, or the
   /// polygon's, exact within kExactBand of the obstacles (beyond, the circumscribed disc's: a
   /// lower bound).
-  double static_gap(Pose2D pose) const;
+  double static_gap(Pose2D pose) const {
+    return footprint_.is_disc() ? static_gap(Point2D{pose.x, pose.y}) : polygon_static_gap(pose);
+  }
   static constexpr double kExactBand = 0.25;  // [m]
 
  private:
+  double polygon_static_gap(Pose2D pose) const;
   RolloutSetup setup(const DwaInput& in, double d_near) const;
   /// Rolls out every sample of the window and judges it (verdict, admissible).
   std::vector<Rollout> judge(const VelocityWindow& window, const RolloutSetup& setup) const;

@@ -88,7 +88,16 @@ inline double movers_gap_step(const RolloutSetup& s, double x, double y, double 
   double g = std::numeric_limits<double>::infinity();
   const size_t n = s.movers->size();
   const Point2D* c = s.centres + size_t(k) * n;
-  for (size_t m = 0; m < n; ++m) g = std::min(g, mover_gap_at(s, (*s.movers)[m], c[m], x, y, yaw));
+  const bool disc = !s.footprint || s.footprint->is_disc();
+  for (size_t m = 0; m < n; ++m) {
+    const MovingObstacle& o = (*s.movers)[m];
+    if (disc && !o.box && std::isfinite(g)) {
+      // A disc no nearer than the least gap so far: no square root (the rollouts' hot loop).
+      const double dx = x - c[m].x, dy = y - c[m].y, within = g + o.radius + s.robot_radius;
+      if (within > 0.0 && dx * dx + dy * dy > within * within * (1.0 + 1e-12)) continue;
+    }
+    g = std::min(g, mover_gap_at(s, o, c[m], x, y, yaw));
+  }
   return g;
 }
 
