@@ -37,7 +37,8 @@ add_executable(gridnav_tests
   report/claims_test.cpp
   experiments/suite_test.cpp
   experiments/movingai_test.cpp
-  experiments/robots_test.cpp)
+  experiments/robots_test.cpp
+  experiments/weight_scale_test.cpp)
 # White-box tests of internal pieces (the jump scanner) see src/plan.
 target_include_directories(gridnav_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/plan)
 find_package(nlohmann_json REQUIRED)

@@ -13,6 +13,7 @@
 #include "common.hpp"
 #include "gridnav/core/atomic_file.hpp"
 #include "gridnav/experiments/paper.hpp"
+#include "gridnav/experiments/weight_scale.hpp"
 #include "gridnav/report/claims.hpp"
 #include "gridnav/report/render.hpp"
 #include "gridnav/report/replay.hpp"
@@ -313,7 +314,7 @@ void figures_5_to_7(const std::vector<MapTable>& tables, const fs::path& out, st
   }
 }
 
-void paper_maps_section(const PaperArgs& a, const fs::path& out, Report& rep) {
+std::vector<MapTable> paper_maps_section(const PaperArgs& a, const fs::path& out, Report& rep) {
   std::vector<MapTable> tables;
   for (const PaperMap& pm : kPaperMaps) {
     fmt::print(stderr, "paper: Table 2 on the {} map ({} runs)\n", pm.name, a.runs);
@@ -324,6 +325,7 @@ void paper_maps_section(const PaperArgs& a, const fs::path& out, Report& rep) {
   table2_claims(tables, rep);
   ablation_table(tables, rep);  // the body's next table, and the claim after section 5.1's
   figures_5_to_7(tables, out, rep.body);
+  return tables;
 }
 
 // ---- Table 2 on Moving AI ----------------------------------------------------------------
@@ -404,6 +406,80 @@ void movingai_section(const PaperArgs& a, const fs::path& out, Report& rep) {
   csv.save();
 }
 
+// ---- the sine weight's scale k -----------------------------------------------------------
+
+constexpr double kScaleRatioLimit = 1.01;  // the rule: the largest k whose Moving AI mean ratio stays below
+
+// The trade-off: each curve's nodes and time (against its own k = 0) over its length ratio.
+void weight_scale_figure(const experiments::WeightScaleSweep& sweep, const fs::path& out, std::string& b) {
+  report::ChartPanel nodes{"mean path length / optimum", "expanded nodes / those at k = 0", {}};
+  report::ChartPanel time{"mean path length / optimum", "search time / that at k = 0", {}};
+  for (const experiments::WeightScaleCurve& c : sweep.curves) {
+    report::ChartCurve n{c.movingai ? "Moving AI " + c.set : c.set + " map", {}, {}};
+    report::ChartCurve t = n;
+    const experiments::WeightScalePoint& zero = c.points.front();
+    for (const experiments::WeightScalePoint& p : c.points) {
+      n.points.push_back({p.ratio, zero.expanded > 0.0 ? p.expanded / zero.expanded : 1.0});
+      t.points.push_back({p.ratio, zero.time_us > 0.0 ? p.time_us / zero.time_us : 1.0});
+      // k written at 0, 0.5 and 1 along the all-sets curve, and at the last k on the others.
+      const bool shown = c.set == "all" ? std::lround(p.k * 10.0) % 5 == 0 : p.k == c.points.back().k;
+      n.labels.push_back(shown ? "k=" + fmt::format("{:g}", p.k) : "");
+      t.labels.push_back(n.labels.back());
+    }
+    nodes.curves.push_back(std::move(n));
+    time.curves.push_back(std::move(t));
+  }
+  report::RenderOptions o;
+  o.width_px = 1100;
+  o.title = "The sine weight's scale k from 0 to 1: nodes and time against path length";
+  both_formats(out, "weight_scale", [&](const std::string& path) {
+    report::render_chart({nodes, time}, path, o);
+  });
+  b += fmt::format("![{}](weight_scale.png)\n\n", o.title);
+}
+
+void weight_scale_section(const PaperArgs& a, const std::vector<MapTable>& maps, const fs::path& out,
+                          Report& rep) {
+  const std::string dir = (fs::path(a.data) / "movingai").string();
+  fmt::print(stderr, "paper: the sine weight's scale k, 0 to 1 (every {}th Moving AI query)\n", a.every);
+  const experiments::WeightScaleSweep sweep =
+      experiments::weight_scale_sweep(maps, dir, a.every, a.runs, experiments::sweep_scales());
+  const experiments::WeightScaleCurve& all = sweep.curve("all");
+  const double chosen = experiments::largest_scale_within(all, kScaleRatioLimit);
+  std::string& b = rep.body;
+  b += fmt::format(
+      "## The sine weight's scale k\n\nThe improved JPS weighs its heuristic by w = 1 + k sin(min(alpha / "
+      "beta, "
+      "pi / 2)); the paper's equation lost its scale, and k = 1 is the literal reading (`--weight-scale`, "
+      "scenario `planner: {{weight_scale}}`, Python `PlannerOptions.weight_scale`). Each k on the three maps "
+      "(their one query, timed as Table 2) and on every {}th query of the Moving AI sets (means). The rule "
+      "for a default: the largest k whose mean length ratio over all Moving AI queries stays below {:g}: "
+      "**k = {:g}** here (the library's default is still k = 1, the literal reading).\n\n",
+      a.every, kScaleRatioLimit, chosen);
+  std::vector<std::vector<std::string>> rows;
+  Csv csv(out / "weight_scale.csv", {"set", "k", "mean_ratio", "mean_expanded", "mean_us"});
+  for (size_t i = 0; i < sweep.ks.size(); ++i) {
+    std::vector<std::string> row{fmt::format("{:g}", sweep.ks[i])};
+    for (const experiments::WeightScaleCurve& c : sweep.curves) {
+      const experiments::WeightScalePoint& p = c.points[i];
+      csv.row(
+          {c.set, fmt::format("{:g}", p.k), fmt::format("{:.6f}", p.ratio), f1(p.expanded), f2(p.time_us)});
+      if (!c.movingai || c.set == "all")
+        row.push_back(fmt::format("{:.4f} / {:.0f} / {:.1f}", p.ratio, p.expanded, p.time_us));
+    }
+    rows.push_back(std::move(row));
+  }
+  std::vector<std::string> header{"k"};
+  for (const experiments::WeightScaleCurve& c : sweep.curves) {
+    if (!c.movingai || c.set == "all")
+      header.push_back((c.movingai ? "Moving AI " + c.set : c.set) + ": ratio / nodes / us");
+  }
+  b += md_table(header, rows);
+  b += "Each Moving AI set's curve is in weight_scale.csv.\n\n";
+  weight_scale_figure(sweep, out, b);
+  csv.save();
+}
+
 // ---- the dynamic runs ---------------------------------------------------------------------
 
 const char* outcome_of(const sim::EpisodeResult& r) {
@@ -421,34 +497,40 @@ void dynamic_runs_table(const PaperArgs& a, const std::vector<DynamicRun>& runs,
       "same robot. The improved runs are run {} times (the classic once): the simulation is deterministic, "
       "so the trajectory is the same each time and the runs measure compute time. *Points* are the first "
       "plan's B-spline samples (0.5 m apart), the paper's \"trajectory points\"; *per point* is the "
-      "navigator's compute time of a whole run divided by them, the paper's \"time per step\" (350 s / 160 "
-      "points = 2.19 s).\n\n",
+      "navigator's compute time of a whole run divided by them, and *simulated per point* the simulated "
+      "time of the run divided by them: the paper's \"time per step\" (350 s / 160 points = 2.19 s) read "
+      "both ways (as simulated time it fits a robot at 73.1 m / 350 s = 0.21 m/s, the speed of its Figure "
+      "10); its rows give the 350 s and the 2.19 s under both readings, marked ?, as it does not say "
+      "which.\n\n",
       a.runs);
   std::vector<std::vector<std::string>> rows;
   Csv csv(out / "dynamic_runs.csv",
           {"scenario", "dwa", "success", "collision", "steps", "points", "plan_length_m", "driven_m",
-           "time_s", "cycle_us", "run_ms", "per_point_ms", "min_clearance_m", "replans"});
+           "time_s", "cycle_us", "run_ms", "per_point_ms", "sim_per_point_s", "min_clearance_m", "replans"});
   for (const DynamicRun& d : runs) {
     const sim::EpisodeResult& r = d.result;
-    const double per_point = d.reference_points > 0 ? d.run_ms / double(d.reference_points) : 0.0;
+    const double points = double(d.reference_points);
+    const double per_point = points > 0 ? d.run_ms / points : 0.0,
+                 sim_per_point = points > 0 ? r.time_s / points : 0.0;
     rows.push_back({d.scenario, d.dwa, outcome_of(r), std::to_string(r.steps),
                     std::to_string(d.reference_points), f1(d.reference_length), f1(r.path_length),
                     f1(r.time_s), f1(d.cycle_us), f1(d.run_ms), fmt::format("{:.3f} ms", per_point),
-                    f3(r.min_clearance), std::to_string(r.replans)});
+                    fmt::format("{:.2f} s", sim_per_point), f3(r.min_clearance), std::to_string(r.replans)});
     csv.row({d.scenario, d.dwa, r.success ? "1" : "0", r.collision ? "1" : "0", std::to_string(r.steps),
              std::to_string(d.reference_points), f3(d.reference_length), f3(r.path_length), f2(r.time_s),
-             f2(d.cycle_us), f3(d.run_ms), fmt::format("{:.5f}", per_point), f3(r.min_clearance),
-             std::to_string(r.replans)});
+             f2(d.cycle_us), f3(d.run_ms), fmt::format("{:.5f}", per_point),
+             fmt::format("{:.4f}", sim_per_point), f3(r.min_clearance), std::to_string(r.replans)});
   }
   for (const PaperDynamic& p : kPaperDynamic) {
     rows.push_back({fmt::format("*paper: {}*", p.scenario), "improved", "reached", "-",
-                    std::to_string(p.points), f1(p.length_m), "-", "-", "-", fmt::format("{:.0f} s", p.run_s),
-                    fmt::format("{:.2f} s", p.step_s), "-", "-"});
+                    std::to_string(p.points), f1(p.length_m), "-", fmt::format("{:.0f}?", p.run_s), "-",
+                    fmt::format("{:.0f} s?", p.run_s), fmt::format("{:.2f} s?", p.step_s),
+                    fmt::format("{:.2f} s?", p.step_s), "-", "-"});
   }
-  b += md_table(
-      {"scenario", "DWA", "outcome", "control cycles", "points", "plan [m]", "driven [m]", "time [s]",
-       "cycle [us]", "compute per run [ms]", "per point", "least clearance [m]", "replans"},
-      rows);
+  b += md_table({"scenario", "DWA", "outcome", "control cycles", "points", "plan [m]", "driven [m]",
+                 "time [s]", "cycle [us]", "compute per run [ms]", "per point", "simulated per point",
+                 "least clearance [m]", "replans"},
+                rows);
   csv.save();
 }
 
@@ -828,8 +910,9 @@ int run_paper(const PaperArgs& a) {
   AtomicDirectory staged(a.out);
   const fs::path out(staged.staging());
   Report rep;
-  paper_maps_section(a, out, rep);
+  const std::vector<MapTable> maps = paper_maps_section(a, out, rep);
   movingai_section(a, out, rep);
+  weight_scale_section(a, maps, out, rep);
   dynamic_section(a, out, rep);
   phases_section(a, out, rep);
   if (a.suites) suites_section(a, out, rep);

@@ -25,8 +25,8 @@ std::vector<PlannerEntry> table_entries() {
   return out;
 }
 
-// Mean search time of `runs` runs, each enough repeats of the query for >= 2 ms of searching
-// (a 50 x 50 map's search takes microseconds: single searches would time the clock).
+}  // namespace
+
 void time_planner(plan::GlobalPlanner& planner, const plan::PlanQuery& query, int runs, PlannerRun& out) {
   const double one = std::max(0.05, planner.plan(query).stats.search_us);  // also warms the caches
   out.repeats = int(std::clamp(std::ceil(2000.0 / one), 1.0, 100000.0));
@@ -41,8 +41,6 @@ void time_planner(plan::GlobalPlanner& planner, const plan::PlanQuery& query, in
   out.time_us = sum / runs;
   out.time_min_us = best;
 }
-
-}  // namespace
 
 const PlannerRun& MapTable::run(const std::string& label) const {
   for (const PlannerRun& p : planners) {
@@ -97,6 +95,11 @@ MapTable map_table(const std::string& experiments, const std::string& name, int 
 }
 
 std::vector<SetTable> movingai_tables(const std::string& movingai, int64_t every) {
+  return movingai_tables(movingai, every, table_entries());
+}
+
+std::vector<SetTable> movingai_tables(const std::string& movingai, int64_t every,
+                                      const std::vector<PlannerEntry>& entries) {
   if (!fs::is_directory(movingai)) {
     throw std::invalid_argument(movingai + ": no such directory (the Moving AI data; pass --data)");
   }
@@ -106,7 +109,6 @@ std::vector<SetTable> movingai_tables(const std::string& movingai, int64_t every
     if (e.is_directory()) sets.push_back(e.path());
   }
   std::sort(sets.begin() + 1, sets.end());
-  const std::vector<PlannerEntry> entries = table_entries();
   std::vector<SetTable> out;
   SetTable all{"all", 0, {}};
   auto named = [](const std::string& label) {

@@ -134,7 +134,7 @@ double nice_step(double span, double ticks = 8.0) {
 
 std::string number(double v) {
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", std::round(v * 1000.0) / 1000.0);
+  std::snprintf(buf, sizeof buf, "%g", std::round(v * 1000.0) / 1000.0 + 0.0);  // no "-0"
   return buf;
 }
 
@@ -619,6 +619,122 @@ void render_velocity(const std::string& trace_json_text, const std::string& out_
                    ": velocities (shaded: a mover within 2 m)");
     canvas.finish();
   });
+}
+
+namespace {
+
+// A panel's data range, widened a little (and to a span when all points agree).
+struct Range {
+  double lo = INFINITY, hi = -INFINITY;
+  void add(double v) {
+    lo = std::min(lo, v);
+    hi = std::max(hi, v);
+  }
+  void pad() {
+    const double span = hi - lo, m = span > 0.0 ? 0.06 * span : std::max(1e-3, 0.05 * std::abs(hi));
+    lo -= m;
+    hi += m;
+  }
+};
+
+constexpr Rgb kPalette[] = {{0.85, 0.1, 0.1}, {0.1, 0.25, 0.9}, {0.0, 0.6, 0.15},  {0.55, 0.1, 0.65},
+                            {0.9, 0.5, 0.0},  {0.1, 0.7, 0.8},  {0.5, 0.35, 0.15}, {0.9, 0.0, 0.75},
+                            {0.4, 0.4, 0.4},  {0.6, 0.7, 0.0},  {0.0, 0.35, 0.4},  {0.0, 0.0, 0.0}};
+
+void draw_chart_panel(cairo_t* cr, const ChartPanel& p, double left, double top, double w, double h) {
+  Range xs, ys;
+  for (const ChartCurve& c : p.curves) {
+    for (const Point2D q : c.points) {
+      xs.add(q.x);
+      ys.add(q.y);
+    }
+  }
+  if (xs.lo > xs.hi) xs = {0.0, 1.0};
+  if (ys.lo > ys.hi) ys = {0.0, 1.0};
+  xs.pad();
+  ys.pad();
+  auto px = [&](double x) { return left + (x - xs.lo) / (xs.hi - xs.lo) * w; };
+  auto py = [&](double y) { return top + h - (y - ys.lo) / (ys.hi - ys.lo) * h; };
+  cairo_set_font_size(cr, 10.0);
+  for (size_t i = 0; i < p.curves.size(); ++i) {
+    const ChartCurve& c = p.curves[i];
+    colour(cr, kPalette[i]);
+    cairo_set_line_width(cr, 1.6);
+    for (size_t k = 0; k < c.points.size(); ++k) {
+      const double x = px(c.points[k].x), y = py(c.points[k].y);
+      if (k == 0) {
+        cairo_move_to(cr, x, y);
+      } else {
+        cairo_line_to(cr, x, y);
+      }
+    }
+    cairo_stroke(cr);
+    for (size_t k = 0; k < c.points.size(); ++k) {
+      const double x = px(c.points[k].x), y = py(c.points[k].y);
+      disc(cr, x, y, 2.6);
+      if (k < c.labels.size() && !c.labels[k].empty()) {
+        cairo_move_to(cr, x + 4, y - 4);
+        cairo_show_text(cr, c.labels[k].c_str());
+      }
+    }
+  }
+  colour(cr, kBlack);
+  cairo_set_line_width(cr, 1.0);
+  cairo_rectangle(cr, left, top, w, h);
+  cairo_stroke(cr);
+  cairo_set_font_size(cr, 11.0);
+  const double ystep = nice_step(ys.hi - ys.lo, 6.0), xstep = nice_step(xs.hi - xs.lo, 5.0);
+  for (double v = std::ceil(ys.lo / ystep) * ystep; v <= ys.hi + 1e-12; v += ystep) {
+    cairo_move_to(cr, left, py(v));
+    cairo_line_to(cr, left - 4, py(v));
+    cairo_stroke(cr);
+    label(cr, left, py(v), number(v), false);
+  }
+  for (double v = std::ceil(xs.lo / xstep) * xstep; v <= xs.hi + 1e-12; v += xstep) {
+    cairo_move_to(cr, px(v), top + h);
+    cairo_line_to(cr, px(v), top + h + 4);
+    cairo_stroke(cr);
+    label(cr, px(v), top + h, number(v), true);
+  }
+  label(cr, left + w / 2, top + h + 18, p.x_axis, true);
+  cairo_move_to(cr, left - 52, top + h / 2 + 40);
+  cairo_save(cr);
+  cairo_rotate(cr, -kPi / 2);
+  cairo_show_text(cr, p.y_axis.c_str());
+  cairo_restore(cr);
+}
+
+}  // namespace
+
+void render_chart(const std::vector<ChartPanel>& panels, const std::string& out_path,
+                  const RenderOptions& o) {
+  check_options(out_path, o);
+  if (panels.empty()) throw std::invalid_argument("a chart needs a panel");
+  for (const ChartPanel& p : panels) {
+    if (p.curves.size() > std::size(kPalette))
+      throw std::invalid_argument("a chart panel draws at most 12 curves");
+    for (const ChartCurve& c : p.curves) {
+      for (const Point2D q : c.points) {
+        if (!std::isfinite(q.x) || !std::isfinite(q.y))
+          throw std::invalid_argument("chart curve " + c.name + ": a point is not finite");
+      }
+    }
+  }
+  const double left = 70, gap = 80, right = 190, top = 40, panel_h = 300, bottom = 56;
+  const double n = double(panels.size());
+  const double w = (double(o.width_px) - left - right - gap * (n - 1)) / n;
+  if (w < 80) throw std::invalid_argument("the picture is too narrow for its panels (a larger --width)");
+  Canvas canvas(out_path, o.width_px, top + panel_h + bottom);
+  cairo_t* cr = canvas.cr();
+  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+  for (size_t i = 0; i < panels.size(); ++i)
+    draw_chart_panel(cr, panels[i], left + double(i) * (w + gap), top, w, panel_h);
+  std::vector<LegendEntry> legend;
+  for (size_t i = 0; i < panels.front().curves.size(); ++i)
+    legend.push_back({kPalette[i], panels.front().curves[i].name.c_str()});
+  draw_legend(cr, double(o.width_px) - 10, top, legend);
+  draw_title(cr, left, o.title);
+  canvas.finish();
 }
 
 }  // namespace gridnav::report

@@ -27,6 +27,7 @@ COLUMNS = {
     "phases.csv": ["scenario", "dwa", "phases", "success_rate", "success_lo", "success_hi", "collision_rate",
                    "collisions_moving", "collisions_hit", "timeout_rate", "paired"],
     "suites.csv": ["suite", "dwa", "cases", "success_rate", "collision_rate"],
+    "weight_scale.csv": ["set", "k", "mean_ratio", "mean_expanded"],
 }
 
 

@@ -594,6 +594,30 @@ class Paper(unittest.TestCase):
         for part in ("Table 2: the paper's three maps", "Ablation", "Table 2 on the Moving AI sets"):
             self.assertIn(part, self.report)
 
+    def test_the_weight_scale_sweep(self):
+        """k from 0 to 1 on the three maps and the Moving AI sets: a point per k and set, the rule's
+        pick printed, the picture drawn; the trend (k = 1 expands fewer nodes than k = 0 and keeps
+        paths at least as long on the Moving AI mean; k = 0 is optimal on the three maps)."""
+        header, rows = self.csv("weight_scale.csv")
+        self.assertEqual(header, ["set", "k", "mean_ratio", "mean_expanded", "mean_us"])
+        by = {}
+        for r in rows:
+            by.setdefault(r[0], []).append((float(r[1]), float(r[2]), float(r[3])))
+        for s in ("simple", "standard", "complex", "all", "dao", "random40"):
+            self.assertEqual([p[0] for p in by[s]], [i / 10 for i in range(11)], s)
+        for s in ("simple", "standard", "complex"):
+            self.assertAlmostEqual(by[s][0][1], 1.0, delta=1e-9)
+        k0, k1 = by["all"][0], by["all"][-1]
+        self.assertLess(k1[2], k0[2])
+        self.assertGreaterEqual(k1[1], k0[1])
+        for r in by["all"]:
+            self.assertGreaterEqual(r[1], 1.0 - 1e-6)
+        section = self.report.split("## The sine weight's scale k")[1].split("\n## ")[0]
+        self.assertRegex(section, r"\*\*k = [0-9.]+\*\* here")
+        self.assertIn("](weight_scale.png)", section)
+        for ext in (".png", ".svg"):
+            self.assertGreater(os.path.getsize(os.path.join(self.out, "weight_scale" + ext)), 1000)
+
     def test_figures_exist_and_are_in_the_report(self):
         for fig in ("fig5_simple_jps-improved", "fig6_standard_bijps", "fig7_complex_jps",
                     "traj_standard_dynamic_improved", "traj_complex_dynamic_improved",

@@ -294,5 +294,41 @@ TEST(Render, PlanShowsExpandedNodesPathAndCurve) {
   EXPECT_THROW(render_plan(pic, ::testing::TempDir() + "/x.gif"), std::invalid_argument);
 }
 
+TEST(Render, ChartDrawsEachCurveInItsColourAndRefusesBadPoints) {
+  const std::string path = ::testing::TempDir() + "/gridnav_chart_test.png";
+  ChartCurve a{"first", {{1.0, 1.0}, {1.01, 0.8}, {1.02, 0.5}}, {"k=0", "", "k=1"}};
+  ChartCurve b{"second", {{1.0, 1.0}, {1.05, 0.9}}, {}};
+  const ChartPanel left{"length ratio", "nodes", {a, b}}, right{"length ratio", "time", {a, b}};
+  RenderOptions o;
+  o.width_px = 900;
+  o.title = "a chart";
+  render_chart({left, right}, path, o);
+  cairo_surface_t* png = cairo_image_surface_create_from_png(path.c_str());
+  ASSERT_EQ(cairo_surface_status(png), CAIRO_STATUS_SUCCESS);
+  EXPECT_EQ(cairo_image_surface_get_width(png), 900);
+  // The panels: 70 px from the left, 80 px apart, the legend's 190 px on the right, from y = 40.
+  const double w = (900.0 - 70 - 190 - 80) / 2;
+  int red_left = 0, red_right = 0, blue = 0;
+  for (int y = 40; y < 340; ++y) {
+    for (int x = 71; x < 70 + 2 * w + 80; ++x) {
+      const Pixel p = at(png, x, y);
+      const bool red = p.r > 180 && p.g < 70 && p.b < 70;
+      (x < 70 + w ? red_left : red_right) += red;
+      blue += p.b > 180 && p.r < 80 && p.g < 110;
+    }
+  }
+  EXPECT_GT(red_left, 100);  // the first curve in both panels
+  EXPECT_GT(red_right, 100);
+  EXPECT_GT(blue, 100);  // the second
+  cairo_surface_destroy(png);
+  std::remove(path.c_str());
+  EXPECT_THROW(render_chart({}, path, o), std::invalid_argument);
+  ChartCurve bad{"bad", {{1.0, NAN}}, {}};
+  EXPECT_THROW(render_chart({{"x", "y", {bad}}}, path, o), std::invalid_argument);
+  EXPECT_THROW(render_chart({{"x", "y", std::vector<ChartCurve>(13, a)}}, path, o), std::invalid_argument);
+  EXPECT_THROW(render_chart({left}, ::testing::TempDir() + "/x.gif", o), std::invalid_argument);
+  EXPECT_FALSE(std::ifstream(path).good());  // a refused chart writes nothing
+}
+
 }  // namespace
 }  // namespace gridnav::report

@@ -51,6 +51,14 @@ struct SetTable {
 
 /// One table per subdirectory of `movingai` holding .scen files, sorted by name, then "all".
 std::vector<SetTable> movingai_tables(const std::string& movingai, int64_t every);
+/// The same with other planners than Table 2's.
+std::vector<SetTable> movingai_tables(const std::string& movingai, int64_t every,
+                                      const std::vector<PlannerEntry>& entries);
+
+/// Times one query: `runs` runs, each the mean of enough repeats for >= 2 ms of searching (a
+/// 50 x 50 map's search takes microseconds); fills time_us (the runs' mean), time_min_us and
+/// repeats.
+void time_planner(plan::GlobalPlanner& planner, const plan::PlanQuery& query, int runs, PlannerRun& out);
 
 /// One dynamic scenario driven `runs` times with one DWA evaluation (the same trajectory each
 /// time: the simulation is deterministic; the runs measure the compute time).

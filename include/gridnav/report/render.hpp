@@ -47,4 +47,24 @@ void render_plan(const PlanPicture& picture, const std::string& out_path, const 
 void render_velocity(const std::string& trace_json_text, const std::string& out_path,
                      const RenderOptions& options = {});
 
+/// One curve of a chart: its points in order, each optionally labelled (e.g. the parameter).
+struct ChartCurve {
+  std::string name;
+  std::vector<Point2D> points;
+  std::vector<std::string> labels;  // empty, or one per point ("" for none)
+};
+
+/// One panel of a chart: its axes' names and its curves.
+struct ChartPanel {
+  std::string x_axis, y_axis;
+  std::vector<ChartCurve> curves;
+};
+
+/// Panels side by side, each curve a line with a marker at every point and its labels beside
+/// them, in a colour of its own, one legend of the curves' names (taken from the first panel:
+/// the panels draw the same curves). Same errors as render_trace; std::invalid_argument for no
+/// panel, a point that is not finite, or more than 12 curves.
+void render_chart(const std::vector<ChartPanel>& panels, const std::string& out_path,
+                  const RenderOptions& options);
+
 }  // namespace gridnav::report
