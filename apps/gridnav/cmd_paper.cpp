@@ -17,6 +17,7 @@
 #include "gridnav/report/claims.hpp"
 #include "gridnav/report/render.hpp"
 #include "gridnav/report/replay.hpp"
+#include "gridnav/report/stats.hpp"
 #include "gridnav/report/tables.hpp"
 #include "suites.hpp"
 
@@ -147,6 +148,7 @@ void table2_tables(const PaperArgs& a, const std::vector<MapTable>& tables, cons
 // The improved JPS against original JPS on one map, beside the paper's figures.
 struct MapReduction {
   double nodes, time, paper_nodes, paper_time;  // reductions [%]
+  report::MeanInterval time_interval;           // of the time reduction [%] (the runs' spread)
   double length;                                // length change against JPS [%]
   double spline;                                // the curve's length change against its polyline [%]
   double bijps_longer;                          // bijps's length against the improved JPS's [%]
@@ -161,6 +163,7 @@ MapReduction map_reduction(const MapTable& t, const PaperMap& pm) {
           reduction(jps.time_us, imp.time_us),
           reduction(pm.jps_nodes, pm.improved_nodes),
           reduction(pm.jps_s, pm.improved_s),
+          report::reduction_interval(report::mean_interval(jps.run_us), report::mean_interval(imp.run_us)),
           100.0 * (imp.length_m / jps.length_m - 1.0),
           100.0 * t.curve.length_increase,
           100.0 * (bi.length_m / imp.length_m - 1.0),
@@ -173,8 +176,8 @@ void reductions_table(const std::vector<MapTable>& tables, const fs::path& out, 
   std::vector<std::vector<std::string>> rows;
   Csv red(out / "table2_reductions.csv",
           {"map", "jps_expanded", "improved_expanded", "nodes_reduction_pct", "paper_nodes_reduction_pct",
-           "jps_time_us", "improved_time_us", "time_reduction_pct", "paper_time_reduction_pct",
-           "length_change_pct"});
+           "jps_time_us", "improved_time_us", "time_reduction_pct", "time_reduction_lo", "time_reduction_hi",
+           "paper_time_reduction_pct", "length_change_pct"});
   for (size_t i = 0; i < tables.size(); ++i) {
     const MapTable& t = tables[i];
     const PaperMap& pm = kPaperMaps[i];
@@ -184,15 +187,18 @@ void reductions_table(const std::vector<MapTable>& tables, const fs::path& out, 
     rows.push_back(
         {t.name, fmt::format("{} -> {}", jps.result.stats.expanded, imp.result.stats.expanded), pct(r.nodes),
          fmt::format("{} -> {}: {}", pm.jps_nodes, pm.improved_nodes, pct(r.paper_nodes)),
-         fmt::format("{} -> {} us", f2(jps.time_us), f2(imp.time_us)), pct(r.time),
+         fmt::format("{} -> {} us", f2(jps.time_us), f2(imp.time_us)),
+         fmt::format("{} [{:.1f}, {:.1f}]", pct(r.time), r.time_interval.lo, r.time_interval.hi),
          fmt::format("{} -> {} s: {}", pm.jps_s, pm.improved_s, pct(r.paper_time)), signed_pct(r.length)});
     red.row({t.name, std::to_string(jps.result.stats.expanded), std::to_string(imp.result.stats.expanded),
-             f2(r.nodes), f2(r.paper_nodes), f3(jps.time_us), f3(imp.time_us), f2(r.time), f2(r.paper_time),
-             f3(r.length)});
+             f2(r.nodes), f2(r.paper_nodes), f3(jps.time_us), f3(imp.time_us), f2(r.time),
+             f2(r.time_interval.lo), f2(r.time_interval.hi), f2(r.paper_time), f3(r.length)});
   }
-  b += md_table({"map", "expanded (ours)", "reduction (ours)", "paper", "time (ours)", "reduction (ours)",
-                 "paper", "length change (ours)"},
+  b += md_table({"map", "expanded (ours)", "reduction (ours)", "paper", "time (ours)",
+                 "reduction (ours) [95% interval]", "paper", "length change (ours)"},
                 rows);
+  b += "The time reduction's interval is conservative: the reductions at the ends of both planners' 95% t "
+       "intervals over the runs (each run's mean of its repeats); with one run it is unknown.\n\n";
   red.save();
 }
 
@@ -204,7 +210,7 @@ void table2_claims(const std::vector<MapTable>& tables, Report& rep) {
     const std::string& name = tables[i].name;
     const MapReduction r = map_reduction(tables[i], kPaperMaps[i]);
     nodes_cases.push_back({name, r.nodes, r.paper_nodes, r.nodes > 0.0});
-    time_cases.push_back({name, r.time, r.paper_time, r.time > 0.0});
+    time_cases.push_back({name, r.time, r.paper_time, r.time > 0.0, r.time_interval.lo, r.time_interval.hi});
     length_cases.push_back({name, r.length, NAN, std::abs(r.length) < 1e-6});
     spline_cases.push_back({name, r.spline, NAN, std::abs(r.spline) < 2.0});
     bijps_cases.push_back({name, r.bijps_longer, NAN, r.bijps_worse});
@@ -758,16 +764,16 @@ void phases_section(const PaperArgs& a, const fs::path& out, Report& rep) {
   b += md_table(
       {"scenario", "DWA", "reached", "collisions", "driving / hit", "cycle [us]", "against classic"}, table);
   const double share = runs > 0 ? 100.0 * reached / runs : 0.0;
+  const report::Rate reached_rate = report::wilson(reached, runs);
   rep.claims.push_back(
       {"The hybrid navigator is safe among moving obstacles",
        fmt::format("(tested here with {} random mover phases per dynamic scenario).", a.phases),
        "the target: >= 98% of the runs reached, no collision",
        {{"reached >= 98%", share, NAN, runs > 0 && reached >= int(std::ceil(0.98 * runs))},
         {"no collision", double(collisions), NAN, collisions == 0}},
-       fmt::format(
-           "the improved navigator reaches the goal in {} of {} runs ({:.1f}%) with {} collisions ({} of "
-           "them driving into the mover); against the classic evaluation on the same draws: {}.",
-           reached, runs, share, collisions, moving, joined(paired)),
+       fmt::format("the improved navigator reaches the goal in {} of {} runs ({}) with {} collisions ({} of "
+                   "them driving into the mover); against the classic evaluation on the same draws: {}.",
+                   reached, runs, reached_rate.text(), collisions, moving, joined(paired)),
        "runs reached [%]; collisions"});
   csv.save();
 }
@@ -928,7 +934,10 @@ int run_paper(const PaperArgs& a) {
         "pictures as PNG and SVG.\n\n"
      << "## The paper's claims\n\n"
      << "Each claim with the rule a case is judged by and how many cases hold (every one: confirmed; some: "
-        "confirmed only in part; none: not confirmed); the cases and their values are in claims.csv.\n\n";
+        "confirmed only in part; none: not confirmed). Where the paper gives a figure or ours has a 95% "
+        "interval (search times: the runs' spread), a case is evidence only with at least half the paper's "
+        "effect and an interval apart from zero: every case holding, not each with evidence, is "
+        "*direction only*. The cases and their values are in claims.csv.\n\n";
   for (const report::Claim& c : rep.claims) md << report::claim_markdown(c);
   md << "\n" << rep.body;
   write_file_atomic((out / "claims.csv").string(), report::claims_csv(rep.claims));

@@ -8,6 +8,7 @@
 #include "bindings.hpp"
 #include "gridnav/experiments/movingai.hpp"
 #include "gridnav/experiments/paper.hpp"
+#include "gridnav/experiments/weight_scale.hpp"
 #include "gridnav/plan/planner.hpp"
 
 namespace gridnav::python {
@@ -89,6 +90,7 @@ void bind_map_table(py::module_& m) {
       .def_readonly("ratio", &P::ratio, "length / the optimum (Dijkstra's)")
       .def_readonly("time_us", &P::time_us, "[us] mean over the runs of the mean search time")
       .def_readonly("time_min_us", &P::time_min_us, "[us] the fastest run's mean search time")
+      .def_readonly("run_us", &P::run_us, "[us] each run's mean search time")
       .def_readonly("repeats", &P::repeats, "searches in each run (enough for >= 2 ms)");
   using T = experiments::MapTable;
   py::class_<T>(m, "MapTable", "The paper's Table 2 on one of its maps (paper_map_table)")
@@ -113,6 +115,34 @@ void bind_map_table(py::module_& m) {
       },
       py::arg("experiments"), py::arg("name"), py::arg("runs") = 10,
       "The report's Table 2 on experiments/scenarios/<name>_static.yaml: each planner timed over runs runs");
+}
+
+void bind_weight_scale(py::module_& m) {
+  using P = experiments::WeightScalePoint;
+  py::class_<P>(m, "WeightScalePoint", "One sine-weight scale k on one map or set (weight_scale_sweep)")
+      .def_readonly("k", &P::k, "the scale")
+      .def_readonly("ratio", &P::ratio, "mean path length / the optimum")
+      .def_readonly("expanded", &P::expanded, "mean expanded nodes")
+      .def_readonly("time_us", &P::time_us, "[us] mean search time");
+  using C = experiments::WeightScaleCurve;
+  py::class_<C>(m, "WeightScaleCurve", "One map or Moving AI set of the sweep: a point per k")
+      .def_readonly("set", &C::set, "simple, standard, complex, a Moving AI set, or 'all'")
+      .def_readonly("movingai", &C::movingai, "a Moving AI set (else one of the paper's maps)")
+      .def_readonly("points", &C::points, "one WeightScalePoint per k");
+  m.def(
+      "weight_scale_sweep",
+      [](const std::vector<experiments::MapTable>& maps, const std::string& movingai, int64_t every, int runs,
+         const std::vector<double>& ks) {
+        if (runs < 1) throw py::value_error("runs must be at least 1");
+        py::gil_scoped_release release;
+        return experiments::weight_scale_sweep(maps, movingai, every, runs, ks).curves;
+      },
+      py::arg("maps"), py::arg("movingai"), py::arg("every") = 40, py::arg("runs") = 10,
+      py::arg("ks") = experiments::sweep_scales(),
+      "The report's sweep of the sine weight's scale k: the improved JPS with each k on each MapTable's "
+      "query and on every every-th Moving AI query (the paper's maps, each set, then 'all')");
+  m.def("largest_scale_within", &experiments::largest_scale_within, py::arg("curve"), py::arg("limit") = 1.01,
+        "The rule for the default k: the largest k whose mean length ratio stays below limit (-1: none)");
 }
 
 void bind_dynamic_run(py::module_& m) {
@@ -157,6 +187,7 @@ void bind_paper(py::module_& m) {
   bind_tally(m);
   bind_movingai(m);
   bind_map_table(m);
+  bind_weight_scale(m);
   bind_dynamic_run(m);
 }
 

@@ -35,6 +35,7 @@ void time_planner(plan::GlobalPlanner& planner, const plan::PlanQuery& query, in
     double us = 0.0;
     for (int k = 0; k < out.repeats; ++k) us += planner.plan(query).stats.search_us;
     us /= out.repeats;
+    out.run_us.push_back(us);
     sum += us;
     best = std::min(best, us);
   }

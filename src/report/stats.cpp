@@ -27,6 +27,47 @@ Rate wilson(int k, int n, double z) {
   return r;
 }
 
+double student_t95(int df) {
+  // Two-sided 95% (the 0.975 quantile), df = 1..30, then 40, 60, 100 (the standard table).
+  static constexpr double kT[] = {12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228,
+                                  2.201,  2.179, 2.160, 2.145, 2.131, 2.120, 2.110, 2.101, 2.093, 2.086,
+                                  2.080,  2.074, 2.069, 2.064, 2.060, 2.056, 2.052, 2.048, 2.045, 2.042};
+  if (df < 1) return INFINITY;
+  if (df <= 30) return kT[df - 1];
+  if (df <= 40) return 2.021;
+  if (df <= 60) return 2.000;
+  if (df <= 100) return 1.984;
+  return 1.960;
+}
+
+MeanInterval mean_interval(const std::vector<double>& values) {
+  MeanInterval m;
+  m.n = values.size();
+  if (values.empty()) return m;
+  double sum = 0.0;
+  for (const double v : values) sum += v;
+  m.mean = sum / double(m.n);
+  if (m.n < 2) return m;
+  double ss = 0.0;
+  for (const double v : values) ss += (v - m.mean) * (v - m.mean);
+  const double half = student_t95(int(m.n) - 1) * std::sqrt(ss / double(m.n - 1) / double(m.n));
+  m.lo = m.mean - half;
+  m.hi = m.mean + half;
+  return m;
+}
+
+MeanInterval reduction_interval(const MeanInterval& before, const MeanInterval& after) {
+  MeanInterval r;
+  r.n = std::min(before.n, after.n);
+  r.mean = before.mean > 0.0 ? 100.0 * (1.0 - after.mean / before.mean) : 0.0;
+  const bool known = std::isfinite(before.lo) && std::isfinite(before.hi) && std::isfinite(after.lo) &&
+                     std::isfinite(after.hi) && before.lo > 0.0;
+  if (!known) return r;
+  r.lo = 100.0 * (1.0 - after.hi / before.lo);
+  r.hi = 100.0 * (1.0 - after.lo / before.hi);
+  return r;
+}
+
 std::string Paired::text(const std::string& a, const std::string& b) const {
   char t[96];
   std::snprintf(t, sizeof t, " (McNemar p = %.3g%s)", p, significant() ? "" : ", not significant");

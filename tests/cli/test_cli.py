@@ -542,7 +542,8 @@ class Paper(unittest.TestCase):
         claims = self.report.split("## The paper's claims")[1].split("\n## ")[0]
         bullets = [l for l in claims.splitlines() if l.startswith("- ")]
         self.assertGreaterEqual(len(bullets), 10)
-        verdicts = ("**Confirmed**", "**Not confirmed**", "**Confirmed only in part**", "Not a claim")
+        verdicts = ("**Confirmed**", "**Direction only**", "**Not confirmed**", "**Confirmed only in part**",
+                    "Not a claim")
         for b in bullets:
             self.assertTrue(any(v in b for v in verdicts), b)
 
@@ -564,15 +565,25 @@ class Paper(unittest.TestCase):
 
     def test_the_claims_as_data_agree_with_their_cases(self):
         header, rows = self.csv("claims.csv")
-        self.assertEqual(header, ["claim", "verdict", "rule", "case", "measure", "measured", "paper", "holds"])
+        self.assertEqual(header, ["claim", "verdict", "rule", "case", "measure", "measured", "paper", "holds",
+                                  "lo", "hi", "evident"])
         by_claim = {}
         for r in rows:
             by_claim.setdefault(r[0], []).append(r)
         self.assertGreaterEqual(len(by_claim), 10)
         for claim, lines in by_claim.items():
-            holds = [r[7] == "yes" for r in lines if r[3]]
-            expected = ("not judged" if not holds else "confirmed" if all(holds)
-                        else "not confirmed" if not any(holds) else "confirmed only in part")
+            cases = [r for r in lines if r[3]]
+            holds = [r[7] == "yes" for r in cases]
+            for r in cases:  # evident: holds, at least half the paper's effect, the interval apart from 0
+                m, paper = float(r[5]), float(r[6]) if r[6] else None
+                lo, hi = (float(r[8]), float(r[9])) if r[8] else (None, None)
+                half = paper is None or (m * paper > 0 and abs(m) >= 0.5 * abs(paper))
+                apart = lo is None or (lo > 0 and hi > 0) or (lo < 0 and hi < 0)
+                self.assertEqual(r[10] == "yes", r[7] == "yes" and half and apart, r)
+            evident = [r[10] == "yes" for r in cases]
+            expected = ("not judged" if not holds else "not confirmed" if not any(holds)
+                        else "confirmed only in part" if not all(holds)
+                        else "confirmed" if all(evident) else "direction only")
             self.assertEqual({r[1] for r in lines}, {expected}, claim)
             self.assertIn("*" + claim + "*", self.report)  # each claim is in the report too
 

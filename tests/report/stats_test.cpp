@@ -49,5 +49,35 @@ TEST(Stats, CycleSummary) {
   EXPECT_EQ(cycle_stats({}).count, 0U);
 }
 
+TEST(Stats, MeanIntervalWithStudentsT) {
+  EXPECT_DOUBLE_EQ(student_t95(1), 12.706);
+  EXPECT_DOUBLE_EQ(student_t95(9), 2.262);
+  EXPECT_DOUBLE_EQ(student_t95(1000), 1.960);
+  EXPECT_TRUE(std::isinf(student_t95(0)));
+  // 1, 2, 3: mean 2, s = 1, half = 4.303 / sqrt(3).
+  const MeanInterval m = mean_interval({1.0, 2.0, 3.0});
+  EXPECT_EQ(m.n, 3u);
+  EXPECT_DOUBLE_EQ(m.mean, 2.0);
+  EXPECT_NEAR(m.lo, 2.0 - 4.303 / std::sqrt(3.0), 1e-12);
+  EXPECT_NEAR(m.hi, 2.0 + 4.303 / std::sqrt(3.0), 1e-12);
+  const MeanInterval one = mean_interval({5.0});  // one run: no spread, so no interval
+  EXPECT_DOUBLE_EQ(one.mean, 5.0);
+  EXPECT_TRUE(std::isinf(one.lo) && std::isinf(one.hi));
+  EXPECT_EQ(mean_interval({}).n, 0u);
+}
+
+TEST(Stats, ReductionIntervalIsTheReductionsAtTheEnds) {
+  const MeanInterval before = mean_interval({9.0, 10.0, 11.0}), after = mean_interval({5.0, 6.0, 7.0});
+  const MeanInterval r = reduction_interval(before, after);
+  EXPECT_DOUBLE_EQ(r.mean, 40.0);
+  EXPECT_NEAR(r.lo, 100.0 * (1.0 - after.hi / before.lo), 1e-12);
+  EXPECT_NEAR(r.hi, 100.0 * (1.0 - after.lo / before.hi), 1e-12);
+  EXPECT_LT(r.lo, r.mean);
+  EXPECT_GT(r.hi, r.mean);
+  // Unknown when a side's interval is (one run), or before's reaches zero.
+  EXPECT_TRUE(std::isinf(reduction_interval(mean_interval({10.0}), after).lo));
+  EXPECT_TRUE(std::isinf(reduction_interval(mean_interval({-1.0, 1.0}), after).hi));
+}
+
 }  // namespace
 }  // namespace gridnav::report

@@ -19,10 +19,11 @@ struct PlannerRun {
   std::string label;        // astar, jps, bijps, jps-improved, jps-imp:prune, ...
   plan::PlanResult result;  // with the expanded cells
   double length_m = 0.0;
-  double ratio = 0.0;        // length / the optimum (Dijkstra's)
-  double time_us = 0.0;      // mean over the runs of the mean search time in each run
-  double time_min_us = 0.0;  // the fastest run's
-  int repeats = 0;           // searches in each run (enough for >= 2 ms)
+  double ratio = 0.0;          // length / the optimum (Dijkstra's)
+  double time_us = 0.0;        // mean over the runs of the mean search time in each run
+  double time_min_us = 0.0;    // the fastest run's
+  std::vector<double> run_us;  // each run's mean search time
+  int repeats = 0;             // searches in each run (enough for >= 2 ms)
 };
 
 /// Table 2 on one of the paper's maps (from its static scenario; the map as a point robot's
@@ -56,8 +57,8 @@ std::vector<SetTable> movingai_tables(const std::string& movingai, int64_t every
                                       const std::vector<PlannerEntry>& entries);
 
 /// Times one query: `runs` runs, each the mean of enough repeats for >= 2 ms of searching (a
-/// 50 x 50 map's search takes microseconds); fills time_us (the runs' mean), time_min_us and
-/// repeats.
+/// 50 x 50 map's search takes microseconds); fills time_us (the runs' mean), time_min_us, run_us
+/// and repeats.
 void time_planner(plan::GlobalPlanner& planner, const plan::PlanQuery& query, int runs, PlannerRun& out);
 
 /// One dynamic scenario driven `runs` times with one DWA evaluation (the same trajectory each

@@ -1,6 +1,7 @@
 #pragma once
 // The statistics the suites report: rates with Wilson score intervals, paired comparisons of two
 // evaluations on the same worlds (McNemar's exact test), and control-cycle summaries.
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,24 @@ struct Rate {
   std::string text() const;
 };
 Rate wilson(int k, int n, double z = 1.959963984540054);
+
+/// The two-sided 95% quantile of Student's t with `df` degrees of freedom (df >= 1; 1.96 beyond
+/// 100); +inf for df < 1.
+double student_t95(int df);
+
+/// A mean with its 95% t interval; with fewer than two values the interval is unknown
+/// (-inf, +inf), as it must be for a verdict that asks it to exclude zero.
+struct MeanInterval {
+  double mean = 0.0, lo = -INFINITY, hi = INFINITY;
+  size_t n = 0;
+};
+MeanInterval mean_interval(const std::vector<double>& values);
+
+/// [%] the reduction 100 (1 - after / before) of two independently measured means, with a
+/// conservative 95% interval: the reductions at the ends of both means' intervals (the lower
+/// from after's upper end over before's lower end). Unknown (+-inf) when either interval is, or
+/// before's interval reaches zero.
+MeanInterval reduction_interval(const MeanInterval& before, const MeanInterval& after);
 
 /// McNemar's test on paired outcomes (a[i], b[i]) of two evaluations on the same worlds:
 /// b_only = worlds only b succeeds on, a_only = only a; p = the exact two-sided binomial p-value
