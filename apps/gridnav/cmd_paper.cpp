@@ -202,6 +202,84 @@ void reductions_table(const std::vector<MapTable>& tables, const fs::path& out, 
   red.save();
 }
 
+// ---- against a Euclidean JPS, the paper's baseline --------------------------------------
+
+// The improved JPS against one baseline on one map: reductions [%] and the length change [%].
+struct AgainstBaseline {
+  double nodes, time, length;
+  report::MeanInterval time_interval;
+};
+
+AgainstBaseline against(const MapTable& t, const std::string& baseline) {
+  const PlannerRun& base = t.run(baseline);
+  const PlannerRun& imp = t.run("jps-improved");
+  return {reduction(double(base.result.stats.expanded), double(imp.result.stats.expanded)),
+          reduction(base.time_us, imp.time_us), 100.0 * (imp.length_m / base.length_m - 1.0),
+          report::reduction_interval(report::mean_interval(base.run_us), report::mean_interval(imp.run_us))};
+}
+
+// The mean over the maps, its interval the mean of the ends (each a conservative bound).
+AgainstBaseline mean_against(const std::vector<MapTable>& tables, const std::string& baseline) {
+  AgainstBaseline m{0, 0, 0, {}};
+  m.time_interval.lo = m.time_interval.hi = 0.0;
+  for (const MapTable& t : tables) {
+    const AgainstBaseline a = against(t, baseline);
+    const double n = double(tables.size());
+    m.nodes += a.nodes / n;
+    m.time += a.time / n;
+    m.length += a.length / n;
+    m.time_interval.lo += a.time_interval.lo / n;
+    m.time_interval.hi += a.time_interval.hi / n;
+  }
+  m.time_interval.mean = m.time;
+  return m;
+}
+
+// The paper's baseline is a Euclidean JPS ("Traditional methods typically adopt the Euclidean\n// distance"):
+// jps-imp:none, the improved planner with the pruning and the weight off. Ours, jps, is octile. Both beside
+// each other, and the abstract's means over the three maps.
+void euclidean_baseline(const std::vector<MapTable>& tables, Report& rep) {
+  constexpr double kPaperNodes = 60.9, kPaperTime = 36.7;  // the abstract: the means of Table 2
+  std::string& b = rep.body;
+  b += "### Against a Euclidean JPS, the paper's baseline\n\n"
+       "The paper's original JPS uses the Euclidean heuristic (\"Traditional methods typically adopt the "
+       "Euclidean distance\"); ours (`jps`) is octile. `jps-imp:none` is a Euclidean JPS (the improved "
+       "planner's code with the pruning and the weight off). The improved JPS against each, and the means "
+       "over the three maps beside the abstract's 60.9% fewer nodes and 36.7% less time.\n\n";
+  std::vector<std::vector<std::string>> rows;
+  auto row = [&](const std::string& name, const AgainstBaseline& e, const AgainstBaseline& o) {
+    auto time = [](const AgainstBaseline& x) {
+      return fmt::format("{} [{:.1f}, {:.1f}]", pct(x.time), x.time_interval.lo, x.time_interval.hi);
+    };
+    rows.push_back(
+        {name, pct(e.nodes), time(e), signed_pct(e.length), pct(o.nodes), time(o), signed_pct(o.length)});
+  };
+  for (const MapTable& t : tables) row(t.name, against(t, "jps-imp:none"), against(t, "jps"));
+  const AgainstBaseline me = mean_against(tables, "jps-imp:none"), mo = mean_against(tables, "jps");
+  row("**mean**", me, mo);
+  rows.push_back({"*paper*", pct(kPaperNodes), pct(kPaperTime), "similar", "", "", ""});
+  b += md_table({"map", "nodes vs Euclidean JPS", "time vs Euclidean JPS", "length vs Euclidean JPS",
+                 "nodes vs octile JPS", "time vs octile JPS", "length vs octile JPS"},
+                rows);
+  auto similar = [](double length) { return std::abs(length) <= 2.0; };
+  rep.claims.push_back(
+      {"On average over the three maps, 60.9% fewer expanded nodes and 36.7% less search time than the "
+       "original JPS, with similar path lengths (the abstract).",
+       "(the paper's baseline is a Euclidean JPS; ours is octile: judged against both).",
+       "fewer nodes, less time, a mean length within 2% of the baseline's",
+       {{"nodes, Euclidean JPS", me.nodes, kPaperNodes, me.nodes > 0.0},
+        {"time, Euclidean JPS", me.time, kPaperTime, me.time > 0.0, me.time_interval.lo, me.time_interval.hi},
+        {"length, Euclidean JPS", me.length, NAN, similar(me.length)},
+        {"nodes, octile JPS", mo.nodes, kPaperNodes, mo.nodes > 0.0},
+        {"time, octile JPS", mo.time, kPaperTime, mo.time > 0.0, mo.time_interval.lo, mo.time_interval.hi},
+        {"length, octile JPS", mo.length, NAN, similar(mo.length)}},
+       fmt::format("against the Euclidean JPS {:.1f}% fewer nodes, {:.1f}% [{:.1f}, {:.1f}] less time, paths "
+                   "{:+.2f}% on average; against the octile JPS {:.1f}%, {:.1f}% [{:.1f}, {:.1f}], {:+.2f}%.",
+                   me.nodes, me.time, me.time_interval.lo, me.time_interval.hi, me.length, mo.nodes, mo.time,
+                   mo.time_interval.lo, mo.time_interval.hi, mo.length),
+       "reduction against the baseline [%]; mean length change [%]"});
+}
+
 // The claims of section 5.1 on the three maps, case by case.
 void table2_claims(const std::vector<MapTable>& tables, Report& rep) {
   std::vector<report::ClaimCase> nodes_cases, time_cases, length_cases, spline_cases, bijps_cases;
@@ -329,6 +407,7 @@ std::vector<MapTable> paper_maps_section(const PaperArgs& a, const fs::path& out
   table2_tables(a, tables, out, rep);
   reductions_table(tables, out, rep.body);
   table2_claims(tables, rep);
+  euclidean_baseline(tables, rep);
   ablation_table(tables, rep);  // the body's next table, and the claim after section 5.1's
   figures_5_to_7(tables, out, rep.body);
   return tables;

@@ -602,8 +602,17 @@ class Paper(unittest.TestCase):
         header, rows = self.csv("table2_reductions.csv")
         self.assertEqual([r[0] for r in rows], ["simple", "standard", "complex"])
         self.assertEqual([float(r[4]) for r in rows], [33.33, 75.64, 73.68])  # the paper's, 12->8, 78->19, 57->15
-        for part in ("Table 2: the paper's three maps", "Ablation", "Table 2 on the Moving AI sets"):
+        for part in ("Table 2: the paper's three maps", "Ablation", "Table 2 on the Moving AI sets",
+                     "Against a Euclidean JPS, the paper's baseline"):
             self.assertIn(part, self.report)
+        # The abstract's means, judged against both baselines, with the paper's figures.
+        header, rows = self.csv("claims.csv")
+        abstract = {r[3]: r for r in rows if r[0].startswith("On average over the three maps")}
+        self.assertEqual(sorted(abstract), sorted(f"{m}, {b} JPS" for m in ("nodes", "time", "length")
+                                                  for b in ("Euclidean", "octile")))
+        self.assertEqual(abstract["nodes, Euclidean JPS"][6], "60.9")
+        self.assertEqual(abstract["time, octile JPS"][6], "36.7")
+        self.assertNotEqual(abstract["time, octile JPS"][8], "")  # the runs' interval
 
     def test_the_weight_scale_sweep(self):
         """k from 0 to 1 on the three maps and the Moving AI sets: a point per k and set, the rule's
