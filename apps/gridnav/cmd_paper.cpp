@@ -415,6 +415,30 @@ std::vector<MapTable> paper_maps_section(const PaperArgs& a, const fs::path& out
 
 // ---- Table 2 on Moving AI ----------------------------------------------------------------
 
+// How often the quadrant pruning alone finds no path: the improved JPS then searches again with
+// the pruning off (its fallback), which is what keeps it complete.
+void pruning_fallback_claim(const std::vector<SetTable>& sets, Report& rep) {
+  std::vector<report::ClaimCase> cases;
+  std::vector<std::string> rates;
+  for (const SetTable& s : sets) {
+    if (s.name == "all") continue;
+    const Tally& t = s.tally("jps-improved");
+    const double rate = t.queries > 0 ? 100.0 * double(t.fallbacks) / double(t.queries) : 0.0;
+    cases.push_back({s.name, rate, NAN, t.fallbacks == 0});
+    rates.push_back(fmt::format("{} {:.1f}%", s.name, rate));
+  }
+  const Tally& all = sets.back().tally("jps-improved");
+  const report::Rate r = report::wilson(int(all.fallbacks), int(all.queries));
+  rep.claims.push_back(
+      {"Quadrant pruning keeps only the directions towards the goal's quadrant.",
+       "(read here: the pruned search alone finds a path; where it finds none, ours searches again with "
+       "the pruning off, the fallback that keeps it complete).",
+       "no fallback search on the Moving AI set", cases,
+       fmt::format("the pruned search needs its fallback on {} of {} queries ({}): {}.", all.fallbacks,
+                   all.queries, r.text(), joined(rates)),
+       "queries that needed the fallback [%]"});
+}
+
 void movingai_section(const PaperArgs& a, const fs::path& out, Report& rep) {
   const std::string dir = (fs::path(a.data) / "movingai").string();
   fmt::print(stderr, "paper: Table 2 on the Moving AI sets (every {}th query)\n", a.every);
@@ -488,6 +512,7 @@ void movingai_section(const PaperArgs& a, const fs::path& out, Report& rep) {
            nodes_hold, n, joined(fewer), time_hold, n, joined(faster), 100.0 * (imp.mean_ratio() - 1.0),
            100.0 * (imp.max_ratio - 1.0)),
        "expanded-node reduction against JPS [%]"});
+  pruning_fallback_claim(sets, rep);
   csv.save();
 }
 

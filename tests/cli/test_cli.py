@@ -613,6 +613,12 @@ class Paper(unittest.TestCase):
         self.assertEqual(abstract["nodes, Euclidean JPS"][6], "60.9")
         self.assertEqual(abstract["time, octile JPS"][6], "36.7")
         self.assertNotEqual(abstract["time, octile JPS"][8], "")  # the runs' interval
+        # The pruning's fallback rate per Moving AI set.
+        fallback = [r for r in rows if r[0].startswith("Quadrant pruning keeps")]
+        self.assertEqual(len(fallback), 8)
+        for r in fallback:
+            self.assertGreaterEqual(float(r[5]), 0.0)
+            self.assertEqual(r[7] == "yes", float(r[5]) == 0.0)
 
     def test_the_weight_scale_sweep(self):
         """k from 0 to 1 on the three maps and the Moving AI sets: a point per k and set, the rule's
