@@ -671,13 +671,18 @@ void figures_8_9(const std::vector<DynamicRun>& runs, const fs::path& out, std::
 
 // Figure 10: the improved runs' velocities with the mover encounters (encounters.csv).
 void figure_10(const std::vector<DynamicRun>& runs, const fs::path& out, std::string& b) {
-  b += "### Figure 10: velocities and the movers\n\n"
-       "Linear (blue) and angular (purple) velocity of the improved runs; shaded where a mover is within 2 m "
-       "of the robot (surface to surface), labelled when the robot slows (v falls below 80% of its speed on "
-       "entry) or steers (|omega| above 0.2 rad/s).\n\n";
+  b +=
+      "### Figure 10: velocities and the movers\n\n"
+      "Linear (blue) and angular (purple) velocity of the improved runs, the same scenario without movers "
+      "dashed; shaded where a mover is within 2 m of the robot (surface to surface). An encounter is "
+      "attributed to the mover only where the run without movers differs, step by step at the nearest place "
+      "it passed: *slows* when v falls below 80% of that run's speed there, *steers* when omega differs from "
+      "its omega there by more than 0.05 rad/s.\n\n";
   std::vector<std::vector<std::string>> rows;
-  Csv enc(out / "encounters.csv", {"scenario", "mover", "t_begin_s", "t_end_s", "min_distance_m", "v_before",
-                                   "v_min", "omega_peak", "slowed", "steered"});
+  Csv enc(out / "encounters.csv",
+          {"scenario", "mover", "t_begin_s", "t_end_s", "min_distance_m", "v_before", "v_min", "omega_peak",
+           "slowed", "steered", "v_alone", "omega_difference"});
+  std::vector<std::string> chatter;
   for (const DynamicRun& d : runs) {
     if (d.dwa != "improved") continue;
     const std::string stem = fmt::format("fig10_{}", d.scenario);
@@ -685,21 +690,27 @@ void figure_10(const std::vector<DynamicRun>& runs, const fs::path& out, std::st
     o.title = d.scenario;
     both_formats(out, stem, [&](const std::string& path) { report::render_velocity(d.trace_json, path, o); });
     b += fmt::format("![velocities of {}]({}.png)\n\n", d.scenario, stem);
+    chatter.push_back(
+        fmt::format("{} {:.2f} /s ({:.2f} without movers)", d.scenario, d.chatter, d.chatter_alone));
     for (const report::Encounter& e : d.encounters) {
       rows.push_back({d.scenario, std::to_string(e.mover + 1),
                       fmt::format("{:.1f} - {:.1f}", e.t_begin, e.t_end), f2(e.min_distance),
-                      fmt::format("{:.2f} -> {:.2f}", e.v_before, e.v_min), f2(e.omega_peak),
+                      fmt::format("{:.2f} -> {:.2f}", e.v_before, e.v_min), f2(e.v_alone), f2(e.omega_peak),
+                      f2(e.omega_difference),
                       e.slowed && e.steered ? "slows, steers"
                       : e.slowed            ? "slows"
                       : e.steered           ? "steers"
                                             : "-"});
       enc.row({d.scenario, std::to_string(e.mover + 1), f2(e.t_begin), f2(e.t_end), f3(e.min_distance),
-               f3(e.v_before), f3(e.v_min), f3(e.omega_peak), e.slowed ? "1" : "0", e.steered ? "1" : "0"});
+               f3(e.v_before), f3(e.v_min), f3(e.omega_peak), e.slowed ? "1" : "0", e.steered ? "1" : "0",
+               f3(e.v_alone), f3(e.omega_difference)});
     }
   }
-  b += md_table({"scenario", "mover", "t [s]", "least distance [m]", "v on entry -> least [m/s]",
-                 "peak abs(omega) [rad/s]", "reaction"},
-                rows);
+  b += md_table(
+      {"scenario", "mover", "t [s]", "least distance [m]", "v on entry -> least [m/s]",
+       "without movers there [m/s]", "peak abs(omega) [rad/s]", "omega differing by [rad/s]", "reaction"},
+      rows);
+  b += "Chatter, the angular acceleration's sign changes per second: " + joined(chatter) + ".\n\n";
   b += "The paper: for the mover (18,40) -> (10,40) the robot slows from 0.27 to 0.16 m/s at about t = 48 s; "
        "for (20,11) -> (20,29) it turns, the peak angular velocity rising from 0.14 to 0.20 rad/s, at about "
        "t = 123 s. Movers 1 and 2 of `standard_dynamic` are those two.\n\n";
@@ -745,15 +756,17 @@ void dynamic_claims(const std::vector<DynamicRun>& runs, Report& rep) {
         peak_omega = std::isnan(peak_omega) ? e.omega_peak : std::max(peak_omega, e.omega_peak);
       if (e.mover <= 1) {
         seen.push_back(
-            fmt::format("mover {} at t = {:.0f}-{:.0f} s: v {:.2f} -> {:.2f} m/s, peak omega {:.2f} rad/s",
-                        e.mover + 1, e.t_begin, e.t_end, e.v_before, e.v_min, e.omega_peak));
+            fmt::format("mover {} at t = {:.0f}-{:.0f} s: v {:.2f} -> {:.2f} m/s ({:.2f} without movers "
+                        "there), peak omega {:.2f} rad/s (differing from the run without movers by {:.2f})",
+                        e.mover + 1, e.t_begin, e.t_end, e.v_before, e.v_min, e.v_alone, e.omega_peak,
+                        e.omega_difference));
       }
     }
     rep.claims.push_back(
         {"The robot slows for the horizontal mover and steers round the vertical one (Figure 10).",
          "",
-         "on standard_dynamic, below 80% of its speed near mover 1; turning faster than 0.2 rad/s near mover "
-         "2",
+         "on standard_dynamic, near mover 1 below 80% of the speed the run without movers had there; near "
+         "mover 2 omega differing from that run's by more than 0.05 rad/s",
          {{"slows for mover 1", least_v, NAN, slowed}, {"steers round mover 2", peak_omega, NAN, steered}},
          seen.empty() ? std::string("no encounter with movers 1 and 2.") : joined(seen) + ".",
          "least speed near mover 1 [m/s]; peak |omega| near mover 2 [rad/s]"});

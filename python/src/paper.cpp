@@ -155,8 +155,13 @@ void bind_dynamic_run(py::module_& m) {
       .def_readonly("v_before", &E::v_before, "[m/s] at t_begin")
       .def_readonly("v_min", &E::v_min, "[m/s] least during the stretch")
       .def_readonly("omega_peak", &E::omega_peak, "[rad/s] largest |omega| during the stretch")
-      .def_readonly("slowed", &E::slowed, "v_min < 0.8 v_before")
-      .def_readonly("steered", &E::steered, "omega_peak > 0.2 rad/s");
+      .def_readonly("attributed", &E::attributed, "compared with the run without movers")
+      .def_readonly("v_alone", &E::v_alone, "[m/s] the run without movers where this one was slowest")
+      .def_readonly("omega_difference", &E::omega_difference, "[rad/s] the largest |omega - omega there|")
+      .def_readonly("slowed", &E::slowed,
+                    "below 0.8 of the run without movers' speed (unattributed: v_before)")
+      .def_readonly("steered", &E::steered,
+                    "omega differing from that run's by > 0.05 rad/s (unattributed: omega_peak > 0.2)");
   using D = experiments::DynamicRun;
   py::class_<D>(m, "DynamicRun", "One of the paper's dynamic scenarios with one DWA (paper_dynamic_run)")
       .def_readonly("scenario", &D::scenario, "e.g. standard_dynamic")
@@ -167,7 +172,9 @@ void bind_dynamic_run(py::module_& m) {
       .def_readonly("reference_length", &D::reference_length, "[m] its length")
       .def_readonly("cycle_us", &D::cycle_us, "[us] mean control cycle over the runs")
       .def_readonly("run_ms", &D::run_ms, "[ms] mean compute time of a whole run")
-      .def_readonly("encounters", &D::encounters, "the first run's encounters with movers");
+      .def_readonly("encounters", &D::encounters, "the first run's encounters, attributed")
+      .def_readonly("chatter", &D::chatter, "[1/s] the angular acceleration's sign changes per second")
+      .def_readonly("chatter_alone", &D::chatter_alone, "[1/s] the same without movers");
   m.def(
       "paper_dynamic_run",
       [](const std::string& experiments_dir, const std::string& name, bool improved, int runs) {

@@ -117,7 +117,10 @@ def test_paper_dynamic_run_drives_a_paper_scenario():
     for e in d.encounters:
         assert isinstance(e, gridnav.Encounter) and e.mover >= 0 and e.t_begin <= e.t_end
         assert e.min_distance >= -1e-9 and e.v_min <= e.v_before + 1e-9 and e.omega_peak >= 0
-        assert e.slowed == (e.v_min < 0.8 * e.v_before) and e.steered == (e.omega_peak > 0.2)
+        assert e.attributed and e.v_alone >= 0 and e.omega_difference >= 0  # against the run without movers
+        assert e.steered == (e.omega_difference > 0.05)
+        assert not e.slowed or e.v_alone > 0.05  # slowed against a run that was moving there
+    assert d.chatter >= 0 and d.chatter_alone >= 0
     with pytest.raises(ValueError, match="runs"):
         gridnav.paper_dynamic_run(EXPERIMENTS, "simple_dynamic", runs=0)
 

@@ -175,7 +175,10 @@ DynamicRun dynamic_run(const std::string& experiments, const std::string& name, 
       out.reference_length += std::hypot(ref[i].x - ref[i - 1].x, ref[i].y - ref[i - 1].y);
     }
   }
-  out.encounters = sim::mover_encounters(s.world, out.result, s.navigator.dwa.robot.radius);
+  out.encounters =
+      sim::mover_encounters(s.world, out.result, s.navigator.dwa.robot.radius, 2.0, &alone.trace);
+  out.chatter = sim::angular_chatter(out.result.trace);
+  out.chatter_alone = sim::angular_chatter(alone.trace);
   return out;
 }
 

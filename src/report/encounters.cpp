@@ -28,7 +28,19 @@ std::vector<sim::Encounter> detail::encounters_of(const nlohmann::json& t, doubl
       step.movers.push_back({p.at(0).get<double>(), p.at(1).get<double>()});
     steps.push_back(std::move(step));
   }
-  return sim::mover_encounters(outlines, steps, detail::robot_radius(t), distance);
+  // The run without movers, where the trace has it with its places: [t, v, omega, x, y].
+  std::vector<sim::TraceStep> alone;
+  if (t.contains("without_movers")) {
+    for (const nlohmann::json& q : t.at("without_movers")) {
+      if (q.size() < 5) break;
+      sim::TraceStep a;
+      a.t = q.at(0).get<double>();
+      a.command = {q.at(1).get<double>(), q.at(2).get<double>()};
+      a.pose = {q.at(3).get<double>(), q.at(4).get<double>(), 0.0};
+      alone.push_back(a);
+    }
+  }
+  return sim::mover_encounters(outlines, steps, detail::robot_radius(t), distance, &alone);
 }
 
 std::vector<Encounter> mover_encounters(const std::string& trace_json_text, double distance) {

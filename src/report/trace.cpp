@@ -165,7 +165,8 @@ std::string trace_json(const config::Scenario& s, const sim::EpisodeResult& r,
   j["plans"] = std::move(plans);
   if (without_movers) {
     nlohmann::json base = nlohmann::json::array();
-    for (const sim::TraceStep& t : without_movers->trace) base.push_back({t.t, t.command.v, t.command.omega});
+    for (const sim::TraceStep& t : without_movers->trace)
+      base.push_back({t.t, t.command.v, t.command.omega, t.pose.x, t.pose.y});
     j["without_movers"] = std::move(base);
   }
   return j.dump();

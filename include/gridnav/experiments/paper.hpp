@@ -68,11 +68,13 @@ struct DynamicRun {
   std::string dwa;            // improved (the scenario's paper preset) | classic
   sim::EpisodeResult result;  // the first run's, with its trace
   std::string trace_json;
-  size_t reference_points = 0;    // of the first plan's smoothed path
-  double reference_length = 0.0;  // [m]
-  double cycle_us = 0.0;          // mean control cycle over the runs
-  double run_ms = 0.0;            // mean compute time of a whole run (navigator steps only)
-  std::vector<sim::Encounter> encounters;
+  size_t reference_points = 0;             // of the first plan's smoothed path
+  double reference_length = 0.0;           // [m]
+  double cycle_us = 0.0;                   // mean control cycle over the runs
+  double run_ms = 0.0;                     // mean compute time of a whole run (navigator steps only)
+  std::vector<sim::Encounter> encounters;  // attributed against the run without movers
+  double chatter = 0.0;                    // [1/s] sim::angular_chatter of the first run
+  double chatter_alone = 0.0;              // [1/s] the same without movers
 };
 
 DynamicRun dynamic_run(const std::string& experiments, const std::string& name, bool improved, int runs);
