@@ -367,7 +367,8 @@ void ablation_table(const std::vector<MapTable>& tables, Report& rep) {
 void figures_5_to_7(const std::vector<MapTable>& tables, const fs::path& out, std::string& b) {
   b += "## Figures 5-7: the searches on the three maps\n\n"
        "Start green, goal blue, obstacles black, expanded nodes yellow, jump points purple, the raw path "
-       "red, the B-spline blue (on the improved planner's picture). SVG beside each PNG.\n\n";
+       "red over the jump points' purple line, the B-spline orange (on the improved planner's picture). SVG "
+       "beside each PNG.\n\n";
   int figure = 5;
   for (const MapTable& t : tables) {
     b += fmt::format("### Figure {}: the {} map\n\n", figure, t.name);

@@ -29,7 +29,7 @@ struct Rgb {
 };
 constexpr Rgb kBlack{0, 0, 0}, kGray{0.6, 0.6, 0.6}, kRed{0.85, 0.1, 0.1}, kBlue{0.1, 0.25, 0.9},
     kCyan{0.1, 0.7, 0.8}, kPurple{0.55, 0.1, 0.65}, kGreen{0.0, 0.6, 0.15}, kMagenta{0.9, 0.0, 0.75},
-    kYellow{1.0, 0.82, 0.0};
+    kYellow{1.0, 0.82, 0.0}, kOrange{0.95, 0.45, 0.0};
 
 void colour(cairo_t* cr, Rgb c, double alpha = 1.0) { cairo_set_source_rgba(cr, c.r, c.g, c.b, alpha); }
 
@@ -451,11 +451,15 @@ void render_plan(const PlanPicture& p, const std::string& out_path, const Render
   cairo_fill(cr);
   auto centre = [&](Cell c) { return std::pair{f.ox + (c.x + 0.5) * res, f.oy + (c.y + 0.5) * res}; };
   cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
-  // The raw path wide and under the curve, so that both show where they run together.
+  // Widest first: the jump points' line, the raw path over it (both show where they run
+  // together), the curve over both.
+  colour(cr, kPurple, 0.55);
+  cairo_set_line_width(cr, 6.0);
+  polyline(cr, f, p.jump_points, centre);
   colour(cr, kRed);
-  cairo_set_line_width(cr, p.curve.empty() ? 1.8 : 5.0);
+  cairo_set_line_width(cr, 2.5);
   polyline(cr, f, p.path, centre);
-  colour(cr, kBlue);
+  colour(cr, kOrange);
   cairo_set_line_width(cr, 2.0);
   polyline(cr, f, p.curve, [](Point2D q) { return std::pair{q.x, q.y}; });
   colour(cr, kPurple);
@@ -471,14 +475,15 @@ void render_plan(const PlanPicture& p, const std::string& out_path, const Render
   disc(cr, f.px(centre(p.goal).first), f.py(centre(p.goal).second), mark);
   draw_axes(cr, m);
   draw_title(cr, f.left, o.title.empty() ? "plan" : o.title);
-  draw_legend(cr, m.width_px - 20, f.top,
-              {{kBlack, "obstacle"},
-               {kYellow, "expanded node"},
-               {kPurple, "jump point"},
-               {kRed, "raw path"},
-               {kBlue, "B-spline"},
-               {kGreen, "start"},
-               {kBlue, "goal"}});
+  // The legend lists what is drawn.
+  std::vector<LegendEntry> legend{{kBlack, "obstacle"}};
+  if (!p.expanded.empty()) legend.push_back({kYellow, "expanded node"});
+  if (!p.jump_points.empty()) legend.push_back({kPurple, "jump points and line"});
+  if (!p.path.empty()) legend.push_back({kRed, "raw path"});
+  if (!p.curve.empty()) legend.push_back({kOrange, "B-spline"});
+  legend.push_back({kGreen, "start"});
+  legend.push_back({kBlue, "goal"});
+  draw_legend(cr, m.width_px - 20, f.top, legend);
   canvas.finish();
 }
 

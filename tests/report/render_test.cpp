@@ -287,6 +287,27 @@ TEST(Render, PlanShowsExpandedNodesPathAndCurve) {
   EXPECT_GT(goal.b, 150);
   const Pixel free = at(png, px(15.5), py(7.5));
   EXPECT_EQ(free.r + free.g + free.b, 3 * 255);
+  // The B-spline orange (not the goal's blue), and orange nowhere once there is no curve: not even
+  // in the legend, which lists what is drawn.
+  auto orange = [](cairo_surface_t* s) {
+    int n = 0;
+    for (int y = 0; y < cairo_image_surface_get_height(s); ++y) {
+      for (int x = 0; x < cairo_image_surface_get_width(s); ++x) {
+        const Pixel q = at(s, x, y);
+        n += q.r > 200 && q.g > 80 && q.g < 150 && q.b < 60;
+      }
+    }
+    return n;
+  };
+  EXPECT_GT(orange(png), 100);
+  PlanPicture bare = pic;
+  bare.curve.clear();
+  const std::string bare_path = ::testing::TempDir() + "/gridnav_plan_bare_test.png";
+  render_plan(bare, bare_path, o);
+  cairo_surface_t* bare_png = cairo_image_surface_create_from_png(bare_path.c_str());
+  EXPECT_EQ(orange(bare_png), 0);
+  cairo_surface_destroy(bare_png);
+  std::remove(bare_path.c_str());
   cairo_surface_destroy(png);
   std::remove(path.c_str());
   PlanPicture none;

@@ -32,13 +32,14 @@ struct PlanPicture {
   Point2D origin;             // [m] of cell (0, 0)'s corner
   Cell start, goal;
   std::vector<Cell> expanded;     // yellow
-  std::vector<Cell> jump_points;  // purple
-  std::vector<Cell> path;         // the raw path, every cell (red, through cell centres)
-  std::vector<Point2D> curve;     // the B-spline [m] (blue)
+  std::vector<Cell> jump_points;  // purple dots and the line through them
+  std::vector<Cell> path;         // the raw path, every cell (red, through cell centres, over that line)
+  std::vector<Point2D> curve;     // the B-spline [m] (orange: the goal is blue)
 };
 
-/// Draws a plan: obstacles black, expanded nodes yellow, the raw path red, the B-spline blue,
-/// jump points purple, start green, goal blue. Same errors as render_trace (std::invalid_argument
+/// Draws a plan: obstacles black, expanded nodes yellow, the jump points purple with their line,
+/// the raw path red over it, the B-spline orange, start green, goal blue; the legend lists only
+/// what is drawn. Same errors as render_trace (std::invalid_argument
 /// for a missing map or a bad extension).
 void render_plan(const PlanPicture& picture, const std::string& out_path, const RenderOptions& options = {});
 
