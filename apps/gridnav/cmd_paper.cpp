@@ -280,20 +280,55 @@ void euclidean_baseline(const std::vector<MapTable>& tables, Report& rep) {
        "reduction against the baseline [%]; mean length change [%]"});
 }
 
+// The B-spline both ways on every planner's path, and the paper's "increase below 2%", which
+// reads as interpolation: an approximating curve cuts the corners and is shorter.
+void spline_section(const std::vector<MapTable>& tables, Report& rep) {
+  std::string& b = rep.body;
+  b +=
+      "### The B-spline on every planner's path\n\n"
+      "Each planner's jump points smoothed by the cubic B-spline both ways (`--spline`): *approximate* takes "
+      "the control polygon's points (the jump points and points at most 2 cells apart between them) as its "
+      "control points and cuts the corners; *interpolate* passes through them (the paper's \"cubic "
+      "B-spline interpolation\"), so it is never shorter than the polyline. Length against the polyline; "
+      "both kept sqrt(2)/2 cell from every blocked cell's centre, repaired where the curve came nearer.\n\n";
+  std::vector<std::vector<std::string>> rows;
+  std::vector<report::ClaimCase> cases;
+  std::vector<std::string> notes;
+  for (const MapTable& t : tables) {
+    for (size_t i = 0; i + 1 < t.splines.size(); i += 2) {
+      const experiments::SplineRun& a = t.splines[i];
+      const experiments::SplineRun& in = t.splines[i + 1];
+      auto cell = [](const experiments::SplineRun& s) {
+        return signed_pct(100.0 * s.length_increase) + (s.fallback ? " (the polyline)" : "");
+      };
+      rows.push_back({t.name, a.planner, cell(a), cell(in)});
+      if (a.planner != "jps-improved") continue;
+      const double inc = 100.0 * in.length_increase;
+      cases.push_back({t.name, inc, NAN, !in.fallback && inc >= -1e-9 && inc < 2.0});
+      notes.push_back(
+          fmt::format("{} {:+.2f}% (approximating {:+.2f}%)", t.name, inc, 100.0 * a.length_increase));
+    }
+  }
+  b += md_table({"map", "planner", "approximate", "interpolate"}, rows);
+  rep.claims.push_back({"The B-spline changes the path length by less than 2% (an increase).",
+                        "(read as interpolation, on the improved JPS's path).",
+                        "the interpolating curve up to 2% longer than the jump-point polyline", cases,
+                        joined(notes) + " against the polyline; the approximating curve cuts the corners.",
+                        "length change of the interpolating curve against the polyline [%]"});
+}
+
 // The claims of section 5.1 on the three maps, case by case.
 void table2_claims(const std::vector<MapTable>& tables, Report& rep) {
-  std::vector<report::ClaimCase> nodes_cases, time_cases, length_cases, spline_cases, bijps_cases;
-  std::vector<std::string> length_notes, spline_notes;
+  std::vector<report::ClaimCase> nodes_cases, time_cases, length_cases, bijps_cases;
+  std::vector<std::string> length_notes;
   for (size_t i = 0; i < tables.size(); ++i) {
     const std::string& name = tables[i].name;
     const MapReduction r = map_reduction(tables[i], kPaperMaps[i]);
     nodes_cases.push_back({name, r.nodes, r.paper_nodes, r.nodes > 0.0});
     time_cases.push_back({name, r.time, r.paper_time, r.time > 0.0, r.time_interval.lo, r.time_interval.hi});
     length_cases.push_back({name, r.length, NAN, std::abs(r.length) < 1e-6});
-    spline_cases.push_back({name, r.spline, NAN, std::abs(r.spline) < 2.0});
     bijps_cases.push_back({name, r.bijps_longer, NAN, r.bijps_worse});
     length_notes.push_back(fmt::format("{} {:+.2f}%", name, r.length));
-    spline_notes.push_back(fmt::format("{} {:+.2f}%", name, r.spline));
   }
   // The claims.
   rep.claims.push_back(
@@ -309,12 +344,6 @@ void table2_claims(const std::vector<MapTable>& tables, Report& rep) {
                         "length against original JPS (which is optimal, so nothing can be shorter): " +
                             joined(length_notes) + ".",
                         "length change against JPS [%]"});
-  rep.claims.push_back({"The B-spline changes the path length by less than 2%.", "",
-                        "the curve within 2% of the jump-point polyline's length", spline_cases,
-                        joined(spline_notes) +
-                            " against the jump-point polyline (the curve cuts corners, so it is "
-                            "shorter).",
-                        "length change of the curve against the polyline [%]"});
   rep.claims.push_back(
       {"Wang et al.'s bidirectional JPS gives longer paths and longer searches than the improved JPS.", "",
        "both longer and slower on the map", bijps_cases, "see Table 2.",
@@ -408,6 +437,7 @@ std::vector<MapTable> paper_maps_section(const PaperArgs& a, const fs::path& out
   table2_tables(a, tables, out, rep);
   reductions_table(tables, out, rep.body);
   table2_claims(tables, rep);
+  spline_section(tables, rep);
   euclidean_baseline(tables, rep);
   ablation_table(tables, rep);  // the body's next table, and the claim after section 5.1's
   figures_5_to_7(tables, out, rep.body);

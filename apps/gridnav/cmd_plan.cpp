@@ -30,6 +30,7 @@ struct PlanArgs {
   std::string picture;  // --png FILE
   bool smooth = false;
   smooth::SmoothOptions smoothing;
+  std::string spline = "approximate";  // --spline, read into smoothing.spline
   PlannerFlags flags;
   bool costmap = false;         // --costmap: nav2's inflation-layer costs (inscribed radius = --radius)
   CostmapParams cost;           // its inflation_radius and cost_scaling_factor
@@ -347,6 +348,7 @@ int run_plan(const PlanArgs& a) {
     // Clearance is measured on the map itself, the robot radius being what it must keep.
     const ClearanceMap clearance(map.grid, map.resolution, {map.origin.x, map.origin.y});
     smooth::SmoothOptions o = a.smoothing;
+    o.spline = smooth::parse_spline_kind(a.spline);
     o.radius = a.radius;
     curve = smooth::smooth_path(r.waypoints, clearance, o);
   }
@@ -419,6 +421,11 @@ void add_plan_command(CLI::App& root, Action& run) {
                   "Arc-length spacing of the smoothed samples [m]")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
+  sub->add_option("--spline", args->spline,
+                  "approximate: the control polygon's points are the B-spline's control points (it cuts "
+                  "corners); interpolate: the curve passes through them (the paper's interpolation)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"approximate", "interpolate"}));
   sub->add_option("--densify", args->smoothing.densify,
                   "Control point spacing along a segment: at least one every this many [cells]")
       ->capture_default_str()

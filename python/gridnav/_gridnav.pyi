@@ -315,6 +315,8 @@ class SmoothResult:
     @property
     def control(self) -> _Floats: ...
     @property
+    def through(self) -> _Floats: ...
+    @property
     def fallback(self) -> bool: ...
     @property
     def length(self) -> float: ...
@@ -338,6 +340,7 @@ def smooth_path(
     sample_spacing: float = ...,
     densify: float = ...,
     keep_path_clearance: float = ...,
+    spline: str = ...,
 ) -> SmoothResult: ...
 
 # ---- the local planner ----

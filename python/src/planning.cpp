@@ -148,7 +148,11 @@ void bind_smoothing(py::module_& m) {
           "(n, 5): x [m], y [m], yaw [rad], s [m], curvature [1/m]")
       .def_property_readonly(
           "control", [](const smooth::SmoothResult& r) { return points_array(r.control); },
-          "(n, 2): the control points finally used [m]")
+          "(n, 2): the control points finally used [m] (interpolating: solved for)")
+      .def_property_readonly(
+          "through", [](const smooth::SmoothResult& r) { return points_array(r.through); },
+          "(n, 2): the points the curve was fitted to, the control polygon [m] (interpolating: it passes "
+          "through them)")
       .def_readonly("fallback", &smooth::SmoothResult::fallback,
                     "True: the curve could not be kept clear; the samples follow the polyline")
       .def_readonly("length", &smooth::SmoothResult::length, "[m] of the curve (of the polyline on fallback)")
@@ -161,7 +165,8 @@ void bind_smoothing(py::module_& m) {
   m.def(
       "smooth_path",
       [](const py::object& waypoints, const Grid& grid, double resolution, std::pair<double, double> origin,
-         double radius, double sample_spacing, double densify, double keep_path_clearance) {
+         double radius, double sample_spacing, double densify, double keep_path_clearance,
+         const std::string& spline) {
         const std::vector<Cell> w = cells_from(waypoints, "waypoints");
         const ClearanceMap map(grid, resolution, point_of(origin));
         smooth::SmoothOptions o;
@@ -169,17 +174,20 @@ void bind_smoothing(py::module_& m) {
         o.sample_spacing = sample_spacing;
         o.densify = densify;
         o.keep_path_clearance = keep_path_clearance;
+        o.spline = smooth::parse_spline_kind(spline);
         py::gil_scoped_release release;
         return smooth::smooth_path(w, map, o);
       },
       py::arg("waypoints"), py::arg("grid"), py::arg("resolution") = 1.0,
       py::arg("origin") = std::pair{0.0, 0.0}, py::arg("radius") = 0.0, py::arg("sample_spacing") = 0.5,
-      py::arg("densify") = 2.0, py::arg("keep_path_clearance") = 0.0,
+      py::arg("densify") = 2.0, py::arg("keep_path_clearance") = 0.0, py::arg("spline") = "approximate",
       "A clamped cubic B-spline through the waypoints (cells) that keeps radius [m] from every blocked "
       "cell's "
       "centre, resampled every sample_spacing [m]; resolution [m/cell], origin (x, y) [m], densify [cells]; "
       "keep_path_clearance [m] > 0: also the polyline's own least clearance, up to that (a costmap's "
-      "inflation_radius: no higher cost than the path)");
+      "inflation_radius: no higher cost than the path); spline 'interpolate': the curve passes through the "
+      "control polygon's points (the paper's interpolation), 'approximate' (default): they are its control "
+      "points");
 }
 
 }  // namespace

@@ -120,6 +120,14 @@ def test_smoothing_keeps_its_clearance():
     assert kept.min_clearance >= 0.7072 and np.allclose(kept.samples[-1, :2], [45.5, 40.5])
     with pytest.raises(ValueError, match="keep_path_clearance"):
         gridnav.smooth_path(r.waypoints, m.grid, keep_path_clearance=float("nan"))
+    # The interpolating curve passes through its polygon: never shorter than the polyline.
+    inter = gridnav.smooth_path(r.waypoints, m.grid, radius=0.7072, spline="interpolate")
+    assert not inter.fallback and inter.min_clearance >= 0.7072
+    assert inter.length_increase >= -1e-9 > s.length_increase
+    assert inter.through.shape == inter.control.shape and np.allclose(inter.through[0], inter.control[0])
+    assert np.allclose(s.through, s.control)  # approximating: the polygon is the control points
+    with pytest.raises(ValueError, match="approximate or interpolate"):
+        gridnav.smooth_path(r.waypoints, m.grid, spline="bezier")
 
 
 def test_dwa_cycle_and_its_critics():

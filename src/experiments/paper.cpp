@@ -92,6 +92,13 @@ MapTable map_table(const std::string& experiments, const std::string& name, int 
   smooth::SmoothOptions o;
   o.radius = t.curve_radius_m = std::sqrt(0.5) * w.resolution;
   t.curve = smooth::smooth_path(t.run("jps-improved").result.waypoints, clearance, o);
+  for (const char* label : {"astar", "jps", "bijps", "jps-improved"}) {
+    for (const smooth::SplineKind kind : {smooth::SplineKind::Approximate, smooth::SplineKind::Interpolate}) {
+      o.spline = kind;
+      const smooth::SmoothResult r = smooth::smooth_path(t.run(label).result.waypoints, clearance, o);
+      t.splines.push_back({label, kind, r.length_increase, r.fallback});
+    }
+  }
   return t;
 }
 

@@ -23,6 +23,99 @@ BSpline::BSpline(std::vector<Point2D> control, int degree) : control_(std::move(
   for (size_t j = m - size_t(p_); j <= m; ++j) knots_[j] = 1.0;
 }
 
+BSpline::BSpline(std::vector<Point2D> control, std::vector<double> knots, int degree)
+    : control_(std::move(control)), knots_(std::move(knots)), p_(degree) {
+  if (control_.size() < 2) throw std::invalid_argument("BSpline needs at least two control points");
+  if (p_ < 1 || p_ > 3 || size_t(p_) >= control_.size())
+    throw std::invalid_argument("BSpline degree must be 1, 2 or 3 and below the number of control points");
+  for (const Point2D& c : control_) {
+    if (!std::isfinite(c.x) || !std::isfinite(c.y))
+      throw std::invalid_argument("BSpline control point with a non-finite coordinate");
+  }
+  const size_t m = control_.size() + size_t(p_);  // knots 0..m
+  bool ok = knots_.size() == m + 1;
+  for (size_t i = 0; ok && i <= m; ++i) {
+    ok = std::isfinite(knots_[i]) && (i == 0 || knots_[i] >= knots_[i - 1]) &&
+         (i > size_t(p_) || knots_[i] == 0.0) && (i < m - size_t(p_) || knots_[i] == 1.0);
+  }
+  if (!ok)
+    throw std::invalid_argument(
+        "BSpline knots: control points + degree + 1 of them, non-decreasing, clamped to 0 and 1");
+}
+
+std::vector<double> chord_parameters(const std::vector<Point2D>& q) {
+  std::vector<double> u(q.size(), 0.0);
+  double total = 0.0;
+  for (size_t k = 1; k < q.size(); ++k) total += std::hypot(q[k].x - q[k - 1].x, q[k].y - q[k - 1].y);
+  for (size_t k = 1; k < q.size(); ++k)
+    u[k] = u[k - 1] + std::hypot(q[k].x - q[k - 1].x, q[k].y - q[k - 1].y) / total;
+  u.back() = 1.0;
+  return u;
+}
+
+BSpline interpolating(const std::vector<Point2D>& q, int degree) {
+  if (q.size() < 2) throw std::invalid_argument("an interpolating B-spline needs at least two points");
+  for (size_t k = 0; k < q.size(); ++k) {
+    if (!std::isfinite(q[k].x) || !std::isfinite(q[k].y))
+      throw std::invalid_argument("an interpolating B-spline through a non-finite point");
+    if (k > 0 && std::hypot(q[k].x - q[k - 1].x, q[k].y - q[k - 1].y) <= 1e-12)
+      throw std::invalid_argument("an interpolating B-spline through two coinciding consecutive points");
+  }
+  const size_t n = q.size() - 1;
+  const int p = int(std::min<size_t>(size_t(std::clamp(degree, 1, 3)), n));
+  const std::vector<double> u = chord_parameters(q);
+  std::vector<double> knots(n + size_t(p) + 2, 0.0);
+  for (size_t j = 1; j + size_t(p) <= n; ++j) {  // averaging: the interior knots
+    double sum = 0.0;
+    for (size_t i = j; i < j + size_t(p); ++i) sum += u[i];
+    knots[j + size_t(p)] = sum / p;
+  }
+  for (size_t j = n + 1; j < knots.size(); ++j) knots[j] = 1.0;
+  // The collocation system N P = Q, row k the basis at u_k: band of width p on each side.
+  const BSpline shape(std::vector<Point2D>(n + 1), knots, p);
+  const size_t w = 2 * size_t(p) + 1;
+  std::vector<double> band((n + 1) * w, 0.0);  // row k, column c at k * w + (c - k + p)
+  auto at = [&](size_t k, size_t c) -> double& { return band[k * w + (c + size_t(p) - k)]; };
+  for (size_t k = 0; k <= n; ++k) {
+    const size_t s = shape.span(u[k]);
+    double N[3][4];
+    shape.basis(s, u[k], 0, N);
+    for (int j = 0; j <= p; ++j) {
+      const size_t c = s - size_t(p) + size_t(j);
+      if (c + size_t(p) < k || c > k + size_t(p)) {  // cannot happen with averaged knots
+        if (N[0][j] != 0.0) throw std::logic_error("interpolating B-spline: a basis function off the band");
+        continue;
+      }
+      at(k, c) = N[0][j];
+    }
+  }
+  std::vector<Point2D> rhs = q;
+  for (size_t k = 0; k <= n; ++k) {  // forward elimination
+    const double pivot = at(k, k);
+    if (!(std::abs(pivot) > 1e-300))
+      throw std::invalid_argument("an interpolating B-spline: a singular system");
+    for (size_t r = k + 1; r <= std::min(n, k + size_t(p)); ++r) {
+      const double f = at(r, k) / pivot;
+      if (f == 0.0) continue;
+      for (size_t c = k; c <= std::min(n, k + size_t(p)); ++c) at(r, c) -= f * at(k, c);
+      rhs[r].x -= f * rhs[k].x;
+      rhs[r].y -= f * rhs[k].y;
+    }
+  }
+  std::vector<Point2D> control(n + 1);
+  for (size_t k = n + 1; k-- > 0;) {  // back substitution
+    Point2D v = rhs[k];
+    for (size_t c = k + 1; c <= std::min(n, k + size_t(p)); ++c) {
+      v.x -= at(k, c) * control[c].x;
+      v.y -= at(k, c) * control[c].y;
+    }
+    control[k] = {v.x / at(k, k), v.y / at(k, k)};
+  }
+  control.front() = q.front();  // exactly, not a rounding error off them
+  control.back() = q.back();
+  return BSpline(std::move(control), std::move(knots), p);
+}
+
 size_t BSpline::span(double u) const {
   const size_t n = control_.size() - 1;
   if (u >= knots_[n + 1]) return n;  // u = 1: the last non-empty span

@@ -218,6 +218,14 @@ double polyline_clearance(const std::vector<Point2D>& v, const ClearanceMap& map
 
 }  // namespace
 
+const char* to_string(SplineKind k) { return k == SplineKind::Interpolate ? "interpolate" : "approximate"; }
+
+SplineKind parse_spline_kind(const std::string& name) {
+  if (name == "approximate") return SplineKind::Approximate;
+  if (name == "interpolate") return SplineKind::Interpolate;
+  throw std::invalid_argument("the spline must be approximate or interpolate, got '" + name + "'");
+}
+
 SmoothResult smooth_path(const std::vector<Cell>& waypoints, const ClearanceMap& map,
                          const SmoothOptions& o) {
   if (waypoints.empty()) throw std::invalid_argument("smooth_path: the path is empty");
@@ -245,7 +253,7 @@ SmoothResult smooth_path(const std::vector<Cell>& waypoints, const ClearanceMap&
   }
   if (v.size() == 1) {
     out.samples.push_back({{v[0].x, v[0].y, 0.0}, 0.0, 0.0});
-    out.control = v;
+    out.control = out.through = v;
     out.min_clearance = map.clearance(v[0]);
     return out;
   }
@@ -256,12 +264,19 @@ SmoothResult smooth_path(const std::vector<Cell>& waypoints, const ClearanceMap&
     radius = std::max(radius, std::min(polyline_clearance(v, map), o.keep_path_clearance) - 1e-9);
   }
   for (;;) {
-    out.control = control_polygon(v, spacing, tightness);
-    const BSpline curve(out.control);
+    out.through = control_polygon(v, spacing, tightness);
+    const BSpline curve =
+        o.spline == SplineKind::Interpolate ? interpolating(out.through) : BSpline(out.through);
+    out.control = curve.control();
     const Check check = Certifier(curve, map, radius).run();
     if (check.ok) {
       out.min_clearance = check.min_clearance;
       curve_samples(curve, o.sample_spacing, out);
+      // The ends exactly (an interpolating curve meets them within rounding).
+      out.samples.front().pose.x = v.front().x;
+      out.samples.front().pose.y = v.front().y;
+      out.samples.back().pose.x = v.back().x;
+      out.samples.back().pose.y = v.back().y;
       break;
     }
     // Tighten the vertex nearest the violation (the corner the curve cut).
@@ -272,7 +287,7 @@ SmoothResult smooth_path(const std::vector<Cell>& waypoints, const ClearanceMap&
     }
     if (tightness[nearest] >= o.max_repairs) {
       out.fallback = true;
-      out.control = v;
+      out.control = out.through = v;
       polyline_samples(v, o.sample_spacing, out);
       out.max_curvature = std::numeric_limits<double>::infinity();  // corners
       out.min_clearance = polyline_clearance(v, map);

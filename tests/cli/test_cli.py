@@ -613,6 +613,12 @@ class Paper(unittest.TestCase):
         self.assertEqual(abstract["nodes, Euclidean JPS"][6], "60.9")
         self.assertEqual(abstract["time, octile JPS"][6], "36.7")
         self.assertNotEqual(abstract["time, octile JPS"][8], "")  # the runs' interval
+        # The B-spline both ways on every planner's path; the paper's "< 2% increase" on the interpolation.
+        self.assertIn("### The B-spline on every planner's path", self.report)
+        spline = [r for r in rows if r[0].startswith("The B-spline changes the path length")]
+        self.assertEqual([r[3] for r in spline], ["simple", "standard", "complex"])
+        for r in spline:
+            self.assertGreaterEqual(float(r[5]), -1e-9)  # interpolating: never shorter than the polyline
         # The pruning's fallback rate per Moving AI set.
         fallback = [r for r in rows if r[0].startswith("Quadrant pruning keeps")]
         self.assertEqual(len(fallback), 8)

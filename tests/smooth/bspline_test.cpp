@@ -110,5 +110,43 @@ TEST(BSpline, CurvatureOfACircleLikeCurve) {
   EXPECT_NEAR(line.heading(0.5), M_PI / 4, 1e-12);
 }
 
+TEST(BSpline, InterpolatingPassesThroughEveryPoint) {
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> step(0.2, 2.0), turn(-1.5, 1.5);
+  for (const size_t count : {2u, 3u, 4u, 5u, 12u, 200u}) {
+    std::vector<Point2D> q{{0.0, 0.0}};
+    double heading = 0.0;
+    while (q.size() < count) {
+      heading += turn(rng);
+      const double d = step(rng);
+      q.push_back({q.back().x + d * std::cos(heading), q.back().y + d * std::sin(heading)});
+    }
+    const BSpline c = interpolating(q);
+    EXPECT_EQ(c.degree(), int(std::min<size_t>(3, count - 1)));
+    const std::vector<double> u = chord_parameters(q);
+    ASSERT_EQ(u.size(), q.size());
+    EXPECT_EQ(u.front(), 0.0);
+    EXPECT_EQ(u.back(), 1.0);
+    for (size_t k = 0; k < q.size(); ++k) {
+      const Point2D p = c.point(u[k]);
+      EXPECT_LT(std::hypot(p.x - q[k].x, p.y - q[k].y), 1e-9) << count << " points, point " << k;
+    }
+    EXPECT_EQ(c.control().front().x, q.front().x);  // the end control points are the end points
+    EXPECT_EQ(c.control().back().y, q.back().y);
+  }
+  EXPECT_THROW(interpolating({{0, 0}}), std::invalid_argument);
+  EXPECT_THROW(interpolating({{0, 0}, {0, 0}, {1, 0}}), std::invalid_argument);  // coinciding
+  EXPECT_THROW(interpolating({{0, 0}, {NAN, 0}}), std::invalid_argument);
+}
+
+TEST(BSpline, ItsOwnKnotsAreChecked) {
+  const std::vector<Point2D> p{{0, 0}, {1, 0}, {2, 1}, {3, 0}};
+  EXPECT_NO_THROW(BSpline(p, {0, 0, 0, 0, 1, 1, 1, 1}, 3));
+  EXPECT_THROW(BSpline(p, {0, 0, 0, 1, 1, 1, 1}, 3), std::invalid_argument);       // too few
+  EXPECT_THROW(BSpline(p, {0, 0, 0, 0.5, 1, 1, 1, 1}, 3), std::invalid_argument);  // not clamped
+  EXPECT_THROW(BSpline({{0, 0}, {1, 0}, {2, 1}, {3, 0}, {4, 0}}, {0, 0, 0, 0, 0.6, 0.4, 1, 1, 1, 1}, 3),
+               std::invalid_argument);  // decreasing
+}
+
 }  // namespace
 }  // namespace gridnav::smooth

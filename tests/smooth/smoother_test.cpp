@@ -15,7 +15,8 @@ namespace gridnav::smooth {
 namespace {
 
 // The least clearance of the curve (or, on fallback, the polyline) at 20000 dense points.
-double dense_min_clearance(const SmoothResult& r, const ClearanceMap& m) {
+double dense_min_clearance(const SmoothResult& r, const ClearanceMap& m,
+                           SplineKind kind = SplineKind::Approximate) {
   double least = 1e300;
   if (r.fallback) {
     for (size_t i = 0; i + 1 < r.control.size(); ++i) {
@@ -28,7 +29,7 @@ double dense_min_clearance(const SmoothResult& r, const ClearanceMap& m) {
     return least;
   }
   if (r.control.size() < 2) return m.clearance(r.control.front());
-  const BSpline c(r.control);
+  const BSpline c = kind == SplineKind::Interpolate ? interpolating(r.through) : BSpline(r.control);
   for (int k = 0; k <= 20000; ++k) least = std::min(least, m.clearance(c.point(k / 20000.0)));
   return least;
 }
@@ -133,6 +134,47 @@ TEST(Smoother, RandomMapsStayClearOfInflatedObstacles) {
   EXPECT_GT(paths, 150);
   EXPECT_LT(fallbacks, paths / 10);
   std::printf("%d paths, %d polyline fallbacks\n", paths, fallbacks);
+}
+
+// The interpolating curve (the paper's reading): through every point of the control polygon, so
+// never shorter than the jump-point polyline, its clearance certified and repaired as the
+// approximating one's.
+TEST(Smoother, InterpolatingCurvesPassThroughThePolygonAndStayClear) {
+  std::mt19937_64 rng(7);
+  int paths = 0, fallbacks = 0;
+  for (int trial = 0; trial < 150; ++trial) {
+    const Grid raw = test::random_grid(rng, 40, 40, 0.04 + 0.01 * (trial % 5), trial % 2 == 0);
+    const double radius = 1.0 + 0.5 * (trial % 3);
+    const Grid g = inflate(raw, radius);
+    if (g.count_blocked() == g.cell_count()) continue;
+    auto planner = plan::make_planner("jps-improved", g);
+    const Cell s = test::random_free_cell(rng, g), t = test::random_free_cell(rng, g);
+    const plan::PlanResult p = planner->plan({s, t, {}, {}});
+    if (!p.ok() || p.waypoints.size() < 2) continue;
+    const ClearanceMap m(raw, 0.1);
+    SmoothOptions o;
+    o.radius = radius * 0.1;
+    o.spline = SplineKind::Interpolate;
+    const SmoothResult r = smooth_path(p.waypoints, m, o);
+    ++paths;
+    fallbacks += r.fallback;
+    ASSERT_GE(r.min_clearance, o.radius - 1e-12) << "trial " << trial;
+    ASSERT_GE(dense_min_clearance(r, m, o.spline), o.radius - 1e-12) << "trial " << trial;
+    if (r.fallback) continue;
+    ASSERT_GE(r.length_increase, -1e-9) << "trial " << trial;  // through the vertices: not shorter
+    const BSpline c = interpolating(r.through);
+    const std::vector<double> u = chord_parameters(r.through);
+    for (size_t k = 0; k < u.size(); ++k) {
+      const Point2D q = c.point(u[k]);
+      ASSERT_LT(std::hypot(q.x - r.through[k].x, q.y - r.through[k].y), 1e-9) << "trial " << trial;
+    }
+  }
+  EXPECT_GT(paths, 75);
+  EXPECT_LT(fallbacks, paths / 5);
+  std::printf("%d interpolated paths, %d polyline fallbacks\n", paths, fallbacks);
+  EXPECT_EQ(parse_spline_kind("interpolate"), SplineKind::Interpolate);
+  EXPECT_STREQ(to_string(SplineKind::Approximate), "approximate");
+  EXPECT_THROW(parse_spline_kind("bezier"), std::invalid_argument);
 }
 
 // The polyline's least clearance, segment by segment (exact up to 2 m).

@@ -26,6 +26,14 @@ struct PlannerRun {
   int repeats = 0;             // searches in each run (enough for >= 2 ms)
 };
 
+/// One planner's path smoothed one way (the paper smooths every planner's path).
+struct SplineRun {
+  std::string planner;  // astar, jps, bijps, jps-improved
+  smooth::SplineKind kind = smooth::SplineKind::Approximate;
+  double length_increase = 0.0;  // the curve's length / the polyline's - 1
+  bool fallback = false;         // the curve could not be kept clear: the polyline
+};
+
 /// Table 2 on one of the paper's maps (from its static scenario; the map as a point robot's
 /// grid, start and goal the scenario's cells).
 struct MapTable {
@@ -34,8 +42,9 @@ struct MapTable {
   Cell start, goal;
   double optimal_m = 0.0;
   std::vector<PlannerRun> planners;  // astar, jps, bijps, jps-improved, then the ablation
-  smooth::SmoothResult curve;        // the B-spline of jps-improved's jump points
+  smooth::SmoothResult curve;        // the B-spline of jps-improved's jump points (approximating)
   double curve_radius_m = 0.0;       // the clearance it keeps: sqrt(2)/2 cell (never in a wall)
+  std::vector<SplineRun> splines;    // astar, jps, bijps, jps-improved, each approximated, then interpolated
   const PlannerRun& run(const std::string& label) const;
 };
 

@@ -16,6 +16,9 @@ class BSpline {
   /// Degree min(3, n) for n + 1 control points (a line for two points); throws
   /// std::invalid_argument for fewer than two points or a non-finite coordinate.
   explicit BSpline(std::vector<Point2D> control, int degree = 3);
+  /// With a clamped knot vector of its own: control.size() + degree + 1 non-decreasing knots,
+  /// degree + 1 zeros first and degree + 1 ones last (std::invalid_argument otherwise).
+  BSpline(std::vector<Point2D> control, std::vector<double> knots, int degree);
 
   int degree() const { return p_; }
   const std::vector<Point2D>& control() const { return control_; }
@@ -43,5 +46,15 @@ class BSpline {
   std::vector<double> knots_;
   int p_ = 3;
 };
+
+/// The cubic (degree min(3, n)) B-spline through `points` (the NURBS Book's global interpolation,
+/// 9.2.1): chord-length parameters, knots by averaging them, the control points solved from the
+/// banded collocation system (totally positive: eliminated without pivoting). C(u_k) = points[k]
+/// within rounding; the first and last control points are the end points. Throws std::invalid_argument for
+/// fewer than two points, a non-finite one or two consecutive points that coincide.
+BSpline interpolating(const std::vector<Point2D>& points, int degree = 3);
+
+/// The chord-length parameter of each point (0 first, 1 last), as interpolating() uses them.
+std::vector<double> chord_parameters(const std::vector<Point2D>& points);
 
 }  // namespace gridnav::smooth

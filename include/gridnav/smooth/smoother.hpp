@@ -1,5 +1,6 @@
 #pragma once
 // Cubic B-spline smoothing of a jump-point path, kept clear of obstacles (SPEC section 3).
+#include <string>
 #include <vector>
 
 #include "gridnav/core/clearance.hpp"
@@ -7,7 +8,16 @@
 
 namespace gridnav::smooth {
 
+/// Approximate: the control polygon's points are the B-spline's control points (the curve cuts
+/// the corners and is shorter than the polyline). Interpolate: the curve passes through them
+/// (the paper's "cubic B-spline interpolation"; the control points are solved for).
+enum class SplineKind { Approximate, Interpolate };
+/// "approximate", "interpolate"; parse throws std::invalid_argument naming both for another.
+const char* to_string(SplineKind k);
+SplineKind parse_spline_kind(const std::string& name);
+
 struct SmoothOptions {
+  SplineKind spline = SplineKind::Approximate;
   double densify = 2.0;         // [cells] a control point at least every this along a segment
   double sample_spacing = 0.5;  // [m] arc-length spacing of the output path
   double radius = 0.0;          // [m] clearance the curve must keep (the robot radius)
@@ -27,7 +37,8 @@ struct PathSample {
 
 struct SmoothResult {
   std::vector<PathSample> samples;  // evenly spaced by arc length, start and goal exact
-  std::vector<Point2D> control;     // the control points finally used
+  std::vector<Point2D> control;     // the control points finally used (interpolating: solved)
+  std::vector<Point2D> through;     // the points the curve was fitted to (the control polygon)
   bool fallback = false;            // true: the curve could not be kept clear; samples follow
                                     // the polyline
   double length = 0.0;              // [m] of the curve (or of the polyline on fallback)
