@@ -100,9 +100,7 @@ CycleStats cycle_stats(const std::vector<double>& times_us) {
   CycleStats s;
   s.count = times_us.size();
   if (times_us.empty()) return s;
-  double sum = 0.0;
-  for (const double t : times_us) sum += t;
-  s.mean = sum / double(times_us.size());
+  s.mean = mean_interval(times_us).mean;
   std::vector<double> sorted = times_us;
   const size_t k = size_t(std::ceil(0.99 * double(sorted.size()))) - 1;
   std::nth_element(sorted.begin(), sorted.begin() + std::ptrdiff_t(k), sorted.end());

@@ -107,23 +107,42 @@ TEST(Smoother, FallbackReportsTheSegmentsClearance) {
   EXPECT_NEAR(r.min_clearance, dense_min_clearance(r, m), 1e-9);
 }
 
+// A random 40 x 40 map of trial's density, inflated by 1-2 cells, and the improved JPS's path on
+// it between two random free cells (!found when there is none).
+struct RandomPath {
+  bool found = false;
+  Grid raw;
+  double radius = 0.0;  // [cells]
+  Cell start, goal;
+  plan::PlanResult plan;
+};
+
+RandomPath random_path(std::mt19937_64& rng, int trial) {
+  RandomPath out;
+  out.raw = test::random_grid(rng, 40, 40, 0.04 + 0.01 * (trial % 5), trial % 2 == 0);
+  out.radius = 1.0 + 0.5 * (trial % 3);
+  const Grid g = inflate(out.raw, out.radius);
+  if (g.count_blocked() == g.cell_count()) return out;
+  auto planner = plan::make_planner("jps-improved", g);
+  out.start = test::random_free_cell(rng, g);
+  out.goal = test::random_free_cell(rng, g);
+  out.plan = planner->plan({out.start, out.goal, {}, {}});
+  out.found = out.plan.ok();
+  return out;
+}
+
 TEST(Smoother, RandomMapsStayClearOfInflatedObstacles) {
   std::mt19937_64 rng(12);
   int paths = 0, fallbacks = 0;
   for (int trial = 0; trial < 300; ++trial) {
-    const Grid raw = test::random_grid(rng, 40, 40, 0.04 + 0.01 * (trial % 5), trial % 2 == 0);
-    const double radius = 1.0 + 0.5 * (trial % 3);  // cells
-    const Grid g = inflate(raw, radius);
-    if (g.count_blocked() == g.cell_count()) continue;
-    auto planner = plan::make_planner("jps-improved", g);
-    const Cell s = test::random_free_cell(rng, g), t = test::random_free_cell(rng, g);
-    const plan::PlanResult p = planner->plan({s, t, {}, {}});
-    if (!p.ok()) continue;
+    const RandomPath rp = random_path(rng, trial);
+    if (!rp.found) continue;
+    const Cell s = rp.start, t = rp.goal;
     const double res = 0.1;
-    const ClearanceMap m(raw, res);
+    const ClearanceMap m(rp.raw, res);
     SmoothOptions o;
-    o.radius = radius * res;
-    const SmoothResult r = smooth_path(p.waypoints, m, o);
+    o.radius = rp.radius * res;
+    const SmoothResult r = smooth_path(rp.plan.waypoints, m, o);
     ++paths;
     fallbacks += r.fallback;
     ASSERT_GE(r.min_clearance, o.radius - 1e-12) << "trial " << trial;
@@ -143,19 +162,13 @@ TEST(Smoother, InterpolatingCurvesPassThroughThePolygonAndStayClear) {
   std::mt19937_64 rng(7);
   int paths = 0, fallbacks = 0;
   for (int trial = 0; trial < 150; ++trial) {
-    const Grid raw = test::random_grid(rng, 40, 40, 0.04 + 0.01 * (trial % 5), trial % 2 == 0);
-    const double radius = 1.0 + 0.5 * (trial % 3);
-    const Grid g = inflate(raw, radius);
-    if (g.count_blocked() == g.cell_count()) continue;
-    auto planner = plan::make_planner("jps-improved", g);
-    const Cell s = test::random_free_cell(rng, g), t = test::random_free_cell(rng, g);
-    const plan::PlanResult p = planner->plan({s, t, {}, {}});
-    if (!p.ok() || p.waypoints.size() < 2) continue;
-    const ClearanceMap m(raw, 0.1);
+    const RandomPath rp = random_path(rng, trial);
+    if (!rp.found || rp.plan.waypoints.size() < 2) continue;
+    const ClearanceMap m(rp.raw, 0.1);
     SmoothOptions o;
-    o.radius = radius * 0.1;
+    o.radius = rp.radius * 0.1;
     o.spline = SplineKind::Interpolate;
-    const SmoothResult r = smooth_path(p.waypoints, m, o);
+    const SmoothResult r = smooth_path(rp.plan.waypoints, m, o);
     ++paths;
     fallbacks += r.fallback;
     ASSERT_GE(r.min_clearance, o.radius - 1e-12) << "trial " << trial;
