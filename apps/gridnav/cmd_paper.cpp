@@ -235,9 +235,9 @@ AgainstBaseline mean_against(const std::vector<MapTable>& tables, const std::str
   return m;
 }
 
-// The paper's baseline is a Euclidean JPS ("Traditional methods typically adopt the Euclidean\n// distance"):
-// jps-imp:none, the improved planner with the pruning and the weight off. Ours, jps, is octile. Both beside
-// each other, and the abstract's means over the three maps.
+// The paper's baseline is a Euclidean JPS ("Traditional methods typically adopt the Euclidean
+// distance"): jps-imp:none, the improved planner with the pruning and the weight off. Ours, jps,
+// is octile. Both beside each other, and the abstract's means over the three maps.
 void euclidean_baseline(const std::vector<MapTable>& tables, Report& rep) {
   constexpr double kPaperNodes = 60.9, kPaperTime = 36.7;  // the abstract: the means of Table 2
   std::string& b = rep.body;
