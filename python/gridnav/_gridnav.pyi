@@ -118,6 +118,7 @@ class NavigatorParams:
     square_inflation: bool
     tight_fallback: bool
     sample_spacing: float
+    spline: str
     lookahead: float
     adaptive_lookahead: bool
     goal_tolerance: float

@@ -133,6 +133,7 @@ void Navigator::adopt(const std::vector<Cell>& waypoints) {
   jump_points_ = waypoints;
   smooth::SmoothOptions o;
   o.sample_spacing = params_.sample_spacing;
+  o.spline = params_.spline;
   o.radius = 0.0;  // the inflated grid already keeps the robot clear; DWA checks the rest
   // With a costmap the curve crosses no cost the planned path does not (up to the inflation).
   if (costmap_) o.keep_path_clearance = costmap_->params().inflation_radius;

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -89,6 +90,26 @@ TEST(Navigator, EscapesTheUTrap) {
       "U-trap with the navigator: success %d in %.1f s, %.1f m, %d replans, least gap "
       "%.3f m, cycle %.0f us mean\n",
       r.success, r.time_s, r.path_length, r.replans, r.min_clearance, r.mean_cycle_us);
+  EXPECT_TRUE(r.success);
+  EXPECT_FALSE(r.collision);
+  EXPECT_GT(r.min_clearance, 0.0);
+}
+
+TEST(Navigator, EscapesTheUTrapOnAnInterpolatedReference) {
+  // The reference through the control polygon (the paper's interpolation): the same trap, left
+  // as safely; the key read as the YAML and --navigator-set spell it.
+  const World w = u_trap();
+  NavigatorParams p;
+  const auto& table = navigator_param_table();
+  const auto row =
+      std::find_if(table.begin(), table.end(), [](const auto& r) { return r.name == std::string("spline"); });
+  ASSERT_NE(row, table.end());
+  row->set_choice(p, "interpolate");
+  EXPECT_EQ(p.spline, smooth::SplineKind::Interpolate);
+  EXPECT_EQ(row->get_choice(p), "interpolate");
+  EXPECT_THROW(row->set_choice(p, "bezier"), std::invalid_argument);
+  EpisodeSpec spec{{6.0, 10.0, 0.0}, {17.0, 10.0}, 200.0, 0.5, true};
+  const EpisodeResult r = run_episode(w, spec, p);
   EXPECT_TRUE(r.success);
   EXPECT_FALSE(r.collision);
   EXPECT_GT(r.min_clearance, 0.0);

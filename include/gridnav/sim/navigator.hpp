@@ -23,10 +23,11 @@ struct NavigatorParams {
   std::string planner = "jps-improved";
   plan::PlannerOptions planner_options;
   control::DwaParams dwa = control::DwaParams::improved();
-  double inflation = -1.0;          // [m] planning inflation; < 0: robot radius + half a cell
-  bool square_inflation = false;    // inflate by a square window of that half-size (BARN's c-space)
-  bool tight_fallback = true;       // no path: plan again with the inflation 0.01 cell smaller
-  double sample_spacing = 0.5;      // [m] of the smoothed reference path
+  double inflation = -1.0;        // [m] planning inflation; < 0: robot radius + half a cell
+  bool square_inflation = false;  // inflate by a square window of that half-size (BARN's c-space)
+  bool tight_fallback = true;     // no path: plan again with the inflation 0.01 cell smaller
+  double sample_spacing = 0.5;    // [m] of the smoothed reference path
+  smooth::SplineKind spline = smooth::SplineKind::Approximate;  // how the reference is smoothed
   double lookahead = 1.5;           // [m] the sub-goal is this far along the reference path
   bool adaptive_lookahead = false;  // [ours] and at least |v| * predict_time + 0.5 m
   double goal_tolerance = 0.3;      // [m]
