@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <set>
 #include <string>
 
@@ -55,9 +57,23 @@ void rows_are_distinct(const std::vector<Param<P>>& table) {
       case ParamKind::Integer:
         f.integer(p) = 777;
         break;
-      case ParamKind::Choice:
-        f.set_choice(p, std::string(f.get_choice(p)) == "none" ? "sum" : "none");
+      case ParamKind::Choice: {
+        // Another of the row's choices ("a, b or c").
+        std::string list = f.choices, other;
+        for (const char* sep : {", ", " or "}) {
+          for (size_t at; (at = list.find(sep)) != std::string::npos;)
+            list.replace(at, std::strlen(sep), "|");
+        }
+        for (size_t start = 0; start <= list.size() && other.empty();) {
+          const size_t end = std::min(list.find('|', start), list.size());
+          const std::string c = list.substr(start, end - start);
+          if (c != f.get_choice(p)) other = c;
+          start = end + 1;
+        }
+        ASSERT_FALSE(other.empty()) << f.name;
+        f.set_choice(p, other);
         break;
+      }
     }
     for (size_t k = 0; k < table.size(); ++k) {
       const bool self = std::string(table[k].name) == f.name;
