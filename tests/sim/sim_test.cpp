@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 #include "gridnav/sim/dynamic_worlds.hpp"
 #include "gridnav/sim/episode.hpp"
@@ -106,7 +107,7 @@ TEST(Navigator, EscapesTheUTrapOnAnInterpolatedReference) {
   ASSERT_NE(row, table.end());
   row->set_choice(p, "interpolate");
   EXPECT_EQ(p.spline, smooth::SplineKind::Interpolate);
-  EXPECT_EQ(row->get_choice(p), "interpolate");
+  EXPECT_EQ(std::string(row->get_choice(p)), "interpolate");  // the text, not the pointer
   EXPECT_THROW(row->set_choice(p, "bezier"), std::invalid_argument);
   EpisodeSpec spec{{6.0, 10.0, 0.0}, {17.0, 10.0}, 200.0, 0.5, true};
   const EpisodeResult r = run_episode(w, spec, p);
