@@ -145,27 +145,31 @@ void table2_tables(const PaperArgs& a, const std::vector<MapTable>& tables, cons
   csv.save();
 }
 
+// The improved JPS against one baseline on one map: reductions [%] and the length change [%].
+struct AgainstBaseline {
+  double nodes, time, length;
+  report::MeanInterval time_interval;
+};
+
+AgainstBaseline against(const MapTable& t, const std::string& baseline) {
+  const PlannerRun& base = t.run(baseline);
+  const PlannerRun& imp = t.run("jps-improved");
+  return {reduction(double(base.result.stats.expanded), double(imp.result.stats.expanded)),
+          reduction(base.time_us, imp.time_us), 100.0 * (imp.length_m / base.length_m - 1.0),
+          report::reduction_interval(report::mean_interval(base.run_us), report::mean_interval(imp.run_us))};
+}
+
 // The improved JPS against original JPS on one map, beside the paper's figures.
-struct MapReduction {
-  double nodes, time, paper_nodes, paper_time;  // reductions [%]
-  report::MeanInterval time_interval;           // of the time reduction [%] (the runs' spread)
-  double length;                                // length change against JPS [%]
-  double spline;                                // the curve's length change against its polyline [%]
-  double bijps_longer;                          // bijps's length against the improved JPS's [%]
-  bool bijps_worse;                             // bijps both longer and slower
+struct MapReduction : AgainstBaseline {
+  double paper_nodes, paper_time;  // the paper's reductions [%]
+  double bijps_longer;             // bijps's length against the improved JPS's [%]
+  bool bijps_worse;                // bijps both longer and slower
 };
 
 MapReduction map_reduction(const MapTable& t, const PaperMap& pm) {
-  const PlannerRun& jps = t.run("jps");
   const PlannerRun& imp = t.run("jps-improved");
   const PlannerRun& bi = t.run("bijps");
-  return {reduction(double(jps.result.stats.expanded), double(imp.result.stats.expanded)),
-          reduction(jps.time_us, imp.time_us),
-          reduction(pm.jps_nodes, pm.improved_nodes),
-          reduction(pm.jps_s, pm.improved_s),
-          report::reduction_interval(report::mean_interval(jps.run_us), report::mean_interval(imp.run_us)),
-          100.0 * (imp.length_m / jps.length_m - 1.0),
-          100.0 * t.curve.length_increase,
+  return {against(t, "jps"), reduction(pm.jps_nodes, pm.improved_nodes), reduction(pm.jps_s, pm.improved_s),
           100.0 * (bi.length_m / imp.length_m - 1.0),
           bi.length_m > imp.length_m + 1e-9 && bi.time_us > imp.time_us};
 }
@@ -203,20 +207,6 @@ void reductions_table(const std::vector<MapTable>& tables, const fs::path& out, 
 }
 
 // ---- against a Euclidean JPS, the paper's baseline --------------------------------------
-
-// The improved JPS against one baseline on one map: reductions [%] and the length change [%].
-struct AgainstBaseline {
-  double nodes, time, length;
-  report::MeanInterval time_interval;
-};
-
-AgainstBaseline against(const MapTable& t, const std::string& baseline) {
-  const PlannerRun& base = t.run(baseline);
-  const PlannerRun& imp = t.run("jps-improved");
-  return {reduction(double(base.result.stats.expanded), double(imp.result.stats.expanded)),
-          reduction(base.time_us, imp.time_us), 100.0 * (imp.length_m / base.length_m - 1.0),
-          report::reduction_interval(report::mean_interval(base.run_us), report::mean_interval(imp.run_us))};
-}
 
 // The mean over the maps, its interval the mean of the ends (each a conservative bound).
 AgainstBaseline mean_against(const std::vector<MapTable>& tables, const std::string& baseline) {
