@@ -36,7 +36,7 @@ struct PlannerFlags {
   std::string weight = "one-plus-sine";
   std::string heuristic = "euclidean";
   bool no_reopen = false;
-  double weight_scale = 1.0;
+  double weight_scale = plan::ImprovedJpsOptions{}.weight_scale;
   bool no_fallback = false;
   double turn_penalty = 0.5;
   double timeout_ms = 0.0;

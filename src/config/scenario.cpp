@@ -273,7 +273,9 @@ sim::NavigatorParams override_navigator_params(const sim::NavigatorParams& base,
   if (!root.IsMap()) throw ParseError(name, 0, "expected a YAML mapping of navigator parameters");
   Scenario s;
   s.navigator = base;
-  if (const YAML::Node pl = root["planner"]) {
+  if (const YAML::Node pl = root["planner"]; pl && pl.IsMap()) {
+    read_planner(r, pl, s);  // a scenario's planner: mapping ({name: jps-improved, weight_scale: 1})
+  } else if (pl) {
     s.navigator.planner = r.text(pl, "planner");
     const auto& names = plan::planner_names();
     if (std::find(names.begin(), names.end(), s.navigator.planner) == names.end()) {

@@ -26,6 +26,13 @@ std::vector<PlannerEntry> ablation_entries(const plan::PlannerOptions& base) {
           {"jps-imp:none", "jps-improved", none}};
 }
 
+PlannerEntry rule_weight_entry(const plan::PlannerOptions& base) {
+  static_assert(plan::kRuleWeightScale == 0.4, "kRuleLabel names the rule's k");
+  plan::PlannerOptions rule = base;
+  rule.improved.weight_scale = plan::kRuleWeightScale;
+  return {kRuleLabel, "jps-improved", rule};
+}
+
 void Tally::add(const Tally& o) {
   queries += o.queries;
   optimal += o.optimal;

@@ -45,6 +45,22 @@ TEST(ScenarioNames, EnumKeysNameFileLineAndChoices) {
             "s.yaml:5: 'normalization' must be none, sum or minmax, got 'max'");
 }
 
+TEST(NavigatorOverride, APlannerMappingAsAScenarioSpellsIt) {
+  // --navigator-set takes the planner as a name or as a scenario's planner: mapping.
+  const sim::NavigatorParams base;
+  const sim::NavigatorParams named = override_navigator_params(base, "{planner: astar}", "--navigator-set");
+  EXPECT_EQ(named.planner, "astar");
+  const sim::NavigatorParams mapped = override_navigator_params(
+      base, "{planner: {name: jps-improved, weight_scale: 0.4}, spacetime: true}", "--navigator-set");
+  EXPECT_EQ(mapped.planner, "jps-improved");
+  EXPECT_DOUBLE_EQ(mapped.planner_options.improved.weight_scale, 0.4);
+  EXPECT_TRUE(mapped.spacetime);
+  const std::string e = io::error_of(
+      [&] { override_navigator_params(base, "{planner: {weight_scale: -1}}", "--navigator-set"); });
+  EXPECT_NE(e.find("--navigator-set:1"), std::string::npos) << e;
+  EXPECT_NE(e.find("weight_scale"), std::string::npos) << e;
+}
+
 TEST(ScenarioNames, ASeedBeyondTheExactIntegersIsRefused) {
   // 1e20 does not fit the 64-bit seed (it became 0); 2^53 is the last exactly read integer.
   EXPECT_EQ(error_of_scenario("seed: 1e20\n"), "s.yaml:5: 'seed' must be an integer in 0..2^53");

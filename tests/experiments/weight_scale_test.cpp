@@ -41,7 +41,7 @@ TEST(WeightScale, TheSweepOnASmallSet) {
   for (const char* f : {"arena.map", "arena.map.scen"})
     fs::copy_file(fs::path(GRIDNAV_TEST_DATA) / "movingai" / f, dir / "arena" / f);
   const std::vector<MapTable> maps{map_table(GRIDNAV_EXPERIMENTS, "simple", 1)};
-  const WeightScaleSweep s = weight_scale_sweep(maps, dir.string(), 4, 1, {0.0, 0.5, 1.0});
+  const WeightScaleSweep s = weight_scale_sweep(maps, dir.string(), 4, 1, {0.0, plan::kRuleWeightScale, 1.0});
   ASSERT_EQ(s.curves.size(), 3u);  // simple, arena, all
   EXPECT_EQ(s.curves[0].set, "simple");
   EXPECT_FALSE(s.curves[0].movingai);
@@ -57,10 +57,12 @@ TEST(WeightScale, TheSweepOnASmallSet) {
     }
   }
   // k = 0 is the plain Euclidean heuristic with quadrant pruning: optimal on the simple map; the
-  // simple map's k = 1 is the path Table 2 gives the improved JPS (with the default k).
+  // default k = 1 and the rule's k are the paths Table 2 gives the improved JPS.
   EXPECT_NEAR(s.curve("simple").points[0].ratio, 1.0, 1e-9);
   EXPECT_NEAR(s.curve("simple").points[2].ratio, maps[0].run("jps-improved").ratio, 1e-12);
   EXPECT_EQ(s.curve("simple").points[2].expanded, double(maps[0].run("jps-improved").result.stats.expanded));
+  EXPECT_NEAR(s.curve("simple").points[1].ratio, maps[0].run(kRuleLabel).ratio, 1e-12);
+  EXPECT_EQ(s.curve("simple").points[1].expanded, double(maps[0].run(kRuleLabel).result.stats.expanded));
   EXPECT_THROW(weight_scale_sweep(maps, dir.string(), 4, 1, {-0.1}), std::invalid_argument);
   fs::remove_all(dir);
 }

@@ -23,6 +23,11 @@ struct PlannerEntry {
 /// ("jps-imp:weight") and neither ("jps-imp:none"; still the Euclidean heuristic), from `base`.
 std::vector<PlannerEntry> ablation_entries(const plan::PlannerOptions& base);
 
+/// The label of jps-improved at the README rule's k (plan::kRuleWeightScale), beside the default.
+inline constexpr const char* kRuleLabel = "jps-improved k=0.4";
+/// jps-improved from `base` with the rule's k, labelled kRuleLabel.
+PlannerEntry rule_weight_entry(const plan::PlannerOptions& base);
+
 /// One planner's figures over a set of queries.
 struct Tally {
   std::string planner;  // the entry's label
