@@ -28,6 +28,7 @@ struct PlanArgs {
   double radius = 0.0;  // [m]
   bool json = false;
   std::string picture;  // --png FILE
+  bool crop = false;    // --crop: the picture shows only the occupied area
   bool smooth = false;
   smooth::SmoothOptions smoothing;
   std::string spline = "approximate";  // --spline, read into smoothing.spline
@@ -172,6 +173,7 @@ void draw_plan(const PlanArgs& a, const io::MapData& map, const plan::PlanQuery&
     for (const auto& p : curve->samples) pic.curve.push_back({p.pose.x, p.pose.y});
   }
   report::RenderOptions o;
+  o.crop = a.crop;
   o.title = fmt::format("{}: {}, {} expanded{}", std::filesystem::path(a.map).filename().string(), planner,
                         r.stats.expanded,
                         !r.ok()              ? std::string(", ") + std::string(plan::to_string(r.status))
@@ -415,6 +417,9 @@ void add_plan_command(CLI::App& root, Action& run) {
   sub->add_option("--png", args->picture,
                   "Draw the map, the expanded nodes, jump points, path (and the --smooth curve) into this "
                   "picture (.png or .svg)");
+  sub->add_flag("--crop", args->crop,
+                "--png: show only the occupied area (the free cells with the path and search, one cell of "
+                "margin; a ROS map's unknown margin left out)");
   sub->add_flag("--smooth", args->smooth,
                 "Smooth the path with a cubic B-spline kept --radius from obstacles");
   sub->add_option("--smooth-spacing", args->smoothing.sample_spacing,

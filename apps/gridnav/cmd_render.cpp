@@ -17,6 +17,7 @@ struct RenderArgs {
   int width = 900;
   std::string title;
   bool velocity = false;
+  bool crop = false;
 };
 
 int run_render(const RenderArgs& a) {
@@ -24,6 +25,7 @@ int run_render(const RenderArgs& a) {
   report::RenderOptions o;
   o.width_px = a.width;
   o.title = a.title;
+  o.crop = a.crop;
   try {
     if (a.out.ends_with(".html")) {
       report::write_replay(text, a.out);
@@ -53,6 +55,8 @@ void add_render_command(CLI::App& root, Action& run) {
   sub->add_option("--width", args->width, "Picture width [px] (the height follows the map)")
       ->capture_default_str();
   sub->add_option("--title", args->title, "Title (default: the scenario's name)");
+  sub->add_flag("--crop", args->crop,
+                "Show only the occupied area: the free cells with the robot's poses, one cell of margin");
   sub->callback([args, &run] { run = [args] { return run_render(*args); }; });
 }
 

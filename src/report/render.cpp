@@ -33,11 +33,12 @@ constexpr Rgb kBlack{0, 0, 0}, kGray{0.6, 0.6, 0.6}, kRed{0.85, 0.1, 0.1}, kBlue
 
 void colour(cairo_t* cr, Rgb c, double alpha = 1.0) { cairo_set_source_rgba(cr, c.r, c.g, c.b, alpha); }
 
-// World metres to picture pixels (y up in the world, down in the picture).
+// World metres to picture pixels (y up in the world, down in the picture). (ox, oy) is the
+// grid's origin, (vx, vy) the lower left corner of what is shown (the origin, or a crop's).
 struct Frame {
-  double ox, oy, scale, left, top, height_px;
-  double px(double x) const { return left + (x - ox) * scale; }
-  double py(double y) const { return top + height_px - (y - oy) * scale; }
+  double ox, oy, vx, vy, scale, left, top, height_px;
+  double px(double x) const { return left + (x - vx) * scale; }
+  double py(double y) const { return top + height_px - (y - vy) * scale; }
 };
 
 // The picture's file: a PNG image surface or an SVG surface, written by finish().
@@ -110,6 +111,34 @@ struct MapLayout {
   Frame frame;
   double width_px, height_px, ww, wh;
 };
+// The cells [x0, x1) x [y0, y1) shown of a grid (all of it, or a crop).
+struct CellView {
+  int32_t x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+};
+
+// The free cells' bounding box with the cells `keep` (start, goal, path, ...), one cell of margin,
+// within the grid [0, w) x [0, h); the whole grid when no cell is free.
+template <class Free>
+CellView occupied_view(int32_t w, int32_t h, const Free& free, const std::vector<Cell>& keep) {
+  CellView v{w, h, 0, 0};
+  auto take = [&](int32_t x, int32_t y) {
+    v.x0 = std::min(v.x0, x);
+    v.y0 = std::min(v.y0, y);
+    v.x1 = std::max(v.x1, x + 1);
+    v.y1 = std::max(v.y1, y + 1);
+  };
+  for (int32_t y = 0; y < h; ++y) {
+    for (int32_t x = 0; x < w; ++x) {
+      if (free(x, y)) take(x, y);
+    }
+  }
+  if (v.x1 <= v.x0 || v.y1 <= v.y0) return {0, 0, w, h};
+  for (const Cell& c : keep) {
+    if (c.x >= 0 && c.y >= 0 && c.x < w && c.y < h) take(c.x, c.y);
+  }
+  return {std::max(0, v.x0 - 1), std::max(0, v.y0 - 1), std::min(w, v.x1 + 1), std::min(h, v.y1 + 1)};
+}
+
 MapLayout map_layout(double ox, double oy, double ww, double wh, int width_px, const char* what) {
   if (!(ww > 0.0 && wh > 0.0 && std::isfinite(ww) && std::isfinite(wh))) {
     throw std::invalid_argument(std::string(what) + ": the world's size must be positive");
@@ -120,7 +149,23 @@ MapLayout map_layout(double ox, double oy, double ww, double wh, int width_px, c
   const double height = std::ceil(map_h + top + bottom);
   if (height > 40000)
     throw std::invalid_argument(std::string(what) + ": the world is too tall for this width");
-  return {{ox, oy, scale, left, top, map_h}, double(width_px), height, ww, wh};
+  return {{ox, oy, ox, oy, scale, left, top, map_h}, double(width_px), height, ww, wh};
+}
+
+// The layout of the cells `v` of a grid at origin (ox, oy) with cells of `res` metres.
+MapLayout view_layout(double ox, double oy, double res, const CellView& v, int width_px, const char* what) {
+  MapLayout m =
+      map_layout(ox + v.x0 * res, oy + v.y0 * res, (v.x1 - v.x0) * res, (v.y1 - v.y0) * res, width_px, what);
+  m.frame.ox = ox;
+  m.frame.oy = oy;
+  return m;
+}
+
+// Drawing within the map's rectangle only (a crop's outside is not shown).
+void clip_to_map(cairo_t* cr, const MapLayout& m) {
+  const Frame& f = m.frame;
+  cairo_rectangle(cr, f.left, f.top, m.ww * f.scale, m.wh * f.scale);
+  cairo_clip(cr);
 }
 
 double nice_step(double span, double ticks = 8.0) {
@@ -208,25 +253,25 @@ void draw_axes(cairo_t* cr, const MapLayout& m) {
   const Frame& f = m.frame;
   cairo_set_line_width(cr, 1.0);
   colour(cr, kBlack);
-  cairo_rectangle(cr, f.px(f.ox), f.py(f.oy + m.wh), m.ww * f.scale, m.wh * f.scale);
+  cairo_rectangle(cr, f.px(f.vx), f.py(f.vy + m.wh), m.ww * f.scale, m.wh * f.scale);
   cairo_stroke(cr);
   cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
   cairo_set_font_size(cr, 11.0);
   const double step = nice_step(std::max(m.ww, m.wh));
-  for (double x = std::ceil(f.ox / step) * step; x <= f.ox + m.ww + 1e-9; x += step) {
-    cairo_move_to(cr, f.px(x), f.py(f.oy));
-    cairo_line_to(cr, f.px(x), f.py(f.oy) + 4);
+  for (double x = std::ceil(f.vx / step) * step; x <= f.vx + m.ww + 1e-9; x += step) {
+    cairo_move_to(cr, f.px(x), f.py(f.vy));
+    cairo_line_to(cr, f.px(x), f.py(f.vy) + 4);
     cairo_stroke(cr);
-    label(cr, f.px(x), f.py(f.oy), number(x), true);
+    label(cr, f.px(x), f.py(f.vy), number(x), true);
   }
-  for (double y = std::ceil(f.oy / step) * step; y <= f.oy + m.wh + 1e-9; y += step) {
-    cairo_move_to(cr, f.px(f.ox), f.py(y));
-    cairo_line_to(cr, f.px(f.ox) - 4, f.py(y));
+  for (double y = std::ceil(f.vy / step) * step; y <= f.vy + m.wh + 1e-9; y += step) {
+    cairo_move_to(cr, f.px(f.vx), f.py(y));
+    cairo_line_to(cr, f.px(f.vx) - 4, f.py(y));
     cairo_stroke(cr);
-    label(cr, f.px(f.ox), f.py(y), number(y), false);
+    label(cr, f.px(f.vx), f.py(y), number(y), false);
   }
-  label(cr, f.px(f.ox + m.ww / 2), m.height_px - 22, "x [m]", true);
-  cairo_move_to(cr, 8, f.py(f.oy + m.wh / 2));
+  label(cr, f.px(f.vx + m.ww / 2), m.height_px - 22, "x [m]", true);
+  cairo_move_to(cr, 8, f.py(f.vy + m.wh / 2));
   cairo_save(cr);
   cairo_rotate(cr, -kPi / 2);
   cairo_show_text(cr, "y [m]");
@@ -375,13 +420,42 @@ void draw_trace_ends(cairo_t* cr, const nlohmann::json& t, const Frame& f) {
   disc(cr, f.px(goal.at(0).get<double>()), f.py(goal.at(1).get<double>()), mark);
 }
 
+// A trace's occupied area: the cells neither known nor unknown obstacles, with the robot's
+// poses and the start and goal.
+CellView trace_view(const nlohmann::json& t) {
+  const nlohmann::json& w = t.at("world");
+  const auto width = w.at("width").get<int32_t>(), height = w.at("height").get<int32_t>();
+  const double res = w.at("resolution").get<double>();
+  const double ox = w.at("origin").at(0).get<double>(), oy = w.at("origin").at(1).get<double>();
+  std::vector<uint8_t> blocked(size_t(width) * size_t(height), 0);
+  for (const char* key : {"known_cells", "unknown_cells"}) {
+    for (const auto& c : w.at(key)) {
+      const auto x = c.at(0).get<int64_t>(), y = c.at(1).get<int64_t>();
+      if (x >= 0 && y >= 0 && x < width && y < height) blocked[size_t(y) * size_t(width) + size_t(x)] = 1;
+    }
+  }
+  auto cell = [&](double x, double y) {
+    return Cell{int32_t(std::floor((x - ox) / res)), int32_t(std::floor((y - oy) / res))};
+  };
+  std::vector<Cell> keep;
+  for (const auto& s : t.at("trace")) keep.push_back(cell(s.at("x").get<double>(), s.at("y").get<double>()));
+  keep.push_back(cell(t.at("start").at(0).get<double>(), t.at("start").at(1).get<double>()));
+  keep.push_back(cell(t.at("goal").at(0).get<double>(), t.at("goal").at(1).get<double>()));
+  return occupied_view(
+      width, height, [&](int32_t x, int32_t y) { return !blocked[size_t(y) * size_t(width) + size_t(x)]; },
+      keep);
+}
+
 void draw_trace(cairo_t* cr, const nlohmann::json& t, const RenderOptions& o, const MapLayout& m) {
   const Frame& f = m.frame;
+  cairo_save(cr);
+  clip_to_map(cr, m);
   draw_trace_cells(cr, t.at("world"), f);
   draw_trace_movers(cr, t, f);
   draw_trace_plans(cr, t, f);
   draw_trace_path(cr, t.at("trace"), f);
   draw_trace_ends(cr, t, f);
+  cairo_restore(cr);
   draw_axes(cr, m);
   draw_title(cr, f.left, o.title.empty() ? t.value("scenario", std::string("trace")) : o.title);
   draw_legend(cr, m.width_px - 20, f.top,
@@ -403,9 +477,10 @@ void render_trace(const std::string& trace_json_text, const std::string& out_pat
   detail::reading_trace([&] {
     const nlohmann::json& w = t.at("world");
     const double res = w.at("resolution").get<double>();
-    const MapLayout m = map_layout(w.at("origin").at(0).get<double>(), w.at("origin").at(1).get<double>(),
-                                   w.at("width").get<double>() * res, w.at("height").get<double>() * res,
-                                   o.width_px, "trace");
+    const auto width = w.at("width").get<int32_t>(), height = w.at("height").get<int32_t>();
+    const CellView v = o.crop ? trace_view(t) : CellView{0, 0, width, height};
+    const MapLayout m = view_layout(w.at("origin").at(0).get<double>(), w.at("origin").at(1).get<double>(),
+                                    res, v, o.width_px, "trace");
     Canvas canvas(out_path, o.width_px, m.height_px);
     draw_trace(canvas.cr(), t, o, m);
     canvas.finish();
@@ -422,11 +497,20 @@ void render_plan(const PlanPicture& p, const std::string& out_path, const Render
   }
   const Grid& g = *p.map;
   const double res = p.resolution;
-  const MapLayout m =
-      map_layout(p.origin.x, p.origin.y, g.width() * res, g.height() * res, o.width_px, "plan");
+  CellView v{0, 0, g.width(), g.height()};
+  if (o.crop) {
+    std::vector<Cell> keep{p.start, p.goal};
+    for (const auto* list : {&p.expanded, &p.jump_points, &p.path})
+      keep.insert(keep.end(), list->begin(), list->end());
+    v = occupied_view(
+        g.width(), g.height(), [&](int32_t x, int32_t y) { return !g.blocked(x, y); }, keep);
+  }
+  const MapLayout m = view_layout(p.origin.x, p.origin.y, res, v, o.width_px, "plan");
   const Frame& f = m.frame;
   Canvas canvas(out_path, o.width_px, m.height_px);
   cairo_t* cr = canvas.cr();
+  cairo_save(cr);
+  clip_to_map(cr, m);
   auto cell_rect = [&](int32_t x0, int32_t x1, int32_t y) {  // cells [x0, x1) of row y
     cairo_rectangle(cr, f.px(f.ox + x0 * res), f.py(f.oy + (y + 1) * res), (x1 - x0) * res * f.scale,
                     res * f.scale);
@@ -436,14 +520,14 @@ void render_plan(const PlanPicture& p, const std::string& out_path, const Render
   for (const Cell c : p.expanded) cell_rect(c.x, c.x + 1, c.y);
   cairo_fill(cr);
   colour(cr, kBlack);
-  for (int32_t y = 0; y < g.height(); ++y) {
-    for (int32_t x = 0; x < g.width();) {
+  for (int32_t y = v.y0; y < v.y1; ++y) {
+    for (int32_t x = v.x0; x < v.x1;) {
       if (!g.blocked(x, y)) {
         ++x;
         continue;
       }
       int32_t end = x;
-      while (end < g.width() && g.blocked(end, y)) ++end;
+      while (end < v.x1 && g.blocked(end, y)) ++end;
       cell_rect(x, end, y);
       x = end;
     }
@@ -473,6 +557,7 @@ void render_plan(const PlanPicture& p, const std::string& out_path, const Render
   disc(cr, f.px(centre(p.start).first), f.py(centre(p.start).second), mark);
   colour(cr, kBlue);
   disc(cr, f.px(centre(p.goal).first), f.py(centre(p.goal).second), mark);
+  cairo_restore(cr);
   draw_axes(cr, m);
   draw_title(cr, f.left, o.title.empty() ? "plan" : o.title);
   // The legend lists what is drawn.

@@ -290,6 +290,27 @@ class Plan(unittest.TestCase):
             self.assertEqual(code, 2)
             self.assertIn("must be .png or .svg", err)
 
+    def test_png_cropped_to_the_occupied_area(self):
+        # A 6 x 2 room amid a wide blocked margin: --crop draws the room and one cell round it.
+        with tempfile.TemporaryDirectory() as d:
+            m = os.path.join(d, "m.txt")
+            rows = ["#" * 40 for _ in range(30)]
+            rows[13] = "#" * 20 + "S....G" + "#" * 14
+            rows[14] = "#" * 20 + "......" + "#" * 14
+            with open(m, "w") as f:
+                f.write("\n".join(rows) + "\n")
+            heights = {}
+            for crop in (False, True):
+                png = os.path.join(d, f"plan_{crop}.png")
+                code, _, err = run("plan", "--map", m, "--png", png, *(["--crop"] if crop else []))
+                self.assertEqual(code, 0, err)
+                with open(png, "rb") as f:
+                    heights[crop] = int.from_bytes(f.read(24)[20:24], "big")  # the IHDR height
+            # 900 - 60 - 190 = 650 px of map and 84 px of margins: all 40 x 30 cells at 16.25 px,
+            # cropped 8 x 4 cells at 81.25 px.
+            self.assertEqual(heights[False], 572)
+            self.assertEqual(heights[True], 409)
+
     def test_ascii_markers_and_radius(self):
         with tempfile.TemporaryDirectory() as d:
             m = os.path.join(d, "m.txt")

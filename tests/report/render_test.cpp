@@ -315,6 +315,68 @@ TEST(Render, PlanShowsExpandedNodesPathAndCurve) {
   EXPECT_THROW(render_plan(pic, ::testing::TempDir() + "/x.gif"), std::invalid_argument);
 }
 
+TEST(Render, CropShowsOnlyTheOccupiedArea) {
+  // A 10 x 6 room amid a blocked margin (a ROS map's unknown read as obstacles): 40 x 30 cells.
+  Grid g{40, 30};
+  for (int32_t y = 0; y < 30; ++y) {
+    for (int32_t x = 0; x < 40; ++x) g.set_blocked(x, y, !(x >= 20 && x < 30 && y >= 10 && y < 16));
+  }
+  PlanPicture pic;
+  pic.map = &g;
+  pic.resolution = 0.5;
+  pic.origin = {-3.0, 1.0};
+  pic.start = {21, 11};
+  pic.goal = {28, 14};
+  pic.path = {{21, 11}, {28, 14}};
+  const std::string path = ::testing::TempDir() + "/gridnav_crop_test.png";
+  RenderOptions o;
+  o.width_px = 850;
+  o.crop = true;
+  render_plan(pic, path, o);
+  cairo_surface_t* png = cairo_image_surface_create_from_png(path.c_str());
+  ASSERT_EQ(cairo_surface_status(png), CAIRO_STATUS_SUCCESS);
+  // Cells 19..30 x 9..16 with the margin: 12 x 8 cells, 600 px / 12 = 50 px a cell.
+  const double scale = 600.0 / 6.0, map_h = 4.0 * scale;
+  EXPECT_EQ(cairo_image_surface_get_height(png), int(std::ceil(map_h + 36 + 48)));
+  const double vx = -3.0 + 19 * 0.5, vy = 1.0 + 9 * 0.5;  // the view's corner [m]
+  auto px = [&](double x) { return 60.0 + (x - vx) * scale; };
+  auto py = [&](double y) { return 36.0 + map_h - (y - vy) * scale; };
+  const Pixel margin = at(png, px(vx + 0.25), py(vy + 0.25));  // the blocked cell (19, 9)
+  EXPECT_LT(margin.r + margin.g + margin.b, 60);
+  const Pixel floor = at(png, px(-3.0 + 25.5 * 0.5), py(1.0 + 10.5 * 0.5));  // free cell (25, 10)
+  EXPECT_EQ(floor.r + floor.g + floor.b, 3 * 255);
+  const Pixel start = at(png, px(-3.0 + 21.5 * 0.5), py(1.0 + 11.5 * 0.5));
+  EXPECT_GT(start.g, 120);
+  EXPECT_LT(start.r, 60);
+  cairo_surface_destroy(png);
+  // Without free cells the whole grid is shown, as without --crop.
+  Grid walls{8, 4};
+  for (int32_t y = 0; y < 4; ++y) {
+    for (int32_t x = 0; x < 8; ++x) walls.set_blocked(x, y, true);
+  }
+  PlanPicture closed;
+  closed.map = &walls;
+  render_plan(closed, path, o);
+  png = cairo_image_surface_create_from_png(path.c_str());
+  EXPECT_EQ(cairo_image_surface_get_height(png), int(std::ceil(4 * (600.0 / 8) + 36 + 48)));
+  cairo_surface_destroy(png);
+  std::remove(path.c_str());
+}
+
+TEST(Render, CroppedTraceKeepsTheRobotsWay) {
+  const std::string path = ::testing::TempDir() + "/gridnav_crop_trace_test.png";
+  RenderOptions o;
+  o.width_px = 700;
+  o.crop = true;
+  render_trace(room_trace(), path, o);  // the room is all free: the crop is the whole room
+  cairo_surface_t* png = cairo_image_surface_create_from_png(path.c_str());
+  ASSERT_EQ(cairo_surface_status(png), CAIRO_STATUS_SUCCESS);
+  const double scale = (700.0 - 60.0 - 190.0) / 20.0;
+  EXPECT_EQ(cairo_image_surface_get_height(png), int(std::ceil(10.0 * scale + 36 + 48)));
+  cairo_surface_destroy(png);
+  std::remove(path.c_str());
+}
+
 TEST(Render, ChartDrawsEachCurveInItsColourAndRefusesBadPoints) {
   const std::string path = ::testing::TempDir() + "/gridnav_chart_test.png";
   ChartCurve a{"first", {{1.0, 1.0}, {1.01, 0.8}, {1.02, 0.5}}, {"k=0", "", "k=1"}};

@@ -14,6 +14,10 @@ struct RenderOptions {
   int width_px = 900;  // of the whole picture (the legend takes 190 px on the right); the
                        // height follows the map's aspect
   std::string title;   // empty: the trace's scenario name
+  /// Show only the occupied area: the free cells' bounding box (with the start, goal, path and
+  /// searched cells, and a trace's poses), one cell of margin; for ROS maps whose wide unknown
+  /// margins are read as obstacles.
+  bool crop = false;
 };
 
 /// Draws a trace (the JSON of trace_json) to `out_path`, PNG or SVG by its extension: known
