@@ -136,6 +136,39 @@ try {
   const grey = await count("plot-v", [136, 136, 136], 20);
   check(grey > 50, `the v plot draws it dashed (${grey} grey pixels)`);
 
+  // The yaw reads in (-180, 180] degrees, at every step.
+  const yaws = await page.evaluate(() => {
+    const R = window.gridnavReplay, T = JSON.parse(document.getElementById("trace").textContent);
+    const all = T.trace.map((s) => R.yawDegrees(s.yaw));
+    return { ok: all.every((d) => d > -180 && d <= 180), turn: R.yawDegrees(1.5 * Math.PI), half: R.yawDegrees(-Math.PI) };
+  });
+  check(yaws.ok && Math.abs(yaws.turn + 90) < 1e-9 && Math.abs(yaws.half - 180) < 1e-9,
+        `the yaw reads in (-180, 180] (3 pi / 2 -> ${yaws.turn}, -pi -> ${yaws.half})`);
+  const shown = Number(((await page.textContent("#status")).match(/m, (-?[0-9]+) deg/) || [])[1]);
+  check(shown > -180 && shown <= 180, `the status shows it so (${shown} deg)`);
+
+  // Zoom with the wheel about the pointer, pan by dragging, and "Fit view" back.
+  const fitted = await page.evaluate(() => window.gridnavReplay.view());
+  check(fitted.area.w > 0 && fitted.area.h > 0 && fitted.scale === fitted.fitScale,
+        `the view starts fitted to the occupied area (${fitted.area.w.toFixed(1)} x ${fitted.area.h.toFixed(1)} m)`);
+  const box = await page.locator("#map").boundingBox();
+  const beforeZoom = await digest("map");
+  await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+  await page.mouse.wheel(0, -600);
+  await page.waitForTimeout(100);
+  const zoomed = await page.evaluate(() => window.gridnavReplay.view());
+  check(zoomed.scale > 1.5 * fitted.scale, `the wheel zooms in (${fitted.scale.toFixed(1)} -> ${zoomed.scale.toFixed(1)} px/m)`);
+  check((await digest("map")) !== beforeZoom, "the zoomed map is redrawn");
+  await page.mouse.down();
+  await page.mouse.move(box.x + box.width / 2 + 80, box.y + box.height / 2 + 40, { steps: 4 });
+  await page.mouse.up();
+  const panned = await page.evaluate(() => window.gridnavReplay.view());
+  const dx = (zoomed.x - panned.x) * zoomed.scale, dy = (panned.y - zoomed.y) * zoomed.scale;
+  check(Math.abs(dx - 80) < 2 && Math.abs(dy - 40) < 2, `dragging pans the view with the pointer (${dx.toFixed(0)}, ${dy.toFixed(0)} px)`);
+  await page.click("#fit");
+  const back = await page.evaluate(() => window.gridnavReplay.view());
+  check(back.scale === fitted.scale && back.x === fitted.x && back.y === fitted.y, "Fit view restores the fitted view");
+
   if (screenshot) await page.screenshot({ path: screenshot, fullPage: true });
   check(errors.length === 0, `no script errors${errors.length ? ": " + errors.join("; ") : ""}`);
   check(requests.length === 0, `nothing fetched from the network${requests.length ? ": " + requests.join(", ") : ""}`);
