@@ -932,8 +932,17 @@ void phases_section(const PaperArgs& a, const fs::path& out, Report& rep) {
 // The suites' rows of the report table, and each evaluation's success rate by "suite:evaluation".
 struct SuiteRows {
   std::vector<std::vector<std::string>> rows;
-  std::map<std::string, double> success;
+  std::map<std::string, report::Rate> success;  // "barn:improved", ...: the success rate and its interval
 };
+
+// A summary's success rate with its Wilson interval, as the suites' JSON rows give it.
+report::Rate success_of(const nlohmann::json& j) {
+  report::Rate r;
+  r.value = j["success_rate"].get<double>();
+  r.lo = j["success_ci"][0].get<double>();
+  r.hi = j["success_ci"][1].get<double>();
+  return r;
+}
 
 // BARN, MRPB and the dynamic worlds (seed 1, and seed 2 held out) as `gridnav bench` runs them.
 SuiteRows run_suites(const PaperArgs& a) {
@@ -967,7 +976,7 @@ SuiteRows run_suites(const PaperArgs& a) {
 
   SuiteRows out;
   std::vector<std::vector<std::string>>& rows = out.rows;
-  std::map<std::string, double>& success = out.success;
+  std::map<std::string, report::Rate>& success = out.success;
   auto split = [](const nlohmann::json& j, const char* tuning, const char* held) {
     return fmt::format("{}: {:.1f}% of {}; {}: {:.1f}% of {}", tuning,
                        100 * j["tuning"]["success_rate"].get<double>(), j["tuning"]["worlds"].get<int>(),
@@ -976,7 +985,7 @@ SuiteRows run_suites(const PaperArgs& a) {
   };
   for (const nlohmann::json& j : barn_rows) {
     const std::string dwa = j["dwa"].get<std::string>();
-    success["barn:" + dwa] = j["success_rate"].get<double>();
+    success["barn:" + dwa] = success_of(j);
     rows.push_back({"BARN (300 worlds, unknown field)", dwa, std::to_string(j["worlds"].get<int>()),
                     rate_cell(j, "success"), rate_cell(j, "collision"),
                     fmt::format("score {:.3f}; tuning (even) / held-out (odd worlds): {}",
@@ -984,7 +993,7 @@ SuiteRows run_suites(const PaperArgs& a) {
   }
   for (const MrpbRun& r : mrpb_runs) {
     const nlohmann::json& j = r.summary;
-    success["mrpb:" + r.dwa] = j["success_rate"].get<double>();
+    success["mrpb:" + r.dwa] = success_of(j);
     rows.push_back(
         {"MRPB (full and partially unknown maps)", r.dwa, std::to_string(r.cases.size()),
          rate_cell(j, "success"), rate_cell(j, "collision"),
@@ -992,7 +1001,7 @@ SuiteRows run_suites(const PaperArgs& a) {
   }
   for (const nlohmann::json& j : dyn_rows) {
     const std::string dwa = j["dwa"].get<std::string>(), level = j["level"].get<std::string>();
-    success[fmt::format("dynamic-{}:{}", level, dwa)] = j["success_rate"].get<double>();
+    success[fmt::format("dynamic-{}:{}", level, dwa)] = success_of(j);
     rows.push_back({fmt::format("dynamic, {} ({} movers)", level, j["movers"].get<int>()), dwa,
                     std::to_string(j["worlds"].get<int>()), rate_cell(j, "success"),
                     rate_cell(j, "collision"),
@@ -1005,19 +1014,27 @@ SuiteRows run_suites(const PaperArgs& a) {
 }
 
 // The claim that the improved DWA adapts better, suite by suite.
-void suites_claim(const std::map<std::string, double>& success, Report& rep) {
+// Evidence is a difference whose interval excludes zero: an equal rate (BARN's 100% both) holds
+// "as good" but is no evidence of "better".
+void suites_claim(const std::map<std::string, report::Rate>& success, Report& rep) {
   std::vector<std::string> detail;
   std::vector<report::ClaimCase> cases;
   for (const std::string suite : {"barn", "mrpb", "dynamic-easy", "dynamic-medium", "dynamic-hard"}) {
-    const double imp = success.at(suite + ":improved"), cls = success.at(suite + ":classic");
-    cases.push_back({suite, 100.0 * (imp - cls), NAN, imp >= cls});
-    detail.push_back(fmt::format("{} {:.0f}% vs {:.0f}%", suite, 100.0 * imp, 100.0 * cls));
+    const report::Rate& imp = success.at(suite + ":improved");
+    const report::Rate& cls = success.at(suite + ":classic");
+    const report::MeanInterval d = report::rate_difference(imp, cls);
+    cases.push_back({suite, d.mean, NAN, imp.value >= cls.value, d.lo, d.hi});
+    detail.push_back(fmt::format("{} {:.0f}% vs {:.0f}% ({:+.1f} points [{:.1f}, {:.1f}])", suite,
+                                 100.0 * imp.value, 100.0 * cls.value, d.mean, d.lo, d.hi));
   }
-  rep.claims.push_back({"The improved DWA adapts better than the classic one",
-                        "(tested here beyond the paper, on external suites).",
-                        "as good a success rate as the classic or better", cases,
-                        "improved vs classic success " + joined(detail) + ".",
-                        "success rate, improved less classic [points]"});
+  rep.claims.push_back(
+      {"The improved DWA adapts better than the classic one",
+       "(tested here beyond the paper, on external suites).",
+       "as good a success rate as the classic or better", cases,
+       "improved vs classic success (the difference with Newcombe's 95% interval, conservative on the "
+       "same worlds) " +
+           joined(detail) + ".",
+       "success rate, improved less classic [points]"});
 }
 
 void suites_section(const PaperArgs& a, const fs::path& out, Report& rep) {

@@ -56,6 +56,16 @@ MeanInterval mean_interval(const std::vector<double>& values) {
   return m;
 }
 
+MeanInterval rate_difference(const Rate& a, const Rate& b) {
+  MeanInterval r;
+  r.n = size_t(std::min(a.n, b.n));
+  const double d = a.value - b.value;
+  r.mean = 100.0 * d;
+  r.lo = 100.0 * (d - std::hypot(a.value - a.lo, b.hi - b.value));
+  r.hi = 100.0 * (d + std::hypot(a.hi - a.value, b.value - b.lo));
+  return r;
+}
+
 MeanInterval reduction_interval(const MeanInterval& before, const MeanInterval& after) {
   MeanInterval r;
   r.n = std::min(before.n, after.n);

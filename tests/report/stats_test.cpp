@@ -5,6 +5,23 @@
 namespace gridnav::report {
 namespace {
 
+TEST(Stats, RateDifferenceIsNewcombesHybridScoreInterval) {
+  // Newcombe (1998), Table II example (a): 56/70 against 48/80, d = 0.2000, 95% 0.0524 to 0.3339.
+  const MeanInterval d = rate_difference(wilson(56, 70), wilson(48, 80));
+  EXPECT_NEAR(d.mean, 20.0, 1e-9);
+  EXPECT_NEAR(d.lo, 5.24, 0.01);
+  EXPECT_NEAR(d.hi, 33.39, 0.01);
+  // Equal rates: an interval round zero, no evidence of a difference either way.
+  const MeanInterval same = rate_difference(wilson(300, 300), wilson(300, 300));
+  EXPECT_EQ(same.mean, 0.0);
+  EXPECT_LT(same.lo, 0.0);
+  EXPECT_GT(same.hi, 0.0);
+  // Swapped, the interval is mirrored.
+  const MeanInterval back = rate_difference(wilson(48, 80), wilson(56, 70));
+  EXPECT_NEAR(back.lo, -d.hi, 1e-9);
+  EXPECT_NEAR(back.hi, -d.lo, 1e-9);
+}
+
 TEST(Stats, WilsonIntervalsOfKnownCases) {
   // Reference values (Wilson score, z = 1.96): 0/10 -> [0, 0.2775], 10/10 -> [0.7225, 1],
   // 50/100 -> [0.4038, 0.5962].

@@ -36,6 +36,12 @@ MeanInterval mean_interval(const std::vector<double>& values);
 /// before's interval reaches zero.
 MeanInterval reduction_interval(const MeanInterval& before, const MeanInterval& after);
 
+/// [points] The difference 100 (a - b) of two proportions with Newcombe's hybrid score 95%
+/// interval (1998, method 10), made from their Wilson intervals: lo = d - sqrt((a - a.lo)^2 +
+/// (b.hi - b)^2), hi = d + sqrt((a.hi - a)^2 + (b - b.lo)^2). For samples that are independent;
+/// on the same worlds (paired) it is conservative.
+MeanInterval rate_difference(const Rate& a, const Rate& b);
+
 /// McNemar's test on paired outcomes (a[i], b[i]) of two evaluations on the same worlds:
 /// b_only = worlds only b succeeds on, a_only = only a; p = the exact two-sided binomial p-value
 /// of the discordant pairs (1 when there are none).
