@@ -88,6 +88,9 @@ void PlannerFlags::add_to(CLI::App& app, bool planner_flag) {
       ->capture_default_str()
       ->check(CLI::Range(0.0, 10.0));
   app.add_flag("--no-reopen", no_reopen, "jps-improved: never reopen closed nodes");
+  app.add_flag("--defer-pruned", defer_pruned,
+               "jps-improved: defer the quadrant-pruned directions until the open list runs empty (complete "
+               "without the fallback)");
   app.add_flag("--no-fallback", no_fallback,
                "jps-improved/bijps: no complete fallback search (report the failure)");
   app.add_option("--turn-penalty", turn_penalty, "bijps turn penalty [cells]")
@@ -109,6 +112,7 @@ plan::PlannerOptions PlannerFlags::options() const {
   o.improved.weight_scale = weight_scale;
   o.improved.heuristic = plan::parse_base_heuristic(heuristic, "--heuristic");
   o.improved.reopen = !no_reopen;
+  o.improved.defer_pruned = defer_pruned;
   o.improved.fallback = !no_fallback;
   o.bijps.fallback = !no_fallback;
   o.bijps.turn_penalty = turn_penalty;

@@ -36,6 +36,7 @@ struct PlannerFlags {
   std::string weight = "one-plus-sine";
   std::string heuristic = "euclidean";
   bool no_reopen = false;
+  bool defer_pruned = false;
   double weight_scale = plan::ImprovedJpsOptions{}.weight_scale;
   bool no_fallback = false;
   double turn_penalty = 0.5;

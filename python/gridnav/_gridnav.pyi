@@ -27,6 +27,7 @@ class PlannerOptions:
     weight_scale: float
     heuristic: str
     reopen: bool
+    defer_pruned: bool
     fallback: bool
     turn_penalty: float
     cost_multiplier: float

@@ -102,6 +102,11 @@ void bind_planner_options(py::module_& m) {
           [](PlannerOptions& o, bool v) { o.improved.reopen = v; },
           "jps-improved: reopen a closed node reached more cheaply (the weighted heuristic is inconsistent)")
       .def_property(
+          "defer_pruned", [](const PlannerOptions& o) { return o.improved.defer_pruned; },
+          [](PlannerOptions& o, bool v) { o.improved.defer_pruned = v; },
+          "jps-improved: defer the quadrant-pruned directions until the open list runs empty (complete "
+          "without the fallback)")
+      .def_property(
           "fallback", [](const PlannerOptions& o) { return o.improved.fallback; },
           [](PlannerOptions& o, bool v) { o.improved.fallback = v; },
           "jps-improved: when the pruned search fails, search without pruning, then with plain JPS")

@@ -84,6 +84,12 @@ def test_planner_options_reopen_and_bijps_fallback():
     assert not o.reopen and not o.bijps_fallback
     g = gridnav.load_map(ARENA).grid
     assert gridnav.Planner("bijps", g, options=o).plan((5, 5), (45, 40)).ok
+    d = gridnav.PlannerOptions()
+    assert not d.defer_pruned
+    d.defer_pruned = True
+    d.fallback = False
+    r = gridnav.Planner("jps-improved", g, options=d).plan((5, 5), (45, 40))
+    assert r.ok and r.stats["searches"] == 1
 
 
 def test_movers_and_moving_obstacles_read_back():

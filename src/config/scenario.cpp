@@ -172,7 +172,8 @@ void read_movers(const Reader& r, const YAML::Node& movers, Scenario& s) {
 
 // The global planner: its name and the improved JPS's switches.
 void read_planner(const Reader& r, const YAML::Node& pl, Scenario& s) {
-  r.only(pl, {"name", "pruning", "weight", "weight_scale", "heuristic", "reopen", "fallback"}, "planner");
+  r.only(pl, {"name", "pruning", "weight", "weight_scale", "heuristic", "reopen", "fallback", "defer_pruned"},
+         "planner");
   if (pl["name"]) {
     s.navigator.planner = r.text(pl["name"], "planner.name");
     const auto& known = plan::planner_names();
@@ -183,6 +184,7 @@ void read_planner(const Reader& r, const YAML::Node& pl, Scenario& s) {
   auto& o = s.navigator.planner_options.improved;
   if (pl["pruning"]) o.quadrant_pruning = r.boolean(pl["pruning"], "planner.pruning");
   if (pl["reopen"]) o.reopen = r.boolean(pl["reopen"], "planner.reopen");
+  if (pl["defer_pruned"]) o.defer_pruned = r.boolean(pl["defer_pruned"], "planner.defer_pruned");
   if (pl["fallback"])
     o.fallback = s.navigator.planner_options.bijps.fallback = r.boolean(pl["fallback"], "planner.fallback");
   if (pl["weight"]) o.weight = r.choice(pl["weight"], "planner.weight", plan::parse_weight_form);

@@ -42,12 +42,13 @@ class ImprovedJpsPlanner final : public GlobalPlanner {
     config.weight_scale = options_.weight_scale;
     config.heuristic = options_.heuristic;
     config.reopen = options_.reopen;
+    config.defer_pruned = options_.defer_pruned;
     result.stats.searches = 0;
     // Pruned search, then unpruned with the same heuristic, then plain JPS: the last is
     // complete, so the planner never answers NoPath while a path exists.
     std::vector<JpsConfig> attempts{config};
     if (options_.fallback) {
-      if (config.quadrant_pruning) {
+      if (config.quadrant_pruning && !config.defer_pruned) {  // deferred, the search is complete
         JpsConfig unpruned = config;
         unpruned.quadrant_pruning = false;
         attempts.push_back(unpruned);

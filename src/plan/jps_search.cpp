@@ -10,6 +10,14 @@ namespace {
 // The eight directions in a fixed order (E, NE, N, NW, W, SW, S, SE): the start's successors.
 constexpr int kAll[8][2] = {{1, 0}, {1, 1}, {0, 1}, {-1, 1}, {-1, 0}, {-1, -1}, {0, -1}, {1, -1}};
 
+// The index of direction (dx, dy) in kAll.
+int direction_bit(int dx, int dy) {
+  for (int i = 0; i < 8; ++i) {
+    if (kAll[i][0] == dx && kAll[i][1] == dy) return i;
+  }
+  return 0;
+}
+
 }  // namespace
 
 JpsSearch::JpsSearch(const Grid& grid) : grid_(grid), scanner_(grid), open_(table_) {}
@@ -22,7 +30,8 @@ void JpsSearch::begin(Cell source, Cell target, const JpsConfig& config, std::ve
   aim_ = target;
   last_ = source;
   beta_ = euclidean(target.x - source.x, target.y - source.y);
-  expanded = generated = scanned = 0;
+  expanded = generated = scanned = deferred_expanded = 0;
+  deferred_.clear();
   table_.new_search();
   open_.clear();
   relax(kNoParent, source, 0.0);
@@ -51,13 +60,17 @@ double JpsSearch::key(Cell c, double g) const {
   return g + w * h;
 }
 
-int JpsSearch::successor_directions(Cell n, uint32_t parent, int (&dirs)[8][2]) const {
+int JpsSearch::successor_directions(Cell n, uint32_t parent, int (&dirs)[8][2], uint8_t& pruned) const {
   int count = 0;
+  pruned = 0;
   // Quadrant filter (SPEC 2.3): keep d when d . s >= 0, s the sign vector towards the target.
   const int sx = sign(target_.x - n.x), sy = sign(target_.y - n.y);
   const bool prune = config_.quadrant_pruning;
   auto add = [&](int dx, int dy, bool natural) {
-    if (prune && !natural && dx * sx + dy * sy < 0) return;
+    if (prune && !natural && dx * sx + dy * sy < 0) {
+      pruned = uint8_t(pruned | (1u << direction_bit(dx, dy)));
+      return;
+    }
     dirs[count][0] = dx;
     dirs[count][1] = dy;
     ++count;
@@ -104,8 +117,49 @@ void JpsSearch::relax(uint32_t from_node, Cell to, double g_new) {
   ++generated;
 }
 
+void JpsSearch::jump_from(Cell n, uint32_t node, uint32_t parent, double g0, const int (&dirs)[8][2],
+                          int count) {
+  // Turn penalty: a successor whose direction differs from the one n was reached by.
+  int in_dx = 0, in_dy = 0;
+  if (parent != kNoParent && config_.turn_penalty > 0.0) {
+    const Cell p = grid_.cell_of(parent);
+    in_dx = sign(n.x - p.x);
+    in_dy = sign(n.y - p.y);
+  }
+  for (int i = 0; i < count; ++i) {
+    const int dx = dirs[i][0], dy = dirs[i][1];
+    Cell j;
+    if (!scanner_.jump(n, dx, dy, target_, j, scanned)) continue;
+    const int32_t steps = std::max(std::abs(j.x - n.x), std::abs(j.y - n.y));
+    double g = g0 + (dx != 0 && dy != 0 ? kSqrt2 * steps : double(steps));
+    if ((in_dx != 0 || in_dy != 0) && (dx != in_dx || dy != in_dy)) g += config_.turn_penalty;
+    relax(node, j, g);
+  }
+}
+
+bool JpsSearch::resume_deferred() {
+  // The goal-ward search ran dry: from here on nothing is pruned, and every direction pruned so
+  // far is jumped now, each from its node at its cost now (it may have been reopened).
+  config_.quadrant_pruning = false;
+  for (const Deferred& d : deferred_) {
+    const SparseNodeTable::Record& r = table_.at(table_.find(d.node));
+    int dirs[8][2];
+    int count = 0;
+    for (int i = 0; i < 8; ++i) {
+      if (!(d.directions & (1u << i))) continue;
+      dirs[count][0] = kAll[i][0];
+      dirs[count][1] = kAll[i][1];
+      ++count;
+    }
+    ++deferred_expanded;
+    jump_from(grid_.cell_of(d.node), d.node, r.parent, r.g, dirs, count);
+  }
+  deferred_.clear();
+  return !open_.empty();
+}
+
 JpsSearch::Step JpsSearch::step() {
-  while (!open_.empty()) {
+  while (!open_.empty() || (config_.defer_pruned && !deferred_.empty() && resume_deferred())) {
     const auto e = open_.pop();
     SparseNodeTable::Record& r = table_.at(e.slot);
     if (r.closed || e.g > r.g) continue;  // cannot happen with decrease-key; kept as a guard
@@ -118,23 +172,10 @@ JpsSearch::Step JpsSearch::step() {
 
     const uint32_t parent = r.parent;  // r may move when relax() grows the table
     int dirs[8][2];
-    const int count = successor_directions(n, parent, dirs);
-    // Turn penalty: a successor whose direction differs from the one n was reached by.
-    int in_dx = 0, in_dy = 0;
-    if (parent != kNoParent && config_.turn_penalty > 0.0) {
-      const Cell p = grid_.cell_of(parent);
-      in_dx = sign(n.x - p.x);
-      in_dy = sign(n.y - p.y);
-    }
-    for (int i = 0; i < count; ++i) {
-      const int dx = dirs[i][0], dy = dirs[i][1];
-      Cell j;
-      if (!scanner_.jump(n, dx, dy, target_, j, scanned)) continue;
-      const int32_t steps = std::max(std::abs(j.x - n.x), std::abs(j.y - n.y));
-      double g = e.g + (dx != 0 && dy != 0 ? kSqrt2 * steps : double(steps));
-      if ((in_dx != 0 || in_dy != 0) && (dx != in_dx || dy != in_dy)) g += config_.turn_penalty;
-      relax(e.node, j, g);
-    }
+    uint8_t pruned = 0;
+    const int count = successor_directions(n, parent, dirs, pruned);
+    if (pruned != 0 && config_.defer_pruned) deferred_.push_back({e.node, pruned});
+    jump_from(n, e.node, parent, e.g, dirs, count);
     return Step::Expanded;
   }
   return Step::Exhausted;
@@ -170,7 +211,7 @@ PlanStatus run_search(JpsSearch& search, const PlanQuery& query, const JpsConfig
       status = PlanStatus::NoPath;
     }
   }
-  result.stats.expanded += search.expanded;
+  result.stats.expanded += search.expanded + search.deferred_expanded;
   result.stats.generated += search.generated;
   result.stats.scanned += search.scanned;
   return status;

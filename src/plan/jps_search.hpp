@@ -15,6 +15,7 @@ struct JpsConfig {
   WeightForm weight = WeightForm::None;  // SPEC 2.2 weight on h
   double weight_scale = 1.0;             // k: the weight's varying part scaled
   BaseHeuristic heuristic = BaseHeuristic::Octile;
+  bool defer_pruned = false;  // pruned directions wait; the open list empty, resumed unpruned
   bool reopen = false;        // reopen closed nodes reached more cheaply
   double turn_penalty = 0.0;  // [cells] per direction change (bijps)
 };
@@ -46,11 +47,19 @@ class JpsSearch {
   int64_t expanded = 0;
   int64_t generated = 0;
   int64_t scanned = 0;
+  int64_t deferred_expanded = 0;  // nodes expanded again in their deferred directions (resumed)
 
  private:
   double key(Cell c, double g) const;
   void relax(uint32_t from_node, Cell to, double g_new);
-  int successor_directions(Cell n, uint32_t parent, int (&dirs)[8][2]) const;
+  /// The directions to jump from n (reached from parent); those the quadrant filter prunes go
+  /// to `pruned` as a bit mask of kAll's order.
+  int successor_directions(Cell n, uint32_t parent, int (&dirs)[8][2], uint8_t& pruned) const;
+  /// Jumps from node n (with cost g) in each direction of `dirs`, relaxing what it reaches.
+  void jump_from(Cell n, uint32_t node, uint32_t parent, double g, const int (&dirs)[8][2], int count);
+  /// With defer_pruned, when the open list is empty: turns the pruning off for the rest of the
+  /// search and jumps every deferred direction. False when that reaches nothing new.
+  bool resume_deferred();
 
   const Grid& grid_;
   JumpScanner scanner_;
@@ -60,6 +69,11 @@ class JpsSearch {
   Cell source_, target_, aim_, last_;
   double beta_ = 0.0;  // |source - target|, for the weight
   std::vector<Cell>* record_ = nullptr;
+  struct Deferred {
+    uint32_t node;
+    uint8_t directions;  // bits of kAll's order
+  };
+  std::vector<Deferred> deferred_;
 };
 
 /// Runs `search` from query.start to query.goal to its end, polling `deadline`; on success fills

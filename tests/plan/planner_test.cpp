@@ -198,6 +198,51 @@ TEST(ImprovedJps, FallsBackWhenPruningBlocksTheOnlyRoute) {
   EXPECT_EQ(run("jps-improved", g, {3, 2}, {8, 2}, o).status, PlanStatus::NoPath);
 }
 
+TEST(ImprovedJps, DeferredPruningIsCompleteInOneSearch) {
+  // The same corridor: the deferred reading keeps W waiting and jumps it once the open list runs
+  // empty, so the one search finds the route, with the fallback off.
+  const Grid g = test::grid_from_rows({
+      "..........",
+      ".#######..",
+      "...S...#G.",
+      ".#######..",
+      "..........",
+  });
+  PlannerOptions o;
+  o.improved.defer_pruned = true;
+  o.improved.fallback = false;
+  const PlanResult r = run("jps-improved", g, {3, 2}, {8, 2}, o);
+  ASSERT_TRUE(r.ok());
+  EXPECT_FALSE(r.stats.fallback);
+  EXPECT_EQ(r.stats.searches, 1);
+  EXPECT_TRUE(path_is_valid(g, r.cells, {3, 2}, {8, 2}));
+  // On random maps it answers whenever Dijkstra does, never shorter, always in one search; where
+  // the pruning loses nothing it expands what the pruned search does.
+  std::mt19937_64 rng(23);
+  int compared = 0;
+  for (int map = 0; map < 6; ++map) {
+    const Grid rg = test::random_grid(rng, 60, 60, 0.3);
+    for (int q = 0; q < 25; ++q) {
+      const Cell s = test::random_free_cell(rng, rg), t = test::random_free_cell(rng, rg);
+      const PlanResult d = run("dijkstra", rg, s, t);
+      const PlanResult deferred = run("jps-improved", rg, s, t, o);
+      ASSERT_EQ(d.ok(), deferred.ok());
+      if (!d.ok()) continue;
+      EXPECT_EQ(deferred.stats.searches, 1);
+      EXPECT_TRUE(path_is_valid(rg, deferred.cells, s, t));
+      EXPECT_GE(deferred.stats.length, d.stats.length - 1e-9);
+      PlannerOptions dropped;
+      const PlanResult pruned = run("jps-improved", rg, s, t, dropped);
+      if (!pruned.stats.fallback) {
+        EXPECT_EQ(deferred.stats.expanded, pruned.stats.expanded);
+        EXPECT_NEAR(deferred.stats.length, pruned.stats.length, 1e-9);
+        ++compared;
+      }
+    }
+  }
+  EXPECT_GT(compared, 20);
+}
+
 TEST(ImprovedJps, AllWeightFormsFindValidPaths) {
   std::mt19937_64 rng(17);
   const Grid g = test::random_grid(rng, 80, 80, 0.25);

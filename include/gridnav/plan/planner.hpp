@@ -128,6 +128,11 @@ struct ImprovedJpsOptions {
   /// Complete through the fallback: when the pruned search fails, search again with pruning off,
   /// then with plain JPS. Off: answer NoPath where the pruned search failed.
   bool fallback = true;
+  /// [ours] Another reading of the pruning (SPEC 2.3): the pruned directions are deferred, not
+  /// dropped. When the open list runs empty, the search resumes: every deferred direction is
+  /// jumped and nothing is pruned from then on. One search, complete, no fallback; it expands what
+  /// the fallback does without starting again (README: measured, with two readings not kept).
+  bool defer_pruned = false;
 };
 
 /// Options of the bidirectional JPS baseline (SPEC 2.4).
