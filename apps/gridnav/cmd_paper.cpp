@@ -465,10 +465,20 @@ void pruning_fallback_claim(const std::vector<SetTable>& sets, Report& rep) {
        "queries that needed the fallback [%]"});
 }
 
-void movingai_section(const PaperArgs& a, const fs::path& out, Report& rep) {
+// The Moving AI sets read and searched once, with Table 2's planners and the sine weight's k.
+std::vector<SetTable> movingai_sets(const PaperArgs& a) {
   const std::string dir = (fs::path(a.data) / "movingai").string();
-  fmt::print(stderr, "paper: Table 2 on the Moving AI sets (every {}th query)\n", a.every);
-  const std::vector<SetTable> sets = experiments::movingai_tables(dir, a.every);
+  fmt::print(stderr, "paper: Table 2 and the sine weight's k on the Moving AI sets (every {}th query)\n",
+             a.every);
+  std::vector<experiments::PlannerEntry> entries = experiments::table2_entries();
+  for (experiments::PlannerEntry& e : experiments::weight_scale_entries(experiments::sweep_scales()))
+    entries.push_back(std::move(e));
+  return experiments::movingai_tables(dir, a.every, entries);
+}
+
+void movingai_section(const PaperArgs& a, const std::vector<SetTable>& sets, const fs::path& out,
+                      Report& rep) {
+  const std::string dir = (fs::path(a.data) / "movingai").string();
   std::string& b = rep.body;
   b += fmt::format(
       "## Table 2 on the Moving AI sets\n\nEvery {}th query of every `.scen` file under `{}` (maps of 512 x "
@@ -478,8 +488,10 @@ void movingai_section(const PaperArgs& a, const fs::path& out, Report& rep) {
   std::vector<std::vector<std::string>> rows;
   Csv csv(out / "movingai.csv", {"set", "planner", "queries", "optimal", "suboptimal", "failed", "invalid",
                                  "mean_ratio", "max_ratio", "mean_expanded", "mean_us", "p95_us"});
+  const std::vector<experiments::PlannerEntry> table2 = experiments::table2_entries();
   for (const SetTable& s : sets) {
-    for (const Tally& t : s.tallies) {
+    for (const experiments::PlannerEntry& e : table2) {  // the k sweep's are in weight_scale.csv
+      const Tally& t = s.tally(e.label);
       csv.row({s.name, t.planner, std::to_string(t.queries), std::to_string(t.optimal),
                std::to_string(t.suboptimal), std::to_string(t.failed), std::to_string(t.invalid),
                fmt::format("{:.6f}", t.mean_ratio()), fmt::format("{:.6f}", t.max_ratio),
@@ -575,12 +587,11 @@ void weight_scale_figure(const experiments::WeightScaleSweep& sweep, const fs::p
   b += fmt::format("![{}](weight_scale.png)\n\n", o.title);
 }
 
-void weight_scale_section(const PaperArgs& a, const std::vector<MapTable>& maps, const fs::path& out,
-                          Report& rep) {
-  const std::string dir = (fs::path(a.data) / "movingai").string();
-  fmt::print(stderr, "paper: the sine weight's scale k, 0 to 1 (every {}th Moving AI query)\n", a.every);
+void weight_scale_section(const PaperArgs& a, const std::vector<MapTable>& maps,
+                          const std::vector<SetTable>& sets, const fs::path& out, Report& rep) {
+  fmt::print(stderr, "paper: the sine weight's scale k, 0 to 1, on the three maps\n");
   const experiments::WeightScaleSweep sweep =
-      experiments::weight_scale_sweep(maps, dir, a.every, a.runs, experiments::sweep_scales());
+      experiments::weight_scale_sweep(maps, sets, a.runs, experiments::sweep_scales());
   const experiments::WeightScaleCurve& all = sweep.curve("all");
   const double chosen = experiments::largest_scale_within(all, kScaleRatioLimit);
   std::string& b = rep.body;
@@ -1083,8 +1094,9 @@ int run_paper(const PaperArgs& a) {
   const fs::path out(staged.staging());
   Report rep;
   const std::vector<MapTable> maps = paper_maps_section(a, out, rep);
-  movingai_section(a, out, rep);
-  weight_scale_section(a, maps, out, rep);
+  const std::vector<SetTable> sets = movingai_sets(a);
+  movingai_section(a, sets, out, rep);
+  weight_scale_section(a, maps, sets, out, rep);
   dynamic_section(a, out, rep);
   phases_section(a, out, rep);
   if (a.suites) suites_section(a, out, rep);

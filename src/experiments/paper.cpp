@@ -17,16 +17,15 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The planners of the paper's Table 2 and the ablation, with the default options.
-std::vector<PlannerEntry> table_entries() {
+}  // namespace
+
+std::vector<PlannerEntry> table2_entries() {
   std::vector<PlannerEntry> out;
   for (const char* name : {"astar", "jps", "bijps", "jps-improved"}) out.push_back({name, name, {}});
   out.push_back(rule_weight_entry({}));
   for (PlannerEntry& e : ablation_entries({})) out.push_back(std::move(e));
   return out;
 }
-
-}  // namespace
 
 void time_planner(plan::GlobalPlanner& planner, const plan::PlanQuery& query, int runs, PlannerRun& out) {
   const double one = std::max(0.05, planner.plan(query).stats.search_us);  // also warms the caches
@@ -74,7 +73,7 @@ MapTable map_table(const std::string& experiments, const std::string& name, int 
                              std::string(plan::to_string(optimum.status)) + ")");
   }
   t.optimal_m = optimum.stats.length * w.resolution;
-  for (const PlannerEntry& e : table_entries()) {
+  for (const PlannerEntry& e : table2_entries()) {
     auto planner = plan::make_planner(e.planner, grid, e.options);
     PlannerRun run;
     run.label = e.label;
@@ -104,7 +103,7 @@ MapTable map_table(const std::string& experiments, const std::string& name, int 
 }
 
 std::vector<SetTable> movingai_tables(const std::string& movingai, int64_t every) {
-  return movingai_tables(movingai, every, table_entries());
+  return movingai_tables(movingai, every, table2_entries());
 }
 
 std::vector<SetTable> movingai_tables(const std::string& movingai, int64_t every,

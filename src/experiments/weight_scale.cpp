@@ -52,22 +52,31 @@ double largest_scale_within(const WeightScaleCurve& curve, double limit) {
   return best;
 }
 
-WeightScaleSweep weight_scale_sweep(const std::vector<MapTable>& maps, const std::string& movingai,
-                                    int64_t every, int runs, const std::vector<double>& ks) {
-  WeightScaleSweep out;
-  out.ks = ks;
+std::vector<PlannerEntry> weight_scale_entries(const std::vector<double>& ks) {
   std::vector<PlannerEntry> entries;
   for (const double k : ks) entries.push_back({"k=" + number_text(k), "jps-improved", scaled(k)});
+  return entries;
+}
+
+WeightScaleSweep weight_scale_sweep(const std::vector<MapTable>& maps, const std::string& movingai,
+                                    int64_t every, int runs, const std::vector<double>& ks) {
+  return weight_scale_sweep(maps, movingai_tables(movingai, every, weight_scale_entries(ks)), runs, ks);
+}
+
+WeightScaleSweep weight_scale_sweep(const std::vector<MapTable>& maps, const std::vector<SetTable>& sets,
+                                    int runs, const std::vector<double>& ks) {
+  WeightScaleSweep out;
+  out.ks = ks;
   for (const MapTable& t : maps) {
     WeightScaleCurve c{t.name, false, {}};
     for (const double k : ks) c.points.push_back(map_point(t, k, runs));
     out.curves.push_back(std::move(c));
   }
-  for (const SetTable& s : movingai_tables(movingai, every, entries)) {
+  for (const SetTable& s : sets) {
     WeightScaleCurve c{s.name, true, {}};
-    for (size_t i = 0; i < ks.size(); ++i) {
-      const Tally& t = s.tallies[i];
-      c.points.push_back({ks[i], t.mean_ratio(), t.mean_expanded(), t.mean_us()});
+    for (const double k : ks) {
+      const Tally& t = s.tally("k=" + number_text(k));
+      c.points.push_back({k, t.mean_ratio(), t.mean_expanded(), t.mean_us()});
     }
     out.curves.push_back(std::move(c));
   }

@@ -59,6 +59,10 @@ struct SetTable {
   const Tally& tally(const std::string& label) const;
 };
 
+/// The planners of the paper's Table 2 and its ablation, with the default options: astar, jps,
+/// bijps, jps-improved, the rule's k, then ablation_entries.
+std::vector<PlannerEntry> table2_entries();
+
 /// One table per subdirectory of `movingai` holding .scen files, sorted by name, then "all".
 std::vector<SetTable> movingai_tables(const std::string& movingai, int64_t every);
 /// The same with other planners than Table 2's.

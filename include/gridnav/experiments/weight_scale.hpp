@@ -43,5 +43,12 @@ double largest_scale_within(const WeightScaleCurve& curve, double limit);
 /// std::invalid_argument for a k outside [0, 10].
 WeightScaleSweep weight_scale_sweep(const std::vector<MapTable>& maps, const std::string& movingai,
                                     int64_t every, int runs, const std::vector<double>& ks);
+/// jps-improved at each k, labelled "k=<k>" (the sweep's planners on the Moving AI sets).
+std::vector<PlannerEntry> weight_scale_entries(const std::vector<double>& ks);
+/// The same sweep from Moving AI sets already run with weight_scale_entries(ks) among their
+/// planners (gridnav paper reads and searches the sets once for Table 2 and the sweep).
+/// std::logic_error when a set lacks one of them.
+WeightScaleSweep weight_scale_sweep(const std::vector<MapTable>& maps, const std::vector<SetTable>& sets,
+                                    int runs, const std::vector<double>& ks);
 
 }  // namespace gridnav::experiments
