@@ -64,6 +64,11 @@ TEST(WeightScale, TheSweepOnASmallSet) {
   EXPECT_NEAR(s.curve("simple").points[1].ratio, maps[0].run(kRuleLabel).ratio, 1e-12);
   EXPECT_EQ(s.curve("simple").points[1].expanded, double(maps[0].run(kRuleLabel).result.stats.expanded));
   EXPECT_THROW(weight_scale_sweep(maps, dir.string(), 4, 1, {-0.1}), std::invalid_argument);
+  // From sets already run: the same curves; a set run without a k's planner is a logic error.
+  const std::vector<SetTable> sets = movingai_tables(dir.string(), 4, weight_scale_entries({0.0, 1.0}));
+  const WeightScaleSweep again = weight_scale_sweep(maps, sets, 1, {0.0, 1.0});
+  EXPECT_EQ(again.curve("arena").points[1].expanded, s.curve("arena").points[2].expanded);
+  EXPECT_THROW(weight_scale_sweep(maps, sets, 1, {0.5}), std::logic_error);
   fs::remove_all(dir);
 }
 
