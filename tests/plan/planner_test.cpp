@@ -178,16 +178,22 @@ TEST(ImprovedJps, QuadrantPruningGeneratesFewerNodes) {
   EXPECT_LT(gen_pruned, gen_full);
 }
 
-TEST(ImprovedJps, FallsBackWhenPruningBlocksTheOnlyRoute) {
-  // A corridor open to the west only; the goal lies east, behind its end wall. Pruning removes
-  // W at the start, so the pruned search dies out and only the fallback finds the route.
-  const Grid g = test::grid_from_rows({
+// A corridor open to the west only, the start (3, 2) in it; the goal (8, 2) lies east, behind
+// its end wall: the pruned search removes W at the start and dies out.
+Grid corridor_open_to_the_west() {
+  return test::grid_from_rows({
       "..........",
       ".#######..",
       "...S...#G.",
       ".#######..",
       "..........",
   });
+}
+
+TEST(ImprovedJps, FallsBackWhenPruningBlocksTheOnlyRoute) {
+  // A corridor open to the west only; the goal lies east, behind its end wall. Pruning removes
+  // W at the start, so the pruned search dies out and only the fallback finds the route.
+  const Grid g = corridor_open_to_the_west();
   PlannerOptions o;
   const PlanResult r = run("jps-improved", g, {3, 2}, {8, 2}, o);
   ASSERT_TRUE(r.ok());
@@ -201,13 +207,7 @@ TEST(ImprovedJps, FallsBackWhenPruningBlocksTheOnlyRoute) {
 TEST(ImprovedJps, DeferredPruningIsCompleteInOneSearch) {
   // The same corridor: the deferred reading keeps W waiting and jumps it once the open list runs
   // empty, so the one search finds the route, with the fallback off.
-  const Grid g = test::grid_from_rows({
-      "..........",
-      ".#######..",
-      "...S...#G.",
-      ".#######..",
-      "..........",
-  });
+  const Grid g = corridor_open_to_the_west();
   PlannerOptions o;
   o.improved.defer_pruned = true;
   o.improved.fallback = false;
