@@ -427,6 +427,10 @@ CellView trace_view(const nlohmann::json& t) {
   const auto width = w.at("width").get<int32_t>(), height = w.at("height").get<int32_t>();
   const double res = w.at("resolution").get<double>();
   const double ox = w.at("origin").at(0).get<double>(), oy = w.at("origin").at(1).get<double>();
+  if (width < 1 || height < 1 || int64_t(width) * height > Grid::kMaxCells)
+    throw std::invalid_argument("world: " + std::to_string(width) + " x " + std::to_string(height) +
+                                " cells is not a grid's size (1.." + std::to_string(Grid::kMaxCells) +
+                                " cells)");
   std::vector<uint8_t> blocked(size_t(width) * size_t(height), 0);
   for (const char* key : {"known_cells", "unknown_cells"}) {
     for (const auto& c : w.at(key)) {

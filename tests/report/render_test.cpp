@@ -368,12 +368,18 @@ TEST(Render, CroppedTraceKeepsTheRobotsWay) {
   RenderOptions o;
   o.width_px = 700;
   o.crop = true;
-  render_trace(room_trace(), path, o);  // the room is all free: the crop is the whole room
+  const std::string trace = room_trace();
+  render_trace(trace, path, o);  // the room is all free: the crop is the whole room
   cairo_surface_t* png = cairo_image_surface_create_from_png(path.c_str());
   ASSERT_EQ(cairo_surface_status(png), CAIRO_STATUS_SUCCESS);
   const double scale = (700.0 - 60.0 - 190.0) / 20.0;
   EXPECT_EQ(cairo_image_surface_get_height(png), int(std::ceil(10.0 * scale + 36 + 48)));
   cairo_surface_destroy(png);
+  // A trace claiming a world too large for a grid is refused before anything is allocated.
+  nlohmann::json huge = nlohmann::json::parse(trace);
+  huge["world"]["width"] = 1 << 20;
+  huge["world"]["height"] = 1 << 20;
+  EXPECT_THROW(render_trace(huge.dump(), path, o), std::invalid_argument);
   std::remove(path.c_str());
 }
 
