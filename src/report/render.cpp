@@ -493,33 +493,28 @@ void render_trace(const std::string& trace_json_text, const std::string& out_pat
 
 // ---- plans --------------------------------------------------------------------------------
 
-void render_plan(const PlanPicture& p, const std::string& out_path, const RenderOptions& o) {
-  check_options(out_path, o);
-  if (p.map == nullptr || p.map->empty()) throw std::invalid_argument("render_plan: no map");
-  if (!(p.resolution > 0.0 && std::isfinite(p.resolution))) {
-    throw std::invalid_argument("render_plan: the resolution must be positive");
-  }
+namespace {
+
+// The cells a plan picture shows: all, or with o.crop the occupied area.
+CellView plan_view(const PlanPicture& p, const RenderOptions& o) {
+  const Grid& g = *p.map;
+  if (!o.crop) return {0, 0, g.width(), g.height()};
+  std::vector<Cell> keep{p.start, p.goal};
+  for (const auto* list : {&p.expanded, &p.jump_points, &p.path})
+    keep.insert(keep.end(), list->begin(), list->end());
+  return occupied_view(
+      g.width(), g.height(), [&](int32_t x, int32_t y) { return !g.blocked(x, y); }, keep);
+}
+
+// The expanded nodes yellow under the obstacles, the blocked cells of the view black as runs of
+// a row.
+void draw_plan_cells(cairo_t* cr, const PlanPicture& p, const Frame& f, const CellView& v) {
   const Grid& g = *p.map;
   const double res = p.resolution;
-  CellView v{0, 0, g.width(), g.height()};
-  if (o.crop) {
-    std::vector<Cell> keep{p.start, p.goal};
-    for (const auto* list : {&p.expanded, &p.jump_points, &p.path})
-      keep.insert(keep.end(), list->begin(), list->end());
-    v = occupied_view(
-        g.width(), g.height(), [&](int32_t x, int32_t y) { return !g.blocked(x, y); }, keep);
-  }
-  const MapLayout m = view_layout(p.origin.x, p.origin.y, res, v, o.width_px, "plan");
-  const Frame& f = m.frame;
-  Canvas canvas(out_path, o.width_px, m.height_px);
-  cairo_t* cr = canvas.cr();
-  cairo_save(cr);
-  clip_to_map(cr, m);
   auto cell_rect = [&](int32_t x0, int32_t x1, int32_t y) {  // cells [x0, x1) of row y
     cairo_rectangle(cr, f.px(f.ox + x0 * res), f.py(f.oy + (y + 1) * res), (x1 - x0) * res * f.scale,
                     res * f.scale);
   };
-  // Expanded nodes under the obstacles' outline; blocked cells as runs of a row.
   colour(cr, kYellow);
   for (const Cell c : p.expanded) cell_rect(c.x, c.x + 1, c.y);
   cairo_fill(cr);
@@ -537,6 +532,11 @@ void render_plan(const PlanPicture& p, const std::string& out_path, const Render
     }
   }
   cairo_fill(cr);
+}
+
+// The jump points' line and dots, the raw path, the curve, the start and the goal.
+void draw_plan_lines(cairo_t* cr, const PlanPicture& p, const Frame& f) {
+  const double res = p.resolution;
   auto centre = [&](Cell c) { return std::pair{f.ox + (c.x + 0.5) * res, f.oy + (c.y + 0.5) * res}; };
   cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
   // Widest first: the jump points' line, the raw path over it (both show where they run
@@ -561,6 +561,25 @@ void render_plan(const PlanPicture& p, const std::string& out_path, const Render
   disc(cr, f.px(centre(p.start).first), f.py(centre(p.start).second), mark);
   colour(cr, kBlue);
   disc(cr, f.px(centre(p.goal).first), f.py(centre(p.goal).second), mark);
+}
+
+}  // namespace
+
+void render_plan(const PlanPicture& p, const std::string& out_path, const RenderOptions& o) {
+  check_options(out_path, o);
+  if (p.map == nullptr || p.map->empty()) throw std::invalid_argument("render_plan: no map");
+  if (!(p.resolution > 0.0 && std::isfinite(p.resolution))) {
+    throw std::invalid_argument("render_plan: the resolution must be positive");
+  }
+  const CellView v = plan_view(p, o);
+  const MapLayout m = view_layout(p.origin.x, p.origin.y, p.resolution, v, o.width_px, "plan");
+  const Frame& f = m.frame;
+  Canvas canvas(out_path, o.width_px, m.height_px);
+  cairo_t* cr = canvas.cr();
+  cairo_save(cr);
+  clip_to_map(cr, m);
+  draw_plan_cells(cr, p, f, v);
+  draw_plan_lines(cr, p, f);
   cairo_restore(cr);
   draw_axes(cr, m);
   draw_title(cr, f.left, o.title.empty() ? "plan" : o.title);
