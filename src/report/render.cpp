@@ -111,34 +111,6 @@ struct MapLayout {
   Frame frame;
   double width_px, height_px, ww, wh;
 };
-// The cells [x0, x1) x [y0, y1) shown of a grid (all of it, or a crop).
-struct CellView {
-  int32_t x0 = 0, y0 = 0, x1 = 0, y1 = 0;
-};
-
-// The free cells' bounding box with the cells `keep` (start, goal, path, ...), one cell of margin,
-// within the grid [0, w) x [0, h); the whole grid when no cell is free.
-template <class Free>
-CellView occupied_view(int32_t w, int32_t h, const Free& free, const std::vector<Cell>& keep) {
-  CellView v{w, h, 0, 0};
-  auto take = [&](int32_t x, int32_t y) {
-    v.x0 = std::min(v.x0, x);
-    v.y0 = std::min(v.y0, y);
-    v.x1 = std::max(v.x1, x + 1);
-    v.y1 = std::max(v.y1, y + 1);
-  };
-  for (int32_t y = 0; y < h; ++y) {
-    for (int32_t x = 0; x < w; ++x) {
-      if (free(x, y)) take(x, y);
-    }
-  }
-  if (v.x1 <= v.x0 || v.y1 <= v.y0) return {0, 0, w, h};
-  for (const Cell& c : keep) {
-    if (c.x >= 0 && c.y >= 0 && c.x < w && c.y < h) take(c.x, c.y);
-  }
-  return {std::max(0, v.x0 - 1), std::max(0, v.y0 - 1), std::min(w, v.x1 + 1), std::min(h, v.y1 + 1)};
-}
-
 MapLayout map_layout(double ox, double oy, double ww, double wh, int width_px, const char* what) {
   if (!(ww > 0.0 && wh > 0.0 && std::isfinite(ww) && std::isfinite(wh))) {
     throw std::invalid_argument(std::string(what) + ": the world's size must be positive");
@@ -153,7 +125,8 @@ MapLayout map_layout(double ox, double oy, double ww, double wh, int width_px, c
 }
 
 // The layout of the cells `v` of a grid at origin (ox, oy) with cells of `res` metres.
-MapLayout view_layout(double ox, double oy, double res, const CellView& v, int width_px, const char* what) {
+MapLayout view_layout(double ox, double oy, double res, const detail::CellView& v, int width_px,
+                      const char* what) {
   MapLayout m =
       map_layout(ox + v.x0 * res, oy + v.y0 * res, (v.x1 - v.x0) * res, (v.y1 - v.y0) * res, width_px, what);
   m.frame.ox = ox;
@@ -420,36 +393,6 @@ void draw_trace_ends(cairo_t* cr, const nlohmann::json& t, const Frame& f) {
   disc(cr, f.px(goal.at(0).get<double>()), f.py(goal.at(1).get<double>()), mark);
 }
 
-// A trace's occupied area: the cells neither known nor unknown obstacles, with the robot's
-// poses and the start and goal.
-CellView trace_view(const nlohmann::json& t) {
-  const nlohmann::json& w = t.at("world");
-  const auto width = w.at("width").get<int32_t>(), height = w.at("height").get<int32_t>();
-  const double res = w.at("resolution").get<double>();
-  const double ox = w.at("origin").at(0).get<double>(), oy = w.at("origin").at(1).get<double>();
-  if (width < 1 || height < 1 || int64_t(width) * height > Grid::kMaxCells)
-    throw std::invalid_argument("world: " + std::to_string(width) + " x " + std::to_string(height) +
-                                " cells is not a grid's size (1.." + std::to_string(Grid::kMaxCells) +
-                                " cells)");
-  std::vector<uint8_t> blocked(size_t(width) * size_t(height), 0);
-  for (const char* key : {"known_cells", "unknown_cells"}) {
-    for (const auto& c : w.at(key)) {
-      const auto x = c.at(0).get<int64_t>(), y = c.at(1).get<int64_t>();
-      if (x >= 0 && y >= 0 && x < width && y < height) blocked[size_t(y) * size_t(width) + size_t(x)] = 1;
-    }
-  }
-  auto cell = [&](double x, double y) {
-    return Cell{int32_t(std::floor((x - ox) / res)), int32_t(std::floor((y - oy) / res))};
-  };
-  std::vector<Cell> keep;
-  for (const auto& s : t.at("trace")) keep.push_back(cell(s.at("x").get<double>(), s.at("y").get<double>()));
-  keep.push_back(cell(t.at("start").at(0).get<double>(), t.at("start").at(1).get<double>()));
-  keep.push_back(cell(t.at("goal").at(0).get<double>(), t.at("goal").at(1).get<double>()));
-  return occupied_view(
-      width, height, [&](int32_t x, int32_t y) { return !blocked[size_t(y) * size_t(width) + size_t(x)]; },
-      keep);
-}
-
 void draw_trace(cairo_t* cr, const nlohmann::json& t, const RenderOptions& o, const MapLayout& m) {
   const Frame& f = m.frame;
   cairo_save(cr);
@@ -482,7 +425,7 @@ void render_trace(const std::string& trace_json_text, const std::string& out_pat
     const nlohmann::json& w = t.at("world");
     const double res = w.at("resolution").get<double>();
     const auto width = w.at("width").get<int32_t>(), height = w.at("height").get<int32_t>();
-    const CellView v = o.crop ? trace_view(t) : CellView{0, 0, width, height};
+    const detail::CellView v = o.crop ? detail::trace_view(t) : detail::CellView{0, 0, width, height};
     const MapLayout m = view_layout(w.at("origin").at(0).get<double>(), w.at("origin").at(1).get<double>(),
                                     res, v, o.width_px, "trace");
     Canvas canvas(out_path, o.width_px, m.height_px);
@@ -496,19 +439,19 @@ void render_trace(const std::string& trace_json_text, const std::string& out_pat
 namespace {
 
 // The cells a plan picture shows: all, or with o.crop the occupied area.
-CellView plan_view(const PlanPicture& p, const RenderOptions& o) {
+detail::CellView plan_view(const PlanPicture& p, const RenderOptions& o) {
   const Grid& g = *p.map;
   if (!o.crop) return {0, 0, g.width(), g.height()};
   std::vector<Cell> keep{p.start, p.goal};
   for (const auto* list : {&p.expanded, &p.jump_points, &p.path})
     keep.insert(keep.end(), list->begin(), list->end());
-  return occupied_view(
+  return detail::occupied_view(
       g.width(), g.height(), [&](int32_t x, int32_t y) { return !g.blocked(x, y); }, keep);
 }
 
 // The expanded nodes yellow under the obstacles, the blocked cells of the view black as runs of
 // a row.
-void draw_plan_cells(cairo_t* cr, const PlanPicture& p, const Frame& f, const CellView& v) {
+void draw_plan_cells(cairo_t* cr, const PlanPicture& p, const Frame& f, const detail::CellView& v) {
   const Grid& g = *p.map;
   const double res = p.resolution;
   auto cell_rect = [&](int32_t x0, int32_t x1, int32_t y) {  // cells [x0, x1) of row y
@@ -571,7 +514,7 @@ void render_plan(const PlanPicture& p, const std::string& out_path, const Render
   if (!(p.resolution > 0.0 && std::isfinite(p.resolution))) {
     throw std::invalid_argument("render_plan: the resolution must be positive");
   }
-  const CellView v = plan_view(p, o);
+  const detail::CellView v = plan_view(p, o);
   const MapLayout m = view_layout(p.origin.x, p.origin.y, p.resolution, v, o.width_px, "plan");
   const Frame& f = m.frame;
   Canvas canvas(out_path, o.width_px, m.height_px);

@@ -1,6 +1,7 @@
 #include "gridnav/report/replay.hpp"
 
 #include "gridnav/core/atomic_file.hpp"
+#include "trace_reading.hpp"
 
 #include <cmath>
 #include <nlohmann/json.hpp>
@@ -43,7 +44,10 @@ std::string replay_html(const std::string& trace_json_text) {
   }
   // In a <script> element "</script" or "<!--" would end or change it; '<' only occurs inside
   // JSON strings, where \u003c means the same.
+  // The page opens on the occupied area [cells], found here by the rule `--crop` draws with.
+  const detail::CellView v = detail::reading_trace([&] { return detail::trace_view(t); });
   round_numbers(t);
+  t["view"] = {v.x0, v.y0, v.x1, v.y1};
   std::string json = t.dump();
   std::string safe;
   safe.reserve(json.size());

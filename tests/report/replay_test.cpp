@@ -56,6 +56,10 @@ TEST(Replay, PageEmbedsTheTraceSafely) {
   EXPECT_EQ(back["scenario"], orig["scenario"]);
   ASSERT_EQ(back["trace"].size(), orig["trace"].size());
   EXPECT_NEAR(back["trace"][10]["x"].get<double>(), orig["trace"][10]["x"].get<double>(), 5e-5);
+  // The first view [cells] is the occupied area by the rule `--crop` draws with: the room is all
+  // free, so all of it (as Render.CroppedTraceKeepsTheRobotsWay finds).
+  const nlohmann::json& w = orig["world"];
+  EXPECT_EQ(back["view"], nlohmann::json({0, 0, w["width"].get<int>(), w["height"].get<int>()}));
 }
 
 TEST(Replay, RejectsWhatIsNotATrace) {
