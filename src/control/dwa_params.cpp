@@ -116,14 +116,10 @@ const std::vector<Param<DwaParams>>& dwa_param_table() {
                        [](D& p) -> double& { return p.obstacle_cell_radius; }),
       Row::make_flag("subgoal_heading", "heading to the sub-goal, not the final goal",
                      [](D& p) -> bool& { return p.subgoal_heading; }),
-      [] {
-        Param<D> p{"normalization", ParamKind::Choice, "",
-                   "sigma: how each term is scaled over the rollouts"};
-        p.get_choice = [](const D& d) { return to_string(d.normalization); };
-        p.set_choice = [](D& d, std::string_view s) { d.normalization = parse_normalization(s); };
-        p.choices = "none, sum or minmax";
-        return p;
-      }(),
+      Row::make_choice(
+          "normalization", "sigma: how each term is scaled over the rollouts", "none, sum or minmax",
+          [](const D& d) { return to_string(d.normalization); },
+          [](D& d, std::string_view s) { d.normalization = parse_normalization(s); }),
       Row::make_flag("safety_penalty", "- eps * 1.2 * max(0, d_safe - d_min)",
                      [](D& p) -> bool& { return p.safety_penalty; }),
       Row::make_number("penalty_weight", "", "eps: weight of the safety penalty", 0, kInf, false, false,

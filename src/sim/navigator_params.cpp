@@ -28,15 +28,12 @@ const std::vector<Param<NavigatorParams>>& navigator_param_table() {
       Row::make_number("sample_spacing", "m",
                        "spacing of the smoothed reference path (>= 1 mm: bounded work)", 0.001, kInf, false,
                        false, [](N& n) -> double& { return n.sample_spacing; }),
-      [] {
-        Param<N> p{"spline", ParamKind::Choice, "",
-                   "the reference's B-spline: approximate (it cuts the corners) or interpolate (through the "
-                   "control polygon, the paper's)"};
-        p.get_choice = [](const N& n) { return smooth::to_string(n.spline); };
-        p.set_choice = [](N& n, std::string_view s) { n.spline = smooth::parse_spline_kind(std::string(s)); };
-        p.choices = "approximate or interpolate";
-        return p;
-      }(),
+      Row::make_choice(
+          "spline",
+          "the reference's B-spline: approximate (it cuts the corners) or interpolate (through the control "
+          "polygon, the paper's)",
+          "approximate or interpolate", [](const N& n) { return smooth::to_string(n.spline); },
+          [](N& n, std::string_view s) { n.spline = smooth::parse_spline_kind(std::string(s)); }),
       Row::make_number("lookahead", "m", "the sub-goal is this far along the reference path", 0.0, kInf, true,
                        false, [](N& n) -> double& { return n.lookahead; }),
       Row::make_flag("adaptive_lookahead", "the sub-goal at least abs(v) predict_time + 0.5 m ahead",

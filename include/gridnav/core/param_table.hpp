@@ -61,6 +61,15 @@ struct Param {
     p.integer = ref;
     return p;
   }
+  /// One of the names `choices` lists ("none, sum or minmax"), read and written by get and set.
+  static Param make_choice(const char* name, const char* help, const char* choices,
+                           const char* (*get)(const P&), void (*set)(P&, std::string_view)) {
+    Param p{name, ParamKind::Choice, "", help};
+    p.get_choice = get;
+    p.set_choice = set;
+    p.choices = choices;
+    return p;
+  }
 
   bool in_range(double v) const {
     if (!std::isfinite(v)) return false;
