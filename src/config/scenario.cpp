@@ -170,17 +170,20 @@ void read_movers(const Reader& r, const YAML::Node& movers, Scenario& s) {
   }
 }
 
+// The global planner's name, one of plan::planner_names().
+void read_planner_name(const Reader& r, const YAML::Node& name, const std::string& key, Scenario& s) {
+  s.navigator.planner = r.text(name, key);
+  const auto& known = plan::planner_names();
+  if (std::find(known.begin(), known.end(), s.navigator.planner) == known.end()) {
+    r.fail(name, "unknown planner '" + s.navigator.planner + "'");
+  }
+}
+
 // The global planner: its name and the improved JPS's switches.
 void read_planner(const Reader& r, const YAML::Node& pl, Scenario& s) {
   r.only(pl, {"name", "pruning", "weight", "weight_scale", "heuristic", "reopen", "fallback", "defer_pruned"},
          "planner");
-  if (pl["name"]) {
-    s.navigator.planner = r.text(pl["name"], "planner.name");
-    const auto& known = plan::planner_names();
-    if (std::find(known.begin(), known.end(), s.navigator.planner) == known.end()) {
-      r.fail(pl["name"], "unknown planner '" + s.navigator.planner + "'");
-    }
-  }
+  if (pl["name"]) read_planner_name(r, pl["name"], "planner.name", s);
   auto& o = s.navigator.planner_options.improved;
   if (pl["pruning"]) o.quadrant_pruning = r.boolean(pl["pruning"], "planner.pruning");
   if (pl["reopen"]) o.reopen = r.boolean(pl["reopen"], "planner.reopen");
@@ -278,11 +281,7 @@ sim::NavigatorParams override_navigator_params(const sim::NavigatorParams& base,
   if (const YAML::Node pl = root["planner"]; pl && pl.IsMap()) {
     read_planner(r, pl, s);  // a scenario's planner: mapping ({name: jps-improved, weight_scale: 1})
   } else if (pl) {
-    s.navigator.planner = r.text(pl, "planner");
-    const auto& names = plan::planner_names();
-    if (std::find(names.begin(), names.end(), s.navigator.planner) == names.end()) {
-      r.fail(pl, "unknown planner '" + s.navigator.planner + "'");
-    }
+    read_planner_name(r, pl, "planner", s);
   }
   read_navigator(r, root, name, s, {"planner"});
   return s.navigator;
