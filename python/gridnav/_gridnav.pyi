@@ -82,6 +82,7 @@ class DwaParams:
     evasion_reverse: float
     mover_braking: bool
     evasion_manoeuvres: bool
+    evasion_off_course: bool
     contingency: bool
     contingency_reaction: float
     contingency_time: float

@@ -79,6 +79,7 @@ DwaParams DwaParams::improved() {
   p.evasion = true;
   p.mover_braking = true;
   p.evasion_manoeuvres = true;
+  p.evasion_off_course = true;
   p.contingency = true;
   p.goal_arrival = true;
   return p;
@@ -236,12 +237,38 @@ void DwaPlanner::score(const DwaInput& in, const std::vector<Rollout>& rollouts,
 
 namespace {
 
+// [m] How deep `end` lies in the course of a mover heading for it: the most, over the movers
+// with `end` ahead of them (within kCourseTime at their speed), of the sweep's half-width
+// (outline, robot and 0.2 m) less its distance from the mover's line; 0 when out of every course.
+double course_depth(Pose2D end, const std::vector<MovingObstacle>& movers, double robot_radius) {
+  constexpr double kCourseTime = 30.0, kMargin = 0.2;  // [s], [m]
+  double depth = 0.0;
+  for (const MovingObstacle& o : movers) {
+    const double speed = std::hypot(o.velocity.x, o.velocity.y);
+    if (!(speed > 0.02)) continue;
+    const double ux = o.velocity.x / speed, uy = o.velocity.y / speed;
+    const double rx = end.x - o.position.x, ry = end.y - o.position.y;
+    const double along = rx * ux + ry * uy;
+    if (along <= 0.0 || along > speed * kCourseTime) continue;
+    const double sweep = o.reach() + robot_radius + kMargin;
+    depth = std::max(depth, sweep - std::abs(rx * uy - ry * ux));
+  }
+  return depth;
+}
+
 // The evasion's order: the later contact; at the same contact (none within the horizon, often),
-// the wider escape (a robot backing away from a faster mover on its line is caught after the
-// horizon; one that turns off the line is not); then the faster.
-bool escapes_better(const Rollout& r, const Rollout& b) {
+// one that keeps kNarrow from them, then with evasion_off_course the end out of the oncoming
+// movers' courses (a robot backing away from a faster mover on its line is caught after the
+// horizon; one that turns off the line is not), then the wider escape, then the faster. `depth` is
+// course_depth's, or 0 for all.
+bool escapes_better(const Rollout& r, double r_depth, const Rollout& b, double b_depth) {
+  constexpr double kNarrow = 0.25;  // [m] an escape this narrow is no way out of a course
   if (r.mover_contact > b.mover_contact + 1e-9) return true;
   if (r.mover_contact < b.mover_contact - 1e-9) return false;
+  const bool r_wide = r.least_escape >= kNarrow, b_wide = b.least_escape >= kNarrow;
+  if (r_wide != b_wide) return r_wide;
+  if (r_depth < b_depth - 0.05) return true;
+  if (r_depth > b_depth + 0.05) return false;
   if (r.least_escape > b.least_escape + 1e-6) return true;
   if (r.least_escape < b.least_escape - 1e-6) return false;
   return std::abs(r.command.v) > std::abs(b.command.v);
@@ -265,13 +292,18 @@ bool DwaPlanner::evade(const DwaInput& in, const RolloutSetup& setup, DwaResult&
     for (Rollout& r : escape_rollouts(setup)) rollouts.push_back(std::move(r));
   }
   int best = -1;
+  double best_depth = 0.0;
   for (int i = 0; i < int(rollouts.size()); ++i) {
     const Rollout& r = rollouts[size_t(i)];
     if (r.verdict == RolloutVerdict::CollisionStatic) continue;
     if (!(r.least_static > 0.0) || std::abs(r.command.v) > std::sqrt(2.0 * r.least_static * R.accel))
       continue;
-    const Rollout* b = best < 0 ? nullptr : &rollouts[size_t(best)];
-    if (!b || escapes_better(r, *b)) best = i;
+    const double depth =
+        params_.evasion_off_course ? course_depth(r.end, in.movers, setup.robot_radius) : 0.0;
+    if (best < 0 || escapes_better(r, depth, rollouts[size_t(best)], best_depth)) {
+      best = i;
+      best_depth = depth;
+    }
   }
   if (best < 0) return false;
   out.status = DwaResult::Status::Evasive;

@@ -154,6 +154,9 @@ const std::vector<Param<DwaParams>>& dwa_param_table() {
       Row::make_flag("evasion_manoeuvres",
                      "evading, also weigh braking, turning and reversing manoeuvres within the accelerations",
                      [](D& p) -> bool& { return p.evasion_manoeuvres; }),
+      Row::make_flag("evasion_off_course",
+                     "evading, at the same contact prefer the end out of an oncoming mover's course",
+                     [](D& p) -> bool& { return p.evasion_off_course; }),
       Row::make_flag("mover_braking", "Va against the movers where they are now too",
                      [](D& p) -> bool& { return p.mover_braking; }),
       Row::make_flag(

@@ -33,6 +33,7 @@ std::vector<Evaluation> evaluations(const std::string& which, bool ablation, con
   out.push_back({"improved-no-evasion", true, [](N& p) { p.dwa.evasion = false; }});
   out.push_back({"improved-no-mover-braking", true, [](N& p) { p.dwa.mover_braking = false; }});
   out.push_back({"improved-no-manoeuvres", true, [](N& p) { p.dwa.evasion_manoeuvres = false; }});
+  out.push_back({"improved-no-off-course", true, [](N& p) { p.dwa.evasion_off_course = false; }});
   out.push_back({"improved-no-contingency", true, [](N& p) { p.dwa.contingency = false; }});
   out.push_back({"improved-no-arrival", true, [](N& p) { p.dwa.goal_arrival = false; }});
   out.push_back({"improved-no-spacetime", true, [](N& p) { p.spacetime = false; }});

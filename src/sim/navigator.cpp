@@ -103,8 +103,9 @@ bool Navigator::replan_from(Pose2D pose, const std::vector<Cell>& closed) {
     plan::PlanResult r = planner_on(planning_)->plan(query);
     planning_ = std::move(open);
     if (!r.ok()) return false;
+    has_path_ = true;
     expanded_ = std::move(r.expanded_cells);
-    adopt(r.waypoints);
+    adopt(r.waypoints, xy(pose));
     return true;
   }
   auto planner = planner_on(planning_);
@@ -125,11 +126,11 @@ bool Navigator::replan_from(Pose2D pose, const std::vector<Cell>& closed) {
   has_path_ = r.ok();
   expanded_ = std::move(r.expanded_cells);
   if (!r.ok()) return false;
-  adopt(r.waypoints);
+  adopt(r.waypoints, xy(pose));
   return true;
 }
 
-void Navigator::adopt(const std::vector<Cell>& waypoints) {
+void Navigator::adopt(const std::vector<Cell>& waypoints, Point2D from) {
   jump_points_ = waypoints;
   smooth::SmoothOptions o;
   o.sample_spacing = params_.sample_spacing;
@@ -142,6 +143,9 @@ void Navigator::adopt(const std::vector<Cell>& waypoints) {
   reference_.back().pose.x = goal_.x;
   reference_.back().pose.y = goal_.y;
   progress_ = 0;
+  // A robot standing off the free cells (in the inflation) starts farther from the path than
+  // `deviation`: that much more is no deviation (else it plans again every cycle, in vain).
+  deviation_allowance_ = dist(from, xy(reference_.front().pose));
 }
 
 double Navigator::remaining(Point2D p) const {
@@ -212,7 +216,8 @@ ReplanReason Navigator::track_progress(Point2D p) {
     }
   }
   progress_ = best;
-  return best_d > params_.deviation ? ReplanReason::Deviation : ReplanReason::None;
+  deviation_allowance_ = std::min(deviation_allowance_, best_d);  // shrinks as it joins the path
+  return best_d > params_.deviation + deviation_allowance_ ? ReplanReason::Deviation : ReplanReason::None;
 }
 
 ReplanReason Navigator::check_stall(Point2D p, double t) {

@@ -24,8 +24,8 @@ TEST(Evaluations, NamesPresetsAndAblations) {
   const auto all = evaluations("improved", true);
   EXPECT_EQ(all.front().name, "improved");
   EXPECT_EQ(all.back().name, "improved-lane-gate");
-  // improved, classic-goal, classic-spacetime, 12 without a part, the lane gate
-  EXPECT_EQ(all.size(), 16u);
+  // improved, classic-goal, classic-spacetime, 13 without a part, the lane gate
+  EXPECT_EQ(all.size(), 17u);
   // Each ablation turns off what its name says, on the preset it names.
   for (const Evaluation& e : all) {
     const sim::NavigatorParams p = evaluation_navigator(e, dynamic_navigator);
@@ -34,6 +34,10 @@ TEST(Evaluations, NamesPresetsAndAblations) {
     }
     if (e.name == "improved-no-contingency") {
       EXPECT_FALSE(p.dwa.contingency);
+    }
+    if (e.name == "improved-no-off-course") {
+      EXPECT_FALSE(p.dwa.evasion_off_course);
+      EXPECT_TRUE(p.dwa.evasion_manoeuvres);
     }
     if (e.name == "classic-goal") {
       EXPECT_FALSE(p.dwa.subgoal_heading || p.dwa.safe_stop);

@@ -270,6 +270,29 @@ TEST(Episode, APolygonRobotDrivesACorridorItsCircumscribedDiscCannot) {
   }
 }
 
+TEST(Navigator, AStartInTheInflationIsNoDeviation) {
+  // A robot 0.75 m from a wall with a 2 m planning inflation: the path starts at the nearest free
+  // cell, more than `deviation` (1 m) away. That is no deviation: standing there, the robot does
+  // not plan again every cycle (it used to, in vain); driven off the path, it does.
+  World w = open_world(40, 30, 0.5);
+  for (int32_t y = 0; y < 30; ++y) {
+    for (int32_t x = 0; x < 4; ++x) w.truth.set_blocked(x, y, true);
+  }
+  w.known = w.truth;
+  NavigatorParams p;
+  p.inflation = 2.0;
+  Navigator nav(w, p);
+  const Pose2D here{2.75, 7.5, 0.0};
+  ASSERT_TRUE(nav.start(here, {15.0, 7.5}));
+  const Pose2D first = nav.reference().front().pose;
+  ASSERT_GT(std::hypot(first.x - here.x, first.y - here.y), p.deviation);
+  for (int k = 1; k <= 20; ++k) nav.step(Observation{0.1 * k, {}, {}}, here, {0.0, 0.0});
+  EXPECT_EQ(nav.replans(), 0);
+  const NavigatorStep off = nav.step(Observation{2.1, {}, {}}, {first.x, first.y + 6.0, 0.0}, {0.0, 0.0});
+  EXPECT_TRUE(off.replanned);
+  EXPECT_EQ(off.replan_reason, ReplanReason::Deviation);
+}
+
 TEST(Navigator, NeverFasterThanItCanStopWithinTheSensorRange) {
   World w = open_world(40, 30, 0.5);
   NavigatorParams p;

@@ -179,7 +179,7 @@ class Navigator {
   void recover_by_turning(Pose2D pose, control::Twist2D velocity, Point2D subgoal, NavigatorStep& out) const;
 
   bool replan_from(Pose2D pose, const std::vector<Cell>& closed = {});
-  void adopt(const std::vector<Cell>& waypoints);
+  void adopt(const std::vector<Cell>& waypoints, Point2D from);
   /// The cells a mover's lane covers, inflated like the map.
   std::vector<Cell> lane_cells(const Track& k) const;
   void rebuild_maps();
@@ -206,7 +206,8 @@ class Navigator {
   std::vector<Cell> jump_points_;
   std::vector<Cell> expanded_;
   bool record_search_ = false;
-  size_t progress_ = 0;  // index of the reference sample the robot has reached
+  size_t progress_ = 0;               // index of the reference sample the robot has reached
+  double deviation_allowance_ = 0.0;  // [m] how far off the path the robot was when it was planned
   int replans_ = 0;
   bool has_path_ = false;
   bool started_ = false;  // start() ran: step() has a goal
