@@ -119,6 +119,28 @@ int contacts(const DwaParams& p, double turn, double speed = 0.8) {
   return hits;
 }
 
+TEST(Evasion, LeavesTheLineOfAFasterOncomingMover) {
+  // The paper's robot (backing at 0.15 m/s) and a box mover at 0.2 m/s coming straight at it
+  // down its line, never turning: backing straight, the robot is caught after the horizon;
+  // ending its evasion out of the mover's course, it lets the mover pass (narrowly: the stop
+  // after the evasion needs no more than no contact).
+  DwaParams with = DwaParams::paper(), without = DwaParams::paper();
+  with.v_res = without.v_res = 0.05;
+  with.omega_res = without.omega_res = 0.05;
+  without.evasion_off_course = false;
+  auto mover = [](double t) {
+    MovingObstacle o = MovingObstacle::outline(0.5, true, {0.5, 0.5});
+    o.position = {4.0 - 0.2 * t, 0.0};
+    o.velocity = {-0.2, 0.0};
+    return o;
+  };
+  const double a = drive(with, {0, 0, 0}, {0.0, 0.0}, {8, 0}, 60.0, mover);
+  const double b = drive(without, {0, 0, 0}, {0.0, 0.0}, {8, 0}, 60.0, mover);
+  std::printf("least gap to an oncoming faster mover: %.2f m leaving its line, %.2f m without\n", a, b);
+  EXPECT_GT(a, 0.0);
+  EXPECT_LE(b, 0.0);
+}
+
 }  // namespace
 
 TEST(Evasion, ManoeuvresMeetFewerMovers) {
@@ -174,30 +196,4 @@ TEST(Contingency, SaysWhenNoCommandKeepsAWayOut) {
   EXPECT_FALSE(r.way_out);
 }
 
-}  // namespace gridnav::control
-namespace gridnav::control {
-namespace {
-
-TEST(Evasion, LeavesTheLineOfAFasterOncomingMover) {
-  // The paper's robot (backing at 0.15 m/s) and a box mover at 0.2 m/s coming straight at it
-  // down its line, never turning: backing straight, the robot is caught after the horizon;
-  // ending its evasion out of the mover's course, it lets the mover pass.
-  DwaParams with = DwaParams::paper(), without = DwaParams::paper();
-  with.v_res = without.v_res = 0.05;
-  with.omega_res = without.omega_res = 0.05;
-  without.evasion_off_course = false;
-  auto mover = [](double t) {
-    MovingObstacle o = MovingObstacle::outline(0.5, true, {0.5, 0.5});
-    o.position = {4.0 - 0.2 * t, 0.0};
-    o.velocity = {-0.2, 0.0};
-    return o;
-  };
-  const double a = drive(with, {0, 0, 0}, {0.0, 0.0}, {8, 0}, 60.0, mover);
-  const double b = drive(without, {0, 0, 0}, {0.0, 0.0}, {8, 0}, 60.0, mover);
-  std::printf("least gap to an oncoming faster mover: %.2f m leaving its line, %.2f m without\n", a, b);
-  EXPECT_GT(a, 0.0);
-  EXPECT_LE(b, 0.0);
-}
-
-}  // namespace
 }  // namespace gridnav::control

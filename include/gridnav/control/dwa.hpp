@@ -103,9 +103,10 @@ struct DwaParams {
   bool evasion_manoeuvres = false;    // the evasion also weighs manoeuvres: braking, turning or
                                       // reversing towards a target speed within the accelerations
                                       // (a constant command cannot brake within the horizon)
-  bool evasion_off_course = false;    // evading, at the same contact the rollout that ends least deep
-                                      // in the course of a mover heading for the robot (a robot backing
-                                      // along a faster mover's line is caught after the horizon)
+  bool evasion_off_course = false;    // evading, at the same contact: an escape keeping 0.25 m from the
+                                      // movers, then the one that ends least deep in the course of a
+                                      // mover heading for the robot (a robot backing along a faster
+                                      // mover's line is caught after the horizon)
   bool mover_braking = false;         // Va against the movers where they are now too: the robot can stop
                                       // before a mover that stops dead (or turns back) in front of it
   bool contingency = false;           // the command keeps an escape should a mover forecast at constant
