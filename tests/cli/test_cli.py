@@ -751,14 +751,14 @@ class BenchBarn(unittest.TestCase):
 
     def test_the_jackal_footprint(self):
         # Issue 14: the Jackal's 0.508 x 0.430 m rectangle, checked as a polygon in DWA and in the
-        # simulator: no collision; 47 of the 50 evaluation worlds reached (the other three time out;
-        # README: 289 of 300 over all worlds).
+        # simulator: no collision; 48 of the 50 evaluation worlds reached (the other two time out;
+        # README: 290 of 300 over all worlds; 47 before the deviation allowance of 2026-12-21).
         jackal = "{robot: {footprint: [[0.254, 0.215], [-0.254, 0.215], [-0.254, -0.215], [0.254, -0.215]]}}"
         code, out, err = run("bench", "barn", "--data", os.path.join(SHARED, "barn"), "--worlds", "eval",
                              "--dwa", "improved", "--dwa-set", jackal, "--json")
         self.assertIn(code, (0, 1), err)
         (row,) = [json.loads(l) for l in out.splitlines()]
-        self.assertEqual((round(row["success_rate"] * 50), round(row["collision_rate"] * 50)), (47, 0))
+        self.assertEqual((round(row["success_rate"] * 50), round(row["collision_rate"] * 50)), (48, 0))
         code, _, err = run("bench", "barn", "--data", os.path.join(SHARED, "barn"), "--worlds", "eval",
                            "--dwa-set", "{robot: {footprint: [[1, 1], [-1, -1], [1, -1], [-1, 1]]}}")
         self.assertEqual(code, 2)
@@ -843,8 +843,10 @@ class BenchDynamic(unittest.TestCase):
         # tie-break for rollouts that meet a mover, the contingency against unseen turns: hard 15
         # reached, collisions 4 -> 1, one easy world a timeout; 2026-12-21: the space-time
         # sub-goal, hard 17 reached, collisions 1 -> 2 (within this sample's noise: on the 600
-        # held-out worlds 3.8% -> 2.8%), the easy timeout gone; README for the 100-world figures)
-        self.assertEqual(got, {"easy": (20, 0, 0), "medium": (20, 0, 0), "hard": (17, 2, 1)})
+        # held-out worlds 3.8% -> 2.8%), the easy timeout gone; later on 2026-12-21: the evasion's
+        # off-course order, hard collisions 2 -> 1, none driving into a mover; README for the
+        # 100-world figures)
+        self.assertEqual(got, {"easy": (20, 0, 0), "medium": (20, 0, 0), "hard": (17, 1, 0)})
 
 
 class Params(unittest.TestCase):
@@ -876,15 +878,17 @@ class BenchPhases(unittest.TestCase):
         rows = [json.loads(l) for l in out.splitlines()]
         got = {(r["scenario"], r["dwa"]): (round(r["success_rate"] * 10), round(r["collision_rate"] * 10))
                for r in rows}
+        # (2026-12-21: the deviation allowance, for both evaluations, moved one classic
+        # standard_dynamic draw from reached to a collision; on 100 draws classic 97 -> 93%, README)
         self.assertEqual(got, {("simple_dynamic", "classic"): (9, 1), ("simple_dynamic", "improved"): (10, 0),
-                               ("standard_dynamic", "classic"): (10, 0), ("standard_dynamic", "improved"): (10, 0),
+                               ("standard_dynamic", "classic"): (9, 1), ("standard_dynamic", "improved"): (10, 0),
                                ("complex_dynamic", "classic"): (8, 2), ("complex_dynamic", "improved"): (10, 0)})
         improved = [r for r in rows if r["dwa"] == "improved"]
         self.assertTrue(all("McNemar" in r["paired"] for r in improved))
         self.assertEqual([f for r in improved for f in r["failures"]], [])
         classic = [r for r in rows if r["dwa"] == "classic"]
         self.assertEqual([f for r in classic for f in r["failures"]],
-                         [[2, "collision"], [4, "collision"], [6, "collision"]])
+                         [[2, "collision"], [6, "collision"], [4, "collision"], [6, "collision"]])
 
     def test_traces_of_the_draws_not_reached(self):
         with tempfile.TemporaryDirectory() as d:
