@@ -123,9 +123,10 @@ void table2_tables(const PaperArgs& a, const std::vector<MapTable>& tables, cons
     for (const PlannerRun& p : t.planners) {
       if (p.label.starts_with("jps-imp:")) continue;  // the ablation has its own table
       const plan::PlanStats& st = p.result.stats;
-      const std::string shown = p.label == "bijps"                   ? "bijps (Wang et al.)"
-                                : p.label == experiments::kRuleLabel ? "jps-improved, k = 0.4 (the rule's)"
-                                                                     : p.label;
+      const std::string shown = p.label == "bijps" ? "bijps (Wang et al.)"
+                                : p.label == experiments::kLiteralLabel
+                                    ? "jps-improved, k = 1 (the literal reading)"
+                                    : p.label;
       rows.push_back({shown, f2(p.length_m), fmt::format("{:.4f}", p.ratio), std::to_string(st.expanded),
                       f2(p.time_us), f2(p.time_min_us)});
     }
@@ -346,17 +347,18 @@ void table2_claims(const std::vector<MapTable>& tables, Report& rep) {
 void ablation_table(const std::vector<MapTable>& tables, Report& rep) {
   std::string& b = rep.body;
   std::vector<std::vector<std::string>> rows;
-  b +=
-      "### Ablation: each improvement alone\n\n"
-      "`jps-imp:prune` is the quadrant pruning with the plain Euclidean heuristic, `jps-imp:weight` the "
-      "sine-weighted heuristic without pruning, `jps-imp:none` neither (the improved planner's code with "
-      "both off: JPS with the Euclidean heuristic), all at the default k = 1; `jps-improved k=0.4` the whole "
-      "method at the rule's k (the sine weight's section). Reductions against original JPS.\n\n";
+  b += "### Ablation: each improvement alone\n\n"
+       "`jps-imp:prune` is the quadrant pruning with the plain Euclidean heuristic, `jps-imp:weight` the "
+       "sine-weighted heuristic without pruning, `jps-imp:none` neither (the improved planner's code with "
+       "both off: JPS with the Euclidean heuristic), all at the default k = 0.4 (the rule's); `jps-improved "
+       "k=1` "
+       "the whole method at the literal reading (the sine weight's section). Reductions against original "
+       "JPS.\n\n";
   std::map<std::string, int> alone_nodes, alone_time;
   for (const MapTable& t : tables) {
     const PlannerRun& jps = t.run("jps");
     for (const char* label :
-         {"jps-imp:none", "jps-imp:prune", "jps-imp:weight", "jps-improved", experiments::kRuleLabel}) {
+         {"jps-imp:none", "jps-imp:prune", "jps-imp:weight", "jps-improved", experiments::kLiteralLabel}) {
       const PlannerRun& p = t.run(label);
       const double nodes = reduction(double(jps.result.stats.expanded), double(p.result.stats.expanded));
       const double time = reduction(jps.time_us, p.time_us);
@@ -515,8 +517,8 @@ void movingai_section(const PaperArgs& a, const std::vector<SetTable>& sets, con
   const SetTable& all = sets.back();
   rows.clear();
   const Tally& jps = all.tally("jps");
-  for (const char* label :
-       {"jps", "jps-imp:none", "jps-imp:prune", "jps-imp:weight", "jps-improved", experiments::kRuleLabel}) {
+  for (const char* label : {"jps", "jps-imp:none", "jps-imp:prune", "jps-imp:weight", "jps-improved",
+                            experiments::kLiteralLabel}) {
     const Tally& t = all.tally(label);
     rows.push_back({label, f1(t.mean_expanded()), pct(reduction(jps.mean_expanded(), t.mean_expanded())),
                     f1(t.mean_us()), pct(reduction(jps.mean_us(), t.mean_us())),
@@ -602,13 +604,12 @@ void weight_scale_section(const PaperArgs& a, const std::vector<MapTable>& maps,
       "scenario `planner: {{weight_scale}}`, Python `PlannerOptions.weight_scale`). Each k on the three maps "
       "(their one query, timed as Table 2) and on every {}th query of the Moving AI sets (means). The rule "
       "for a default: the largest k whose mean length ratio over all Moving AI queries stays below {:g}: "
-      "**k = {:g}** here{}. Table 2 gives it beside the default, k = 1 (the literal reading); it is not the "
-      "default because on its routes the navigator is not safe yet (README: the paper's complex_dynamic "
-      "with k = 0.4 is reached in 21 of 100 phase draws).\n\n",
+      "**k = {:g}** here{}. It is the default (`plan::kRuleWeightScale`); Table 2 gives the literal "
+      "reading, k = 1, beside it.\n\n",
       a.every, kScaleRatioLimit, chosen,
       chosen == plan::kRuleWeightScale
           ? ""
-          : fmt::format(" (Table 2's rule row uses k = {:g})", plan::kRuleWeightScale));
+          : fmt::format(" (the default, chosen on an earlier run, is k = {:g})", plan::kRuleWeightScale));
   std::vector<std::vector<std::string>> rows;
   Csv csv(out / "weight_scale.csv", {"set", "k", "mean_ratio", "mean_expanded", "mean_us"});
   for (size_t i = 0; i < sweep.ks.size(); ++i) {

@@ -208,7 +208,7 @@ def test_planner_options_drive_the_planner():
     assert a.length == b.length and a.stats["expanded"] == b.stats["expanded"]
     # The sine weight's scale k: 0 leaves the Euclidean heuristic alone (as weight "none").
     k = gridnav.PlannerOptions()
-    assert k.weight_scale == 1.0
+    assert k.weight_scale == 0.4  # the README rule's k, the default
     k.weight_scale = 0.0
     c = gridnav.Planner("jps-improved", g, options=k).plan((5, 5), (45, 40))
     assert c.length == b.length and c.stats["expanded"] == b.stats["expanded"]

@@ -94,15 +94,17 @@ def test_weight_scale_sweep_is_the_reports_sweep(tmp_path):
         shutil.copy(os.path.join(ROOT, "tests", "data", "movingai", f), arena / f)
     t = gridnav.paper_map_table(EXPERIMENTS, "simple", runs=2)
     assert len(t.run("jps").run_us) == 2
-    curves = gridnav.weight_scale_sweep([t], str(tmp_path), every=8, runs=1, ks=[0.0, 1.0])
+    curves = gridnav.weight_scale_sweep([t], str(tmp_path), every=8, runs=1, ks=[0.0, 0.4])
     assert [c.set for c in curves] == ["simple", "arena", "all"]
     assert [c.movingai for c in curves] == [False, True, True]
     assert all(isinstance(c, gridnav.WeightScaleCurve) for c in curves)
     assert isinstance(curves[0].points[0], gridnav.WeightScalePoint)
-    assert [p.k for p in curves[0].points] == [0.0, 1.0]
+    assert [p.k for p in curves[0].points] == [0.0, 0.4]
     assert curves[0].points[0].ratio == pytest.approx(1.0)
-    assert curves[0].points[1].expanded == t.run("jps-improved").result.stats["expanded"]
-    assert gridnav.largest_scale_within(curves[0], 1.01) == 0.0  # k = 1 is 21.6% longer on simple
+    assert curves[0].points[1].expanded == t.run("jps-improved").result.stats["expanded"]  # the default k
+    assert gridnav.largest_scale_within(curves[0], 1.01) == 0.4  # k = 0.4 keeps the optimum on simple
+    longer = gridnav.weight_scale_sweep([t], str(tmp_path), every=8, runs=1, ks=[0.0, 1.0])
+    assert gridnav.largest_scale_within(longer[0], 1.01) == 0.0  # k = 1 is 21.6% longer on simple
     assert len(gridnav.weight_scale_sweep([t], str(tmp_path), every=8, runs=1)[0].points) == 11
     with pytest.raises(ValueError, match="weight_scale"):
         gridnav.weight_scale_sweep([t], str(tmp_path), ks=[-1.0])

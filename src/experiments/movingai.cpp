@@ -26,11 +26,11 @@ std::vector<PlannerEntry> ablation_entries(const plan::PlannerOptions& base) {
           {"jps-imp:none", "jps-improved", none}};
 }
 
-PlannerEntry rule_weight_entry(const plan::PlannerOptions& base) {
-  static_assert(plan::kRuleWeightScale == 0.4, "kRuleLabel names the rule's k");
-  plan::PlannerOptions rule = base;
-  rule.improved.weight_scale = plan::kRuleWeightScale;
-  return {kRuleLabel, "jps-improved", rule};
+PlannerEntry literal_weight_entry(const plan::PlannerOptions& base) {
+  static_assert(plan::kLiteralWeightScale == 1.0, "kLiteralLabel names the literal k");
+  plan::PlannerOptions literal = base;
+  literal.improved.weight_scale = plan::kLiteralWeightScale;
+  return {kLiteralLabel, "jps-improved", literal};
 }
 
 void Tally::add(const Tally& o) {

@@ -22,7 +22,7 @@ namespace fs = std::filesystem;
 std::vector<PlannerEntry> table2_entries() {
   std::vector<PlannerEntry> out;
   for (const char* name : {"astar", "jps", "bijps", "jps-improved"}) out.push_back({name, name, {}});
-  out.push_back(rule_weight_entry({}));
+  out.push_back(literal_weight_entry({}));
   for (PlannerEntry& e : ablation_entries({})) out.push_back(std::move(e));
   return out;
 }

@@ -473,9 +473,10 @@ class PaperScenarios(unittest.TestCase):
                 self.assertIn("blocked", [p["reason"] for p in t["plans"]], m)
                 self.assertEqual(t["plans"][0]["reason"], "start")
                 self.assertTrue(all(p["found"] and p["reference"] for p in t["plans"]), m)
-                # at least three of the four movers are met (centres within 3 m; the robot may
+                # at least two of the four movers are met (centres within 3 m; the robot may
                 # time its crossing of a lane so that its mover is far: standard's mover 3 stays
-                # 6 m away), and the robot slows or turns for each one it meets
+                # 6 m away; at k = 0.4 the simple map's route meets two), and the robot slows or
+                # turns for each one it meets
                 self.assertEqual(len(t["world"]["movers"]), 4)
                 met = 0
                 for k in range(4):
@@ -484,7 +485,7 @@ class PaperScenarios(unittest.TestCase):
                     met += bool(near)
                     self.assertTrue(not near or any(s["v"] < 0.29 or abs(s["omega"]) > 0.05 for s in near),
                                     f"{m}: no reaction to mover {k}")
-                self.assertGreaterEqual(met, 3, m)
+                self.assertGreaterEqual(met, 2, m)
 
     def test_same_scenario_same_trace_bytes(self):
         with tempfile.TemporaryDirectory() as d:
@@ -751,14 +752,14 @@ class BenchBarn(unittest.TestCase):
 
     def test_the_jackal_footprint(self):
         # Issue 14: the Jackal's 0.508 x 0.430 m rectangle, checked as a polygon in DWA and in the
-        # simulator: no collision; 48 of the 50 evaluation worlds reached (the other two time out;
-        # README: 290 of 300 over all worlds; 47 before the deviation allowance of 2026-12-21).
+        # simulator: no collision; 47 of the 50 evaluation worlds reached (the other three time out;
+        # README for all 300 worlds; 48 at k = 1, the sine weight's default before 2026-12-21).
         jackal = "{robot: {footprint: [[0.254, 0.215], [-0.254, 0.215], [-0.254, -0.215], [0.254, -0.215]]}}"
         code, out, err = run("bench", "barn", "--data", os.path.join(SHARED, "barn"), "--worlds", "eval",
                              "--dwa", "improved", "--dwa-set", jackal, "--json")
         self.assertIn(code, (0, 1), err)
         (row,) = [json.loads(l) for l in out.splitlines()]
-        self.assertEqual((round(row["success_rate"] * 50), round(row["collision_rate"] * 50)), (48, 0))
+        self.assertEqual((round(row["success_rate"] * 50), round(row["collision_rate"] * 50)), (47, 0))
         code, _, err = run("bench", "barn", "--data", os.path.join(SHARED, "barn"), "--worlds", "eval",
                            "--dwa-set", "{robot: {footprint: [[1, 1], [-1, -1], [1, -1], [-1, 1]]}}")
         self.assertEqual(code, 2)
@@ -878,27 +879,29 @@ class BenchPhases(unittest.TestCase):
         rows = [json.loads(l) for l in out.splitlines()]
         got = {(r["scenario"], r["dwa"]): (round(r["success_rate"] * 10), round(r["collision_rate"] * 10))
                for r in rows}
-        # (2026-12-21: the deviation allowance, for both evaluations, moved one classic
-        # standard_dynamic draw from reached to a collision; on 100 draws classic 97 -> 93%, README)
-        self.assertEqual(got, {("simple_dynamic", "classic"): (9, 1), ("simple_dynamic", "improved"): (10, 0),
-                               ("standard_dynamic", "classic"): (9, 1), ("standard_dynamic", "improved"): (10, 0),
-                               ("complex_dynamic", "classic"): (8, 2), ("complex_dynamic", "improved"): (10, 0)})
+        # (2026-12-21: the sine weight's default k = 0.4 changes the routes: the classic evaluation
+        # runs up mover 2's corridor on the complex map and is caught there in 8 of these 10 draws;
+        # the improved one, leaving the mover's course, reaches them all, and is hit once on
+        # standard_dynamic, the one collision of its 100 draws of seed 1, README)
+        self.assertEqual(got, {("simple_dynamic", "classic"): (10, 0), ("simple_dynamic", "improved"): (10, 0),
+                               ("standard_dynamic", "classic"): (10, 0), ("standard_dynamic", "improved"): (9, 1),
+                               ("complex_dynamic", "classic"): (2, 8), ("complex_dynamic", "improved"): (10, 0)})
         improved = [r for r in rows if r["dwa"] == "improved"]
         self.assertTrue(all("McNemar" in r["paired"] for r in improved))
-        self.assertEqual([f for r in improved for f in r["failures"]], [])
+        self.assertEqual([f for r in improved for f in r["failures"]], [[6, "collision"]])
         classic = [r for r in rows if r["dwa"] == "classic"]
         self.assertEqual([f for r in classic for f in r["failures"]],
-                         [[2, "collision"], [6, "collision"], [4, "collision"], [6, "collision"]])
+                         [[i, "collision"] for i in (0, 1, 2, 5, 6, 7, 8, 9)])
 
     def test_traces_of_the_draws_not_reached(self):
         with tempfile.TemporaryDirectory() as d:
             # the classic evaluation: the improved one reaches all 10 draws
-            code, out, err = run("bench", "phases", os.path.join(EXPERIMENTS, "scenarios", "simple_dynamic.yaml"), "--phases",
+            code, out, err = run("bench", "phases", os.path.join(EXPERIMENTS, "scenarios", "complex_dynamic.yaml"), "--phases",
                                  "10", "--dwa", "classic", "--traces", d, "--json")
             self.assertEqual(code, 0, err)
             failures = json.loads(out.splitlines()[0])["failures"]
             names = sorted(os.listdir(d))
-            self.assertEqual(names, sorted(f"simple_dynamic_{i}_classic.json" for i, _ in failures))
+            self.assertEqual(names, sorted(f"complex_dynamic_{i}_classic.json" for i, _ in failures))
             self.assertTrue(names)
             with open(os.path.join(d, names[0])) as f:
                 trace = json.load(f)

@@ -116,7 +116,7 @@ TEST(PaperMeasurements, TableTwoOnTheSimpleMap) {
   const MapTable t = map_table(GRIDNAV_EXPERIMENTS, "simple", 1);
   std::vector<std::string> labels;
   for (const PlannerRun& p : t.planners) labels.push_back(p.label);
-  EXPECT_EQ(labels, (std::vector<std::string>{"astar", "jps", "bijps", "jps-improved", kRuleLabel,
+  EXPECT_EQ(labels, (std::vector<std::string>{"astar", "jps", "bijps", "jps-improved", kLiteralLabel,
                                               "jps-imp:prune", "jps-imp:weight", "jps-imp:none"}));
   EXPECT_GT(t.optimal_m, 0.0);
   for (const PlannerRun& p : t.planners) {

@@ -57,12 +57,12 @@ TEST(WeightScale, TheSweepOnASmallSet) {
     }
   }
   // k = 0 is the plain Euclidean heuristic with quadrant pruning: optimal on the simple map; the
-  // default k = 1 and the rule's k are the paths Table 2 gives the improved JPS.
+  // default k (the rule's) and the literal k = 1 are the paths Table 2 gives the improved JPS.
   EXPECT_NEAR(s.curve("simple").points[0].ratio, 1.0, 1e-9);
-  EXPECT_NEAR(s.curve("simple").points[2].ratio, maps[0].run("jps-improved").ratio, 1e-12);
-  EXPECT_EQ(s.curve("simple").points[2].expanded, double(maps[0].run("jps-improved").result.stats.expanded));
-  EXPECT_NEAR(s.curve("simple").points[1].ratio, maps[0].run(kRuleLabel).ratio, 1e-12);
-  EXPECT_EQ(s.curve("simple").points[1].expanded, double(maps[0].run(kRuleLabel).result.stats.expanded));
+  EXPECT_NEAR(s.curve("simple").points[1].ratio, maps[0].run("jps-improved").ratio, 1e-12);
+  EXPECT_EQ(s.curve("simple").points[1].expanded, double(maps[0].run("jps-improved").result.stats.expanded));
+  EXPECT_NEAR(s.curve("simple").points[2].ratio, maps[0].run(kLiteralLabel).ratio, 1e-12);
+  EXPECT_EQ(s.curve("simple").points[2].expanded, double(maps[0].run(kLiteralLabel).result.stats.expanded));
   EXPECT_THROW(weight_scale_sweep(maps, dir.string(), 4, 1, {-0.1}), std::invalid_argument);
   // From sets already run: the same curves; a set run without a k's planner is a logic error.
   const std::vector<SetTable> sets = movingai_tables(dir.string(), 4, weight_scale_entries({0.0, 1.0}));

@@ -23,10 +23,11 @@ struct PlannerEntry {
 /// ("jps-imp:weight") and neither ("jps-imp:none"; still the Euclidean heuristic), from `base`.
 std::vector<PlannerEntry> ablation_entries(const plan::PlannerOptions& base);
 
-/// The label of jps-improved at the README rule's k (plan::kRuleWeightScale), beside the default.
-inline constexpr const char* kRuleLabel = "jps-improved k=0.4";
-/// jps-improved from `base` with the rule's k, labelled kRuleLabel.
-PlannerEntry rule_weight_entry(const plan::PlannerOptions& base);
+/// The label of jps-improved at the literal reading's k (plan::kLiteralWeightScale), beside the
+/// default (the README rule's k).
+inline constexpr const char* kLiteralLabel = "jps-improved k=1";
+/// jps-improved from `base` with the literal k, labelled kLiteralLabel.
+PlannerEntry literal_weight_entry(const plan::PlannerOptions& base);
 
 /// One planner's figures over a set of queries.
 struct Tally {

@@ -104,7 +104,7 @@ inline BaseHeuristic parse_base_heuristic(std::string_view name, const std::stri
 }
 
 /// k chosen by the README's rule (measured by `gridnav paper`, section "The sine weight's scale
-/// k", reported beside the default); 1, the default, is the literal reading of the paper.
+/// k"), the default; 1 is the literal reading of the paper, reported beside it.
 inline constexpr double kRuleWeightScale = 0.4;
 inline constexpr double kLiteralWeightScale = 1.0;
 
@@ -115,10 +115,9 @@ struct ImprovedJpsOptions {
   /// k, the scale of the weight's varying part (SPEC 2.2; the equation is lost in the paper's
   /// text, so its scale is free): w = 1 + k sin(min(alpha / beta, pi / 2)) (Linear: 1 + k ratio,
   /// Sine: k sin). 1 is the literal reading; 0 leaves the base heuristic alone. In [0, 10].
-  /// The default is the literal reading. The README's rule (the largest k of 0, 0.1, .., 1 whose
-  /// mean length ratio on the Moving AI sets stays below 1.01) picks kRuleWeightScale; it is not
-  /// the default because the navigator is not yet safe on the routes it gives (README).
-  double weight_scale = kLiteralWeightScale;
+  /// The default is the README's rule (the largest k of 0, 0.1, .., 1 whose mean length ratio on
+  /// the Moving AI sets stays below 1.01): kRuleWeightScale.
+  double weight_scale = kRuleWeightScale;
   /// Throws std::invalid_argument "weight_scale must be in [0, 10], got ..." for a bad k.
   void validate() const;
   BaseHeuristic heuristic = BaseHeuristic::Euclidean;  // SPEC 2.2: the paper's Euclidean h
