@@ -257,18 +257,20 @@ double course_depth(Pose2D end, const std::vector<MovingObstacle>& movers, doubl
 }
 
 // The evasion's order: the later contact; at the same contact (none within the horizon, often),
-// one that keeps kNarrow from them, then with evasion_off_course the end out of the oncoming
-// movers' courses (a robot backing away from a faster mover on its line is caught after the
-// horizon; one that turns off the line is not), then the wider escape, then the faster. `depth` is
-// course_depth's, or 0 for all.
-bool escapes_better(const Rollout& r, double r_depth, const Rollout& b, double b_depth) {
+// with evasion_off_course (`off_course`) one that keeps kNarrow from the movers, then the end out
+// of the oncoming movers' courses (a robot backing away from a faster mover on its line is caught
+// after the horizon; one that turns off the line is not); then the wider escape, then the faster.
+// `depth` is course_depth's.
+bool escapes_better(const Rollout& r, double r_depth, const Rollout& b, double b_depth, bool off_course) {
   constexpr double kNarrow = 0.25;  // [m] an escape this narrow is no way out of a course
   if (r.mover_contact > b.mover_contact + 1e-9) return true;
   if (r.mover_contact < b.mover_contact - 1e-9) return false;
-  const bool r_wide = r.least_escape >= kNarrow, b_wide = b.least_escape >= kNarrow;
-  if (r_wide != b_wide) return r_wide;
-  if (r_depth < b_depth - 0.05) return true;
-  if (r_depth > b_depth + 0.05) return false;
+  if (off_course) {
+    const bool r_wide = r.least_escape >= kNarrow, b_wide = b.least_escape >= kNarrow;
+    if (r_wide != b_wide) return r_wide;
+    if (r_depth < b_depth - 0.05) return true;
+    if (r_depth > b_depth + 0.05) return false;
+  }
   if (r.least_escape > b.least_escape + 1e-6) return true;
   if (r.least_escape < b.least_escape - 1e-6) return false;
   return std::abs(r.command.v) > std::abs(b.command.v);
@@ -298,9 +300,9 @@ bool DwaPlanner::evade(const DwaInput& in, const RolloutSetup& setup, DwaResult&
     if (r.verdict == RolloutVerdict::CollisionStatic) continue;
     if (!(r.least_static > 0.0) || std::abs(r.command.v) > std::sqrt(2.0 * r.least_static * R.accel))
       continue;
-    const double depth =
-        params_.evasion_off_course ? course_depth(r.end, in.movers, setup.robot_radius) : 0.0;
-    if (best < 0 || escapes_better(r, depth, rollouts[size_t(best)], best_depth)) {
+    const bool off_course = params_.evasion_off_course;
+    const double depth = off_course ? course_depth(r.end, in.movers, setup.robot_radius) : 0.0;
+    if (best < 0 || escapes_better(r, depth, rollouts[size_t(best)], best_depth, off_course)) {
       best = i;
       best_depth = depth;
     }
