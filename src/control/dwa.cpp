@@ -175,6 +175,26 @@ RolloutSetup DwaPlanner::setup(const DwaInput& in, double d_near) const {
   return s;
 }
 
+double DwaPlanner::exact_gap(const VelocityWindow& window, const RolloutSetup& s) const {
+  // Every use of a window rollout's gaps saturates below this: the clearance term at its cap, the
+  // penalty at d_safe, the braking constraints at v^2 / 2a and omega^2 / 2 alpha (a least gap
+  // mixes two steps' gaps: exact_after's margin more).
+  const RobotParams& R = params_.robot;
+  const double v = std::max(std::abs(window.v_lo), std::abs(window.v_hi));
+  const double w = std::max(std::abs(window.w_lo), std::abs(window.w_hi));
+  const double saturates =
+      std::max({params_.clearance_cap, params_.d_safe, v * v / (2.0 * R.accel), w * w / (2.0 * R.alpha)});
+  return saturates + exact_after(window, s);
+}
+
+double DwaPlanner::exact_after(const VelocityWindow& window, const RolloutSetup& s) const {
+  // After the horizon a gap decides only the contact: whether it, or its bound between two
+  // poses, reaches zero. Two steps' travel and a quarter metre to spare.
+  const double v = std::max(std::abs(window.v_lo), std::abs(window.v_hi));
+  const double w = std::max(std::abs(window.w_lo), std::abs(window.w_hi));
+  return 2.0 * (v + w * s.turn_reach() + s.mover_speed) * s.dt + 0.25;
+}
+
 std::vector<Rollout> DwaPlanner::judge(const VelocityWindow& window, const RolloutSetup& setup) const {
   const RobotParams& R = params_.robot;
   const double horizon = steps_ * params_.dt, stand = stand_steps_ * params_.dt;
@@ -352,7 +372,12 @@ DwaResult DwaPlanner::plan(const DwaInput& in) {
   out.d_near = std::min(static_gap(in.pose), movers_gap(s, here.x, here.y, in.pose.yaw, 0.0));
   s.start_gap = out.d_near;
   const VelocityWindow window = dynamic_window(P, in.velocity, in.v_limit, R.v_min);
-  const std::vector<Rollout> rollouts = judge(window, s);
+  // The window's rollouts measure only the movers that can come near enough to matter (the
+  // evasion and the way out below measure all of them).
+  RolloutSetup near = s;
+  const double speed = std::max(std::abs(window.v_lo), std::abs(window.v_hi));
+  cull_movers(near, speed, exact_gap(window, s), exact_after(window, s), nearby_);
+  const std::vector<Rollout> rollouts = judge(window, near);
   const size_t n = rollouts.size();
   out.samples.resize(n);
   out.admissible.assign(n, 0);

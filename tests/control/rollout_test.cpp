@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <memory>
+#include <random>
 
 #include "gridnav/control/dwa.hpp"
 #include "gridnav/control/dynamic_window.hpp"
@@ -199,6 +200,64 @@ TEST(Rollout, TheCycleTableOfCentresChangesNothing) {
   }
   // Past the table: computed when asked.
   EXPECT_EQ(movers_gap_step(tabled, 1.0, 0.2, 0.0, 60), movers_gap(plain, 1.0, 0.2, 0.0, 60 * plain.dt));
+}
+
+TEST(Rollout, CullingTheFarMoversChangesNoDecision) {
+  // Random movers about the robot, some far: the rollouts measuring only those cull_movers keeps
+  // reach the same verdicts and contact times; their gaps are the same wherever they are below
+  // what the cull promises exact, and never smaller.
+  std::mt19937_64 rng(7);
+  auto uniform = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };
+  int contacts = 0, culled = 0;
+  for (int world = 0; world < 40; ++world) {
+    std::vector<MovingObstacle> movers;
+    for (int m = 0; m < 12; ++m) {
+      MovingObstacle o{{uniform(-7, 7), uniform(-7, 7)}, {uniform(-1, 1), uniform(-1, 1)}, uniform(0.2, 0.4)};
+      if (m % 4 == 0) o = {o.position, o.velocity, 0.3, true, {uniform(0.2, 0.4), uniform(0.2, 0.4)}};
+      movers.push_back(o);
+    }
+    RolloutSetup full;
+    full.start = {0, 0, uniform(-3, 3)};
+    full.steps = 30;
+    full.stand_steps = 30;
+    full.brake = 0.5;
+    full.movers = &movers;
+    full.frozen_movers = true;
+    full.mover_speed = std::sqrt(2.0);
+    std::vector<Point2D> centres;
+    tabulate_centres(full, full.steps + full.stand_steps, centres);
+    full.start_gap = full.start_static = std::min(3.0, movers_gap(full, 0, 0, 0, 0));
+    RolloutSetup near = full;
+    NearbyMovers lists;
+    constexpr double kExact = 1.0, kAfter = 0.4;
+    cull_movers(near, 1.0, kExact, kAfter, lists);
+    ASSERT_EQ(lists.begin.size(), size_t(62));
+    culled += int(movers.size() * 61 - lists.ids.size());
+    const double travel = (1.0 + full.mover_speed) * full.dt;
+    auto walls = [](Point2D p) { return 3.0 - 0.5 * std::abs(p.y + 0.3 * p.x); };
+    for (const double v : {-0.2, 0.0, 0.3, 0.6, 1.0}) {
+      for (const double w : {-0.5, 0.0, 0.5}) {
+        const Rollout a = roll_out(full, {v, w}, walls), b = roll_out(near, {v, w}, walls);
+        EXPECT_EQ(a.verdict, b.verdict);
+        EXPECT_EQ(a.mover_contact, b.mover_contact);
+        contacts += std::isfinite(a.mover_contact);
+        EXPECT_GE(b.least_gap, a.least_gap);
+        if (a.least_gap < kExact - travel) {
+          EXPECT_EQ(a.least_gap, b.least_gap);
+        }
+        EXPECT_GE(b.least_frozen, a.least_frozen);
+        if (a.least_frozen < kExact) {
+          EXPECT_EQ(a.least_frozen, b.least_frozen);
+        }
+        EXPECT_GE(b.least_escape, a.least_escape);
+        if (a.least_escape < kAfter) {
+          EXPECT_EQ(a.least_escape, b.least_escape);
+        }
+      }
+    }
+  }
+  EXPECT_GT(contacts, 50);   // the movers meet many rollouts,
+  EXPECT_GT(culled, 10000);  // and many are culled
 }
 
 }  // namespace

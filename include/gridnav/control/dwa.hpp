@@ -182,12 +182,15 @@ struct DwaResult {
   std::vector<Twist2D> samples;         // every sampled (v, omega)
   std::vector<uint8_t> admissible;      // per rollout
   std::vector<RolloutVerdict> verdict;  // per rollout: admissible, or why not
-  std::vector<double> min_gap;          // per rollout: least free distance [m] (static and movers)
-  std::vector<double> mover_contact;    // per rollout: [s] first predicted contact with a mover
-  std::vector<double> score;            // per rollout (-inf when inadmissible)
-  std::vector<CriticScores> critics;    // heading, clearance, velocity[, safety_penalty][, time_to_collision]
-  double lambda = 1.0;                  // the velocity weight factor used
-  double d_near = 0.0;                  // [m] free distance at the current pose
+  /// per rollout: least free distance [m] (static and movers); the movers' part is measured up
+  /// to what the critics and constraints can tell apart (clearance_cap, d_safe, the braking
+  /// distance, plus 0.25 m and two steps' travel): beyond that, a value at least that far.
+  std::vector<double> min_gap;
+  std::vector<double> mover_contact;  // per rollout: [s] first predicted contact with a mover
+  std::vector<double> score;          // per rollout (-inf when inadmissible)
+  std::vector<CriticScores> critics;  // heading, clearance, velocity[, safety_penalty][, time_to_collision]
+  double lambda = 1.0;                // the velocity weight factor used
+  double d_near = 0.0;                // [m] free distance at the current pose
   int admissible_count = 0;
   /// With DwaParams::contingency: false when none of the best-scored commands kept an escape
   /// from every turn hypothesis (the best as scored was chosen).
@@ -225,6 +228,10 @@ class DwaPlanner {
   RolloutSetup setup(const DwaInput& in, double d_near) const;
   /// Rolls out every sample of the window and judges it (verdict, admissible).
   std::vector<Rollout> judge(const VelocityWindow& window, const RolloutSetup& setup) const;
+  /// [m] the least gap of the window's rollouts is measured exactly below this (cull_movers).
+  double exact_gap(const VelocityWindow& window, const RolloutSetup& setup) const;
+  /// [m] the same after the horizon, where the gaps decide only the contact.
+  double exact_after(const VelocityWindow& window, const RolloutSetup& setup) const;
   void score(const DwaInput& in, const std::vector<Rollout>& rollouts, DwaResult& out) const;
   bool evade(const DwaInput& in, const RolloutSetup& setup, DwaResult& out) const;
   /// Contingency: among the best-scored commands, the first that keeps a way out of every turn
@@ -251,6 +258,7 @@ class DwaPlanner {
   int stand_steps_;
   std::vector<std::unique_ptr<Critic>> critics_;
   std::vector<Point2D> centres_;  // the movers' centres at every step of this cycle (plan)
+  NearbyMovers nearby_;           // the movers near enough at each step of this cycle (plan)
   std::optional<CostmapParams> costmap_;
 };
 

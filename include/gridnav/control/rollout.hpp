@@ -56,6 +56,15 @@ struct RolloutSetup {
   /// a cycle instead of once a rollout (DwaPlanner::plan).
   const Point2D* centres = nullptr;
   int centre_steps = -1;
+  /// Optional, with centres (cull_movers): at step k only the movers nearby[near_begin[k] ..
+  /// near_begin[k + 1]) are measured, the others being farther than exact_gap (within the
+  /// horizon) or exact_after (the stand steps after it, whose gaps decide only the contact).
+  const uint32_t* near_begin = nullptr;
+  const uint16_t* nearby = nullptr;
+  /// [m] with nearby: a least gap below exact_gap - (travel in a step) is exact; above it, at
+  /// least that (the movers left out are farther). least_escape: the same below exact_after.
+  double exact_gap = std::numeric_limits<double>::infinity();
+  double exact_after = std::numeric_limits<double>::infinity();
   bool frozen_movers = false;  // also the least gap to the movers held where they are now
   int stand_steps = 0;         // after the horizon: steps of braking, then standing (movers only)
   double brake = 1.0;          // [m/s^2] deceleration while braking (DwaPlanner: the robot's accel)
@@ -82,14 +91,15 @@ inline double movers_gap(const RolloutSetup& s, double x, double y, double yaw, 
   return g;
 }
 
-/// The same at step k (time k * dt), from the setup's table of centres where it has one.
-inline double movers_gap_step(const RolloutSetup& s, double x, double y, double yaw, int k) {
-  if (!s.centres || k < 0 || k > s.centre_steps) return movers_gap(s, x, y, yaw, k * s.dt);
+namespace detail {
+
+/// The least gap to the movers (indices `ids`, or all n when null) centred at c[m].
+inline double least_mover_gap(const RolloutSetup& s, double x, double y, double yaw, const Point2D* c,
+                              const uint16_t* ids, size_t n) {
   double g = std::numeric_limits<double>::infinity();
-  const size_t n = s.movers->size();
-  const Point2D* c = s.centres + size_t(k) * n;
   const bool disc = !s.footprint || s.footprint->is_disc();
-  for (size_t m = 0; m < n; ++m) {
+  for (size_t i = 0; i < n; ++i) {
+    const size_t m = ids ? ids[i] : i;
     const MovingObstacle& o = (*s.movers)[m];
     if (disc && !o.box && std::isfinite(g)) {
       // A disc no nearer than the least gap so far: no square root (the rollouts' hot loop).
@@ -99,6 +109,71 @@ inline double movers_gap_step(const RolloutSetup& s, double x, double y, double 
     g = std::min(g, mover_gap_at(s, o, c[m], x, y, yaw));
   }
   return g;
+}
+
+}  // namespace detail
+
+/// The same at step k (time k * dt), from the setup's table of centres where it has one (and
+/// its movers near enough at step k, where it has those).
+inline double movers_gap_step(const RolloutSetup& s, double x, double y, double yaw, int k) {
+  if (!s.centres || k < 0 || k > s.centre_steps) return movers_gap(s, x, y, yaw, k * s.dt);
+  const Point2D* c = s.centres + size_t(k) * s.movers->size();
+  if (!s.nearby) return detail::least_mover_gap(s, x, y, yaw, c, nullptr, s.movers->size());
+  const uint32_t b = s.near_begin[k], e = s.near_begin[k + 1];
+  return detail::least_mover_gap(s, x, y, yaw, c, s.nearby + b, e - b);
+}
+
+/// The gap at step k's pose to the movers held where they are now (mover_braking).
+inline double frozen_gap_step(const RolloutSetup& s, double x, double y, double yaw, int k) {
+  if (!s.centres || k < 0 || k > s.centre_steps) return movers_gap(s, x, y, yaw, 0.0);
+  if (!s.nearby) return detail::least_mover_gap(s, x, y, yaw, s.centres, nullptr, s.movers->size());
+  const uint32_t b = s.near_begin[k], e = s.near_begin[k + 1];
+  return detail::least_mover_gap(s, x, y, yaw, s.centres, s.nearby + b, e - b);
+}
+
+/// The lists of cull_movers.
+struct NearbyMovers {
+  std::vector<uint32_t> begin;
+  std::vector<uint16_t> ids;
+};
+
+/// Points setup s (with its table of centres) at the movers that can come within `exact` [m] of
+/// a robot leaving s.start at no more than `speed` [m/s], step by step (where they will be, and
+/// with frozen_movers where they are now), and within `after` in the stand steps; the rollouts
+/// measure only those. A mover is farther than its centre's distance less its reach and the
+/// robot's outline.
+inline void cull_movers(RolloutSetup& s, double speed, double exact, double after, NearbyMovers& near) {
+  near.begin.clear();
+  near.ids.clear();
+  s.nearby = nullptr;
+  s.near_begin = nullptr;
+  s.exact_gap = s.exact_after = std::numeric_limits<double>::infinity();
+  const size_t n = s.movers ? s.movers->size() : 0;
+  if (!s.centres || n == 0 || n > 65535) return;
+  const double outline =
+      s.footprint && !s.footprint->is_disc() ? s.footprint->circumscribed_radius() : s.robot_radius;
+  auto within_of = [&](Point2D c, const MovingObstacle& o, double within) {  // no square root
+    const double dx = c.x - s.start.x, dy = c.y - s.start.y, r = within + o.reach() + outline;
+    return r >= 0.0 && dx * dx + dy * dy <= r * r;
+  };
+  near.begin.reserve(size_t(s.centre_steps) + 2);
+  for (int k = 0; k <= s.centre_steps; ++k) {
+    near.begin.push_back(uint32_t(near.ids.size()));
+    const bool horizon = k <= s.steps;
+    const double within = (horizon ? exact : after) + speed * k * s.dt;
+    const Point2D* c = s.centres + size_t(k) * n;
+    for (size_t m = 0; m < n; ++m) {
+      const MovingObstacle& o = (*s.movers)[m];
+      const bool frozen = horizon && s.frozen_movers && within_of(s.centres[m], o, within);
+      const bool close = within_of(c[m], o, within) || frozen;
+      if (close) near.ids.push_back(uint16_t(m));
+    }
+  }
+  near.begin.push_back(uint32_t(near.ids.size()));
+  s.near_begin = near.begin.data();
+  s.nearby = near.ids.data();
+  s.exact_gap = exact;
+  s.exact_after = after;
 }
 
 /// Fills `centres` with the movers' centres at steps 0..steps of setup s and points s at it.
@@ -239,7 +314,7 @@ Rollout roll_out(const RolloutSetup& s, Twist2D u, const StaticGap& static_gap, 
     const double gs = static_gap_at(static_gap, x, y, yaw);
     const double gm = movers_gap(x, y, yaw, k);
     least_mover = std::min(least_mover, gm);
-    if (s.frozen_movers) r.least_frozen = std::min(r.least_frozen, movers_gap(x, y, yaw, 0));
+    if (s.frozen_movers) r.least_frozen = std::min(r.least_frozen, control::frozen_gap_step(s, x, y, yaw, k));
     const double g = std::min(gs, gm);
     r.least_static =
         std::min({r.least_static, gs, (previous_static + gs - (std::abs(v) + turning) * dt) / 2.0});
