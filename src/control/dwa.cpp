@@ -372,11 +372,12 @@ DwaResult DwaPlanner::plan(const DwaInput& in) {
   out.d_near = std::min(static_gap(in.pose), movers_gap(s, here.x, here.y, in.pose.yaw, 0.0));
   s.start_gap = out.d_near;
   const VelocityWindow window = dynamic_window(P, in.velocity, in.v_limit, R.v_min);
-  // The window's rollouts measure only the movers that can come near enough to matter (the
-  // evasion and the way out below measure all of them).
+  // The window's rollouts measure only the movers that can come near enough to matter, and
+  // after the horizon only the contact (the evasion and the way out below measure all of it).
   RolloutSetup near = s;
   const double speed = std::max(std::abs(window.v_lo), std::abs(window.v_hi));
   cull_movers(near, speed, exact_gap(window, s), exact_after(window, s), nearby_);
+  near.escape_gaps = false;
   const std::vector<Rollout> rollouts = judge(window, near);
   const size_t n = rollouts.size();
   out.samples.resize(n);

@@ -205,7 +205,8 @@ TEST(Rollout, TheCycleTableOfCentresChangesNothing) {
 TEST(Rollout, CullingTheFarMoversChangesNoDecision) {
   // Random movers about the robot, some far: the rollouts measuring only those cull_movers keeps
   // reach the same verdicts and contact times; their gaps are the same wherever they are below
-  // what the cull promises exact, and never smaller.
+  // what the cull promises exact, and never smaller. So do those that skip the drive on after a
+  // stop that meets no mover.
   std::mt19937_64 rng(7);
   auto uniform = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };
   int contacts = 0, culled = 0;
@@ -253,6 +254,14 @@ TEST(Rollout, CullingTheFarMoversChangesNoDecision) {
         if (a.least_escape < kAfter) {
           EXPECT_EQ(a.least_escape, b.least_escape);
         }
+        // Without the escape's gaps (the window of DwaPlanner::plan): the same decisions still.
+        RolloutSetup contact_only = near;
+        contact_only.escape_gaps = false;
+        const Rollout c = roll_out(contact_only, {v, w}, walls);
+        EXPECT_EQ(a.verdict, c.verdict);
+        EXPECT_EQ(a.mover_contact, c.mover_contact);
+        EXPECT_EQ(b.least_gap, c.least_gap);
+        EXPECT_EQ(b.least_frozen, c.least_frozen);
       }
     }
   }

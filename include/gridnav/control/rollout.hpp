@@ -65,6 +65,9 @@ struct RolloutSetup {
   /// least that (the movers left out are farther). least_escape: the same below exact_after.
   double exact_gap = std::numeric_limits<double>::infinity();
   double exact_after = std::numeric_limits<double>::infinity();
+  /// false: only the contact time matters after the horizon (not least_escape, the evasion's
+  /// order), so a stop that meets no mover spares the drive on.
+  bool escape_gaps = true;
   bool frozen_movers = false;  // also the least gap to the movers held where they are now
   int stand_steps = 0;         // after the horizon: steps of braking, then standing (movers only)
   double brake = 1.0;          // [m/s^2] deceleration while braking (DwaPlanner: the robot's accel)
@@ -339,6 +342,11 @@ Rollout roll_out(const RolloutSetup& s, Twist2D u, const StaticGap& static_gap, 
   // robot chased down a corridor must not stop; one crossing before a mover must not go on).
   double stop_least = least_mover, go_least = least_mover;
   const double stop = continue_after(s, r.end, v, w, previous, s.brake, static_gap, movers_gap, stop_least);
+  if (!s.escape_gaps && std::isinf(stop)) {
+    r.mover_contact = stop;
+    r.least_escape = stop_least;
+    return r;
+  }
   const double go = continue_after(s, r.end, v, 0.0, previous, 0.0, static_gap, movers_gap, go_least);
   r.mover_contact = std::max(stop, go);
   const bool by_stop = stop > go || (stop == go && stop_least >= go_least);
