@@ -47,7 +47,8 @@ add_library(gridnav_core
   src/core/clearance.cpp
   src/core/atomic_file.cpp
   src/core/costmap.cpp
-  src/core/footprint.cpp)
+  src/core/footprint.cpp
+  src/core/path_poses.cpp)
 # gridnav/version.hpp: the project's version, generated into the build tree.
 configure_file(cmake/version.hpp.in ${PROJECT_BINARY_DIR}/include/gridnav/version.hpp @ONLY)
 target_include_directories(gridnav_core PUBLIC
@@ -119,7 +120,8 @@ add_library(gridnav_io
   src/io/map_loader.cpp
   src/io/mrpb.cpp
   src/io/barn.cpp
-  src/io/yaml_nodes.cpp)
+  src/io/yaml_nodes.cpp
+  src/io/path_formats.cpp)
 target_link_libraries(gridnav_io PUBLIC gridnav_core
                       PRIVATE yaml-cpp PkgConfig::SPNG $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>
                               $<BUILD_INTERFACE:gridnav_warnings>)

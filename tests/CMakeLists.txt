@@ -28,6 +28,7 @@ add_executable(gridnav_tests
   sim/encounters_test.cpp
   sim/spacetime_test.cpp
   io/movingai_test.cpp
+  io/path_formats_test.cpp
   io/formats_test.cpp
   config/dwa_params_test.cpp
   config/ros_params_test.cpp

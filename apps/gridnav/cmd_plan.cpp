@@ -9,12 +9,13 @@
 
 #include "commands.hpp"
 #include "common.hpp"
-#include "gridnav/core/atomic_file.hpp"
 #include "gridnav/core/costmap.hpp"
 #include "gridnav/core/distance_field.hpp"
 #include "gridnav/core/param_table.hpp"
+#include "gridnav/core/path_poses.hpp"
 #include "gridnav/io/map.hpp"
 #include "gridnav/io/movingai.hpp"
+#include "gridnav/io/path_formats.hpp"
 #include "gridnav/io/rosmap.hpp"
 #include "gridnav/report/render.hpp"
 #include "gridnav/smooth/smoother.hpp"
@@ -276,42 +277,10 @@ void print_plan(const plan::PlanResult& r, const io::MapData& map, const Frame& 
 std::vector<Pose2D> path_poses(const plan::PlanResult& r, const io::MapData& map,
                                const std::optional<smooth::SmoothResult>& curve,
                                std::optional<double> goal_yaw) {
-  std::vector<Pose2D> out;
-  if (curve) {
-    for (const auto& p : curve->samples) out.push_back(p.pose);
-  } else {
-    const Point2D o{map.origin.x, map.origin.y};
-    for (size_t i = 0; i < r.cells.size(); ++i) {
-      const Point2D c = cell_centre(r.cells[i], o, map.resolution);
-      double yaw = out.empty() ? 0.0 : out.back().yaw;
-      if (i + 1 < r.cells.size())
-        yaw = std::atan2(r.cells[i + 1].y - r.cells[i].y, r.cells[i + 1].x - r.cells[i].x);
-      out.push_back({c.x, c.y, yaw});
-    }
-  }
+  std::vector<Pose2D> out = curve ? smooth::sample_poses(curve->samples)
+                                  : cell_path_poses(r.cells, {map.origin.x, map.origin.y}, map.resolution);
   if (goal_yaw && !out.empty()) out.back().yaw = *goal_yaw;
   return out;
-}
-
-// nav_msgs/Path as JSON: header.frame_id "map", each pose a geometry_msgs/PoseStamped with its
-// orientation as a quaternion about z.
-nlohmann::json nav_path_json(const std::vector<Pose2D>& poses) {
-  const nlohmann::json header = {{"frame_id", "map"}};
-  nlohmann::json list = nlohmann::json::array();
-  for (const Pose2D& p : poses) {
-    list.push_back({{"header", header},
-                    {"pose",
-                     {{"position", {{"x", p.x}, {"y", p.y}, {"z", 0.0}}},
-                      {"orientation",
-                       {{"x", 0.0}, {"y", 0.0}, {"z", std::sin(p.yaw / 2)}, {"w", std::cos(p.yaw / 2)}}}}}});
-  }
-  return {{"header", header}, {"poses", std::move(list)}};
-}
-
-void write_poses_csv(const std::string& path, const std::vector<Pose2D>& poses) {
-  std::string text = "x,y,yaw\n";
-  for (const Pose2D& p : poses) text += fmt::format("{:.17g},{:.17g},{:.17g}\n", p.x, p.y, p.yaw);
-  write_file_atomic(path, text);
 }
 
 int run_plan(const PlanArgs& a) {
@@ -356,9 +325,9 @@ int run_plan(const PlanArgs& a) {
   }
   if (!a.picture.empty()) draw_plan(a, map, query, r, curve, planner->name());
   const std::vector<Pose2D> poses = r.ok() ? path_poses(r, map, curve, goal_yaw) : std::vector<Pose2D>{};
-  if (!a.csv.empty() && r.ok()) write_poses_csv(a.csv, poses);
+  if (!a.csv.empty() && r.ok()) io::write_poses_csv(a.csv, poses);
   if (a.format == "nav-path" && r.ok()) {
-    fmt::print("{}\n", nav_path_json(poses).dump());
+    fmt::print("{}\n", io::nav_path_json(poses));
   } else if (a.json || a.format == "json") {
     nlohmann::json j = plan_json(a, map, f, r, planner->name());
     if (!r.ok()) j["message"] = describe(r.status, start, goal, map, f, a.radius, a.allow_unknown);

@@ -10,6 +10,8 @@
 #include "gridnav/core/clearance.hpp"
 #include "gridnav/core/costmap.hpp"
 #include "gridnav/core/grid.hpp"
+#include "gridnav/core/path_poses.hpp"
+#include "gridnav/io/path_formats.hpp"
 #include "gridnav/plan/planner.hpp"
 #include "gridnav/smooth/smoother.hpp"
 
@@ -140,6 +142,61 @@ void bind_planner(py::module_& m) {
       py::arg("cells"), "Length [cells] of a path of 8-connected cells, shape (n, 2)");
 }
 
+// Poses from an (n, 3) number sequence or array: x [m], y [m], yaw [rad].
+std::vector<Pose2D> poses_from(const py::object& obj) {
+  const auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(obj);
+  if (!a || a.ndim() != 2 || a.shape(1) != 3) {
+    if (a && a.ndim() == 2 && a.shape(0) == 0) return {};
+    throw py::value_error("poses: expected an (n, 3) array of x [m], y [m], yaw [rad]");
+  }
+  std::vector<Pose2D> out;
+  auto r = a.unchecked<2>();
+  for (py::ssize_t i = 0; i < a.shape(0); ++i) out.push_back({r(i, 0), r(i, 1), r(i, 2)});
+  return out;
+}
+
+py::array_t<double> poses_array(const std::vector<Pose2D>& poses) {
+  py::array_t<double> out({py::ssize_t(poses.size()), py::ssize_t(3)});
+  auto a = out.mutable_unchecked<2>();
+  for (size_t i = 0; i < poses.size(); ++i) {
+    a(py::ssize_t(i), 0) = poses[i].x;
+    a(py::ssize_t(i), 1) = poses[i].y;
+    a(py::ssize_t(i), 2) = poses[i].yaw;
+  }
+  return out;
+}
+
+void bind_path_formats(py::module_& m) {
+  m.def(
+      "cell_path_poses",
+      [](const py::object& cells, double resolution, std::pair<double, double> origin) {
+        if (!std::isfinite(resolution) || !(resolution > 0.0))
+          throw py::value_error("resolution must be a finite number > 0 [m/cell]");
+        if (!std::isfinite(origin.first) || !std::isfinite(origin.second))
+          throw py::value_error("origin must be finite [m]");
+        return poses_array(cell_path_poses(cells_from(cells, "cells"), point_of(origin), resolution));
+      },
+      py::arg("cells"), py::arg("resolution") = 1.0, py::arg("origin") = std::pair{0.0, 0.0},
+      "(n, 3) poses [m, m, rad] of a path of cells (n, 2): each cell's centre in the map frame "
+      "(resolution [m/cell], origin (x, y) [m]) heading to the next cell, the last keeping the heading "
+      "before it (what `gridnav plan --csv` writes for an unsmoothed path)");
+  m.def(
+      "nav_path_json",
+      [](const py::object& poses, const std::string& frame_id) {
+        return io::nav_path_json(poses_from(poses), frame_id);
+      },
+      py::arg("poses"), py::arg("frame_id") = "map",
+      "The poses (n, 3) as a ROS nav_msgs/Path in JSON (`gridnav plan --format nav-path`): each a "
+      "geometry_msgs/PoseStamped with header.frame_id, z = 0 and the yaw as a quaternion about z; "
+      "ValueError on a pose that is not finite");
+  m.def(
+      "write_poses_csv",
+      [](const std::string& path, const py::object& poses) { io::write_poses_csv(path, poses_from(poses)); },
+      py::arg("path"), py::arg("poses"),
+      "Writes the poses (n, 3) as `x,y,yaw` CSV (`gridnav plan --csv`), 17 significant digits, whole or "
+      "not at all (a failed write leaves the old file and raises)");
+}
+
 void bind_smoothing(py::module_& m) {
   py::class_<smooth::SmoothResult>(m, "SmoothResult",
                                    "A smoothed path: the B-spline's samples and its figures")
@@ -207,6 +264,7 @@ void bind_planning(py::module_& m) {
   bind_plan_result(m);
   bind_planner(m);
   bind_smoothing(m);
+  bind_path_formats(m);
 }
 
 }  // namespace gridnav::python

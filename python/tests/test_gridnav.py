@@ -1,6 +1,8 @@
 """The Python module: numpy round trips, every planner against Dijkstra, smoothing, DWA, episodes,
 and errors as Python exceptions with the library's messages."""
+import json
 import os
+import subprocess
 
 import numpy as np
 import pytest
@@ -320,3 +322,38 @@ def test_load_map_takes_what_the_file_does_not_say(tmp_path):
     assert [g.blocked(0, 1), g.blocked(1, 1), g.blocked(0, 0), g.blocked(1, 0)] == [True, False, False, True]
     with pytest.raises(ValueError, match="resolution must be a finite number"):
         gridnav.load_map(ARENA, resolution=float("nan"))
+
+
+def test_path_poses_and_their_files_match_the_command_line(tmp_path):
+    # A ROS map with an offset origin and a wall: the poses, the nav_msgs/Path and the CSV that
+    # gridnav plan writes, made here from the Python planner's cells.
+    w, h = 12, 8
+    pixels = bytearray([254] * (w * h))
+    for y in range(1, 7):
+        pixels[y * w + 6] = 0  # a wall at x = 6 with a gap at the top and bottom rows
+    (tmp_path / "m.pgm").write_bytes(b"P5\n%d %d\n255\n" % (w, h) + bytes(pixels))
+    (tmp_path / "m.yaml").write_text("image: m.pgm\nresolution: 0.25\norigin: [1.5, -2.0, 0]\nnegate: 0\n"
+                                     "occupied_thresh: 0.65\nfree_thresh: 0.196\n")
+    m = gridnav.load_map(str(tmp_path / "m.yaml"))
+    r = gridnav.Planner("jps", m.grid).plan((1, 3), (10, 4))
+    assert r.ok
+    poses = gridnav.cell_path_poses(r.cells, m.resolution, m.origin[:2])
+    assert poses.shape == (len(r.cells), 3)
+    assert np.allclose(poses[0], [1.5 + 1.5 * 0.25, -2.0 + 3.5 * 0.25, poses[0, 2]])
+    step = r.cells[1] - r.cells[0]
+    assert poses[0, 2] == pytest.approx(np.arctan2(step[1], step[0]))
+    assert poses[-1, 2] == poses[-2, 2]  # the last keeps the heading before it
+    gridnav.write_poses_csv(str(tmp_path / "py.csv"), poses)
+    nav = json.loads(gridnav.nav_path_json(poses, frame_id="odom"))
+    assert nav["header"]["frame_id"] == "odom" and len(nav["poses"]) == len(poses)
+    with pytest.raises(ValueError, match="pose 1 of the path is not finite"):
+        gridnav.nav_path_json([[0, 0, 0], [float("nan"), 0, 0]])
+    with pytest.raises(ValueError, match=r"\(n, 3\)"):
+        gridnav.write_poses_csv(str(tmp_path / "bad.csv"), [[0, 0]])
+    cli = os.environ.get("GRIDNAV_CLI")
+    if cli:
+        out = subprocess.run([cli, "plan", "--map", str(tmp_path / "m.yaml"), "--start", "1,3", "--goal", "10,4",
+                              "--planner", "jps", "--format", "nav-path", "--csv", str(tmp_path / "cli.csv")],
+                             capture_output=True, text=True, check=True).stdout
+        assert (tmp_path / "cli.csv").read_text() == (tmp_path / "py.csv").read_text()
+        assert out.strip() == gridnav.nav_path_json(poses)

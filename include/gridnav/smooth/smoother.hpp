@@ -35,6 +35,14 @@ struct PathSample {
   double curvature = 0.0;  // [1/m], positive turning left
 };
 
+/// The samples' poses alone.
+inline std::vector<Pose2D> sample_poses(const std::vector<PathSample>& samples) {
+  std::vector<Pose2D> out;
+  out.reserve(samples.size());
+  for (const PathSample& p : samples) out.push_back(p.pose);
+  return out;
+}
+
 struct SmoothResult {
   std::vector<PathSample> samples;  // evenly spaced by arc length, start and goal exact
   std::vector<Point2D> control;     // the control points finally used (interpolating: solved)
