@@ -153,7 +153,9 @@ void bind_dwa_planner(py::module_& m) {
           "path_clearance [m] (goal_tolerance [m]: the goal is reached this near, for goal_arrival; 0: not "
           "known): a dict with ok, evasive, command (v, omega), best, samples (n, 2), "
           "admissible, "
-          "verdict (why each rollout is or is not admissible), score, min_gap [m], mover_contact [s], "
+          "verdict (why each rollout is or is not admissible), score, min_gap [m] (exact up to what the "
+          "critics and constraints tell apart: the clearance cap, d_safe, the braking distance, plus 0.25 m "
+          "and two steps' travel; beyond, at least that), mover_contact [s], "
           "critics "
           "{name: (weight, raw, normalized)}, lambda, d_near [m], admissible_count, way_out (False when "
           "none of the best commands kept an escape from a mover's unseen turn, with contingency on)")
