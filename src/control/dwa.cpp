@@ -180,8 +180,7 @@ double DwaPlanner::exact_gap(const VelocityWindow& window, const RolloutSetup& s
   // penalty at d_safe, the braking constraints at v^2 / 2a and omega^2 / 2 alpha (a least gap
   // mixes two steps' gaps: exact_after's margin more).
   const RobotParams& R = params_.robot;
-  const double v = std::max(std::abs(window.v_lo), std::abs(window.v_hi));
-  const double w = std::max(std::abs(window.w_lo), std::abs(window.w_hi));
+  const double v = window.top_speed(), w = window.top_turn();
   const double saturates =
       std::max({params_.clearance_cap, params_.d_safe, v * v / (2.0 * R.accel), w * w / (2.0 * R.alpha)});
   return saturates + exact_after(window, s);
@@ -190,8 +189,7 @@ double DwaPlanner::exact_gap(const VelocityWindow& window, const RolloutSetup& s
 double DwaPlanner::exact_after(const VelocityWindow& window, const RolloutSetup& s) const {
   // After the horizon a gap decides only the contact: whether it, or its bound between two
   // poses, reaches zero. Two steps' travel and a quarter metre to spare.
-  const double v = std::max(std::abs(window.v_lo), std::abs(window.v_hi));
-  const double w = std::max(std::abs(window.w_lo), std::abs(window.w_hi));
+  const double v = window.top_speed(), w = window.top_turn();
   return 2.0 * (v + w * s.turn_reach() + s.mover_speed) * s.dt + 0.25;
 }
 
@@ -375,8 +373,7 @@ DwaResult DwaPlanner::plan(const DwaInput& in) {
   // The window's rollouts measure only the movers that can come near enough to matter, and
   // after the horizon only the contact (the evasion and the way out below measure all of it).
   RolloutSetup near = s;
-  const double speed = std::max(std::abs(window.v_lo), std::abs(window.v_hi));
-  cull_movers(near, speed, exact_gap(window, s), exact_after(window, s), nearby_);
+  cull_movers(near, window.top_speed(), exact_gap(window, s), exact_after(window, s), nearby_);
   near.escape_gaps = false;
   const std::vector<Rollout> rollouts = judge(window, near);
   const size_t n = rollouts.size();

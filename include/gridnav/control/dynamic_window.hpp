@@ -1,6 +1,9 @@
 #pragma once
 // The dynamic window of DWA (SPEC section 4): the velocity limits Vs intersected with what the
 // accelerations reach within one cycle, Vd, sampled on a grid (Va is checked per rollout).
+#include <algorithm>
+#include <cmath>
+
 #include "gridnav/control/diff_drive.hpp"
 
 namespace gridnav::control {
@@ -15,6 +18,9 @@ struct VelocityWindow {
   bool fixed_v = false, fixed_w = false;  // nv / nw evenly spread instead of a resolution step
 
   int size() const { return nv * nw; }
+  /// [m/s] the fastest |v| of the window, and [rad/s] the fastest |omega|.
+  double top_speed() const { return std::max(std::abs(v_lo), std::abs(v_hi)); }
+  double top_turn() const { return std::max(std::abs(w_lo), std::abs(w_hi)); }
   /// The i-th sample, v-major: i = iv * nw + iw.
   Twist2D sample(int i) const;
 };
