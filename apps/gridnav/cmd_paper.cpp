@@ -350,10 +350,9 @@ void ablation_table(const std::vector<MapTable>& tables, Report& rep) {
   b += "### Ablation: each improvement alone\n\n"
        "`jps-imp:prune` is the quadrant pruning with the plain Euclidean heuristic, `jps-imp:weight` the "
        "sine-weighted heuristic without pruning, `jps-imp:none` neither (the improved planner's code with "
-       "both off: JPS with the Euclidean heuristic), all at the default k = 0.4 (the rule's); `jps-improved "
-       "k=1` "
-       "the whole method at the literal reading (the sine weight's section). Reductions against original "
-       "JPS.\n\n";
+       "both off: JPS with the Euclidean heuristic), all at the default k = 0.4 (the rule's); "
+       "`jps-improved k=1` the whole method at the literal reading (the sine weight's section). "
+       "Reductions against original JPS.\n\n";
   std::map<std::string, int> alone_nodes, alone_time;
   for (const MapTable& t : tables) {
     const PlannerRun& jps = t.run("jps");
