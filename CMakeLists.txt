@@ -173,19 +173,27 @@ target_link_libraries(gridnav_render PUBLIC gridnav_report
                       PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> PkgConfig::CAIRO
                               $<BUILD_INTERFACE:gridnav_warnings>)
 
+# paper: `gridnav paper` as a library: the paper's experiments measured and composed into
+# report.md, its tables, pictures and replay pages.
+find_package(fmt REQUIRED)
+add_library(gridnav_paper src/paper/paper.cpp src/paper/maps_section.cpp src/paper/movingai_section.cpp
+                          src/paper/dynamic_section.cpp src/paper/suites_section.cpp)
+target_link_libraries(gridnav_paper PUBLIC gridnav_experiments gridnav_render
+                      PRIVATE fmt::fmt $<BUILD_INTERFACE:gridnav_warnings>)
+
 # The whole library as one target: gridnav::gridnav once installed (find_package(gridnav)).
 add_library(gridnav_all INTERFACE)
-target_link_libraries(gridnav_all INTERFACE gridnav_experiments gridnav_render gridnav_report gridnav_config gridnav_io gridnav_sim gridnav_control gridnav_smooth
+target_link_libraries(gridnav_all INTERFACE gridnav_paper gridnav_experiments gridnav_render gridnav_report gridnav_config gridnav_io gridnav_sim gridnav_control gridnav_smooth
                       gridnav_plan gridnav_core)
 set_target_properties(gridnav_all PROPERTIES EXPORT_NAME gridnav)
-foreach(part core plan smooth control sim io config report render experiments)
+foreach(part core plan smooth control sim io config report render experiments paper)
   set_target_properties(gridnav_${part} PROPERTIES EXPORT_NAME ${part})
 endforeach()
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 install(TARGETS gridnav_all gridnav_core gridnav_plan gridnav_smooth gridnav_control gridnav_sim gridnav_io gridnav_config
-                gridnav_report gridnav_render gridnav_experiments
+                gridnav_report gridnav_render gridnav_experiments gridnav_paper
         EXPORT gridnavTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/gridnav DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(FILES ${PROJECT_BINARY_DIR}/include/gridnav/version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/gridnav)
@@ -199,7 +207,6 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/gridnavConfig.cmake ${CMAKE_CURRENT_BI
 
 if(GRIDNAV_BUILD_APPS)
   find_package(CLI11 REQUIRED)
-  find_package(fmt REQUIRED)
   find_package(Threads REQUIRED)
   add_executable(gridnav
     apps/gridnav/main.cpp
@@ -215,7 +222,7 @@ if(GRIDNAV_BUILD_APPS)
     apps/gridnav/cmd_paper.cpp
     apps/gridnav/cmd_params.cpp
     apps/gridnav/common.cpp)
-  target_link_libraries(gridnav PRIVATE gridnav_experiments gridnav_render gridnav_report gridnav_config gridnav_plan gridnav_smooth gridnav_control gridnav_io CLI11::CLI11
+  target_link_libraries(gridnav PRIVATE gridnav_paper gridnav_experiments gridnav_render gridnav_report gridnav_config gridnav_plan gridnav_smooth gridnav_control gridnav_io CLI11::CLI11
                         nlohmann_json::nlohmann_json fmt::fmt Threads::Threads gridnav_warnings)
   # CLI11 alone takes 6 s to compile in each subcommand's file: compile it (and json, fmt) once.
   target_precompile_headers(gridnav PRIVATE <CLI/CLI.hpp> <nlohmann/json.hpp> <fmt/core.h>)

@@ -27,6 +27,8 @@ ALLOWED = {
     "render": {"core", "io", "config", "plan", "smooth", "control", "sim", "report"},
     # experiments: the suites' worlds, robots and scores, above the simulator.
     "experiments": {"core", "io", "config", "plan", "smooth", "control", "sim", "report"},
+    # paper: the paper's report, made of the experiments' measurements and the pictures.
+    "paper": {"core", "io", "config", "plan", "smooth", "control", "sim", "report", "render", "experiments"},
 }
 
 # External libraries a library must not link: summaries and traces need no Cairo.

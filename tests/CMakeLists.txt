@@ -39,11 +39,12 @@ add_executable(gridnav_tests
   experiments/suite_test.cpp
   experiments/movingai_test.cpp
   experiments/robots_test.cpp
-  experiments/weight_scale_test.cpp)
+  experiments/weight_scale_test.cpp
+  paper/sections_test.cpp)
 # White-box tests of internal pieces (the jump scanner) see src/plan.
 target_include_directories(gridnav_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/plan)
 find_package(nlohmann_json REQUIRED)
-target_link_libraries(gridnav_tests PRIVATE gridnav_experiments gridnav_render gridnav_report gridnav_config gridnav_sim gridnav_plan gridnav_smooth gridnav_control gridnav_io GTest::gtest_main
+target_link_libraries(gridnav_tests PRIVATE gridnav_paper gridnav_experiments gridnav_render gridnav_report gridnav_config gridnav_sim gridnav_plan gridnav_smooth gridnav_control gridnav_io GTest::gtest_main
                       PkgConfig::CAIRO
                       nlohmann_json::nlohmann_json
                       gridnav_warnings)
