@@ -252,7 +252,7 @@ if(GRIDNAV_BUILD_PYTHON)
   pybind11_add_module(_gridnav NO_EXTRAS  # no LTO: a fast link
                       python/src/module.cpp python/src/params.cpp python/src/grids.cpp python/src/planning.cpp
                       python/src/control.cpp python/src/simulation.cpp python/src/experiments.cpp python/src/paper.cpp)
-  target_link_libraries(_gridnav PRIVATE gridnav_experiments gridnav_report gridnav_config gridnav_sim gridnav_plan gridnav_smooth
+  target_link_libraries(_gridnav PRIVATE gridnav_paper gridnav_experiments gridnav_report gridnav_config gridnav_sim gridnav_plan gridnav_smooth
                         gridnav_control gridnav_io gridnav_warnings)
   # build/<preset>/python/gridnav is the package: PYTHONPATH=build/<preset>/python.
   set_target_properties(_gridnav PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python/gridnav)

@@ -57,6 +57,9 @@ gtest_discover_tests(gridnav_tests DISCOVERY_TIMEOUT 60)
 # The layering rule (scripts/check_layers.py): which library may include and link which.
 add_test(NAME layers COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/layers/test_layers.py
                              ${PROJECT_SOURCE_DIR}/scripts/check_layers.py ${PROJECT_SOURCE_DIR})
+# No function over 80 lines in src/ and apps/ (scripts/check_function_size.py), but the tables named there.
+add_test(NAME function_size COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/layers/test_function_size.py
+                                    ${PROJECT_SOURCE_DIR}/scripts/check_function_size.py ${PROJECT_SOURCE_DIR})
 
 if(GRIDNAV_BUILD_APPS)
   find_package(Python3 REQUIRED COMPONENTS Interpreter)

@@ -1,14 +1,18 @@
 // The Moving AI benchmark and the paper's measurements (experiments/movingai.hpp, paper.hpp):
-// the tables `gridnav bench scen` and `gridnav paper` print, as Python objects.
+// the tables `gridnav bench scen` and `gridnav paper` print, as Python objects; and the whole
+// report (paper/paper.hpp: write_paper) with its claims.
+#include <pybind11/functional.h>
 #include <pybind11/stl.h>
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "bindings.hpp"
 #include "gridnav/experiments/movingai.hpp"
 #include "gridnav/experiments/paper.hpp"
 #include "gridnav/experiments/weight_scale.hpp"
+#include "gridnav/paper/paper.hpp"
 #include "gridnav/plan/planner.hpp"
 
 namespace gridnav::python {
@@ -188,6 +192,73 @@ void bind_dynamic_run(py::module_& m) {
       "the runs time the compute), with the scenario's preset or the classic DWA");
 }
 
+void bind_claims(py::module_& m) {
+  using C = report::ClaimCase;
+  py::class_<C>(m, "ClaimCase", "One case a claim of the paper is checked on (a map, a set, a suite)")
+      .def_readonly("name", &C::name, "e.g. simple, dao, barn, 'no collision'")
+      .def_readonly("measured", &C::measured, "ours, in the claim's measure (nan: none)")
+      .def_readonly("paper", &C::paper, "the paper's figure for this case (nan: it gives none)")
+      .def_readonly("holds", &C::holds, "the claim's rule holds on this case")
+      .def_readonly("lo", &C::lo, "the lower end of the 95% interval of measured (nan: exact; inf: unknown)")
+      .def_readonly("hi", &C::hi, "the upper end of that interval")
+      .def_property_readonly(
+          "evident", &C::evident,
+          "holds with evidence: half the paper's effect at least, the interval apart from 0");
+  using L = report::Claim;
+  py::class_<L>(m, "Claim", "A claim of the paper judged case by case, as report.md and claims.csv give it")
+      .def_readonly("quote", &L::quote, "what the paper claims")
+      .def_readonly("context", &L::context, "how it is read here (may be empty)")
+      .def_readonly("rule", &L::rule, "what makes a case hold")
+      .def_readonly("cases", &L::cases, "the ClaimCases")
+      .def_readonly("evidence", &L::evidence, "the measured values in words")
+      .def_readonly("measure", &L::measure, "what a case's measured is")
+      .def_property_readonly(
+          "verdict", [](const L& c) { return std::string(report::to_string(c.verdict())); },
+          "confirmed, direction only, confirmed only in part, not confirmed or not judged");
+  using S = paper::PaperSummary;
+  py::class_<S>(m, "PaperSummary", "What write_paper wrote")
+      .def_readonly("report", &S::report, "the report.md it wrote")
+      .def_readonly("claims", &S::claims, "the Claims, in the report's order")
+      .def_readonly("wall_s", &S::wall_s, "[s] of wall-clock time")
+      .def_readonly("threads", &S::threads, "threads the suites ran on");
+  m.def(
+      "write_paper",
+      [](const std::string& out, int runs, const std::string& experiments_dir, const std::string& data,
+         int64_t every, bool suites, int jobs, int phases, int worlds, bool ablation,
+         const std::function<void(const std::string&)>& log) {
+        paper::PaperOptions o;
+        o.out = out;
+        o.runs = runs;
+        o.experiments = experiments_dir;
+        o.data = data;
+        o.every = every;
+        o.suites = suites;
+        o.jobs = jobs;
+        o.phases = phases;
+        o.worlds = worlds;
+        o.ablation = ablation;
+        if (log) {
+          o.log = [log](const std::string& line) {
+            py::gil_scoped_acquire gil;
+            log(line);
+          };
+        }
+        const std::function<void()> check = check_signals_every(1);
+        o.progress = [check](const std::string&, size_t, size_t) { check(); };
+        o.validate();  // ValueError before anything runs
+        py::gil_scoped_release release;
+        return paper::write_paper(o);
+      },
+      py::arg("out") = "out/paper", py::arg("runs") = 10, py::arg("experiments") = "experiments",
+      py::arg("data") = "../shared/data", py::arg("every") = 40, py::arg("suites") = true,
+      py::arg("jobs") = 0, py::arg("phases") = 100, py::arg("worlds") = 100, py::arg("ablation") = false,
+      py::arg("log") = py::none(),
+      "The paper reproduced as `gridnav paper` does it: every experiment, written into out as report.md "
+      "(the claims first), its CSV tables, pictures and replay pages (out replaced whole at the end; a "
+      "failed run leaves the last report). log(line) is called as each step starts (print, say). A "
+      "PaperSummary; ValueError for bad options, Ctrl-C stops it between episodes");
+}
+
 }  // namespace
 
 void bind_paper(py::module_& m) {
@@ -196,6 +267,7 @@ void bind_paper(py::module_& m) {
   bind_map_table(m);
   bind_weight_scale(m);
   bind_dynamic_run(m);
+  bind_claims(m);
 }
 
 }  // namespace gridnav::python

@@ -162,19 +162,55 @@ void figure_10(const std::vector<DynamicPair>& pairs, const fs::path& out, std::
   enc.save();
 }
 
-// The claims of section 5.2 on the dynamic runs, case by case.
+// Figure 10's claim on standard_dynamic: slowing for mover 1, steering round mover 2.
+report::Claim figure_10_claim(const DynamicRun& standard) {
+  bool slowed = false, steered = false;
+  double least_v = NAN, peak_omega = NAN;
+  std::vector<std::string> seen;
+  for (const report::Encounter& e : standard.encounters) {
+    if (e.mover == 0 && e.slowed) slowed = true;
+    if (e.mover == 1 && e.steered) steered = true;
+    if (e.mover == 0) least_v = std::isnan(least_v) ? e.v_min : std::min(least_v, e.v_min);
+    if (e.mover == 1) peak_omega = std::isnan(peak_omega) ? e.omega_peak : std::max(peak_omega, e.omega_peak);
+    if (e.mover <= 1) {
+      seen.push_back(fmt::format(
+          "mover {} at t = {:.0f}-{:.0f} s: v {:.2f} -> {:.2f} m/s ({:.2f} without movers there), peak omega "
+          "{:.2f} rad/s (differing from the run without movers by {:.2f})",
+          e.mover + 1, e.t_begin, e.t_end, e.v_before, e.v_min, e.v_alone, e.omega_peak, e.omega_difference));
+    }
+  }
+  return {"The robot slows for the horizontal mover and steers round the vertical one (Figure 10).",
+          "",
+          "on standard_dynamic, near mover 1 below 80% of the speed the run without movers had there; near "
+          "mover 2 omega differing from that run's by more than 0.05 rad/s",
+          {{"slows for mover 1", least_v, NAN, slowed}, {"steers round mover 2", peak_omega, NAN, steered}},
+          seen.empty() ? std::string("no encounter with movers 1 and 2.") : joined(seen) + ".",
+          "least speed near mover 1 [m/s]; peak |omega| near mover 2 [rad/s]"};
+}
+
+// The compute time per control cycle on standard_dynamic, beside the paper's seconds per step.
+report::Claim realtime_claim(const DynamicRun& standard) {
+  return {
+      "Real-time use",
+      "(the paper: 2.19 s and 3.07 s per step in MATLAB).",
+      "",
+      {},
+      fmt::format("our navigator takes {:.0f} us per 0.1 s control cycle on the standard map ({:.3f} ms per "
+                  "trajectory point), in C++ on this machine.",
+                  standard.cycle_us,
+                  standard.reference_points > 0 ? standard.run_ms / double(standard.reference_points) : 0.0),
+      "control cycle [us]"};
+}
+
 }  // namespace
 
 std::vector<report::Claim> dynamic_claims(const std::vector<DynamicPair>& pairs) {
-  std::vector<report::Claim> claims;
   const DynamicRun* standard = nullptr;
-  for (const DynamicPair& p : pairs) {
-    if (p.improved.scenario == "standard_dynamic") standard = &p.improved;
-  }
   int reached = 0, collisions = 0;
   std::vector<std::string> classic_outcomes;
   std::vector<report::ClaimCase> safe_cases, better_cases;
   for (const DynamicPair& p : pairs) {
+    if (p.improved.scenario == "standard_dynamic") standard = &p.improved;
     const sim::EpisodeResult& r = p.improved.result;
     const sim::EpisodeResult& classic = p.classic.result;
     reached += r.success;
@@ -185,38 +221,13 @@ std::vector<report::Claim> dynamic_claims(const std::vector<DynamicPair>& pairs)
                                 (r.success == classic.success && r.min_clearance >= classic.min_clearance)});
     classic_outcomes.push_back(fmt::format("{} {}", p.classic.scenario, outcome_of(classic)));
   }
+  std::vector<report::Claim> claims;
   claims.push_back(
       {"The hybrid navigator reaches the goal among unknown and moving obstacles without collision.", "",
        "reached without a collision", safe_cases,
        fmt::format("{} of {} dynamic scenarios reached, {} collisions.", reached, pairs.size(), collisions),
        "least clearance [m]"});
-  if (standard != nullptr) {
-    bool slowed = false, steered = false;
-    double least_v = NAN, peak_omega = NAN;
-    std::vector<std::string> seen;
-    for (const report::Encounter& e : standard->encounters) {
-      if (e.mover == 0 && e.slowed) slowed = true;
-      if (e.mover == 1 && e.steered) steered = true;
-      if (e.mover == 0) least_v = std::isnan(least_v) ? e.v_min : std::min(least_v, e.v_min);
-      if (e.mover == 1)
-        peak_omega = std::isnan(peak_omega) ? e.omega_peak : std::max(peak_omega, e.omega_peak);
-      if (e.mover <= 1) {
-        seen.push_back(
-            fmt::format("mover {} at t = {:.0f}-{:.0f} s: v {:.2f} -> {:.2f} m/s ({:.2f} without movers "
-                        "there), peak omega {:.2f} rad/s (differing from the run without movers by {:.2f})",
-                        e.mover + 1, e.t_begin, e.t_end, e.v_before, e.v_min, e.v_alone, e.omega_peak,
-                        e.omega_difference));
-      }
-    }
-    claims.push_back(
-        {"The robot slows for the horizontal mover and steers round the vertical one (Figure 10).",
-         "",
-         "on standard_dynamic, near mover 1 below 80% of the speed the run without movers had there; near "
-         "mover 2 omega differing from that run's by more than 0.05 rad/s",
-         {{"slows for mover 1", least_v, NAN, slowed}, {"steers round mover 2", peak_omega, NAN, steered}},
-         seen.empty() ? std::string("no encounter with movers 1 and 2.") : joined(seen) + ".",
-         "least speed near mover 1 [m/s]; peak |omega| near mover 2 [rad/s]"});
-  }
+  if (standard != nullptr) claims.push_back(figure_10_claim(*standard));
   claims.push_back(
       {"The improved DWA is safer than the classic one on the paper's maps",
        "(the scenarios as published: one setting each).",
@@ -226,19 +237,7 @@ std::vector<report::Claim> dynamic_claims(const std::vector<DynamicPair>& pairs)
            "test.",
            joined(classic_outcomes)),
        "least clearance, improved less classic [m]"});
-  if (standard != nullptr) {
-    claims.push_back(
-        {"Real-time use",
-         "(the paper: 2.19 s and 3.07 s per step in MATLAB).",
-         "",
-         {},
-         fmt::format(
-             "our navigator takes {:.0f} us per 0.1 s control cycle on the standard map ({:.3f} ms per "
-             "trajectory point), in C++ on this machine.",
-             standard->cycle_us,
-             standard->reference_points > 0 ? standard->run_ms / double(standard->reference_points) : 0.0),
-         "control cycle [us]"});
-  }
+  if (standard != nullptr) claims.push_back(realtime_claim(*standard));
   return claims;
 }
 

@@ -44,6 +44,52 @@ void pruning_fallback_claim(const std::vector<SetTable>& sets, Report& rep) {
        "queries that needed the fallback [%]"});
 }
 
+// The ablation's variants on all sets against JPS.
+void ablation_on_all_sets(const SetTable& all, std::string& b) {
+  std::vector<std::vector<std::string>> rows;
+  const Tally& jps = all.tally("jps");
+  for (const char* label : {"jps", "jps-imp:none", "jps-imp:prune", "jps-imp:weight", "jps-improved",
+                            experiments::kLiteralLabel}) {
+    const Tally& t = all.tally(label);
+    rows.push_back({label, f1(t.mean_expanded()), pct(reduction(jps.mean_expanded(), t.mean_expanded())),
+                    f1(t.mean_us()), pct(reduction(jps.mean_us(), t.mean_us())),
+                    fmt::format("{:.5f}", t.mean_ratio()), fmt::format("{:.3f}", t.max_ratio),
+                    std::to_string(t.fallbacks)});
+  }
+  b += "The ablation on all sets:\n\n";
+  b += md_table({"variant", "mean expanded", "vs JPS", "mean time [us]", "vs JPS", "mean length ratio",
+                 "max ratio", "fallback searches"},
+                rows);
+}
+
+// The claim on larger maps: fewer nodes and less time than JPS on each set.
+void larger_maps_claim(const std::vector<SetTable>& sets, Report& rep) {
+  int nodes_hold = 0, time_hold = 0, n = 0;
+  std::vector<std::string> fewer, faster;
+  std::vector<report::ClaimCase> cases;
+  for (const SetTable& s : sets) {
+    if (s.name == "all") continue;
+    ++n;
+    const double nodes = reduction(s.tally("jps").mean_expanded(), s.tally("jps-improved").mean_expanded());
+    const double time = reduction(s.tally("jps").mean_us(), s.tally("jps-improved").mean_us());
+    nodes_hold += nodes > 0.0;
+    time_hold += time > 0.0;
+    cases.push_back({s.name, nodes, NAN, nodes > 0.0 && time > 0.0});
+    fewer.push_back(fmt::format("{} {:.1f}%", s.name, nodes));
+    faster.push_back(fmt::format("{} {:.1f}%", s.name, time));
+  }
+  const Tally& imp = sets.back().tally("jps-improved");
+  rep.claims.push_back(
+      {"On larger maps the improved JPS keeps its advantage", "(the paper tests only its three maps).",
+       "fewer nodes and less time than JPS on the Moving AI set", cases,
+       fmt::format(
+           "fewer nodes on {} of {} sets ({}), less time on {} of {} ({}); its paths are {:.2f}% longer "
+           "than optimal on average, {:.1f}% at worst (the weighted heuristic is inadmissible).",
+           nodes_hold, n, joined(fewer), time_hold, n, joined(faster), 100.0 * (imp.mean_ratio() - 1.0),
+           100.0 * (imp.max_ratio - 1.0)),
+       "expanded-node reduction against JPS [%]"});
+}
+
 }  // namespace
 
 void movingai_section(const std::vector<SetTable>& sets, int64_t every, const std::string& dir,
@@ -82,45 +128,8 @@ void movingai_section(const std::vector<SetTable>& sets, int64_t every, const st
       {"set", "queries", "A* [us]", "JPS [us]", "bijps [us]", "improved [us]", "time vs JPS", "JPS expanded",
        "improved expanded", "nodes vs JPS", "improved length ratio mean / max", "bijps ratio mean / max"},
       rows);
-  const SetTable& all = sets.back();
-  rows.clear();
-  const Tally& jps = all.tally("jps");
-  for (const char* label : {"jps", "jps-imp:none", "jps-imp:prune", "jps-imp:weight", "jps-improved",
-                            experiments::kLiteralLabel}) {
-    const Tally& t = all.tally(label);
-    rows.push_back({label, f1(t.mean_expanded()), pct(reduction(jps.mean_expanded(), t.mean_expanded())),
-                    f1(t.mean_us()), pct(reduction(jps.mean_us(), t.mean_us())),
-                    fmt::format("{:.5f}", t.mean_ratio()), fmt::format("{:.3f}", t.max_ratio),
-                    std::to_string(t.fallbacks)});
-  }
-  b += "The ablation on all sets:\n\n";
-  b += md_table({"variant", "mean expanded", "vs JPS", "mean time [us]", "vs JPS", "mean length ratio",
-                 "max ratio", "fallback searches"},
-                rows);
-  int nodes_hold = 0, time_hold = 0, n = 0;
-  std::vector<std::string> fewer, faster;
-  std::vector<report::ClaimCase> cases;
-  for (const SetTable& s : sets) {
-    if (s.name == "all") continue;
-    ++n;
-    const double nodes = reduction(s.tally("jps").mean_expanded(), s.tally("jps-improved").mean_expanded());
-    const double time = reduction(s.tally("jps").mean_us(), s.tally("jps-improved").mean_us());
-    nodes_hold += nodes > 0.0;
-    time_hold += time > 0.0;
-    cases.push_back({s.name, nodes, NAN, nodes > 0.0 && time > 0.0});
-    fewer.push_back(fmt::format("{} {:.1f}%", s.name, nodes));
-    faster.push_back(fmt::format("{} {:.1f}%", s.name, time));
-  }
-  const Tally& imp = all.tally("jps-improved");
-  rep.claims.push_back(
-      {"On larger maps the improved JPS keeps its advantage", "(the paper tests only its three maps).",
-       "fewer nodes and less time than JPS on the Moving AI set", cases,
-       fmt::format(
-           "fewer nodes on {} of {} sets ({}), less time on {} of {} ({}); its paths are {:.2f}% longer "
-           "than optimal on average, {:.1f}% at worst (the weighted heuristic is inadmissible).",
-           nodes_hold, n, joined(fewer), time_hold, n, joined(faster), 100.0 * (imp.mean_ratio() - 1.0),
-           100.0 * (imp.max_ratio - 1.0)),
-       "expanded-node reduction against JPS [%]"});
+  ablation_on_all_sets(sets.back(), b);
+  larger_maps_claim(sets, rep);
   pruning_fallback_claim(sets, rep);
   csv.save();
 }

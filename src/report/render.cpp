@@ -540,125 +540,128 @@ void render_plan(const PlanPicture& p, const std::string& out_path, const Render
 
 // ---- velocity profiles --------------------------------------------------------------------
 
-void render_velocity(const std::string& trace_json_text, const std::string& out_path,
-                     const RenderOptions& o) {
-  check_options(out_path, o);
-  const nlohmann::json t = detail::parse_trace(trace_json_text);
-  detail::reading_trace([&] {
-    const nlohmann::json& trace = t.at("trace");
-    std::vector<double> ts, vs, ws;
-    for (const auto& s : trace) {
-      ts.push_back(s.at("t").get<double>());
-      vs.push_back(s.at("v").get<double>());
-      ws.push_back(s.at("omega").get<double>());
+namespace {
+
+// A trace's velocities over time, and the same scenario's without movers (empty if not in it).
+struct VelocitySeries {
+  std::vector<double> ts, vs, ws;     // the run
+  std::vector<double> ts0, vs0, ws0;  // without movers
+};
+
+VelocitySeries read_velocities(const nlohmann::json& t) {
+  VelocitySeries s;
+  for (const auto& q : t.at("trace")) {
+    s.ts.push_back(q.at("t").get<double>());
+    s.vs.push_back(q.at("v").get<double>());
+    s.ws.push_back(q.at("omega").get<double>());
+  }
+  if (t.contains("without_movers")) {
+    for (const auto& q : t.at("without_movers")) {
+      s.ts0.push_back(q.at(0).get<double>());
+      s.vs0.push_back(q.at(1).get<double>());
+      s.ws0.push_back(q.at(2).get<double>());
     }
-    // The same scenario without movers, if the trace has it: drawn dashed beside.
-    std::vector<double> ts0, vs0, ws0;
-    if (t.contains("without_movers")) {
-      for (const auto& q : t.at("without_movers")) {
-        ts0.push_back(q.at(0).get<double>());
-        vs0.push_back(q.at(1).get<double>());
-        ws0.push_back(q.at(2).get<double>());
+  }
+  return s;
+}
+
+// The velocity picture's layout: two panels over the run's time, the encounters shaded.
+struct VelocityChart {
+  cairo_t* cr;
+  const std::vector<Encounter>& encounters;
+  double left = 70, right = 30, top = 40, panel = 190, gap = 56;
+  double pw = 0.0, t_end = 1.0;  // the panels' width [px], the time they end at [s]
+
+  double px(double t) const { return left + t / t_end * pw; }
+
+  // One curve over time, clamped into the panel.
+  void curve(double y0, double lo, double hi, const std::vector<double>& times,
+             const std::vector<double>& values) const {
+    for (size_t i = 0; i < values.size(); ++i) {
+      const double x = px(std::min(times[i], t_end));
+      const double y = y0 + panel - (std::clamp(values[i], lo, hi) - lo) / (hi - lo) * panel;
+      if (i == 0) {
+        cairo_move_to(cr, x, y);
+      } else {
+        cairo_line_to(cr, x, y);
       }
     }
-    const std::vector<Encounter> enc = detail::encounters_of(t, 2.0);
-    const double width = o.width_px, left = 70, right = 30, top = 40, panel = 190, gap = 56;
-    const double height = top + 2 * panel + gap + 48;
-    const double t_end = ts.empty() ? 1.0 : std::max(ts.back(), 1e-3);
-    Canvas canvas(out_path, o.width_px, height);
-    cairo_t* cr = canvas.cr();
-    cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
-    const double pw = width - left - right;
-    auto px = [&](double tt) { return left + tt / t_end * pw; };
-    // One panel: shaded encounters, the curve, the frame, ticks.
-    auto draw_panel = [&](double y0, const std::vector<double>& ys, const std::vector<double>& alone,
-                          double lo, double hi, Rgb c, const std::string& name) {
-      auto py = [&](double v) { return y0 + panel - (v - lo) / (hi - lo) * panel; };
-      auto curve = [&](const std::vector<double>& times, const std::vector<double>& values) {
-        for (size_t i = 0; i < values.size(); ++i) {
-          const double x = px(std::min(times[i], t_end)), y = py(std::clamp(values[i], lo, hi));
-          if (i == 0) {
-            cairo_move_to(cr, x, y);
-          } else {
-            cairo_line_to(cr, x, y);
-          }
-        }
-        cairo_stroke(cr);
-      };
-      for (const Encounter& e : enc) {
-        colour(cr, kRed, 0.13);
-        cairo_rectangle(cr, px(e.t_begin), y0, std::max(1.0, px(e.t_end) - px(e.t_begin)), panel);
-        cairo_fill(cr);
-      }
-      if (lo < 0.0 && hi > 0.0) {
-        colour(cr, kGray);
-        cairo_set_line_width(cr, 0.8);
-        cairo_move_to(cr, left, py(0.0));
-        cairo_line_to(cr, left + pw, py(0.0));
-        cairo_stroke(cr);
-      }
-      if (!alone.empty()) {
-        const double dash[] = {5.0, 3.0};
-        colour(cr, kGray);
-        cairo_set_line_width(cr, 1.2);
-        cairo_set_dash(cr, dash, 2, 0.0);
-        curve(ts0, alone);
-        cairo_set_dash(cr, nullptr, 0, 0.0);
-      }
-      colour(cr, c);
-      cairo_set_line_width(cr, 1.8);
-      cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
-      curve(ts, ys);
-      colour(cr, kBlack);
-      cairo_set_line_width(cr, 1.0);
-      cairo_rectangle(cr, left, y0, pw, panel);
+    cairo_stroke(cr);
+  }
+
+  // The frame, the value ticks and the time ticks, and the panel's name.
+  void frame(double y0, double lo, double hi, const std::string& name) const {
+    auto py = [&](double v) { return y0 + panel - (v - lo) / (hi - lo) * panel; };
+    colour(cr, kBlack);
+    cairo_set_line_width(cr, 1.0);
+    cairo_rectangle(cr, left, y0, pw, panel);
+    cairo_stroke(cr);
+    cairo_set_font_size(cr, 11.0);
+    const double step = nice_step(hi - lo, 5.0);
+    for (double v = std::ceil(lo / step) * step; v <= hi + 1e-9; v += step) {
+      cairo_move_to(cr, left, py(v));
+      cairo_line_to(cr, left - 4, py(v));
       cairo_stroke(cr);
-      cairo_set_font_size(cr, 11.0);
-      const double step = nice_step(hi - lo, 5.0);
-      for (double v = std::ceil(lo / step) * step; v <= hi + 1e-9; v += step) {
-        cairo_move_to(cr, left, py(v));
-        cairo_line_to(cr, left - 4, py(v));
-        cairo_stroke(cr);
-        label(cr, left, py(v), number(v), false);
-      }
-      const double tstep = nice_step(t_end, 10.0);
-      for (double tt = 0.0; tt <= t_end + 1e-9; tt += tstep) {
-        cairo_move_to(cr, px(tt), y0 + panel);
-        cairo_line_to(cr, px(tt), y0 + panel + 4);
-        cairo_stroke(cr);
-        label(cr, px(tt), y0 + panel, number(tt), true);
-      }
-      cairo_move_to(cr, 12, y0 + panel / 2 + 30);
-      cairo_save(cr);
-      cairo_rotate(cr, -kPi / 2);
-      cairo_show_text(cr, name.c_str());
-      cairo_restore(cr);
-    };
-    double v_hi = 0.1, v_lo = 0.0, w_hi = 0.1;
-    for (size_t i = 0; i < vs.size(); ++i) {
-      v_hi = std::max(v_hi, vs[i]);
-      v_lo = std::min(v_lo, vs[i]);
-      w_hi = std::max(w_hi, std::abs(ws[i]));
+      label(cr, left, py(v), number(v), false);
     }
-    draw_panel(top, vs, vs0, v_lo, v_hi * 1.15, kBlue, "v [m/s]");
-    draw_panel(top + panel + gap, ws, ws0, -w_hi * 1.15, w_hi * 1.15, kPurple, "omega [rad/s]");
-    if (!ts0.empty()) {
-      cairo_set_font_size(cr, 10.0);
+    const double tstep = nice_step(t_end, 10.0);
+    for (double tt = 0.0; tt <= t_end + 1e-9; tt += tstep) {
+      cairo_move_to(cr, px(tt), y0 + panel);
+      cairo_line_to(cr, px(tt), y0 + panel + 4);
+      cairo_stroke(cr);
+      label(cr, px(tt), y0 + panel, number(tt), true);
+    }
+    cairo_move_to(cr, 12, y0 + panel / 2 + 30);
+    cairo_save(cr);
+    cairo_rotate(cr, -kPi / 2);
+    cairo_show_text(cr, name.c_str());
+    cairo_restore(cr);
+  }
+
+  // One panel: shaded encounters, the zero line, the run without movers dashed, the curve.
+  void draw_panel(double y0, const std::vector<double>& ts, const std::vector<double>& ys,
+                  const std::vector<double>& ts0, const std::vector<double>& alone, double lo, double hi,
+                  Rgb c, const std::string& name) const {
+    for (const Encounter& e : encounters) {
+      colour(cr, kRed, 0.13);
+      cairo_rectangle(cr, px(e.t_begin), y0, std::max(1.0, px(e.t_end) - px(e.t_begin)), panel);
+      cairo_fill(cr);
+    }
+    if (lo < 0.0 && hi > 0.0) {
+      const double y = y0 + panel - (0.0 - lo) / (hi - lo) * panel;
       colour(cr, kGray);
-      cairo_move_to(cr, left + pw - 150, top - 6);
-      cairo_show_text(cr, "dashed: the run without movers");
+      cairo_set_line_width(cr, 0.8);
+      cairo_move_to(cr, left, y);
+      cairo_line_to(cr, left + pw, y);
+      cairo_stroke(cr);
     }
-    // Each encounter labelled above the top panel's shading.
+    if (!alone.empty()) {
+      const double dash[] = {5.0, 3.0};
+      colour(cr, kGray);
+      cairo_set_line_width(cr, 1.2);
+      cairo_set_dash(cr, dash, 2, 0.0);
+      curve(y0, lo, hi, ts0, alone);
+      cairo_set_dash(cr, nullptr, 0, 0.0);
+    }
+    colour(cr, c);
+    cairo_set_line_width(cr, 1.8);
+    cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+    curve(y0, lo, hi, ts, ys);
+    frame(y0, lo, hi, name);
+  }
+
+  // Each encounter labelled above the top panel's shading, inside the panel, on the first row
+  // where it overwrites no other label.
+  void label_encounters() const {
     cairo_set_font_size(cr, 10.0);
     colour(cr, kRed);
     std::vector<double> row_end;  // per text row: where its last label ends
-    for (const Encounter& e : enc) {
+    for (const Encounter& e : encounters) {
       std::string text = "mover " + std::to_string(e.mover + 1);
       if (e.slowed) text += ": slows";
       if (e.steered) text += e.slowed ? ", steers" : ": steers";
       cairo_text_extents_t ext;
       cairo_text_extents(cr, text.c_str(), &ext);
-      // Inside the panel, on the first row where it overwrites no other label.
       const double x = std::min(px(e.t_begin) + 2, left + pw - ext.x_advance - 2);
       size_t row = 0;
       while (row < row_end.size() && row_end[row] > x - 4) ++row;
@@ -667,10 +670,44 @@ void render_velocity(const std::string& trace_json_text, const std::string& out_
       cairo_move_to(cr, x, top + 12 + 12.0 * double(row));
       cairo_show_text(cr, text.c_str());
     }
-    colour(cr, kBlack);
-    cairo_set_font_size(cr, 11.0);
-    label(cr, left + pw / 2, top + 2 * panel + gap + 18, "t [s]", true);
-    draw_title(cr, left,
+  }
+};
+
+}  // namespace
+
+void render_velocity(const std::string& trace_json_text, const std::string& out_path,
+                     const RenderOptions& o) {
+  check_options(out_path, o);
+  const nlohmann::json t = detail::parse_trace(trace_json_text);
+  detail::reading_trace([&] {
+    const VelocitySeries s = read_velocities(t);
+    const std::vector<Encounter> enc = detail::encounters_of(t, 2.0);
+    VelocityChart c{nullptr, enc};
+    Canvas canvas(out_path, o.width_px, c.top + 2 * c.panel + c.gap + 48);
+    c.cr = canvas.cr();
+    cairo_select_font_face(c.cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+    c.pw = o.width_px - c.left - c.right;
+    c.t_end = s.ts.empty() ? 1.0 : std::max(s.ts.back(), 1e-3);
+    double v_hi = 0.1, v_lo = 0.0, w_hi = 0.1;
+    for (size_t i = 0; i < s.vs.size(); ++i) {
+      v_hi = std::max(v_hi, s.vs[i]);
+      v_lo = std::min(v_lo, s.vs[i]);
+      w_hi = std::max(w_hi, std::abs(s.ws[i]));
+    }
+    c.draw_panel(c.top, s.ts, s.vs, s.ts0, s.vs0, v_lo, v_hi * 1.15, kBlue, "v [m/s]");
+    c.draw_panel(c.top + c.panel + c.gap, s.ts, s.ws, s.ts0, s.ws0, -w_hi * 1.15, w_hi * 1.15, kPurple,
+                 "omega [rad/s]");
+    if (!s.ts0.empty()) {
+      cairo_set_font_size(c.cr, 10.0);
+      colour(c.cr, kGray);
+      cairo_move_to(c.cr, c.left + c.pw - 150, c.top - 6);
+      cairo_show_text(c.cr, "dashed: the run without movers");
+    }
+    c.label_encounters();
+    colour(c.cr, kBlack);
+    cairo_set_font_size(c.cr, 11.0);
+    label(c.cr, c.left + c.pw / 2, c.top + 2 * c.panel + c.gap + 18, "t [s]", true);
+    draw_title(c.cr, c.left,
                (o.title.empty() ? t.value("scenario", std::string("trace")) : o.title) +
                    ": velocities (shaded: a mover within 2 m)");
     canvas.finish();

@@ -140,6 +140,75 @@ void check_episode(const EpisodeSpec& spec, const NavigatorParams& params) {
   }
 }
 
+namespace {
+
+// The start must be a pose the robot fits at: bad input, not a collision (a suite would count it
+// as one).
+void check_start(const World& world, Pose2D pose, const Footprint& r, double cap) {
+  if (!std::isfinite(pose.x) || !std::isfinite(pose.y) || !std::isfinite(pose.yaw) ||
+      world.static_gap(pose, r, cap) <= 0.0) {
+    throw std::invalid_argument("the start (" + number_text(pose.x) + ", " + number_text(pose.y) +
+                                ") is inside an obstacle or off the map for the robot (" + r.describe() +
+                                ")");
+  }
+}
+
+// The trace's record of a plan: when, why, whether one was found, and what the navigator planned.
+void record_plan(const EpisodeSpec& spec, const Navigator& nav, double t, const std::string& reason,
+                 bool found, EpisodeResult& out) {
+  if (!spec.record_trace) return;
+  PlanRecord p;
+  p.t = t;
+  p.reason = reason;
+  p.found = found;
+  if (found) {
+    p.jump_points = nav.jump_points();
+    p.expanded = nav.expanded();
+    for (const smooth::PathSample& s : nav.reference()) p.reference.push_back({s.pose.x, s.pose.y});
+  }
+  out.plans.push_back(std::move(p));
+}
+
+// The simulated robot: drives a cycle's command for dt, measuring the gap it sweeps past (to the
+// static world and the movers where they are meanwhile) and what the episode counts.
+struct RobotMotion {
+  RobotMotion(const World& w, const EpisodeSpec& s, const NavigatorParams& p)
+      : world(w), spec(s), params(p), robot(p.dwa.robot.outline()), pose(s.start) {
+    for (const Mover& m : w.movers) mover_speed = std::max(mover_speed, m.speed);
+  }
+  const World& world;
+  const EpisodeSpec& spec;
+  const NavigatorParams& params;
+  Footprint robot;
+  double mover_speed = 0.0;  // [m/s] the fastest mover's
+  double cap = 10.0;         // [m] gaps are measured up to this
+  Pose2D pose;
+  control::Twist2D velocity;
+  double t = 0.0;
+
+  /// Drives s.command for one cycle; false when the robot touched an obstacle on the way.
+  bool drive(NavigatorStep& s, EpisodeResult& out) {
+    const double dt = params.dwa.dt;
+    const double speed = std::abs(s.command.v) + std::abs(s.command.omega) * robot.turn_reach() + mover_speed;
+    const double g = swept_gap(world, pose, s.command, t, dt, robot, speed, cap);
+    const Pose2D before = pose;
+    pose = control::arc_pose(pose, s.command, dt);
+    out.path_length += std::abs(s.command.v) * dt;
+    out.min_clearance = std::min(out.min_clearance, g);
+    if (g < spec.d_safe) out.time_below_safe += dt;
+    velocity = s.command;
+    t += dt;
+    ++out.steps;
+    if (spec.record_trace) out.trace.push_back(trace_step(world, params, t, pose, g, s, spec.record_search));
+    if (g > 0.0) return true;
+    out.collision = true;
+    out.contacts.push_back(describe_contact(world, before, s.command, t - dt, dt, robot));
+    return false;
+  }
+};
+
+}  // namespace
+
 EpisodeResult run_episode(const World& world, const EpisodeSpec& spec, const NavigatorParams& params,
                           const std::function<void()>& interrupt_check) {
   world.validate();
@@ -148,86 +217,44 @@ EpisodeResult run_episode(const World& world, const EpisodeSpec& spec, const Nav
   Navigator nav(world, params);
   Sensor sensor(world, params.sensor(spec.sensor_noise, spec.seed));
   nav.record_search(spec.record_trace && spec.record_search);
-  const double dt = params.dwa.dt;
-  const Footprint r = params.dwa.robot.outline();
-  double mover_speed = 0.0;
-  for (const Mover& m : world.movers) mover_speed = std::max(mover_speed, m.speed);
-  const double cap = 10.0;
-  Pose2D pose = spec.start;
-  control::Twist2D velocity;
-  if (!std::isfinite(pose.x) || !std::isfinite(pose.y) || !std::isfinite(pose.yaw) ||
-      world.static_gap(pose, r, cap) <= 0.0) {
-    // Bad input, not a collision (a suite would count it as one).
-    throw std::invalid_argument("the start (" + number_text(pose.x) + ", " + number_text(pose.y) +
-                                ") is inside an obstacle or off the map for the robot (" + r.describe() +
-                                ")");
-  }
-  out.min_clearance = world.gap(pose, r, 0.0, cap);
+  RobotMotion robot(world, spec, params);
+  check_start(world, robot.pose, robot.robot, robot.cap);
+  out.min_clearance = world.gap(robot.pose, robot.robot, 0.0, robot.cap);
   if (out.min_clearance <= 0.0) {
     out.collision = true;  // a mover is there at t = 0
     return out;
   }
-  auto record_plan = [&](double t, const std::string& reason, bool found) {
-    if (!spec.record_trace) return;
-    PlanRecord p;
-    p.t = t;
-    p.reason = reason;
-    p.found = found;
-    if (found) {
-      p.jump_points = nav.jump_points();
-      p.expanded = nav.expanded();
-      for (const smooth::PathSample& s : nav.reference()) p.reference.push_back({s.pose.x, s.pose.y});
-    }
-    out.plans.push_back(std::move(p));
-  };
-  if (!nav.start(pose, spec.goal)) {
+  const bool started = nav.start(robot.pose, spec.goal);
+  record_plan(spec, nav, 0.0, "start", started, out);
+  if (!started) {
     out.no_path = true;
-    record_plan(0.0, "start", false);
     return out;
   }
-  record_plan(0.0, "start", true);
-  std::vector<double>& cycle_us = out.cycle_us;
-  double t = 0.0;
   while (true) {
     if (interrupt_check) interrupt_check();
+    const Pose2D& pose = robot.pose;
     if (std::hypot(spec.goal.x - pose.x, spec.goal.y - pose.y) <= params.goal_tolerance) {
       out.success = true;
       break;
     }
-    if (t >= spec.time_limit - 1e-9) {
+    if (robot.t >= spec.time_limit - 1e-9) {
       out.timeout = true;
       break;
     }
     const auto c0 = std::chrono::steady_clock::now();
-    NavigatorStep s = nav.step(sensor.observe({pose.x, pose.y}, t), pose, velocity);
-    cycle_us.push_back(
+    NavigatorStep s = nav.step(sensor.observe({pose.x, pose.y}, robot.t), pose, robot.velocity);
+    out.cycle_us.push_back(
         std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - c0).count());
-    if (s.replanned) record_plan(t, to_string(s.replan_reason), !s.no_path);
+    if (s.replanned) record_plan(spec, nav, robot.t, to_string(s.replan_reason), !s.no_path, out);
     if (s.no_path) {
       // No path on the map the robot knows, where unknown cells count as free: sensing only adds
       // obstacles, so there is none in the world either. Stop here, not at the time limit.
       out.no_path = true;
       break;
     }
-    const double speed = std::abs(s.command.v) + std::abs(s.command.omega) * r.turn_reach() + mover_speed;
-    const double g = swept_gap(world, pose, s.command, t, dt, r, speed, cap);
-    const Pose2D next = control::arc_pose(pose, s.command, dt);
-    const Pose2D pose_before = pose;
-    out.path_length += std::abs(s.command.v) * dt;
-    out.min_clearance = std::min(out.min_clearance, g);
-    if (g < spec.d_safe) out.time_below_safe += dt;
-    pose = next;
-    velocity = s.command;
-    t += dt;
-    ++out.steps;
-    if (spec.record_trace) out.trace.push_back(trace_step(world, params, t, pose, g, s, spec.record_search));
-    if (g <= 0.0) {
-      out.collision = true;
-      out.contacts.push_back(describe_contact(world, pose_before, s.command, t - dt, dt, r));
-      break;
-    }
+    if (!robot.drive(s, out)) break;
   }
-  out.time_s = t;
+  out.time_s = robot.t;
   out.replans = nav.replans();
   // Ran out of time with no path to the goal on the map the robot knows.
   out.no_path = out.no_path || (!out.success && !out.collision && !nav.has_path());
