@@ -146,6 +146,7 @@ class NavigatorParams:
     spacetime_margin: float
     spacetime_growth: float
     spacetime_period: float
+    spacetime_keeps_path: bool
     costmap: bool
     cost_inflation_radius: float
     cost_scaling_factor: float

@@ -216,6 +216,7 @@ ReplanReason Navigator::track_progress(Point2D p) {
     }
   }
   progress_ = best;
+  off_path_ = best_d;
   deviation_allowance_ = std::min(deviation_allowance_, best_d);  // shrinks as it joins the path
   return best_d > params_.deviation + deviation_allowance_ ? ReplanReason::Deviation : ReplanReason::None;
 }
@@ -414,6 +415,7 @@ bool Navigator::spacetime_subgoal(Point2D p, double t, NavigatorStep& out) {
     spacetime_at_ = t;
   }
   if (!spacetime_path_.ok) return false;
+  if (params_.spacetime_keeps_path) deviation_allowance_ = std::max(deviation_allowance_, off_path_);
   out.subgoal = spacetime_path_.at(t - spacetime_at_ + params_.spacetime_lead);
   out.spacetime = true;
   return true;

@@ -100,6 +100,11 @@ const std::vector<Param<NavigatorParams>>& navigator_param_table() {
       Row::make_number("spacetime_period", "s",
                        "space-time search: at most this often (between, the robot follows the last plan)",
                        0.0, 10.0, false, false, [](N& n) -> double& { return n.spacetime_period; }),
+      Row::make_flag(
+          "spacetime_keeps_path",
+          "space-time search: stepping aside on its sub-goal is no deviation (the robot comes back "
+          "to the path instead of replanning)",
+          [](N& n) -> bool& { return n.spacetime_keeps_path; }),
       Row::make_number("cost_inflation_radius", "m", "costmap: costs fall off out to here from an obstacle",
                        0.0, kInf, false, false, [](N& n) -> double& { return n.cost_inflation_radius; }),
       Row::make_number("cost_scaling_factor", "1/m", "costmap: the costs' exponential fall-off rate", 0.0,

@@ -867,7 +867,7 @@ class Params(unittest.TestCase):
     def test_plain(self):
         code, out, _ = run("params")
         self.assertEqual(code, 0)
-        self.assertEqual(len(out.splitlines()), 91)  # 34 navigator, 12 tracker, 8 robot and 37 other DWA rows
+        self.assertEqual(len(out.splitlines()), 92)  # 35 navigator, 12 tracker, 8 robot and 37 other DWA rows
 
 
 class BenchPhases(unittest.TestCase):

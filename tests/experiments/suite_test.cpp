@@ -10,6 +10,8 @@
 #include "gridnav/experiments/barn.hpp"
 #include "gridnav/experiments/dynamic.hpp"
 #include "gridnav/experiments/phases.hpp"
+#include "gridnav/sim/dynamic_worlds.hpp"
+#include "gridnav/sim/episode.hpp"
 
 namespace gridnav::experiments {
 namespace {
@@ -189,6 +191,33 @@ TEST(BarnSuite, ScoresAndSplitsTheWorlds) {
   EXPECT_LT(r[0].score, 2.0 / 3.0 * 0.5 + 1e-12);  // each reached world scores at most 1/2
   o.evaluation_only = true;
   EXPECT_EQ(barn_suite(data, evaluations("improved"), navigator, o)[0].worlds, (std::vector<int>{0}));
+}
+
+}  // namespace
+}  // namespace gridnav::experiments
+
+namespace gridnav::experiments {
+namespace {
+
+// spacetime_keeps_path: a robot stepping aside on the space-time sub-goal keeps its path (no
+// "deviation" replan while it dodges), where without it the dodge replans from the side way.
+TEST(DynamicSuite, SteppingAsideOnTheSpaceTimeSubGoalKeepsThePath) {
+  const sim::DynamicLevel& hard = sim::dynamic_levels().back();
+  int off = 0, on = 0;
+  for (uint64_t seed = 1; seed <= 12; ++seed) {
+    sim::DynamicCase c = sim::make_dynamic_case(hard, seed);
+    c.spec.record_trace = true;
+    for (const bool keep : {false, true}) {
+      sim::NavigatorParams p = dynamic_navigator(true);
+      ASSERT_TRUE(p.spacetime);
+      p.spacetime_keeps_path = keep;
+      for (const sim::PlanRecord& plan : sim::run_episode(c.world, c.spec, p).plans) {
+        (keep ? on : off) += plan.reason == "deviation";
+      }
+    }
+  }
+  EXPECT_GT(off, 0);
+  EXPECT_LT(on, off) << "deviation replans: " << off << " without, " << on << " with";
 }
 
 }  // namespace

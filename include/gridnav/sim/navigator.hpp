@@ -73,14 +73,20 @@ struct NavigatorParams {
   // every predicted sweep; the sub-goal is its point spacetime_lead seconds ahead (5 and 5 s
   // chosen on the dynamic suite's tuning seeds, README; a nearer lead, 1 s, held the robot back
   // behind a sub-goal its rollouts passed: 53% of the hard worlds reached). Off by default, on in
-  // the dynamic suite's improved evaluation; on the paper's maps of 1 m cells the lattice is too
-  // coarse (standard_dynamic: 95 of 100 draws reached instead of 100).
+  // the dynamic suite's improved evaluation; on the paper's maps of 1 m cells the lattice is
+  // coarse (complex_dynamic: 85 of 100 draws reached instead of 99, the robot backing out of a
+  // mover's corridor and replanning a longer route; README).
   bool spacetime = false;
-  double spacetime_horizon = 5.0;       // [s]
-  double spacetime_lead = 5.0;          // [s]
-  double spacetime_margin = 0.1;        // [m] beyond the robot's radius
-  double spacetime_growth = 0.1;        // [m/s]
-  double spacetime_period = 0.2;        // [s] searched at most this often; between, the last plan
+  double spacetime_horizon = 5.0;  // [s]
+  double spacetime_lead = 5.0;     // [s]
+  double spacetime_margin = 0.1;   // [m] beyond the robot's radius
+  double spacetime_growth = 0.1;   // [m/s]
+  double spacetime_period = 0.2;   // [s] searched at most this often; between, the last plan
+  // [ours] Stepping aside for a mover on the space-time sub-goal is no deviation from the path:
+  // the deviation allowance grows to how far off the path the robot is meanwhile, so it comes back
+  // to the path instead of replanning from the side way (which may choose another route). Off:
+  // not better on the dynamic suite's tuning seeds (README).
+  bool spacetime_keeps_path = false;
   double cost_inflation_radius = 0.55;  // [m] from the obstacles' centres (nav2's inflation_radius)
   double cost_scaling_factor = 10.0;    // [1/m]
   /// Throws std::invalid_argument naming a bad value.
@@ -208,6 +214,7 @@ class Navigator {
   bool record_search_ = false;
   size_t progress_ = 0;               // index of the reference sample the robot has reached
   double deviation_allowance_ = 0.0;  // [m] how far off the path the robot was when it was planned
+  double off_path_ = 0.0;             // [m] how far off the path the robot is (this cycle's)
   int replans_ = 0;
   bool has_path_ = false;
   bool started_ = false;  // start() ran: step() has a goal
