@@ -1,6 +1,6 @@
 #pragma once
-// The benchmark suites as functions: `gridnav bench ...` prints what they return, `gridnav paper`
-// puts it into the report.
+// The benchmark suites as the command line runs them: `gridnav bench ...` prints the JSON rows
+// these return (`gridnav paper` takes the experiments' typed results instead: paper/paper.hpp).
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>

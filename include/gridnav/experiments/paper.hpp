@@ -1,6 +1,6 @@
 #pragma once
 // The measurements of `gridnav paper` as an experiment: the paper's Table 2 on its three maps and
-// on the Moving AI sets, and its dynamic runs. The command's report (apps/gridnav/cmd_paper.cpp)
+// on the Moving AI sets, and its dynamic runs. The report (paper/paper.hpp, `gridnav paper`)
 // and Python's paper_map_table, movingai_tables and paper_dynamic_run are made from them.
 #include <string>
 #include <vector>
