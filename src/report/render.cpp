@@ -573,13 +573,17 @@ struct VelocityChart {
   double pw = 0.0, t_end = 1.0;  // the panels' width [px], the time they end at [s]
 
   double px(double t) const { return left + t / t_end * pw; }
+  // [px] the height of value v in a panel from y0 showing lo .. hi.
+  double py(double y0, double lo, double hi, double v) const {
+    return y0 + panel - (v - lo) / (hi - lo) * panel;
+  }
 
   // One curve over time, clamped into the panel.
   void curve(double y0, double lo, double hi, const std::vector<double>& times,
              const std::vector<double>& values) const {
     for (size_t i = 0; i < values.size(); ++i) {
       const double x = px(std::min(times[i], t_end));
-      const double y = y0 + panel - (std::clamp(values[i], lo, hi) - lo) / (hi - lo) * panel;
+      const double y = py(y0, lo, hi, std::clamp(values[i], lo, hi));
       if (i == 0) {
         cairo_move_to(cr, x, y);
       } else {
@@ -591,7 +595,7 @@ struct VelocityChart {
 
   // The frame, the value ticks and the time ticks, and the panel's name.
   void frame(double y0, double lo, double hi, const std::string& name) const {
-    auto py = [&](double v) { return y0 + panel - (v - lo) / (hi - lo) * panel; };
+    auto py = [&](double v) { return this->py(y0, lo, hi, v); };
     colour(cr, kBlack);
     cairo_set_line_width(cr, 1.0);
     cairo_rectangle(cr, left, y0, pw, panel);
@@ -628,7 +632,7 @@ struct VelocityChart {
       cairo_fill(cr);
     }
     if (lo < 0.0 && hi > 0.0) {
-      const double y = y0 + panel - (0.0 - lo) / (hi - lo) * panel;
+      const double y = py(y0, lo, hi, 0.0);
       colour(cr, kGray);
       cairo_set_line_width(cr, 0.8);
       cairo_move_to(cr, left, y);
