@@ -5,11 +5,15 @@
 # there again, and one line a target is appended to fuzz/CAMPAIGNS.md: date, seconds,
 # executions, coverage (libFuzzer's cov and ft), corpus files, findings. A finding stops
 # nothing: its input is kept in fuzz/findings/ and the script exits 1 at the end.
-# usage: scripts/fuzz_campaign.sh [SECONDS_EACH]
+# Named targets only (the rest of fuzz/targets.txt is left for another day): the hour a target of
+# all 13 is 13 hours of one core, so a campaign can be spread over days, a few targets at a time.
+# usage: scripts/fuzz_campaign.sh [SECONDS_EACH [NAME...]]
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 seconds=${1:-3600}
 case "$seconds" in '' | *[!0-9]*) echo "fuzz_campaign.sh: SECONDS_EACH must be a whole number" >&2; exit 2 ;; esac
+shift $(($# > 0 ? 1 : 0))
+export GRIDNAV_FUZZ_ONLY="$*"
 cd "$here"
 cmake --preset fuzz > /dev/null
 cmake --build --preset fuzz -j "$(nproc)" > /dev/null

@@ -4,6 +4,7 @@
 # usage: scripts/run_fuzzers.sh FUZZ_BUILD_DIR [SECONDS_EACH [GRIDNAV_BINARY]]
 # With GRIDNAV_FUZZ_WORK=DIR the corpora grow in DIR/NAME and are kept (the campaign's way);
 # without, in a temporary directory removed at the end.
+# With GRIDNAV_FUZZ_ONLY="NAME..." only those fuzzers run (each must be in fuzz/targets.txt).
 set -euo pipefail
 build=$(cd "$1" && pwd)
 seconds=${2:-20}
@@ -70,6 +71,14 @@ done
 status=0
 mapfile -t names < <(grep -E '^[a-z_]+$' "$here/fuzz/targets.txt")  # the names, once
 [ "${#names[@]}" -gt 0 ] || { echo "run_fuzzers.sh: no fuzzer named in fuzz/targets.txt" >&2; exit 2; }
+if [ -n "${GRIDNAV_FUZZ_ONLY:-}" ]; then
+  read -r -a only <<< "$GRIDNAV_FUZZ_ONLY"
+  for name in "${only[@]}"; do
+    printf '%s\n' "${names[@]}" | grep -qx "$name" ||
+      { echo "run_fuzzers.sh: no fuzzer '$name' in fuzz/targets.txt" >&2; exit 2; }
+  done
+  names=("${only[@]}")
+fi
 for name in "${names[@]}"; do
   bin="$build/fuzz/fuzz_$name"
   mkdir -p "$work/$name" "$work/$name-artifacts"

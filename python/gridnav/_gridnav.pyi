@@ -87,6 +87,8 @@ class DwaParams:
     contingency_reaction: float
     contingency_time: float
     contingency_candidates: int
+    contingency_longest: bool
+    evasion_way_out: bool
     goal_arrival: bool
     def __init__(self) -> None: ...
     @staticmethod

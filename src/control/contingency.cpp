@@ -66,8 +66,8 @@ void escape_step(Pose2D& pose, Twist2D& speed, Twist2D target, const RobotParams
 
 // The planner's side: the contingency's check and the evasion's manoeuvres.
 
-bool DwaPlanner::keeps_way_out(const RolloutSetup& s, Twist2D u,
-                               const std::vector<TurnHypothesis>& hypotheses) const {
+double DwaPlanner::way_out_time(const RolloutSetup& s, Twist2D u,
+                                const std::vector<TurnHypothesis>& hypotheses, double beat) const {
   const RobotParams& R = params_.robot;
   const double dt = params_.dt;
   const int reaction = int(std::lround(params_.contingency_reaction / dt));
@@ -83,27 +83,28 @@ bool DwaPlanner::keeps_way_out(const RolloutSetup& s, Twist2D u,
   // Between samples the gap cannot close by more than both speeds (a polygon's corners turning
   // too) times a step.
   const double robot_speed = std::max(std::abs(R.v_min), R.v_max) + R.omega_max * s.turn_reach();
-  for (const TurnHypothesis& h : hypotheses) {
-    single[0] = h.obstacle;
-    const double speed = std::hypot(h.obstacle.velocity.x, h.obstacle.velocity.y);
+  int worst = reaction + horizon;  // [steps] the least, over the hypotheses, of the best escape's
+  for (size_t n = 0; n < hypotheses.size() && worst * dt > beat; ++n) {
+    single[0] = hypotheses[n].obstacle;
+    const double speed = std::hypot(single[0].velocity.x, single[0].velocity.y);
     const double margin = 0.5 * (robot_speed + speed) * dt;
-    auto clear = [&](Pose2D p, double t) { return movers_gap(one, p.x, p.y, p.yaw, t) > margin; };
-    bool reacts = true;
-    for (int k = 1; k <= reaction && reacts; ++k) reacts = clear(first[size_t(k)], k * dt);
-    if (!reacts) return false;
-    bool escaped = false;
-    for (size_t e = 0; e < escapes.size() && !escaped; ++e) {
+    auto clear = [&](Pose2D p, int k) { return movers_gap(one, p.x, p.y, p.yaw, k * dt) > margin; };
+    int k = 1;
+    while (k <= reaction && clear(first[size_t(k)], k)) ++k;
+    int best = k - 1;  // [steps] clear: the reaction's, then the best escape's
+    for (size_t e = 0; k > reaction && e < escapes.size() && best < reaction + horizon; ++e) {
       Pose2D p = first.back();
       Twist2D v = u;
-      escaped = true;
-      for (int j = 1; j <= horizon && escaped; ++j) {
+      int j = 1;
+      for (; j <= horizon; ++j) {
         escape_step(p, v, escapes[e], R, dt);
-        escaped = static_gap(p) > 0.0 && clear(p, (reaction + j) * dt);
+        if (!(static_gap(p) > 0.0) || !clear(p, reaction + j)) break;
       }
+      best = std::max(best, reaction + j - 1);
     }
-    if (!escaped) return false;
+    worst = std::min(worst, best);
   }
-  return true;
+  return worst * dt;
 }
 
 Rollout DwaPlanner::escape_rollout(const RolloutSetup& s, Twist2D target) const {
@@ -149,12 +150,21 @@ std::vector<Rollout> DwaPlanner::escape_rollouts(const RolloutSetup& s) const {
   return out;
 }
 
-void DwaPlanner::keep_way_out(const DwaInput& in, const RolloutSetup& s, DwaResult& out) const {
+double DwaPlanner::way_out_horizon() const {
+  const double dt = params_.dt;
+  const long reaction = std::lround(params_.contingency_reaction / dt);
+  return double(reaction + std::max(1L, std::lround(params_.contingency_time / dt))) * dt;
+}
+
+std::vector<TurnHypothesis> DwaPlanner::hypotheses(const DwaInput& in) const {
   const RobotParams& R = params_.robot;
   const double reach = params_.contingency_reaction + params_.contingency_time;
-  const std::vector<TurnHypothesis> hypotheses =
-      turn_hypotheses(in.movers, {in.pose.x, in.pose.y}, R.bounding_radius(), R.v_max, reach);
-  if (hypotheses.empty()) return;
+  return turn_hypotheses(in.movers, {in.pose.x, in.pose.y}, R.bounding_radius(), R.v_max, reach);
+}
+
+void DwaPlanner::keep_way_out(const DwaInput& in, const RolloutSetup& s, DwaResult& out) const {
+  const std::vector<TurnHypothesis> turns = hypotheses(in);
+  if (turns.empty()) return;
   std::vector<int> order;
   for (int i = 0; i < int(out.score.size()); ++i) {
     if (std::isfinite(out.score[size_t(i)])) order.push_back(i);
@@ -162,13 +172,22 @@ void DwaPlanner::keep_way_out(const DwaInput& in, const RolloutSetup& s, DwaResu
   std::stable_sort(order.begin(), order.end(),
                    [&](int a, int b) { return out.score[size_t(a)] > out.score[size_t(b)]; });
   const size_t tries = std::min(order.size(), size_t(params_.contingency_candidates));
+  const double full = way_out_horizon();
+  int longest = out.best;  // with no way out: the command whose escape lasts longest
+  double longest_time = -1.0;
   for (size_t k = 0; k < tries; ++k) {
-    if (keeps_way_out(s, out.samples[size_t(order[k])], hypotheses)) {
+    const double t = way_out_time(s, out.samples[size_t(order[k])], turns, longest_time);
+    if (t >= full - 1e-9) {
       out.best = order[k];
       return;
     }
+    if (t > longest_time) {
+      longest_time = t;
+      longest = order[k];
+    }
   }
-  out.way_out = false;  // none of the best keeps one: the best as scored
+  out.way_out = false;  // none of the best keeps one
+  if (params_.contingency_longest) out.best = longest;
 }
 
 }  // namespace gridnav::control

@@ -81,6 +81,8 @@ DwaParams DwaParams::improved() {
   p.evasion_manoeuvres = true;
   p.evasion_off_course = true;
   p.contingency = true;
+  p.evasion_way_out = true;
+  p.contingency_longest = true;
   p.goal_arrival = true;
   return p;
 }
@@ -294,6 +296,20 @@ bool escapes_better(const Rollout& r, double r_depth, const Rollout& b, double b
   return std::abs(r.command.v) > std::abs(b.command.v);
 }
 
+// The escape escapes_better puts first among those not ruled out (-1: none); `depth` is
+// course_depth's for each.
+int first_escape(const std::vector<Rollout>& rollouts, const std::vector<double>& depth,
+                 const std::vector<char>& ruled_out, bool off_course) {
+  int best = -1;
+  for (int i = 0; i < int(rollouts.size()); ++i) {
+    if (ruled_out[size_t(i)]) continue;
+    const size_t b = size_t(best);
+    if (best < 0 || escapes_better(rollouts[size_t(i)], depth[size_t(i)], rollouts[b], depth[b], off_course))
+      best = i;
+  }
+  return best;
+}
+
 }  // namespace
 
 bool DwaPlanner::evade(const DwaInput& in, const RolloutSetup& setup, DwaResult& out) const {
@@ -311,24 +327,46 @@ bool DwaPlanner::evade(const DwaInput& in, const RolloutSetup& setup, DwaResult&
   if (params_.evasion_manoeuvres) {
     for (Rollout& r : escape_rollouts(setup)) rollouts.push_back(std::move(r));
   }
-  int best = -1;
-  double best_depth = 0.0;
-  for (int i = 0; i < int(rollouts.size()); ++i) {
-    const Rollout& r = rollouts[size_t(i)];
-    if (r.verdict == RolloutVerdict::CollisionStatic) continue;
-    if (!(r.least_static > 0.0) || std::abs(r.command.v) > std::sqrt(2.0 * r.least_static * R.accel))
-      continue;
-    const bool off_course = params_.evasion_off_course;
-    const double depth = off_course ? course_depth(r.end, in.movers, setup.robot_radius) : 0.0;
-    if (best < 0 || escapes_better(r, depth, rollouts[size_t(best)], best_depth, off_course)) {
-      best = i;
-      best_depth = depth;
-    }
+  const bool off_course = params_.evasion_off_course;
+  std::vector<char> ruled_out(rollouts.size(), 0);
+  std::vector<double> depth(rollouts.size(), 0.0);
+  for (size_t i = 0; i < rollouts.size(); ++i) {
+    const Rollout& r = rollouts[i];
+    ruled_out[i] = r.verdict == RolloutVerdict::CollisionStatic || !(r.least_static > 0.0) ||
+                   std::abs(r.command.v) > std::sqrt(2.0 * r.least_static * R.accel);
+    if (off_course && !ruled_out[i]) depth[i] = course_depth(r.end, in.movers, setup.robot_radius);
   }
+  int best = first_escape(rollouts, depth, ruled_out, off_course);
   if (best < 0) return false;
+  if (params_.contingency && params_.evasion_way_out) {
+    best = escape_keeping_way_out(in, setup, rollouts, depth, std::move(ruled_out), best);
+  }
   out.status = DwaResult::Status::Evasive;
   out.command = rollouts[size_t(best)].command;
   return true;
+}
+
+int DwaPlanner::escape_keeping_way_out(const DwaInput& in, const RolloutSetup& setup,
+                                       const std::vector<Rollout>& rollouts, const std::vector<double>& depth,
+                                       std::vector<char> ruled_out, int best) const {
+  const std::vector<TurnHypothesis> turns = hypotheses(in);
+  if (turns.empty()) return best;
+  const double contact = rollouts[size_t(best)].mover_contact;
+  const double full = way_out_horizon();
+  int longest = best;  // with no way out: the escape whose own escape lasts longest
+  double longest_time = -1.0;
+  for (int k = 0; k < params_.contingency_candidates; ++k) {
+    const int i = first_escape(rollouts, depth, ruled_out, params_.evasion_off_course);
+    if (i < 0 || rollouts[size_t(i)].mover_contact < contact - 1e-9) break;  // an earlier contact
+    const double t = way_out_time(setup, rollouts[size_t(i)].command, turns, longest_time);
+    if (t >= full - 1e-9) return i;
+    if (t > longest_time) {
+      longest_time = t;
+      longest = i;
+    }
+    ruled_out[size_t(i)] = 1;
+  }
+  return params_.contingency_longest ? longest : best;
 }
 
 void DwaInput::validate() const {

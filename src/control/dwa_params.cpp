@@ -170,6 +170,13 @@ const std::vector<Param<DwaParams>>& dwa_param_table() {
                        false, [](D& p) -> double& { return p.contingency_time; }),
       Row::make_integer("contingency_candidates", "contingency: the best-scored commands tried, in order", 1,
                         1000, [](D& p) -> int& { return p.contingency_candidates; }),
+      Row::make_flag(
+          "contingency_longest",
+          "contingency: with no way out, the command whose escape lasts longest, not the best scored",
+          [](D& p) -> bool& { return p.contingency_longest; }),
+      Row::make_flag("evasion_way_out",
+                     "with contingency: evading, at the same contact, the first escape that keeps a way out",
+                     [](D& p) -> bool& { return p.evasion_way_out; }),
       Row::make_flag("goal_arrival",
                      "a rollout that passes within half the goal tolerance scores the best heading (its end, "
                      "past the goal, points away from it)",

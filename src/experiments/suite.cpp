@@ -35,6 +35,10 @@ std::vector<Evaluation> evaluations(const std::string& which, bool ablation, con
   out.push_back({"improved-no-manoeuvres", true, [](N& p) { p.dwa.evasion_manoeuvres = false; }});
   out.push_back({"improved-no-off-course", true, [](N& p) { p.dwa.evasion_off_course = false; }});
   out.push_back({"improved-no-contingency", true, [](N& p) { p.dwa.contingency = false; }});
+  out.push_back({"improved-no-evasion-way-out", true, [](N& p) {
+                   p.dwa.evasion_way_out = false;
+                   p.dwa.contingency_longest = false;
+                 }});
   out.push_back({"improved-no-arrival", true, [](N& p) { p.dwa.goal_arrival = false; }});
   out.push_back({"improved-no-spacetime", true, [](N& p) { p.spacetime = false; }});
   out.push_back({"improved-lane-gate", true, [](N& p) { p.lane_gate = true; }});  // a switch, off by default

@@ -845,9 +845,11 @@ class BenchDynamic(unittest.TestCase):
         # reached, collisions 4 -> 1, one easy world a timeout; 2026-12-21: the space-time
         # sub-goal, hard 17 reached, collisions 1 -> 2 (within this sample's noise: on the 600
         # held-out worlds 3.8% -> 2.8%), the easy timeout gone; later on 2026-12-21: the evasion's
-        # off-course order, hard collisions 2 -> 1, none driving into a mover; README for the
-        # 100-world figures)
-        self.assertEqual(got, {"easy": (20, 0, 0), "medium": (20, 0, 0), "hard": (17, 1, 0)})
+        # off-course order, hard collisions 2 -> 1, none driving into a mover; 2026-12-22: the
+        # evasion's way out and the longest escape, hard collisions 1 -> 3, all hits (this
+        # sample's noise: on the 3,600 worlds of seeds 1-12, 42 -> 37 and driving into a mover
+        # 13 -> 6); README for the 600-world figures)
+        self.assertEqual(got, {"easy": (20, 0, 0), "medium": (20, 0, 0), "hard": (17, 3, 0)})
 
 
 class Params(unittest.TestCase):
@@ -867,7 +869,7 @@ class Params(unittest.TestCase):
     def test_plain(self):
         code, out, _ = run("params")
         self.assertEqual(code, 0)
-        self.assertEqual(len(out.splitlines()), 92)  # 35 navigator, 12 tracker, 8 robot and 37 other DWA rows
+        self.assertEqual(len(out.splitlines()), 94)  # 35 navigator, 12 tracker, 8 robot and 39 other DWA rows
 
 
 class BenchPhases(unittest.TestCase):

@@ -197,3 +197,66 @@ TEST(Contingency, SaysWhenNoCommandKeepsAWayOut) {
 }
 
 }  // namespace gridnav::control
+
+namespace gridnav::control {
+namespace {
+
+// Closed loop among several movers, `movers(t)` the truth; returns the least free distance met.
+double drive_among(const DwaParams& p, Pose2D pose, Twist2D speed, Point2D goal, double seconds,
+                   const std::function<std::vector<MovingObstacle>(double)>& movers) {
+  Open o;
+  DwaPlanner dwa(o.map, p);
+  double least = INFINITY;
+  for (double t = 0.0; t < seconds; t += p.dt) {
+    const std::vector<MovingObstacle> now = movers(t);
+    for (const MovingObstacle& m : now)
+      least = std::min(least, gap(m, {pose.x, pose.y}, 0.0, p.robot.radius));
+    if (least <= 0.0) break;
+    speed = dwa.plan({pose, speed, goal, goal, now}).command;
+    pose = step_pose(pose, speed, p.dt);
+  }
+  return least;
+}
+
+// Chased from behind by a mover at 1 m/s while another crosses ahead heading away from the
+// robot's line and turns back after `turn` seconds (never for 100): every rollout meets a mover
+// and the robot evades. Counts the encounters of `p` that end in contact.
+int chased_contacts(const DwaParams& p) {
+  int hits = 0;
+  for (double bx : {-1.0, -1.3, -1.6}) {
+    for (double ax : {0.8, 1.2, 1.6}) {
+      for (double ay : {-0.3, -0.6, -0.9}) {
+        for (double v0 : {0.0, 0.5, 1.0}) {
+          for (double turn : {0.3, 0.6, 1.0, 100.0}) {
+            auto movers = [&](double t) {
+              const double ahead = std::min(t, turn), back = std::max(0.0, t - turn);
+              return std::vector<MovingObstacle>{
+                  {{bx + t, 0.0}, {1.0, 0.0}, 0.3},
+                  {{ax, ay - 0.9 * (ahead - back)}, {0.0, t < turn ? -0.9 : 0.9}, 0.25}};
+            };
+            hits += drive_among(p, {0, 0, 0}, {v0, 0}, {8, 0}, 6.0, movers) <= 0.0;
+          }
+        }
+      }
+    }
+  }
+  return hits;
+}
+
+TEST(Contingency, TheEvasionKeepsAWayOutWhenChased) {
+  // evasion_way_out (the evasion's escape keeps a way out of the turn hypotheses) and
+  // contingency_longest (with none, the one whose escape lasts longest), together and alone.
+  DwaParams both = agile(), none = agile(), way_out = agile(), longest = agile();
+  none.evasion_way_out = none.contingency_longest = false;
+  way_out.contingency_longest = false;
+  longest.evasion_way_out = false;
+  const int a = chased_contacts(both), b = chased_contacts(none);
+  std::printf(
+      "chased, a mover ahead turning back: %d contacts of 324 with both, %d with neither, %d with "
+      "evasion_way_out alone, %d with contingency_longest alone\n",
+      a, b, chased_contacts(way_out), chased_contacts(longest));
+  EXPECT_LT(a, b);
+}
+
+}  // namespace
+}  // namespace gridnav::control

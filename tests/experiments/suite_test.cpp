@@ -26,8 +26,8 @@ TEST(Evaluations, NamesPresetsAndAblations) {
   const auto all = evaluations("improved", true);
   EXPECT_EQ(all.front().name, "improved");
   EXPECT_EQ(all.back().name, "improved-lane-gate");
-  // improved, classic-goal, classic-spacetime, 13 without a part, the lane gate
-  EXPECT_EQ(all.size(), 17u);
+  // improved, classic-goal, classic-spacetime, 14 without a part, the lane gate
+  EXPECT_EQ(all.size(), 18u);
   // Each ablation turns off what its name says, on the preset it names.
   for (const Evaluation& e : all) {
     const sim::NavigatorParams p = evaluation_navigator(e, dynamic_navigator);
@@ -36,6 +36,10 @@ TEST(Evaluations, NamesPresetsAndAblations) {
     }
     if (e.name == "improved-no-contingency") {
       EXPECT_FALSE(p.dwa.contingency);
+    }
+    if (e.name == "improved-no-evasion-way-out") {
+      EXPECT_FALSE(p.dwa.evasion_way_out || p.dwa.contingency_longest);
+      EXPECT_TRUE(p.dwa.contingency);
     }
     if (e.name == "improved-no-off-course") {
       EXPECT_FALSE(p.dwa.evasion_off_course);

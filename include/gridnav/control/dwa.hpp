@@ -114,6 +114,12 @@ struct DwaParams {
   double contingency_reaction = 0.3;  // [s] the robot drives the command this long before it escapes
   double contingency_time = 1.5;      // [s] the escape keeps clear this long
   int contingency_candidates = 30;    // the best-scored commands tried, in order
+  bool contingency_longest = false;   // none of them keeps a way out: the one whose escape lasts
+                                      // longest, not the best scored
+  bool evasion_way_out = false;       // with contingency: evading, at the same contact, the first escape
+                                      // (in the evasion's order) that keeps a way out of the turn
+                                      // hypotheses (a robot crossing just behind a mover that turns
+                                      // back at its waypoint is caught in the open)
   // --- [ours] the goal ---
   bool goal_arrival = false;  // a rollout that passes within half the goal tolerance scores the
                               // best heading (its end, past the goal, points away from it)
@@ -237,8 +243,19 @@ class DwaPlanner {
   /// Contingency: among the best-scored commands, the first that keeps a way out of every turn
   /// hypothesis becomes the best (src/control/contingency.cpp).
   void keep_way_out(const DwaInput& in, const RolloutSetup& setup, DwaResult& out) const;
-  bool keeps_way_out(const RolloutSetup& setup, Twist2D u,
-                     const std::vector<TurnHypothesis>& hypotheses) const;
+  /// [s] how long the command keeps clear of every turn hypothesis: its reaction time and then its
+  /// best escape, at most way_out_horizon() (a way out); it stops once below `beat`.
+  double way_out_time(const RolloutSetup& setup, Twist2D u, const std::vector<TurnHypothesis>& hypotheses,
+                      double beat) const;
+  /// [s] contingency_reaction + contingency_time, in whole steps.
+  double way_out_horizon() const;
+  /// The turn hypotheses of the movers that could reach the robot within the contingency's time.
+  std::vector<TurnHypothesis> hypotheses(const DwaInput& in) const;
+  /// evasion_way_out: from `best` on in the evasion's order, the first escape at its contact that
+  /// keeps a way out (`best` when none of contingency_candidates does).
+  int escape_keeping_way_out(const DwaInput& in, const RolloutSetup& setup,
+                             const std::vector<Rollout>& rollouts, const std::vector<double>& depth,
+                             std::vector<char> ruled_out, int best) const;
   /// An escape manoeuvre against the predicted movers: from the current velocity towards
   /// `target` within the accelerations, over the horizon and the stand steps; its command is the
   /// velocity after the first step.
