@@ -11,9 +11,7 @@ namespace {
 class AStarPlanner final : public GlobalPlanner {
  public:
   AStarPlanner(const Grid& grid, bool heuristic, const CostOptions& cost)
-      : grid_(grid), heuristic_(heuristic), open_(table_) {
-    table_.resize(grid.padded_size());
-    if (cost.costmap) step_factor_ = step_factors(grid, cost);
+      : grid_(grid), heuristic_(heuristic), cost_(cost), open_(table_) {
     const auto s = int64_t(grid.stride());
     // E, N, W, S, then NE, NW, SW, SE; diagonal i uses orthogonals kSideA[i] and kSideB[i].
     const int64_t off[8] = {1, s, -1, -s, s + 1, s - 1, -s - 1, -s + 1};
@@ -53,7 +51,17 @@ class AStarPlanner final : public GlobalPlanner {
     return heuristic_ ? octile(goal.x - x, goal.y - y) : 0.0;
   }
 
+  // The per-cell records and step costs, made by the first query that passes its endpoint checks
+  // (a planner whose queries all fail them allocates nothing per cell).
+  void prepare() {
+    if (prepared_) return;
+    table_.resize(grid_.padded_size());
+    if (cost_.costmap) step_factor_ = step_factors(grid_, cost_);
+    prepared_ = true;
+  }
+
   PlanStatus search(const PlanQuery& query, PlanResult& result) {
+    prepare();
     const Deadline deadline(query);
     const uint8_t* blocked = grid_.bytes();
     const auto start = uint32_t(grid_.index(query.start.x, query.start.y));
@@ -106,6 +114,8 @@ class AStarPlanner final : public GlobalPlanner {
 
   const Grid& grid_;
   bool heuristic_;
+  CostOptions cost_;
+  bool prepared_ = false;
   std::vector<float> step_factor_;  // empty: uniform costs
   int64_t offset_[8];
   NodeTable table_;

@@ -2,8 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <malloc.h>
+
 #include <atomic>
 #include <cmath>
+#include <cstdio>
 
 #include "../support/test_maps.hpp"
 
@@ -25,6 +28,31 @@ TEST_P(EveryPlanner, ReportsBadEndpoints) {
   EXPECT_EQ(run(GetParam(), g, {0, 0}, {4, 0}).status, PlanStatus::GoalOutOfBounds);
   EXPECT_EQ(run(GetParam(), g, {1, 1}, {3, 0}).status, PlanStatus::StartOccupied);
   EXPECT_EQ(run(GetParam(), g, {0, 0}, {1, 1}).status, PlanStatus::GoalOccupied);
+}
+
+// [bytes] the heap in use (glibc's arena and its mmapped blocks; 0 where the allocator is not
+// glibc's, e.g. under a sanitizer).
+size_t heap_in_use() {
+  const struct mallinfo2 m = mallinfo2();
+  return m.uordblks + m.hblkhd;
+}
+
+TEST_P(EveryPlanner, AllocatesNothingPerCellForAQueryThatFailsItsEndpointChecks) {
+  // 1000 x 1000 cells: per-cell records would be megabytes (A*'s are 24 MB).
+  Grid g{1000, 1000};
+  g.set_blocked({0, 0}, true);
+  if (heap_in_use() == 0) GTEST_SKIP() << "the allocator reports no figures (a sanitizer)";
+  const size_t before = heap_in_use();
+  auto p = make_planner(GetParam(), g);
+  EXPECT_EQ(p->plan({{0, 0}, {999, 999}, {}, {}}).status, PlanStatus::StartOccupied);
+  EXPECT_EQ(p->plan({{5, 5}, {0, 0}, {}, {}}).status, PlanStatus::GoalOccupied);
+  EXPECT_EQ(p->plan({{-1, 5}, {9, 9}, {}, {}}).status, PlanStatus::StartOutOfBounds);
+  const size_t failed = heap_in_use();
+  EXPECT_LT(failed - std::min(failed, before), size_t(256) << 10) << GetParam();
+  // A query that searches may allocate: the figure is measured.
+  EXPECT_TRUE(p->plan({{5, 5}, {990, 990}, {}, {}}).ok());
+  std::printf("%s: %zu bytes after the failed queries, %zu after one search\n", GetParam().c_str(),
+              failed - std::min(failed, before), heap_in_use() - std::min(heap_in_use(), before));
 }
 
 TEST_P(EveryPlanner, StartEqualsGoal) {
