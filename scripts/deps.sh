@@ -5,7 +5,7 @@ packages=(
   cmake ninja-build g++ clang libclang-rt-14-dev python3
   libgtest-dev libbenchmark-dev librapidcheck-dev
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libfmt-dev libeigen3-dev libcairo2-dev pkg-config
-  clang-format chromium nodejs pybind11-dev python3-dev python3-numpy python3-matplotlib python3-pytest
+  clang-format chromium nodejs pybind11-dev python3-dev python3-numpy python3-scipy python3-matplotlib python3-pytest
   python3-pil python3-venv python3-pip python3-setuptools python3-wheel mypy help2man git libspng-dev
 )
 missing=()

@@ -116,8 +116,11 @@ if(GRIDNAV_BUILD_PYTHON)
   if(GRIDNAV_BUILD_APPS)
     list(APPEND python_env "GRIDNAV_CLI=$<TARGET_FILE:gridnav>")  # one version: CLI = module
   endif()
+  # The inflation benchmark once (one round: its figures are printed, not judged; it fails when
+  # gridnav.inflate, the distance field and scipy's transform disagree).
+  add_test(NAME inflate_vs_scipy COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/bench/inflate_vs_scipy.py 1)
   set_tests_properties(python python_example python_example_numpy python_example_episode python_example_barn_sweep
-                       PROPERTIES ENVIRONMENT "${python_env}")
+                       inflate_vs_scipy PROPERTIES ENVIRONMENT "${python_env}")
 endif()
 
 # The CMake package: install, then build and run a consumer project with find_package(gridnav).

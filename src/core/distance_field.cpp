@@ -1,5 +1,6 @@
 #include "gridnav/core/distance_field.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -41,6 +42,58 @@ void edt_1d(const int64_t* f, int64_t* d, int32_t* arg, int32_t n, std::vector<i
     const int64_t p = v[size_t(j)];
     d[q] = (q - p) * (q - p) + f[p];
     arg[q] = int32_t(p);
+  }
+}
+
+// [ours, after Meijster, Roerdink and Hesselink 2000] The exact squared distance transform in two
+// separable phases of integers only, for inflate(), which needs no root and no nearest cell.
+// Phase 1: each cell's distance [cells] to the nearest blocked cell of its column (with `border`,
+// the rows just outside count), `none` where the column has none; two sweeps row by row.
+std::vector<int32_t> column_distances(const Grid& grid, bool border, int32_t none) {
+  const int32_t w = grid.width(), h = grid.height();
+  const uint8_t* cells = grid.bytes();
+  const int32_t edge = border ? 1 : none;  // the first or last row's distance without a blocked cell
+  std::vector<int32_t> g(size_t(w) * size_t(h));
+  for (int32_t y = 0; y < h; ++y) {
+    int32_t* row = g.data() + size_t(y) * size_t(w);
+    const uint8_t* blocked = cells + grid.index(0, y);
+    for (int32_t x = 0; x < w; ++x) row[x] = blocked[x] ? 0 : y > 0 ? std::min(none, row[x - w] + 1) : edge;
+  }
+  for (int32_t y = h - 1; y >= 0; --y) {
+    int32_t* row = g.data() + size_t(y) * size_t(w);
+    for (int32_t x = 0; x < w; ++x) row[x] = std::min(row[x], y + 1 < h ? row[x + w] + 1 : edge);
+  }
+  return g;
+}
+
+// Phase 2 on one row: out[x] = min over i of (x - i)^2 + c[i]^2 for x in [0, n) (the lower
+// envelope of the parabolas, scanned left to right and written right to left); s and t are
+// scratch of n: the envelope's sites and the first x where each is the least.
+void row_transform(const int32_t* c, int32_t n, int64_t* out, std::vector<int32_t>& s,
+                   std::vector<int32_t>& t) {
+  auto f = [c](int64_t x, int32_t i) { return (x - i) * (x - i) + int64_t(c[i]) * c[i]; };
+  auto sep = [c](int64_t i, int64_t u) {  // floor((u^2 - i^2 + c_u^2 - c_i^2) / (2 (u - i)))
+    const int64_t num = u * u - i * i + int64_t(c[u]) * c[u] - int64_t(c[i]) * c[i];
+    const int64_t den = 2 * (u - i);
+    return num >= 0 ? num / den : -((-num + den - 1) / den);
+  };
+  int32_t q = 0;
+  s[0] = 0;
+  t[0] = 0;
+  for (int32_t u = 1; u < n; ++u) {
+    while (q >= 0 && f(t[size_t(q)], s[size_t(q)]) > f(t[size_t(q)], u)) --q;
+    if (q < 0) {
+      q = 0;
+      s[0] = u;
+    } else if (const int64_t from = 1 + sep(s[size_t(q)], u); from < n) {
+      ++q;
+      s[size_t(q)] = u;
+      t[size_t(q)] = int32_t(from);
+    }
+  }
+  for (int32_t u = n - 1; u >= 0; --u) {
+    out[u] = f(u, s[size_t(q)]);
+    if (u == t[size_t(q)]) --q;
   }
 }
 
@@ -100,13 +153,23 @@ Grid inflate(const Grid& grid, double radius_cells, bool border_is_obstacle) {
                                 std::to_string(radius_cells));
   }
   if (radius_cells == 0.0 && !border_is_obstacle) return grid;
-  const DistanceField field(grid, border_is_obstacle);
+  const int32_t w = grid.width(), h = grid.height();
+  const int32_t none = w + h + 2;  // farther than any cell of the map from any other
+  const std::vector<int32_t> columns = column_distances(grid, border_is_obstacle, none);
+  // With the border an obstacle, each row runs between two blocked cells just outside it.
+  const int32_t pad = border_is_obstacle ? 1 : 0, n = w + 2 * pad;
+  std::vector<int32_t> line(static_cast<size_t>(n), 0), s(static_cast<size_t>(n)), t(static_cast<size_t>(n));
+  std::vector<int64_t> squared(static_cast<size_t>(n));
   // Compare exact integers: blocked when dx^2 + dy^2 <= r^2.
   const double r2 = radius_cells * radius_cells;
-  Grid out(grid.width(), grid.height());
-  for (int32_t y = 0; y < grid.height(); ++y) {
-    for (int32_t x = 0; x < grid.width(); ++x) {
-      if (double(field.squared(x, y)) <= r2 + 1e-9) out.set_blocked(x, y, true);
+  const int64_t far = int64_t(none) * none;  // at or beyond it: no blocked cell anywhere
+  Grid out(w, h);
+  for (int32_t y = 0; y < h; ++y) {
+    std::copy_n(columns.begin() + ptrdiff_t(size_t(y) * size_t(w)), w, line.begin() + pad);
+    row_transform(line.data(), n, squared.data(), s, t);
+    for (int32_t x = 0; x < w; ++x) {
+      const int64_t d = squared[size_t(x + pad)];
+      if (d < far && double(d) <= r2 + 1e-9) out.set_blocked(x, y, true);
     }
   }
   return out;

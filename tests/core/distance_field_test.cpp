@@ -78,6 +78,34 @@ TEST(Inflate, BlocksCellsWithinTheRadius) {
   }
 }
 
+TEST(Inflate, MatchesBruteForceOnRandomGridsWithAndWithoutTheBorder) {
+  // Every size from a single cell, dense and sparse, radii on and between the integers' roots.
+  std::mt19937_64 rng(17);
+  for (int trial = 0; trial < 80; ++trial) {
+    std::uniform_int_distribution<int32_t> side(1, 30);
+    std::uniform_real_distribution<double> dens(0.0, trial % 4 == 0 ? 0.02 : 0.4);
+    const Grid g = test::random_grid(rng, side(rng), side(rng), dens(rng));
+    for (const bool border : {false, true}) {
+      for (const double r : {0.0, 0.5, 1.0, std::sqrt(2.0), 2.2, 3.0, 5.5, 40.0}) {
+        const Grid inflated = inflate(g, r, border);
+        for (int32_t y = 0; y < g.height(); ++y) {
+          for (int32_t x = 0; x < g.width(); ++x) {
+            const int64_t b = brute_squared(g, x, y, border);
+            ASSERT_EQ(inflated.blocked(x, y), b != INT64_MAX && double(b) <= r * r + 1e-9)
+                << "trial " << trial << " border " << border << " r " << r << " at " << x << "," << y;
+          }
+        }
+      }
+    }
+  }
+}
+
+TEST(Inflate, AMapWithoutObstaclesStaysFreeAtAnyRadius) {
+  const Grid g{7, 5};
+  EXPECT_EQ(inflate(g, 1e9).count_blocked(), 0);
+  EXPECT_EQ(inflate(g, 1e9, true).count_blocked(), 35);  // the border reaches every cell
+}
+
 TEST(Inflate, SquareWindowMatchesTheBarnCspace) {
   std::mt19937_64 rng(6);
   const Grid g = test::random_grid(rng, 30, 30, 0.1);
