@@ -49,9 +49,10 @@ int run_simulate(const SimulateArgs& a) {
                                         : "timed out";
     fmt::print(
         "{}: {} after {:.1f} s, {:.2f} m driven, least clearance {:.3f} m, {:.1f} s closer "
-        "than {} m, {} replans, control cycle {:.0f} us mean / {:.0f} us p95\n",
+        "than {} m, {} replans, control cycle {:.0f} us mean / {:.0f} p50 / {:.0f} p95 / {:.0f} p99 / {:.0f} "
+        "max\n",
         s.name, outcome, r.time_s, r.path_length, r.min_clearance, r.time_below_safe, spec.d_safe, r.replans,
-        r.mean_cycle_us, r.p95_cycle_us);
+        r.mean_cycle_us, r.p50_cycle_us, r.p95_cycle_us, r.p99_cycle_us, r.max_cycle_us);
   }
   return r.success ? kExitOk : kExitNoAnswer;
 }

@@ -34,6 +34,7 @@ nlohmann::json outcome(const sim::EpisodeResult& r) {
 std::string summary_json(const sim::EpisodeResult& r) {
   nlohmann::json j = outcome(r);
   j["mean_cycle_us"] = r.mean_cycle_us;
+  j["p50_cycle_us"] = r.p50_cycle_us;
   j["p95_cycle_us"] = r.p95_cycle_us;
   j["p99_cycle_us"] = r.p99_cycle_us;
   j["max_cycle_us"] = r.max_cycle_us;

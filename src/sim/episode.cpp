@@ -77,7 +77,7 @@ Contact describe_contact(const World& w, Pose2D a, control::Twist2D u, double t0
   return c;
 }
 
-// The control cycle's mean, max, p95 and p99 from out.cycle_us.
+// The control cycle's mean, max, p50, p95 and p99 (nearest rank) from out.cycle_us.
 void summarize_cycles(EpisodeResult& out) {
   const std::vector<double>& cycle_us = out.cycle_us;
   if (cycle_us.empty()) return;
@@ -86,7 +86,8 @@ void summarize_cycles(EpisodeResult& out) {
   out.mean_cycle_us = sum / double(cycle_us.size());
   out.max_cycle_us = *std::max_element(cycle_us.begin(), cycle_us.end());
   std::vector<double> sorted = cycle_us;
-  for (const auto& [q, value] : {std::pair{0.95, &out.p95_cycle_us}, std::pair{0.99, &out.p99_cycle_us}}) {
+  for (const auto& [q, value] : {std::pair{0.5, &out.p50_cycle_us}, std::pair{0.95, &out.p95_cycle_us},
+                                 std::pair{0.99, &out.p99_cycle_us}}) {
     const size_t k = size_t(std::ceil(q * double(sorted.size()))) - 1;
     std::nth_element(sorted.begin(), sorted.begin() + std::ptrdiff_t(k), sorted.end());
     *value = sorted[k];

@@ -345,8 +345,14 @@ class Simulate(unittest.TestCase):
             self.assertEqual(code, 0, err)
             j = json.loads(out)
             for key in ["success", "collision", "timeout", "time_s", "path_length",
-                        "min_clearance", "replans", "mean_cycle_us", "p95_cycle_us"]:
+                        "min_clearance", "replans", "mean_cycle_us", "p50_cycle_us", "p95_cycle_us",
+                        "p99_cycle_us", "max_cycle_us"]:
                 self.assertIn(key, j)
+            self.assertTrue(0 < j["p50_cycle_us"] <= j["p95_cycle_us"] <= j["p99_cycle_us"] <= j["max_cycle_us"])
+            self.assertLessEqual(j["mean_cycle_us"], j["max_cycle_us"])
+            code, out, err = run("simulate", self.U_TRAP)
+            self.assertEqual(code, 0, err)
+            self.assertRegex(out, r"reached the goal .* control cycle \d+ us mean / \d+ p50 / \d+ p95 / \d+ p99 / \d+ max")
             self.assertTrue(j["success"])
             self.assertFalse(j["collision"])
             self.assertGreater(j["replans"], 0)

@@ -8,7 +8,8 @@
 namespace gridnav::report {
 
 /// One object: success, collision, timeout, no_path, time_s, path_length, min_clearance,
-/// time_below_safe_s, replans, steps, mean_cycle_us, p95_cycle_us, max_cycle_us.
+/// time_below_safe_s, replans, steps, mean_cycle_us, p50_cycle_us, p95_cycle_us, p99_cycle_us,
+/// max_cycle_us.
 std::string summary_json(const sim::EpisodeResult& r);
 
 /// The summary with the scenario (map size, resolution, origin, start, goal, movers) and the

@@ -79,7 +79,9 @@ struct EpisodeResult {
   double time_below_safe = 0.0;  // [s] with free distance < d_safe
   int replans = 0;
   int steps = 0;
-  double mean_cycle_us = 0.0, p95_cycle_us = 0.0, p99_cycle_us = 0.0, max_cycle_us = 0.0;  // navigator
+  // [us] the navigator's control cycle: mean, the median, the 95th and 99th percentiles (nearest
+  // rank) and the slowest
+  double mean_cycle_us = 0.0, p50_cycle_us = 0.0, p95_cycle_us = 0.0, p99_cycle_us = 0.0, max_cycle_us = 0.0;
   std::vector<double> cycle_us;   // [us] each control cycle's compute (the navigator's step)
   std::vector<Contact> contacts;  // empty, or the contact that ended the run
   std::vector<TraceStep> trace;
