@@ -83,7 +83,8 @@ double DwaPlanner::way_out_time(const RolloutSetup& s, Twist2D u,
   // Between samples the gap cannot close by more than both speeds (a polygon's corners turning
   // too) times a step.
   const double robot_speed = std::max(std::abs(R.v_min), R.v_max) + R.omega_max * s.turn_reach();
-  int worst = reaction + horizon;  // [steps] the least, over the hypotheses, of the best escape's
+  // [steps] the least, over the hypotheses, of the steps the command and its best escape keep clear
+  int worst = reaction + horizon;
   for (size_t n = 0; n < hypotheses.size() && worst * dt > beat; ++n) {
     single[0] = hypotheses[n].obstacle;
     const double speed = std::hypot(single[0].velocity.x, single[0].velocity.y);
