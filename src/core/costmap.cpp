@@ -39,7 +39,7 @@ Costmap::Costmap(const Grid& obstacles, double resolution, const CostmapParams& 
   if (unknown && (unknown->width() != width_ || unknown->height() != height_)) {
     throw std::invalid_argument("the unknown cells' grid must have the obstacles' size");
   }
-  const DistanceField field(obstacles);
+  const DistanceField field(obstacles, false, false);  // distances only
   costs_.resize(size_t(width_) * size_t(height_));
   for (int32_t y = 0; y < height_; ++y) {
     for (int32_t x = 0; x < width_; ++x) {

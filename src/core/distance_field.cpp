@@ -99,7 +99,7 @@ void row_transform(const int32_t* c, int32_t n, int64_t* out, std::vector<int32_
 
 }  // namespace
 
-DistanceField::DistanceField(const Grid& grid, bool border_is_obstacle)
+DistanceField::DistanceField(const Grid& grid, bool border_is_obstacle, bool nearest)
     : width_(grid.width()), height_(grid.height()) {
   // With a border obstacle the transform runs on a grid one cell larger on each side.
   const int32_t pad = border_is_obstacle ? 1 : 0;
@@ -115,7 +115,7 @@ DistanceField::DistanceField(const Grid& grid, bool border_is_obstacle)
   const int32_t n = std::max(w, h);
   std::vector<int64_t> line(static_cast<size_t>(n)), out(static_cast<size_t>(n));
   std::vector<int32_t> arg(static_cast<size_t>(n));
-  std::vector<int32_t> site_y(f.size());  // after the column pass: the nearest obstacle's row
+  std::vector<int32_t> site_y(nearest ? f.size() : 0);  // after the column pass: the nearest obstacle's row
   std::vector<int32_t> v(static_cast<size_t>(n));
   std::vector<double> z(size_t(n) + 1);
   for (int32_t x = 0; x < w; ++x) {  // columns
@@ -123,12 +123,12 @@ DistanceField::DistanceField(const Grid& grid, bool border_is_obstacle)
     edt_1d(line.data(), out.data(), arg.data(), h, v, z);
     for (int32_t y = 0; y < h; ++y) {
       f[size_t(y) * size_t(w) + size_t(x)] = out[size_t(y)];
-      site_y[size_t(y) * size_t(w) + size_t(x)] = arg[size_t(y)];
+      if (nearest) site_y[size_t(y) * size_t(w) + size_t(x)] = arg[size_t(y)];
     }
   }
   sq_.resize(size_t(width_) * size_t(height_));
   dist_.resize(sq_.size());
-  nearest_.resize(sq_.size());
+  if (nearest) nearest_.resize(sq_.size());
   for (int32_t y = 0; y < h; ++y) {  // rows
     int64_t* row = f.data() + size_t(y) * size_t(w);
     for (int32_t x = 0; x < w; ++x) line[size_t(x)] = row[x];
@@ -140,6 +140,7 @@ DistanceField::DistanceField(const Grid& grid, bool border_is_obstacle)
       const size_t i = size_t(cy) * size_t(width_) + size_t(x - pad);
       sq_[i] = s;
       dist_[i] = s >= kFar ? kInfinity : float(std::sqrt(double(s)));
+      if (!nearest) continue;
       const int32_t sx = arg[size_t(x)];
       nearest_[i] =
           s >= kFar ? Cell{-1, -1} : Cell{sx - pad, site_y[size_t(y) * size_t(w) + size_t(sx)] - pad};

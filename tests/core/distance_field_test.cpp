@@ -52,6 +52,19 @@ TEST(DistanceField, MatchesBruteForceOnRandomGrids) {
   }
 }
 
+TEST(DistanceField, WithoutNearestCellsTheSameDistances) {
+  std::mt19937_64 rng(23);
+  for (int trial = 0; trial < 20; ++trial) {
+    const Grid g = test::random_grid(rng, 31, 17, 0.1);
+    for (const bool border : {false, true}) {
+      const DistanceField a(g, border), b(g, border, false);
+      EXPECT_EQ(a.distances(), b.distances());
+      for (int32_t y = 0; y < g.height(); ++y)
+        for (int32_t x = 0; x < g.width(); ++x) ASSERT_EQ(a.squared(x, y), b.squared(x, y));
+    }
+  }
+}
+
 TEST(DistanceField, ZeroOnObstaclesAndOutside) {
   const Grid g = test::grid_from_rows({"...", ".#.", "..."});
   const DistanceField f(g);

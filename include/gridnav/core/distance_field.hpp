@@ -20,7 +20,9 @@ class DistanceField {
   static constexpr float kInfinity = std::numeric_limits<float>::infinity();
 
   DistanceField() = default;
-  explicit DistanceField(const Grid& grid, bool border_is_obstacle = false);
+  /// With `nearest` false the nearest blocked cells are not computed (nearest() must not be
+  /// called): less memory and time for a caller that reads distances only.
+  explicit DistanceField(const Grid& grid, bool border_is_obstacle = false, bool nearest = true);
 
   int32_t width() const { return width_; }
   int32_t height() const { return height_; }
@@ -33,7 +35,8 @@ class DistanceField {
   /// Squared distance [cells^2] as an exact integer (or a huge value when no obstacle exists).
   int64_t squared(int32_t x, int32_t y) const { return sq_[size_t(y) * size_t(width_) + size_t(x)]; }
   /// A nearest blocked cell of (x, y) inside the map (with `border_is_obstacle`, possibly one
-  /// just outside it, x or y = -1 or the side); has_obstacle() tells whether there is one.
+  /// just outside it, x or y = -1 or the side); has_obstacle() tells whether there is one. Only
+  /// for a field made with `nearest`.
   Cell nearest(int32_t x, int32_t y) const { return nearest_[size_t(y) * size_t(width_) + size_t(x)]; }
   bool has_obstacle() const { return !sq_.empty() && std::isfinite(dist_.front()); }
   /// Every distance [cells], row by row from y = 0 (width() values a row).
