@@ -39,12 +39,17 @@ for log in "$work"/grow/*.log; do
   "$bin" -merge=1 -max_len=65536 -timeout=10 -rss_limit_mb=2048 "$work/min" "$work/grow/$name" > "$work/merge.log" 2>&1
   tar -czf "fuzz/corpus/$name.tar.gz.new" -C "$work/min" . && mv "fuzz/corpus/$name.tar.gz.new" "fuzz/corpus/$name.tar.gz"
   execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' | tail -1)
+  # The seconds it ran: all of them, or (stopped by a finding) its executions at its rate.
+  rate=$(grep -o 'stat::average_exec_per_sec: *[0-9]*' "$log" | grep -o '[0-9]*$' | tail -1)
+  ran=$seconds
+  [ -d "$work/grow/$name-artifacts" ] && [ -n "$(ls -A "$work/grow/$name-artifacts")" ] &&
+    [ "${rate:-0}" -gt 0 ] && ran=$((execs / rate))
   cov=$(grep -o 'cov: [0-9]*' "$log" | tail -1 | grep -o '[0-9]*')
   ft=$(grep -o 'ft: [0-9]*' "$log" | tail -1 | grep -o '[0-9]*')
   files=$(find "$work/min" -type f | wc -l)
   findings=$(find "$work/grow/$name-artifacts" -type f 2> /dev/null | wc -l)
   [ "$findings" -eq 0 ] || cp "$work/grow/$name-artifacts"/* fuzz/findings/
-  echo "| $(date -u +%F) | $name | $seconds | ${execs:-?} | ${cov:-?} | ${ft:-?} | $files | $findings |" >> fuzz/CAMPAIGNS.md
+  echo "| $(date -u +%F) | $name | $ran | ${execs:-?} | ${cov:-?} | ${ft:-?} | $files | $findings |" >> fuzz/CAMPAIGNS.md
 done
 tail -n +4 fuzz/CAMPAIGNS.md | tail -20
 exit $status

@@ -29,13 +29,9 @@ void round_numbers(nlohmann::json& j) {
 }  // namespace
 
 std::string replay_html(const std::string& trace_json_text) {
-  nlohmann::json t;
-  try {
-    t = nlohmann::json::parse(trace_json_text);
-  } catch (const nlohmann::json::exception& e) {
-    throw std::invalid_argument(std::string("not a trace (JSON): ") + e.what());
-  }
-  if (!t.is_object() || t.value("format", std::string()) != "gridnav-trace-1") {
+  nlohmann::json t = detail::parse_trace(trace_json_text);
+  // Compared as JSON: a "format" that is no string is no trace (value() would throw its type_error).
+  if (!t.is_object() || !t.contains("format") || t.at("format") != "gridnav-trace-1") {
     throw std::invalid_argument("not a gridnav trace: expected \"format\": \"gridnav-trace-1\"");
   }
   for (const char* field : {"world", "trace", "plans", "start", "goal"}) {

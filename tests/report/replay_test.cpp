@@ -65,6 +65,10 @@ TEST(Replay, PageEmbedsTheTraceSafely) {
 TEST(Replay, RejectsWhatIsNotATrace) {
   EXPECT_THROW(replay_html("{"), std::invalid_argument);
   EXPECT_THROW(replay_html("[1, 2]"), std::invalid_argument);
+  // Found by the trace fuzzer's hour (2026-12-22): a "format" that is an object escaped as the
+  // JSON library's type_error.
+  EXPECT_THROW(replay_html("{\"format\": {\"o\": 0.0}}"), std::invalid_argument);
+  EXPECT_THROW(replay_html("{\"format\": 1}"), std::invalid_argument);
   EXPECT_THROW(replay_html("{\"format\": \"gridnav-trace-1\", \"world\": {}}"), std::invalid_argument);
   EXPECT_THROW(write_replay(recorded_trace("room"), "/nonexistent-dir/x.html"), std::runtime_error);
 }
