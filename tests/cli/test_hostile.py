@@ -150,6 +150,14 @@ class Hostile(unittest.TestCase):
         out = self.file("out.html", "the old page")
         self.refused(["render", deep, "-o", out], deep, keep=out)
 
+    def test_a_trace_whose_format_is_no_string(self):
+        # The trace fuzzer's first hour (2026-12-22): the JSON library's type_error escaped.
+        for name, text in [("object.json", '{"format": {"o": 0.0}}'), ("number.json", '{"format": 1}')]:
+            with self.subTest(name):
+                t = self.file(name, text)
+                out = self.file("out.html", "the old page")
+                self.refused(["render", t, "-o", out], t, "not a gridnav trace", keep=out)
+
     def test_yaml_nested_beyond_any_stack(self):
         s = self.file("deep.yaml", "movers: " + "[" * 100000 + "]" * 100000 + "\n")
         self.refused(["simulate", s], s)
