@@ -717,8 +717,8 @@ class Paper(unittest.TestCase):
         mrpb = by[("MRPB", "improved")]
         self.assertEqual((mrpb[2], pct(mrpb[3]), pct(mrpb[4])), ("25", 100.0, 0.0))  # every case
         suites = set(by)
-        # BARN, MRPB: 2 evaluations; dynamic: 18 (with the ablations) on 3 levels, and 2 held out
-        self.assertEqual(len(rows), 2 + 2 + 18 * 3 + 2 * 3)
+        # BARN, MRPB: 2 evaluations; dynamic: 19 (with the ablations) on 3 levels, and 2 held out
+        self.assertEqual(len(rows), 2 + 2 + 19 * 3 + 2 * 3)
         for s in ("BARN", "MRPB", "dynamic"):
             self.assertIn((s, "improved"), suites)
             self.assertIn((s, "classic"), suites)
@@ -727,7 +727,7 @@ class Paper(unittest.TestCase):
     def test_random_phases(self):
         header, rows = self.csv("phases.csv")
         self.assertEqual(header[:4], ["scenario", "dwa", "phases", "success_rate"])
-        self.assertEqual(len(rows), 3 * 18)  # three scenarios, every evaluation
+        self.assertEqual(len(rows), 3 * 19)  # three scenarios, every evaluation
         self.assertEqual({r[2] for r in rows}, {"3"})
         self.assertIn("## The dynamic scenarios with 3 random mover phases", self.report)
         self.assertIn("*The hybrid navigator is safe among moving obstacles*", self.report)
