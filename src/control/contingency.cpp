@@ -33,6 +33,10 @@ std::vector<Twist2D> distinct_targets(std::initializer_list<double> vs, std::ini
   return out;
 }
 
+// [steps] the contingency's reaction (the command driven) and its escape's horizon.
+int reaction_steps(const DwaParams& p) { return int(std::lround(p.contingency_reaction / p.dt)); }
+int escape_steps(const DwaParams& p) { return std::max(1, int(std::lround(p.contingency_time / p.dt))); }
+
 }  // namespace
 
 std::vector<TurnHypothesis> turn_hypotheses(const std::vector<MovingObstacle>& movers, Point2D robot,
@@ -70,8 +74,8 @@ double DwaPlanner::way_out_time(const RolloutSetup& s, Twist2D u,
                                 const std::vector<TurnHypothesis>& hypotheses, double beat) const {
   const RobotParams& R = params_.robot;
   const double dt = params_.dt;
-  const int reaction = int(std::lround(params_.contingency_reaction / dt));
-  const int horizon = std::max(1, int(std::lround(params_.contingency_time / dt)));
+  const int reaction = reaction_steps(params_);
+  const int horizon = escape_steps(params_);
   // The command's first poses, until the robot reacts.
   std::vector<Pose2D> first{s.start};
   for (int k = 1; k <= reaction; ++k) first.push_back(step_pose(first.back(), u, dt));
@@ -152,9 +156,7 @@ std::vector<Rollout> DwaPlanner::escape_rollouts(const RolloutSetup& s) const {
 }
 
 double DwaPlanner::way_out_horizon() const {
-  const double dt = params_.dt;
-  const long reaction = std::lround(params_.contingency_reaction / dt);
-  return double(reaction + std::max(1L, std::lround(params_.contingency_time / dt))) * dt;
+  return (reaction_steps(params_) + escape_steps(params_)) * params_.dt;
 }
 
 std::vector<TurnHypothesis> DwaPlanner::hypotheses(const DwaInput& in) const {

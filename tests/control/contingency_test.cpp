@@ -73,22 +73,29 @@ TEST(TurnHypotheses, OnlyMoversWithoutAForecastWithinReach) {
   for (const TurnHypothesis& t : h) EXPECT_DOUBLE_EQ(t.obstacle.position.x, 2.0);
 }
 
-// Closed loop: the planner each cycle sees the true mover at constant velocity (no forecast) and
-// drives its command; `mover` gives the truth. Returns the least free distance met.
-double drive(const DwaParams& p, Pose2D pose, Twist2D speed, Point2D goal, double seconds,
-             const std::function<MovingObstacle(double)>& mover) {
+// Closed loop among several movers, `movers(t)` the truth: the planner each cycle sees them at
+// constant velocity (no forecast) and drives its command. Returns the least free distance met.
+double drive_among(const DwaParams& p, Pose2D pose, Twist2D speed, Point2D goal, double seconds,
+                   const std::function<std::vector<MovingObstacle>(double)>& movers) {
   Open o;
   DwaPlanner dwa(o.map, p);
   double least = INFINITY;
   for (double t = 0.0; t < seconds; t += p.dt) {
-    const MovingObstacle now = mover(t);
-    least = std::min(least, gap(now, {pose.x, pose.y}, 0.0, p.robot.radius));
+    const std::vector<MovingObstacle> now = movers(t);
+    for (const MovingObstacle& m : now)
+      least = std::min(least, gap(m, {pose.x, pose.y}, 0.0, p.robot.radius));
     if (least <= 0.0) break;
-    const DwaResult r = dwa.plan({pose, speed, goal, goal, {now}});
-    speed = r.command;
+    speed = dwa.plan({pose, speed, goal, goal, now}).command;
     pose = step_pose(pose, speed, p.dt);
   }
   return least;
+}
+
+// The same with one mover, `mover(t)` the truth.
+double drive(const DwaParams& p, Pose2D pose, Twist2D speed, Point2D goal, double seconds,
+             const std::function<MovingObstacle(double)>& mover) {
+  return drive_among(p, pose, speed, goal, seconds,
+                     [&](double t) { return std::vector<MovingObstacle>{mover(t)}; });
 }
 
 }  // namespace
@@ -200,23 +207,6 @@ TEST(Contingency, SaysWhenNoCommandKeepsAWayOut) {
 
 namespace gridnav::control {
 namespace {
-
-// Closed loop among several movers, `movers(t)` the truth; returns the least free distance met.
-double drive_among(const DwaParams& p, Pose2D pose, Twist2D speed, Point2D goal, double seconds,
-                   const std::function<std::vector<MovingObstacle>(double)>& movers) {
-  Open o;
-  DwaPlanner dwa(o.map, p);
-  double least = INFINITY;
-  for (double t = 0.0; t < seconds; t += p.dt) {
-    const std::vector<MovingObstacle> now = movers(t);
-    for (const MovingObstacle& m : now)
-      least = std::min(least, gap(m, {pose.x, pose.y}, 0.0, p.robot.radius));
-    if (least <= 0.0) break;
-    speed = dwa.plan({pose, speed, goal, goal, now}).command;
-    pose = step_pose(pose, speed, p.dt);
-  }
-  return least;
-}
 
 // Chased from behind by a mover at 1 m/s while another crosses ahead heading away from the
 // robot's line and turns back after `turn` seconds (never for 100): every rollout meets a mover
