@@ -32,7 +32,7 @@ def maps():
     return out
 
 
-def fastest(fn, rounds_log):
+def timed(fn, rounds_log):
     t0 = time.perf_counter()
     result = fn()
     rounds_log.append(time.perf_counter() - t0)
@@ -49,9 +49,9 @@ def main():
         grid = gridnav.Grid.from_numpy(blocked)
         times = {"inflate": [], "field": [], "scipy": []}
         for _ in range(rounds):
-            a = fastest(lambda: gridnav.inflate(grid, radius).to_numpy() > 0, times["inflate"])
-            b = fastest(lambda: gridnav.DistanceField(grid).to_numpy() <= radius + 1e-9, times["field"])
-            c = fastest(lambda: ndimage.distance_transform_edt(~blocked) <= radius + 1e-9, times["scipy"])
+            a = timed(lambda: gridnav.inflate(grid, radius).to_numpy() > 0, times["inflate"])
+            b = timed(lambda: gridnav.DistanceField(grid).to_numpy() <= radius + 1e-9, times["field"])
+            c = timed(lambda: ndimage.distance_transform_edt(~blocked) <= radius + 1e-9, times["scipy"])
         if not (np.array_equal(a, b) and np.array_equal(a, c)):
             sys.exit(f"{name}: the three inflations differ")
         best = {k: 1000 * min(v) for k, v in times.items()}
