@@ -163,7 +163,7 @@ configure_file(src/experiments/robot_presets.inc.in ${CMAKE_CURRENT_BINARY_DIR}/
 add_library(gridnav_experiments src/experiments/barn.cpp src/experiments/suite.cpp src/experiments/dynamic.cpp
                                 src/experiments/phases.cpp src/experiments/movingai.cpp src/experiments/paper.cpp
                                 src/experiments/weight_scale.cpp
-                                src/experiments/mrpb.cpp src/experiments/robots.cpp)
+                                src/experiments/mrpb.cpp src/experiments/robots.cpp src/experiments/campaign.cpp)
 target_include_directories(gridnav_experiments PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(gridnav_experiments PUBLIC gridnav_report gridnav_config gridnav_sim
                       PRIVATE $<BUILD_INTERFACE:gridnav_warnings>)
@@ -221,7 +221,9 @@ if(GRIDNAV_BUILD_APPS)
     apps/gridnav/cmd_render.cpp
     apps/gridnav/cmd_paper.cpp
     apps/gridnav/cmd_params.cpp
-    apps/gridnav/common.cpp)
+    apps/gridnav/common.cpp
+    apps/gridnav/campaign.cpp
+    apps/gridnav/cmd_bench_merge.cpp)
   target_link_libraries(gridnav PRIVATE gridnav_paper gridnav_experiments gridnav_render gridnav_report gridnav_config gridnav_plan gridnav_smooth gridnav_control gridnav_io CLI11::CLI11
                         nlohmann_json::nlohmann_json fmt::fmt Threads::Threads gridnav_warnings)
   # CLI11 alone takes 6 s to compile in each subcommand's file: compile it (and json, fmt) once.

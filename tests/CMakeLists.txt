@@ -37,6 +37,7 @@ add_executable(gridnav_tests
   report/stats_test.cpp
   report/claims_test.cpp
   experiments/suite_test.cpp
+  experiments/campaign_test.cpp
   experiments/movingai_test.cpp
   experiments/robots_test.cpp
   experiments/weight_scale_test.cpp

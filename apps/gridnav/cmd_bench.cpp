@@ -198,6 +198,7 @@ void add_bench_command(CLI::App& root, Action& run) {
   add_bench_mrpb_command(*bench, run);
   add_bench_dynamic_command(*bench, run);
   add_bench_phases_command(*bench, run);
+  add_bench_merge_command(*bench, run);
 }
 
 }  // namespace gridnav::app

@@ -35,6 +35,8 @@ std::vector<nlohmann::json> barn_suite(const BarnArgs& a) {
   static_cast<experiments::RunOptions&>(o) = run_options(a.jobs, "");
   o.known = a.known;
   o.evaluation_only = a.worlds == "eval";
+  CampaignOutput campaign(a.campaign);
+  campaign.attach(o);
   auto navigator = [&](const Evaluation& e) {
     return evaluation_navigator(e, experiments::barn_navigator, a.dwa_set, a.navigator_set);
   };
@@ -43,6 +45,8 @@ std::vector<nlohmann::json> barn_suite(const BarnArgs& a) {
        experiments::barn_suite(barn, dwa_evaluations(a.evaluation, a.ablation), navigator, o)) {
     out.push_back(barn_json(r));
   }
+  campaign.finish();
+  if (const std::string note = campaign.summary_note(); !note.empty()) fmt::print(stderr, "{}\n", note);
   return out;
 }
 
@@ -94,6 +98,7 @@ void add_bench_barn_command(CLI::App& bench, Action& run) {
   sub->add_flag("--known", args->known, "The field's obstacles are known from the start");
   sub->add_option("--jobs", args->jobs, "Threads (0: all cores)")->capture_default_str();
   sub->add_flag("--json", args->json, "One JSON object per evaluation");
+  args->campaign.add_to(*sub);
   sub->callback([args, &run] { run = [args] { return run_barn(*args); }; });
 }
 

@@ -34,6 +34,8 @@ std::vector<nlohmann::json> dynamic_suite(const DynamicArgs& a) {
   static_cast<experiments::RunOptions&>(o) = run_options(a.jobs, a.traces);
   o.count = a.count;
   o.seed = a.seed;
+  CampaignOutput campaign(a.campaign);
+  campaign.attach(o);
   auto navigator = [&](const Evaluation& e) {
     return evaluation_navigator(e, experiments::dynamic_navigator, a.dwa_set, a.navigator_set);
   };
@@ -41,6 +43,8 @@ std::vector<nlohmann::json> dynamic_suite(const DynamicArgs& a) {
   for (const auto& r : experiments::dynamic_suite(dwa_evaluations(a.evaluation, a.ablation), navigator, o)) {
     out.push_back(dynamic_level_json(r));
   }
+  campaign.finish();
+  if (const std::string note = campaign.summary_note(); !note.empty()) fmt::print(stderr, "{}\n", note);
   return out;
 }
 
@@ -83,6 +87,7 @@ void add_bench_dynamic_command(CLI::App& bench, Action& run) {
   sub->add_option("--jobs", args->jobs, "Threads (0: all cores)")->capture_default_str();
   sub->add_flag("--json", args->json, "One JSON object per evaluation and level");
   sub->add_option("--traces", args->traces, "Write the trace of every world not reached into this directory");
+  args->campaign.add_to(*sub);
   sub->callback([args, &run] { run = [args] { return run_dynamic(*args); }; });
 }
 

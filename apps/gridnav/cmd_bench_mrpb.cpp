@@ -60,6 +60,8 @@ std::vector<MrpbRun> mrpb_suite(const MrpbArgs& a) {
   const std::vector<experiments::MrpbCase> cases = experiments::mrpb_cases(a.data, a.scenes);
   experiments::RunOptions o = run_options(a.jobs, a.traces);
   o.all_episodes = true;  // every case's trace
+  CampaignOutput campaign(a.campaign);
+  campaign.attach(o);
   std::vector<MrpbRun> out;
   for (const experiments::MrpbResult& r : experiments::mrpb_suite(cases, mrpb_settings(a), o)) {
     MrpbRun run;
@@ -69,10 +71,12 @@ std::vector<MrpbRun> mrpb_suite(const MrpbArgs& a) {
     run.summary = outcome_json(r.summary);
     run.summary["tuning"] = outcome_json(r.tuning);
     run.summary["held_out"] = outcome_json(r.held_out);
-    for (size_t i = 0; i < cases.size(); ++i)
-      run.cases.push_back(case_json(r.evaluation, cases[i], r.results[i]));
+    for (size_t k = 0; k < r.cases.size(); ++k)
+      run.cases.push_back(case_json(r.evaluation, cases[r.cases[k]], r.results[k]));
     out.push_back(std::move(run));
   }
+  campaign.finish();
+  if (const std::string note = campaign.summary_note(); !note.empty()) fmt::print(stderr, "{}\n", note);
   return out;
 }
 
@@ -128,6 +132,7 @@ void add_bench_mrpb_command(CLI::App& bench, Action& run) {
   sub->add_option("--jobs", args->jobs, "Threads (0: all cores)")->capture_default_str();
   sub->add_flag("--json", args->json, "One JSON object per case");
   sub->add_option("--traces", args->traces, "Write each case's trace (JSON) into this directory");
+  args->campaign.add_to(*sub);
   sub->add_option(
       "--ros-params", args->ros_params,
       "ROS parameter files (move_base DWAPlannerROS, nav2 DWB, costmap inflation): each evaluation "

@@ -41,6 +41,8 @@ std::vector<nlohmann::json> phases_suite(const PhasesArgs& a) {
   static_cast<experiments::RunOptions&>(o) = run_options(a.jobs, a.traces);
   o.phases = a.phases;
   o.seed = a.seed;
+  CampaignOutput campaign(a.campaign);
+  campaign.attach(o);
   auto navigator = [&](const config::Scenario& s, const Evaluation& e) {
     return evaluation_navigator(
         e, [&](bool improved) { return experiments::scenario_navigator(s, improved); }, a.dwa_set,
@@ -51,6 +53,8 @@ std::vector<nlohmann::json> phases_suite(const PhasesArgs& a) {
        experiments::phases_suite(scenarios, dwa_evaluations(a.evaluation, a.ablation), navigator, o)) {
     out.push_back(phases_json(r));
   }
+  campaign.finish();
+  if (const std::string note = campaign.summary_note(); !note.empty()) fmt::print(stderr, "{}\n", note);
   return out;
 }
 
@@ -93,6 +97,7 @@ void add_bench_phases_command(CLI::App& bench, Action& run) {
   sub->add_option("--jobs", args->jobs, "Threads (0: all cores)")->capture_default_str();
   sub->add_flag("--json", args->json, "One JSON object per scenario and evaluation");
   sub->add_option("--traces", args->traces, "Write the trace of every draw not reached into this directory");
+  args->campaign.add_to(*sub);
   sub->callback([args, &run] { run = [args] { return run_phases(*args); }; });
 }
 

@@ -18,5 +18,6 @@ void add_bench_barn_command(CLI::App& bench, Action& run);
 void add_bench_mrpb_command(CLI::App& bench, Action& run);
 void add_bench_dynamic_command(CLI::App& bench, Action& run);
 void add_bench_phases_command(CLI::App& bench, Action& run);
+void add_bench_merge_command(CLI::App& bench, Action& run);
 
 }  // namespace gridnav::app

@@ -183,11 +183,13 @@ std::string outcome_text(const nlohmann::json& j) {
     return fmt::format("{} {:.1f}% [{:.1f}, {:.1f}]", k, 100 * j[k + "_rate"].get<double>(),
                        100 * j[k + "_ci"][0].get<double>(), 100 * j[k + "_ci"][1].get<double>());
   };
-  return fmt::format(
-      "{}, {} ({} driving into it, {} hit), {}, control cycle {:.0f} / {:.0f} / {:.0f} us (mean / p99 / max)",
-      rate("success"), rate("collision"), j["collisions_moving"].get<int>(), j["collisions_hit"].get<int>(),
-      rate("timeout"), j["cycle_mean_us"].get<double>(), j["cycle_p99_us"].get<double>(),
-      j["cycle_max_us"].get<double>());
+  const std::string outcome =
+      fmt::format("{}, {} ({} driving into it, {} hit), {}", rate("success"), rate("collision"),
+                  j["collisions_moving"].get<int>(), j["collisions_hit"].get<int>(), rate("timeout"));
+  if (!j.contains("cycle_mean_us")) return outcome;
+  return fmt::format("{}, control cycle {:.0f} / {:.0f} / {:.0f} us (mean / p99 / max)", outcome,
+                     j["cycle_mean_us"].get<double>(), j["cycle_p99_us"].get<double>(),
+                     j["cycle_max_us"].get<double>());
 }
 
 void write_case_trace(const std::string& dir, const std::string& name, const sim::World& world,

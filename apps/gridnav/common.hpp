@@ -87,7 +87,7 @@ nlohmann::json failures_json(const std::vector<std::pair<Index, std::string>>& f
   return out;
 }
 /// "success 97.0% [93.2, 98.7], collision 1.0% [...] (1 driving into it, 0 hit), timeout ...,
-/// cycle 150 / 900 / 2000 us (mean / p99 / max)".
+/// cycle 150 / 900 / 2000 us (mean / p99 / max)" (the cycle only where j has cycle_mean_us).
 std::string outcome_text(const nlohmann::json& j);
 
 /// Writes a case's trace (report::trace_json) as dir/name.json, through a temporary file renamed

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "campaign.hpp"
+
 namespace gridnav::app {
 
 // ---- BARN ----
@@ -19,6 +21,7 @@ struct BarnArgs {
   bool ablation = false;
   std::string dwa_set;
   std::string navigator_set;
+  CampaignFlags campaign;  // --jsonl, --shard, --resume
 };
 
 /// One summary per evaluation: dwa, outcome_json's fields, score, tuning and held_out (the
@@ -39,6 +42,7 @@ struct MrpbArgs {
   bool json = false;
   std::string traces;                   // a directory for one trace JSON per case, or empty
   std::vector<std::string> ros_params;  // ROS parameter files: each evaluation again with them
+  CampaignFlags campaign;               // --jsonl, --shard, --resume
 };
 
 struct MrpbRun {
@@ -62,6 +66,7 @@ struct DynamicArgs {
   std::string dwa_set;        // DWA parameters over the suite's (YAML)
   std::string navigator_set;  // navigator parameters over the suite's (YAML)
   std::string traces;         // a directory for the trace of every world that was not reached, or empty
+  CampaignFlags campaign;     // --jsonl, --shard, --resume
 };
 
 /// One summary per evaluation and level: dwa, level, movers, speeds, outcome_json's fields,
@@ -81,7 +86,8 @@ struct PhasesArgs {
   std::string navigator_set;
   int jobs = 0;
   bool json = false;
-  std::string traces;  // a directory for the trace of every draw that was not reached, or empty
+  std::string traces;      // a directory for the trace of every draw that was not reached, or empty
+  CampaignFlags campaign;  // --jsonl, --shard, --resume
 };
 
 /// One summary per scenario and evaluation: scenario, dwa, phases, outcome_json's fields,

@@ -60,33 +60,41 @@ double barn_score(bool success, double time_s, double path_len_m) {
 std::vector<BarnResult> barn_suite(const io::BarnData& data, const std::vector<Evaluation>& evaluations,
                                    const std::function<sim::NavigatorParams(const Evaluation&)>& navigator,
                                    const BarnSuiteOptions& o) {
-  std::vector<int> worlds;
-  for (int w = 0; w < int(data.fields.size()); w += o.evaluation_only ? 6 : 1) worlds.push_back(w);
+  std::vector<size_t> worlds;
+  for (size_t w = 0; w < data.fields.size(); w += o.evaluation_only ? 6 : 1) worlds.push_back(w);
   std::vector<BarnResult> out;
   for (const Evaluation& e : evaluations) {
     const WallClock clock;
-    const std::vector<sim::EpisodeResult> results = run_episodes(
-        worlds.size(),
-        [&](size_t i) {
-          return WorldCase{barn_world(data.fields[size_t(worlds[i])], o.known), barn_episode(), "", ""};
-        },
-        navigator(e), e.name + " DWA", [&](size_t i) { return std::to_string(worlds[i]) + "_" + e.name; }, o);
+    EpisodeSet set;
+    set.label = e.name + " DWA";
+    set.key = {"barn", o.known ? "known" : "unknown", e.name, 0, 0, ""};
+    set.indices = worlds;
+    set.world_of = [&](size_t w) {
+      return WorldCase{barn_world(data.fields[w], o.known), barn_episode(), "", ""};
+    };
+    set.name_of = [&](size_t w) { return std::to_string(w) + "_" + e.name; };
+    set.split_of = [](size_t w) { return w % 2 == 0 ? "tuning" : "held_out"; };
+    set.score_of = [&](size_t w, const sim::EpisodeResult& x) {
+      return barn_score(x.success, x.time_s, data.meta[w].path_len_m);
+    };
+    const Episodes run = run_episodes(set, navigator(e), o);
     BarnResult r;
     r.evaluation = e.name;
     r.known = o.known;
-    r.worlds = worlds;
+    r.worlds = run.indices;
     std::vector<sim::EpisodeResult> tuning, held_out;
     double score = 0.0;
-    for (size_t i = 0; i < results.size(); ++i) {
-      const sim::EpisodeResult& x = results[i];
-      score += barn_score(x.success, x.time_s, data.meta[size_t(worlds[i])].path_len_m);
-      if (!x.success) r.failures.emplace_back(worlds[i], miss_reason(x));
-      (worlds[i] % 2 == 0 ? tuning : held_out).push_back(x);
+    for (size_t k = 0; k < run.results.size(); ++k) {
+      const sim::EpisodeResult& x = run.results[k];
+      const size_t w = run.indices[k];
+      score += set.score_of(w, x);
+      if (!x.success) r.failures.emplace_back(int(w), miss_reason(x));
+      (set.split_of(w) == std::string("tuning") ? tuning : held_out).push_back(x);
     }
-    r.summary = report::summarize(results);
+    r.summary = report::summarize(run.results);
     r.tuning = report::summarize(tuning);
     r.held_out = report::summarize(held_out);
-    r.score = results.empty() ? 0.0 : score / double(results.size());
+    r.score = run.results.empty() ? 0.0 : score / double(run.results.size());
     r.wall_s = clock.seconds();
     r.threads = thread_count(o.jobs);
     out.push_back(std::move(r));

@@ -16,20 +16,23 @@ DynamicLevelResult run_level(const Evaluation& e, const sim::NavigatorParams& pa
                              const DynamicSuiteOptions& o) {
   const sim::DynamicLevel& level = sim::dynamic_levels()[l];
   const WallClock clock;
-  const std::vector<sim::EpisodeResult> results = run_episodes(
-      size_t(o.count),
-      [&](size_t i) {
-        // One world per (seed, level, index), the same for every evaluation.
-        sim::DynamicCase c = sim::make_dynamic_case(level, o.seed * 1000003ULL + l * 10007ULL + i);
-        return WorldCase{std::move(c.world), c.spec, "", ""};
-      },
-      params, e.name + " DWA, " + level.name,
-      [&](size_t i) { return level.name + "_" + std::to_string(i) + "_" + e.name; }, o);
+  EpisodeSet set;
+  set.label = e.name + " DWA, " + level.name;
+  set.key = {"dynamic", level.name, e.name, 0, o.seed, ""};
+  for (size_t i = 0; i < size_t(o.count); ++i) set.indices.push_back(i);
+  set.world_of = [&](size_t i) {
+    // One world per (seed, level, index), the same for every evaluation.
+    sim::DynamicCase c = sim::make_dynamic_case(level, o.seed * 1000003ULL + l * 10007ULL + i);
+    return WorldCase{std::move(c.world), c.spec, "", ""};
+  };
+  set.name_of = [&](size_t i) { return level.name + "_" + std::to_string(i) + "_" + e.name; };
+  const Episodes run = run_episodes(set, params, o);
   DynamicLevelResult r;
   r.evaluation = e.name;
   r.level = level;
   r.seed = o.seed;
-  r.summary = report::summarize(results);
+  r.worlds = run.indices;
+  r.summary = report::summarize(run.results);
   r.wall_s = clock.seconds();
   r.threads = thread_count(o.jobs);
   return r;
@@ -48,10 +51,10 @@ std::vector<DynamicLevelResult> dynamic_suite(
     const sim::NavigatorParams params = navigator(e);
     for (size_t l = 0; l < levels; ++l) {
       DynamicLevelResult r = run_level(e, params, l, options);
-      if (out.size() >= levels) {  // the first evaluation's result on this level
-        const DynamicLevelResult& first = out[l];
-        r.paired = report::mcnemar(first.summary.reached, r.summary.reached);
-        r.paired_with = first.evaluation;
+      const DynamicLevelResult* first = out.size() >= levels ? &out[l] : nullptr;
+      if (first != nullptr && first->worlds == r.worlds) {  // the first evaluation on this level
+        r.paired = report::mcnemar(first->summary.reached, r.summary.reached);
+        r.paired_with = first->evaluation;
       }
       out.push_back(std::move(r));
     }

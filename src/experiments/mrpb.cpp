@@ -47,27 +47,40 @@ sim::World scene_world(const fs::path& root, const std::string& scene) {
   return w;
 }
 
+// The campaign group of a set of cases: their scenes in order ("maze,office01,...").
+std::string case_group(const std::vector<MrpbCase>& cases) {
+  std::string scenes;
+  for (const MrpbCase& c : cases) {
+    if (scenes.empty() || scenes.substr(scenes.rfind(',') + 1) != c.scene)
+      scenes += (scenes.empty() ? "" : ",") + c.scene;
+  }
+  return scenes;
+}
+
 // One setting on every case, on the pool.
 MrpbResult run_setting(const std::vector<MrpbCase>& cases, const std::string& name,
                        const sim::NavigatorParams& params, const RunOptions& o) {
   const WallClock clock;
   MrpbResult run;
   run.evaluation = name;
-  auto case_name = [&](size_t i) {
-    return cases[i].scene + "_" + std::to_string(cases[i].test) + "_" + name;
+  EpisodeSet set;
+  set.label = name + " DWA";
+  set.key = {"mrpb", case_group(cases), name, 0, 0, ""};
+  for (size_t i = 0; i < cases.size(); ++i) set.indices.push_back(i);
+  set.world_of = [&](size_t i) {
+    const MrpbCase& c = cases[i];
+    return WorldCase{c.world, mrpb_episode(c), c.config, "test " + std::to_string(c.test)};
   };
-  run.results = run_episodes(
-      cases.size(),
-      [&](size_t i) {
-        const MrpbCase& c = cases[i];
-        return WorldCase{c.world, mrpb_episode(c), c.config, "test " + std::to_string(c.test)};
-      },
-      params, name + " DWA", case_name, o);
+  set.name_of = [&](size_t i) { return cases[i].scene + "_" + std::to_string(cases[i].test) + "_" + name; };
+  set.split_of = [&](size_t i) { return cases[i].test == 1 ? "tuning" : "held_out"; };
+  Episodes ran = run_episodes(set, params, o);
+  run.cases = std::move(ran.indices);
+  run.results = std::move(ran.results);
   std::vector<sim::EpisodeResult> tuning, held_out;
-  for (size_t i = 0; i < cases.size(); ++i) {
-    (cases[i].test == 1 ? tuning : held_out).push_back(run.results[i]);
-    run.success += run.results[i].success;
-    run.collision += run.results[i].collision;
+  for (size_t k = 0; k < run.results.size(); ++k) {
+    (cases[run.cases[k]].test == 1 ? tuning : held_out).push_back(run.results[k]);
+    run.success += run.results[k].success;
+    run.collision += run.results[k].collision;
   }
   run.summary = report::summarize(run.results);
   run.tuning = report::summarize(tuning);

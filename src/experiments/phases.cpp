@@ -17,23 +17,26 @@ namespace {
 PhasesResult run_draws(const config::Scenario& s, const Evaluation& e, const sim::NavigatorParams& params,
                        const PhasesOptions& o) {
   const WallClock clock;
-  const std::vector<sim::EpisodeResult> results = run_episodes(
-      size_t(o.phases),
-      [&](size_t i) {
-        WorldCase c{s.world, s.episode, "", ""};
-        sim::randomize_phases(c.world, o.seed * 1000003ULL + i);  // the same draws for every evaluation
-        return c;
-      },
-      params, s.name + ", " + e.name + " DWA",
-      [&](size_t i) { return s.name + "_" + std::to_string(i) + "_" + e.name; }, o);
+  EpisodeSet set;
+  set.label = s.name + ", " + e.name + " DWA";
+  set.key = {"phases", s.name, e.name, 0, o.seed, ""};
+  for (size_t i = 0; i < size_t(o.phases); ++i) set.indices.push_back(i);
+  set.world_of = [&](size_t i) {
+    WorldCase c{s.world, s.episode, "", ""};
+    sim::randomize_phases(c.world, o.seed * 1000003ULL + i);  // the same draws for every evaluation
+    return c;
+  };
+  set.name_of = [&](size_t i) { return s.name + "_" + std::to_string(i) + "_" + e.name; };
+  const Episodes run = run_episodes(set, params, o);
   PhasesResult r;
   r.scenario = s.name;
   r.evaluation = e.name;
   r.phases = o.phases;
   r.seed = o.seed;
-  r.summary = report::summarize(results);
-  for (size_t i = 0; i < results.size(); ++i) {
-    if (!results[i].success) r.failures.emplace_back(i, miss_reason(results[i]));
+  r.draws = run.indices;
+  r.summary = report::summarize(run.results);
+  for (size_t k = 0; k < run.results.size(); ++k) {
+    if (!run.results[k].success) r.failures.emplace_back(run.indices[k], miss_reason(run.results[k]));
   }
   r.wall_s = clock.seconds();
   return r;
@@ -52,7 +55,7 @@ std::vector<PhasesResult> phases_suite(
     const size_t first = out.size();
     for (const Evaluation& e : evaluations) {
       PhasesResult r = run_draws(s, e, navigator(s, e), options);
-      if (out.size() > first) {
+      if (out.size() > first && out[first].draws == r.draws) {
         r.paired = report::mcnemar(out[first].summary.reached, r.summary.reached);
         r.paired_with = out[first].evaluation;
       }

@@ -98,31 +98,62 @@ void parallel_for(size_t n, int jobs, const std::function<void(size_t)>& task, c
 
 const char* miss_reason(const sim::EpisodeResult& r) { return r.collision ? "collision" : "timeout"; }
 
-std::vector<sim::EpisodeResult> run_episodes(size_t n, const std::function<WorldCase(size_t)>& world_of,
-                                             const sim::NavigatorParams& navigator, const std::string& label,
-                                             const std::function<std::string(size_t)>& name_of,
-                                             const RunOptions& o) {
-  std::vector<sim::EpisodeResult> results(n);
+namespace {
+
+/// The set's indices this run makes: the shard's, less those recorded.
+std::vector<size_t> campaign_slice(const EpisodeSet& set, const EpisodeKey& key, const RunOptions& o) {
+  std::vector<size_t> out;
+  for (size_t k = 0; k < set.indices.size(); ++k) {
+    if (!o.shard.has(k)) continue;
+    EpisodeKey episode = key;
+    episode.index = set.indices[k];
+    if (o.recorded && o.recorded(episode)) continue;
+    out.push_back(set.indices[k]);
+  }
+  return out;
+}
+
+}  // namespace
+
+Episodes run_episodes(const EpisodeSet& set, const sim::NavigatorParams& navigator, const RunOptions& o) {
+  EpisodeKey key = set.key;
+  key.params = params_digest(navigator);
+  Episodes out;
+  out.indices = campaign_slice(set, key, o);
+  out.results.resize(out.indices.size());
+  std::mutex record_lock;
   parallel_for(
-      n, o.jobs,
-      [&](size_t i) {
-        WorldCase c = world_of(i);
+      out.indices.size(), o.jobs,
+      [&](size_t k) {
+        const size_t index = out.indices[k];
+        WorldCase c = set.world_of(index);
         c.spec.record_trace = o.record_traces;
+        sim::EpisodeResult& result = out.results[k];
         try {
-          results[i] = sim::run_episode(c.world, c.spec, navigator);
+          result = sim::run_episode(c.world, c.spec, navigator);
         } catch (const std::invalid_argument& e) {
           if (c.source.empty()) throw;
           throw io::ParseError(c.source, 0, c.part.empty() ? e.what() : c.part + ": " + e.what());
         }
-        if (o.on_miss && (o.all_episodes || !results[i].success))
-          o.on_miss({name_of(i), &c.world, &c.spec, &navigator, &results[i]});
-        results[i].trace.clear();
-        results[i].plans.clear();
+        if (o.on_miss && (o.all_episodes || !result.success))
+          o.on_miss({set.name_of(index), &c.world, &c.spec, &navigator, &result});
+        result.trace.clear();
+        result.plans.clear();
+        if (!o.on_record) return;
+        EpisodeRecord r;
+        r.key = key;
+        r.key.index = index;
+        r.split = set.split_of ? set.split_of(index) : "";
+        r.miss = result.success ? "" : miss_reason(result);
+        r.outcome = report::outcome_of(result);
+        if (set.score_of) r.score = set.score_of(index, result);
+        const std::lock_guard<std::mutex> hold(record_lock);
+        o.on_record(r);
       },
       [&](size_t done, size_t all) {
-        if (o.progress) o.progress(label, done, all);
+        if (o.progress) o.progress(set.label, done, all);
       });
-  return results;
+  return out;
 }
 
 }  // namespace gridnav::experiments

@@ -119,31 +119,64 @@ CycleStats cycle_stats(const std::vector<double>& times_us) {
   return s;
 }
 
-OutcomeSummary summarize(const std::vector<sim::EpisodeResult>& results) {
+EpisodeOutcome outcome_of(const sim::EpisodeResult& r) {
+  EpisodeOutcome o;
+  o.success = r.success;
+  o.collision = r.collision;
+  for (const sim::Contact& c : r.contacts)
+    (c.robot_moving_towards ? o.collisions_moving : o.collisions_hit)++;
+  o.time_s = r.time_s;
+  o.min_clearance = r.min_clearance;
+  o.time_below_safe = r.time_below_safe;
+  const CycleStats c = cycle_stats(r.cycle_us);
+  o.cycles = c.count;
+  o.cycle_mean_us = c.mean;
+  o.cycle_p99_us = c.p99;
+  o.cycle_max_us = c.max;
+  return o;
+}
+
+OutcomeSummary summarize(const std::vector<EpisodeOutcome>& outcomes) {
   OutcomeSummary s;
   int success = 0, collision = 0, timeout = 0;
-  std::vector<double> cycles;
-  double time = 0.0, clearance = 0.0, below_safe = 0.0;
-  for (const sim::EpisodeResult& r : results) {
+  double time = 0.0, clearance = 0.0, below_safe = 0.0, cycle_sum = 0.0;
+  for (const EpisodeOutcome& r : outcomes) {
     below_safe += r.time_below_safe;
     success += r.success;
     collision += r.collision;
     timeout += !r.success && !r.collision;
-    for (const sim::Contact& c : r.contacts)
-      (c.robot_moving_towards ? s.collisions_moving : s.collisions_hit)++;
-    cycles.insert(cycles.end(), r.cycle_us.begin(), r.cycle_us.end());
+    s.collisions_moving += r.collisions_moving;
+    s.collisions_hit += r.collisions_hit;
     if (r.success) time += r.time_s;
     clearance += r.min_clearance;
     s.reached.push_back(r.success);
+    s.cycle.count += r.cycles;
+    cycle_sum += r.cycle_mean_us * double(r.cycles);
+    if (r.cycles > 0) {
+      s.cycle.p99 = std::max(s.cycle.p99, r.cycle_p99_us);
+      s.cycle.max = std::max(s.cycle.max, r.cycle_max_us);
+    }
   }
-  const int n = int(results.size());
+  const int n = int(outcomes.size());
   s.success = wilson(success, n);
   s.collision = wilson(collision, n);
   s.timeout = wilson(timeout, n);
-  s.cycle = cycle_stats(cycles);
+  s.cycle.mean = s.cycle.count > 0 ? cycle_sum / double(s.cycle.count) : 0.0;
   s.mean_time_s = success > 0 ? time / success : 0.0;
   s.mean_min_clearance = n > 0 ? clearance / n : 0.0;
   s.mean_time_below_safe = n > 0 ? below_safe / n : 0.0;
+  return s;
+}
+
+OutcomeSummary summarize(const std::vector<sim::EpisodeResult>& results) {
+  std::vector<EpisodeOutcome> outcomes;
+  std::vector<double> cycles;
+  for (const sim::EpisodeResult& r : results) {
+    outcomes.push_back(outcome_of(r));
+    cycles.insert(cycles.end(), r.cycle_us.begin(), r.cycle_us.end());
+  }
+  OutcomeSummary s = summarize(outcomes);
+  s.cycle = cycle_stats(cycles);  // exact over every cycle
   return s;
 }
 

@@ -185,7 +185,7 @@ TEST(BarnSuite, ScoresAndSplitsTheWorlds) {
   auto navigator = [](const Evaluation& e) { return evaluation_navigator(e, barn_navigator); };
   const auto r = barn_suite(data, evaluations("improved"), navigator, o);
   ASSERT_EQ(r.size(), 1u);
-  EXPECT_EQ(r[0].worlds, (std::vector<int>{0, 1, 2}));
+  EXPECT_EQ(r[0].worlds, (std::vector<size_t>{0, 1, 2}));
   EXPECT_EQ(r[0].summary.reached, (std::vector<bool>{true, true, false}));
   ASSERT_EQ(r[0].failures.size(), 1u);
   EXPECT_EQ(r[0].failures[0].first, 2);
@@ -194,7 +194,7 @@ TEST(BarnSuite, ScoresAndSplitsTheWorlds) {
   EXPECT_GT(r[0].score, 0.0);
   EXPECT_LT(r[0].score, 2.0 / 3.0 * 0.5 + 1e-12);  // each reached world scores at most 1/2
   o.evaluation_only = true;
-  EXPECT_EQ(barn_suite(data, evaluations("improved"), navigator, o)[0].worlds, (std::vector<int>{0}));
+  EXPECT_EQ(barn_suite(data, evaluations("improved"), navigator, o)[0].worlds, (std::vector<size_t>{0}));
 }
 
 }  // namespace

@@ -52,7 +52,7 @@ struct BarnSuiteOptions : RunOptions {
 struct BarnResult {
   std::string evaluation;
   bool known = false;
-  std::vector<int> worlds;                  // the world indices run, in order
+  std::vector<size_t> worlds;               // the world indices run, in order
   report::OutcomeSummary summary;           // of all of them
   report::OutcomeSummary tuning, held_out;  // the even worlds (where parameters were chosen), the odd
   double score = 0.0;                       // the mean of barn_score over the worlds

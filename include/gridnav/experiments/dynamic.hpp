@@ -29,8 +29,10 @@ struct DynamicLevelResult {
   std::string evaluation;
   sim::DynamicLevel level;
   uint64_t seed = 0;
-  report::OutcomeSummary summary;  // with `reached` per world
-  /// Against the first evaluation on the same worlds (none for the first).
+  std::vector<size_t> worlds;      // the indices run: all, or a shard's, less those recorded
+  report::OutcomeSummary summary;  // with `reached` per world run
+  /// Against the first evaluation on the same worlds (none for the first, nor when the worlds run
+  /// differ: a resumed run).
   std::optional<report::Paired> paired;
   std::string paired_with;  // the first evaluation's name
   double wall_s = 0.0;

@@ -41,7 +41,8 @@ sim::EpisodeSpec mrpb_episode(const MrpbCase& c);
 /// One evaluation (or setting) on every case.
 struct MrpbResult {
   std::string evaluation;                   // classic, improved, an ablation; NAME+ros with ROS files
-  std::vector<sim::EpisodeResult> results;  // per case, in order (traces and plans dropped)
+  std::vector<size_t> cases;                // the positions of the cases run (all unless sharded)
+  std::vector<sim::EpisodeResult> results;  // per case run, in order (traces and plans dropped)
   report::OutcomeSummary summary;           // of all cases
   report::OutcomeSummary tuning, held_out;  // test 1 (where parameters were chosen); tests 2 and 3
   int success = 0, collision = 0;

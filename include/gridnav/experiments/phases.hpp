@@ -31,9 +31,10 @@ struct PhasesResult {
   std::string evaluation;
   int phases = 0;
   uint64_t seed = 0;
-  report::OutcomeSummary summary;                        // with `reached` per draw
+  std::vector<size_t> draws;                             // those run: all, or a shard's, less those recorded
+  report::OutcomeSummary summary;                        // with `reached` per draw run
   std::vector<std::pair<size_t, std::string>> failures;  // (draw, "collision" or "timeout")
-  std::optional<report::Paired> paired;                  // against the first evaluation
+  std::optional<report::Paired> paired;                  // against the first evaluation (on the same draws)
   std::string paired_with;
   double wall_s = 0.0;
 };

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "gridnav/experiments/campaign.hpp"
 #include "gridnav/sim/episode.hpp"
 #include "gridnav/sim/navigator.hpp"
 #include "gridnav/sim/world.hpp"
@@ -81,6 +82,13 @@ struct RunOptions {
   bool all_episodes = false;                      // on_miss for the episodes reached too
   /// Progress of one evaluation on one set of worlds: (label, done, count); may throw to stop.
   std::function<void(const std::string&, size_t, size_t)> progress;
+  // Campaigns (campaign.hpp):
+  Shard shard;  // only this slice of every set of worlds is run
+  /// Resume: true for an episode recorded already, which is then not run again.
+  std::function<bool(const EpisodeKey&)> recorded;
+  /// Each episode's record, from the worker that ran it, one call at a time; what it throws
+  /// stops the suite as an episode's exception does.
+  std::function<void(const EpisodeRecord&)> on_record;
 };
 
 /// A world and its episode, and where it was read from.
@@ -91,13 +99,31 @@ struct WorldCase {
   std::string part;    // which case of that file, e.g. "test 2"
 };
 
-/// Episodes i in [0, n) with one navigator on the pool: world_of(i) makes world i, name_of(i)
-/// names it for on_miss; the results in order, their traces and plans dropped. An episode that
-/// refuses its case (a start in a wall: std::invalid_argument) throws io::ParseError naming the
-/// case's source and part when it has a source, and the episode's own error when not.
-std::vector<sim::EpisodeResult> run_episodes(size_t n, const std::function<WorldCase(size_t)>& world_of,
-                                             const sim::NavigatorParams& navigator, const std::string& label,
-                                             const std::function<std::string(size_t)>& name_of,
-                                             const RunOptions& options);
+/// A suite's set of worlds as run_episodes runs it: each episode by its index (a world, draw,
+/// BARN world or MRPB case), and how its campaign record is made.
+struct EpisodeSet {
+  std::string label;            // for progress: "improved DWA, hard"
+  EpisodeKey key;               // suite, group, evaluation, seed (run_episodes sets index and params)
+  std::vector<size_t> indices;  // every episode of the set, in order
+  std::function<WorldCase(size_t)> world_of;                          // by index
+  std::function<std::string(size_t)> name_of;                         // for on_miss: LEVEL_INDEX_EVALUATION
+  std::function<std::string(size_t)> split_of;                        // "tuning" | "held_out"; empty: ""
+  std::function<double(size_t, const sim::EpisodeResult&)> score_of;  // empty: none
+};
+
+/// The episodes a run made: their indices (the set's, less other shards' and those recorded)
+/// and results, in the set's order.
+struct Episodes {
+  std::vector<size_t> indices;
+  std::vector<sim::EpisodeResult> results;
+};
+
+/// The set's episodes with one navigator on the pool, less those options.shard leaves to other
+/// runs and those options.recorded has; each one's record to options.on_record. Traces and plans
+/// are dropped from the results. An episode that refuses its case (a start in a wall:
+/// std::invalid_argument) throws io::ParseError naming the case's source and part when it has a
+/// source, and the episode's own error when not.
+Episodes run_episodes(const EpisodeSet& set, const sim::NavigatorParams& navigator,
+                      const RunOptions& options);
 
 }  // namespace gridnav::experiments

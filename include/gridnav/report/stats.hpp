@@ -75,6 +75,21 @@ struct OutcomeSummary {
   double mean_time_below_safe = 0.0;  // [s] per episode closer than its d_safe (to anything)
   std::vector<bool> reached;          // per episode, for paired comparisons
 };
+/// What one episode contributes to an OutcomeSummary: its outcome and, for the timing figures,
+/// its control cycles' count, mean, p99 and maximum (a campaign record keeps these, not every cycle).
+struct EpisodeOutcome {
+  bool success = false, collision = false;
+  int collisions_moving = 0, collisions_hit = 0;
+  double time_s = 0.0, min_clearance = 0.0, time_below_safe = 0.0;
+  size_t cycles = 0;
+  double cycle_mean_us = 0.0, cycle_p99_us = 0.0, cycle_max_us = 0.0;
+};
+EpisodeOutcome outcome_of(const sim::EpisodeResult& r);
+
+/// Every cycle of every episode in `cycle`.
 OutcomeSummary summarize(const std::vector<sim::EpisodeResult>& results);
+/// The same figures from the episodes' outcomes, but for the cycle: its mean and maximum are
+/// exact, its p99 is the largest of the episodes' p99 (at least the p99 over all their cycles).
+OutcomeSummary summarize(const std::vector<EpisodeOutcome>& outcomes);
 
 }  // namespace gridnav::report

@@ -1,0 +1,258 @@
+#include "gridnav/experiments/campaign.hpp"
+
+#include <algorithm>
+#include <cinttypes>
+#include <cstdio>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+
+#include "gridnav/control/dwa.hpp"
+#include "gridnav/io/error.hpp"
+#include "gridnav/io/file.hpp"
+
+namespace gridnav::experiments {
+
+namespace {
+
+using nlohmann::json;
+
+/// A JSONL file of records is read whole: at most 4 GiB.
+constexpr uint64_t kMaxRecordsBytes = uint64_t(4) << 30;
+
+size_t whole_number(const std::string& text, const std::string& what) {
+  if (text.empty() || text.size() > 6 || text.find_first_not_of("0123456789") != std::string::npos)
+    throw std::invalid_argument("--shard: " + what + " must be a whole number 1..100000, got '" + text + "'");
+  return size_t(std::stoul(text));
+}
+
+template <class P>
+void add_table(std::string& out, const std::vector<Param<P>>& table, const P& p, const char* prefix) {
+  P& q = const_cast<P&>(p);  // the accessors are shared by reading and writing
+  for (const Param<P>& f : table) {
+    char value[40];
+    if (f.kind == ParamKind::Number) {
+      std::snprintf(value, sizeof value, "%.17g", f.number(q));
+      out += std::string(prefix) + f.name + "=" + value + "\n";
+    } else {
+      out += std::string(prefix) + f.name + "=" + f.value_text(p) + "\n";
+    }
+  }
+}
+
+uint64_t fnv1a(const std::string& s) {
+  uint64_t h = 14695981039346656037ULL;
+  for (const unsigned char c : s) {
+    h ^= c;
+    h *= 1099511628211ULL;
+  }
+  return h;
+}
+
+json outcome_json(const report::EpisodeOutcome& o) {
+  return {{"success", o.success},
+          {"collision", o.collision},
+          {"collisions_moving", o.collisions_moving},
+          {"collisions_hit", o.collisions_hit},
+          {"time_s", o.time_s},
+          {"min_clearance", o.min_clearance},
+          {"time_below_safe_s", o.time_below_safe},
+          {"cycles", o.cycles},
+          {"cycle_mean_us", o.cycle_mean_us},
+          {"cycle_p99_us", o.cycle_p99_us},
+          {"cycle_max_us", o.cycle_max_us}};
+}
+
+template <class T>
+T field(const json& j, const char* key) {
+  if (!j.contains(key)) throw std::invalid_argument(std::string("no '") + key + "'");
+  try {
+    return j.at(key).get<T>();
+  } catch (const json::exception&) {
+    throw std::invalid_argument(std::string("'") + key + "' is of the wrong type");
+  }
+}
+
+report::EpisodeOutcome outcome_from_json(const json& j) {
+  report::EpisodeOutcome o;
+  o.success = field<bool>(j, "success");
+  o.collision = field<bool>(j, "collision");
+  o.collisions_moving = field<int>(j, "collisions_moving");
+  o.collisions_hit = field<int>(j, "collisions_hit");
+  o.time_s = field<double>(j, "time_s");
+  o.min_clearance = field<double>(j, "min_clearance");
+  o.time_below_safe = field<double>(j, "time_below_safe_s");
+  o.cycles = field<size_t>(j, "cycles");
+  o.cycle_mean_us = field<double>(j, "cycle_mean_us");
+  o.cycle_p99_us = field<double>(j, "cycle_p99_us");
+  o.cycle_max_us = field<double>(j, "cycle_max_us");
+  return o;
+}
+
+/// The key of a group: the record's key without its index.
+std::string group_text(const EpisodeKey& k) {
+  EpisodeKey g = k;
+  g.index = 0;
+  return g.text();
+}
+
+using Groups = std::map<std::string, std::map<size_t, const EpisodeRecord*>>;
+
+/// McNemar of each summary against the first evaluation of its suite, group and seed, on the
+/// indices both have.
+void pair_with_first(std::vector<CampaignSummary>& out, const std::vector<std::string>& order,
+                     const Groups& groups) {
+  std::map<std::string, size_t> first;  // suite/group/seed -> its first summary
+  for (size_t i = 0; i < out.size(); ++i) {
+    const EpisodeKey& k = out[i].key;
+    const auto [it, fresh] = first.try_emplace(k.suite + "/" + k.group + "/" + std::to_string(k.seed), i);
+    if (fresh) continue;
+    const auto& a = groups.at(order[it->second]);
+    std::vector<bool> ra, rb;
+    for (const auto& [index, r] : groups.at(order[i])) {
+      const auto other = a.find(index);
+      if (other == a.end()) continue;
+      ra.push_back(other->second->outcome.success);
+      rb.push_back(r->outcome.success);
+    }
+    out[i].paired = report::mcnemar(ra, rb);
+    out[i].paired_with = out[it->second].key.evaluation;
+  }
+}
+
+}  // namespace
+
+Shard parse_shard(const std::string& text) {
+  const size_t slash = text.find('/');
+  if (slash == std::string::npos)
+    throw std::invalid_argument("--shard must be I/N (e.g. 1/4), got '" + text + "'");
+  Shard s;
+  s.index = whole_number(text.substr(0, slash), "I");
+  s.count = whole_number(text.substr(slash + 1), "N");
+  if (s.count < 1 || s.count > 100000 || s.index < 1 || s.index > s.count)
+    throw std::invalid_argument("--shard I/N needs 1 <= I <= N <= 100000, got '" + text + "'");
+  return s;
+}
+
+std::string EpisodeKey::text() const {
+  return suite + "/" + group + "/" + evaluation + "/" + std::to_string(seed) + "/" + params + "/" +
+         std::to_string(index);
+}
+
+std::string params_digest(const sim::NavigatorParams& p) {
+  std::string all = "planner=" + p.planner + "\n";
+  add_table(all, control::robot_param_table(), p.dwa.robot, "robot.");
+  for (const Point2D& v : p.dwa.robot.footprint) {
+    char point[80];
+    std::snprintf(point, sizeof point, "robot.footprint=%.17g,%.17g\n", v.x, v.y);
+    all += point;
+  }
+  add_table(all, control::dwa_param_table(), p.dwa, "");
+  add_table(all, sim::navigator_param_table(), p, "navigator.");
+  add_table(all, sim::tracker_param_table(), p.tracker, "tracker.");
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016" PRIx64, fnv1a(all));
+  return hex;
+}
+
+std::string record_json(const EpisodeRecord& r) {
+  json j = {{"suite", r.key.suite}, {"group", r.key.group}, {"evaluation", r.key.evaluation},
+            {"index", r.key.index}, {"seed", r.key.seed},   {"params", r.key.params},
+            {"split", r.split},     {"miss", r.miss},       {"outcome", outcome_json(r.outcome)}};
+  if (r.score) j["score"] = *r.score;
+  return j.dump();
+}
+
+EpisodeRecord record_from_json(const std::string& line) {
+  json j;
+  try {
+    j = json::parse(line);
+  } catch (const json::exception& e) {
+    throw std::invalid_argument(std::string("not JSON: ") + e.what());
+  }
+  if (!j.is_object()) throw std::invalid_argument("a record is a JSON object");
+  EpisodeRecord r;
+  r.key.suite = field<std::string>(j, "suite");
+  r.key.group = field<std::string>(j, "group");
+  r.key.evaluation = field<std::string>(j, "evaluation");
+  r.key.index = field<size_t>(j, "index");
+  r.key.seed = field<uint64_t>(j, "seed");
+  r.key.params = field<std::string>(j, "params");
+  r.split = field<std::string>(j, "split");
+  r.miss = field<std::string>(j, "miss");
+  if (j.contains("score")) r.score = field<double>(j, "score");
+  const json& o = j.contains("outcome") ? j.at("outcome") : json();
+  if (!o.is_object()) throw std::invalid_argument("no 'outcome' object");
+  r.outcome = outcome_from_json(o);
+  if (r.split != "" && r.split != "tuning" && r.split != "held_out")
+    throw std::invalid_argument("'split' must be \"\", \"tuning\" or \"held_out\", got '" + r.split + "'");
+  return r;
+}
+
+std::vector<EpisodeRecord> read_records(const std::string& path, size_t* torn_tail) {
+  const std::string text = io::read_text_file(path, kMaxRecordsBytes);
+  std::vector<EpisodeRecord> out;
+  size_t at = 0;
+  int64_t line = 0;
+  while (at < text.size()) {
+    ++line;
+    const size_t end = text.find('\n', at);
+    if (end == std::string::npos) {
+      if (torn_tail == nullptr)
+        throw io::ParseError(path, line, "the last line has no newline: a run was interrupted writing it");
+      break;  // left out: the run that resumes writes it again
+    }
+    try {
+      out.push_back(record_from_json(text.substr(at, end - at)));
+      out.back().source = path + ":" + std::to_string(line);
+    } catch (const std::invalid_argument& e) {
+      throw io::ParseError(path, line, std::string("not a campaign record: ") + e.what());
+    }
+    at = end + 1;
+  }
+  if (torn_tail != nullptr) *torn_tail = at;
+  return out;
+}
+
+std::vector<CampaignSummary> merge_records(const std::vector<EpisodeRecord>& records) {
+  std::vector<std::string> order;  // groups, as they first come
+  Groups groups;                   // by index
+  for (const EpisodeRecord& r : records) {
+    const std::string g = group_text(r.key);
+    auto [it, fresh] = groups.try_emplace(g);
+    if (fresh) order.push_back(g);
+    const auto [at, added] = it->second.emplace(r.key.index, &r);
+    if (!added) {
+      const std::string where =
+          at->second->source.empty() ? "" : " (" + at->second->source + " and " + r.source + ")";
+      throw std::invalid_argument("the record " + r.key.text() + " comes twice" + where);
+    }
+  }
+  std::vector<CampaignSummary> out;
+  for (const std::string& g : order) {
+    CampaignSummary s;
+    std::vector<report::EpisodeOutcome> all, tuning, held_out;
+    double score = 0.0;
+    int scored = 0;
+    for (const auto& [index, r] : groups.at(g)) {
+      s.key = r->key;
+      all.push_back(r->outcome);
+      if (r->split == "tuning") tuning.push_back(r->outcome);
+      if (r->split == "held_out") held_out.push_back(r->outcome);
+      if (r->score) score += *r->score, ++scored;
+      if (!r->miss.empty()) s.failures.emplace_back(index, r->miss);
+    }
+    s.key.index = 0;
+    s.summary = report::summarize(all);
+    if (!tuning.empty() || !held_out.empty()) {
+      s.tuning = report::summarize(tuning);
+      s.held_out = report::summarize(held_out);
+    }
+    if (scored > 0) s.score = score / scored;
+    out.push_back(std::move(s));
+  }
+  pair_with_first(out, order, groups);
+  return out;
+}
+
+}  // namespace gridnav::experiments
