@@ -7,6 +7,7 @@ packages=(
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libfmt-dev libeigen3-dev libcairo2-dev pkg-config
   clang-format chromium nodejs pybind11-dev python3-dev python3-numpy python3-scipy python3-matplotlib python3-pytest
   python3-pil python3-venv python3-pip python3-setuptools python3-wheel mypy help2man git libspng-dev
+  parallel
 )
 missing=()
 for p in "${packages[@]}"; do

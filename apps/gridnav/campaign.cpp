@@ -85,7 +85,7 @@ std::string CampaignOutput::summary_note() const {
             flags_.jsonl + " before were not run again";
   }
   if (note.empty()) return "";
-  const std::string ran = file_ == nullptr && !staged_ ? "" : " " + std::to_string(written_);
+  const std::string ran = flags_.jsonl.empty() ? "" : " " + std::to_string(written_);
   return "(" + note + ": the figures above are of this run's" + ran +
          " episodes alone; `gridnav bench merge` of the record files gives the whole campaign's)";
 }

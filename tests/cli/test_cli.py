@@ -3,6 +3,7 @@ import csv
 import json
 import math
 import os
+import shutil
 import signal
 import struct
 import subprocess
@@ -856,6 +857,137 @@ class BenchDynamic(unittest.TestCase):
         # sample's noise: on the 3,600 worlds of seeds 1-12, 42 -> 37 and driving into a mover
         # 13 -> 6); README for the 600-world figures)
         self.assertEqual(got, {"easy": (20, 0, 0), "medium": (20, 0, 0), "hard": (17, 3, 0)})
+
+
+class Campaign(unittest.TestCase):
+    """A suite spread over shards (GNU parallel, as the README shows), resumed, and merged."""
+
+    DYNAMIC = ("bench", "dynamic", "--count", "6", "--seed", "3", "--jobs", "1")
+    TIMING = ("wall_s", "threads", "cycle_mean_us", "cycle_p99_us", "cycle_max_us", "reached")
+
+    def shards(self, d, args, n=2):
+        files = [os.path.join(d, f"s{i}.jsonl") for i in range(1, n + 1)]
+        if shutil.which("parallel"):
+            p = subprocess.run(["parallel", "--halt", "now,fail=1", GRIDNAV, *args, "--shard", "{}/" + str(n),
+                                "--jsonl", os.path.join(d, "s{}.jsonl"), ":::", *map(str, range(1, n + 1))],
+                               capture_output=True, text=True, timeout=300)
+            self.assertEqual(p.returncode, 0, p.stderr)
+        else:  # scripts/deps.sh installs parallel; without it the same runs side by side
+            procs = [subprocess.Popen([GRIDNAV, *args, "--shard", f"{i}/{n}", "--jsonl", f],
+                                      stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+                     for i, f in enumerate(files, 1)]
+            for q in procs:
+                self.assertEqual(q.wait(timeout=300), 0)
+        return files
+
+    def test_two_shards_merge_to_the_unsharded_runs_summaries_byte_for_byte(self):
+        with tempfile.TemporaryDirectory() as d:
+            whole = os.path.join(d, "all.jsonl")
+            code, out, err = run(*self.DYNAMIC, "--json", "--jsonl", whole)
+            self.assertEqual(code, 0, err)
+            single = [json.loads(l) for l in out.splitlines()]
+            with open(whole) as f:
+                records = [json.loads(l) for l in f]
+            self.assertEqual(len(records), 2 * 3 * 6)
+            self.assertEqual({r["seed"] for r in records}, {3})
+            self.assertEqual(len({r["params"] for r in records}), 2)  # one digest an evaluation
+            files = self.shards(d, self.DYNAMIC)
+            for flags in ((), ("--json",)):
+                a = run("bench", "merge", *flags, whole)
+                b = run("bench", "merge", *flags, *files)
+                self.assertEqual(a[0], 0, a[2])
+                self.assertEqual(a[1], b[1])  # byte-identical
+            merged = [json.loads(l) for l in run("bench", "merge", "--json", *files)[1].splitlines()]
+            self.assertEqual(len(merged), len(single))
+            for m, r in zip(merged, single):  # the numbers the unsharded run printed itself
+                self.assertEqual((m["dwa"], m["group"]), (r["dwa"], r["level"]))
+                for k, v in r.items():
+                    if k not in self.TIMING and k in m:
+                        self.assertEqual(m[k], v, k)
+            self.assertIn("McNemar", merged[3]["paired"])
+            code, out, _ = run("bench", "merge", "--timing", "--json", *files)
+            self.assertIn("cycle_max_us", json.loads(out.splitlines()[0]))
+
+    def test_a_resumed_run_makes_only_what_is_missing(self):
+        with tempfile.TemporaryDirectory() as d:
+            whole = os.path.join(d, "all.jsonl")
+            self.assertEqual(run(*self.DYNAMIC, "--jsonl", whole)[0], 0)
+            with open(whole) as f:
+                lines = f.readlines()
+            part = os.path.join(d, "part.jsonl")
+            with open(part, "w") as f:  # interrupted: 20 records and half of the 21st
+                f.write("".join(lines[:20]) + lines[20][:50])
+            code, _, err = run(*self.DYNAMIC, "--jsonl", part, "--resume")
+            self.assertEqual(code, 0, err)
+            self.assertIn("20 episodes recorded in", err)
+            self.assertIn("this run's 16 episodes", err)
+            self.assertEqual(run("bench", "merge", part)[1], run("bench", "merge", whole)[1])
+            code, _, err = run(*self.DYNAMIC, "--jsonl", part, "--resume")  # nothing left to run
+            self.assertEqual(code, 0, err)
+            with open(part) as f:
+                self.assertEqual(len(f.readlines()), 36)
+
+    def test_the_slurm_example_runs_as_an_array_task(self):
+        script = os.path.join(DATA, "..", "..", "scripts", "slurm_campaign.sh")
+        with tempfile.TemporaryDirectory() as d:
+            env = dict(os.environ, SHARDS="2", COUNT="2", GRIDNAV=GRIDNAV)
+            for task in ("1", "2"):
+                p = subprocess.run(["bash", script], cwd=d, env=dict(env, SLURM_ARRAY_TASK_ID=task),
+                                   capture_output=True, text=True, timeout=300)
+                self.assertEqual(p.returncode, 0, p.stderr)
+            whole = os.path.join(d, "all.jsonl")
+            self.assertEqual(run("bench", "dynamic", "--count", "2", "--seed", "7", "--jsonl", whole)[0], 0)
+            shards = [os.path.join(d, "campaign", f"shard-{i}.jsonl") for i in (1, 2)]
+            self.assertEqual(run("bench", "merge", *shards)[1], run("bench", "merge", whole)[1])
+            p = subprocess.run(["bash", script], cwd=d, env=env, capture_output=True, text=True)
+            self.assertNotEqual(p.returncode, 0)  # not an array task
+            self.assertIn("job array", p.stderr)
+
+    def test_bad_flags_and_records_are_named(self):
+        with tempfile.TemporaryDirectory() as d:
+            code, _, err = run("bench", "dynamic", "--count", "1", "--resume")
+            self.assertEqual(code, 2)
+            self.assertIn("--resume needs --jsonl", err)
+            for bad in ("3/2", "0/1", "1", "x/2"):
+                code, _, err = run("bench", "dynamic", "--count", "1", "--shard", bad)
+                self.assertEqual(code, 2, bad)
+                self.assertIn("--shard", err)
+            rec = os.path.join(d, "r.jsonl")
+            with open(rec, "w") as f:
+                f.write('{"suite": "dynamic"}\n')
+            code, _, err = run("bench", "merge", rec)
+            self.assertEqual(code, 2)
+            self.assertIn(f"{rec}:1: not a campaign record: no 'group'", err)
+            good = os.path.join(d, "g.jsonl")
+            self.assertEqual(run("bench", "dynamic", "--count", "1", "--dwa", "improved", "--jsonl", good)[0], 0)
+            code, _, err = run("bench", "merge", good, good)
+            self.assertEqual(code, 2)
+            self.assertIn(f"comes twice ({good}:1 and {good}:1)", err)
+            with open(good) as f:
+                before = f.read()
+            code, _, err = run("bench", "dynamic", "--count", "1", "--jsonl", good, "--dwa-set", "{stand_time: -1}")
+            self.assertEqual(code, 2)
+            with open(good) as f:  # a failed run leaves the old records
+                self.assertEqual(f.read(), before)
+            self.assertEqual(sorted(os.listdir(d)), ["g.jsonl", "r.jsonl"])
+
+    @unittest.skipUnless(os.path.isdir(os.path.join(SHARED, "barn")), "no shared BARN data")
+    def test_phases_and_barn_records(self):
+        with tempfile.TemporaryDirectory() as d:
+            phases = ("bench", "phases", os.path.join(DATA, "..", "..", "experiments", "scenarios",
+                                                      "simple_dynamic.yaml"), "--phases", "4", "--jobs", "1")
+            whole = os.path.join(d, "p.jsonl")
+            self.assertEqual(run(*phases, "--jsonl", whole)[0], 0)
+            files = self.shards(d, phases)
+            self.assertEqual(run("bench", "merge", whole)[1], run("bench", "merge", *files)[1])
+            barn = os.path.join(d, "b.jsonl")
+            code, out, err = run("bench", "barn", "--data", os.path.join(SHARED, "barn"), "--worlds", "eval", "--dwa", "improved", "--shard", "1/5", "--json",
+                                 "--jsonl", barn)
+            self.assertIn(code, (0, 1), err)
+            m = json.loads(run("bench", "merge", "--json", barn)[1])
+            self.assertEqual(m["worlds"], 10)  # worlds 0, 30, ..., 270: every fifth of 0, 6, ..., 294
+            self.assertEqual(m["tuning"]["worlds"] + m["held_out"]["worlds"], 10)
+            self.assertAlmostEqual(m["score"], json.loads(out)["score"], places=12)
 
 
 class Params(unittest.TestCase):
