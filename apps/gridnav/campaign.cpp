@@ -5,15 +5,19 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "gridnav/experiments/campaign.hpp"
+
 namespace gridnav::app {
 
 namespace fs = std::filesystem;
 
 void CampaignFlags::add_to(CLI::App& sub) {
-  sub.add_option("--jsonl", jsonl,
-                 "Write one JSON record an episode to this file (gridnav bench merge reads them)");
+  sub.add_option(
+      "--jsonl", jsonl,
+      "Write one JSON record an episode (bench scen: a query) to this file (gridnav bench merge reads them)");
   sub.add_option("--shard", shard,
-                 "Run only slice I of N of every set of worlds (episode k is shard k mod N + 1's)")
+                 "Run only slice I of N of every set of worlds or .scen file (its k-th episode or query is "
+                 "shard k mod N + 1's)")
       ->capture_default_str();
   sub.add_flag("--resume", resume,
                "Leave out the episodes the --jsonl file has, and append the others to it");
@@ -41,7 +45,7 @@ CampaignOutput::CampaignOutput(const CampaignFlags& flags)
     return;
   }
   size_t kept = 0;
-  for (const experiments::EpisodeRecord& r : experiments::read_records(flags_.jsonl, &kept))
+  for (const experiments::Record& r : experiments::read_records(flags_.jsonl, &kept))
     done_.insert(r.key.text());
   std::error_code error;
   if (fs::file_size(flags_.jsonl, error) != kept)
@@ -55,11 +59,11 @@ CampaignOutput::~CampaignOutput() {
   if (file_ != nullptr) std::fclose(file_);
 }
 
-void CampaignOutput::attach(experiments::RunOptions& o) {
+void CampaignOutput::attach(experiments::CampaignHooks& o) {
   o.shard = shard_;
   if (file_ == nullptr) return;
-  o.recorded = [this](const experiments::EpisodeKey& k) { return done_.count(k.text()) > 0; };
-  o.on_record = [this](const experiments::EpisodeRecord& r) {
+  o.recorded = [this](const experiments::RecordKey& k) { return done_.count(k.text()) > 0; };
+  o.on_record = [this](const experiments::Record& r) {
     const std::string line = experiments::record_json(r) + "\n";
     if (std::fwrite(line.data(), 1, line.size(), file_) != line.size() ||
         (staged_ == nullptr && std::fflush(file_) != 0))
@@ -79,15 +83,15 @@ void CampaignOutput::finish() {
 
 std::string CampaignOutput::summary_note() const {
   std::string note;
-  if (shard_.count > 1) note = "shard " + flags_.shard + " of every set of worlds";
+  if (shard_.count > 1) note = "shard " + flags_.shard;
   if (flags_.resume) {
-    note += (note.empty() ? "" : "; ") + std::to_string(done_.size()) + " episodes recorded in " +
-            flags_.jsonl + " before were not run again";
+    note += (note.empty() ? "" : "; ") + std::to_string(done_.size()) + " records in " + flags_.jsonl +
+            " before were not run again";
   }
   if (note.empty()) return "";
   const std::string ran = flags_.jsonl.empty() ? "" : " " + std::to_string(written_);
   return "(" + note + ": the figures above are of this run's" + ran +
-         " episodes alone; `gridnav bench merge` of the record files gives the whole campaign's)";
+         " episodes or queries alone; `gridnav bench merge` of the record files gives the whole campaign's)";
 }
 
 }  // namespace gridnav::app

@@ -8,7 +8,7 @@
 #include <string>
 
 #include "gridnav/core/atomic_file.hpp"
-#include "gridnav/experiments/suite.hpp"
+#include "gridnav/experiments/record.hpp"
 
 namespace gridnav::app {
 
@@ -33,8 +33,8 @@ class CampaignOutput {
   CampaignOutput(const CampaignOutput&) = delete;
   CampaignOutput& operator=(const CampaignOutput&) = delete;
 
-  /// Sets the options' shard, and with a file the records' hooks (recorded, on_record).
-  void attach(experiments::RunOptions& o);
+  /// Sets the hooks' shard, and with a file recorded and on_record.
+  void attach(experiments::CampaignHooks& o);
   /// Closes the file (and renames it into place). Throws OutputError naming the file.
   void finish();
   /// The records FILE had before (resumed), and those this run wrote.
@@ -47,7 +47,7 @@ class CampaignOutput {
  private:
   CampaignFlags flags_;
   experiments::Shard shard_;
-  std::set<std::string> done_;  // EpisodeKey::text() of the records there before
+  std::set<std::string> done_;  // RecordKey::text() of the records there before
   std::unique_ptr<AtomicOutput> staged_;
   std::FILE* file_ = nullptr;
   size_t written_ = 0;

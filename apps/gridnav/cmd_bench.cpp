@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "campaign.hpp"
 #include "commands.hpp"
 #include "common.hpp"
 #include "gridnav/core/atomic_file.hpp"
@@ -26,7 +27,7 @@ struct ScenArgs {
   std::string map;
   std::string planners = "dijkstra,astar,jps,jps-improved,bijps";
   bool json = false;
-  std::string jsonl;  // also write the JSON lines to this file
+  CampaignFlags campaign;  // --jsonl (one record a query), --shard, --resume
   int64_t every = 1;
   bool ablation = false;
   PlannerFlags flags;
@@ -127,11 +128,11 @@ int run_scen(const ScenArgs& a) {
   if (fs::is_directory(a.path) && !a.map.empty())
     throw std::invalid_argument("--map needs a single .scen file");
   const std::vector<PlannerEntry> planners = entries(a);
-  std::string jsonl;  // written at the end, whole (a failed run leaves the old file)
+  CampaignOutput campaign(a.campaign);  // written whole at the end unless --resume
+  experiments::CampaignHooks hooks;
+  campaign.attach(hooks);
   auto emit = [&](const std::string& scen, const Tally& t) {
-    const std::string line = json_line(scen, t);
-    if (a.json) fmt::print("{}\n", line);
-    jsonl += line + "\n";
+    if (a.json) fmt::print("{}\n", json_line(scen, t));
   };
   std::vector<Tally> totals(planners.size());
   for (size_t i = 0; i < planners.size(); ++i) totals[i].planner = planners[i].label;
@@ -140,7 +141,7 @@ int run_scen(const ScenArgs& a) {
   for (const std::string& file : files) {
     experiments::ScenFileResult r;
     try {
-      r = experiments::run_scen_file(file, a.map, planners, a.every, a.flags.timeout_ms);
+      r = experiments::run_scen_file(file, a.map, planners, a.every, a.flags.timeout_ms, hooks);
     } catch (const io::ParseError& e) {
       if (files.size() == 1) throw;
       fmt::print(stderr, "gridnav bench scen: skipped: {}\n", e.what());
@@ -163,7 +164,8 @@ int run_scen(const ScenArgs& a) {
     for (const Tally& t : totals) emit("all", t);
     if (!a.json) print_table(fmt::format("all {} scenario files", files.size() - skipped.size()), totals);
   }
-  if (!a.jsonl.empty()) write_file_atomic(a.jsonl, jsonl);
+  campaign.finish();
+  if (const std::string note = campaign.summary_note(); !note.empty()) fmt::print(stderr, "{}\n", note);
   if (!a.json) fmt::print("\npeak memory: {:.1f} MiB\n", peak_rss_mib());
   if (!skipped.empty()) {
     fmt::print(
@@ -190,7 +192,7 @@ void add_bench_command(CLI::App& root, Action& run) {
   scen->add_flag("--ablation", args->ablation,
                  "Add jps-improved with pruning only, the weighted heuristic only, and neither");
   scen->add_flag("--json", args->json, "One JSON object per planner per file per line");
-  scen->add_option("--jsonl", args->jsonl, "Also write those JSON lines to this file");
+  args->campaign.add_to(*scen);
   args->flags.add_to(*scen, false);
   scen->callback([args, &run] { run = [args] { return run_scen(*args); }; });
   add_bench_smooth_command(*bench, run);

@@ -11,6 +11,7 @@
 #include "commands.hpp"
 #include "common.hpp"
 #include "gridnav/experiments/campaign.hpp"
+#include "gridnav/experiments/movingai.hpp"
 
 namespace gridnav::app {
 namespace {
@@ -21,7 +22,25 @@ struct MergeArgs {
   bool timing = false;  // the control-cycle figures too (they differ from machine to machine)
 };
 
+/// A planner's queries as bench scen's --json prints them (mean_us and p95_us only with timing).
+nlohmann::json tally_json(const experiments::CampaignSummary& s, bool timing) {
+  const experiments::Tally& t = *s.tally;
+  nlohmann::json j = {{"suite", s.key.suite},         {"scen", s.key.group},
+                      {"planner", t.planner},         {"params", s.key.params},
+                      {"queries", t.queries},         {"optimal", t.optimal},
+                      {"suboptimal", t.suboptimal},   {"failed", t.failed},
+                      {"invalid", t.invalid},         {"optimum_wrong", t.optimum_wrong},
+                      {"fallbacks", t.fallbacks},     {"max_ratio", t.max_ratio},
+                      {"mean_ratio", t.mean_ratio()}, {"mean_expanded", t.mean_expanded()}};
+  if (timing) {
+    j["mean_us"] = t.mean_us();
+    j["p95_us"] = t.p95_us();
+  }
+  return j;
+}
+
 nlohmann::json summary_json(const experiments::CampaignSummary& s, bool timing) {
+  if (s.tally) return tally_json(s, timing);
   auto outcome = [&](const report::OutcomeSummary& o) {
     nlohmann::json j = outcome_json(o);
     if (!timing) {
@@ -43,7 +62,23 @@ nlohmann::json summary_json(const experiments::CampaignSummary& s, bool timing) 
   return j;
 }
 
+void print_tally(const nlohmann::json& j) {
+  fmt::print(
+      "scen, {}, {} (parameters {}), {} queries: {} optimal, {} suboptimal, {} failed, {} invalid, {} "
+      "shorter "
+      "than the file's optimum, {} fallbacks, length ratio max {:.5f} mean {:.5f}, mean expanded {:.1f}",
+      j["scen"].get<std::string>(), j["planner"].get<std::string>(), j["params"].get<std::string>(),
+      j["queries"].get<int64_t>(), j["optimal"].get<int64_t>(), j["suboptimal"].get<int64_t>(),
+      j["failed"].get<int64_t>(), j["invalid"].get<int64_t>(), j["optimum_wrong"].get<int64_t>(),
+      j["fallbacks"].get<int64_t>(), j["max_ratio"].get<double>(), j["mean_ratio"].get<double>(),
+      j["mean_expanded"].get<double>());
+  if (j.contains("mean_us"))
+    fmt::print(", search {:.2f} us mean, {:.2f} p95", j["mean_us"].get<double>(), j["p95_us"].get<double>());
+  fmt::print("\n");
+}
+
 void print_text(const nlohmann::json& j) {
+  if (j.contains("scen")) return print_tally(j);
   fmt::print("{}, {}, {} DWA (seed {}, parameters {}), {} episodes: {}, mean time {:.1f} s\n",
              j["suite"].get<std::string>(), j["group"].get<std::string>(), j["dwa"].get<std::string>(),
              j["seed"].get<uint64_t>(), j["params"].get<std::string>(), j["worlds"].get<int>(),
@@ -56,9 +91,9 @@ void print_text(const nlohmann::json& j) {
 }
 
 int run_merge(const MergeArgs& a) {
-  std::vector<experiments::EpisodeRecord> records;
+  std::vector<experiments::Record> records;
   for (const std::string& f : a.files) {
-    std::vector<experiments::EpisodeRecord> more = experiments::read_records(f);
+    std::vector<experiments::Record> more = experiments::read_records(f);
     records.insert(records.end(), std::make_move_iterator(more.begin()), std::make_move_iterator(more.end()));
   }
   for (const experiments::CampaignSummary& s : experiments::merge_records(records)) {

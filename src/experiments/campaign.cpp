@@ -63,6 +63,11 @@ json outcome_json(const report::EpisodeOutcome& o) {
           {"cycle_max_us", o.cycle_max_us}};
 }
 
+json query_json(const QueryOutcome& q) {
+  return {{"status", q.status},     {"line", q.line},         {"length", q.length},  {"optimal", q.optimal},
+          {"expanded", q.expanded}, {"fallback", q.fallback}, {"time_us", q.time_us}};
+}
+
 template <class T>
 T field(const json& j, const char* key) {
   if (!j.contains(key)) throw std::invalid_argument(std::string("no '") + key + "'");
@@ -89,14 +94,29 @@ report::EpisodeOutcome outcome_from_json(const json& j) {
   return o;
 }
 
+QueryOutcome query_from_json(const json& j) {
+  QueryOutcome q;
+  q.status = field<std::string>(j, "status");
+  const char* const known[] = {"optimal", "suboptimal", "failed", "invalid", "optimum_wrong"};
+  if (std::find(std::begin(known), std::end(known), q.status) == std::end(known))
+    throw std::invalid_argument("'status' must be optimal, suboptimal, failed, invalid or optimum_wrong");
+  q.line = field<int64_t>(j, "line");
+  q.length = field<double>(j, "length");
+  q.optimal = field<double>(j, "optimal");
+  q.expanded = field<double>(j, "expanded");
+  q.fallback = field<bool>(j, "fallback");
+  q.time_us = field<double>(j, "time_us");
+  return q;
+}
+
 /// The key of a group: the record's key without its index.
-std::string group_text(const EpisodeKey& k) {
-  EpisodeKey g = k;
+std::string group_text(const RecordKey& k) {
+  RecordKey g = k;
   g.index = 0;
   return g.text();
 }
 
-using Groups = std::map<std::string, std::map<size_t, const EpisodeRecord*>>;
+using Groups = std::map<std::string, std::map<size_t, const Record*>>;
 
 /// McNemar of each summary against the first evaluation of its suite, group and seed, on the
 /// indices both have.
@@ -104,7 +124,8 @@ void pair_with_first(std::vector<CampaignSummary>& out, const std::vector<std::s
                      const Groups& groups) {
   std::map<std::string, size_t> first;  // suite/group/seed -> its first summary
   for (size_t i = 0; i < out.size(); ++i) {
-    const EpisodeKey& k = out[i].key;
+    if (out[i].tally) continue;  // queries: not paired
+    const RecordKey& k = out[i].key;
     const auto [it, fresh] = first.try_emplace(k.suite + "/" + k.group + "/" + std::to_string(k.seed), i);
     if (fresh) continue;
     const auto& a = groups.at(order[it->second]);
@@ -134,7 +155,7 @@ Shard parse_shard(const std::string& text) {
   return s;
 }
 
-std::string EpisodeKey::text() const {
+std::string RecordKey::text() const {
   return suite + "/" + group + "/" + evaluation + "/" + std::to_string(seed) + "/" + params + "/" +
          std::to_string(index);
 }
@@ -150,20 +171,29 @@ std::string params_digest(const sim::NavigatorParams& p) {
   add_table(all, control::dwa_param_table(), p.dwa, "");
   add_table(all, sim::navigator_param_table(), p, "navigator.");
   add_table(all, sim::tracker_param_table(), p.tracker, "tracker.");
+  return hex_digest(all);
+}
+
+std::string hex_digest(const std::string& text) {
   char hex[17];
-  std::snprintf(hex, sizeof hex, "%016" PRIx64, fnv1a(all));
+  std::snprintf(hex, sizeof hex, "%016" PRIx64, fnv1a(text));
   return hex;
 }
 
-std::string record_json(const EpisodeRecord& r) {
+std::string record_json(const Record& r) {
   json j = {{"suite", r.key.suite}, {"group", r.key.group}, {"evaluation", r.key.evaluation},
             {"index", r.key.index}, {"seed", r.key.seed},   {"params", r.key.params},
-            {"split", r.split},     {"miss", r.miss},       {"outcome", outcome_json(r.outcome)}};
+            {"split", r.split},     {"miss", r.miss}};
+  if (r.query) {
+    j["query"] = query_json(*r.query);
+  } else {
+    j["outcome"] = outcome_json(r.outcome);
+  }
   if (r.score) j["score"] = *r.score;
   return j.dump();
 }
 
-EpisodeRecord record_from_json(const std::string& line) {
+Record record_from_json(const std::string& line) {
   json j;
   try {
     j = json::parse(line);
@@ -171,7 +201,7 @@ EpisodeRecord record_from_json(const std::string& line) {
     throw std::invalid_argument(std::string("not JSON: ") + e.what());
   }
   if (!j.is_object()) throw std::invalid_argument("a record is a JSON object");
-  EpisodeRecord r;
+  Record r;
   r.key.suite = field<std::string>(j, "suite");
   r.key.group = field<std::string>(j, "group");
   r.key.evaluation = field<std::string>(j, "evaluation");
@@ -181,17 +211,22 @@ EpisodeRecord record_from_json(const std::string& line) {
   r.split = field<std::string>(j, "split");
   r.miss = field<std::string>(j, "miss");
   if (j.contains("score")) r.score = field<double>(j, "score");
-  const json& o = j.contains("outcome") ? j.at("outcome") : json();
-  if (!o.is_object()) throw std::invalid_argument("no 'outcome' object");
-  r.outcome = outcome_from_json(o);
+  if (j.contains("query")) {
+    if (!j.at("query").is_object()) throw std::invalid_argument("'query' is of the wrong type");
+    r.query = query_from_json(j.at("query"));
+  } else {
+    const json& o = j.contains("outcome") ? j.at("outcome") : json();
+    if (!o.is_object()) throw std::invalid_argument("no 'outcome' object (nor 'query')");
+    r.outcome = outcome_from_json(o);
+  }
   if (r.split != "" && r.split != "tuning" && r.split != "held_out")
     throw std::invalid_argument("'split' must be \"\", \"tuning\" or \"held_out\", got '" + r.split + "'");
   return r;
 }
 
-std::vector<EpisodeRecord> read_records(const std::string& path, size_t* torn_tail) {
+std::vector<Record> read_records(const std::string& path, size_t* torn_tail) {
   const std::string text = io::read_text_file(path, kMaxRecordsBytes);
-  std::vector<EpisodeRecord> out;
+  std::vector<Record> out;
   size_t at = 0;
   int64_t line = 0;
   while (at < text.size()) {
@@ -214,10 +249,76 @@ std::vector<EpisodeRecord> read_records(const std::string& path, size_t* torn_ta
   return out;
 }
 
-std::vector<CampaignSummary> merge_records(const std::vector<EpisodeRecord>& records) {
+namespace {
+
+/// The summary of one group's records (in index order): an OutcomeSummary of episodes, or a
+/// Tally of queries.
+CampaignSummary summarize_group(const std::map<size_t, const Record*>& records) {
+  CampaignSummary s;
+  std::vector<report::EpisodeOutcome> all, tuning, held_out;
+  double score = 0.0;
+  int scored = 0;
+  const bool queries = records.begin()->second->query.has_value();
+  if (queries) s.tally.emplace();
+  for (const auto& [index, r] : records) {
+    if (r->query.has_value() != queries)
+      throw std::invalid_argument("the records of " + group_text(r->key) + " are episodes and queries");
+    s.key = r->key;
+    if (queries) {
+      s.tally->add(*r->query);
+      continue;
+    }
+    all.push_back(r->outcome);
+    if (r->split == "tuning") tuning.push_back(r->outcome);
+    if (r->split == "held_out") held_out.push_back(r->outcome);
+    if (r->score) score += *r->score, ++scored;
+    if (!r->miss.empty()) s.failures.emplace_back(index, r->miss);
+  }
+  s.key.index = 0;
+  if (queries) {
+    s.tally->planner = s.key.evaluation;
+    return s;
+  }
+  s.summary = report::summarize(all);
+  if (!tuning.empty() || !held_out.empty()) {
+    s.tuning = report::summarize(tuning);
+    s.held_out = report::summarize(held_out);
+  }
+  if (scored > 0) s.score = score / scored;
+  return s;
+}
+
+/// bench scen's totals: a planner's queries over every .scen file, where there is more than one.
+void add_scen_totals(std::vector<CampaignSummary>& out) {
+  std::vector<CampaignSummary> totals;
+  std::vector<int> files;
+  for (const CampaignSummary& s : out) {
+    if (!s.tally || s.key.suite != "scen") continue;
+    auto it = std::find_if(totals.begin(), totals.end(),
+                           [&](const CampaignSummary& t) { return t.key.evaluation == s.key.evaluation; });
+    if (it == totals.end()) {
+      CampaignSummary t;
+      t.key = {"scen", "all", s.key.evaluation, 0, 0, ""};
+      t.tally.emplace();
+      t.tally->planner = s.key.evaluation;
+      totals.push_back(std::move(t));
+      files.push_back(0);
+      it = totals.end() - 1;
+    }
+    it->tally->add(*s.tally);
+    ++files[size_t(it - totals.begin())];
+  }
+  for (size_t i = 0; i < totals.size(); ++i) {
+    if (files[i] > 1) out.push_back(std::move(totals[i]));
+  }
+}
+
+}  // namespace
+
+std::vector<CampaignSummary> merge_records(const std::vector<Record>& records) {
   std::vector<std::string> order;  // groups, as they first come
   Groups groups;                   // by index
-  for (const EpisodeRecord& r : records) {
+  for (const Record& r : records) {
     const std::string g = group_text(r.key);
     auto [it, fresh] = groups.try_emplace(g);
     if (fresh) order.push_back(g);
@@ -229,29 +330,9 @@ std::vector<CampaignSummary> merge_records(const std::vector<EpisodeRecord>& rec
     }
   }
   std::vector<CampaignSummary> out;
-  for (const std::string& g : order) {
-    CampaignSummary s;
-    std::vector<report::EpisodeOutcome> all, tuning, held_out;
-    double score = 0.0;
-    int scored = 0;
-    for (const auto& [index, r] : groups.at(g)) {
-      s.key = r->key;
-      all.push_back(r->outcome);
-      if (r->split == "tuning") tuning.push_back(r->outcome);
-      if (r->split == "held_out") held_out.push_back(r->outcome);
-      if (r->score) score += *r->score, ++scored;
-      if (!r->miss.empty()) s.failures.emplace_back(index, r->miss);
-    }
-    s.key.index = 0;
-    s.summary = report::summarize(all);
-    if (!tuning.empty() || !held_out.empty()) {
-      s.tuning = report::summarize(tuning);
-      s.held_out = report::summarize(held_out);
-    }
-    if (scored > 0) s.score = score / scored;
-    out.push_back(std::move(s));
-  }
+  for (const std::string& g : order) out.push_back(summarize_group(groups.at(g)));
   pair_with_first(out, order, groups);
+  add_scen_totals(out);
   return out;
 }
 

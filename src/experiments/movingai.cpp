@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <stdexcept>
 
@@ -81,42 +82,93 @@ std::string find_map(const std::string& scen, const std::vector<io::ScenQuery>& 
   throw io::ParseError(scen, 0, "cannot find its map (looked for" + list + "); pass --map");
 }
 
+void Tally::add(const QueryOutcome& q) {
+  ++queries;
+  times_us.push_back(q.time_us);
+  expanded_sum += q.expanded;
+  fallbacks += q.fallback ? 1 : 0;
+  if (q.status == "failed") {
+    ++failed;
+    return;
+  }
+  if (q.status == "invalid") ++invalid;
+  if (q.status == "optimum_wrong") {
+    ++optimum_wrong;
+    if (optimum_wrong_lines.size() < 5) optimum_wrong_lines.push_back(q.line);
+  }
+  if (q.status == "suboptimal") ++suboptimal;
+  if (q.status == "optimal") ++optimal;
+  const double ratio = q.optimal > 0.0 ? q.length / q.optimal : 1.0;
+  max_ratio = std::max(max_ratio, ratio);
+  ratio_sum += ratio;
+}
+
+std::string planner_digest(const PlannerEntry& e) {
+  const plan::PlannerOptions& o = e.options;
+  char text[512];
+  std::snprintf(
+      text, sizeof text,
+      "planner=%s\npruning=%d\nweight=%s\nweight_scale=%.17g\nheuristic=%s\nreopen=%d\nfallback=%d\n"
+      "defer_pruned=%d\nturn_penalty=%.17g\nbijps_fallback=%d\ntravel_multiplier=%.17g\ncostmap=%d\n",
+      e.planner.c_str(), o.improved.quadrant_pruning, plan::to_string(o.improved.weight),
+      o.improved.weight_scale, plan::to_string(o.improved.heuristic), o.improved.reopen, o.improved.fallback,
+      o.improved.defer_pruned, o.bijps.turn_penalty, o.bijps.fallback, o.cost.travel_multiplier,
+      o.cost.costmap != nullptr);
+  return hex_digest(text);
+}
+
+namespace {
+
+/// One query planned and judged: valid, and its length against the file's optimum.
+QueryOutcome plan_query(plan::GlobalPlanner& planner, const Grid& grid, const io::ScenQuery& q,
+                        double timeout_ms) {
+  plan::PlanQuery query;
+  query.start = io::from_movingai(q.start, grid.height());
+  query.goal = io::from_movingai(q.goal, grid.height());
+  query.time_budget = std::chrono::microseconds(int64_t(timeout_ms * 1000.0));
+  const plan::PlanResult r = planner.plan(query);
+  QueryOutcome o;
+  o.line = q.line;
+  o.optimal = q.optimal;
+  o.time_us = r.stats.search_us;
+  o.expanded = double(r.stats.expanded);
+  o.fallback = r.stats.fallback;
+  if (!r.ok()) {
+    o.status = "failed";
+    return o;
+  }
+  o.length = r.stats.length;
+  const double tol = std::max(1e-4, 1e-4 * q.optimal);
+  if (!plan::path_is_valid(grid, r.cells, query.start, query.goal)) {
+    o.status = "invalid";
+  } else if (r.stats.length < q.optimal - tol) {
+    o.status = "optimum_wrong";  // a valid path can be no shorter than the true optimum
+  } else if (r.stats.length > q.optimal + tol) {
+    o.status = "suboptimal";
+  } else {
+    o.status = "optimal";
+  }
+  return o;
+}
+
+}  // namespace
+
 Tally run_planner(const PlannerEntry& entry, const Grid& grid, const std::vector<io::ScenQuery>& queries,
-                  int64_t every, double timeout_ms) {
+                  int64_t every, double timeout_ms, const CampaignHooks& hooks, const std::string& group) {
   if (every < 1) throw std::invalid_argument("--every must be >= 1");
   auto planner = plan::make_planner(entry.planner, grid, entry.options);
   Tally t;
   t.planner = entry.label;
   t.times_us.reserve(queries.size());
-  for (size_t i = 0; i < queries.size(); i += size_t(every)) {
-    const io::ScenQuery& q = queries[i];
-    plan::PlanQuery query;
-    query.start = io::from_movingai(q.start, grid.height());
-    query.goal = io::from_movingai(q.goal, grid.height());
-    query.time_budget = std::chrono::microseconds(int64_t(timeout_ms * 1000.0));
-    const plan::PlanResult r = planner->plan(query);
-    ++t.queries;
-    t.times_us.push_back(r.stats.search_us);
-    t.expanded_sum += double(r.stats.expanded);
-    t.fallbacks += r.stats.fallback ? 1 : 0;
-    if (!r.ok()) {
-      ++t.failed;
-      continue;
-    }
-    const double tol = std::max(1e-4, 1e-4 * q.optimal);
-    if (!plan::path_is_valid(grid, r.cells, query.start, query.goal)) {
-      ++t.invalid;
-    } else if (r.stats.length < q.optimal - tol) {
-      ++t.optimum_wrong;  // a valid path can be no shorter than the true optimum
-      if (t.optimum_wrong_lines.size() < 5) t.optimum_wrong_lines.push_back(q.line);
-    } else if (r.stats.length > q.optimal + tol) {
-      ++t.suboptimal;
-    } else {
-      ++t.optimal;
-    }
-    const double ratio = q.optimal > 0.0 ? r.stats.length / q.optimal : 1.0;
-    t.max_ratio = std::max(t.max_ratio, ratio);
-    t.ratio_sum += ratio;
+  Record r;
+  r.key = {"scen", group, entry.label, 0, 0, hooks.on_record || hooks.recorded ? planner_digest(entry) : ""};
+  size_t k = 0;  // the queries run so far, for the shard
+  for (size_t i = 0; i < queries.size(); i += size_t(every), ++k) {
+    r.key.index = size_t(queries[i].line);
+    if (!hooks.shard.has(k) || (hooks.recorded && hooks.recorded(r.key))) continue;
+    r.query = plan_query(*planner, grid, queries[i], timeout_ms);
+    t.add(*r.query);
+    if (hooks.on_record) hooks.on_record(r);
   }
   return t;
 }
@@ -133,7 +185,8 @@ std::vector<std::string> scen_files(const std::string& path) {
 }
 
 ScenFileResult run_scen_file(const std::string& file, const std::string& map,
-                             const std::vector<PlannerEntry>& planners, int64_t every, double timeout_ms) {
+                             const std::vector<PlannerEntry>& planners, int64_t every, double timeout_ms,
+                             const CampaignHooks& hooks) {
   if (every < 1) throw std::invalid_argument("--every must be >= 1");
   const std::vector<io::ScenQuery> queries = io::read_scen(file);
   ScenFileResult out;
@@ -152,7 +205,8 @@ ScenFileResult run_scen_file(const std::string& file, const std::string& map,
   out.height = grid.height();
   out.queries = queries.size();
   for (const PlannerEntry& p : planners)
-    out.tallies.push_back(run_planner(p, grid, queries, every, timeout_ms));
+    out.tallies.push_back(
+        run_planner(p, grid, queries, every, timeout_ms, hooks, fs::path(file).filename().string()));
   return out;
 }
 

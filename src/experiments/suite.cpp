@@ -9,6 +9,7 @@
 
 #include "gridnav/config/dwa_params.hpp"
 #include "gridnav/config/scenario.hpp"
+#include "gridnav/experiments/campaign.hpp"
 #include "gridnav/io/error.hpp"
 
 namespace gridnav::experiments {
@@ -101,11 +102,11 @@ const char* miss_reason(const sim::EpisodeResult& r) { return r.collision ? "col
 namespace {
 
 /// The set's indices this run makes: the shard's, less those recorded.
-std::vector<size_t> campaign_slice(const EpisodeSet& set, const EpisodeKey& key, const RunOptions& o) {
+std::vector<size_t> campaign_slice(const EpisodeSet& set, const RecordKey& key, const RunOptions& o) {
   std::vector<size_t> out;
   for (size_t k = 0; k < set.indices.size(); ++k) {
     if (!o.shard.has(k)) continue;
-    EpisodeKey episode = key;
+    RecordKey episode = key;
     episode.index = set.indices[k];
     if (o.recorded && o.recorded(episode)) continue;
     out.push_back(set.indices[k]);
@@ -116,7 +117,7 @@ std::vector<size_t> campaign_slice(const EpisodeSet& set, const EpisodeKey& key,
 }  // namespace
 
 Episodes run_episodes(const EpisodeSet& set, const sim::NavigatorParams& navigator, const RunOptions& o) {
-  EpisodeKey key = set.key;
+  RecordKey key = set.key;
   key.params = params_digest(navigator);
   Episodes out;
   out.indices = campaign_slice(set, key, o);
@@ -140,7 +141,7 @@ Episodes run_episodes(const EpisodeSet& set, const sim::NavigatorParams& navigat
         result.trace.clear();
         result.plans.clear();
         if (!o.on_record) return;
-        EpisodeRecord r;
+        Record r;
         r.key = key;
         r.key.index = index;
         r.split = set.split_of ? set.split_of(index) : "";

@@ -919,8 +919,8 @@ class Campaign(unittest.TestCase):
                 f.write("".join(lines[:20]) + lines[20][:50])
             code, _, err = run(*self.DYNAMIC, "--jsonl", part, "--resume")
             self.assertEqual(code, 0, err)
-            self.assertIn("20 episodes recorded in", err)
-            self.assertIn("this run's 16 episodes", err)
+            self.assertIn("20 records in", err)
+            self.assertIn("this run's 16 episodes or queries", err)
             self.assertEqual(run("bench", "merge", part)[1], run("bench", "merge", whole)[1])
             code, _, err = run(*self.DYNAMIC, "--jsonl", part, "--resume")  # nothing left to run
             self.assertEqual(code, 0, err)
@@ -942,6 +942,33 @@ class Campaign(unittest.TestCase):
             p = subprocess.run(["bash", script], cwd=d, env=env, capture_output=True, text=True)
             self.assertNotEqual(p.returncode, 0)  # not an array task
             self.assertIn("job array", p.stderr)
+
+    def test_scen_queries_shard_and_merge_with_the_totals(self):
+        with tempfile.TemporaryDirectory() as d:
+            for name in ("arena", "arena2"):  # two .scen files: the merge adds the total a planner
+                shutil.copy(ARENA, os.path.join(d, name + ".map"))
+                with open(ARENA_SCEN) as f, open(os.path.join(d, name + ".map.scen"), "w") as g:
+                    g.write(f.read().replace("arena.map", name + ".map"))
+            scen = ("bench", "scen", d, "--planners", "astar,jps", "--every", "3")
+            whole = os.path.join(d, "all.jsonl")
+            code, out, err = run(*scen, "--json", "--jsonl", whole)
+            self.assertEqual(code, 0, err)
+            single = [json.loads(l) for l in out.splitlines()]
+            with open(whole) as f:
+                records = [json.loads(l) for l in f]
+            self.assertEqual(len(records), 2 * 2 * math.ceil(len(scen_queries(ARENA_SCEN)) / 3))
+            self.assertEqual(records[0]["query"]["status"], "optimal")
+            files = self.shards(os.path.join(d), scen, n=3)
+            self.assertEqual(run("bench", "merge", whole)[1], run("bench", "merge", *files)[1])
+            merged = [json.loads(l) for l in run("bench", "merge", "--json", *files)[1].splitlines()]
+            self.assertEqual([(m["scen"], m["planner"]) for m in merged],
+                             [(r["scen"], r["planner"]) for r in single])  # the files', then "all"
+            for m, r in zip(merged, single):
+                for k, v in r.items():
+                    if k not in ("mean_us", "p95_us"):
+                        self.assertEqual(m[k], v, k)
+            timed = json.loads(run("bench", "merge", "--json", "--timing", whole)[1].splitlines()[0])
+            self.assertGreater(timed["mean_us"], 0.0)
 
     def test_bad_flags_and_records_are_named(self):
         with tempfile.TemporaryDirectory() as d:

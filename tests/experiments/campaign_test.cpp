@@ -14,6 +14,7 @@
 
 #include "gridnav/experiments/barn.hpp"
 #include "gridnav/experiments/dynamic.hpp"
+#include "gridnav/experiments/movingai.hpp"
 #include "gridnav/io/error.hpp"
 
 namespace gridnav::experiments {
@@ -63,8 +64,8 @@ TEST(ParamsDigest, TellsNavigatorsApartByEveryParameter) {
   EXPECT_NE(params_digest(dynamic_navigator(false)), params_digest(a));
 }
 
-EpisodeRecord some_record() {
-  EpisodeRecord r;
+Record some_record() {
+  Record r;
   r.key = {"barn", "unknown", "improved", 17, 0, "0123456789abcdef"};
   r.split = "held_out";
   r.score = 0.1 + 0.2;
@@ -82,8 +83,8 @@ EpisodeRecord some_record() {
 }
 
 TEST(Records, ReadBackExactly) {
-  const EpisodeRecord r = some_record();
-  const EpisodeRecord back = record_from_json(record_json(r));
+  const Record r = some_record();
+  const Record back = record_from_json(record_json(r));
   EXPECT_EQ(back.key, r.key);
   EXPECT_EQ(back.split, r.split);
   EXPECT_EQ(back.score, r.score);
@@ -132,9 +133,9 @@ TEST(Records, ATornLastLineIsLeftOutOnlyWhenAsked) {
 }
 
 TEST(Merge, RefusesARecordThatComesTwice) {
-  EpisodeRecord a = some_record();
+  Record a = some_record();
   a.source = "a.jsonl:3";
-  EpisodeRecord b = a;
+  Record b = a;
   b.source = "b.jsonl:1";
   try {
     merge_records({a, b});
@@ -145,8 +146,8 @@ TEST(Merge, RefusesARecordThatComesTwice) {
 }
 
 /// The dynamic suite's records, run in `shards` shards (all collected in shard order).
-std::vector<EpisodeRecord> dynamic_records(size_t shards, std::vector<DynamicLevelResult>* whole = nullptr) {
-  std::vector<EpisodeRecord> out;
+std::vector<Record> dynamic_records(size_t shards, std::vector<DynamicLevelResult>* whole = nullptr) {
+  std::vector<Record> out;
   auto navigator = [](const Evaluation& e) { return evaluation_navigator(e, dynamic_navigator); };
   for (size_t i = 1; i <= shards; ++i) {
     DynamicSuiteOptions o;
@@ -154,8 +155,8 @@ std::vector<EpisodeRecord> dynamic_records(size_t shards, std::vector<DynamicLev
     o.seed = 3;
     o.jobs = 2;
     o.shard = {i, shards};
-    std::vector<EpisodeRecord> mine;
-    o.on_record = [&](const EpisodeRecord& r) { mine.push_back(r); };
+    std::vector<Record> mine;
+    o.on_record = [&](const Record& r) { mine.push_back(r); };
     const auto results = dynamic_suite(evaluations("both"), navigator, o);
     if (whole != nullptr) *whole = results;
     out.insert(out.end(), mine.begin(), mine.end());
@@ -165,7 +166,7 @@ std::vector<EpisodeRecord> dynamic_records(size_t shards, std::vector<DynamicLev
 
 TEST(Merge, ShardsGiveTheUnshardedRunsSummaries) {
   std::vector<DynamicLevelResult> run;
-  const std::vector<EpisodeRecord> one = dynamic_records(1, &run);
+  const std::vector<Record> one = dynamic_records(1, &run);
   ASSERT_EQ(one.size(), 2u * 3u * 5u);
   const auto merged = merge_records(one);
   ASSERT_EQ(merged.size(), run.size());
@@ -204,19 +205,59 @@ TEST(Resume, WhatIsRecordedIsNotRunAgain) {
   o.count = 4;
   o.jobs = 2;
   std::set<std::string> done;
-  std::vector<EpisodeRecord> first;
-  o.on_record = [&](const EpisodeRecord& r) { first.push_back(r); };
+  std::vector<Record> first;
+  o.on_record = [&](const Record& r) { first.push_back(r); };
   dynamic_suite(evaluations("improved"), navigator, o);
   for (size_t i = 0; i < first.size(); i += 2) done.insert(first[i].key.text());
-  o.recorded = [&](const EpisodeKey& k) { return done.count(k.text()) > 0; };
-  std::vector<EpisodeRecord> second;
-  o.on_record = [&](const EpisodeRecord& r) { second.push_back(r); };
+  o.recorded = [&](const RecordKey& k) { return done.count(k.text()) > 0; };
+  std::vector<Record> second;
+  o.on_record = [&](const Record& r) { second.push_back(r); };
   const auto results = dynamic_suite(evaluations("improved"), navigator, o);
   EXPECT_EQ(second.size(), first.size() - done.size());
-  for (const EpisodeRecord& r : second) EXPECT_EQ(done.count(r.key.text()), 0u);
+  for (const Record& r : second) EXPECT_EQ(done.count(r.key.text()), 0u);
   size_t run = 0;
   for (const auto& r : results) run += r.worlds.size();
   EXPECT_EQ(run, second.size());
+}
+
+TEST(Merge, ScenQueriesInShardsGiveTheUnshardedTallies) {
+  const std::string arena = std::string(GRIDNAV_TEST_DATA) + "/movingai/arena.map.scen";
+  const std::vector<PlannerEntry> planners = {{"astar", "astar", {}}, {"jps", "jps", {}}};
+  const ScenFileResult whole = run_scen_file(arena, "", planners, 2, 0.0);
+  std::vector<Record> records;
+  for (size_t i = 1; i <= 3; ++i) {
+    CampaignHooks hooks;
+    hooks.shard = {i, 3};
+    hooks.on_record = [&](const Record& r) { records.push_back(record_from_json(record_json(r))); };
+    run_scen_file(arena, "", planners, 2, 0.0, hooks);
+  }
+  const auto merged = merge_records(records);
+  ASSERT_EQ(merged.size(), 2u);  // one file: no total
+  for (size_t p = 0; p < 2; ++p) {
+    ASSERT_TRUE(merged[p].tally.has_value());
+    const Tally& a = whole.tallies[p];
+    const Tally& b = *merged[p].tally;
+    EXPECT_EQ(merged[p].key.group, "arena.map.scen");
+    EXPECT_EQ(b.planner, a.planner);
+    EXPECT_EQ(b.queries, a.queries);
+    EXPECT_EQ(b.optimal, a.optimal);
+    EXPECT_EQ(b.failed, a.failed);
+    EXPECT_EQ(b.mean_ratio(), a.mean_ratio());
+    EXPECT_EQ(b.max_ratio, a.max_ratio);
+    EXPECT_EQ(b.mean_expanded(), a.mean_expanded());
+    EXPECT_FALSE(merged[p].paired.has_value());
+  }
+  records.push_back(records.front());
+  records.back().key.group = "other.map.scen";  // astar on a second file: astar's total
+  const auto more = merge_records(records);
+  ASSERT_EQ(more.size(), 2u + 1u + 1u);
+  EXPECT_EQ(more.back().key.group, "all");
+  EXPECT_EQ(more.back().tally->queries, whole.tallies[0].queries + 1);
+  Record episode = some_record();  // episodes and queries in one group are refused
+  episode.key = records.front().key;
+  episode.key.index = 100000;
+  records.push_back(episode);
+  EXPECT_THROW(merge_records(records), std::invalid_argument);
 }
 
 TEST(Records, BarnRecordsCarryTheScoreAndTheSplit) {
@@ -225,8 +266,8 @@ TEST(Records, BarnRecordsCarryTheScoreAndTheSplit) {
   data.meta.assign(2, io::BarnMeta{26, 0, 18, 29, 10.0});
   BarnSuiteOptions o;
   o.jobs = 2;
-  std::vector<EpisodeRecord> records;
-  o.on_record = [&](const EpisodeRecord& r) { records.push_back(r); };
+  std::vector<Record> records;
+  o.on_record = [&](const Record& r) { records.push_back(r); };
   auto navigator = [](const Evaluation& e) { return evaluation_navigator(e, barn_navigator); };
   const auto r = barn_suite(data, evaluations("improved"), navigator, o);
   ASSERT_EQ(records.size(), 2u);

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "gridnav/core/grid.hpp"
+#include "gridnav/experiments/record.hpp"
 #include "gridnav/io/movingai.hpp"
 #include "gridnav/plan/planner.hpp"
 
@@ -42,6 +43,8 @@ struct Tally {
 
   /// Adds another set's figures (the lines of the first few wrong optima are not merged).
   void add(const Tally& o);
+  /// Counts one query.
+  void add(const QueryOutcome& q);
   int64_t answered() const { return queries - failed; }
   double mean_ratio() const { return answered() > 0 ? ratio_sum / double(answered()) : 0.0; }
   double mean_us() const;
@@ -53,10 +56,18 @@ struct Tally {
 /// without ".scen". Throws io::ParseError naming what was tried.
 std::string find_map(const std::string& scen, const std::vector<io::ScenQuery>& queries);
 
+/// 16 hex digits of a hash of every option of a planner entry (its planner's name and each
+/// field of PlannerOptions but the costmap): the same digest is the same planner.
+std::string planner_digest(const PlannerEntry& entry);
+
 /// Every `every`-th query (from the first) with one planner, a time budget of timeout_ms a query
-/// (0: none); each path checked for validity and its length against the optimum.
+/// (0: none); each path checked for validity and its length against the optimum. With `hooks`,
+/// only the queries of hooks.shard (the k-th query run is shard k mod N + 1's) that hooks.recorded
+/// does not have, each one's record (suite "scen", group `group`, the entry's label, the query's
+/// .scen line as index) to hooks.on_record.
 Tally run_planner(const PlannerEntry& entry, const Grid& grid, const std::vector<io::ScenQuery>& queries,
-                  int64_t every, double timeout_ms);
+                  int64_t every, double timeout_ms, const CampaignHooks& hooks = {},
+                  const std::string& group = "");
 
 /// The .scen files of `path`: the file itself, or every .scen under the directory, sorted.
 /// Throws std::invalid_argument for a directory without one.
@@ -73,8 +84,9 @@ struct ScenFileResult {
 
 /// Reads `file` and its map (`map`, or find_map's), checks that every query fits the map, then
 /// runs each planner (run_planner). Throws io::ParseError for a bad file or a query for another
-/// map size, std::invalid_argument for every < 1.
+/// map size, std::invalid_argument for every < 1. The records' group is the file's name.
 ScenFileResult run_scen_file(const std::string& file, const std::string& map,
-                             const std::vector<PlannerEntry>& planners, int64_t every, double timeout_ms);
+                             const std::vector<PlannerEntry>& planners, int64_t every, double timeout_ms,
+                             const CampaignHooks& hooks = {});
 
 }  // namespace gridnav::experiments

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "gridnav/experiments/campaign.hpp"
+#include "gridnav/experiments/record.hpp"
 #include "gridnav/sim/episode.hpp"
 #include "gridnav/sim/navigator.hpp"
 #include "gridnav/sim/world.hpp"
@@ -75,20 +75,13 @@ struct SuiteMiss {
 };
 
 /// How a suite runs its episodes.
-struct RunOptions {
+struct RunOptions : CampaignHooks {               // and shard, recorded, on_record (record.hpp)
   int jobs = 0;                                   // threads (0: all cores)
   bool record_traces = false;                     // the misses' results keep their traces
   std::function<void(const SuiteMiss&)> on_miss;  // each episode not reached (from a worker)
   bool all_episodes = false;                      // on_miss for the episodes reached too
   /// Progress of one evaluation on one set of worlds: (label, done, count); may throw to stop.
   std::function<void(const std::string&, size_t, size_t)> progress;
-  // Campaigns (campaign.hpp):
-  Shard shard;  // only this slice of every set of worlds is run
-  /// Resume: true for an episode recorded already, which is then not run again.
-  std::function<bool(const EpisodeKey&)> recorded;
-  /// Each episode's record, from the worker that ran it, one call at a time; what it throws
-  /// stops the suite as an episode's exception does.
-  std::function<void(const EpisodeRecord&)> on_record;
 };
 
 /// A world and its episode, and where it was read from.
@@ -103,7 +96,7 @@ struct WorldCase {
 /// BARN world or MRPB case), and how its campaign record is made.
 struct EpisodeSet {
   std::string label;            // for progress: "improved DWA, hard"
-  EpisodeKey key;               // suite, group, evaluation, seed (run_episodes sets index and params)
+  RecordKey key;                // suite, group, evaluation, seed (run_episodes sets index and params)
   std::vector<size_t> indices;  // every episode of the set, in order
   std::function<WorldCase(size_t)> world_of;                          // by index
   std::function<std::string(size_t)> name_of;                         // for on_miss: LEVEL_INDEX_EVALUATION
