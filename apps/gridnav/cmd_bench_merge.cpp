@@ -12,6 +12,7 @@
 #include "common.hpp"
 #include "gridnav/experiments/campaign.hpp"
 #include "gridnav/experiments/movingai.hpp"
+#include "suites.hpp"
 
 namespace gridnav::app {
 namespace {
@@ -41,6 +42,7 @@ nlohmann::json tally_json(const experiments::CampaignSummary& s, bool timing) {
 
 nlohmann::json summary_json(const experiments::CampaignSummary& s, bool timing) {
   if (s.tally) return tally_json(s, timing);
+  if (s.paths) return smooth_tally_json(*s.paths);  // as bench smooth --json prints it
   auto outcome = [&](const report::OutcomeSummary& o) {
     nlohmann::json j = outcome_json(o);
     if (!timing) {
@@ -77,8 +79,20 @@ void print_tally(const nlohmann::json& j) {
   fmt::print("\n");
 }
 
+void print_paths(const nlohmann::json& j) {
+  fmt::print(
+      "smooth, {}: {} paths, radius {:.3f} cells, {} violations, {} fallbacks, {} repaired, length {:+.3f}% "
+      "median "
+      "{:+.3f}% max, margin {:.4f} cells, median max curvature {:.3f} / cell\n",
+      j["suite"].get<std::string>(), j["paths"].get<int64_t>(), j["radius_cells"].get<double>(),
+      j["violations"].get<int64_t>(), j["fallbacks"].get<int64_t>(), j["repaired"].get<int64_t>(),
+      100 * j["median_increase"].get<double>(), 100 * j["max_increase"].get<double>(),
+      j["least_margin_cells"].get<double>(), j["median_max_curvature"].get<double>());
+}
+
 void print_text(const nlohmann::json& j) {
   if (j.contains("scen")) return print_tally(j);
+  if (j.contains("paths")) return print_paths(j);
   fmt::print("{}, {}, {} DWA (seed {}, parameters {}), {} episodes: {}, mean time {:.1f} s\n",
              j["suite"].get<std::string>(), j["group"].get<std::string>(), j["dwa"].get<std::string>(),
              j["seed"].get<uint64_t>(), j["params"].get<std::string>(), j["worlds"].get<int>(),

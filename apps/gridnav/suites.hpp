@@ -6,8 +6,16 @@
 #include <vector>
 
 #include "campaign.hpp"
+#include "gridnav/experiments/smoothing.hpp"
 
 namespace gridnav::app {
+
+// ---- smoothing ----
+
+/// A suite's row of `bench smooth --json` (and `bench merge`): suite, radius_cells, paths,
+/// violations, fallbacks, repaired, least_margin_cells, median_increase, max_increase,
+/// median_max_curvature.
+nlohmann::json smooth_tally_json(const experiments::SmoothTally& t);
 
 // ---- BARN ----
 

@@ -68,6 +68,14 @@ json query_json(const QueryOutcome& q) {
           {"expanded", q.expanded}, {"fallback", q.fallback}, {"time_us", q.time_us}};
 }
 
+json smooth_json(const SmoothOutcome& o) {
+  json j = {{"no_path", o.no_path},     {"fallback", o.fallback},         {"repaired", o.repaired},
+            {"violation", o.violation}, {"radius_cells", o.radius_cells}, {"margin_cells", o.margin_cells},
+            {"increase", o.increase}};
+  if (o.curvature) j["curvature"] = *o.curvature;
+  return j;
+}
+
 template <class T>
 T field(const json& j, const char* key) {
   if (!j.contains(key)) throw std::invalid_argument(std::string("no '") + key + "'");
@@ -109,6 +117,19 @@ QueryOutcome query_from_json(const json& j) {
   return q;
 }
 
+SmoothOutcome smooth_from_json(const json& j) {
+  SmoothOutcome o;
+  o.no_path = field<bool>(j, "no_path");
+  o.fallback = field<bool>(j, "fallback");
+  o.repaired = field<bool>(j, "repaired");
+  o.violation = field<bool>(j, "violation");
+  o.radius_cells = field<double>(j, "radius_cells");
+  o.margin_cells = field<double>(j, "margin_cells");
+  o.increase = field<double>(j, "increase");
+  if (j.contains("curvature")) o.curvature = field<double>(j, "curvature");
+  return o;
+}
+
 /// The key of a group: the record's key without its index.
 std::string group_text(const RecordKey& k) {
   RecordKey g = k;
@@ -124,7 +145,7 @@ void pair_with_first(std::vector<CampaignSummary>& out, const std::vector<std::s
                      const Groups& groups) {
   std::map<std::string, size_t> first;  // suite/group/seed -> its first summary
   for (size_t i = 0; i < out.size(); ++i) {
-    if (out[i].tally) continue;  // queries: not paired
+    if (out[i].tally || out[i].paths) continue;  // queries and paths: not paired
     const RecordKey& k = out[i].key;
     const auto [it, fresh] = first.try_emplace(k.suite + "/" + k.group + "/" + std::to_string(k.seed), i);
     if (fresh) continue;
@@ -186,6 +207,8 @@ std::string record_json(const Record& r) {
             {"split", r.split},     {"miss", r.miss}};
   if (r.query) {
     j["query"] = query_json(*r.query);
+  } else if (r.smooth) {
+    j["smooth"] = smooth_json(*r.smooth);
   } else {
     j["outcome"] = outcome_json(r.outcome);
   }
@@ -214,6 +237,9 @@ Record record_from_json(const std::string& line) {
   if (j.contains("query")) {
     if (!j.at("query").is_object()) throw std::invalid_argument("'query' is of the wrong type");
     r.query = query_from_json(j.at("query"));
+  } else if (j.contains("smooth")) {
+    if (!j.at("smooth").is_object()) throw std::invalid_argument("'smooth' is of the wrong type");
+    r.smooth = smooth_from_json(j.at("smooth"));
   } else {
     const json& o = j.contains("outcome") ? j.at("outcome") : json();
     if (!o.is_object()) throw std::invalid_argument("no 'outcome' object (nor 'query')");
@@ -251,33 +277,20 @@ std::vector<Record> read_records(const std::string& path, size_t* torn_tail) {
 
 namespace {
 
-/// The summary of one group's records (in index order): an OutcomeSummary of episodes, or a
-/// Tally of queries.
-CampaignSummary summarize_group(const std::map<size_t, const Record*>& records) {
-  CampaignSummary s;
+enum class Kind { Episode, Query, Path };
+Kind kind_of(const Record& r) { return r.query ? Kind::Query : r.smooth ? Kind::Path : Kind::Episode; }
+
+/// The OutcomeSummary of one group's episodes (in index order), its splits, score and failures.
+void summarize_episodes(const std::map<size_t, const Record*>& records, CampaignSummary& s) {
   std::vector<report::EpisodeOutcome> all, tuning, held_out;
   double score = 0.0;
   int scored = 0;
-  const bool queries = records.begin()->second->query.has_value();
-  if (queries) s.tally.emplace();
   for (const auto& [index, r] : records) {
-    if (r->query.has_value() != queries)
-      throw std::invalid_argument("the records of " + group_text(r->key) + " are episodes and queries");
-    s.key = r->key;
-    if (queries) {
-      s.tally->add(*r->query);
-      continue;
-    }
     all.push_back(r->outcome);
     if (r->split == "tuning") tuning.push_back(r->outcome);
     if (r->split == "held_out") held_out.push_back(r->outcome);
     if (r->score) score += *r->score, ++scored;
     if (!r->miss.empty()) s.failures.emplace_back(index, r->miss);
-  }
-  s.key.index = 0;
-  if (queries) {
-    s.tally->planner = s.key.evaluation;
-    return s;
   }
   s.summary = report::summarize(all);
   if (!tuning.empty() || !held_out.empty()) {
@@ -285,31 +298,68 @@ CampaignSummary summarize_group(const std::map<size_t, const Record*>& records) 
     s.held_out = report::summarize(held_out);
   }
   if (scored > 0) s.score = score / scored;
+}
+
+/// The summary of one group's records (in index order): episodes, queries or smoothed paths.
+CampaignSummary summarize_group(const std::map<size_t, const Record*>& records) {
+  CampaignSummary s;
+  s.key = records.begin()->second->key;
+  s.key.index = 0;
+  const Kind kind = kind_of(*records.begin()->second);
+  for (const auto& [index, r] : records) {
+    if (kind_of(*r) != kind)
+      throw std::invalid_argument("the records of " + group_text(r->key) + " are of more than one kind");
+  }
+  if (kind == Kind::Episode) {
+    summarize_episodes(records, s);
+  } else if (kind == Kind::Query) {
+    s.tally.emplace();
+    s.tally->planner = s.key.evaluation;
+    for (const auto& [index, r] : records) s.tally->add(*r->query);
+  } else {
+    s.paths.emplace();
+    s.paths->suite = s.key.group;
+    for (const auto& [index, r] : records) s.paths->add(*r->smooth);
+  }
   return s;
 }
 
-/// bench scen's totals: a planner's queries over every .scen file, where there is more than one.
-void add_scen_totals(std::vector<CampaignSummary>& out) {
+/// The totals the suites print after their files: bench scen's a planner over every .scen file
+/// (where there is more than one), bench smooth's over the Moving AI files; each after the last
+/// summary of its suite.
+void add_totals(std::vector<CampaignSummary>& out) {
   std::vector<CampaignSummary> totals;
-  std::vector<int> files;
-  for (const CampaignSummary& s : out) {
-    if (!s.tally || s.key.suite != "scen") continue;
-    auto it = std::find_if(totals.begin(), totals.end(),
-                           [&](const CampaignSummary& t) { return t.key.evaluation == s.key.evaluation; });
+  std::vector<size_t> files, after;  // per total: its groups, and the summary it goes after
+  for (size_t i = 0; i < out.size(); ++i) {
+    const CampaignSummary& s = out[i];
+    const bool scen = s.tally && s.key.suite == "scen";
+    if (!scen && !(s.paths && s.key.suite == "smooth-movingai")) continue;
+    auto it = std::find_if(totals.begin(), totals.end(), [&](const CampaignSummary& t) {
+      return t.key.suite == s.key.suite && t.key.evaluation == s.key.evaluation;
+    });
     if (it == totals.end()) {
       CampaignSummary t;
-      t.key = {"scen", "all", s.key.evaluation, 0, 0, ""};
-      t.tally.emplace();
-      t.tally->planner = s.key.evaluation;
+      t.key = {s.key.suite, scen ? "all" : "movingai (all files)", s.key.evaluation, 0, 0, ""};
+      if (scen) t.tally.emplace().planner = s.key.evaluation;
+      if (!scen) t.paths.emplace().suite = t.key.group;
       totals.push_back(std::move(t));
       files.push_back(0);
+      after.push_back(0);
       it = totals.end() - 1;
     }
-    it->tally->add(*s.tally);
-    ++files[size_t(it - totals.begin())];
+    const size_t k = size_t(it - totals.begin());
+    if (scen) it->tally->add(*s.tally);
+    if (!scen) it->paths->add(*s.paths), it->paths->radius_cells = s.paths->radius_cells;
+    ++files[k];
   }
-  for (size_t i = 0; i < totals.size(); ++i) {
-    if (files[i] > 1) out.push_back(std::move(totals[i]));
+  for (size_t k = 0; k < totals.size(); ++k) {  // after the suite's last summary
+    for (size_t i = 0; i < out.size(); ++i) {
+      if (out[i].key.suite == totals[k].key.suite) after[k] = i;
+    }
+  }
+  for (size_t k = totals.size(); k-- > 0;) {  // from the last, so that the indices stay right
+    if (totals[k].tally && files[k] < 2) continue;
+    out.insert(out.begin() + std::ptrdiff_t(after[k]) + 1, std::move(totals[k]));
   }
 }
 
@@ -332,7 +382,7 @@ std::vector<CampaignSummary> merge_records(const std::vector<Record>& records) {
   std::vector<CampaignSummary> out;
   for (const std::string& g : order) out.push_back(summarize_group(groups.at(g)));
   pair_with_first(out, order, groups);
-  add_scen_totals(out);
+  add_totals(out);
   return out;
 }
 

@@ -970,6 +970,17 @@ class Campaign(unittest.TestCase):
             timed = json.loads(run("bench", "merge", "--json", "--timing", whole)[1].splitlines()[0])
             self.assertGreater(timed["mean_us"], 0.0)
 
+    def test_smooth_paths_merge_to_the_runs_own_json_rows(self):
+        with tempfile.TemporaryDirectory() as d:
+            smooth = ("bench", "smooth", "--data", DATA, "--every", "2")
+            whole = os.path.join(d, "all.jsonl")
+            code, out, err = run(*smooth, "--json", "--jsonl", whole)
+            self.assertEqual(code, 0, err)
+            files = self.shards(d, smooth)
+            self.assertEqual(run("bench", "merge", "--json", *files)[1], out)  # byte-identical
+            with open(whole) as f:
+                self.assertEqual(json.loads(f.readline())["suite"], "smooth-movingai")
+
     def test_bad_flags_and_records_are_named(self):
         with tempfile.TemporaryDirectory() as d:
             code, _, err = run("bench", "dynamic", "--count", "1", "--resume")

@@ -9,6 +9,7 @@
 
 #include "gridnav/experiments/movingai.hpp"
 #include "gridnav/experiments/record.hpp"
+#include "gridnav/experiments/smoothing.hpp"
 #include "gridnav/report/stats.hpp"
 #include "gridnav/sim/navigator.hpp"
 
@@ -25,6 +26,7 @@ struct CampaignSummary {
   RecordKey key;  // index 0; for the total over a suite's .scen files, group "all" and params ""
   report::OutcomeSummary summary;                          // of episodes
   std::optional<Tally> tally;                              // of queries (bench scen): then `summary` is empty
+  std::optional<SmoothTally> paths;                        // of smoothed paths (bench smooth): the same
   std::optional<report::OutcomeSummary> tuning, held_out;  // where the records have splits
   std::optional<double> score;                             // the mean of the records' scores
   std::vector<std::pair<size_t, std::string>> failures;    // (index, miss) in index order
@@ -36,9 +38,10 @@ struct CampaignSummary {
 /// The summaries of a set of records, each group's episodes in index order, the summaries in the
 /// order their first records come. The records of shards 1..N (in that order) of a run merge to
 /// exactly the summaries of the unsharded run. Throws std::invalid_argument naming the key (and
-/// the sources) of a record that comes twice, and a set with both episodes and queries. The
-/// queries of more than one .scen file also get a total a planner (group "all"), after the rest,
-/// as bench scen prints it.
+/// the sources) of a record that comes twice, and a set with records of more than one kind. The
+/// queries of more than one .scen file also get a total a planner (group "all") and the smoothed
+/// paths of the Moving AI files theirs ("movingai (all files)"), each after the last summary of
+/// its suite, as bench scen and bench smooth print them.
 std::vector<CampaignSummary> merge_records(const std::vector<Record>& records);
 
 }  // namespace gridnav::experiments

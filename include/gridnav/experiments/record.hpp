@@ -23,7 +23,7 @@ Shard parse_shard(const std::string& text);
 
 /// What made one episode or query. Two records with the same key are the same episode.
 struct RecordKey {
-  std::string suite;       // dynamic | phases | barn | mrpb | scen
+  std::string suite;       // dynamic | phases | barn | mrpb | scen | smooth-movingai | smooth-barn
   std::string group;       // its set of worlds: the level, the scenario, the BARN field (known or
                            // unknown), the MRPB scenes, the .scen file's name
   std::string evaluation;  // classic, improved, an ablation; the planner's label
@@ -46,14 +46,26 @@ struct QueryOutcome {
   double time_us = 0.0;
 };
 
+/// One smoothed path's outcome (bench smooth), as a SmoothTally counts it.
+struct SmoothOutcome {
+  bool no_path = false;  // the planner found none: nothing smoothed, not counted
+  bool fallback = false, repaired = false;
+  bool violation = false;           // the curve closer than the radius (dense check or its own)
+  double radius_cells = 0.0;        // the robot's
+  double margin_cells = 0.0;        // the dense check's least clearance less the radius
+  double increase = 0.0;            // of the length over the polyline's (a fraction)
+  std::optional<double> curvature;  // the largest |curvature| [1/cell], where finite
+};
+
 /// One episode (or query) of a campaign.
 struct Record {
   RecordKey key;
-  std::string split;                  // "tuning" | "held_out" | "" (the suite has no split)
-  std::optional<double> score;        // BARN's score of the episode
-  std::string miss;                   // "" (reached), "collision" or "timeout" (miss_reason)
-  report::EpisodeOutcome outcome;     // of an episode
-  std::optional<QueryOutcome> query;  // of a query (bench scen): then `outcome` is unused
+  std::string split;                    // "tuning" | "held_out" | "" (the suite has no split)
+  std::optional<double> score;          // BARN's score of the episode
+  std::string miss;                     // "" (reached), "collision" or "timeout" (miss_reason)
+  report::EpisodeOutcome outcome;       // of an episode
+  std::optional<QueryOutcome> query;    // of a query (bench scen): then `outcome` is unused
+  std::optional<SmoothOutcome> smooth;  // of a smoothed path (bench smooth): the same
   std::string source;  // "FILE:LINE" where read_records read it ("" for one a run made; not written)
 };
 
