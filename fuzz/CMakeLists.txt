@@ -11,5 +11,5 @@ foreach(name IN LISTS GRIDNAV_FUZZERS)
   target_compile_options(fuzz_${name} PRIVATE -fsanitize=fuzzer,address,undefined
                          -fno-sanitize-recover=undefined)
   target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer,address,undefined)
-  target_link_libraries(fuzz_${name} PRIVATE gridnav_report gridnav_config gridnav_io)
+  target_link_libraries(fuzz_${name} PRIVATE gridnav_experiments gridnav_report gridnav_config gridnav_io)
 endforeach()

@@ -1,7 +1,7 @@
 // libFuzzer targets, one per parser, chosen at compile time by GRIDNAV_FUZZ_TARGET_NAME (fuzz/targets.txt).
-// A ParseError (for a trace: std::invalid_argument, its documented error) is the expected
-// answer to bad input; anything else (another exception, a crash, a leak, a sanitizer report,
-// UBSan included: -fno-sanitize-recover) is a bug.
+// A ParseError (for a trace, ROS parameters and merged records also std::invalid_argument, their
+// documented error) is the expected answer to bad input; anything else (another exception, a
+// crash, a leak, a sanitizer report, UBSan included: -fno-sanitize-recover) is a bug.
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -12,6 +12,7 @@
 #include "gridnav/config/dwa_params.hpp"
 #include "gridnav/config/ros_params.hpp"
 #include "gridnav/config/scenario.hpp"
+#include "gridnav/experiments/campaign.hpp"
 #include "gridnav/io/ascii.hpp"
 #include "gridnav/io/barn.hpp"
 #include "gridnav/io/error.hpp"
@@ -77,11 +78,21 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     gridnav::config::apply_ros_params_text(std::string(text), "fuzz.yaml", p, report);
     p.validate();
     (void)p.dwa.robot.outline();
+#elif defined(GRIDNAV_FUZZ_TARGET_records)
+    // Campaign records (bench --jsonl): what reads must write back the same, and merge.
+    const auto records = gridnav::experiments::parse_records(text, "fuzz.jsonl");
+    for (const auto& r : records) {
+      const std::string line = gridnav::experiments::record_json(r);
+      if (gridnav::experiments::record_json(gridnav::experiments::record_from_json(line)) != line)
+        __builtin_trap();
+    }
+    (void)gridnav::experiments::merge_records(records);
 #else
 #error "define GRIDNAV_FUZZ_TARGET_NAME for a NAME of fuzz/targets.txt"
 #endif
   } catch (const ParseError&) {
-#if defined(GRIDNAV_FUZZ_TARGET_trace) || defined(GRIDNAV_FUZZ_TARGET_ros_params)
+#if defined(GRIDNAV_FUZZ_TARGET_trace) || defined(GRIDNAV_FUZZ_TARGET_ros_params) || \
+    defined(GRIDNAV_FUZZ_TARGET_records)
   } catch (const std::invalid_argument&) {
 #endif
   }

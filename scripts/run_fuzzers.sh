@@ -55,9 +55,13 @@ printf 'controller_server:\n  ros__parameters:\n    FollowPath:\n      max_vel_x
 mkdir -p "$work/barn_metadata"
 /usr/bin/python3 -c "import json,sys; print(json.dumps(json.load(open(sys.argv[1]))[:3]))" \
   "$shared/barn/metadata.json" > "$work/barn_metadata/three.json" 2>/dev/null || rm -f "$work/barn_metadata/three.json"
-mkdir -p "$work/trace"
+mkdir -p "$work/trace" "$work/records"
 if [ -n "${3:-}" ] && [ -x "$3" ]; then
   "$3" simulate "$here/experiments/scenarios/crossing_mover.yaml" --trace "$work/trace/crossing.json" > /dev/null || true
+  # Campaign records of each kind: episodes, queries, smoothed paths.
+  "$3" bench dynamic --count 1 --dwa both --jobs 1 --jsonl "$work/records/dynamic.jsonl" > /dev/null 2>&1 || true
+  "$3" bench scen "$fixtures/movingai/arena.map.scen" --every 40 --jsonl "$work/records/scen.jsonl" > /dev/null 2>&1 || true
+  "$3" bench smooth --data "$fixtures" --every 40 --jsonl "$work/records/smooth.jsonl" > /dev/null 2>&1 || true
 fi
 
 # The kept corpora of earlier campaigns.

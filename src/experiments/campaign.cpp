@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <cinttypes>
 #include <cstdio>
+#include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
+#include <type_traits>
 
 #include "gridnav/control/dwa.hpp"
 #include "gridnav/io/error.hpp"
@@ -76,14 +78,27 @@ json smooth_json(const SmoothOutcome& o) {
   return j;
 }
 
+/// A field of its JSON type: a whole number within T's range for an integer T (nlohmann would
+/// convert 1e300 or -1 without a word), a number, a boolean or a string as T asks.
 template <class T>
 T field(const json& j, const char* key) {
-  if (!j.contains(key)) throw std::invalid_argument(std::string("no '") + key + "'");
-  try {
-    return j.at(key).get<T>();
-  } catch (const json::exception&) {
-    throw std::invalid_argument(std::string("'") + key + "' is of the wrong type");
+  if (!j.is_object() || !j.contains(key)) throw std::invalid_argument(std::string("no '") + key + "'");
+  const json& v = j.at(key);
+  const auto wrong = [&] { return std::invalid_argument(std::string("'") + key + "' is of the wrong type"); };
+  if constexpr (std::is_same_v<T, bool>) {
+    if (!v.is_boolean()) throw wrong();
+  } else if constexpr (std::is_integral_v<T>) {
+    if (!v.is_number_integer()) throw wrong();
+    const bool fits = v.is_number_unsigned()
+                          ? v.get<uint64_t>() <= uint64_t(std::numeric_limits<T>::max())
+                          : std::is_signed_v<T> && v.get<int64_t>() >= int64_t(std::numeric_limits<T>::min());
+    if (!fits) throw std::invalid_argument(std::string("'") + key + "' is out of range");
+  } else if constexpr (std::is_floating_point_v<T>) {
+    if (!v.is_number()) throw wrong();
+  } else {
+    if (!v.is_string()) throw wrong();
   }
+  return v.get<T>();
 }
 
 report::EpisodeOutcome outcome_from_json(const json& j) {
@@ -250,8 +265,7 @@ Record record_from_json(const std::string& line) {
   return r;
 }
 
-std::vector<Record> read_records(const std::string& path, size_t* torn_tail) {
-  const std::string text = io::read_text_file(path, kMaxRecordsBytes);
+std::vector<Record> parse_records(std::string_view text, const std::string& name, size_t* torn_tail) {
   std::vector<Record> out;
   size_t at = 0;
   int64_t line = 0;
@@ -260,19 +274,23 @@ std::vector<Record> read_records(const std::string& path, size_t* torn_tail) {
     const size_t end = text.find('\n', at);
     if (end == std::string::npos) {
       if (torn_tail == nullptr)
-        throw io::ParseError(path, line, "the last line has no newline: a run was interrupted writing it");
+        throw io::ParseError(name, line, "the last line has no newline: a run was interrupted writing it");
       break;  // left out: the run that resumes writes it again
     }
     try {
-      out.push_back(record_from_json(text.substr(at, end - at)));
-      out.back().source = path + ":" + std::to_string(line);
+      out.push_back(record_from_json(std::string(text.substr(at, end - at))));
+      out.back().source = name + ":" + std::to_string(line);
     } catch (const std::invalid_argument& e) {
-      throw io::ParseError(path, line, std::string("not a campaign record: ") + e.what());
+      throw io::ParseError(name, line, std::string("not a campaign record: ") + e.what());
     }
     at = end + 1;
   }
   if (torn_tail != nullptr) *torn_tail = at;
   return out;
+}
+
+std::vector<Record> read_records(const std::string& path, size_t* torn_tail) {
+  return parse_records(io::read_text_file(path, kMaxRecordsBytes), path, torn_tail);
 }
 
 namespace {

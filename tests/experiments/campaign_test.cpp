@@ -9,6 +9,7 @@
 #include <fstream>
 #include <set>
 #include <stdexcept>
+#include <utility>
 
 #include <unistd.h>
 
@@ -99,6 +100,19 @@ TEST(Records, ReadBackExactly) {
   std::string no_outcome = record_json(r);
   no_outcome.replace(no_outcome.find("\"outcome\""), 9, "\"outcomes\"");
   EXPECT_THROW(record_from_json(no_outcome), std::invalid_argument);
+  for (const auto& [key, value] : std::vector<std::pair<std::string, std::string>>{
+           {"\"index\":17", "\"index\":-1"},
+           {"\"index\":17", "\"index\":1e300"},
+           {"\"collisions_hit\":1", "\"collisions_hit\":1e300"},
+           {"\"collisions_hit\":1", "\"collisions_hit\":4294967296"},
+           {"\"collisions_hit\":1", "\"collisions_hit\":true"},
+           {"\"cycles\":123", "\"cycles\":-5"},
+           {"\"collision\":true", "\"collision\":1"}}) {
+    std::string text = record_json(r);
+    ASSERT_NE(text.find(key), std::string::npos) << key;
+    text.replace(text.find(key), key.size(), value);
+    EXPECT_THROW(record_from_json(text), std::invalid_argument) << value;  // not converted silently
+  }
   std::string bad_split = record_json(r);
   bad_split.replace(bad_split.find("held_out"), 8, "training");
   EXPECT_THROW(record_from_json(bad_split), std::invalid_argument);

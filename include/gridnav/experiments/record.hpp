@@ -6,6 +6,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "gridnav/report/stats.hpp"
@@ -80,6 +81,9 @@ Record record_from_json(const std::string& line);
 /// an error when not. Throws io::ParseError naming the file and line for a line that is not a
 /// record, and for a file that is not a regular file or cannot be read.
 std::vector<Record> read_records(const std::string& path, size_t* torn_tail = nullptr);
+/// The same from text read already, `name` standing for the file in messages.
+std::vector<Record> parse_records(std::string_view text, const std::string& name,
+                                  size_t* torn_tail = nullptr);
 
 /// 16 hex digits of the 64-bit FNV-1a hash of `text`: the parameters' digests.
 std::string hex_digest(const std::string& text);
