@@ -163,7 +163,7 @@ configure_file(src/experiments/robot_presets.inc.in ${CMAKE_CURRENT_BINARY_DIR}/
 add_library(gridnav_experiments src/experiments/barn.cpp src/experiments/suite.cpp src/experiments/dynamic.cpp
                                 src/experiments/phases.cpp src/experiments/movingai.cpp src/experiments/paper.cpp
                                 src/experiments/weight_scale.cpp
-                                src/experiments/mrpb.cpp src/experiments/robots.cpp src/experiments/campaign.cpp
+                                src/experiments/mrpb.cpp src/experiments/robots.cpp src/experiments/campaign.cpp src/experiments/campaign_file.cpp
                                 src/experiments/smoothing.cpp)
 target_include_directories(gridnav_experiments PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(gridnav_experiments PUBLIC gridnav_report gridnav_config gridnav_sim

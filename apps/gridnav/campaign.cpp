@@ -1,15 +1,6 @@
 #include "campaign.hpp"
 
-#include <cerrno>
-#include <cstring>
-#include <filesystem>
-#include <stdexcept>
-
-#include "gridnav/experiments/campaign.hpp"
-
 namespace gridnav::app {
-
-namespace fs = std::filesystem;
 
 void CampaignFlags::add_to(CLI::App& sub) {
   sub.add_option(
@@ -21,77 +12,6 @@ void CampaignFlags::add_to(CLI::App& sub) {
       ->capture_default_str();
   sub.add_flag("--resume", resume,
                "Leave out the episodes the --jsonl file has, and append the others to it");
-}
-
-namespace {
-
-std::FILE* open_or_throw(const std::string& path, const char* mode, const std::string& shown) {
-  std::FILE* f = std::fopen(path.c_str(), mode);
-  if (f == nullptr) throw OutputError(shown + ": cannot write: " + std::strerror(errno));
-  return f;
-}
-
-}  // namespace
-
-CampaignOutput::CampaignOutput(const CampaignFlags& flags)
-    : flags_(flags), shard_(experiments::parse_shard(flags.shard)) {
-  if (flags_.jsonl.empty()) {
-    if (flags_.resume) throw std::invalid_argument("--resume needs --jsonl FILE (the records to go on from)");
-    return;
-  }
-  if (!flags_.resume || !fs::exists(flags_.jsonl)) {
-    staged_ = std::make_unique<AtomicOutput>(flags_.jsonl);
-    file_ = open_or_throw(staged_->temp_path(), "wb", flags_.jsonl);
-    return;
-  }
-  size_t kept = 0;
-  for (const experiments::Record& r : experiments::read_records(flags_.jsonl, &kept))
-    done_.insert(r.key.text());
-  std::error_code error;
-  if (fs::file_size(flags_.jsonl, error) != kept)
-    fs::resize_file(flags_.jsonl, kept, error);  // the torn line
-  if (error)
-    throw OutputError(flags_.jsonl + ": cannot cut off the unfinished last line: " + error.message());
-  file_ = open_or_throw(flags_.jsonl, "ab", flags_.jsonl);
-}
-
-CampaignOutput::~CampaignOutput() {
-  if (file_ != nullptr) std::fclose(file_);
-}
-
-void CampaignOutput::attach(experiments::CampaignHooks& o) {
-  o.shard = shard_;
-  if (file_ == nullptr) return;
-  o.recorded = [this](const experiments::RecordKey& k) { return done_.count(k.text()) > 0; };
-  o.on_record = [this](const experiments::Record& r) {
-    const std::string line = experiments::record_json(r) + "\n";
-    if (std::fwrite(line.data(), 1, line.size(), file_) != line.size() ||
-        (staged_ == nullptr && std::fflush(file_) != 0))
-      throw OutputError(flags_.jsonl + ": cannot write: " + std::strerror(errno));
-    ++written_;
-  };
-}
-
-void CampaignOutput::finish() {
-  if (file_ == nullptr) return;
-  const bool failed = std::ferror(file_) != 0;
-  const bool closed = std::fclose(file_) == 0;
-  file_ = nullptr;
-  if (failed || !closed) throw OutputError(flags_.jsonl + ": cannot write: " + std::strerror(errno));
-  if (staged_) staged_->commit();
-}
-
-std::string CampaignOutput::summary_note() const {
-  std::string note;
-  if (shard_.count > 1) note = "shard " + flags_.shard;
-  if (flags_.resume) {
-    note += (note.empty() ? "" : "; ") + std::to_string(done_.size()) + " records in " + flags_.jsonl +
-            " before were not run again";
-  }
-  if (note.empty()) return "";
-  const std::string ran = flags_.jsonl.empty() ? "" : " " + std::to_string(written_);
-  return "(" + note + ": the figures above are of this run's" + ran +
-         " episodes or queries alone; `gridnav bench merge` of the record files gives the whole campaign's)";
 }
 
 }  // namespace gridnav::app

@@ -2,11 +2,14 @@
 // navigator, so that a Python sweep runs the worlds `gridnav bench barn` runs.
 #include <pybind11/stl.h>
 
+#include <optional>
 #include <string>
 
 #include "bindings.hpp"
 #include "gridnav/config/scenario.hpp"
 #include "gridnav/experiments/barn.hpp"
+#include "gridnav/experiments/campaign.hpp"
+#include "gridnav/experiments/campaign_file.hpp"
 #include "gridnav/experiments/dynamic.hpp"
 #include "gridnav/experiments/mrpb.hpp"
 #include "gridnav/experiments/phases.hpp"
@@ -20,6 +23,18 @@ namespace {
 void check_signals(const std::string&, size_t, size_t) {
   py::gil_scoped_acquire gil;
   if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+}
+
+// A suite run with its campaign (jsonl, shard, resume as the command line's --jsonl, --shard,
+// --resume): the record file opened first, the suite run without the GIL, the file finished.
+template <class Run>
+auto with_campaign(experiments::RunOptions& o, const experiments::CampaignSettings& campaign, Run&& run) {
+  experiments::CampaignFile file(campaign);
+  file.attach(o);
+  py::gil_scoped_release release;
+  auto out = run();
+  file.finish();
+  return out;
 }
 
 // The summary's figures, the same properties on every suite's result (its `summary`).
@@ -106,7 +121,8 @@ void bind_dynamic_suite(py::module_& m) {
   m.def(
       "dynamic_suite",
       [](int count, uint64_t seed, const std::string& dwa, bool ablation, const std::string& dwa_set,
-         const std::string& navigator_set, int jobs) {
+         const std::string& navigator_set, int jobs, const std::string& jsonl, const std::string& shard,
+         bool resume) {
         const std::vector<experiments::Evaluation> evaluations =
             experiments::evaluations(dwa, ablation, "dwa");
         auto navigator = [&](const experiments::Evaluation& e) {
@@ -118,15 +134,18 @@ void bind_dynamic_suite(py::module_& m) {
         o.seed = seed;
         o.jobs = jobs;
         o.progress = check_signals;
-        py::gil_scoped_release release;
-        return experiments::dynamic_suite(evaluations, navigator, o);
+        return with_campaign(o, {jsonl, shard, resume},
+                             [&] { return experiments::dynamic_suite(evaluations, navigator, o); });
       },
       py::arg("count") = 100, py::arg("seed") = 1, py::arg("dwa") = "both", py::arg("ablation") = false,
-      py::arg("dwa_set") = "", py::arg("navigator_set") = "", py::arg("jobs") = 0,
+      py::arg("dwa_set") = "", py::arg("navigator_set") = "", py::arg("jobs") = 0, py::arg("jsonl") = "",
+      py::arg("shard") = "1/1", py::arg("resume") = false,
       "The randomized dynamic worlds as `gridnav bench dynamic` runs them: count worlds a level (easy, "
       "medium, "
       "hard) from seed, for dwa (classic, improved or both; with ablation every ablation too), dwa_set and "
-      "navigator_set YAML over the suite's; a DynamicLevelResult per evaluation and level. Ctrl-C stops it");
+      "navigator_set YAML over the suite's; a DynamicLevelResult per evaluation and level. jsonl, shard and "
+      "resume are the command line's --jsonl, --shard and --resume (a campaign: merge_records). Ctrl-C stops "
+      "it");
 }
 
 void bind_phases_suite(py::module_& m) {
@@ -143,7 +162,8 @@ void bind_phases_suite(py::module_& m) {
   m.def(
       "phases_suite",
       [](const std::vector<config::Scenario>& scenarios, int phases, uint64_t seed, const std::string& dwa,
-         bool ablation, const std::string& dwa_set, const std::string& navigator_set, int jobs) {
+         bool ablation, const std::string& dwa_set, const std::string& navigator_set, int jobs,
+         const std::string& jsonl, const std::string& shard, bool resume) {
         const std::vector<experiments::Evaluation> evaluations =
             experiments::evaluations(dwa, ablation, "dwa");
         auto navigator = [&](const config::Scenario& s, const experiments::Evaluation& e) {
@@ -159,16 +179,17 @@ void bind_phases_suite(py::module_& m) {
         o.seed = seed;
         o.jobs = jobs;
         o.progress = check_signals;
-        py::gil_scoped_release release;
-        return experiments::phases_suite(scenarios, evaluations, navigator, o);
+        return with_campaign(o, {jsonl, shard, resume},
+                             [&] { return experiments::phases_suite(scenarios, evaluations, navigator, o); });
       },
       py::arg("scenarios"), py::arg("phases") = 100, py::arg("seed") = 1, py::arg("dwa") = "both",
       py::arg("ablation") = false, py::arg("dwa_set") = "", py::arg("navigator_set") = "",
-      py::arg("jobs") = 0,
+      py::arg("jobs") = 0, py::arg("jsonl") = "", py::arg("shard") = "1/1", py::arg("resume") = false,
       "The scenarios (read_scenario's) with their movers started at random points of their tracks, as "
       "`gridnav "
       "bench phases` runs them: phases draws from seed for dwa (classic: the classic DWA with the scenario's "
-      "robot; improved: the scenario's own), a PhasesResult per scenario and evaluation. Ctrl-C stops it");
+      "robot; improved: the scenario's own), a PhasesResult per scenario and evaluation. jsonl, shard and "
+      "resume as dynamic_suite's. Ctrl-C stops it");
 }
 
 void bind_barn_suite(py::module_& m) {
@@ -189,7 +210,8 @@ void bind_barn_suite(py::module_& m) {
   m.def(
       "barn_suite",
       [](const io::BarnData& data, const std::string& dwa, bool ablation, bool known, bool evaluation_only,
-         const std::string& dwa_set, const std::string& navigator_set, int jobs) {
+         const std::string& dwa_set, const std::string& navigator_set, int jobs, const std::string& jsonl,
+         const std::string& shard, bool resume) {
         const std::vector<experiments::Evaluation> evaluations =
             experiments::evaluations(dwa, ablation, "dwa");
         auto navigator = [&](const experiments::Evaluation& e) {
@@ -201,14 +223,15 @@ void bind_barn_suite(py::module_& m) {
         o.evaluation_only = evaluation_only;
         o.jobs = jobs;
         o.progress = check_signals;
-        py::gil_scoped_release release;
-        return experiments::barn_suite(data, evaluations, navigator, o);
+        return with_campaign(o, {jsonl, shard, resume},
+                             [&] { return experiments::barn_suite(data, evaluations, navigator, o); });
       },
       py::arg("data"), py::arg("dwa") = "both", py::arg("ablation") = false, py::arg("known") = false,
       py::arg("evaluation_only") = false, py::arg("dwa_set") = "", py::arg("navigator_set") = "",
-      py::arg("jobs") = 0,
+      py::arg("jobs") = 0, py::arg("jsonl") = "", py::arg("shard") = "1/1", py::arg("resume") = false,
       "The BARN worlds of data (read_barn's) as `gridnav bench barn` runs them: every world, or with "
-      "evaluation_only the 50 worlds 0, 6, ..., 294; a BarnResult per evaluation. Ctrl-C stops it");
+      "evaluation_only the 50 worlds 0, 6, ..., 294; a BarnResult per evaluation. jsonl, shard and resume as "
+      "dynamic_suite's. Ctrl-C stops it");
 }
 
 void bind_mrpb_suite(py::module_& m) {
@@ -232,7 +255,8 @@ void bind_mrpb_suite(py::module_& m) {
   m.def(
       "mrpb_suite",
       [](const std::string& data, const std::vector<std::string>& scenes, const std::string& dwa,
-         bool ablation, const std::string& dwa_set, const std::string& navigator_set, int jobs) {
+         bool ablation, const std::string& dwa_set, const std::string& navigator_set, int jobs,
+         const std::string& jsonl, const std::string& shard, bool resume) {
         const std::vector<experiments::MrpbCase> cases = experiments::mrpb_cases(data, scenes);
         std::vector<std::pair<std::string, sim::NavigatorParams>> settings;
         for (const auto& e : experiments::evaluations(dwa, ablation, "dwa")) {
@@ -242,18 +266,86 @@ void bind_mrpb_suite(py::module_& m) {
         experiments::RunOptions o;
         o.jobs = jobs;
         o.progress = check_signals;
-        py::gil_scoped_release release;
-        return experiments::mrpb_suite(cases, settings, o);
+        return with_campaign(o, {jsonl, shard, resume},
+                             [&] { return experiments::mrpb_suite(cases, settings, o); });
       },
       py::arg("data"), py::arg("scenes") = std::vector<std::string>{}, py::arg("dwa") = "both",
       py::arg("ablation") = false, py::arg("dwa_set") = "", py::arg("navigator_set") = "",
-      py::arg("jobs") = 0,
+      py::arg("jobs") = 0, py::arg("jsonl") = "", py::arg("shard") = "1/1", py::arg("resume") = false,
       "Every start and goal of the MRPB data directory (the partially unknown maps with the full maps as "
       "their hidden truth), or of the scenes named, as `gridnav bench mrpb` runs them: an MrpbResult per "
-      "evaluation. Ctrl-C stops it");
+      "evaluation. jsonl, shard and resume as dynamic_suite's. Ctrl-C stops it");
 }
 
 }  // namespace
+
+void bind_campaigns(py::module_& m) {
+  using R = experiments::CampaignSummary;
+  py::class_<R> c(
+      m, "CampaignSummary",
+      "One suite's set of worlds (or .scen file) and evaluation, from its records (merge_records)");
+  c.def_property_readonly(
+       "suite", [](const R& r) { return r.key.suite; },
+       "dynamic, phases, barn, mrpb, scen, smooth-movingai, ...")
+      .def_property_readonly(
+          "group", [](const R& r) { return r.key.group; }, "the level, scenario, BARN field, scenes or file")
+      .def_property_readonly(
+          "evaluation", [](const R& r) { return r.key.evaluation; }, "the evaluation, or the planner's label")
+      .def_property_readonly(
+          "seed", [](const R& r) { return r.key.seed; }, "of the suite's generator")
+      .def_property_readonly(
+          "params", [](const R& r) { return r.key.params; }, "the parameters' digest")
+      .def_property_readonly(
+          "worlds", [](const R& r) { return r.summary.success.n; }, "episodes (0 for queries and paths)")
+      .def_readonly("score", &R::score, "BARN's mean score (None elsewhere)")
+      .def_readonly("failures", &R::failures, "(index, 'collision' or 'timeout') of each episode not reached")
+      .def_property_readonly(
+          "paired",
+          [](const R& r) -> std::optional<std::string> {
+            if (!r.paired) return std::nullopt;
+            return r.paired->text(r.paired_with, r.key.evaluation);
+          },
+          "McNemar's test against the set's first evaluation (None for the first)")
+      .def_property_readonly(
+          "queries",
+          [](const R& r) -> std::optional<py::dict> {
+            if (!r.tally) return std::nullopt;
+            const experiments::Tally& t = *r.tally;
+            py::dict d;
+            d["queries"] = t.queries, d["optimal"] = t.optimal, d["suboptimal"] = t.suboptimal;
+            d["failed"] = t.failed, d["invalid"] = t.invalid, d["optimum_wrong"] = t.optimum_wrong;
+            d["fallbacks"] = t.fallbacks, d["max_ratio"] = t.max_ratio, d["mean_ratio"] = t.mean_ratio();
+            d["mean_expanded"] = t.mean_expanded(), d["mean_us"] = t.mean_us(), d["p95_us"] = t.p95_us();
+            return d;
+          },
+          "bench scen's figures of the queries (None for episodes and paths)")
+      .def_property_readonly(
+          "paths",
+          [](const R& r) -> std::optional<py::dict> {
+            if (!r.paths) return std::nullopt;
+            const experiments::SmoothTally& t = *r.paths;
+            py::dict d;
+            d["paths"] = t.paths, d["violations"] = t.violations, d["fallbacks"] = t.fallbacks;
+            d["repaired"] = t.repaired, d["least_margin_cells"] = t.least_margin;
+            d["median_increase"] = experiments::SmoothTally::quantile(t.increase, 0.5);
+            return d;
+          },
+          "bench smooth's figures of the paths (None for episodes and queries)");
+  def_summary(c, "episodes");
+  m.def(
+      "merge_records",
+      [](const std::vector<std::string>& files) {
+        std::vector<experiments::Record> records;
+        for (const std::string& f : files) {
+          std::vector<experiments::Record> more = experiments::read_records(f);
+          records.insert(records.end(), more.begin(), more.end());
+        }
+        return experiments::merge_records(records);
+      },
+      py::arg("files"),
+      "The summaries of a campaign from its record files (the suites' jsonl, shard 1 first), as `gridnav "
+      "bench merge` makes them: a CampaignSummary per suite, set of worlds and evaluation");
+}
 
 void bind_experiments(py::module_& m) {
   py::class_<io::BarnData>(m, "BarnData", "The BARN benchmark's 300 fields and their metadata")
@@ -300,6 +392,7 @@ void bind_experiments(py::module_& m) {
   bind_phases_suite(m);
   bind_barn_suite(m);
   bind_mrpb_suite(m);
+  bind_campaigns(m);
   m.def("barn_score", &experiments::barn_score, py::arg("success"), py::arg("time_s"), py::arg("path_len_m"),
         "BARN's score of one run: optimal_time / clamp(time_s, 2, 8 x optimal_time) on success, else 0 "
         "(optimal_time = path_len_m / 2 m/s)");

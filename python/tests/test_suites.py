@@ -159,3 +159,35 @@ def test_the_suites_robots_are_data_files():
     assert not gridnav.robot_preset("mrpb", improved=False).dwa.clearance_to_path
     with pytest.raises(ValueError, match="no robot preset 'jackal' \\(there are barn, dynamic, mrpb, suite\\)"):
         gridnav.robot_preset("jackal")
+
+
+def test_a_campaign_in_shards_from_python_merges_as_bench_merge_does(tmp_path):
+    whole = str(tmp_path / "all.jsonl")
+    one = gridnav.dynamic_suite(count=4, seed=5, dwa="both", jobs=2, jsonl=whole)
+    shards = [str(tmp_path / f"s{i}.jsonl") for i in (1, 2)]
+    for i, path in enumerate(shards, 1):
+        gridnav.dynamic_suite(count=4, seed=5, dwa="both", jobs=2, jsonl=path, shard=f"{i}/2")
+    merged = gridnav.merge_records(shards)
+    assert all(isinstance(m, gridnav.CampaignSummary) for m in merged)
+    assert [(m.evaluation, m.group) for m in merged] == [(r.evaluation, r.level) for r in one]
+    for m, r in zip(merged, one):  # the unsharded run's own figures
+        assert m.suite == "dynamic" and m.seed == 5 and len(m.params) == 16
+        assert m.reached == r.reached
+        assert m.success_rate == r.success_rate
+        assert m.mean_time_s == r.mean_time_s
+        assert m.paired == r.paired
+        assert m.queries is None and m.paths is None
+    # Resumed on shard 1's file, the whole suite runs only shard 2's episodes, into that file.
+    again = gridnav.dynamic_suite(count=4, seed=5, dwa="both", jobs=2, jsonl=shards[0], resume=True)
+    assert sum(r.worlds for r in again) == 12
+    assert [m.reached for m in gridnav.merge_records([shards[0]])] == [m.reached for m in merged]
+    with pytest.raises(ValueError, match="resume needs a jsonl file"):
+        gridnav.dynamic_suite(count=1, resume=True)
+    with pytest.raises(ValueError, match="shard"):
+        gridnav.dynamic_suite(count=1, shard="3/2")
+    with pytest.raises(gridnav.ParseError):
+        gridnav.merge_records([str(tmp_path)])
+    cli = os.environ.get("GRIDNAV_CLI")
+    if cli:  # the command line's merge of the same records (shard 1's file holds them all now)
+        rows = cli_lines("bench", "merge", "--json", shards[0])
+        assert [row["success_rate"] for row in rows] == [m.success_rate for m in merged]

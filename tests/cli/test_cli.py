@@ -985,7 +985,7 @@ class Campaign(unittest.TestCase):
         with tempfile.TemporaryDirectory() as d:
             code, _, err = run("bench", "dynamic", "--count", "1", "--resume")
             self.assertEqual(code, 2)
-            self.assertIn("--resume needs --jsonl", err)
+            self.assertIn("resume needs a jsonl file", err)
             for bad in ("3/2", "0/1", "1", "x/2"):
                 code, _, err = run("bench", "dynamic", "--count", "1", "--shard", bad)
                 self.assertEqual(code, 2, bad)
