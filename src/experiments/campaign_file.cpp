@@ -1,5 +1,8 @@
 #include "gridnav/experiments/campaign_file.hpp"
 
+#include <sys/file.h>
+#include <unistd.h>
+
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
@@ -24,19 +27,22 @@ CampaignFile::CampaignFile(const CampaignSettings& flags) : flags_(flags), shard
     if (flags_.resume) throw std::invalid_argument("resume needs a jsonl file (the records to go on from)");
     return;
   }
-  if (!flags_.resume || !fs::exists(flags_.jsonl)) {
+  if (!flags_.resume) {
     staged_ = std::make_unique<AtomicOutput>(flags_.jsonl);
     file_ = open_or_throw(staged_->temp_path(), "wb", flags_.jsonl);
     return;
   }
+  // Resumed: appended to from the start (a new file too), so that an interrupted run keeps what
+  // it finished; locked first, so that a second run cannot write the same records beside it.
+  file_ = open_or_throw(flags_.jsonl, "ab", flags_.jsonl);
+  if (flock(fileno(file_), LOCK_EX | LOCK_NB) != 0)
+    throw OutputError(flags_.jsonl + ": another run is writing its records (--resume: one run a file)");
   size_t kept = 0;
   for (const Record& r : read_records(flags_.jsonl, &kept)) done_.insert(r.key.text());
   std::error_code error;
-  if (fs::file_size(flags_.jsonl, error) != kept)
-    fs::resize_file(flags_.jsonl, kept, error);  // the torn line
-  if (error)
-    throw OutputError(flags_.jsonl + ": cannot cut off the unfinished last line: " + error.message());
-  file_ = open_or_throw(flags_.jsonl, "ab", flags_.jsonl);
+  if (fs::file_size(flags_.jsonl, error) != kept &&
+      ftruncate(fileno(file_), off_t(kept)) != 0)  // the torn line
+    throw OutputError(flags_.jsonl + ": cannot cut off the unfinished last line: " + std::strerror(errno));
 }
 
 CampaignFile::~CampaignFile() {

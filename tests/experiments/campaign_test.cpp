@@ -14,6 +14,7 @@
 #include <unistd.h>
 
 #include "gridnav/experiments/barn.hpp"
+#include "gridnav/experiments/campaign_file.hpp"
 #include "gridnav/experiments/dynamic.hpp"
 #include "gridnav/experiments/movingai.hpp"
 #include "gridnav/io/error.hpp"
@@ -293,6 +294,37 @@ TEST(Records, BarnRecordsCarryTheScoreAndTheSplit) {
   EXPECT_EQ(merged[0].tuning->success.n, 1);  // world 0
   EXPECT_EQ(merged[0].held_out->success.n, 1);
   EXPECT_EQ(merged[0].key.group, "unknown");
+}
+
+}  // namespace
+}  // namespace gridnav::experiments
+
+namespace gridnav::experiments {
+namespace {
+
+TEST(CampaignFile, AResumedFileIsWrittenAsItGoesAndByOneRunAtATime) {
+  const fs::path path =
+      fs::temp_directory_path() / ("gridnav_resume_" + std::to_string(::getpid()) + ".jsonl");
+  fs::remove(path);
+  CampaignSettings s{path.string(), "1/1", true};
+  {
+    CampaignFile file(s);
+    EXPECT_THROW(CampaignFile second(s), OutputError);  // locked
+    CampaignHooks hooks;
+    file.attach(hooks);
+    hooks.on_record(some_record());
+    EXPECT_EQ(read_records(path.string()).size(), 1u);  // on disk before the run ends
+    file.finish();
+  }
+  CampaignFile again(s);  // the lock went with the first
+  CampaignHooks hooks;
+  again.attach(hooks);
+  EXPECT_TRUE(hooks.recorded(some_record().key));
+  again.finish();
+  EXPECT_EQ(again.resumed(), 1u);
+  fs::remove(path);
+  EXPECT_THROW(CampaignFile({"", "1/1", true}), std::invalid_argument);
+  EXPECT_THROW(CampaignFile({"", "2/1", false}), std::invalid_argument);
 }
 
 }  // namespace

@@ -22,7 +22,8 @@ struct CampaignSettings {
 /// renamed over it by finish() (a failed run leaves the old FILE). With `resume` FILE's records
 /// are read (a last line an interrupted run left half-written is cut off), the episodes they
 /// have are not run again, and each new record is appended and flushed as its episode ends, so
-/// that an interrupted run loses none that finished.
+/// that an interrupted run loses none that finished; the file is locked (flock) while it is
+/// written, and a second run resuming into it is refused.
 class CampaignFile {
  public:
   /// Throws std::invalid_argument for a bad shard or resume without a file, io::ParseError
