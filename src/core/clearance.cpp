@@ -1,6 +1,7 @@
 #include "gridnav/core/clearance.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -135,19 +136,35 @@ ClearanceEstimator::ClearanceEstimator(const ClearanceMap& map)
       empty_(!map.field_.has_obstacle()) {
   offset_.reserve(size_t(w_ + 1) * size_t(h_ + 1) + 1);
   offset_.push_back(0);
+  if (empty_) {
+    offset_.resize(size_t(w_ + 1) * size_t(h_ + 1) + 1, 0);
+    return;
+  }
+  // As ClearanceMap::estimate: the 4 x 4 cells around base (x0, y0), clamped to the map. A row
+  // of bases at a time: first each column's distinct nearest obstacles over the row's 4 cell
+  // rows (read once, not once for each of the 4 bases that see them), then each base's union of
+  // its 4 columns' (the same set as over its 16 cells; the order does not change the minimum).
+  std::vector<std::array<Cell, 4>> column(static_cast<size_t>(w_));
+  std::vector<uint8_t> count(static_cast<size_t>(w_));
   std::vector<Cell> local;
   for (int32_t y0 = -1; y0 < h_; ++y0) {
+    const int32_t ya = std::max(y0 - 1, 0), yb = std::min(y0 + 2, h_ - 1);
+    for (int32_t x = 0; x < w_; ++x) {
+      std::array<Cell, 4>& c = column[size_t(x)];
+      uint8_t n = 0;
+      for (int32_t y = ya; y <= yb; ++y) {
+        const Cell s = map.field_.nearest(x, y);
+        if (std::find(c.begin(), c.begin() + n, s) == c.begin() + n) c[n++] = s;
+      }
+      count[size_t(x)] = n;
+    }
     for (int32_t x0 = -1; x0 < w_; ++x0) {
       local.clear();
-      if (!empty_) {
-        // As ClearanceMap::estimate: the 4 x 4 cells around base (x0, y0), clamped to the map.
-        const int32_t xa = std::max(x0 - 1, 0), xb = std::min(x0 + 2, w_ - 1);
-        const int32_t ya = std::max(y0 - 1, 0), yb = std::min(y0 + 2, h_ - 1);
-        for (int32_t y = ya; y <= yb; ++y) {
-          for (int32_t x = xa; x <= xb; ++x) {
-            const Cell s = map.field_.nearest(x, y);
-            if (std::find(local.begin(), local.end(), s) == local.end()) local.push_back(s);
-          }
+      const int32_t xa = std::max(x0 - 1, 0), xb = std::min(x0 + 2, w_ - 1);
+      for (int32_t x = xa; x <= xb; ++x) {
+        for (uint8_t k = 0; k < count[size_t(x)]; ++k) {
+          const Cell s = column[size_t(x)][k];
+          if (std::find(local.begin(), local.end(), s) == local.end()) local.push_back(s);
         }
       }
       sites_.insert(sites_.end(), local.begin(), local.end());

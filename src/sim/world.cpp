@@ -193,7 +193,11 @@ std::vector<Cell> sense_static(const World& world, Grid& belief, Point2D p, doub
     for (int32_t x = std::max(0, c.x - reach); x <= std::min(world.truth.width() - 1, c.x + reach); ++x) {
       if (!world.truth.blocked(x, y) || belief.blocked(x, y)) continue;
       const Point2D q = world.centre({x, y});
-      if (std::hypot(q.x - p.x, q.y - p.y) > range) continue;
+      // Farther than the range by more than hypot's rounding: out before the hypot (the same
+      // cells are seen, sooner).
+      const double dx = q.x - p.x, dy = q.y - p.y;
+      if (dx * dx + dy * dy > range * range * (1.0 + 1e-9)) continue;
+      if (std::hypot(dx, dy) > range) continue;
       if (line_of_sight_only && !line_of_sight(world, p, q, {x, y})) continue;
       belief.set_blocked(x, y, true);
       found.push_back({x, y});

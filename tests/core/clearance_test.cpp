@@ -65,6 +65,20 @@ TEST(ClearanceMap, EstimateIsCloseAndNeverBelow) {
   }
   std::printf("estimate - exact: at most %.5f cell\n", worst);
   EXPECT_LT(worst, 1e-9);
+  // Maps that are not square, with their origin and cells of another size (a BARN-like 94 x 30,
+  // edges and the bases beyond them included): the estimator's lists give estimate() exactly.
+  for (int trial = 0; trial < 20; ++trial) {
+    const int32_t w = 5 + trial * 5, h = 3 + (trial * 7) % 31;
+    const Grid g = test::random_grid(rng, w, h, 0.03 + 0.01 * (trial % 5), trial % 3 == 0);
+    if (g.count_blocked() == 0) continue;
+    const ClearanceMap m(g, 0.15, {-1.0, 2.0});
+    const ClearanceEstimator fast(m);
+    std::uniform_real_distribution<double> ux(-1.1, -1.0 + 0.15 * w + 0.1), uy(1.9, 2.0 + 0.15 * h + 0.1);
+    for (int k = 0; k < 2000; ++k) {
+      const Point2D p{ux(rng), uy(rng)};
+      ASSERT_EQ(fast(p), m.estimate(p)) << w << " x " << h;
+    }
+  }
 }
 
 TEST(ClearanceMap, OutsideIsZeroAndEmptyIsFar) {
