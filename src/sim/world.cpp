@@ -178,7 +178,9 @@ bool line_of_sight(const World& world, Point2D from, Point2D to, Cell target) {
   const int n = int(std::ceil(4.0 * len / world.resolution));
   for (int k = 1; k < n; ++k) {
     const double f = double(k) / n;
-    const Cell on = world.cell_at({from.x + f * (to.x - from.x), from.y + f * (to.y - from.y)});
+    const Cell on =
+        gridnav::cell_at({from.x + f * (to.x - from.x), from.y + f * (to.y - from.y)}, world.origin,
+                         world.resolution);  // World::cell_at, inlined
     if (!(on == target) && world.truth.in_bounds(on) && world.truth.blocked(on)) return false;
   }
   return true;
