@@ -140,36 +140,90 @@ ClearanceEstimator::ClearanceEstimator(const ClearanceMap& map)
     offset_.resize(size_t(w_ + 1) * size_t(h_ + 1) + 1, 0);
     return;
   }
-  // As ClearanceMap::estimate: the 4 x 4 cells around base (x0, y0), clamped to the map. A row
-  // of bases at a time: first each column's distinct nearest obstacles over the row's 4 cell
-  // rows (read once, not once for each of the 4 bases that see them), then each base's union of
-  // its 4 columns' (the same set as over its 16 cells; the order does not change the minimum).
-  std::vector<std::array<Cell, 4>> column(static_cast<size_t>(w_));
-  std::vector<uint8_t> count(static_cast<size_t>(w_));
-  std::vector<Cell> local;
-  for (int32_t y0 = -1; y0 < h_; ++y0) {
-    const int32_t ya = std::max(y0 - 1, 0), yb = std::min(y0 + 2, h_ - 1);
-    for (int32_t x = 0; x < w_; ++x) {
-      std::array<Cell, 4>& c = column[size_t(x)];
-      uint8_t n = 0;
-      for (int32_t y = ya; y <= yb; ++y) {
-        const Cell s = map.field_.nearest(x, y);
-        if (std::find(c.begin(), c.begin() + n, s) == c.begin() + n) c[n++] = s;
-      }
-      count[size_t(x)] = n;
-    }
-    for (int32_t x0 = -1; x0 < w_; ++x0) {
-      local.clear();
-      const int32_t xa = std::max(x0 - 1, 0), xb = std::min(x0 + 2, w_ - 1);
-      for (int32_t x = xa; x <= xb; ++x) {
-        for (uint8_t k = 0; k < count[size_t(x)]; ++k) {
-          const Cell s = column[size_t(x)][k];
-          if (std::find(local.begin(), local.end(), s) == local.end()) local.push_back(s);
+  for (int32_t y0 = -1; y0 < h_; ++y0) build_row(map, y0, nullptr, nullptr);
+}
+
+ClearanceEstimator::ClearanceEstimator(const ClearanceMap& map, const ClearanceEstimator& before,
+                                       const DistanceField& before_field) {
+  const DistanceField& field = map.field_;
+  const int32_t w = map.grid_.width(), h = map.grid_.height();
+  const bool comparable = !before.empty_ && field.has_obstacle() && before.w_ == w && before.h_ == h &&
+                          before_field.width() == w && before_field.height() == h &&
+                          before.ox_ == map.origin_.x && before.oy_ == map.origin_.y &&
+                          before.res_ == map.resolution_;
+  if (!comparable) {
+    *this = ClearanceEstimator(map);
+    return;
+  }
+  ox_ = before.ox_, oy_ = before.oy_, res_ = before.res_, inv_res_ = before.inv_res_;
+  w_ = w, h_ = h;
+  empty_ = false;
+  offset_.reserve(before.offset_.size());
+  sites_.reserve(before.sites_.size() + 64);
+  // The bases to make again: those whose 4 x 4 cells hold a cell whose nearest obstacle changed.
+  const size_t bw = size_t(w) + 1;
+  std::vector<uint8_t> redo(bw * (size_t(h) + 1), 0);
+  for (int32_t y = 0; y < h; ++y) {
+    for (int32_t x = 0; x < w; ++x) {
+      if (field.nearest(x, y) == before_field.nearest(x, y)) continue;
+      for (int32_t y0 = std::max(y - 2, -1); y0 <= std::min(y + 1, h - 1); ++y0) {
+        for (int32_t x0 = std::max(x - 2, -1); x0 <= std::min(x + 1, w - 1); ++x0) {
+          redo[size_t(y0 + 1) * bw + size_t(x0 + 1)] = 1;
         }
       }
-      sites_.insert(sites_.end(), local.begin(), local.end());
-      offset_.push_back(uint32_t(sites_.size()));
     }
+  }
+  offset_.push_back(0);
+  for (int32_t y0 = -1; y0 < h; ++y0) build_row(map, y0, &before, &redo);
+}
+
+void ClearanceEstimator::build_row(const ClearanceMap& map, int32_t y0, const ClearanceEstimator* before,
+                                   const std::vector<uint8_t>* redo) {
+  // As ClearanceMap::estimate: the 4 x 4 cells around base (x0, y0), clamped to the map. First
+  // each column's distinct nearest obstacles over the row's 4 cell rows (read once, not once for
+  // each of the 4 bases that see them), then each base's union of its 4 columns' (the same set
+  // as over its 16 cells; the order does not change the minimum).
+  const size_t bw = size_t(w_) + 1, row = size_t(y0 + 1) * bw;
+  const bool copy_all = redo != nullptr && std::find(redo->begin() + std::ptrdiff_t(row),
+                                                     redo->begin() + std::ptrdiff_t(row + bw),
+                                                     1) == redo->begin() + std::ptrdiff_t(row + bw);
+  if (copy_all) {  // the whole row as it was
+    const uint32_t a = before->offset_[row], b = before->offset_[row + bw];
+    const uint32_t shift = uint32_t(sites_.size()) - a;
+    sites_.insert(sites_.end(), before->sites_.begin() + a, before->sites_.begin() + b);
+    for (size_t k = row + 1; k <= row + bw; ++k) offset_.push_back(before->offset_[k] + shift);
+    return;
+  }
+  const int32_t ya = std::max(y0 - 1, 0), yb = std::min(y0 + 2, h_ - 1);
+  column_.resize(size_t(w_));
+  count_.resize(size_t(w_));
+  for (int32_t x = 0; x < w_; ++x) {
+    std::array<Cell, 4>& c = column_[size_t(x)];
+    uint8_t n = 0;
+    for (int32_t y = ya; y <= yb; ++y) {
+      const Cell s = map.field_.nearest(x, y);
+      if (std::find(c.begin(), c.begin() + n, s) == c.begin() + n) c[n++] = s;
+    }
+    count_[size_t(x)] = n;
+  }
+  for (int32_t x0 = -1; x0 < w_; ++x0) {
+    const size_t b = row + size_t(x0 + 1);
+    if (redo != nullptr && (*redo)[b] == 0) {
+      sites_.insert(sites_.end(), before->sites_.begin() + before->offset_[b],
+                    before->sites_.begin() + before->offset_[b + 1]);
+      offset_.push_back(uint32_t(sites_.size()));
+      continue;
+    }
+    local_.clear();
+    const int32_t xa = std::max(x0 - 1, 0), xb = std::min(x0 + 2, w_ - 1);
+    for (int32_t x = xa; x <= xb; ++x) {
+      for (uint8_t k = 0; k < count_[size_t(x)]; ++k) {
+        const Cell s = column_[size_t(x)][k];
+        if (std::find(local_.begin(), local_.end(), s) == local_.end()) local_.push_back(s);
+      }
+    }
+    sites_.insert(sites_.end(), local_.begin(), local_.end());
+    offset_.push_back(uint32_t(sites_.size()));
   }
 }
 

@@ -52,8 +52,13 @@ void Navigator::rebuild_maps() {
     costmap_ = std::make_unique<Costmap>(belief_, resolution_, c);
   }
   // The map edge is an obstacle for the robot (leaving the map is a collision).
+  auto before = std::move(clearance_);
   clearance_ = std::make_unique<ClearanceMap>(belief_, resolution_, origin_, true);
-  dwa_ = std::make_unique<control::DwaPlanner>(*clearance_, params_.dwa);
+  if (dwa_ && before) {
+    dwa_->update_map(*clearance_, *before);  // the clearance estimate updated where it changed
+  } else {
+    dwa_ = std::make_unique<control::DwaPlanner>(*clearance_, params_.dwa);
+  }
   spacetime_stale_ = true;
   if (costmap_) dwa_->read_costmap(costmap_->params());  // the clearance critic reads the same inflation
 }

@@ -95,3 +95,40 @@ TEST(ClearanceMap, OutsideIsZeroAndEmptyIsFar) {
 
 }  // namespace
 }  // namespace gridnav
+
+namespace gridnav {
+namespace {
+
+TEST(ClearanceEstimator, UpdatedAsObstaclesAreRevealedEqualsAFullBuild) {
+  // Random maps, their obstacles revealed in random order a few at a time (as a robot's sensor
+  // does): after every update the incremental estimator has the full build's lists exactly.
+  std::mt19937_64 rng(5);
+  for (int trial = 0; trial < 40; ++trial) {
+    const int32_t w = 8 + trial % 13 * 7, h = 5 + trial * 11 % 37;
+    const Grid truth = test::random_grid(rng, w, h, 0.05 + 0.03 * (trial % 6), trial % 2 == 0);
+    std::vector<Cell> hidden;
+    for (int32_t y = 0; y < h; ++y) {
+      for (int32_t x = 0; x < w; ++x) {
+        if (truth.blocked(x, y)) hidden.push_back({x, y});
+      }
+    }
+    std::shuffle(hidden.begin(), hidden.end(), rng);
+    Grid known(w, h);
+    const bool border = trial % 3 != 0;
+    auto map = std::make_unique<ClearanceMap>(known, 0.15, Point2D{-0.5, 1.0}, border);
+    ClearanceEstimator inc(*map);
+    size_t at = 0;
+    while (at < hidden.size()) {
+      const size_t batch = 1 + rng() % 6;
+      for (size_t k = 0; k < batch && at < hidden.size(); ++k, ++at)
+        known.set_blocked(hidden[at].x, hidden[at].y, true);
+      auto next = std::make_unique<ClearanceMap>(known, 0.15, Point2D{-0.5, 1.0}, border);
+      inc = ClearanceEstimator(*next, inc, map->field());
+      ASSERT_TRUE(inc == ClearanceEstimator(*next)) << "trial " << trial << " after " << at;
+      map = std::move(next);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace gridnav

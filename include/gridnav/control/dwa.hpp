@@ -208,6 +208,11 @@ class DwaPlanner {
  public:
   /// Validates params (std::invalid_argument on a bad one).
   DwaPlanner(const ClearanceMap& map, const DwaParams& params);
+  /// The same planner on a new state of its map (of the same size and cells; revealed obstacles,
+  /// say), `before` the map it had: the clearance estimate is updated where the nearest
+  /// obstacles changed (ClearanceEstimator's incremental build), the rest kept. The planner holds
+  /// no state between cycles, so this plans as a planner made on `map` does.
+  void update_map(const ClearanceMap& map, const ClearanceMap& before);
 
   const DwaParams& params() const { return params_; }
   /// The clearance critic reads a costmap's inflation costs from now on (validated; the map's

@@ -1,7 +1,9 @@
 #pragma once
 // Clearance of continuous points: the distance to the nearest blocked cell centre, in metres.
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <vector>
 
 #include "gridnav/core/distance_field.hpp"
@@ -67,6 +69,18 @@ class ClearanceEstimator {
  public:
   ClearanceEstimator() = default;
   explicit ClearanceEstimator(const ClearanceMap& map);
+  /// The same estimator for `map`, made from `before` (the estimator of an earlier state of the
+  /// map, whose field was `before_field`): only the lists of the cells around a cell whose
+  /// nearest obstacle changed are made again, the others copied (a map that gains a few obstacles
+  /// changes the nearest obstacle of few cells). A full build when the sizes differ, either has
+  /// no obstacle, or a field has no nearest cells.
+  ClearanceEstimator(const ClearanceMap& map, const ClearanceEstimator& before,
+                     const DistanceField& before_field);
+  /// The same lists for the same map (the scratch aside).
+  bool operator==(const ClearanceEstimator& o) const {
+    return offset_ == o.offset_ && sites_ == o.sites_ && ox_ == o.ox_ && oy_ == o.oy_ && res_ == o.res_ &&
+           w_ == o.w_ && h_ == o.h_ && empty_ == o.empty_;
+  }
   double operator()(Point2D p) const {
     const double fx = (p.x - ox_) * inv_res_, fy = (p.y - oy_) * inv_res_;
     if (!(fx >= 0.0 && fy >= 0.0 && fx <= w_ && fy <= h_)) return 0.0;
@@ -85,8 +99,17 @@ class ClearanceEstimator {
   }
 
  private:
+  /// The lists of one row of bases y0 into sites_ and offset_; with `keep`, the bases whose flag
+  /// is 0 copy their list from `before` instead.
+  void build_row(const ClearanceMap& map, int32_t y0, const ClearanceEstimator* before,
+                 const std::vector<uint8_t>* keep);
+
   std::vector<uint32_t> offset_;  // per base cell (x0, y0) in [-1, w) x [-1, h)
   std::vector<Cell> sites_;
+  // Scratch of build_row (each column's distinct nearest obstacles, a base's list).
+  std::vector<std::array<Cell, 4>> column_;
+  std::vector<uint8_t> count_;
+  std::vector<Cell> local_;
   double ox_ = 0, oy_ = 0, res_ = 1, inv_res_ = 1;
   int32_t w_ = 0, h_ = 0;
   bool empty_ = true;
