@@ -148,11 +148,43 @@ DistanceField::DistanceField(const Grid& grid, bool border_is_obstacle, bool nea
   }
 }
 
-Grid inflate(const Grid& grid, double radius_cells, bool border_is_obstacle) {
+namespace {
+
+// The inflation's rule, once: a cell whose squared distance (exact, in cells^2) to an obstacle
+// cell is d is blocked when d <= r^2.
+bool within_inflation(int64_t d, double r2) { return double(d) <= r2 + 1e-9; }
+
+void check_radius(double radius_cells) {
   if (!std::isfinite(radius_cells) || radius_cells < 0.0) {
     throw std::invalid_argument("inflation radius must be a finite number >= 0 cells, got " +
                                 std::to_string(radius_cells));
   }
+}
+
+}  // namespace
+
+void inflate_add(Grid& inflated, Cell c, double radius_cells) {
+  check_radius(radius_cells);
+  const double r2 = radius_cells * radius_cells;
+  const auto k = int32_t(std::floor(radius_cells)) + 1;  // a ring more: the rule decides
+  for (int32_t dy = -k; dy <= k; ++dy) {
+    for (int32_t dx = -k; dx <= k; ++dx) {
+      if (inflated.in_bounds(c.x + dx, c.y + dy) && within_inflation(int64_t(dx) * dx + int64_t(dy) * dy, r2))
+        inflated.set_blocked(c.x + dx, c.y + dy, true);
+    }
+  }
+}
+
+void inflate_square_add(Grid& inflated, Cell c, int32_t k) {
+  if (k < 0) throw std::invalid_argument("inflate_square: k must be >= 0");
+  for (int32_t y = std::max(0, c.y - k); y <= std::min(inflated.height() - 1, c.y + k); ++y) {
+    for (int32_t x = std::max(0, c.x - k); x <= std::min(inflated.width() - 1, c.x + k); ++x)
+      inflated.set_blocked(x, y, true);
+  }
+}
+
+Grid inflate(const Grid& grid, double radius_cells, bool border_is_obstacle) {
+  check_radius(radius_cells);
   if (radius_cells == 0.0 && !border_is_obstacle) return grid;
   const int32_t w = grid.width(), h = grid.height();
   const int32_t none = w + h + 2;  // farther than any cell of the map from any other
@@ -161,7 +193,6 @@ Grid inflate(const Grid& grid, double radius_cells, bool border_is_obstacle) {
   const int32_t pad = border_is_obstacle ? 1 : 0, n = w + 2 * pad;
   std::vector<int32_t> line(static_cast<size_t>(n), 0), s(static_cast<size_t>(n)), t(static_cast<size_t>(n));
   std::vector<int64_t> squared(static_cast<size_t>(n));
-  // Compare exact integers: blocked when dx^2 + dy^2 <= r^2.
   const double r2 = radius_cells * radius_cells;
   const int64_t far = int64_t(none) * none;  // at or beyond it: no blocked cell anywhere
   Grid out(w, h);
@@ -170,7 +201,7 @@ Grid inflate(const Grid& grid, double radius_cells, bool border_is_obstacle) {
     row_transform(line.data(), n, squared.data(), s, t);
     for (int32_t x = 0; x < w; ++x) {
       const int64_t d = squared[size_t(x + pad)];
-      if (d < far && double(d) <= r2 + 1e-9) out.set_blocked(x, y, true);
+      if (d < far && within_inflation(d, r2)) out.set_blocked(x, y, true);
     }
   }
   return out;

@@ -33,15 +33,32 @@ Navigator::Navigator(const World& world, const NavigatorParams& params)
 
 Grid Navigator::inflated(double radius) const {
   // The map edge is an obstacle for planning as it is for DWA.
-  return params_.square_inflation
-             ? inflate_square(belief_, int32_t(std::floor(radius / resolution_ + 1e-9)), true)
-             : inflate(belief_, radius / resolution_, true);
+  return params_.square_inflation ? inflate_square(belief_, square_cells(radius), true)
+                                  : inflate(belief_, radius / resolution_, true);
 }
 
-void Navigator::rebuild_maps() {
+int32_t Navigator::square_cells(double radius) const {
+  return int32_t(std::floor(radius / resolution_ + 1e-9));
+}
+
+void Navigator::add_to_planning(Cell c) {
+  if (params_.square_inflation) {
+    inflate_square_add(planning_, c, square_cells(inflation_));
+  } else {
+    inflate_add(planning_, c, inflation_ / resolution_);
+  }
+}
+
+void Navigator::rebuild_maps(const std::vector<Cell>* added) {
   inflation_ =
       params_.inflation >= 0.0 ? params_.inflation : params_.dwa.robot.inscribed_radius() + 0.5 * resolution_;
-  planning_ = inflated(inflation_);
+  if (added != nullptr && !planning_tight_ && planning_.width() == belief_.width() &&
+      planning_.height() == belief_.height()) {
+    for (const Cell& c : *added) add_to_planning(c);  // inflated(inflation_) of the new belief, exactly
+  } else {
+    planning_ = inflated(inflation_);
+    planning_tight_ = false;
+  }
   if (params_.costmap) {
     CostmapParams c;
     c.inscribed_radius = inflation_;  // the planning grid's cells: lethal for the planner anyway
@@ -124,6 +141,7 @@ bool Navigator::replan_from(Pose2D pose, const std::vector<Cell>& closed) {
     // passages and nothing else. The tighter grid is kept until the known map changes; DWA
     // checks every rollout.
     planning_ = inflated(std::max(0.0, inflation_ - 0.01 * resolution_));
+    planning_tight_ = true;
     spacetime_stale_ = true;
     planner = planner_on(planning_);
     r = planner->plan(query);
@@ -190,14 +208,14 @@ const char* to_string(ReplanReason r) {
 }
 
 ReplanReason Navigator::update_belief(const Observation& obs) {
-  bool changed = false;
+  std::vector<Cell> added;
   for (const Cell& c : obs.revealed) {
     if (!belief_.in_bounds(c) || belief_.blocked(c)) continue;
     belief_.set_blocked(c.x, c.y, true);
-    changed = true;
+    added.push_back(c);
   }
-  if (!changed) return ReplanReason::None;
-  rebuild_maps();
+  if (added.empty()) return ReplanReason::None;
+  rebuild_maps(&added);
   // Does a new cell block the path ahead (within the inflation of a remaining sample)?
   for (size_t i = progress_; i < reference_.size(); ++i) {
     const Cell c = cell_of(xy(reference_[i].pose));

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <random>
 
@@ -168,6 +170,43 @@ TEST(Inflate, DiscOfRadiusTwo) {
   EXPECT_TRUE(i.blocked(4, 4));   // sqrt 2
   EXPECT_FALSE(i.blocked(5, 4));  // sqrt 5 > 2
   EXPECT_EQ(i.count_blocked(), 13);
+}
+
+}  // namespace
+}  // namespace gridnav
+
+namespace gridnav {
+namespace {
+
+TEST(Inflate, UpdatedCellByCellEqualsInflatingAgain) {
+  // Obstacles revealed one at a time in random order (the navigator's planning grid): the grid
+  // updated with inflate_add / inflate_square_add is the inflation of the grid so far, exactly,
+  // for radii on, just below and just above whole cells, with and without the border.
+  std::mt19937_64 rng(17);
+  for (int trial = 0; trial < 30; ++trial) {
+    const int32_t w = 6 + trial * 3 % 29, h = 4 + trial * 7 % 23;
+    const Grid truth = test::random_grid(rng, w, h, 0.04 + 0.02 * (trial % 5), trial % 2 == 0);
+    const double radius =
+        std::array<double, 5>{0.0, 1.0, 1.4142135623730951, 2.0 - 1e-12, 2.5}[size_t(trial % 5)];
+    const int32_t k = trial % 4;
+    const bool border = trial % 3 == 0;
+    std::vector<Cell> hidden;
+    for (int32_t y = 0; y < h; ++y) {
+      for (int32_t x = 0; x < w; ++x) {
+        if (truth.blocked(x, y)) hidden.push_back({x, y});
+      }
+    }
+    std::shuffle(hidden.begin(), hidden.end(), rng);
+    Grid known(w, h);
+    Grid disc = inflate(known, radius, border), square = inflate_square(known, k, border);
+    for (const Cell& c : hidden) {
+      known.set_blocked(c.x, c.y, true);
+      inflate_add(disc, c, radius);
+      inflate_square_add(square, c, k);
+      ASSERT_TRUE(disc == inflate(known, radius, border)) << "trial " << trial;
+      ASSERT_TRUE(square == inflate_square(known, k, border)) << "trial " << trial;
+    }
+  }
 }
 
 }  // namespace

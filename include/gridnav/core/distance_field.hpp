@@ -60,4 +60,11 @@ Grid inflate(const Grid& grid, double radius_cells, bool border_is_obstacle = fa
 /// outside the grid count as obstacles (the k cells along each edge are blocked). Throws for k < 0.
 Grid inflate_square(const Grid& grid, int32_t k, bool border_is_obstacle = false);
 
+/// An inflated grid updated for one more obstacle cell `c` of the grid it was inflated from:
+/// afterwards `inflated` is inflate(grid with c blocked, radius_cells, border) (resp.
+/// inflate_square(..., k, border)) exactly, at the cost of the cells within the radius of c
+/// (inflation is a union over the obstacles). Throws as inflate (inflate_square) does.
+void inflate_add(Grid& inflated, Cell c, double radius_cells);
+void inflate_square_add(Grid& inflated, Cell c, int32_t k);
+
 }  // namespace gridnav

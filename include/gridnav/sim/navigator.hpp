@@ -188,8 +188,15 @@ class Navigator {
   void adopt(const std::vector<Cell>& waypoints, Point2D from);
   /// The cells a mover's lane covers, inflated like the map.
   std::vector<Cell> lane_cells(const Track& k) const;
-  void rebuild_maps();
+  /// The maps from the belief: all of them, or with `added` (the cells just revealed) the
+  /// planning grid updated where they inflate (the same grid) and the clearance estimate where
+  /// their nearest obstacles changed.
+  void rebuild_maps(const std::vector<Cell>* added = nullptr);
   Grid inflated(double radius) const;
+  /// The square inflation's half-window [cells] for `radius` [m].
+  int32_t square_cells(double radius) const;
+  /// planning_ updated for one more obstacle cell of the belief.
+  void add_to_planning(Cell c);
   /// The configured global planner on `grid` (with the costmap's costs when there is one).
   std::unique_ptr<plan::GlobalPlanner> planner_on(const Grid& grid) const;
   Cell free_cell_near(Cell c) const;
@@ -202,6 +209,7 @@ class Navigator {
   CellShape shape_;
   Grid belief_;
   Grid planning_;
+  bool planning_tight_ = false;       // planning_ is the tight fallback's (not inflated(inflation_))
   std::unique_ptr<Costmap> costmap_;  // with params.costmap: the costs astar / dijkstra add
   double inflation_ = 0.0;
   double robot_reach_ = 0.0;  // [m] the robot's bounding radius (a polygon's circumscribed), once
