@@ -176,11 +176,23 @@ void World::validate() const {
 bool line_of_sight(const World& world, Point2D from, Point2D to, Cell target) {
   const double len = std::hypot(to.x - from.x, to.y - from.y);
   const int n = int(std::ceil(4.0 * len / world.resolution));
+  // The sample's cell coordinates stepped by additions (no division a sample); where one is
+  // within 1e-7 cell of a cell edge (the additions err by far less), the cell is taken the exact
+  // way, as World::cell_at takes it: the same cells.
+  const double ux = (from.x - world.origin.x) / world.resolution,
+               uy = (from.y - world.origin.y) / world.resolution;
+  const double sx = (to.x - from.x) / world.resolution / n, sy = (to.y - from.y) / world.resolution / n;
+  auto clear_of_edges = [](double u) {
+    const double frac = u - std::floor(u);
+    return std::abs(u) < 1e9 && frac > 1e-7 && frac < 1.0 - 1e-7;
+  };
   for (int k = 1; k < n; ++k) {
-    const double f = double(k) / n;
-    const Cell on =
-        gridnav::cell_at({from.x + f * (to.x - from.x), from.y + f * (to.y - from.y)}, world.origin,
-                         world.resolution);  // World::cell_at, inlined
+    const double ax = ux + k * sx, ay = uy + k * sy;
+    Cell on{int32_t(std::floor(ax)), int32_t(std::floor(ay))};
+    if (!clear_of_edges(ax) || !clear_of_edges(ay)) {
+      const double f = double(k) / n;
+      on = world.cell_at({from.x + f * (to.x - from.x), from.y + f * (to.y - from.y)});
+    }
     if (!(on == target) && world.truth.in_bounds(on) && world.truth.blocked(on)) return false;
   }
   return true;

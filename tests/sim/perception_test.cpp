@@ -325,3 +325,51 @@ TEST(FollowDistance, NoFasterThanAMoverAheadOnTheLine) {
 
 }  // namespace
 }  // namespace gridnav::sim
+
+namespace gridnav::sim {
+namespace {
+
+// The line of sight's definition: samples at k / n of the way (n = ceil(4 len / resolution)),
+// each sample's cell by World::cell_at, blocked when a cell other than the target is.
+bool sight_by_definition(const World& w, Point2D from, Point2D to, Cell target) {
+  const double len = std::hypot(to.x - from.x, to.y - from.y);
+  const int n = int(std::ceil(4.0 * len / w.resolution));
+  for (int k = 1; k < n; ++k) {
+    const double f = double(k) / n;
+    const Cell on = w.cell_at({from.x + f * (to.x - from.x), from.y + f * (to.y - from.y)});
+    if (!(on == target) && w.truth.in_bounds(on) && w.truth.blocked(on)) return false;
+  }
+  return true;
+}
+
+TEST(LineOfSight, SeesWhatItsDefinitionSeesOnRandomRays) {
+  std::mt19937_64 rng(9);
+  for (int trial = 0; trial < 30; ++trial) {
+    World w;
+    w.truth = Grid(40, 25);
+    w.resolution = trial % 2 == 0 ? 0.15 : 1.0;
+    w.origin = {-1.3 * (trial % 3), 0.7 * (trial % 4)};
+    std::bernoulli_distribution b(0.1 + 0.02 * (trial % 5));
+    for (int32_t y = 0; y < 25; ++y) {
+      for (int32_t x = 0; x < 40; ++x) w.truth.set_blocked(x, y, b(rng));
+    }
+    std::uniform_real_distribution<double> ux(w.origin.x, w.origin.x + 40 * w.resolution),
+        uy(w.origin.y, w.origin.y + 25 * w.resolution);
+    std::uniform_int_distribution<int32_t> cx(0, 39), cy(0, 24);
+    for (int k = 0; k < 400; ++k) {
+      const Point2D from{ux(rng), uy(rng)};
+      // To cell centres (as the sensor looks), and to points on cell edges and corners.
+      const Cell t{cx(rng), cy(rng)};
+      const Point2D centre = w.centre(t);
+      const Point2D edge{w.origin.x + t.x * w.resolution, w.origin.y + (t.y + 0.5 * (k % 3)) * w.resolution};
+      for (const Point2D to : {centre, edge}) {
+        ASSERT_EQ(line_of_sight(w, from, to, t), sight_by_definition(w, from, to, t)) << trial << " " << k;
+      }
+      const Point2D grid_from{w.origin.x + (k % 40) * w.resolution, w.origin.y + (k % 25) * w.resolution};
+      ASSERT_EQ(line_of_sight(w, grid_from, centre, t), sight_by_definition(w, grid_from, centre, t));
+    }
+  }
+}
+
+}  // namespace
+}  // namespace gridnav::sim
