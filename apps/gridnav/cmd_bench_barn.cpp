@@ -35,18 +35,17 @@ std::vector<nlohmann::json> barn_suite(const BarnArgs& a) {
   static_cast<experiments::RunOptions&>(o) = run_options(a.jobs, "");
   o.known = a.known;
   o.evaluation_only = a.worlds == "eval";
-  CampaignOutput campaign(a.campaign);
-  campaign.attach(o);
   auto navigator = [&](const Evaluation& e) {
     return evaluation_navigator(e, experiments::barn_navigator, a.dwa_set, a.navigator_set);
   };
+  std::string note;
+  const auto results = experiments::with_campaign(
+      a.campaign, o,
+      [&] { return experiments::barn_suite(barn, dwa_evaluations(a.evaluation, a.ablation), navigator, o); },
+      &note);
+  if (!note.empty()) fmt::print(stderr, "{}\n", note);
   std::vector<nlohmann::json> out;
-  for (const auto& r :
-       experiments::barn_suite(barn, dwa_evaluations(a.evaluation, a.ablation), navigator, o)) {
-    out.push_back(barn_json(r));
-  }
-  campaign.finish();
-  if (const std::string note = campaign.summary_note(); !note.empty()) fmt::print(stderr, "{}\n", note);
+  for (const auto& r : results) out.push_back(barn_json(r));
   return out;
 }
 

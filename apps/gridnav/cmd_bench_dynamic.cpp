@@ -34,17 +34,17 @@ std::vector<nlohmann::json> dynamic_suite(const DynamicArgs& a) {
   static_cast<experiments::RunOptions&>(o) = run_options(a.jobs, a.traces);
   o.count = a.count;
   o.seed = a.seed;
-  CampaignOutput campaign(a.campaign);
-  campaign.attach(o);
   auto navigator = [&](const Evaluation& e) {
     return evaluation_navigator(e, experiments::dynamic_navigator, a.dwa_set, a.navigator_set);
   };
+  std::string note;
+  const auto results = experiments::with_campaign(
+      a.campaign, o,
+      [&] { return experiments::dynamic_suite(dwa_evaluations(a.evaluation, a.ablation), navigator, o); },
+      &note);
+  if (!note.empty()) fmt::print(stderr, "{}\n", note);
   std::vector<nlohmann::json> out;
-  for (const auto& r : experiments::dynamic_suite(dwa_evaluations(a.evaluation, a.ablation), navigator, o)) {
-    out.push_back(dynamic_level_json(r));
-  }
-  campaign.finish();
-  if (const std::string note = campaign.summary_note(); !note.empty()) fmt::print(stderr, "{}\n", note);
+  for (const auto& r : results) out.push_back(dynamic_level_json(r));
   return out;
 }
 

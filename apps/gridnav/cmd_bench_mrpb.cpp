@@ -60,10 +60,12 @@ std::vector<MrpbRun> mrpb_suite(const MrpbArgs& a) {
   const std::vector<experiments::MrpbCase> cases = experiments::mrpb_cases(a.data, a.scenes);
   experiments::RunOptions o = run_options(a.jobs, a.traces);
   o.all_episodes = true;  // every case's trace
-  CampaignOutput campaign(a.campaign);
-  campaign.attach(o);
+  std::string note;
+  const auto results = experiments::with_campaign(
+      a.campaign, o, [&] { return experiments::mrpb_suite(cases, mrpb_settings(a), o); }, &note);
+  if (!note.empty()) fmt::print(stderr, "{}\n", note);
   std::vector<MrpbRun> out;
-  for (const experiments::MrpbResult& r : experiments::mrpb_suite(cases, mrpb_settings(a), o)) {
+  for (const experiments::MrpbResult& r : results) {
     MrpbRun run;
     run.dwa = r.evaluation;
     run.success = r.success;
@@ -75,8 +77,6 @@ std::vector<MrpbRun> mrpb_suite(const MrpbArgs& a) {
       run.cases.push_back(case_json(r.evaluation, cases[r.cases[k]], r.results[k]));
     out.push_back(std::move(run));
   }
-  campaign.finish();
-  if (const std::string note = campaign.summary_note(); !note.empty()) fmt::print(stderr, "{}\n", note);
   return out;
 }
 

@@ -41,20 +41,21 @@ std::vector<nlohmann::json> phases_suite(const PhasesArgs& a) {
   static_cast<experiments::RunOptions&>(o) = run_options(a.jobs, a.traces);
   o.phases = a.phases;
   o.seed = a.seed;
-  CampaignOutput campaign(a.campaign);
-  campaign.attach(o);
   auto navigator = [&](const config::Scenario& s, const Evaluation& e) {
     return evaluation_navigator(
         e, [&](bool improved) { return experiments::scenario_navigator(s, improved); }, a.dwa_set,
         a.navigator_set);
   };
+  std::string note;
+  const auto results = experiments::with_campaign(
+      a.campaign, o,
+      [&] {
+        return experiments::phases_suite(scenarios, dwa_evaluations(a.evaluation, a.ablation), navigator, o);
+      },
+      &note);
+  if (!note.empty()) fmt::print(stderr, "{}\n", note);
   std::vector<nlohmann::json> out;
-  for (const auto& r :
-       experiments::phases_suite(scenarios, dwa_evaluations(a.evaluation, a.ablation), navigator, o)) {
-    out.push_back(phases_json(r));
-  }
-  campaign.finish();
-  if (const std::string note = campaign.summary_note(); !note.empty()) fmt::print(stderr, "{}\n", note);
+  for (const auto& r : results) out.push_back(phases_json(r));
   return out;
 }
 

@@ -28,13 +28,10 @@ void check_signals(const std::string&, size_t, size_t) {
 // A suite run with its campaign (jsonl, shard, resume as the command line's --jsonl, --shard,
 // --resume): the record file opened first, the suite run without the GIL, the file finished.
 template <class Run>
-auto with_campaign(experiments::RunOptions& o, const experiments::CampaignSettings& campaign, Run&& run) {
-  experiments::CampaignFile file(campaign);
-  file.attach(o);
-  py::gil_scoped_release release;
-  auto out = run();
-  file.finish();
-  return out;
+auto campaign_without_gil(experiments::RunOptions& o, const experiments::CampaignSettings& campaign,
+                          Run&& run) {
+  py::gil_scoped_release release;  // the record file's errors raise as any other
+  return experiments::with_campaign(campaign, o, run);
 }
 
 // The summary's figures, the same properties on every suite's result (its `summary`).
@@ -134,8 +131,8 @@ void bind_dynamic_suite(py::module_& m) {
         o.seed = seed;
         o.jobs = jobs;
         o.progress = check_signals;
-        return with_campaign(o, {jsonl, shard, resume},
-                             [&] { return experiments::dynamic_suite(evaluations, navigator, o); });
+        return campaign_without_gil(o, {jsonl, shard, resume},
+                                    [&] { return experiments::dynamic_suite(evaluations, navigator, o); });
       },
       py::arg("count") = 100, py::arg("seed") = 1, py::arg("dwa") = "both", py::arg("ablation") = false,
       py::arg("dwa_set") = "", py::arg("navigator_set") = "", py::arg("jobs") = 0, py::arg("jsonl") = "",
@@ -179,8 +176,9 @@ void bind_phases_suite(py::module_& m) {
         o.seed = seed;
         o.jobs = jobs;
         o.progress = check_signals;
-        return with_campaign(o, {jsonl, shard, resume},
-                             [&] { return experiments::phases_suite(scenarios, evaluations, navigator, o); });
+        return campaign_without_gil(o, {jsonl, shard, resume}, [&] {
+          return experiments::phases_suite(scenarios, evaluations, navigator, o);
+        });
       },
       py::arg("scenarios"), py::arg("phases") = 100, py::arg("seed") = 1, py::arg("dwa") = "both",
       py::arg("ablation") = false, py::arg("dwa_set") = "", py::arg("navigator_set") = "",
@@ -223,8 +221,8 @@ void bind_barn_suite(py::module_& m) {
         o.evaluation_only = evaluation_only;
         o.jobs = jobs;
         o.progress = check_signals;
-        return with_campaign(o, {jsonl, shard, resume},
-                             [&] { return experiments::barn_suite(data, evaluations, navigator, o); });
+        return campaign_without_gil(o, {jsonl, shard, resume},
+                                    [&] { return experiments::barn_suite(data, evaluations, navigator, o); });
       },
       py::arg("data"), py::arg("dwa") = "both", py::arg("ablation") = false, py::arg("known") = false,
       py::arg("evaluation_only") = false, py::arg("dwa_set") = "", py::arg("navigator_set") = "",
@@ -266,8 +264,8 @@ void bind_mrpb_suite(py::module_& m) {
         experiments::RunOptions o;
         o.jobs = jobs;
         o.progress = check_signals;
-        return with_campaign(o, {jsonl, shard, resume},
-                             [&] { return experiments::mrpb_suite(cases, settings, o); });
+        return campaign_without_gil(o, {jsonl, shard, resume},
+                                    [&] { return experiments::mrpb_suite(cases, settings, o); });
       },
       py::arg("data"), py::arg("scenes") = std::vector<std::string>{}, py::arg("dwa") = "both",
       py::arg("ablation") = false, py::arg("dwa_set") = "", py::arg("navigator_set") = "",

@@ -53,4 +53,18 @@ class CampaignFile {
   size_t written_ = 0;
 };
 
+/// Runs suite() as one run of a campaign: the record file opened and attached to `hooks` first,
+/// finished after (a suite that throws leaves the file as CampaignFile says); `note`, when
+/// given, receives summary_note().
+template <class Suite>
+auto with_campaign(const CampaignSettings& settings, CampaignHooks& hooks, Suite&& suite,
+                   std::string* note = nullptr) {
+  CampaignFile file(settings);
+  file.attach(hooks);
+  auto out = suite();
+  file.finish();
+  if (note != nullptr) *note = file.summary_note();
+  return out;
+}
+
 }  // namespace gridnav::experiments
