@@ -106,13 +106,7 @@ TEST(ClearanceEstimator, UpdatedAsObstaclesAreRevealedEqualsAFullBuild) {
   for (int trial = 0; trial < 40; ++trial) {
     const int32_t w = 8 + trial % 13 * 7, h = 5 + trial * 11 % 37;
     const Grid truth = test::random_grid(rng, w, h, 0.05 + 0.03 * (trial % 6), trial % 2 == 0);
-    std::vector<Cell> hidden;
-    for (int32_t y = 0; y < h; ++y) {
-      for (int32_t x = 0; x < w; ++x) {
-        if (truth.blocked(x, y)) hidden.push_back({x, y});
-      }
-    }
-    std::shuffle(hidden.begin(), hidden.end(), rng);
+    const std::vector<Cell> hidden = test::shuffled_obstacles(truth, rng);
     Grid known(w, h);
     const bool border = trial % 3 != 0;
     auto map = std::make_unique<ClearanceMap>(known, 0.15, Point2D{-0.5, 1.0}, border);

@@ -190,13 +190,7 @@ TEST(Inflate, UpdatedCellByCellEqualsInflatingAgain) {
         std::array<double, 5>{0.0, 1.0, 1.4142135623730951, 2.0 - 1e-12, 2.5}[size_t(trial % 5)];
     const int32_t k = trial % 4;
     const bool border = trial % 3 == 0;
-    std::vector<Cell> hidden;
-    for (int32_t y = 0; y < h; ++y) {
-      for (int32_t x = 0; x < w; ++x) {
-        if (truth.blocked(x, y)) hidden.push_back({x, y});
-      }
-    }
-    std::shuffle(hidden.begin(), hidden.end(), rng);
+    const std::vector<Cell> hidden = test::shuffled_obstacles(truth, rng);
     Grid known(w, h);
     Grid disc = inflate(known, radius, border), square = inflate_square(known, k, border);
     for (const Cell& c : hidden) {

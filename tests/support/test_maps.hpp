@@ -1,5 +1,6 @@
 #pragma once
 // Small maps built in code, and random maps, for the tests.
+#include <algorithm>
 #include <cstdint>
 #include <random>
 #include <string>
@@ -37,6 +38,18 @@ inline Grid random_grid(std::mt19937_64& rng, int32_t w, int32_t h, double densi
     }
   }
   return g;
+}
+
+/// The blocked cells of `g` in a random order: the order a sensor might reveal them in.
+inline std::vector<Cell> shuffled_obstacles(const Grid& g, std::mt19937_64& rng) {
+  std::vector<Cell> out;
+  for (int32_t y = 0; y < g.height(); ++y) {
+    for (int32_t x = 0; x < g.width(); ++x) {
+      if (g.blocked(x, y)) out.push_back({x, y});
+    }
+  }
+  std::shuffle(out.begin(), out.end(), rng);
+  return out;
 }
 
 /// A uniformly drawn free cell (the grid must have one).
