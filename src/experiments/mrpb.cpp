@@ -50,9 +50,11 @@ sim::World scene_world(const fs::path& root, const std::string& scene) {
 // The campaign group of a set of cases: their scenes in order ("maze,office01,...").
 std::string case_group(const std::vector<MrpbCase>& cases) {
   std::string scenes;
+  const std::string* last = nullptr;  // the cases of a scene come together
   for (const MrpbCase& c : cases) {
-    if (scenes.empty() || scenes.substr(scenes.rfind(',') + 1) != c.scene)
-      scenes += (scenes.empty() ? "" : ",") + c.scene;
+    if (last != nullptr && *last == c.scene) continue;
+    scenes += (last == nullptr ? "" : ",") + c.scene;
+    last = &c.scene;
   }
   return scenes;
 }
