@@ -89,6 +89,7 @@ class DwaParams:
     contingency_candidates: int
     contingency_longest: bool
     evasion_way_out: bool
+    evasion_sidestep: bool
     goal_arrival: bool
     def __init__(self) -> None: ...
     @staticmethod

@@ -112,7 +112,7 @@ double DwaPlanner::way_out_time(const RolloutSetup& s, Twist2D u,
   return worst * dt;
 }
 
-Rollout DwaPlanner::escape_rollout(const RolloutSetup& s, Twist2D target) const {
+Rollout DwaPlanner::escape_rollout(const RolloutSetup& s, Twist2D target, int hold) const {
   const RobotParams& R = params_.robot;
   const double dt = params_.dt;
   Rollout r;
@@ -120,7 +120,7 @@ Rollout DwaPlanner::escape_rollout(const RolloutSetup& s, Twist2D target) const 
   Twist2D speed = s.velocity;
   double previous = s.start_gap;
   for (int j = 1; j <= steps_ + stand_steps_; ++j) {
-    escape_step(p, speed, target, R, dt);
+    escape_step(p, speed, hold >= 0 && j > hold ? Twist2D{0.0, 0.0} : target, R, dt);
     if (j == 1) r.command = speed;
     const double gs = static_gap(p);
     r.least_static = std::min(r.least_static, gs);
@@ -140,6 +140,7 @@ Rollout DwaPlanner::escape_rollout(const RolloutSetup& s, Twist2D target) const 
   }
   r.end = p;
   r.least_gap = std::min(r.least_static, r.least_escape);
+  r.stops = r.verdict != RolloutVerdict::CollisionStatic && speed.v == 0.0;
   return r;
 }
 
@@ -151,6 +152,13 @@ std::vector<Rollout> DwaPlanner::escape_rollouts(const RolloutSetup& s) const {
        distinct_targets({std::min(R.v_min, -params_.evasion_reverse_speed()), 0.0, s.velocity.v, R.v_max},
                         {-w, -0.5 * w, 0.0, 0.5 * w, w})) {
     out.push_back(escape_rollout(s, target));
+  }
+  if (!params_.evasion_sidestep) return out;
+  // Dash, then brake and stand: towards full speed ahead or reversing, straight or turning.
+  for (const Twist2D target : distinct_targets({-params_.evasion_reverse_speed(), R.v_max}, {-w, 0.0, w})) {
+    for (const double seconds : {1.0, 2.0, 3.0}) {
+      out.push_back(escape_rollout(s, target, int(std::lround(seconds / params_.dt))));
+    }
   }
   return out;
 }

@@ -95,6 +95,11 @@ DwaParams DwaParams::paper() {
   // shorter horizon cannot tell turning away from backing along it (chosen on the phase draws of
   // seeds 1-4: collisions 110 -> 22 of 1,200; held out: seed 11, README).
   p.predict_time = 5.0;
+  // [ours] Waiting beside a mover's track: the dashes that brake and stand (chosen on the phase
+  // draws of seeds 1-4: 4 hits -> 0 of 1,200, the robot caught in the 1 m between a track and a
+  // wall; held out: seeds 9-12, README). Not in improved: on bench dynamic's fast robot among
+  // crowds it drove into more movers (hard, seeds 3-8: 3 -> 7 of 600 worlds).
+  p.evasion_sidestep = true;
   return p;
 }
 
@@ -343,8 +348,11 @@ bool DwaPlanner::evade(const DwaInput& in, const RolloutSetup& setup, DwaResult&
   std::vector<double> depth(rollouts.size(), 0.0);
   for (size_t i = 0; i < rollouts.size(); ++i) {
     const Rollout& r = rollouts[i];
+    // A constant command must be able to stop before the map; a manoeuvre that brakes to a stop
+    // by itself (evasion_sidestep) was judged the whole way.
+    const bool stops = params_.evasion_sidestep && r.stops;
     ruled_out[i] = r.verdict == RolloutVerdict::CollisionStatic || !(r.least_static > 0.0) ||
-                   std::abs(r.command.v) > std::sqrt(2.0 * r.least_static * R.accel);
+                   (!stops && std::abs(r.command.v) > std::sqrt(2.0 * r.least_static * R.accel));
     if (off_course && !ruled_out[i]) depth[i] = course_depth(r.end, in.movers, setup.robot_radius);
   }
   int best = first_escape(rollouts, depth, ruled_out, off_course);

@@ -177,6 +177,10 @@ const std::vector<Param<DwaParams>>& dwa_param_table() {
       Row::make_flag("evasion_way_out",
                      "with contingency: evading, at the same contact, the first escape that keeps a way out",
                      [](D& p) -> bool& { return p.evasion_way_out; }),
+      Row::make_flag(
+          "evasion_sidestep",
+          "with evasion_manoeuvres: also dash for 1, 2 or 3 s, then brake and stand beside the track",
+          [](D& p) -> bool& { return p.evasion_sidestep; }),
       Row::make_flag("goal_arrival",
                      "a rollout that passes within half the goal tolerance scores the best heading (its end, "
                      "past the goal, points away from it)",

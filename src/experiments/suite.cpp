@@ -40,6 +40,7 @@ std::vector<Evaluation> evaluations(const std::string& which, bool ablation, con
                    p.dwa.evasion_way_out = false;
                    p.dwa.contingency_longest = false;
                  }});
+  out.push_back({"improved-no-sidestep", true, [](N& p) { p.dwa.evasion_sidestep = false; }});
   out.push_back({"improved-no-arrival", true, [](N& p) { p.dwa.goal_arrival = false; }});
   out.push_back({"improved-no-spacetime", true, [](N& p) { p.spacetime = false; }});
   out.push_back({"improved-lane-gate", true, [](N& p) { p.lane_gate = true; }});  // a switch, off by default

@@ -718,8 +718,8 @@ class Paper(unittest.TestCase):
         mrpb = by[("MRPB", "improved")]
         self.assertEqual((mrpb[2], pct(mrpb[3]), pct(mrpb[4])), ("25", 100.0, 0.0))  # every case
         suites = set(by)
-        # BARN, MRPB: 2 evaluations; dynamic: 19 (with the ablations) on 3 levels, and 2 held out
-        self.assertEqual(len(rows), 2 + 2 + 19 * 3 + 2 * 3)
+        # BARN, MRPB: 2 evaluations; dynamic: 20 (with the ablations) on 3 levels, and 2 held out
+        self.assertEqual(len(rows), 2 + 2 + 20 * 3 + 2 * 3)
         for s in ("BARN", "MRPB", "dynamic"):
             self.assertIn((s, "improved"), suites)
             self.assertIn((s, "classic"), suites)
@@ -728,7 +728,7 @@ class Paper(unittest.TestCase):
     def test_random_phases(self):
         header, rows = self.csv("phases.csv")
         self.assertEqual(header[:4], ["scenario", "dwa", "phases", "success_rate"])
-        self.assertEqual(len(rows), 3 * 19)  # three scenarios, every evaluation
+        self.assertEqual(len(rows), 3 * 20)  # three scenarios, every evaluation
         self.assertEqual({r[2] for r in rows}, {"3"})
         self.assertIn("## The dynamic scenarios with 3 random mover phases", self.report)
         self.assertIn("*The hybrid navigator is safe among moving obstacles*", self.report)
@@ -1045,7 +1045,7 @@ class Params(unittest.TestCase):
     def test_plain(self):
         code, out, _ = run("params")
         self.assertEqual(code, 0)
-        self.assertEqual(len(out.splitlines()), 94)  # 35 navigator, 12 tracker, 8 robot and 39 other DWA rows
+        self.assertEqual(len(out.splitlines()), 95)  # 35 navigator, 12 tracker, 8 robot and 40 other DWA rows
 
 
 class BenchPhases(unittest.TestCase):
@@ -1059,14 +1059,14 @@ class BenchPhases(unittest.TestCase):
                for r in rows}
         # (2026-12-21: the sine weight's default k = 0.4 changes the routes: the classic evaluation
         # runs up mover 2's corridor on the complex map and is caught there in 8 of these 10 draws;
-        # the improved one, leaving the mover's course, reaches them all, and is hit once on
-        # standard_dynamic, the one collision of its 100 draws of seed 1, README)
+        # the improved one, leaving the mover's course, reaches them all; 2026-12-22: with the
+        # paper preset's evasion_sidestep it is no longer hit in standard_dynamic's draw 6, README)
         self.assertEqual(got, {("simple_dynamic", "classic"): (10, 0), ("simple_dynamic", "improved"): (10, 0),
-                               ("standard_dynamic", "classic"): (10, 0), ("standard_dynamic", "improved"): (9, 1),
+                               ("standard_dynamic", "classic"): (10, 0), ("standard_dynamic", "improved"): (10, 0),
                                ("complex_dynamic", "classic"): (2, 8), ("complex_dynamic", "improved"): (10, 0)})
         improved = [r for r in rows if r["dwa"] == "improved"]
         self.assertTrue(all("McNemar" in r["paired"] for r in improved))
-        self.assertEqual([f for r in improved for f in r["failures"]], [[6, "collision"]])
+        self.assertEqual([f for r in improved for f in r["failures"]], [])
         classic = [r for r in rows if r["dwa"] == "classic"]
         self.assertEqual([f for r in classic for f in r["failures"]],
                          [[i, "collision"] for i in (0, 1, 2, 5, 6, 7, 8, 9)])

@@ -26,11 +26,14 @@ TEST(Evaluations, NamesPresetsAndAblations) {
   const auto all = evaluations("improved", true);
   EXPECT_EQ(all.front().name, "improved");
   EXPECT_EQ(all.back().name, "improved-lane-gate");
-  // improved, classic-goal, classic-spacetime, 14 without a part, the lane gate
-  EXPECT_EQ(all.size(), 18u);
+  // improved, classic-goal, classic-spacetime, 15 without a part, the lane gate
+  EXPECT_EQ(all.size(), 19u);
   // Each ablation turns off what its name says, on the preset it names.
   for (const Evaluation& e : all) {
     const sim::NavigatorParams p = evaluation_navigator(e, dynamic_navigator);
+    if (e.name == "improved-no-sidestep") {
+      EXPECT_FALSE(p.dwa.evasion_sidestep);
+    }
     if (e.name == "improved-no-arrival") {
       EXPECT_FALSE(p.dwa.goal_arrival);
     }
@@ -171,6 +174,35 @@ TEST(PhasesSuite, EveryEvaluationOnTheSameDraws) {
   EXPECT_FALSE(classic.dwa.safe_stop);
   o.phases = 0;
   EXPECT_THROW(phases_suite({s}, evaluations("both"), navigator, o), std::invalid_argument);
+}
+
+TEST(PhasesSuite, TheSidestepWaitsBesideTheTrackInsteadOfInIt) {
+  // standard_dynamic, draw 6 of seed 1: a box mover comes up behind the robot in its track, 1 m
+  // from a wall. Without evasion_sidestep the evasion, whose constant escapes would run on into
+  // the wall, flees up the track slower than the mover and is hit; with it, the robot dashes
+  // beside the track, stands while the mover passes and reaches the goal.
+  const config::Scenario s = config::read_scenario(GRIDNAV_EXPERIMENTS "/scenarios/standard_dynamic.yaml");
+  PhasesOptions o;
+  o.seed = 1;
+  o.shard = parse_shard("7/100");  // draw 6 alone
+  o.jobs = 1;
+  auto run = [&](bool sidestep) {
+    auto navigator = [&](const config::Scenario& sc, const Evaluation& e) {
+      sim::NavigatorParams p =
+          evaluation_navigator(e, [&](bool improved) { return scenario_navigator(sc, improved); });
+      p.dwa.evasion_sidestep = sidestep;
+      return p;
+    };
+    const auto r = phases_suite({s}, evaluations("improved"), navigator, o);
+    EXPECT_EQ(r.at(0).draws, std::vector<size_t>{6});
+    return r.at(0).summary;
+  };
+  EXPECT_TRUE(s.navigator.dwa.evasion_sidestep);  // the paper preset's
+  const report::OutcomeSummary with = run(true), without = run(false);
+  EXPECT_EQ(with.success.k, 1);
+  EXPECT_EQ(with.collision.k, 0);
+  EXPECT_EQ(without.collision.k, 1);
+  EXPECT_EQ(without.collisions_hit, 1);  // standing or fleeing, not driving into it
 }
 
 TEST(BarnSuite, ScoresAndSplitsTheWorlds) {

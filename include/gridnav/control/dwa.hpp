@@ -120,6 +120,9 @@ struct DwaParams {
                                       // (in the evasion's order) that keeps a way out of the turn
                                       // hypotheses (a robot crossing just behind a mover that turns
                                       // back at its waypoint is caught in the open)
+  bool evasion_sidestep = false;      // with evasion_manoeuvres: also dash for 1, 2 or 3 s and then
+                                      // brake and stand (a robot can wait beside a mover's track:
+                                      // a constant escape runs on into the wall beyond it)
   // --- [ours] the goal ---
   bool goal_arrival = false;  // a rollout that passes within half the goal tolerance scores the
                               // best heading (its end, past the goal, points away from it)
@@ -263,8 +266,8 @@ class DwaPlanner {
                              std::vector<char> ruled_out, int best) const;
   /// An escape manoeuvre against the predicted movers: from the current velocity towards
   /// `target` within the accelerations, over the horizon and the stand steps; its command is the
-  /// velocity after the first step.
-  Rollout escape_rollout(const RolloutSetup& setup, Twist2D target) const;
+  /// velocity after the first step. After `hold` steps it brakes to a stop and stands.
+  Rollout escape_rollout(const RolloutSetup& setup, Twist2D target, int hold = -1) const;
   /// The escapes the evasion weighs beside the window's constant commands.
   std::vector<Rollout> escape_rollouts(const RolloutSetup& setup) const;
 

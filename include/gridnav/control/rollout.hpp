@@ -39,6 +39,8 @@ struct Rollout {
   /// them later (the better way on): how narrowly it escapes them.
   double least_escape = std::numeric_limits<double>::infinity();
   RolloutVerdict verdict = RolloutVerdict::Admissible;
+  /// An escape manoeuvre that came to a stop within its steps, clear of the map all the way.
+  bool stops = false;
 };
 
 struct RolloutSetup {
