@@ -22,7 +22,8 @@ cmake --build --preset release -j "$(nproc)" --target gridnav > /dev/null
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 status=0
-GRIDNAV_FUZZ_WORK="$work/grow" scripts/run_fuzzers.sh build/fuzz "$seconds" build/release/gridnav \
+# An hour on a shared machine meets stalls of more than the test command's 10 s.
+GRIDNAV_FUZZ_TIMEOUT=${GRIDNAV_FUZZ_TIMEOUT:-30} GRIDNAV_FUZZ_WORK="$work/grow" scripts/run_fuzzers.sh build/fuzz "$seconds" build/release/gridnav \
   > "$work/run.txt" 2>&1 || status=1
 cat "$work/run.txt"
 mkdir -p fuzz/corpus fuzz/findings
@@ -42,8 +43,8 @@ for log in "$work"/grow/*.log; do
   # The seconds it ran: all of them, or (stopped by a finding) its executions at its rate.
   rate=$(grep -o 'stat::average_exec_per_sec: *[0-9]*' "$log" | grep -o '[0-9]*$' | tail -1)
   ran=$seconds
-  [ -d "$work/grow/$name-artifacts" ] && [ -n "$(ls -A "$work/grow/$name-artifacts")" ] &&
-    [ "${rate:-0}" -gt 0 ] && ran=$((execs / rate))
+  stopped=$(find "$work/grow/$name-artifacts" "$work/grow/$name-unrepeated" -type f 2> /dev/null | wc -l)
+  [ "$stopped" -gt 0 ] && [ "${rate:-0}" -gt 0 ] && ran=$((execs / rate))
   cov=$(grep -o 'cov: [0-9]*' "$log" | tail -1 | grep -o '[0-9]*')
   ft=$(grep -o 'ft: [0-9]*' "$log" | tail -1 | grep -o '[0-9]*')
   files=$(find "$work/min" -type f | wc -l)

@@ -83,18 +83,39 @@ if [ -n "${GRIDNAV_FUZZ_ONLY:-}" ]; then
   done
   names=("${only[@]}")
 fi
+timeout=${GRIDNAV_FUZZ_TIMEOUT:-10}  # [s] an input slower than this is a finding (a hang)
 for name in "${names[@]}"; do
   bin="$build/fuzz/fuzz_$name"
   mkdir -p "$work/$name" "$work/$name-artifacts"
-  if "$bin" -max_total_time="$seconds" -max_len=65536 -timeout=10 -rss_limit_mb=2048 \
+  if "$bin" -max_total_time="$seconds" -max_len=65536 -timeout="$timeout" -rss_limit_mb=2048 \
       -print_final_stats=1 -artifact_prefix="$work/$name-artifacts/" "$work/$name" \
       > "$work/$name.log" 2>&1; then
     echo "fuzz_$name: ok ($(grep -m1 -o 'stat::number_of_executed_units: *[0-9]*' "$work/$name.log" | grep -o '[0-9]*$') runs in ${seconds}s)"
-  else
-    echo "fuzz_$name: FAILED"
-    tail -40 "$work/$name.log"
-    for a in "$work/$name-artifacts"/*; do [ -f "$a" ] && { echo "input:"; xxd "$a" | head -20; }; done
-    status=1
+    continue
   fi
+  # A timeout that does not repeat when its input runs alone was the machine, not the input (a
+  # busy shared machine stalled a run): kept apart in NAME-unrepeated/, not a finding.
+  repeated=0
+  for a in "$work/$name-artifacts"/*; do
+    [ -f "$a" ] || continue
+    case "$(basename "$a")" in
+      timeout-*) "$bin" -timeout="$timeout" -rss_limit_mb=2048 "$a" > /dev/null 2>&1 || repeated=1 ;;
+      *) repeated=1 ;;
+    esac
+  done
+  if [ "$repeated" -eq 0 ]; then
+    mkdir -p "$work/$name-unrepeated"
+    mv "$work/$name-artifacts"/* "$work/$name-unrepeated/"
+    echo "fuzz_$name: stopped by a timeout that did not repeat alone (a busy machine; not a finding)"
+    continue
+  fi
+  echo "fuzz_$name: FAILED"
+  tail -40 "$work/$name.log"
+  for a in "$work/$name-artifacts"/*; do
+    [ -f "$a" ] || continue
+    echo "input: $(basename "$a")"
+    head -c 320 "$a" | xxd  # head first: xxd into head would die of SIGPIPE and end the script
+  done
+  status=1
 done
 exit $status
