@@ -61,6 +61,7 @@ add_library(gridnav_plan
   src/plan/planner.cpp
   src/plan/search_common.cpp
   src/plan/jump_scanner.cpp
+  src/plan/jump_table.cpp
   src/plan/jps_search.cpp
   src/plan/astar.cpp
   src/plan/jps.cpp

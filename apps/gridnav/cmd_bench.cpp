@@ -94,6 +94,12 @@ void print_table(const std::string& title, const std::vector<Tally>& tallies) {
         t.mean_ratio(), t.mean_us(), t.p95_us(), t.mean_expanded());
   }
   for (const Tally& t : tallies) {
+    if (t.builds == 0) continue;
+    fmt::print("{}: its jump table built {} time{} in {:.1f} ms, {:.1f} MiB (not in the query times)\n",
+               t.planner, t.builds, t.builds == 1 ? "" : "s", t.preprocess_us / 1000.0,
+               double(t.preprocess_bytes) / (1 << 20));
+  }
+  for (const Tally& t : tallies) {
     if (t.optimum_wrong == 0) continue;
     std::string lines;  // the first few (a total over files has none: see each file's table)
     for (const int64_t l : t.optimum_wrong_lines)
@@ -110,8 +116,10 @@ void print_table(const std::string& title, const std::vector<Tally>& tallies) {
     if (t.planner == "jps") jps = &t;
     if (t.planner == "jps-improved") improved = &t;
   }
-  if (astar != nullptr && jps != nullptr && jps->mean_us() > 0.0) {
-    fmt::print("jps vs astar: {:.1f}x faster in mean search time\n", astar->mean_us() / jps->mean_us());
+  for (const Tally& t : tallies) {
+    if (astar == nullptr || (t.planner != "jps" && t.planner != "jps-plus") || !(t.mean_us() > 0.0)) continue;
+    fmt::print("{} vs astar: {:.1f}x faster in mean search time\n", t.planner,
+               astar->mean_us() / t.mean_us());
   }
   if (jps != nullptr && improved != nullptr && jps->mean_expanded() > 0.0 && jps->mean_us() > 0.0) {
     fmt::print(

@@ -27,6 +27,8 @@ py::dict stats_dict(const plan::PlanStats& s) {
   d["length"] = s.length;
   d["turns"] = s.turns;
   d["search_us"] = s.search_us;
+  d["preprocess_us"] = s.preprocess_us;
+  d["preprocess_bytes"] = s.preprocess_bytes;
   d["fallback"] = s.fallback;
   d["searches"] = s.searches;
   d["cost"] = s.cost;
@@ -96,9 +98,9 @@ void bind_plan_result(py::module_& m) {
           "(n, 2) int32: the expanded nodes in order (with record_expanded=True)")
       .def_property_readonly(
           "stats", [](const plan::PlanResult& r) { return stats_dict(r.stats); },
-          "expanded, generated, scanned, length [cells], turns, search_us [us], fallback, searches, cost "
-          "(the "
-          "length, or with a costmap the weighted cost)")
+          "expanded, generated, scanned, length [cells], turns, search_us [us], preprocess_us [us] and "
+          "preprocess_bytes (jps-plus: its jump table built before this query), fallback, searches, cost "
+          "(the length, or with a costmap the weighted cost)")
       .def_property_readonly(
           "length", [](const plan::PlanResult& r) { return r.stats.length; }, "the path's length [cells]")
       .def("__repr__", [](const plan::PlanResult& r) {
@@ -113,7 +115,8 @@ void bind_planner(py::module_& m) {
            py::arg("weight") = "one-plus-sine", py::arg("heuristic") = "euclidean", py::arg("reopen") = true,
            py::arg("fallback") = true, py::arg("turn_penalty") = 0.5, py::arg("costmap") = py::none(),
            py::arg("cost_multiplier") = 2.0,
-           "name: one of planner_names() (dijkstra, astar, jps, jps-improved, bijps); the other options are "
+           "name: one of planner_names() (dijkstra, astar, jps, jps-improved, bijps, jps-plus); the other "
+           "options are "
            "jps-improved's (and bijps's turn_penalty [cells] and fallback); with a costmap (of the grid's "
            "size) "
            "astar and dijkstra make a move of length L onto a cell of cost c cost L (1 + cost_multiplier "

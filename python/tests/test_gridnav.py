@@ -50,7 +50,7 @@ def test_grid_errors():
 
 def test_every_planner_matches_dijkstra_on_random_maps():
     rng = np.random.default_rng(7)
-    optimal = {"dijkstra", "astar", "jps"}
+    optimal = {"dijkstra", "astar", "jps", "jps-plus"}
     for trial in range(60):
         a = random_grid(rng, 24, 18, 0.25)
         g = gridnav.Grid.from_numpy(a)
@@ -357,3 +357,20 @@ def test_path_poses_and_their_files_match_the_command_line(tmp_path):
                              capture_output=True, text=True, check=True).stdout
         assert (tmp_path / "cli.csv").read_text() == (tmp_path / "py.csv").read_text()
         assert out.strip() == gridnav.nav_path_json(poses)
+
+
+def test_jps_plus_searches_as_jps_and_builds_its_table_once():
+    rng = np.random.default_rng(22)
+    a = random_grid(rng, 40, 30, 0.2)
+    g = gridnav.Grid.from_numpy(a)
+    plus, jps = gridnav.Planner("jps-plus", g), gridnav.Planner("jps", g)
+    first = plus.plan((0, 0), (39, 29))
+    ref = jps.plan((0, 0), (39, 29))
+    assert first.ok == ref.ok
+    if ref.ok:
+        assert (first.waypoints == ref.waypoints).all()
+        assert first.stats["expanded"] == ref.stats["expanded"]
+    assert first.stats["preprocess_bytes"] >= 16 * 40 * 30 and first.stats["preprocess_us"] > 0
+    again = plus.plan((0, 0), (39, 29))
+    assert again.stats["preprocess_us"] == 0  # the table was current
+    assert gridnav.Planner("jps", g).plan((0, 0), (39, 29)).stats["preprocess_bytes"] == 0

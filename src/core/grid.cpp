@@ -1,5 +1,6 @@
 #include "gridnav/core/grid.hpp"
 
+#include <atomic>
 #include <stdexcept>
 #include <string>
 
@@ -19,6 +20,13 @@ void set_bit(uint64_t* words, int64_t bit, bool value) {
   }
 }
 
+// Every content a grid takes gets a number of its own, across all grids: a copy keeps its
+// original's (the same cells), a change takes a new one.
+uint64_t next_revision() {
+  static std::atomic<uint64_t> last{0};
+  return last.fetch_add(1, std::memory_order_relaxed) + 1;
+}
+
 }  // namespace
 
 Grid::Grid(int32_t width, int32_t height, bool all_blocked) {
@@ -30,6 +38,7 @@ Grid::Grid(int32_t width, int32_t height, bool all_blocked) {
   }
   width_ = width;
   height_ = height;
+  revision_ = next_revision();
   row_words_ = words_for(width);
   col_words_ = words_for(height);
   bytes_.assign(size_t(width + 2) * size_t(height + 2), 1);
@@ -37,7 +46,7 @@ Grid::Grid(int32_t width, int32_t height, bool all_blocked) {
   cols_.assign(col_words_ * size_t(width + 2), ~uint64_t(0));
   if (!all_blocked) {
     for (int32_t y = 0; y < height; ++y) {
-      for (int32_t x = 0; x < width; ++x) set_blocked(x, y, false);
+      for (int32_t x = 0; x < width; ++x) write(x, y, false);
     }
   }
 }
@@ -47,6 +56,12 @@ void Grid::set_blocked(int32_t x, int32_t y, bool value) {
     throw std::out_of_range("cell (" + std::to_string(x) + ", " + std::to_string(y) + ") is outside the " +
                             std::to_string(width_) + " x " + std::to_string(height_) + " grid");
   }
+  if (blocked(x, y) == value) return;
+  write(x, y, value);
+  revision_ = next_revision();
+}
+
+void Grid::write(int32_t x, int32_t y, bool value) {
   bytes_[index(x, y)] = value ? 1 : 0;
   set_bit(rows_.data() + size_t(y + 1) * row_words_, x + kBitPad, value);
   set_bit(cols_.data() + size_t(x + 1) * col_words_, y + kBitPad, value);

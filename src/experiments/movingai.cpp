@@ -46,6 +46,9 @@ void Tally::add(const Tally& o) {
   ratio_sum += o.ratio_sum;
   expanded_sum += o.expanded_sum;
   times_us.insert(times_us.end(), o.times_us.begin(), o.times_us.end());
+  builds += o.builds;
+  preprocess_us += o.preprocess_us;
+  preprocess_bytes = std::max(preprocess_bytes, o.preprocess_bytes);
 }
 
 double Tally::mean_us() const {
@@ -170,6 +173,10 @@ Tally run_planner(const PlannerEntry& entry, const Grid& grid, const std::vector
     t.add(*r.query);
     if (hooks.on_record) hooks.on_record(r);
   }
+  const plan::Preprocessing pre = planner->preprocessing();  // one grid: built once at most
+  t.builds = pre.builds;
+  t.preprocess_us = pre.builds > 0 ? pre.last_us : 0.0;
+  t.preprocess_bytes = pre.bytes;
   return t;
 }
 

@@ -1,4 +1,7 @@
-// Jump Point Search (SoCS 2012 rules without corner cutting) and the paper's improved JPS.
+// Jump Point Search (SoCS 2012 rules without corner cutting), its preprocessed form JPS+ and the
+// paper's improved JPS.
+#include <chrono>
+#include <optional>
 #include <vector>
 
 #include "jps_search.hpp"
@@ -21,6 +24,53 @@ class JpsPlanner final : public GlobalPlanner {
  private:
   const Grid& grid_;
   JpsSearch search_;
+};
+
+// JPS+ (Harabor and Grastien 2014): the same search as JpsPlanner, its jumps read from a table of
+// precomputed jump distances instead of scanned; the table is built on the first query that
+// passes the endpoint checks and again on the first after the grid changed (Grid::revision()).
+class JpsPlusPlanner final : public GlobalPlanner {
+ public:
+  explicit JpsPlusPlanner(const Grid& grid) : grid_(grid), search_(grid) {}
+  std::string_view name() const override { return "jps-plus"; }
+
+  PlanResult plan(const PlanQuery& query) override {
+    double built_us = 0.0;
+    PlanResult r = timed_plan(grid_, query, [&](PlanResult& result) {
+      built_us = prepare();
+      return run_search(search_, query, JpsConfig{}, Deadline(query), result);
+    });
+    r.stats.preprocess_us = built_us;
+    r.stats.preprocess_bytes = table_ ? table_->bytes() : 0;
+    r.stats.search_us -= built_us;
+    return r;
+  }
+
+  Preprocessing preprocessing() const override {
+    Preprocessing p = info_;
+    p.bytes = table_ ? table_->bytes() : 0;
+    p.current = table_ && table_->revision() == grid_.revision();
+    return p;
+  }
+
+ private:
+  // [us] the build's time when the table was out of date, 0 when it was current.
+  double prepare() {
+    if (table_ && table_->revision() == grid_.revision()) return 0.0;
+    const auto t0 = std::chrono::steady_clock::now();
+    search_.use_table(nullptr);
+    table_.reset();  // the old table's memory goes before the new one's comes
+    table_.emplace(grid_);
+    search_.use_table(&*table_);
+    info_.last_us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
+    ++info_.builds;
+    return info_.last_us;
+  }
+
+  const Grid& grid_;
+  JpsSearch search_;
+  std::optional<JumpTable> table_;
+  Preprocessing info_;
 };
 
 class ImprovedJpsPlanner final : public GlobalPlanner {
@@ -75,6 +125,9 @@ class ImprovedJpsPlanner final : public GlobalPlanner {
 }  // namespace
 
 std::unique_ptr<GlobalPlanner> make_jps(const Grid& grid) { return std::make_unique<JpsPlanner>(grid); }
+std::unique_ptr<GlobalPlanner> make_jps_plus(const Grid& grid) {
+  return std::make_unique<JpsPlusPlanner>(grid);
+}
 std::unique_ptr<GlobalPlanner> make_improved_jps(const Grid& grid, const ImprovedJpsOptions& o) {
   return std::make_unique<ImprovedJpsPlanner>(grid, o);
 }

@@ -129,7 +129,9 @@ void JpsSearch::jump_from(Cell n, uint32_t node, uint32_t parent, double g0, con
   for (int i = 0; i < count; ++i) {
     const int dx = dirs[i][0], dy = dirs[i][1];
     Cell j;
-    if (!scanner_.jump(n, dx, dy, target_, j, scanned)) continue;
+    const bool found =
+        jumps_ ? jumps_->jump(n, dx, dy, target_, j, scanned) : scanner_.jump(n, dx, dy, target_, j, scanned);
+    if (!found) continue;
     const int32_t steps = std::max(std::abs(j.x - n.x), std::abs(j.y - n.y));
     double g = g0 + (dx != 0 && dy != 0 ? kSqrt2 * steps : double(steps));
     if ((in_dx != 0 || in_dy != 0) && (dx != in_dx || dy != in_dy)) g += config_.turn_penalty;

@@ -5,6 +5,7 @@
 
 #include "gridnav/plan/planner.hpp"
 #include "jump_scanner.hpp"
+#include "jump_table.hpp"
 #include "search_common.hpp"
 
 namespace gridnav::plan::detail {
@@ -25,6 +26,9 @@ class JpsSearch {
   enum class Step { Expanded, ReachedTarget, Exhausted };
 
   explicit JpsSearch(const Grid& grid);
+  /// Jumps by the table's precomputed distances from now on (jps-plus), or by scanning the grid
+  /// (nullptr, the default); the answers are the same.
+  void use_table(const JumpTable* table) { jumps_ = table; }
 
   /// Starts a search from `source` to `target`; the heuristic aims at `target` until aim() moves it.
   /// When `record` is given, every expanded node is appended to it.
@@ -63,6 +67,7 @@ class JpsSearch {
 
   const Grid& grid_;
   JumpScanner scanner_;
+  const JumpTable* jumps_ = nullptr;
   SparseNodeTable table_;
   OpenList<SparseNodeTable> open_;
   JpsConfig config_;

@@ -1,5 +1,6 @@
-// The block-based jump against a cell-by-cell reference of SPEC 2.1.
+// The block-based jump and JPS+'s precomputed one against a cell-by-cell reference of SPEC 2.1.
 #include "jump_scanner.hpp"
+#include "jump_table.hpp"
 
 #include <gtest/gtest.h>
 
@@ -84,6 +85,51 @@ TEST(JumpScanner, MatchesTheCellByCellReference) {
   }
   EXPECT_GT(jumps, 50000);
   EXPECT_GT(found_count, jumps / 10);  // the comparison covered both outcomes
+}
+
+TEST(JumpTable, AnswersAsTheScannerDoes) {
+  // Every direction from random cells of random maps, targets on the line, the diagonal's row or
+  // column and elsewhere: the same answer and the same jump point (and no cell scanned).
+  std::mt19937_64 rng(7);
+  int64_t jumps = 0, found_count = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    std::uniform_int_distribution<int32_t> side(1, 150);
+    std::uniform_real_distribution<double> dens(0.0, 0.5);
+    const int32_t w = side(rng), h = trial % 4 == 0 ? side(rng) % 8 + 1 : side(rng);
+    const Grid g = test::random_grid(rng, w, h, dens(rng), trial % 3 == 0);
+    if (g.count_blocked() == g.cell_count()) continue;
+    const JumpScanner scanner(g);
+    const JumpTable table(g);
+    EXPECT_EQ(table.revision(), g.revision());
+    for (int q = 0; q < 60; ++q) {
+      const Cell from = test::random_free_cell(rng, g);
+      Cell target = test::random_free_cell(rng, g);
+      if (q % 3 == 0) target.y = from.y;
+      if (q % 3 == 1) target.x = from.x;
+      if (q % 5 == 2) target = {-5, -5};  // no target in reach
+      for (int dx = -1; dx <= 1; ++dx) {
+        for (int dy = -1; dy <= 1; ++dy) {
+          if (dx == 0 && dy == 0) continue;
+          Cell a{-9, -9}, b{-9, -9};
+          int64_t sa = 0, sb = 0;
+          const bool want = scanner.jump(from, dx, dy, target, a, sa);
+          const bool got = table.jump(from, dx, dy, target, b, sb);
+          const auto where = [&] {
+            return "trial " + std::to_string(trial) + " from " + std::to_string(from.x) + "," +
+                   std::to_string(from.y) + " dir " + std::to_string(dx) + "," + std::to_string(dy) +
+                   " target " + std::to_string(target.x) + "," + std::to_string(target.y);
+          };
+          ASSERT_EQ(got, want) << where();
+          if (want) ASSERT_EQ(b, a) << where();
+          ASSERT_EQ(sb, 0) << where();
+          ++jumps;
+          found_count += want;
+        }
+      }
+    }
+  }
+  EXPECT_GT(jumps, 50000);
+  EXPECT_GT(found_count, jumps / 10);
 }
 
 TEST(JumpScanner, LongRowsCrossWordBoundaries) {

@@ -21,6 +21,7 @@ std::vector<Variant> variants() {
   std::vector<Variant> v;
   v.push_back({"astar", "astar", {}, true});
   v.push_back({"jps", "jps", {}, true});
+  v.push_back({"jps-plus", "jps-plus", {}, true});
   v.push_back({"jps-improved", "jps-improved", {}, false});
   PlannerOptions pruning_only;
   pruning_only.improved.weight = WeightForm::None;
@@ -82,6 +83,66 @@ TEST(Property, RandomMapsAgreeWithDijkstra) {
   }
   EXPECT_GT(queries, 8000);
   EXPECT_GT(with_path, queries / 2);
+}
+
+TEST(Property, JpsPlusIsJpsSearchedFromATable) {
+  // The same search as jps node for node (waypoints, expanded, generated), on random maps and on
+  // the same grid after random cells changed (the table rebuilt once for each change, not between).
+  std::mt19937_64 rng(20261222);
+  int64_t queries = 0, rebuilt = 0;
+  for (int map = 0; map < 400; ++map) {
+    std::uniform_int_distribution<int32_t> side(2, 64);
+    const double density = 0.4 * double(map % 9) / 8.0;
+    Grid g = test::random_grid(rng, side(rng), side(rng), density, map % 3 == 0);
+    if (g.count_blocked() == g.cell_count()) continue;
+    auto jps = make_planner("jps", g);
+    auto plus = make_planner("jps-plus", g);
+    EXPECT_EQ(plus->preprocessing().builds, 0);  // nothing before a query
+    EXPECT_EQ(plus->preprocessing().bytes, 0u);
+    for (int change = 0; change < 3; ++change) {
+      for (int q = 0; q < 4; ++q) {
+        const Cell s = test::random_free_cell(rng, g), t = test::random_free_cell(rng, g);
+        const PlanResult a = jps->plan({s, t, {}, {}}), b = plus->plan({s, t, {}, {}});
+        const std::string where = "map " + std::to_string(map) + " change " + std::to_string(change);
+        ASSERT_EQ(b.status, a.status) << where;
+        ASSERT_EQ(b.waypoints, a.waypoints) << where;
+        ASSERT_EQ(b.stats.expanded, a.stats.expanded) << where;
+        ASSERT_EQ(b.stats.generated, a.stats.generated) << where;
+        ASSERT_EQ(b.stats.scanned, 0) << where;
+        ASSERT_TRUE(plus->preprocessing().current) << where;
+        ++queries;
+      }
+      const int builds = plus->preprocessing().builds;
+      EXPECT_EQ(builds, change + 1);
+      EXPECT_GT(plus->preprocessing().bytes, size_t(16 * g.cell_count() - 1));
+      // Flip a few cells (never leaving the grid without a free cell).
+      for (int k = 0; k < 3; ++k) {
+        const Cell c{std::uniform_int_distribution<int32_t>(0, g.width() - 1)(rng),
+                     std::uniform_int_distribution<int32_t>(0, g.height() - 1)(rng)};
+        if (!g.blocked(c) && g.count_blocked() + 1 >= g.cell_count()) continue;
+        g.set_blocked(c, !g.blocked(c));
+      }
+      rebuilt += !plus->preprocessing().current;
+    }
+  }
+  EXPECT_GT(queries, 3000);
+  EXPECT_GT(rebuilt, 900);  // the changes made the table out of date (a flip and back may not)
+}
+
+TEST(Property, GridRevisionNamesTheCells) {
+  Grid a{4, 3};
+  const uint64_t r0 = a.revision();
+  a.set_blocked(1, 1, false);  // no change: the same revision
+  EXPECT_EQ(a.revision(), r0);
+  a.set_blocked(1, 1, true);
+  EXPECT_NE(a.revision(), r0);
+  const Grid copy = a;
+  EXPECT_EQ(copy.revision(), a.revision());
+  Grid b{4, 3};
+  EXPECT_NE(b.revision(), a.revision());
+  b.set_blocked(1, 1, true);  // the same cells by another way: a revision never given before
+  EXPECT_NE(b.revision(), a.revision());
+  EXPECT_NE(b.revision(), r0);
 }
 
 }  // namespace

@@ -41,6 +41,10 @@ class Grid {
 
   void set_blocked(int32_t x, int32_t y, bool value);
   void set_blocked(Cell c, bool value) { set_blocked(c.x, c.y, value); }
+  /// A number that names the grid's cells as they are: set_blocked() with a new value gives it a
+  /// new one (never given before, to any grid); a copy keeps its original's. A preprocessed
+  /// planner (jps-plus) compares it with its tables' to know they are out of date.
+  uint64_t revision() const { return revision_; }
 
   int64_t count_blocked() const;
 
@@ -66,8 +70,10 @@ class Grid {
   }
 
  private:
+  void write(int32_t x, int32_t y, bool value);  // the three views, no check, no new revision
   int32_t width_ = 0;
   int32_t height_ = 0;
+  uint64_t revision_ = 0;
   size_t row_words_ = 0;
   size_t col_words_ = 0;
   std::vector<uint8_t> bytes_;

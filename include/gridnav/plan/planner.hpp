@@ -47,12 +47,16 @@ struct PlanQuery {
 struct PlanStats {
   int64_t expanded = 0;    // nodes popped from the open list (stale duplicates not counted)
   int64_t generated = 0;   // nodes pushed onto the open list
-  int64_t scanned = 0;     // cells touched by jump scans (JPS family; 0 for A*/Dijkstra)
+  int64_t scanned = 0;     // cells touched by jump scans (JPS family; 0 for A*, Dijkstra, jps-plus)
   double length = 0.0;     // path length [cells], exact: straight + sqrt(2) * diagonal moves
   int32_t turns = 0;       // direction changes along the path
   double search_us = 0.0;  // wall time of the search alone [us]
-  bool fallback = false;   // a fallback search ran (jps-improved: pruning off; bijps: plain JPS)
-  int32_t searches = 1;    // searches run, fallbacks included
+  /// [us] jps-plus: building its jump table before this query (its first query past the endpoint
+  /// checks, and the first after the grid changed); not in search_us. 0 for the others.
+  double preprocess_us = 0.0;
+  size_t preprocess_bytes = 0;  // jps-plus: the memory of the table it searched (0 for the others)
+  bool fallback = false;        // a fallback search ran (jps-improved: pruning off; bijps: plain JPS)
+  int32_t searches = 1;         // searches run, fallbacks included
   /// The path's cost: its length [cells], or with a costmap (A*, Dijkstra) the sum over its moves
   /// of length (1 + travel_multiplier cost / 252).
   double cost = 0.0;
@@ -73,6 +77,14 @@ struct PlanResult {
   bool ok() const { return status == PlanStatus::Ok; }
 };
 
+/// What a preprocessed planner (jps-plus) has built for its grid so far.
+struct Preprocessing {
+  int builds = 0;        // tables built: the first, and one each time the grid had changed
+  double last_us = 0.0;  // [us] the latest build's wall time
+  size_t bytes = 0;      // the tables' memory now
+  bool current = false;  // the tables are of the grid as it is now
+};
+
 /// A global planner bound to one grid; its working memory is reused across queries.
 /// plan() never throws for a query: every expected outcome is a status.
 class GlobalPlanner {
@@ -80,6 +92,8 @@ class GlobalPlanner {
   virtual ~GlobalPlanner() = default;
   virtual std::string_view name() const = 0;
   virtual PlanResult plan(const PlanQuery& query) = 0;
+  /// A preprocessed planner's tables (all zero for an online one).
+  virtual Preprocessing preprocessing() const { return {}; }
 };
 
 /// Heuristic weight of SPEC 2.2: w = 1 + sin(min(alpha/beta, pi/2)) and its variants.
@@ -161,12 +175,13 @@ struct PlannerOptions {
 /// True for the planners that read CostOptions (astar, dijkstra).
 bool uses_costs(std::string_view planner);
 
-/// The names make_planner() accepts: dijkstra, astar, jps, jps-improved, bijps.
+/// The names make_planner() accepts: dijkstra, astar, jps, jps-improved, bijps, jps-plus.
 const std::vector<std::string>& planner_names();
 
 /// Throws std::invalid_argument naming the accepted planners for an unknown name, and for a
 /// costmap of another size than the grid or a travel_multiplier that is not finite and >= 0.
-/// The grid must outlive the planner; after changing it, make a new planner.
+/// The grid must outlive the planner; after changing it, make a new planner (jps-plus, whose
+/// tables would be out of date, rebuilds them itself on its next query: Grid::revision()).
 std::unique_ptr<GlobalPlanner> make_planner(std::string_view name, const Grid& grid,
                                             const PlannerOptions& options = {});
 
