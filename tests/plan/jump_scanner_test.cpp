@@ -120,7 +120,9 @@ TEST(JumpTable, AnswersAsTheScannerDoes) {
                    " target " + std::to_string(target.x) + "," + std::to_string(target.y);
           };
           ASSERT_EQ(got, want) << where();
-          if (want) ASSERT_EQ(b, a) << where();
+          if (want) {
+            ASSERT_EQ(b, a) << where();
+          }
           ASSERT_EQ(sb, 0) << where();
           ++jumps;
           found_count += want;
