@@ -10,35 +10,45 @@
 namespace gridnav::plan::detail {
 namespace {
 
+// jps, or with config.elide_diagonal jps2.
 class JpsPlanner final : public GlobalPlanner {
  public:
-  explicit JpsPlanner(const Grid& grid) : grid_(grid), search_(grid) {}
-  std::string_view name() const override { return "jps"; }
+  JpsPlanner(const Grid& grid, std::string_view name, const JpsConfig& config)
+      : grid_(grid), search_(grid), name_(name), config_(config) {}
+  std::string_view name() const override { return name_; }
 
   PlanResult plan(const PlanQuery& query) override {
-    return timed_plan(grid_, query, [&](PlanResult& r) {
-      return run_search(search_, query, JpsConfig{}, Deadline(query), r);
-    });
+    return timed_plan(grid_, query,
+                      [&](PlanResult& r) { return run_search(search_, query, config_, Deadline(query), r); });
   }
 
  private:
   const Grid& grid_;
   JpsSearch search_;
+  std::string_view name_;
+  JpsConfig config_;
 };
+
+JpsConfig jps2_config() {
+  JpsConfig c;
+  c.elide_diagonal = true;
+  return c;
+}
 
 // JPS+ (Harabor and Grastien 2014): the same search as JpsPlanner, its jumps read from a table of
 // precomputed jump distances instead of scanned; the table is built on the first query that
 // passes the endpoint checks and again on the first after the grid changed (Grid::revision()).
 class JpsPlusPlanner final : public GlobalPlanner {
  public:
-  explicit JpsPlusPlanner(const Grid& grid) : grid_(grid), search_(grid) {}
-  std::string_view name() const override { return "jps-plus"; }
+  JpsPlusPlanner(const Grid& grid, std::string_view name, const JpsConfig& config)
+      : grid_(grid), search_(grid), name_(name), config_(config) {}
+  std::string_view name() const override { return name_; }
 
   PlanResult plan(const PlanQuery& query) override {
     double built_us = 0.0;
     PlanResult r = timed_plan(grid_, query, [&](PlanResult& result) {
       built_us = prepare();
-      return run_search(search_, query, JpsConfig{}, Deadline(query), result);
+      return run_search(search_, query, config_, Deadline(query), result);
     });
     r.stats.preprocess_us = built_us;
     r.stats.preprocess_bytes = table_ ? table_->bytes() : 0;
@@ -69,6 +79,8 @@ class JpsPlusPlanner final : public GlobalPlanner {
 
   const Grid& grid_;
   JpsSearch search_;
+  std::string_view name_;
+  JpsConfig config_;
   std::optional<JumpTable> table_;
   Preprocessing info_;
 };
@@ -124,9 +136,17 @@ class ImprovedJpsPlanner final : public GlobalPlanner {
 
 }  // namespace
 
-std::unique_ptr<GlobalPlanner> make_jps(const Grid& grid) { return std::make_unique<JpsPlanner>(grid); }
+std::unique_ptr<GlobalPlanner> make_jps(const Grid& grid) {
+  return std::make_unique<JpsPlanner>(grid, "jps", JpsConfig{});
+}
+std::unique_ptr<GlobalPlanner> make_jps2(const Grid& grid) {
+  return std::make_unique<JpsPlanner>(grid, "jps2", jps2_config());
+}
 std::unique_ptr<GlobalPlanner> make_jps_plus(const Grid& grid) {
-  return std::make_unique<JpsPlusPlanner>(grid);
+  return std::make_unique<JpsPlusPlanner>(grid, "jps-plus", JpsConfig{});
+}
+std::unique_ptr<GlobalPlanner> make_jps2_plus(const Grid& grid) {
+  return std::make_unique<JpsPlusPlanner>(grid, "jps2-plus", jps2_config());
 }
 std::unique_ptr<GlobalPlanner> make_improved_jps(const Grid& grid, const ImprovedJpsOptions& o) {
   return std::make_unique<ImprovedJpsPlanner>(grid, o);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <utility>
 
 namespace gridnav::plan::detail {
 namespace {
@@ -16,6 +17,14 @@ int direction_bit(int dx, int dy) {
     if (kAll[i][0] == dx && kAll[i][1] == dy) return i;
   }
   return 0;
+}
+
+// The direction of the last leg from p to n: straight, diagonal, or (an elided diagonal's edge,
+// a diagonal leg then a straight one) the straight along the longer axis.
+void arrival(Cell p, Cell n, int& dx, int& dy) {
+  const int ax = std::abs(n.x - p.x), ay = std::abs(n.y - p.y);
+  dx = ax >= ay ? sign(n.x - p.x) : 0;
+  dy = ay >= ax ? sign(n.y - p.y) : 0;
 }
 
 }  // namespace
@@ -79,8 +88,8 @@ int JpsSearch::successor_directions(Cell n, uint32_t parent, int (&dirs)[8][2], 
     for (const auto& d : kAll) add(d[0], d[1], false);
     return count;
   }
-  const Cell p = grid_.cell_of(parent);
-  const int dx = sign(n.x - p.x), dy = sign(n.y - p.y);
+  int dx = 0, dy = 0;
+  arrival(grid_.cell_of(parent), n, dx, dy);
   if (dx != 0 && dy != 0) {  // diagonal: natural successors only
     add(dx, 0, true);
     add(0, dy, true);
@@ -121,21 +130,35 @@ void JpsSearch::jump_from(Cell n, uint32_t node, uint32_t parent, double g0, con
                           int count) {
   // Turn penalty: a successor whose direction differs from the one n was reached by.
   int in_dx = 0, in_dy = 0;
-  if (parent != kNoParent && config_.turn_penalty > 0.0) {
-    const Cell p = grid_.cell_of(parent);
-    in_dx = sign(n.x - p.x);
-    in_dy = sign(n.y - p.y);
-  }
+  if (parent != kNoParent && config_.turn_penalty > 0.0) arrival(grid_.cell_of(parent), n, in_dx, in_dy);
   for (int i = 0; i < count; ++i) {
     const int dx = dirs[i][0], dy = dirs[i][1];
+    if (config_.elide_diagonal && dx != 0 && dy != 0) {
+      jump_diagonal_elided(n, node, g0, dx, dy);
+      continue;
+    }
     Cell j;
-    const bool found =
-        jumps_ ? jumps_->jump(n, dx, dy, target_, j, scanned) : scanner_.jump(n, dx, dy, target_, j, scanned);
-    if (!found) continue;
+    if (!jump(n, dx, dy, j)) continue;
     const int32_t steps = std::max(std::abs(j.x - n.x), std::abs(j.y - n.y));
     double g = g0 + (dx != 0 && dy != 0 ? kSqrt2 * steps : double(steps));
     if ((in_dx != 0 || in_dy != 0) && (dx != in_dx || dy != in_dy)) g += config_.turn_penalty;
     relax(node, j, g);
+  }
+}
+
+void JpsSearch::jump_diagonal_elided(Cell n, uint32_t node, double g0, int dx, int dy) {
+  Cell c = n, d;
+  while (jump(c, dx, dy, d)) {  // d: the next diagonal cell whose straight jumps find a jump point
+    const double g = g0 + kSqrt2 * std::abs(d.x - n.x);
+    if (d == target_) {
+      relax(node, d, g);
+      return;
+    }
+    for (const auto& [sx, sy] : {std::pair{dx, 0}, std::pair{0, dy}}) {
+      Cell j;
+      if (jump(d, sx, sy, j)) relax(node, j, g + std::max(std::abs(j.x - d.x), std::abs(j.y - d.y)));
+    }
+    c = d;
   }
 }
 
@@ -190,7 +213,17 @@ std::vector<Cell> JpsSearch::chain(Cell c) const {
     out.push_back(grid_.cell_of(node));
   }
   std::reverse(out.begin(), out.end());
-  return out;
+  // An elided diagonal's edge turns where its diagonal leg ends: the corner goes in between.
+  std::vector<Cell> with_corners;
+  for (size_t i = 0; i < out.size(); ++i) {
+    if (i > 0) {
+      const Cell a = out[i - 1], b = out[i];
+      const int ax = std::abs(b.x - a.x), ay = std::abs(b.y - a.y), k = std::min(ax, ay);
+      if (k > 0 && ax != ay) with_corners.push_back({a.x + k * sign(b.x - a.x), a.y + k * sign(b.y - a.y)});
+    }
+    with_corners.push_back(out[i]);
+  }
+  return with_corners;
 }
 
 /// Runs one search to its end and, on success, fills the path. Statistics add up over calls.

@@ -19,6 +19,10 @@ struct JpsConfig {
   bool defer_pruned = false;  // pruned directions wait; the open list empty, resumed unpruned
   bool reopen = false;        // reopen closed nodes reached more cheaply
   double turn_penalty = 0.0;  // [cells] per direction change (bijps)
+  /// JPS2 (Harabor and Grastien 2014): a diagonal jump pushes no intermediate jump point; the
+  /// straight jump points found from each diagonal cell are pushed with the node as parent (an
+  /// edge of a diagonal leg, then a straight one), and the diagonal goes on.
+  bool elide_diagonal = false;
 };
 
 class JpsSearch {
@@ -61,6 +65,13 @@ class JpsSearch {
   int successor_directions(Cell n, uint32_t parent, int (&dirs)[8][2], uint8_t& pruned) const;
   /// Jumps from node n (with cost g) in each direction of `dirs`, relaxing what it reaches.
   void jump_from(Cell n, uint32_t node, uint32_t parent, double g, const int (&dirs)[8][2], int count);
+  /// elide_diagonal: the diagonal (dx, dy) from node n, each straight jump point off it relaxed
+  /// from n.
+  void jump_diagonal_elided(Cell n, uint32_t node, double g, int dx, int dy);
+  bool jump(Cell from, int dx, int dy, Cell& out) {
+    return jumps_ ? jumps_->jump(from, dx, dy, target_, out, scanned)
+                  : scanner_.jump(from, dx, dy, target_, out, scanned);
+  }
   /// With defer_pruned, when the open list is empty: turns the pruning off for the rest of the
   /// search and jumps every deferred direction. False when that reaches nothing new.
   bool resume_deferred();

@@ -34,8 +34,8 @@ std::string_view to_string(PlanStatus status) {
 }
 
 const std::vector<std::string>& planner_names() {
-  static const std::vector<std::string> names{"dijkstra",     "astar", "jps",
-                                              "jps-improved", "bijps", "jps-plus"};
+  static const std::vector<std::string> names{"dijkstra", "astar",    "jps",  "jps-improved",
+                                              "bijps",    "jps-plus", "jps2", "jps2-plus"};
   return names;
 }
 
@@ -69,6 +69,8 @@ std::unique_ptr<GlobalPlanner> make_planner(std::string_view name, const Grid& g
   if (name == "astar") return detail::make_astar(grid, options.cost);
   if (name == "jps") return detail::make_jps(grid);
   if (name == "jps-plus") return detail::make_jps_plus(grid);
+  if (name == "jps2") return detail::make_jps2(grid);
+  if (name == "jps2-plus") return detail::make_jps2_plus(grid);
   if (name == "jps-improved") {
     options.improved.validate();
     return detail::make_improved_jps(grid, options.improved);

@@ -137,15 +137,16 @@ TEST_P(EveryPlanner, RecordsItsExpandedNodes) {
 }
 
 TEST_P(EveryPlanner, CancelStopsTheSearch) {
-  // A long maze-like map so the search runs past the first poll.
+  // A long maze-like map so the search runs past the first poll (jps2 expands a few nodes a wall).
   std::mt19937_64 rng(9);
-  Grid g{400, 400};
-  for (int32_t x = 2; x < 400; x += 4) {
-    for (int32_t y = 0; y < 399; ++y) g.set_blocked(x, (x / 4) % 2 == 0 ? y : y + 1, true);
+  const int32_t side = 1200;
+  Grid g{side, side};
+  for (int32_t x = 2; x < side; x += 4) {
+    for (int32_t y = 0; y < side - 1; ++y) g.set_blocked(x, (x / 4) % 2 == 0 ? y : y + 1, true);
   }
   auto p = make_planner(GetParam(), g);
   std::atomic<int> polls{0};
-  PlanQuery q{{0, 0}, {399, 0}, {}, [&] { return ++polls > 1; }};
+  PlanQuery q{{0, 0}, {side - 1, 0}, {}, [&] { return ++polls > 1; }};
   const PlanResult r = p->plan(q);
   EXPECT_EQ(r.status, PlanStatus::Cancelled);
   EXPECT_GE(polls.load(), 2);

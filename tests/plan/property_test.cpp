@@ -22,6 +22,8 @@ std::vector<Variant> variants() {
   v.push_back({"astar", "astar", {}, true});
   v.push_back({"jps", "jps", {}, true});
   v.push_back({"jps-plus", "jps-plus", {}, true});
+  v.push_back({"jps2", "jps2", {}, true});
+  v.push_back({"jps2-plus", "jps2-plus", {}, true});
   v.push_back({"jps-improved", "jps-improved", {}, false});
   PlannerOptions pruning_only;
   pruning_only.improved.weight = WeightForm::None;

@@ -175,7 +175,8 @@ struct PlannerOptions {
 /// True for the planners that read CostOptions (astar, dijkstra).
 bool uses_costs(std::string_view planner);
 
-/// The names make_planner() accepts: dijkstra, astar, jps, jps-improved, bijps, jps-plus.
+/// The names make_planner() accepts: dijkstra, astar, jps, jps-improved, bijps, jps-plus, jps2,
+/// jps2-plus.
 const std::vector<std::string>& planner_names();
 
 /// Throws std::invalid_argument naming the accepted planners for an unknown name, and for a
