@@ -10,44 +10,20 @@
 namespace gridnav::plan::detail {
 namespace {
 
-// jps, or with config.elide_diagonal jps2.
+// jps, or with config.elide_diagonal jps2; with `table` JPS+ (Harabor and Grastien 2014), the
+// same search with its jumps read from a table of precomputed jump distances instead of scanned
+// (jps-plus, jps2-plus). The table is built on the first query that passes the endpoint checks
+// and again on the first after the grid changed (Grid::revision()).
 class JpsPlanner final : public GlobalPlanner {
  public:
-  JpsPlanner(const Grid& grid, std::string_view name, const JpsConfig& config)
-      : grid_(grid), search_(grid), name_(name), config_(config) {}
-  std::string_view name() const override { return name_; }
-
-  PlanResult plan(const PlanQuery& query) override {
-    return timed_plan(grid_, query,
-                      [&](PlanResult& r) { return run_search(search_, query, config_, Deadline(query), r); });
-  }
-
- private:
-  const Grid& grid_;
-  JpsSearch search_;
-  std::string_view name_;
-  JpsConfig config_;
-};
-
-JpsConfig jps2_config() {
-  JpsConfig c;
-  c.elide_diagonal = true;
-  return c;
-}
-
-// JPS+ (Harabor and Grastien 2014): the same search as JpsPlanner, its jumps read from a table of
-// precomputed jump distances instead of scanned; the table is built on the first query that
-// passes the endpoint checks and again on the first after the grid changed (Grid::revision()).
-class JpsPlusPlanner final : public GlobalPlanner {
- public:
-  JpsPlusPlanner(const Grid& grid, std::string_view name, const JpsConfig& config)
-      : grid_(grid), search_(grid), name_(name), config_(config) {}
+  JpsPlanner(const Grid& grid, std::string_view name, const JpsConfig& config, bool table)
+      : grid_(grid), search_(grid), name_(name), config_(config), tabled_(table) {}
   std::string_view name() const override { return name_; }
 
   PlanResult plan(const PlanQuery& query) override {
     double built_us = 0.0;
     PlanResult r = timed_plan(grid_, query, [&](PlanResult& result) {
-      built_us = prepare();
+      if (tabled_) built_us = prepare();
       return run_search(search_, query, config_, Deadline(query), result);
     });
     r.stats.preprocess_us = built_us;
@@ -81,9 +57,16 @@ class JpsPlusPlanner final : public GlobalPlanner {
   JpsSearch search_;
   std::string_view name_;
   JpsConfig config_;
+  bool tabled_;
   std::optional<JumpTable> table_;
   Preprocessing info_;
 };
+
+JpsConfig jps2_config() {
+  JpsConfig c;
+  c.elide_diagonal = true;
+  return c;
+}
 
 class ImprovedJpsPlanner final : public GlobalPlanner {
  public:
@@ -137,16 +120,16 @@ class ImprovedJpsPlanner final : public GlobalPlanner {
 }  // namespace
 
 std::unique_ptr<GlobalPlanner> make_jps(const Grid& grid) {
-  return std::make_unique<JpsPlanner>(grid, "jps", JpsConfig{});
+  return std::make_unique<JpsPlanner>(grid, "jps", JpsConfig{}, false);
 }
 std::unique_ptr<GlobalPlanner> make_jps2(const Grid& grid) {
-  return std::make_unique<JpsPlanner>(grid, "jps2", jps2_config());
+  return std::make_unique<JpsPlanner>(grid, "jps2", jps2_config(), false);
 }
 std::unique_ptr<GlobalPlanner> make_jps_plus(const Grid& grid) {
-  return std::make_unique<JpsPlusPlanner>(grid, "jps-plus", JpsConfig{});
+  return std::make_unique<JpsPlanner>(grid, "jps-plus", JpsConfig{}, true);
 }
 std::unique_ptr<GlobalPlanner> make_jps2_plus(const Grid& grid) {
-  return std::make_unique<JpsPlusPlanner>(grid, "jps2-plus", jps2_config());
+  return std::make_unique<JpsPlanner>(grid, "jps2-plus", jps2_config(), true);
 }
 std::unique_ptr<GlobalPlanner> make_improved_jps(const Grid& grid, const ImprovedJpsOptions& o) {
   return std::make_unique<ImprovedJpsPlanner>(grid, o);
