@@ -131,6 +131,11 @@ void DwaPlanner::update_map(const ClearanceMap& map, const ClearanceMap& before)
   }
 }
 
+void DwaPlanner::update_map(const ClearanceMap& map, const std::vector<Cell>& changed) {
+  clearance_.update(map, changed);
+  if (!footprint_.is_disc()) grid_ = map.grid();
+}
+
 void DwaPlanner::read_costmap(const CostmapParams& costmap) {
   costmap.validate();
   costmap_ = costmap;

@@ -20,6 +20,17 @@ ClearanceMap::ClearanceMap(const Grid& grid, double resolution, Point2D origin, 
   }
 }
 
+std::vector<Cell> ClearanceMap::add_obstacles(const std::vector<Cell>& added) {
+  std::vector<Cell> inside;
+  inside.reserve(added.size());
+  for (const Cell& c : added) {
+    if (!grid_.in_bounds(c)) continue;
+    grid_.set_blocked(c, true);
+    inside.push_back(c);
+  }
+  return field_.add_obstacles(grid_, inside);
+}
+
 Cell ClearanceMap::cell_at(Point2D p) const { return gridnav::cell_at(p, origin_, resolution_); }
 
 void ClearanceMap::bounds(Point2D p, double& lower, double& upper) const {
@@ -161,20 +172,46 @@ ClearanceEstimator::ClearanceEstimator(const ClearanceMap& map, const ClearanceE
   offset_.reserve(before.offset_.size());
   sites_.reserve(before.sites_.size() + 64);
   // The bases to make again: those whose 4 x 4 cells hold a cell whose nearest obstacle changed.
-  const size_t bw = size_t(w) + 1;
-  std::vector<uint8_t> redo(bw * (size_t(h) + 1), 0);
+  std::vector<uint8_t> redo((size_t(w) + 1) * (size_t(h) + 1), 0);
   for (int32_t y = 0; y < h; ++y) {
     for (int32_t x = 0; x < w; ++x) {
-      if (field.nearest(x, y) == before_field.nearest(x, y)) continue;
-      for (int32_t y0 = std::max(y - 2, -1); y0 <= std::min(y + 1, h - 1); ++y0) {
-        for (int32_t x0 = std::max(x - 2, -1); x0 <= std::min(x + 1, w - 1); ++x0) {
-          redo[size_t(y0 + 1) * bw + size_t(x0 + 1)] = 1;
-        }
-      }
+      if (field.nearest(x, y) != before_field.nearest(x, y)) mark_redo(redo, {x, y});
     }
   }
   offset_.push_back(0);
   for (int32_t y0 = -1; y0 < h; ++y0) build_row(map, y0, &before, &redo);
+}
+
+void ClearanceEstimator::mark_redo(std::vector<uint8_t>& redo, Cell c) const {
+  // The bases (x0, y0) whose 4 x 4 cells (x0 - 1 .. x0 + 2) hold c.
+  const size_t bw = size_t(w_) + 1;
+  for (int32_t y0 = std::max(c.y - 2, -1); y0 <= std::min(c.y + 1, h_ - 1); ++y0) {
+    for (int32_t x0 = std::max(c.x - 2, -1); x0 <= std::min(c.x + 1, w_ - 1); ++x0) {
+      redo[size_t(y0 + 1) * bw + size_t(x0 + 1)] = 1;
+    }
+  }
+}
+
+void ClearanceEstimator::update(const ClearanceMap& map, const std::vector<Cell>& changed) {
+  const bool same = !empty_ && map.field_.has_obstacle() && w_ == map.grid_.width() &&
+                    h_ == map.grid_.height() && ox_ == map.origin_.x && oy_ == map.origin_.y &&
+                    res_ == map.resolution_;
+  if (!same) {
+    *this = ClearanceEstimator(map);
+    return;
+  }
+  if (changed.empty()) return;
+  std::vector<uint8_t> redo((size_t(w_) + 1) * (size_t(h_) + 1), 0);
+  for (const Cell& c : changed) mark_redo(redo, c);
+  const ClearanceEstimator before = std::move(*this);
+  *this = ClearanceEstimator();
+  ox_ = before.ox_, oy_ = before.oy_, res_ = before.res_, inv_res_ = before.inv_res_;
+  w_ = before.w_, h_ = before.h_;
+  empty_ = false;
+  offset_.reserve(before.offset_.size());
+  sites_.reserve(before.sites_.size() + 64);
+  offset_.push_back(0);
+  for (int32_t y0 = -1; y0 < h_; ++y0) build_row(map, y0, &before, &redo);
 }
 
 void ClearanceEstimator::build_row(const ClearanceMap& map, int32_t y0, const ClearanceEstimator* before,

@@ -100,52 +100,90 @@ void row_transform(const int32_t* c, int32_t n, int64_t* out, std::vector<int32_
 }  // namespace
 
 DistanceField::DistanceField(const Grid& grid, bool border_is_obstacle, bool nearest)
-    : width_(grid.width()), height_(grid.height()) {
+    : width_(grid.width()), height_(grid.height()), pad_(border_is_obstacle ? 1 : 0), with_nearest_(nearest) {
   // With a border obstacle the transform runs on a grid one cell larger on each side.
-  const int32_t pad = border_is_obstacle ? 1 : 0;
-  const int32_t w = width_ + 2 * pad;
-  const int32_t h = height_ + 2 * pad;
-  std::vector<int64_t> f(size_t(w) * size_t(h));
-  for (int32_t y = 0; y < h; ++y) {
-    for (int32_t x = 0; x < w; ++x) {
-      const bool obstacle = grid.blocked(x - pad, y - pad);  // outside reads blocked
-      f[size_t(y) * size_t(w) + size_t(x)] = obstacle ? 0 : kFar;
-    }
-  }
-  const int32_t n = std::max(w, h);
-  std::vector<int64_t> line(static_cast<size_t>(n)), out(static_cast<size_t>(n));
-  std::vector<int32_t> arg(static_cast<size_t>(n));
-  std::vector<int32_t> site_y(nearest ? f.size() : 0);  // after the column pass: the nearest obstacle's row
-  std::vector<int32_t> v(static_cast<size_t>(n));
-  std::vector<double> z(size_t(n) + 1);
-  for (int32_t x = 0; x < w; ++x) {  // columns
-    for (int32_t y = 0; y < h; ++y) line[size_t(y)] = f[size_t(y) * size_t(w) + size_t(x)];
-    edt_1d(line.data(), out.data(), arg.data(), h, v, z);
-    for (int32_t y = 0; y < h; ++y) {
-      f[size_t(y) * size_t(w) + size_t(x)] = out[size_t(y)];
-      if (nearest) site_y[size_t(y) * size_t(w) + size_t(x)] = arg[size_t(y)];
-    }
-  }
+  const int32_t w = width_ + 2 * pad_, h = height_ + 2 * pad_;
+  columns_.resize(size_t(w) * size_t(h));
+  if (nearest) site_y_.resize(columns_.size());
   sq_.resize(size_t(width_) * size_t(height_));
   dist_.resize(sq_.size());
   if (nearest) nearest_.resize(sq_.size());
-  for (int32_t y = 0; y < h; ++y) {  // rows
-    int64_t* row = f.data() + size_t(y) * size_t(w);
-    for (int32_t x = 0; x < w; ++x) line[size_t(x)] = row[x];
-    edt_1d(line.data(), row, arg.data(), w, v, z);
-    const int32_t cy = y - pad;
-    if (cy < 0 || cy >= height_) continue;
-    for (int32_t x = pad; x < width_ + pad; ++x) {
-      const int64_t s = row[x];
-      const size_t i = size_t(cy) * size_t(width_) + size_t(x - pad);
-      sq_[i] = s;
-      dist_[i] = s >= kFar ? kInfinity : float(std::sqrt(double(s)));
-      if (!nearest) continue;
-      const int32_t sx = arg[size_t(x)];
-      nearest_[i] =
-          s >= kFar ? Cell{-1, -1} : Cell{sx - pad, site_y[size_t(y) * size_t(w) + size_t(sx)] - pad};
+  Scratch scratch(std::max(w, h));
+  for (int32_t x = 0; x < w; ++x) column_pass(grid, x, scratch);
+  for (int32_t y = 0; y < h; ++y) row_pass(y, scratch, nullptr);
+}
+
+DistanceField::Scratch::Scratch(int32_t n)
+    : line(size_t(n)), out(size_t(n)), arg(size_t(n)), v(size_t(n)), z(size_t(n) + 1) {}
+
+bool DistanceField::column_pass(const Grid& grid, int32_t x, Scratch& s) {
+  // Phase 1 on padded column x: each cell's squared distance to the nearest obstacle of its
+  // column, and that obstacle's row (outside the map reads blocked).
+  const int32_t w = width_ + 2 * pad_, h = height_ + 2 * pad_;
+  for (int32_t y = 0; y < h; ++y) s.line[size_t(y)] = grid.blocked(x - pad_, y - pad_) ? 0 : kFar;
+  edt_1d(s.line.data(), s.out.data(), s.arg.data(), h, s.v, s.z);
+  bool changed = false;
+  for (int32_t y = 0; y < h; ++y) {
+    const size_t i = size_t(y) * size_t(w) + size_t(x);
+    changed = changed || columns_[i] != s.out[size_t(y)] || (with_nearest_ && site_y_[i] != s.arg[size_t(y)]);
+    columns_[i] = s.out[size_t(y)];
+    if (with_nearest_) site_y_[i] = s.arg[size_t(y)];
+  }
+  return changed;
+}
+
+void DistanceField::row_pass(int32_t y, Scratch& s, std::vector<Cell>* changed) {
+  // Phase 2 on padded row y over the column pass: the distances, roots and nearest cells of the
+  // map's cells of that row; `changed` collects the cells whose distance or nearest cell moved.
+  const int32_t w = width_ + 2 * pad_, cy = y - pad_;
+  if (cy < 0 || cy >= height_) return;
+  const int64_t* row = columns_.data() + size_t(y) * size_t(w);
+  edt_1d(row, s.out.data(), s.arg.data(), w, s.v, s.z);
+  for (int32_t x = pad_; x < width_ + pad_; ++x) {
+    const int64_t q = s.out[size_t(x)];
+    const size_t i = size_t(cy) * size_t(width_) + size_t(x - pad_);
+    Cell near{-1, -1};
+    if (with_nearest_ && q < kFar) {
+      const int32_t sx = s.arg[size_t(x)];
+      near = Cell{sx - pad_, site_y_[size_t(y) * size_t(w) + size_t(sx)] - pad_};
+    }
+    if (changed != nullptr && (sq_[i] != q || (with_nearest_ && nearest_[i] != near)))
+      changed->push_back({x - pad_, cy});
+    sq_[i] = q;
+    dist_[i] = q >= kFar ? kInfinity : float(std::sqrt(double(q)));
+    if (with_nearest_) nearest_[i] = near;
+  }
+}
+
+std::vector<Cell> DistanceField::add_obstacles(const Grid& grid, const std::vector<Cell>& added) {
+  if (grid.width() != width_ || grid.height() != height_)
+    throw std::invalid_argument("DistanceField::add_obstacles: the grid is not the field's size");
+  const int32_t w = width_ + 2 * pad_, h = height_ + 2 * pad_;
+  Scratch scratch(std::max(w, h));
+  // The columns of the new obstacles again; then each row whose column distances moved.
+  std::vector<uint8_t> column_done(size_t(w), 0), row_dirty(size_t(h), 0);
+  std::vector<int64_t> old_column(static_cast<size_t>(h));
+  std::vector<int32_t> old_site(with_nearest_ ? size_t(h) : 0);
+  for (const Cell& c : added) {
+    const int32_t x = c.x + pad_;
+    if (!grid.in_bounds(c) || column_done[size_t(x)]) continue;
+    column_done[size_t(x)] = 1;
+    for (int32_t y = 0; y < h; ++y) {
+      old_column[size_t(y)] = columns_[size_t(y) * size_t(w) + size_t(x)];
+      if (with_nearest_) old_site[size_t(y)] = site_y_[size_t(y) * size_t(w) + size_t(x)];
+    }
+    if (!column_pass(grid, x, scratch)) continue;
+    for (int32_t y = 0; y < h; ++y) {
+      const size_t i = size_t(y) * size_t(w) + size_t(x);
+      if (columns_[i] != old_column[size_t(y)] || (with_nearest_ && site_y_[i] != old_site[size_t(y)]))
+        row_dirty[size_t(y)] = 1;
     }
   }
+  std::vector<Cell> changed;
+  for (int32_t y = 0; y < h; ++y) {
+    if (row_dirty[size_t(y)]) row_pass(y, scratch, &changed);
+  }
+  return changed;
 }
 
 namespace {

@@ -68,12 +68,13 @@ void Navigator::rebuild_maps(const std::vector<Cell>* added) {
     c.cost_scaling_factor = params_.cost_scaling_factor;
     costmap_ = std::make_unique<Costmap>(belief_, resolution_, c);
   }
-  // The map edge is an obstacle for the robot (leaving the map is a collision).
-  auto before = std::move(clearance_);
-  clearance_ = std::make_unique<ClearanceMap>(belief_, resolution_, origin_, true);
-  if (dwa_ && before) {
-    dwa_->update_map(*clearance_, *before);  // the clearance estimate updated where it changed
+  // The map edge is an obstacle for the robot (leaving the map is a collision). Revealed cells
+  // update the map in place, its distance field and the DWA's estimate where they change it.
+  if (added != nullptr && dwa_ && clearance_ && clearance_->grid().width() == belief_.width() &&
+      clearance_->grid().height() == belief_.height()) {
+    dwa_->update_map(*clearance_, clearance_->add_obstacles(*added));
   } else {
+    clearance_ = std::make_unique<ClearanceMap>(belief_, resolution_, origin_, true);
     dwa_ = std::make_unique<control::DwaPlanner>(*clearance_, params_.dwa);
   }
   spacetime_stale_ = true;

@@ -124,5 +124,53 @@ TEST(ClearanceEstimator, UpdatedAsObstaclesAreRevealedEqualsAFullBuild) {
   }
 }
 
+TEST(ClearanceMap, ObstaclesAddedInPlaceEqualAMapMadeAnew) {
+  // Random maps (with and without the border, with and without nearest cells), their obstacles
+  // revealed in random order a few at a time: after every update the field has a fresh field's
+  // distances and nearest cells exactly, the changed cells are those that moved, and the
+  // estimator updated from them has a full build's lists.
+  std::mt19937_64 rng(17);
+  int64_t changed_total = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    const int32_t w = 6 + trial % 11 * 9, h = 4 + trial * 13 % 41;
+    const Grid truth = test::random_grid(rng, w, h, 0.04 + 0.04 * (trial % 5), trial % 2 == 0);
+    const std::vector<Cell> hidden = test::shuffled_obstacles(truth, rng);
+    Grid known(w, h);
+    const bool border = trial % 3 != 0;
+    ClearanceMap map(known, 0.2, Point2D{1.0, -2.0}, border);
+    ClearanceEstimator estimate(map);
+    DistanceField plain(known, border, false);  // distances only
+    size_t at = 0;
+    while (at < hidden.size()) {
+      std::vector<Cell> batch;
+      const size_t n = 1 + rng() % 7;
+      for (size_t k = 0; k < n && at < hidden.size(); ++k, ++at) batch.push_back(hidden[at]);
+      if (rng() % 4 == 0) batch.push_back(batch.front());  // a cell named twice, or already blocked
+      const DistanceField before = map.field();
+      const std::vector<Cell> changed = map.add_obstacles(batch);
+      for (const Cell& c : batch) known.set_blocked(c, true);
+      plain.add_obstacles(known, batch);
+      const DistanceField fresh(known, border);
+      const DistanceField fresh_plain(known, border, false);
+      ASSERT_EQ(map.grid(), known);
+      size_t moved = 0;
+      for (int32_t y = 0; y < h; ++y) {
+        for (int32_t x = 0; x < w; ++x) {
+          ASSERT_EQ(map.field().squared(x, y), fresh.squared(x, y)) << "trial " << trial << " at " << at;
+          ASSERT_EQ(map.field().distance(x, y), fresh.distance(x, y));
+          ASSERT_EQ(map.field().nearest(x, y), fresh.nearest(x, y)) << "trial " << trial << " at " << at;
+          ASSERT_EQ(plain.squared(x, y), fresh_plain.squared(x, y));
+          moved += before.squared(x, y) != fresh.squared(x, y) || before.nearest(x, y) != fresh.nearest(x, y);
+        }
+      }
+      ASSERT_EQ(changed.size(), moved) << "trial " << trial;
+      estimate.update(map, changed);
+      ASSERT_TRUE(estimate == ClearanceEstimator(map)) << "trial " << trial << " after " << at;
+      changed_total += int64_t(changed.size());
+    }
+  }
+  EXPECT_GT(changed_total, 1000);
+}
+
 }  // namespace
 }  // namespace gridnav

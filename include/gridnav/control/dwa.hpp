@@ -216,6 +216,8 @@ class DwaPlanner {
   /// obstacles changed (ClearanceEstimator's incremental build), the rest kept. The planner holds
   /// no state between cycles, so this plans as a planner made on `map` does.
   void update_map(const ClearanceMap& map, const ClearanceMap& before);
+  /// The same after ClearanceMap::add_obstacles changed `map` in place and returned `changed`.
+  void update_map(const ClearanceMap& map, const std::vector<Cell>& changed);
 
   const DwaParams& params() const { return params_; }
   /// The clearance critic reads a costmap's inflation costs from now on (validated; the map's

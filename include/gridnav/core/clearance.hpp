@@ -50,6 +50,10 @@ class ClearanceMap {
   double estimate(Point2D p) const;
   /// Lower and upper bounds [m] from the four surrounding cell centres, in O(1).
   void bounds(Point2D p, double& lower, double& upper) const;
+  /// The cells `added` become blocked; the field is updated where they change it
+  /// (DistanceField::add_obstacles: the same as a map made anew). Returns the cells whose nearest
+  /// obstacle or distance moved (for ClearanceEstimator::update). Cells outside are ignored.
+  std::vector<Cell> add_obstacles(const std::vector<Cell>& added);
 
   static constexpr double kNoCap = 1e300;
 
@@ -76,6 +80,9 @@ class ClearanceEstimator {
   /// no obstacle, or a field has no nearest cells.
   ClearanceEstimator(const ClearanceMap& map, const ClearanceEstimator& before,
                      const DistanceField& before_field);
+  /// The same for `map` after ClearanceMap::add_obstacles returned `changed`, in place: the lists
+  /// of the cells round a changed cell are made again (equal to ClearanceEstimator(map), tested).
+  void update(const ClearanceMap& map, const std::vector<Cell>& changed);
   /// The same lists for the same map (the scratch aside).
   bool operator==(const ClearanceEstimator& o) const {
     return offset_ == o.offset_ && sites_ == o.sites_ && ox_ == o.ox_ && oy_ == o.oy_ && res_ == o.res_ &&
@@ -101,6 +108,8 @@ class ClearanceEstimator {
  private:
   /// The lists of one row of bases y0 into sites_ and offset_; with `keep`, the bases whose flag
   /// is 0 copy their list from `before` instead.
+  /// Marks in `redo` (one flag a base, (w + 1) x (h + 1)) the bases whose 4 x 4 cells hold c.
+  void mark_redo(std::vector<uint8_t>& redo, Cell c) const;
   void build_row(const ClearanceMap& map, int32_t y0, const ClearanceEstimator* before,
                  const std::vector<uint8_t>* keep);
 

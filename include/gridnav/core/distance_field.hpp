@@ -42,9 +42,29 @@ class DistanceField {
   /// Every distance [cells], row by row from y = 0 (width() values a row).
   const std::vector<float>& distances() const { return dist_; }
 
+  /// The field of `grid` (this field's grid with the cells `added` now blocked, and perhaps
+  /// others already blocked before): the columns of the added cells are transformed again, and
+  /// then only the rows whose column distances moved, so the field equals DistanceField(grid, ..)
+  /// made anew, value for value and nearest cell for nearest cell (tested). Returns the cells
+  /// whose distance or nearest cell moved. Throws std::invalid_argument for another size.
+  std::vector<Cell> add_obstacles(const Grid& grid, const std::vector<Cell>& added);
+
  private:
+  struct Scratch {
+    explicit Scratch(int32_t n);
+    std::vector<int64_t> line, out;
+    std::vector<int32_t> arg, v;
+    std::vector<double> z;
+  };
+  bool column_pass(const Grid& grid, int32_t x, Scratch& s);  // true when the column moved
+  void row_pass(int32_t y, Scratch& s, std::vector<Cell>* changed);
+
   int32_t width_ = 0;
   int32_t height_ = 0;
+  int32_t pad_ = 0;  // 1 with border_is_obstacle: the transform's grid is one larger a side
+  bool with_nearest_ = false;
+  std::vector<int64_t> columns_;  // the column pass: squared distances on the padded grid
+  std::vector<int32_t> site_y_;   // the column pass's nearest obstacle row (with nearest cells)
   std::vector<int64_t> sq_;
   std::vector<float> dist_;
   std::vector<Cell> nearest_;
