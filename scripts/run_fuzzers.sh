@@ -91,19 +91,26 @@ for name in "${names[@]}"; do
       -print_final_stats=1 -artifact_prefix="$work/$name-artifacts/" "$work/$name" \
       > "$work/$name.log" 2>&1; then
     echo "fuzz_$name: ok ($(grep -m1 -o 'stat::number_of_executed_units: *[0-9]*' "$work/$name.log" | grep -o '[0-9]*$') runs in ${seconds}s)"
+    # libFuzzer's slow units (above 10 s, the run went on) are no finding: kept in NAME-slow/.
+    if compgen -G "$work/$name-artifacts/slow-unit-*" > /dev/null; then
+      mkdir -p "$work/$name-slow"
+      mv "$work/$name-artifacts"/slow-unit-* "$work/$name-slow/"
+    fi
     continue
   fi
   # A timeout that does not repeat when its input runs alone was the machine, not the input (a
   # busy shared machine stalled a run): kept apart in NAME-unrepeated/, not a finding.
-  repeated=0
+  # (No input at all, an interrupted run say, is a failure as it is.)
+  repeated=0 inputs=0
   for a in "$work/$name-artifacts"/*; do
     [ -f "$a" ] || continue
+    inputs=$((inputs + 1))
     case "$(basename "$a")" in
       timeout-*) "$bin" -timeout="$timeout" -rss_limit_mb=2048 "$a" > /dev/null 2>&1 || repeated=1 ;;
       *) repeated=1 ;;
     esac
   done
-  if [ "$repeated" -eq 0 ]; then
+  if [ "$inputs" -gt 0 ] && [ "$repeated" -eq 0 ]; then
     mkdir -p "$work/$name-unrepeated"
     mv "$work/$name-artifacts"/* "$work/$name-unrepeated/"
     echo "fuzz_$name: stopped by a timeout that did not repeat alone (a busy machine; not a finding)"
