@@ -1,5 +1,9 @@
 #include "campaign.hpp"
 
+#include <fmt/core.h>
+
+#include <cstdio>
+
 namespace gridnav::app {
 
 void CampaignFlags::add_to(CLI::App& sub) {
@@ -12,6 +16,12 @@ void CampaignFlags::add_to(CLI::App& sub) {
       ->capture_default_str();
   sub.add_flag("--resume", resume,
                "Leave out the episodes the --jsonl file has, and append the others to it");
+}
+
+void print_campaign_note(const std::string& note) {
+  if (note.empty()) return;
+  std::fflush(stdout);
+  fmt::print(stderr, "{}\n", note);
 }
 
 }  // namespace gridnav::app

@@ -173,7 +173,7 @@ int run_scen(const ScenArgs& a) {
     if (!a.json) print_table(fmt::format("all {} scenario files", files.size() - skipped.size()), totals);
   }
   campaign.finish();
-  if (const std::string note = campaign.summary_note(); !note.empty()) fmt::print(stderr, "{}\n", note);
+  print_campaign_note(campaign.summary_note());
   if (!a.json) fmt::print("\npeak memory: {:.1f} MiB\n", peak_rss_mib());
   if (!skipped.empty()) {
     fmt::print(

@@ -26,7 +26,7 @@ nlohmann::json barn_json(const experiments::BarnResult& r) {
   return j;
 }
 
-std::vector<nlohmann::json> barn_suite(const BarnArgs& a) {
+std::vector<nlohmann::json> barn_suite(const BarnArgs& a, std::string& note) {
   namespace fs = std::filesystem;
   if (a.worlds != "all" && a.worlds != "eval") throw std::invalid_argument("--worlds must be all or eval");
   const io::BarnData barn = io::read_barn((fs::path(a.data) / "all_300_grids.npy").string(),
@@ -38,12 +38,10 @@ std::vector<nlohmann::json> barn_suite(const BarnArgs& a) {
   auto navigator = [&](const Evaluation& e) {
     return evaluation_navigator(e, experiments::barn_navigator, a.dwa_set, a.navigator_set);
   };
-  std::string note;
   const auto results = experiments::with_campaign(
       a.campaign, o,
       [&] { return experiments::barn_suite(barn, dwa_evaluations(a.evaluation, a.ablation), navigator, o); },
       &note);
-  if (!note.empty()) fmt::print(stderr, "{}\n", note);
   std::vector<nlohmann::json> out;
   for (const auto& r : results) out.push_back(barn_json(r));
   return out;
@@ -53,7 +51,8 @@ namespace {
 
 int run_barn(const BarnArgs& a) {
   int status = kExitOk;
-  for (const nlohmann::json& j : barn_suite(a)) {
+  std::string note;  // the campaign's, printed after the figures it speaks of
+  for (const nlohmann::json& j : barn_suite(a, note)) {
     if (a.json) {
       fmt::print("{}\n", j.dump());
     } else {
@@ -83,6 +82,7 @@ int run_barn(const BarnArgs& a) {
         "(published move_base DWA baseline in Gazebo: about 85% success, 5.6% collisions; "
         "this simulator is kinematic)\n");
   }
+  print_campaign_note(note);
   return status;
 }
 

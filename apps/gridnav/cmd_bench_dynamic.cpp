@@ -29,7 +29,7 @@ nlohmann::json dynamic_level_json(const experiments::DynamicLevelResult& r) {
   return j;
 }
 
-std::vector<nlohmann::json> dynamic_suite(const DynamicArgs& a) {
+std::vector<nlohmann::json> dynamic_suite(const DynamicArgs& a, std::string& note) {
   experiments::DynamicSuiteOptions o;
   static_cast<experiments::RunOptions&>(o) = run_options(a.jobs, a.traces);
   o.count = a.count;
@@ -37,12 +37,10 @@ std::vector<nlohmann::json> dynamic_suite(const DynamicArgs& a) {
   auto navigator = [&](const Evaluation& e) {
     return evaluation_navigator(e, experiments::dynamic_navigator, a.dwa_set, a.navigator_set);
   };
-  std::string note;
   const auto results = experiments::with_campaign(
       a.campaign, o,
       [&] { return experiments::dynamic_suite(dwa_evaluations(a.evaluation, a.ablation), navigator, o); },
       &note);
-  if (!note.empty()) fmt::print(stderr, "{}\n", note);
   std::vector<nlohmann::json> out;
   for (const auto& r : results) out.push_back(dynamic_level_json(r));
   return out;
@@ -51,7 +49,8 @@ std::vector<nlohmann::json> dynamic_suite(const DynamicArgs& a) {
 namespace {
 
 int run_dynamic(const DynamicArgs& a) {
-  for (nlohmann::json& j : dynamic_suite(a)) {
+  std::string note;  // the campaign's, printed after the figures it speaks of
+  for (nlohmann::json& j : dynamic_suite(a, note)) {
     if (a.json) {
       j.erase("reached");
       fmt::print("{}\n", j.dump());
@@ -70,6 +69,7 @@ int run_dynamic(const DynamicArgs& a) {
         "(rates with Wilson 95% intervals; the movers do not give way: 'hit' is a mover running into a robot "
         "that stood or was moving away)\n");
   }
+  print_campaign_note(note);
   return kExitOk;  // collisions are results here, not failures: the movers do not give way
 }
 

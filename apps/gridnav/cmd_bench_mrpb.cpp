@@ -56,14 +56,12 @@ nlohmann::json case_json(const std::string& dwa, const experiments::MrpbCase& c,
 
 }  // namespace
 
-std::vector<MrpbRun> mrpb_suite(const MrpbArgs& a) {
+std::vector<MrpbRun> mrpb_suite(const MrpbArgs& a, std::string& note) {
   const std::vector<experiments::MrpbCase> cases = experiments::mrpb_cases(a.data, a.scenes);
   experiments::RunOptions o = run_options(a.jobs, a.traces);
   o.all_episodes = true;  // every case's trace
-  std::string note;
   const auto results = experiments::with_campaign(
       a.campaign, o, [&] { return experiments::mrpb_suite(cases, mrpb_settings(a), o); }, &note);
-  if (!note.empty()) fmt::print(stderr, "{}\n", note);
   std::vector<MrpbRun> out;
   for (const experiments::MrpbResult& r : results) {
     MrpbRun run;
@@ -84,7 +82,8 @@ namespace {
 
 int run_mrpb(const MrpbArgs& a) {
   int status = kExitOk;
-  for (const MrpbRun& run : mrpb_suite(a)) {
+  std::string note;  // the campaign's, printed after the figures it speaks of
+  for (const MrpbRun& run : mrpb_suite(a, note)) {
     for (const nlohmann::json& j : run.cases) {
       if (a.json) {
         fmt::print("{}\n", j.dump());
@@ -117,6 +116,7 @@ int run_mrpb(const MrpbArgs& a) {
     }
     if (run.collision > 0) status = kExitNoAnswer;
   }
+  print_campaign_note(note);
   return status;
 }
 

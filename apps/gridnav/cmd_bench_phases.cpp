@@ -29,7 +29,7 @@ nlohmann::json phases_json(const experiments::PhasesResult& r) {
   return j;
 }
 
-std::vector<nlohmann::json> phases_suite(const PhasesArgs& a) {
+std::vector<nlohmann::json> phases_suite(const PhasesArgs& a, std::string& note) {
   std::vector<std::string> files = a.scenarios;
   if (files.empty()) {
     for (const char* m : {"simple", "standard", "complex"})
@@ -46,14 +46,12 @@ std::vector<nlohmann::json> phases_suite(const PhasesArgs& a) {
         e, [&](bool improved) { return experiments::scenario_navigator(s, improved); }, a.dwa_set,
         a.navigator_set);
   };
-  std::string note;
   const auto results = experiments::with_campaign(
       a.campaign, o,
       [&] {
         return experiments::phases_suite(scenarios, dwa_evaluations(a.evaluation, a.ablation), navigator, o);
       },
       &note);
-  if (!note.empty()) fmt::print(stderr, "{}\n", note);
   std::vector<nlohmann::json> out;
   for (const auto& r : results) out.push_back(phases_json(r));
   return out;
@@ -62,7 +60,8 @@ std::vector<nlohmann::json> phases_suite(const PhasesArgs& a) {
 namespace {
 
 int run_phases(const PhasesArgs& a) {
-  for (nlohmann::json& j : phases_suite(a)) {
+  std::string note;  // the campaign's, printed after the figures it speaks of
+  for (nlohmann::json& j : phases_suite(a, note)) {
     j.erase("reached");
     if (a.json) {
       fmt::print("{}\n", j.dump());
@@ -78,6 +77,7 @@ int run_phases(const PhasesArgs& a) {
         "(phase k of a scenario is the same for every evaluation: draw k of --seed; rates with Wilson 95% "
         "intervals)\n");
   }
+  print_campaign_note(note);
   return kExitOk;
 }
 

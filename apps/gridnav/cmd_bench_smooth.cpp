@@ -178,7 +178,7 @@ int run_smooth(const SmoothArgs& a) {
         "\nradius and margin in cells; margin = least dense-checked clearance - radius; "
         "max_k = max |curvature| [1/cell]\n");
   }
-  if (const std::string note = campaign.summary_note(); !note.empty()) fmt::print(stderr, "{}\n", note);
+  print_campaign_note(campaign.summary_note());
   return violations == 0 ? kExitOk : kExitNoAnswer;
 }
 

@@ -35,7 +35,7 @@ struct BarnArgs {
 /// One summary per evaluation: dwa, outcome_json's fields, score, tuning and held_out (the
 /// same for the even worlds, where parameters were chosen, and the odd ones), wall time,
 /// threads, failures [[world, "collision"|"timeout"], ...].
-std::vector<nlohmann::json> barn_suite(const BarnArgs& a);
+std::vector<nlohmann::json> barn_suite(const BarnArgs& a, std::string& note);
 
 // ---- MRPB ----
 
@@ -60,7 +60,7 @@ struct MrpbRun {
   nlohmann::json summary;  // outcome_json of all cases; tuning (test 1), held_out (2, 3)
 };
 
-std::vector<MrpbRun> mrpb_suite(const MrpbArgs& a);
+std::vector<MrpbRun> mrpb_suite(const MrpbArgs& a, std::string& note);
 
 // ---- randomized dynamic worlds ----
 
@@ -79,7 +79,7 @@ struct DynamicArgs {
 
 /// One summary per evaluation and level: dwa, level, movers, speeds, outcome_json's fields,
 /// reached (per world), paired (against the first evaluation, McNemar), wall time, threads.
-std::vector<nlohmann::json> dynamic_suite(const DynamicArgs& a);
+std::vector<nlohmann::json> dynamic_suite(const DynamicArgs& a, std::string& note);
 
 // ---- the paper's dynamic scenarios with random mover phases ----
 
@@ -102,6 +102,6 @@ struct PhasesArgs {
 /// reached (per draw), failures [[draw, "collision"|"timeout"]], paired (McNemar against the
 /// first evaluation), wall time. The improved evaluation is the paper preset, the classic the
 /// classic one, each with the scenario's robot.
-std::vector<nlohmann::json> phases_suite(const PhasesArgs& a);
+std::vector<nlohmann::json> phases_suite(const PhasesArgs& a, std::string& note);
 
 }  // namespace gridnav::app
