@@ -35,14 +35,15 @@ class JpsPlanner final : public GlobalPlanner {
   Preprocessing preprocessing() const override {
     Preprocessing p = info_;
     p.bytes = table_ ? table_->bytes() : 0;
-    p.current = table_ && table_->revision() == grid_.revision();
+    p.current = table_current();
     return p;
   }
 
  private:
+  bool table_current() const { return table_ && table_->revision() == grid_.revision(); }
   // [us] the build's time when the table was out of date, 0 when it was current.
   double prepare() {
-    if (table_ && table_->revision() == grid_.revision()) return 0.0;
+    if (table_current()) return 0.0;
     const auto t0 = std::chrono::steady_clock::now();
     search_.use_table(nullptr);
     table_.reset();  // the old table's memory goes before the new one's comes

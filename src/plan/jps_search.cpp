@@ -102,7 +102,7 @@ int JpsSearch::successor_directions(Cell n, uint32_t parent, int (&dirs)[8][2], 
   const int ox = dy, oy = dx;  // one side is (ox, oy), the other (-ox, -oy)
   for (int side = 1; side >= -1; side -= 2) {
     const int sx2 = side * ox, sy2 = side * oy;
-    if (!grid_.blocked(n.x + sx2, n.y + sy2) && grid_.blocked(n.x + sx2 - dx, n.y + sy2 - dy)) {
+    if (forced_side(grid_, n, dx, dy, sx2, sy2)) {
       add(sx2, sy2, false);
       add(sx2 + dx, sy2 + dy, false);
     }

@@ -7,6 +7,18 @@
 
 namespace gridnav::plan::detail {
 
+/// A diagonal step from c is legal when both orthogonal cells beside it and the cell itself are
+/// free (no corner cutting).
+inline bool diagonal_step_legal(const Grid& grid, Cell c, int dx, int dy) {
+  return !grid.blocked(c.x + dx, c.y) && !grid.blocked(c.x, c.y + dy) && !grid.blocked(c.x + dx, c.y + dy);
+}
+
+/// Arriving at n by the straight move (dx, dy): the side cell (ox, oy) of n is a forced neighbour
+/// when it is free while the side cell one step back is blocked.
+inline bool forced_side(const Grid& grid, Cell n, int dx, int dy, int ox, int oy) {
+  return !grid.blocked(n.x + ox, n.y + oy) && grid.blocked(n.x + ox - dx, n.y + oy - dy);
+}
+
 /// The jump function of SPEC 2.1 on a Grid's bit-packed rows and columns: a straight jump tests
 /// 64 cells per step (blocked cell, or a forced neighbour on either side) with word operations,
 /// as the JPS authors' block-based jumping does.
@@ -34,11 +46,9 @@ class JumpScanner {
   bool jump_straight(Cell from, int dx, int dy, Cell target, Cell& out, int64_t& scanned) const;
   bool jump_diagonal(Cell from, int dx, int dy, Cell target, Cell& out, int64_t& scanned) const;
 
-  /// A diagonal step from c is legal when both orthogonal cells beside it and the cell itself
-  /// are free (no corner cutting).
+  /// detail::diagonal_step_legal on the scanner's grid.
   bool diagonal_step_legal(Cell c, int dx, int dy) const {
-    return !grid_.blocked(c.x + dx, c.y) && !grid_.blocked(c.x, c.y + dy) &&
-           !grid_.blocked(c.x + dx, c.y + dy);
+    return detail::diagonal_step_legal(grid_, c, dx, dy);
   }
 
  private:

@@ -1,5 +1,7 @@
 #include "jump_table.hpp"
 
+#include "jump_scanner.hpp"
+
 #include <algorithm>
 
 namespace gridnav::plan::detail {
@@ -41,9 +43,7 @@ void JumpTable::build_straight(int dx, int dy) {
       d = 0;
       continue;
     }
-    // A forced neighbour at n: a side cell free while the side cell one step back is blocked.
-    const bool forced = (!g.blocked(n.x + ox, n.y + oy) && g.blocked(c.x + ox, c.y + oy)) ||
-                        (!g.blocked(n.x - ox, n.y - oy) && g.blocked(c.x - ox, c.y - oy));
+    const bool forced = forced_side(g, n, dx, dy, ox, oy) || forced_side(g, n, dx, dy, -ox, -oy);
     d = forced ? int16_t(1) : step_further(at(n, dir));
   }
 }
@@ -57,8 +57,7 @@ void JumpTable::build_diagonal(int dx, int dy) {
     for (int32_t x = 0; x < w; ++x) {
       if (g.blocked(x, y)) continue;
       int16_t& d = table_[g.index(x, y) * 8 + size_t(dir)];
-      // A diagonal step needs both cells beside it free (no corner cutting).
-      if (g.blocked(x + dx, y) || g.blocked(x, y + dy) || g.blocked(x + dx, y + dy)) {
+      if (!diagonal_step_legal(g, {x, y}, dx, dy)) {
         d = 0;
         continue;
       }
