@@ -175,7 +175,7 @@ Tally run_planner(const PlannerEntry& entry, const Grid& grid, const std::vector
   }
   const plan::Preprocessing pre = planner->preprocessing();  // one grid: built once at most
   t.builds = pre.builds;
-  t.preprocess_us = pre.builds > 0 ? pre.last_us : 0.0;
+  t.preprocess_us = pre.last_us;  // 0 when nothing was built
   t.preprocess_bytes = pre.bytes;
   return t;
 }
