@@ -120,17 +120,6 @@ DwaPlanner::DwaPlanner(const ClearanceMap& map, const DwaParams& params) : param
   stand_steps_ = stand ? int(std::lround(params_.stand_time / params_.dt)) : 0;
 }
 
-void DwaPlanner::update_map(const ClearanceMap& map, const ClearanceMap& before) {
-  if (map.resolution() != before.resolution())
-    throw std::invalid_argument("DwaPlanner::update_map: the map's resolution changed");
-  clearance_ = ClearanceEstimator(map, clearance_, before.field());
-  if (!footprint_.is_disc()) {
-    grid_ = map.grid();
-    origin_ = map.origin();
-    border_ = map.border_is_obstacle();
-  }
-}
-
 void DwaPlanner::update_map(const ClearanceMap& map, const std::vector<Cell>& changed) {
   clearance_.update(map, changed);
   if (!footprint_.is_disc()) grid_ = map.grid();

@@ -145,49 +145,43 @@ ClearanceEstimator::ClearanceEstimator(const ClearanceMap& map)
       w_(map.grid_.width()),
       h_(map.grid_.height()),
       empty_(!map.field_.has_obstacle()) {
-  offset_.reserve(size_t(w_ + 1) * size_t(h_ + 1) + 1);
-  offset_.push_back(0);
-  if (empty_) {
-    offset_.resize(size_t(w_ + 1) * size_t(h_ + 1) + 1, 0);
-    return;
+  const size_t rows = size_t(h_) + 1;
+  offset_.assign(rows * stride(), 0);
+  capacity_.assign(rows, 0);
+  if (empty_) return;
+  for (int32_t y0 = -1; y0 < h_; ++y0) {
+    build_row(map, y0, false);
+    place_row(y0, true);
   }
-  for (int32_t y0 = -1; y0 < h_; ++y0) build_row(map, y0, nullptr, nullptr);
 }
 
-ClearanceEstimator::ClearanceEstimator(const ClearanceMap& map, const ClearanceEstimator& before,
-                                       const DistanceField& before_field) {
-  const DistanceField& field = map.field_;
-  const int32_t w = map.grid_.width(), h = map.grid_.height();
-  const bool comparable = !before.empty_ && field.has_obstacle() && before.w_ == w && before.h_ == h &&
-                          before_field.width() == w && before_field.height() == h &&
-                          before.ox_ == map.origin_.x && before.oy_ == map.origin_.y &&
-                          before.res_ == map.resolution_;
-  if (!comparable) {
-    *this = ClearanceEstimator(map);
-    return;
-  }
-  ox_ = before.ox_, oy_ = before.oy_, res_ = before.res_, inv_res_ = before.inv_res_;
-  w_ = w, h_ = h;
-  empty_ = false;
-  offset_.reserve(before.offset_.size());
-  sites_.reserve(before.sites_.size() + 64);
-  // The bases to make again: those whose 4 x 4 cells hold a cell whose nearest obstacle changed.
-  std::vector<uint8_t> redo((size_t(w) + 1) * (size_t(h) + 1), 0);
-  for (int32_t y = 0; y < h; ++y) {
-    for (int32_t x = 0; x < w; ++x) {
-      if (field.nearest(x, y) != before_field.nearest(x, y)) mark_redo(redo, {x, y});
+bool ClearanceEstimator::operator==(const ClearanceEstimator& o) const {
+  if (ox_ != o.ox_ || oy_ != o.oy_ || res_ != o.res_ || w_ != o.w_ || h_ != o.h_ || empty_ != o.empty_)
+    return false;
+  if (offset_.empty() || o.offset_.empty()) return offset_.empty() == o.offset_.empty();
+  for (size_t r = 0; r < size_t(h_) + 1; ++r) {
+    for (size_t k = 0; k + 1 < stride(); ++k) {
+      const size_t b = r * stride() + k;
+      const uint32_t n = offset_[b + 1] - offset_[b];
+      if (n != o.offset_[b + 1] - o.offset_[b] ||
+          !std::equal(sites_.begin() + offset_[b], sites_.begin() + offset_[b] + n,
+                      o.sites_.begin() + o.offset_[b]))
+        return false;
     }
   }
-  offset_.push_back(0);
-  for (int32_t y0 = -1; y0 < h; ++y0) build_row(map, y0, &before, &redo);
+  return true;
 }
 
-void ClearanceEstimator::mark_redo(std::vector<uint8_t>& redo, Cell c) const {
+void ClearanceEstimator::mark_redo(Cell c, std::vector<int32_t>& rows) {
   // The bases (x0, y0) whose 4 x 4 cells (x0 - 1 .. x0 + 2) hold c.
   const size_t bw = size_t(w_) + 1;
   for (int32_t y0 = std::max(c.y - 2, -1); y0 <= std::min(c.y + 1, h_ - 1); ++y0) {
+    if (!row_marked_[size_t(y0 + 1)]) {
+      row_marked_[size_t(y0 + 1)] = 1;
+      rows.push_back(y0);
+    }
     for (int32_t x0 = std::max(c.x - 2, -1); x0 <= std::min(c.x + 1, w_ - 1); ++x0) {
-      redo[size_t(y0 + 1) * bw + size_t(x0 + 1)] = 1;
+      redo_[size_t(y0 + 1) * bw + size_t(x0 + 1)] = 1;
     }
   }
 }
@@ -201,40 +195,39 @@ void ClearanceEstimator::update(const ClearanceMap& map, const std::vector<Cell>
     return;
   }
   if (changed.empty()) return;
-  std::vector<uint8_t> redo((size_t(w_) + 1) * (size_t(h_) + 1), 0);
-  for (const Cell& c : changed) mark_redo(redo, c);
-  const ClearanceEstimator before = std::move(*this);
-  *this = ClearanceEstimator();
-  ox_ = before.ox_, oy_ = before.oy_, res_ = before.res_, inv_res_ = before.inv_res_;
-  w_ = before.w_, h_ = before.h_;
-  empty_ = false;
-  offset_.reserve(before.offset_.size());
-  sites_.reserve(before.sites_.size() + 64);
-  offset_.push_back(0);
-  for (int32_t y0 = -1; y0 < h_; ++y0) build_row(map, y0, &before, &redo);
+  redo_.resize((size_t(w_) + 1) * (size_t(h_) + 1), 0);
+  row_marked_.resize(size_t(h_) + 1, 0);
+  std::vector<int32_t> rows;
+  for (const Cell& c : changed) {
+    if (c.x >= 0 && c.y >= 0 && c.x < w_ && c.y < h_) mark_redo(c, rows);
+  }
+  for (const int32_t y0 : rows) {
+    build_row(map, y0, true);
+    place_row(y0, false);
+    row_marked_[size_t(y0 + 1)] = 0;
+  }
+  if (sites_.size() > 2 * held_ + 64) compact();
 }
 
-void ClearanceEstimator::build_row(const ClearanceMap& map, int32_t y0, const ClearanceEstimator* before,
-                                   const std::vector<uint8_t>* redo) {
+void ClearanceEstimator::build_row(const ClearanceMap& map, int32_t y0, bool redo) {
   // As ClearanceMap::estimate: the 4 x 4 cells around base (x0, y0), clamped to the map. First
   // each column's distinct nearest obstacles over the row's 4 cell rows (read once, not once for
-  // each of the 4 bases that see them), then each base's union of its 4 columns' (the same set
-  // as over its 16 cells; the order does not change the minimum).
-  const size_t bw = size_t(w_) + 1, row = size_t(y0 + 1) * bw;
-  const bool copy_all = redo != nullptr && std::find(redo->begin() + std::ptrdiff_t(row),
-                                                     redo->begin() + std::ptrdiff_t(row + bw),
-                                                     1) == redo->begin() + std::ptrdiff_t(row + bw);
-  if (copy_all) {  // the whole row as it was
-    const uint32_t a = before->offset_[row], b = before->offset_[row + bw];
-    const uint32_t shift = uint32_t(sites_.size()) - a;
-    sites_.insert(sites_.end(), before->sites_.begin() + a, before->sites_.begin() + b);
-    for (size_t k = row + 1; k <= row + bw; ++k) offset_.push_back(before->offset_[k] + shift);
-    return;
+  // each of the 4 bases that see them; with `redo` only the columns the marked bases see), then
+  // each base's union of its 4 columns' (the same set as over its 16 cells; the order does not
+  // change the minimum).
+  const size_t bw = size_t(w_) + 1, row = size_t(y0 + 1) * bw, first = size_t(y0 + 1) * stride();
+  int32_t lo = 0, hi = w_ - 1;  // the columns to read
+  if (redo) {                   // base k = x0 + 1 sees the columns k - 2 .. k + 1
+    size_t first_mark = 0, past_mark = bw;
+    while (first_mark < bw && redo_[row + first_mark] == 0) ++first_mark;
+    while (past_mark > first_mark && redo_[row + past_mark - 1] == 0) --past_mark;
+    lo = std::max(0, int32_t(first_mark) - 2);
+    hi = std::min(w_ - 1, int32_t(past_mark));
   }
   const int32_t ya = std::max(y0 - 1, 0), yb = std::min(y0 + 2, h_ - 1);
   column_.resize(size_t(w_));
   count_.resize(size_t(w_));
-  for (int32_t x = 0; x < w_; ++x) {
+  for (int32_t x = lo; x <= hi; ++x) {
     std::array<Cell, 4>& c = column_[size_t(x)];
     uint8_t n = 0;
     for (int32_t y = ya; y <= yb; ++y) {
@@ -243,25 +236,56 @@ void ClearanceEstimator::build_row(const ClearanceMap& map, int32_t y0, const Cl
     }
     count_[size_t(x)] = n;
   }
+  row_sites_.clear();
+  row_offset_.assign(1, 0);
   for (int32_t x0 = -1; x0 < w_; ++x0) {
-    const size_t b = row + size_t(x0 + 1);
-    if (redo != nullptr && (*redo)[b] == 0) {
-      sites_.insert(sites_.end(), before->sites_.begin() + before->offset_[b],
-                    before->sites_.begin() + before->offset_[b + 1]);
-      offset_.push_back(uint32_t(sites_.size()));
-      continue;
-    }
-    local_.clear();
-    const int32_t xa = std::max(x0 - 1, 0), xb = std::min(x0 + 2, w_ - 1);
-    for (int32_t x = xa; x <= xb; ++x) {
-      for (uint8_t k = 0; k < count_[size_t(x)]; ++k) {
-        const Cell s = column_[size_t(x)][k];
-        if (std::find(local_.begin(), local_.end(), s) == local_.end()) local_.push_back(s);
+    const size_t k = size_t(x0 + 1);
+    if (redo && redo_[row + k] == 0) {  // as it was
+      row_sites_.insert(row_sites_.end(), sites_.begin() + offset_[first + k],
+                        sites_.begin() + offset_[first + k + 1]);
+    } else {
+      local_.clear();
+      for (int32_t x = std::max(x0 - 1, 0); x <= std::min(x0 + 2, w_ - 1); ++x) {
+        for (uint8_t j = 0; j < count_[size_t(x)]; ++j) {
+          const Cell s = column_[size_t(x)][j];
+          if (std::find(local_.begin(), local_.end(), s) == local_.end()) local_.push_back(s);
+        }
       }
+      row_sites_.insert(row_sites_.end(), local_.begin(), local_.end());
+      if (redo) redo_[row + k] = 0;
     }
-    sites_.insert(sites_.end(), local_.begin(), local_.end());
-    offset_.push_back(uint32_t(sites_.size()));
+    row_offset_.push_back(uint32_t(row_sites_.size()));
   }
+}
+
+void ClearanceEstimator::place_row(int32_t y0, bool fresh) {
+  const size_t r = size_t(y0 + 1), first = r * stride(), n = row_sites_.size();
+  uint32_t begin = offset_[first];
+  if (fresh || n > capacity_[r] - begin) {  // a new region at the end, with room to grow
+    const size_t room = fresh ? n : n + n / 8 + 4;
+    if (!fresh) held_ -= capacity_[r] - begin;
+    begin = uint32_t(sites_.size());
+    sites_.resize(sites_.size() + room);
+    capacity_[r] = uint32_t(sites_.size());
+    held_ += room;
+  }
+  std::copy(row_sites_.begin(), row_sites_.end(), sites_.begin() + begin);
+  for (size_t k = 0; k < row_offset_.size(); ++k) offset_[first + k] = begin + row_offset_[k];
+}
+
+void ClearanceEstimator::compact() {
+  std::vector<Cell> packed;
+  packed.reserve(held_ + held_ / 8);
+  for (size_t r = 0; r < size_t(h_) + 1; ++r) {
+    const size_t first = r * stride();
+    const uint32_t begin = offset_[first], end = offset_[first + stride() - 1];
+    const uint32_t shift = uint32_t(packed.size()) - begin;
+    packed.insert(packed.end(), sites_.begin() + begin, sites_.begin() + end);
+    for (size_t k = 0; k < stride(); ++k) offset_[first + k] += shift;
+    capacity_[r] = uint32_t(packed.size());
+  }
+  held_ = packed.size();
+  sites_ = std::move(packed);
 }
 
 }  // namespace gridnav

@@ -109,27 +109,27 @@ DistanceField::DistanceField(const Grid& grid, bool border_is_obstacle, bool nea
   dist_.resize(sq_.size());
   if (nearest) nearest_.resize(sq_.size());
   Scratch scratch(std::max(w, h));
-  for (int32_t x = 0; x < w; ++x) column_pass(grid, x, scratch);
+  for (int32_t x = 0; x < w; ++x) column_pass(grid, x, scratch, nullptr);
   for (int32_t y = 0; y < h; ++y) row_pass(y, scratch, nullptr);
 }
 
 DistanceField::Scratch::Scratch(int32_t n)
     : line(size_t(n)), out(size_t(n)), arg(size_t(n)), v(size_t(n)), z(size_t(n) + 1) {}
 
-bool DistanceField::column_pass(const Grid& grid, int32_t x, Scratch& s) {
-  // Phase 1 on padded column x: each cell's squared distance to the nearest obstacle of its
-  // column, and that obstacle's row (outside the map reads blocked).
+void DistanceField::column_pass(const Grid& grid, int32_t x, Scratch& s, std::vector<uint8_t>* moved) {
+  // Each cell's squared distance to the nearest obstacle of its column, and that obstacle's row
+  // (outside the map reads blocked).
   const int32_t w = width_ + 2 * pad_, h = height_ + 2 * pad_;
   for (int32_t y = 0; y < h; ++y) s.line[size_t(y)] = grid.blocked(x - pad_, y - pad_) ? 0 : kFar;
   edt_1d(s.line.data(), s.out.data(), s.arg.data(), h, s.v, s.z);
-  bool changed = false;
   for (int32_t y = 0; y < h; ++y) {
     const size_t i = size_t(y) * size_t(w) + size_t(x);
-    changed = changed || columns_[i] != s.out[size_t(y)] || (with_nearest_ && site_y_[i] != s.arg[size_t(y)]);
+    if (moved != nullptr &&
+        (columns_[i] != s.out[size_t(y)] || (with_nearest_ && site_y_[i] != s.arg[size_t(y)])))
+      (*moved)[size_t(y)] = 1;
     columns_[i] = s.out[size_t(y)];
     if (with_nearest_) site_y_[i] = s.arg[size_t(y)];
   }
-  return changed;
 }
 
 void DistanceField::row_pass(int32_t y, Scratch& s, std::vector<Cell>* changed) {
@@ -162,22 +162,11 @@ std::vector<Cell> DistanceField::add_obstacles(const Grid& grid, const std::vect
   Scratch scratch(std::max(w, h));
   // The columns of the new obstacles again; then each row whose column distances moved.
   std::vector<uint8_t> column_done(size_t(w), 0), row_dirty(size_t(h), 0);
-  std::vector<int64_t> old_column(static_cast<size_t>(h));
-  std::vector<int32_t> old_site(with_nearest_ ? size_t(h) : 0);
   for (const Cell& c : added) {
     const int32_t x = c.x + pad_;
     if (!grid.in_bounds(c) || column_done[size_t(x)]) continue;
     column_done[size_t(x)] = 1;
-    for (int32_t y = 0; y < h; ++y) {
-      old_column[size_t(y)] = columns_[size_t(y) * size_t(w) + size_t(x)];
-      if (with_nearest_) old_site[size_t(y)] = site_y_[size_t(y) * size_t(w) + size_t(x)];
-    }
-    if (!column_pass(grid, x, scratch)) continue;
-    for (int32_t y = 0; y < h; ++y) {
-      const size_t i = size_t(y) * size_t(w) + size_t(x);
-      if (columns_[i] != old_column[size_t(y)] || (with_nearest_ && site_y_[i] != old_site[size_t(y)]))
-        row_dirty[size_t(y)] = 1;
-    }
+    column_pass(grid, x, scratch, &row_dirty);
   }
   std::vector<Cell> changed;
   for (int32_t y = 0; y < h; ++y) {

@@ -99,31 +99,6 @@ TEST(ClearanceMap, OutsideIsZeroAndEmptyIsFar) {
 namespace gridnav {
 namespace {
 
-TEST(ClearanceEstimator, UpdatedAsObstaclesAreRevealedEqualsAFullBuild) {
-  // Random maps, their obstacles revealed in random order a few at a time (as a robot's sensor
-  // does): after every update the incremental estimator has the full build's lists exactly.
-  std::mt19937_64 rng(5);
-  for (int trial = 0; trial < 40; ++trial) {
-    const int32_t w = 8 + trial % 13 * 7, h = 5 + trial * 11 % 37;
-    const Grid truth = test::random_grid(rng, w, h, 0.05 + 0.03 * (trial % 6), trial % 2 == 0);
-    const std::vector<Cell> hidden = test::shuffled_obstacles(truth, rng);
-    Grid known(w, h);
-    const bool border = trial % 3 != 0;
-    auto map = std::make_unique<ClearanceMap>(known, 0.15, Point2D{-0.5, 1.0}, border);
-    ClearanceEstimator inc(*map);
-    size_t at = 0;
-    while (at < hidden.size()) {
-      const size_t batch = 1 + rng() % 6;
-      for (size_t k = 0; k < batch && at < hidden.size(); ++k, ++at)
-        known.set_blocked(hidden[at].x, hidden[at].y, true);
-      auto next = std::make_unique<ClearanceMap>(known, 0.15, Point2D{-0.5, 1.0}, border);
-      inc = ClearanceEstimator(*next, inc, map->field());
-      ASSERT_TRUE(inc == ClearanceEstimator(*next)) << "trial " << trial << " after " << at;
-      map = std::move(next);
-    }
-  }
-}
-
 TEST(ClearanceMap, ObstaclesAddedInPlaceEqualAMapMadeAnew) {
   // Random maps (with and without the border, with and without nearest cells), their obstacles
   // revealed in random order a few at a time: after every update the field has a fresh field's
@@ -165,7 +140,14 @@ TEST(ClearanceMap, ObstaclesAddedInPlaceEqualAMapMadeAnew) {
       }
       ASSERT_EQ(changed.size(), moved) << "trial " << trial;
       estimate.update(map, changed);
-      ASSERT_TRUE(estimate == ClearanceEstimator(map)) << "trial " << trial << " after " << at;
+      const ClearanceEstimator built(map);
+      ASSERT_TRUE(estimate == built) << "trial " << trial << " after " << at;
+      for (int k = 0; k < 8; ++k) {  // its rows moved about in memory, the answers the same
+        const Point2D p{1.0 + 0.2 * w * double(rng() % 1000) / 1000.0,
+                        -2.0 + 0.2 * h * double(rng() % 1000) / 1000.0};
+        ASSERT_EQ(estimate(p), built(p)) << "trial " << trial << " at (" << p.x << ", " << p.y << ")";
+        ASSERT_NEAR(estimate(p), map.estimate(p), 1e-12);
+      }
       changed_total += int64_t(changed.size());
     }
   }

@@ -211,12 +211,10 @@ class DwaPlanner {
  public:
   /// Validates params (std::invalid_argument on a bad one).
   DwaPlanner(const ClearanceMap& map, const DwaParams& params);
-  /// The same planner on a new state of its map (of the same size and cells; revealed obstacles,
-  /// say), `before` the map it had: the clearance estimate is updated where the nearest
-  /// obstacles changed (ClearanceEstimator's incremental build), the rest kept. The planner holds
-  /// no state between cycles, so this plans as a planner made on `map` does.
-  void update_map(const ClearanceMap& map, const ClearanceMap& before);
-  /// The same after ClearanceMap::add_obstacles changed `map` in place and returned `changed`.
+  /// The same planner on `map` after ClearanceMap::add_obstacles changed it in place (revealed
+  /// obstacles, say) and returned `changed`: the clearance estimate is made again round the
+  /// changed cells, the rest kept. The planner holds no state between cycles, so this plans as a
+  /// planner made on `map` does.
   void update_map(const ClearanceMap& map, const std::vector<Cell>& changed);
 
   const DwaParams& params() const { return params_; }

@@ -73,21 +73,13 @@ class ClearanceEstimator {
  public:
   ClearanceEstimator() = default;
   explicit ClearanceEstimator(const ClearanceMap& map);
-  /// The same estimator for `map`, made from `before` (the estimator of an earlier state of the
-  /// map, whose field was `before_field`): only the lists of the cells around a cell whose
-  /// nearest obstacle changed are made again, the others copied (a map that gains a few obstacles
-  /// changes the nearest obstacle of few cells). A full build when the sizes differ, either has
-  /// no obstacle, or a field has no nearest cells.
-  ClearanceEstimator(const ClearanceMap& map, const ClearanceEstimator& before,
-                     const DistanceField& before_field);
-  /// The same for `map` after ClearanceMap::add_obstacles returned `changed`, in place: the lists
-  /// of the cells round a changed cell are made again (equal to ClearanceEstimator(map), tested).
+  /// The same for `map` after ClearanceMap::add_obstacles returned `changed`, in place: only the
+  /// lists of the cells round a changed cell are made again, and only their rows are written
+  /// (equal to ClearanceEstimator(map), tested). A full build when the map's size, frame or
+  /// emptiness changed.
   void update(const ClearanceMap& map, const std::vector<Cell>& changed);
-  /// The same lists for the same map (the scratch aside).
-  bool operator==(const ClearanceEstimator& o) const {
-    return offset_ == o.offset_ && sites_ == o.sites_ && ox_ == o.ox_ && oy_ == o.oy_ && res_ == o.res_ &&
-           w_ == o.w_ && h_ == o.h_ && empty_ == o.empty_;
-  }
+  /// The same lists for the same map (however they are laid out).
+  bool operator==(const ClearanceEstimator& o) const;
   double operator()(Point2D p) const {
     const double fx = (p.x - ox_) * inv_res_, fy = (p.y - oy_) * inv_res_;
     if (!(fx >= 0.0 && fy >= 0.0 && fx <= w_ && fy <= h_)) return 0.0;
@@ -96,7 +88,7 @@ class ClearanceEstimator {
     int32_t x0 = int32_t(std::floor(ux)), y0 = int32_t(std::floor(uy));
     x0 = x0 < -1 ? -1 : x0;  // the lists are kept for base cells -1 .. side - 1
     y0 = y0 < -1 ? -1 : y0;
-    const size_t b = size_t(y0 + 1) * size_t(w_ + 1) + size_t(x0 + 1);
+    const size_t b = size_t(y0 + 1) * size_t(w_ + 2) + size_t(x0 + 1);
     double best = 1e300;
     for (uint32_t k = offset_[b]; k < offset_[b + 1]; ++k) {
       const double dx = ux - sites_[k].x, dy = uy - sites_[k].y;
@@ -106,19 +98,33 @@ class ClearanceEstimator {
   }
 
  private:
-  /// The lists of one row of bases y0 into sites_ and offset_; with `keep`, the bases whose flag
-  /// is 0 copy their list from `before` instead.
-  /// Marks in `redo` (one flag a base, (w + 1) x (h + 1)) the bases whose 4 x 4 cells hold c.
-  void mark_redo(std::vector<uint8_t>& redo, Cell c) const;
-  void build_row(const ClearanceMap& map, int32_t y0, const ClearanceEstimator* before,
-                 const std::vector<uint8_t>* keep);
+  /// Marks in redo_ the bases whose 4 x 4 cells hold c, and lists their rows in `rows` once.
+  void mark_redo(Cell c, std::vector<int32_t>& rows);
+  /// The lists of the bases of row y0 into row_offset_ and row_sites_; with `redo`, the bases
+  /// not marked in redo_ keep their lists as they are (and the row's marks are cleared).
+  void build_row(const ClearanceMap& map, int32_t y0, bool redo);
+  /// Writes row_sites_ as row y0's lists: in the row's region when they fit, else in a new
+  /// region at the end of sites_ (the old one left behind until compact()).
+  void place_row(int32_t y0, bool fresh);
+  /// The rows' lists again contiguous, when the regions left behind outgrow those in use.
+  void compact();
 
-  std::vector<uint32_t> offset_;  // per base cell (x0, y0) in [-1, w) x [-1, h)
+  size_t stride() const { return size_t(w_) + 2; }  // offsets a row: its w + 1 bases and its end
+
+  // Row y0's lists lie in its region of sites_, from offset_[(y0 + 1) * stride()] to
+  // capacity_[y0 + 1]; base (x0, y0)'s list from offset_[(y0 + 1) * stride() + x0 + 1] to the
+  // next offset (the row's last entry is the end of its last list).
+  std::vector<uint32_t> offset_;
+  std::vector<uint32_t> capacity_;
   std::vector<Cell> sites_;
-  // Scratch of build_row (each column's distinct nearest obstacles, a base's list).
+  size_t held_ = 0;  // the sites of the rows' regions (sites_ less the regions left behind)
+  // Scratch: the bases to make again (0 between updates) and the rows holding one; build_row's
+  // columns (each column's distinct nearest obstacles), a base's list and the row being made.
+  std::vector<uint8_t> redo_, row_marked_;
   std::vector<std::array<Cell, 4>> column_;
   std::vector<uint8_t> count_;
-  std::vector<Cell> local_;
+  std::vector<Cell> local_, row_sites_;
+  std::vector<uint32_t> row_offset_;
   double ox_ = 0, oy_ = 0, res_ = 1, inv_res_ = 1;
   int32_t w_ = 0, h_ = 0;
   bool empty_ = true;

@@ -56,7 +56,9 @@ class DistanceField {
     std::vector<int32_t> arg, v;
     std::vector<double> z;
   };
-  bool column_pass(const Grid& grid, int32_t x, Scratch& s);  // true when the column moved
+  /// Phase 1 on padded column x; the rows where the column moved are flagged in `moved` (when
+  /// given, one flag a padded row).
+  void column_pass(const Grid& grid, int32_t x, Scratch& s, std::vector<uint8_t>* moved);
   void row_pass(int32_t y, Scratch& s, std::vector<Cell>* changed);
 
   int32_t width_ = 0;
