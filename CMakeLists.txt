@@ -62,6 +62,8 @@ add_library(gridnav_plan
   src/plan/search_common.cpp
   src/plan/jump_scanner.cpp
   src/plan/jump_table.cpp
+  src/plan/subgoal.cpp
+  src/plan/subgoal_graph.cpp
   src/plan/jps_search.cpp
   src/plan/astar.cpp
   src/plan/jps.cpp

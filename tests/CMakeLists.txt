@@ -12,6 +12,7 @@ add_executable(gridnav_tests
   control/param_table_test.cpp
   config/scenario_test.cpp
   plan/jump_scanner_test.cpp
+  plan/subgoal_graph_test.cpp
   plan/planner_test.cpp
   plan/property_test.cpp
   plan/movingai_suite_test.cpp

@@ -95,9 +95,9 @@ void print_table(const std::string& title, const std::vector<Tally>& tallies) {
   }
   for (const Tally& t : tallies) {
     if (t.builds == 0) continue;
-    fmt::print("{}: its jump table built {} time{} in {:.1f} ms, {:.1f} MiB (not in the query times)\n",
-               t.planner, t.builds, t.builds == 1 ? "" : "s", t.preprocess_us / 1000.0,
-               double(t.preprocess_bytes) / (1 << 20));
+    fmt::print("{}: its {} built {} time{} in {:.1f} ms, {:.1f} MiB (not in the query times)\n", t.planner,
+               t.planner == "subgoal" ? "subgoal graph" : "jump table", t.builds, t.builds == 1 ? "" : "s",
+               t.preprocess_us / 1000.0, double(t.preprocess_bytes) / (1 << 20));
   }
   for (const Tally& t : tallies) {
     if (t.optimum_wrong == 0) continue;
@@ -117,7 +117,9 @@ void print_table(const std::string& title, const std::vector<Tally>& tallies) {
     if (t.planner == "jps-improved") improved = &t;
   }
   for (const Tally& t : tallies) {
-    if (astar == nullptr || (t.planner != "jps" && t.planner != "jps-plus") || !(t.mean_us() > 0.0)) continue;
+    const bool exact_fast = t.planner == "jps" || t.planner == "jps-plus" || t.planner == "jps2" ||
+                            t.planner == "jps2-plus" || t.planner == "subgoal";
+    if (astar == nullptr || !exact_fast || !(t.mean_us() > 0.0)) continue;
     fmt::print("{} vs astar: {:.1f}x faster in mean search time\n", t.planner,
                astar->mean_us() / t.mean_us());
   }

@@ -99,7 +99,8 @@ void bind_plan_result(py::module_& m) {
       .def_property_readonly(
           "stats", [](const plan::PlanResult& r) { return stats_dict(r.stats); },
           "expanded, generated, scanned, length [cells], turns, search_us [us], preprocess_us [us] and "
-          "preprocess_bytes (jps-plus: its jump table built before this query), fallback, searches, cost "
+          "preprocess_bytes (jps-plus, jps2-plus: the jump table, subgoal: the subgoal graph built before "
+          "this query), fallback, searches, cost "
           "(the length, or with a costmap the weighted cost)")
       .def_property_readonly(
           "length", [](const plan::PlanResult& r) { return r.stats.length; }, "the path's length [cells]")
@@ -115,7 +116,8 @@ void bind_planner(py::module_& m) {
            py::arg("weight") = "one-plus-sine", py::arg("heuristic") = "euclidean", py::arg("reopen") = true,
            py::arg("fallback") = true, py::arg("turn_penalty") = 0.5, py::arg("costmap") = py::none(),
            py::arg("cost_multiplier") = 2.0,
-           "name: one of planner_names() (dijkstra, astar, jps, jps-improved, bijps, jps-plus); the other "
+           "name: one of planner_names() (dijkstra, astar, jps, jps-improved, bijps, jps-plus, jps2, "
+           "jps2-plus, subgoal); the other "
            "options are "
            "jps-improved's (and bijps's turn_penalty [cells] and fallback); with a costmap (of the grid's "
            "size) "

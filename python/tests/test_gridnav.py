@@ -50,7 +50,7 @@ def test_grid_errors():
 
 def test_every_planner_matches_dijkstra_on_random_maps():
     rng = np.random.default_rng(7)
-    optimal = {"dijkstra", "astar", "jps", "jps-plus", "jps2", "jps2-plus"}
+    optimal = {"dijkstra", "astar", "jps", "jps-plus", "jps2", "jps2-plus", "subgoal"}
     for trial in range(60):
         a = random_grid(rng, 24, 18, 0.25)
         g = gridnav.Grid.from_numpy(a)

@@ -34,8 +34,8 @@ std::string_view to_string(PlanStatus status) {
 }
 
 const std::vector<std::string>& planner_names() {
-  static const std::vector<std::string> names{"dijkstra", "astar",    "jps",  "jps-improved",
-                                              "bijps",    "jps-plus", "jps2", "jps2-plus"};
+  static const std::vector<std::string> names{"dijkstra", "astar", "jps",       "jps-improved", "bijps",
+                                              "jps-plus", "jps2",  "jps2-plus", "subgoal"};
   return names;
 }
 
@@ -71,6 +71,7 @@ std::unique_ptr<GlobalPlanner> make_planner(std::string_view name, const Grid& g
   if (name == "jps-plus") return detail::make_jps_plus(grid);
   if (name == "jps2") return detail::make_jps2(grid);
   if (name == "jps2-plus") return detail::make_jps2_plus(grid);
+  if (name == "subgoal") return detail::make_subgoal(grid);
   if (name == "jps-improved") {
     options.improved.validate();
     return detail::make_improved_jps(grid, options.improved);

@@ -12,6 +12,7 @@ std::unique_ptr<GlobalPlanner> make_jps(const Grid& grid);
 std::unique_ptr<GlobalPlanner> make_jps_plus(const Grid& grid);
 std::unique_ptr<GlobalPlanner> make_jps2(const Grid& grid);
 std::unique_ptr<GlobalPlanner> make_jps2_plus(const Grid& grid);
+std::unique_ptr<GlobalPlanner> make_subgoal(const Grid& grid);
 std::unique_ptr<GlobalPlanner> make_improved_jps(const Grid& grid, const ImprovedJpsOptions& o);
 std::unique_ptr<GlobalPlanner> make_bijps(const Grid& grid, const BiJpsOptions& o);
 

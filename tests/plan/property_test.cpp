@@ -24,6 +24,7 @@ std::vector<Variant> variants() {
   v.push_back({"jps-plus", "jps-plus", {}, true});
   v.push_back({"jps2", "jps2", {}, true});
   v.push_back({"jps2-plus", "jps2-plus", {}, true});
+  v.push_back({"subgoal", "subgoal", {}, true});
   v.push_back({"jps-improved", "jps-improved", {}, false});
   PlannerOptions pruning_only;
   pruning_only.improved.weight = WeightForm::None;
@@ -129,6 +130,44 @@ TEST(Property, JpsPlusIsJpsSearchedFromATable) {
   }
   EXPECT_GT(queries, 3000);
   EXPECT_GT(rebuilt, 900);  // the changes made the table out of date (a flip and back may not)
+}
+
+TEST(Property, SubgoalGraphFollowsTheGrid) {
+  // On random maps whose cells change between queries, subgoal finds Dijkstra's lengths with
+  // the graph rebuilt once for each change (not between queries); nothing is built before a query
+  // or for one refused at its endpoints.
+  std::mt19937_64 rng(20261225);
+  int64_t queries = 0;
+  for (int map = 0; map < 300; ++map) {
+    std::uniform_int_distribution<int32_t> side(2, 56);
+    Grid g = test::random_grid(rng, side(rng), side(rng), 0.4 * double(map % 9) / 8.0, map % 2 == 0);
+    if (g.count_blocked() == g.cell_count()) continue;
+    auto dijkstra = make_planner("dijkstra", g);
+    auto subgoal = make_planner("subgoal", g);
+    const Cell outside{g.width(), 0};
+    EXPECT_EQ(subgoal->plan({outside, outside, {}, {}}).status, PlanStatus::StartOutOfBounds);
+    EXPECT_EQ(subgoal->preprocessing().builds, 0);
+    for (int change = 0; change < 3; ++change) {
+      for (int q = 0; q < 4; ++q) {
+        const Cell s = test::random_free_cell(rng, g), t = test::random_free_cell(rng, g);
+        const PlanResult a = dijkstra->plan({s, t, {}, {}}), b = subgoal->plan({s, t, {}, {}});
+        const std::string where = "map " + std::to_string(map) + " change " + std::to_string(change);
+        ASSERT_EQ(b.status, a.status) << where;
+        if (a.ok()) ASSERT_NEAR(b.stats.length, a.stats.length, 1e-9) << where;
+        ASSERT_TRUE(subgoal->preprocessing().current) << where;
+        ++queries;
+      }
+      EXPECT_EQ(subgoal->preprocessing().builds, change + 1);
+      for (int k = 0; k < 3; ++k) {
+        const Cell c{std::uniform_int_distribution<int32_t>(0, g.width() - 1)(rng),
+                     std::uniform_int_distribution<int32_t>(0, g.height() - 1)(rng)};
+        if (!g.blocked(c) && g.count_blocked() + 1 >= g.cell_count()) continue;
+        g.set_blocked(c, !g.blocked(c));
+      }
+      if (subgoal->preprocessing().current) break;  // a flip and back: the graph holds
+    }
+  }
+  EXPECT_GT(queries, 2000);
 }
 
 TEST(Property, GridRevisionNamesTheCells) {

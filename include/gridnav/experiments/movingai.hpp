@@ -40,8 +40,8 @@ struct Tally {
   std::vector<int64_t> optimum_wrong_lines;
   double max_ratio = 0.0, ratio_sum = 0.0, expanded_sum = 0.0;
   std::vector<double> times_us;  // every query's search time
-  /// A preprocessed planner's (jps-plus) table builds, not in times_us: their time summed over
-  /// the files [us] and the largest table [bytes].
+  /// A preprocessed planner's (jps-plus, jps2-plus, subgoal) table or graph builds, not in
+  /// times_us: their time summed over the files [us] and the largest [bytes].
   int builds = 0;
   double preprocess_us = 0.0;
   size_t preprocess_bytes = 0;

@@ -47,14 +47,15 @@ struct PlanQuery {
 struct PlanStats {
   int64_t expanded = 0;    // nodes popped from the open list (stale duplicates not counted)
   int64_t generated = 0;   // nodes pushed onto the open list
-  int64_t scanned = 0;     // cells touched by jump scans (JPS family; 0 for A*, Dijkstra, jps-plus)
+  int64_t scanned = 0;     // cells touched by jump scans (JPS family; 0 for A*, Dijkstra, jps-plus, subgoal)
   double length = 0.0;     // path length [cells], exact: straight + sqrt(2) * diagonal moves
   int32_t turns = 0;       // direction changes along the path
   double search_us = 0.0;  // wall time of the search alone [us]
-  /// [us] jps-plus: building its jump table before this query (its first query past the endpoint
-  /// checks, and the first after the grid changed); not in search_us. 0 for the others.
+  /// [us] jps-plus, jps2-plus, subgoal: building the jump table or the subgoal graph before this
+  /// query (its first query past the endpoint checks, and the first after the grid changed); not
+  /// in search_us. 0 for the others.
   double preprocess_us = 0.0;
-  size_t preprocess_bytes = 0;  // jps-plus: the memory of the table it searched (0 for the others)
+  size_t preprocess_bytes = 0;  // the memory of the table or graph it searched (0 for the others)
   bool fallback = false;        // a fallback search ran (jps-improved: pruning off; bijps: plain JPS)
   int32_t searches = 1;         // searches run, fallbacks included
   /// The path's cost: its length [cells], or with a costmap (A*, Dijkstra) the sum over its moves
@@ -77,7 +78,7 @@ struct PlanResult {
   bool ok() const { return status == PlanStatus::Ok; }
 };
 
-/// What a preprocessed planner (jps-plus) has built for its grid so far.
+/// What a preprocessed planner (jps-plus, jps2-plus, subgoal) has built for its grid so far.
 struct Preprocessing {
   int builds = 0;        // tables built: the first, and one each time the grid had changed
   double last_us = 0.0;  // [us] the latest build's wall time
@@ -176,13 +177,14 @@ struct PlannerOptions {
 bool uses_costs(std::string_view planner);
 
 /// The names make_planner() accepts: dijkstra, astar, jps, jps-improved, bijps, jps-plus, jps2,
-/// jps2-plus.
+/// jps2-plus, subgoal.
 const std::vector<std::string>& planner_names();
 
 /// Throws std::invalid_argument naming the accepted planners for an unknown name, and for a
 /// costmap of another size than the grid or a travel_multiplier that is not finite and >= 0.
-/// The grid must outlive the planner; after changing it, make a new planner (jps-plus, whose
-/// tables would be out of date, rebuilds them itself on its next query: Grid::revision()).
+/// The grid must outlive the planner; after changing it, make a new planner (jps-plus, jps2-plus
+/// and subgoal, whose tables or graph would be out of date, rebuild them themselves on their next
+/// query: Grid::revision()).
 std::unique_ptr<GlobalPlanner> make_planner(std::string_view name, const Grid& grid,
                                             const PlannerOptions& options = {});
 
