@@ -153,6 +153,9 @@ ClearanceEstimator::ClearanceEstimator(const ClearanceMap& map)
     build_row(map, y0, false);
     place_row(y0, true);
   }
+  // Room for the rows that outgrow their regions: fresh memory is dear (a page fault a page), so
+  // it is taken once here, not when a reveal has to move a row.
+  sites_.reserve(sites_.size() + sites_.size() / 2 + 16);
 }
 
 bool ClearanceEstimator::operator==(const ClearanceEstimator& o) const {
@@ -206,7 +209,6 @@ void ClearanceEstimator::update(const ClearanceMap& map, const std::vector<Cell>
     place_row(y0, false);
     row_marked_[size_t(y0 + 1)] = 0;
   }
-  if (sites_.size() > 2 * held_ + 64) compact();
 }
 
 void ClearanceEstimator::build_row(const ClearanceMap& map, int32_t y0, bool redo) {
@@ -263,7 +265,10 @@ void ClearanceEstimator::place_row(int32_t y0, bool fresh) {
   uint32_t begin = offset_[first];
   if (fresh || n > capacity_[r] - begin) {  // a new region at the end, with room to grow
     const size_t room = fresh ? n : n + n / 8 + 4;
-    if (!fresh) held_ -= capacity_[r] - begin;
+    if (!fresh && sites_.size() + room > sites_.capacity() && held_ + room <= sites_.capacity()) {
+      compact();  // the regions left behind give the room, in place
+    }
+    if (!fresh) held_ -= capacity_[r] - offset_[first];
     begin = uint32_t(sites_.size());
     sites_.resize(sites_.size() + room);
     capacity_[r] = uint32_t(sites_.size());
@@ -274,18 +279,25 @@ void ClearanceEstimator::place_row(int32_t y0, bool fresh) {
 }
 
 void ClearanceEstimator::compact() {
-  std::vector<Cell> packed;
-  packed.reserve(held_ + held_ / 8);
-  for (size_t r = 0; r < size_t(h_) + 1; ++r) {
+  // The rows' regions in the order they lie in, each moved down to the end of the one before
+  // (never up, so a region can be moved over its own old place); the room a region has is kept.
+  const size_t rows = size_t(h_) + 1;
+  std::vector<uint32_t> order(rows);
+  for (size_t r = 0; r < rows; ++r) order[r] = uint32_t(r);
+  std::sort(order.begin(), order.end(),
+            [&](uint32_t a, uint32_t b) { return offset_[a * stride()] < offset_[b * stride()]; });
+  uint32_t end = 0;
+  for (const uint32_t r : order) {
     const size_t first = r * stride();
-    const uint32_t begin = offset_[first], end = offset_[first + stride() - 1];
-    const uint32_t shift = uint32_t(packed.size()) - begin;
-    packed.insert(packed.end(), sites_.begin() + begin, sites_.begin() + end);
-    for (size_t k = 0; k < stride(); ++k) offset_[first + k] += shift;
-    capacity_[r] = uint32_t(packed.size());
+    const uint32_t begin = offset_[first], room = capacity_[r] - begin;
+    const uint32_t used = offset_[first + stride() - 1] - begin;
+    std::copy(sites_.begin() + begin, sites_.begin() + begin + used, sites_.begin() + end);
+    for (size_t k = 0; k < stride(); ++k) offset_[first + k] = offset_[first + k] - begin + end;
+    capacity_[r] = end + room;
+    end += room;
   }
-  held_ = packed.size();
-  sites_ = std::move(packed);
+  sites_.resize(end);
+  held_ = end;
 }
 
 }  // namespace gridnav

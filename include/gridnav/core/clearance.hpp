@@ -106,7 +106,9 @@ class ClearanceEstimator {
   /// Writes row_sites_ as row y0's lists: in the row's region when they fit, else in a new
   /// region at the end of sites_ (the old one left behind until compact()).
   void place_row(int32_t y0, bool fresh);
-  /// The rows' lists again contiguous, when the regions left behind outgrow those in use.
+  /// The regions in use moved down over those left behind, in place: when a row that moves
+  /// would not fit in the memory sites_ holds (fresh memory costs a page fault a page, more than
+  /// the move).
   void compact();
 
   size_t stride() const { return size_t(w_) + 2; }  // offsets a row: its w + 1 bases and its end
