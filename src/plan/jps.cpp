@@ -1,7 +1,5 @@
 // Jump Point Search (SoCS 2012 rules without corner cutting), its preprocessed form JPS+ and the
 // paper's improved JPS.
-#include <chrono>
-#include <optional>
 #include <vector>
 
 #include "jps_search.hpp"
@@ -17,50 +15,24 @@ namespace {
 class JpsPlanner final : public GlobalPlanner {
  public:
   JpsPlanner(const Grid& grid, std::string_view name, const JpsConfig& config, bool table)
-      : grid_(grid), search_(grid), name_(name), config_(config), tabled_(table) {}
+      : search_(grid), name_(name), config_(config), tabled_(table), table_(grid) {}
   std::string_view name() const override { return name_; }
 
   PlanResult plan(const PlanQuery& query) override {
-    double built_us = 0.0;
-    PlanResult r = timed_plan(grid_, query, [&](PlanResult& result) {
-      if (tabled_) built_us = prepare();
+    return table_.plan(query, tabled_, [&](PlanResult& result) {
+      search_.use_table(table_.get());
       return run_search(search_, query, config_, Deadline(query), result);
     });
-    r.stats.preprocess_us = built_us;
-    r.stats.preprocess_bytes = table_ ? table_->bytes() : 0;
-    r.stats.search_us -= built_us;
-    return r;
   }
 
-  Preprocessing preprocessing() const override {
-    Preprocessing p = info_;
-    p.bytes = table_ ? table_->bytes() : 0;
-    p.current = table_current();
-    return p;
-  }
+  Preprocessing preprocessing() const override { return table_.info(); }
 
  private:
-  bool table_current() const { return table_ && table_->revision() == grid_.revision(); }
-  // [us] the build's time when the table was out of date, 0 when it was current.
-  double prepare() {
-    if (table_current()) return 0.0;
-    const auto t0 = std::chrono::steady_clock::now();
-    search_.use_table(nullptr);
-    table_.reset();  // the old table's memory goes before the new one's comes
-    table_.emplace(grid_);
-    search_.use_table(&*table_);
-    info_.last_us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
-    ++info_.builds;
-    return info_.last_us;
-  }
-
-  const Grid& grid_;
   JpsSearch search_;
   std::string_view name_;
   JpsConfig config_;
   bool tabled_;
-  std::optional<JumpTable> table_;
-  Preprocessing info_;
+  Preprocessed<JumpTable> table_;
 };
 
 JpsConfig jps2_config() {

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "gridnav/plan/planner.hpp"
@@ -244,6 +245,53 @@ PlanResult timed_plan(const Grid& grid, const PlanQuery& query, Search&& search)
       std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
   return result;
 }
+
+/// What a preprocessed planner (jps-plus, jps2-plus, subgoal) built for its grid: a `Built` made
+/// from the grid (with revision() and bytes()), made on the first query that asks for it and
+/// again on the first after the grid changed (Grid::revision()), the old one freed first.
+template <class Built>
+class Preprocessed {
+ public:
+  explicit Preprocessed(const Grid& grid) : grid_(grid) {}
+  bool current() const { return built_ && built_->revision() == grid_.revision(); }
+  const Built* get() const { return built_ ? &*built_ : nullptr; }
+  Preprocessing info() const {
+    Preprocessing p = info_;
+    p.bytes = built_ ? built_->bytes() : 0;
+    p.current = current();
+    return p;
+  }
+  /// timed_plan with the build (when `build` and out of date) before `search(result)`: its time
+  /// goes to stats.preprocess_us, not search_us, and its memory to preprocess_bytes.
+  template <class Search>
+  PlanResult plan(const PlanQuery& query, bool build, Search&& search) {
+    double built_us = 0.0;
+    PlanResult r = timed_plan(grid_, query, [&](PlanResult& result) {
+      if (build) built_us = refresh();
+      return search(result);
+    });
+    r.stats.preprocess_us = built_us;
+    r.stats.preprocess_bytes = built_ ? built_->bytes() : 0;
+    r.stats.search_us -= built_us;
+    return r;
+  }
+
+ private:
+  // [us] the build's time when it was out of date, 0 when it was current.
+  double refresh() {
+    if (current()) return 0.0;
+    const auto t0 = std::chrono::steady_clock::now();
+    built_.reset();
+    built_.emplace(grid_);
+    info_.last_us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
+    ++info_.builds;
+    return info_.last_us;
+  }
+
+  const Grid& grid_;
+  std::optional<Built> built_;
+  Preprocessing info_;
+};
 
 /// Fills result.cells (every cell between consecutive waypoints), stats.length and stats.turns
 /// from result.waypoints; waypoints must be joined by straight or 45-degree lines.

@@ -1,9 +1,8 @@
 // The subgoal planner: A* on a simple subgoal graph (subgoal_graph.hpp), built on the first query
 // that passes the endpoint checks and again on the first after the grid changed.
 #include <algorithm>
-#include <chrono>
+#include <cstdint>
 #include <cstdlib>
-#include <optional>
 #include <vector>
 
 #include "jump_scanner.hpp"
@@ -47,42 +46,32 @@ Cell h_corner(const Grid& grid, Cell a, Cell b) {
 
 class SubgoalPlanner final : public GlobalPlanner {
  public:
-  explicit SubgoalPlanner(const Grid& grid) : grid_(grid), open_(table_) {}
+  explicit SubgoalPlanner(const Grid& grid) : grid_(grid), graph_(grid), open_(table_) {}
   std::string_view name() const override { return "subgoal"; }
 
   PlanResult plan(const PlanQuery& query) override {
-    double built_us = 0.0;
-    PlanResult r = timed_plan(grid_, query, [&](PlanResult& result) {
-      built_us = prepare();
+    return graph_.plan(query, true, [&](PlanResult& result) {
+      if (graph().revision() != sized_revision_) size_records();
       return search(query, result);
     });
-    r.stats.preprocess_us = built_us;
-    r.stats.preprocess_bytes = graph_ ? graph_->bytes() : 0;
-    r.stats.search_us -= built_us;
-    return r;
   }
 
-  Preprocessing preprocessing() const override {
-    Preprocessing p = info_;
-    p.bytes = graph_ ? graph_->bytes() : 0;
-    p.current = graph_current();
-    return p;
-  }
+  Preprocessing preprocessing() const override { return graph_.info(); }
 
  private:
-  bool graph_current() const { return graph_ && graph_->revision() == grid_.revision(); }
-  double prepare();
+  const SubgoalGraph& graph() const { return *graph_.get(); }
+  void size_records();
   PlanStatus search(const PlanQuery& query, PlanResult& result);
   void link_goal(Cell goal, uint32_t goal_node);
   void relax(uint32_t from, uint32_t to, Cell to_cell, Cell goal, PlanStats& stats);
   Cell node_cell(uint32_t node) const {
-    return node < start_node_ ? graph_->cell(node) : ends_[node - start_node_];
+    return node < start_node_ ? graph().cell(node) : ends_[node - start_node_];
   }
   void trace_path(uint32_t goal_node, PlanResult& result) const;
 
   const Grid& grid_;
-  std::optional<SubgoalGraph> graph_;
-  Preprocessing info_;
+  Preprocessed<SubgoalGraph> graph_;
+  uint64_t sized_revision_ = UINT64_MAX;  // the revision of the graph the records below are of
   NodeTable table_;
   OpenList<NodeTable> open_;
   uint32_t start_node_ = 0;           // the query's start and goal are the graph's last two nodes
@@ -92,17 +81,11 @@ class SubgoalPlanner final : public GlobalPlanner {
   uint32_t search_ = 0;
 };
 
-double SubgoalPlanner::prepare() {
-  if (graph_current()) return 0.0;
-  const auto t0 = std::chrono::steady_clock::now();
-  graph_.reset();  // the old graph's memory goes before the new one's comes
-  graph_.emplace(grid_);
-  start_node_ = uint32_t(graph_->size());
-  table_.resize(graph_->size() + 2);
-  goal_stamp_.assign(graph_->size(), 0);
-  info_.last_us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
-  ++info_.builds;
-  return info_.last_us;
+void SubgoalPlanner::size_records() {
+  sized_revision_ = graph().revision();
+  start_node_ = uint32_t(graph().size());
+  table_.resize(graph().size() + 2);
+  goal_stamp_.assign(graph().size(), 0);
 }
 
 void SubgoalPlanner::link_goal(Cell goal, uint32_t goal_node) {
@@ -112,7 +95,7 @@ void SubgoalPlanner::link_goal(Cell goal, uint32_t goal_node) {
   }
   if (goal_node < start_node_) return;  // the goal is a subgoal: reached by the graph's edges
   reach_.clear();
-  graph_->reachable(goal, reach_);
+  graph().reachable(goal, reach_);
   for (const uint32_t s : reach_) goal_stamp_[s] = search_;
 }
 
@@ -135,8 +118,8 @@ PlanStatus SubgoalPlanner::search(const PlanQuery& query, PlanResult& result) {
     return PlanStatus::Ok;
   }
   ends_[0] = s, ends_[1] = t;
-  const uint32_t start = graph_->id(s) >= 0 ? uint32_t(graph_->id(s)) : start_node_;
-  const uint32_t goal = graph_->id(t) >= 0 ? uint32_t(graph_->id(t)) : start_node_ + 1;
+  const uint32_t start = graph().id(s) >= 0 ? uint32_t(graph().id(s)) : start_node_;
+  const uint32_t goal = graph().id(t) >= 0 ? uint32_t(graph().id(t)) : start_node_ + 1;
   link_goal(t, goal);
   table_.new_search();
   open_.clear();
@@ -157,13 +140,13 @@ PlanStatus SubgoalPlanner::search(const PlanQuery& query, PlanResult& result) {
     }
     if (e.node == start_node_) {  // the start off the graph: its scan
       reach_.clear();
-      graph_->reachable(s, reach_);
-      for (const uint32_t n : reach_) relax(e.node, n, graph_->cell(n), t, result.stats);
+      graph().reachable(s, reach_);
+      for (const uint32_t n : reach_) relax(e.node, n, graph().cell(n), t, result.stats);
       continue;
     }
-    for (uint32_t k = graph_->first(e.node); k < graph_->first(e.node + 1); ++k) {
-      const uint32_t n = graph_->targets()[k];
-      relax(e.node, n, graph_->cell(n), t, result.stats);
+    for (uint32_t k = graph().first(e.node); k < graph().first(e.node + 1); ++k) {
+      const uint32_t n = graph().targets()[k];
+      relax(e.node, n, graph().cell(n), t, result.stats);
     }
     if (goal == start_node_ + 1 && goal_stamp_[e.node] == search_) relax(e.node, goal, t, t, result.stats);
   }

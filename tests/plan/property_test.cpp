@@ -44,6 +44,16 @@ std::vector<Variant> variants() {
   return v;
 }
 
+// Flips `n` random cells of g (never leaving it without a free cell).
+void flip_random_cells(Grid& g, std::mt19937_64& rng, int n) {
+  for (int k = 0; k < n; ++k) {
+    const Cell c{std::uniform_int_distribution<int32_t>(0, g.width() - 1)(rng),
+                 std::uniform_int_distribution<int32_t>(0, g.height() - 1)(rng)};
+    if (!g.blocked(c) && g.count_blocked() + 1 >= g.cell_count()) continue;
+    g.set_blocked(c, !g.blocked(c));
+  }
+}
+
 TEST(Property, RandomMapsAgreeWithDijkstra) {
   std::mt19937_64 rng(20261213);
   const auto vs = variants();
@@ -118,13 +128,7 @@ TEST(Property, JpsPlusIsJpsSearchedFromATable) {
       const int builds = plus->preprocessing().builds;
       EXPECT_EQ(builds, change + 1);
       EXPECT_GT(plus->preprocessing().bytes, size_t(16 * g.cell_count() - 1));
-      // Flip a few cells (never leaving the grid without a free cell).
-      for (int k = 0; k < 3; ++k) {
-        const Cell c{std::uniform_int_distribution<int32_t>(0, g.width() - 1)(rng),
-                     std::uniform_int_distribution<int32_t>(0, g.height() - 1)(rng)};
-        if (!g.blocked(c) && g.count_blocked() + 1 >= g.cell_count()) continue;
-        g.set_blocked(c, !g.blocked(c));
-      }
+      flip_random_cells(g, rng, 3);
       rebuilt += !plus->preprocessing().current;
     }
   }
@@ -153,17 +157,14 @@ TEST(Property, SubgoalGraphFollowsTheGrid) {
         const PlanResult a = dijkstra->plan({s, t, {}, {}}), b = subgoal->plan({s, t, {}, {}});
         const std::string where = "map " + std::to_string(map) + " change " + std::to_string(change);
         ASSERT_EQ(b.status, a.status) << where;
-        if (a.ok()) ASSERT_NEAR(b.stats.length, a.stats.length, 1e-9) << where;
+        if (a.ok()) {
+          ASSERT_NEAR(b.stats.length, a.stats.length, 1e-9) << where;
+        }
         ASSERT_TRUE(subgoal->preprocessing().current) << where;
         ++queries;
       }
       EXPECT_EQ(subgoal->preprocessing().builds, change + 1);
-      for (int k = 0; k < 3; ++k) {
-        const Cell c{std::uniform_int_distribution<int32_t>(0, g.width() - 1)(rng),
-                     std::uniform_int_distribution<int32_t>(0, g.height() - 1)(rng)};
-        if (!g.blocked(c) && g.count_blocked() + 1 >= g.cell_count()) continue;
-        g.set_blocked(c, !g.blocked(c));
-      }
+      flip_random_cells(g, rng, 3);
       if (subgoal->preprocessing().current) break;  // a flip and back: the graph holds
     }
   }
