@@ -1,6 +1,7 @@
 #include "subgoal_graph.hpp"
 
 #include <algorithm>
+#include <cstdlib>
 
 #include "jump_scanner.hpp"
 
@@ -24,20 +25,111 @@ SubgoalGraph::SubgoalGraph(const Grid& grid)
     }
   }
   measure_clearances();
-  first_.reserve(cells_.size() + 1);
-  std::vector<uint32_t> found;
+  std::vector<uint32_t> out_first, out;  // the scans' edges
+  out_first.reserve(cells_.size() + 1);
   for (const Cell c : cells_) {
-    first_.push_back(uint32_t(targets_.size()));
-    found.clear();
-    reachable(c, found);
-    targets_.insert(targets_.end(), found.begin(), found.end());
+    out_first.push_back(uint32_t(out.size()));
+    reachable(c, out);
   }
-  first_.push_back(uint32_t(targets_.size()));
+  out_first.push_back(uint32_t(out.size()));
+  std::vector<uint32_t> first, list;
+  neighbours(out_first, out, first, list);
+  contract(first, list);
+  make_arcs(first, list);
+}
+
+double SubgoalGraph::step(uint32_t a, uint32_t b) const {
+  const int32_t dx = std::abs(cells_[b].x - cells_[a].x), dy = std::abs(cells_[b].y - cells_[a].y);
+  constexpr double kSqrt2 = 1.4142135623730951;
+  return dx > dy ? double(dx - dy) + kSqrt2 * dy : double(dy - dx) + kSqrt2 * dx;
+}
+
+void SubgoalGraph::neighbours(const std::vector<uint32_t>& out_first, const std::vector<uint32_t>& out,
+                              std::vector<uint32_t>& first, std::vector<uint32_t>& list) const {
+  const size_t n = cells_.size();
+  std::vector<uint32_t> count(n + 1, 0);
+  for (size_t u = 0; u < n; ++u) {
+    for (uint32_t k = out_first[u]; k < out_first[u + 1]; ++k) ++count[u], ++count[out[k]];
+  }
+  first.assign(n + 1, 0);
+  for (size_t u = 0; u < n; ++u) first[u + 1] = first[u] + count[u];
+  list.assign(first[n], 0);
+  std::vector<uint32_t> at(first.begin(), first.end() - 1);
+  for (uint32_t u = 0; u < n; ++u) {
+    for (uint32_t k = out_first[u]; k < out_first[u + 1]; ++k) list[at[u]++] = out[k], list[at[out[k]]++] = u;
+  }
+  // Each list sorted and without repeats (an edge found from both ends), closed up.
+  uint32_t write = 0;
+  for (size_t u = 0; u < n; ++u) {
+    const auto a = list.begin() + first[u], b = list.begin() + first[u + 1];
+    std::sort(a, b);
+    const auto end = std::unique(a, b);
+    const uint32_t from = write;
+    for (auto i = a; i != end; ++i) list[write++] = *i;
+    first[u] = from;
+  }
+  first[n] = write;
+  list.resize(write);
+}
+
+void SubgoalGraph::contract(const std::vector<uint32_t>& first, const std::vector<uint32_t>& list) {
+  // From each subgoal that is no chain's (not two neighbours), along each neighbour that has two,
+  // to the first that has not: a chain, unless the walk comes back to a subgoal on a chain (a
+  // ring) or to where it began (a loop); those stay as they are.
+  const size_t n = cells_.size();
+  auto two = [&](uint32_t u) { return first[u + 1] - first[u] == 2; };
+  chain_of_.assign(n, kNone);
+  place_.assign(n, kNone);
+  for (uint32_t p = 0; p < n; ++p) {
+    if (two(p)) continue;
+    for (uint32_t k = first[p]; k < first[p + 1]; ++k) {
+      uint32_t prev = p, cur = list[k];
+      if (!two(cur) || chain_of_[cur] != kNone) continue;
+      Chain c{p, 0, {}, {}, 0.0};
+      while (two(cur) && chain_of_[cur] == kNone && cur != p) {
+        c.length += step(prev, cur);
+        c.nodes.push_back(cur);
+        c.from_p.push_back(c.length);
+        chain_of_[cur] = int32_t(chains_.size());
+        const uint32_t next = list[first[cur]] != prev ? list[first[cur]] : list[first[cur] + 1];
+        prev = cur;
+        cur = next;
+      }
+      if (two(cur) || cur == p) {  // a ring or a loop: left as it was
+        for (const uint32_t u : c.nodes) chain_of_[u] = kNone;
+        continue;
+      }
+      c.length += step(prev, cur);
+      c.q = cur;
+      for (size_t i = 0; i < c.nodes.size(); ++i) place_[c.nodes[i]] = int32_t(i);
+      chains_.push_back(std::move(c));
+    }
+  }
+}
+
+void SubgoalGraph::make_arcs(const std::vector<uint32_t>& first, const std::vector<uint32_t>& list) {
+  const size_t n = cells_.size();
+  first_.assign(n + 1, 0);
+  for (uint32_t u = 0; u < n; ++u) {
+    first_[u] = uint32_t(arcs_.size());
+    for (uint32_t k = first[u]; k < first[u + 1]; ++k) {
+      const uint32_t v = list[k];
+      const int32_t c = chain_of_[v];
+      if (chain_of_[u] != kNone || c == kNone) {
+        arcs_.push_back({v, kNone, step(u, v)});
+      } else {  // u ends chain c: over it to its other end
+        const Chain& ch = chains_[size_t(c)];
+        arcs_.push_back({ch.p == u ? ch.q : ch.p, c, ch.length});
+      }
+    }
+  }
+  first_[n] = uint32_t(arcs_.size());
 }
 
 size_t SubgoalGraph::bytes() const {
-  size_t b = id_.size() * sizeof(int32_t) + cells_.size() * sizeof(Cell) + first_.size() * sizeof(uint32_t) +
-             targets_.size() * sizeof(uint32_t);
+  size_t b = id_.size() * sizeof(int32_t) + cells_.size() * (sizeof(Cell) + 2 * sizeof(int32_t)) +
+             first_.size() * sizeof(uint32_t) + arcs_.size() * sizeof(Arc);
+  for (const Chain& c : chains_) b += sizeof(Chain) + c.nodes.size() * (sizeof(uint32_t) + sizeof(double));
   for (const auto& c : clear_) b += c.size() * sizeof(uint16_t);
   return b;
 }

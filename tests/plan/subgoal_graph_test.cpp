@@ -63,5 +63,37 @@ TEST(SubgoalGraph, ScansStopAtTheFirstSubgoal) {
   EXPECT_GT(graph.bytes(), size_t(12 * g.cell_count() - 1));  // 4 bytes of id, 8 of clearance a cell
 }
 
+TEST(SubgoalGraph, CorridorBendsAreChainsTheSearchCrosses) {
+  // A corridor that bends round two walls: its bends have two neighbours each, so they lie on
+  // one chain between the corridor's ends, and the ends are joined by one arc of its length.
+  const Grid g = test::grid_from_rows({
+      ".....#....",
+      "####.#.##.",
+      "...#.#.#..",
+      "...#...#..",
+      "...#####..",
+      "..........",
+  });
+  const SubgoalGraph graph(g);
+  int32_t on_chains = 0;
+  for (uint32_t id = 0; id < graph.size(); ++id) on_chains += graph.chain_of(id) != SubgoalGraph::kNone;
+  ASSERT_GT(on_chains, 0);
+  for (uint32_t id = 0; id < graph.size(); ++id) {
+    const int32_t c = graph.chain_of(id);
+    if (c == SubgoalGraph::kNone) continue;
+    const SubgoalGraph::Chain& ch = graph.chain(c);
+    EXPECT_EQ(graph.chain_of(ch.p), SubgoalGraph::kNone);  // its ends are not on chains
+    EXPECT_EQ(graph.chain_of(ch.q), SubgoalGraph::kNone);
+    EXPECT_EQ(ch.nodes[size_t(graph.place_on_chain(id))], id);
+    EXPECT_GT(ch.length, ch.from_p.back());
+    // The ends have an arc over the chain, of its length.
+    bool arc = false;
+    for (uint32_t k = graph.first(ch.p); k < graph.first(ch.p + 1); ++k) {
+      arc = arc || (graph.arc(k).chain == c && graph.arc(k).to == ch.q && graph.arc(k).cost == ch.length);
+    }
+    EXPECT_TRUE(arc);
+  }
+}
+
 }  // namespace
 }  // namespace gridnav::plan::detail
