@@ -45,6 +45,19 @@ class Plan(unittest.TestCase):
             self.assertEqual(j["path"][0], [int(q[4]), int(q[5])])
             self.assertEqual(j["path"][-1], [int(q[6]), int(q[7])])
 
+    def test_preprocessed_planners_report_their_build(self):
+        q = scen_queries(ARENA_SCEN)[-1]
+        args = ["plan", "--map", ARENA, "--start", f"{q[4]},{q[5]}", "--goal", f"{q[6]},{q[7]}"]
+        for planner, built in [("jps-plus", "jump table"), ("subgoal", "subgoal graph")]:
+            code, out, err = run(*args, "--planner", planner, "--json")
+            self.assertEqual(code, 0, err)
+            j = json.loads(out)
+            self.assertAlmostEqual(j["length"], float(q[8]), delta=1e-4)
+            self.assertGreater(j["preprocess_bytes"], 0)
+            code, out, err = run(*args, "--planner", planner)
+            self.assertEqual(code, 0, err)
+            self.assertIn(f"MiB {built} (before the search, not in its time)", out)
+
     def test_costmap_keeps_astar_off_the_walls_and_is_written_for_map_server(self):
         with tempfile.TemporaryDirectory() as d:
             room = os.path.join(d, "room.txt")
@@ -1133,6 +1146,16 @@ class BenchScen(unittest.TestCase):
                 self.assertAlmostEqual(r["max_ratio"], 1.0, delta=1e-4)
             self.assertGreaterEqual(r["max_ratio"], r["mean_ratio"])
             self.assertGreaterEqual(r["p95_us"], 0.0)
+
+    def test_exact_planners_against_astar(self):
+        code, out, err = run("bench", "scen", ARENA_SCEN, "--planners", "astar,jps2-plus,subgoal")
+        self.assertEqual(code, 0, err)
+        for planner in ("jps2-plus", "subgoal"):
+            self.assertIn(f"{planner} vs astar:", out)
+        self.assertIn("subgoal: its subgoal graph built 1 time in", out)
+        self.assertIn("jps2-plus: its jump table built 1 time in", out)
+        rows = [l.split() for l in out.splitlines() if l.startswith(("jps2-plus ", "subgoal ")) and "vs" not in l]
+        self.assertEqual([(r[1], r[2]) for r in rows], [("160", "160"), ("160", "160")])
 
     def test_a_directory_goes_on_after_a_bad_file(self):
         with tempfile.TemporaryDirectory() as d:
