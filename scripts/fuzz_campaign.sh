@@ -39,16 +39,17 @@ for log in "$work"/grow/*.log; do
   mkdir -p "$work/min"
   "$bin" -merge=1 -max_len=65536 -timeout=10 -rss_limit_mb=2048 "$work/min" "$work/grow/$name" > "$work/merge.log" 2>&1
   tar -czf "fuzz/corpus/$name.tar.gz.new" -C "$work/min" . && mv "fuzz/corpus/$name.tar.gz.new" "fuzz/corpus/$name.tar.gz"
-  execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' | tail -1)
+  execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' | tail -1 || true)
   # The seconds it ran: all of them, or (stopped by a finding) its executions at its rate.
-  rate=$(grep -o 'stat::average_exec_per_sec: *[0-9]*' "$log" | grep -o '[0-9]*$' | tail -1)
+  rate=$(grep -o 'stat::average_exec_per_sec: *[0-9]*' "$log" | grep -o '[0-9]*$' | tail -1 || true)
   ran=$seconds
-  stopped=$(find "$work/grow/$name-artifacts" "$work/grow/$name-unrepeated" -type f 2> /dev/null | wc -l)
+  # (find fails on a directory that was never made, NAME-unrepeated/ most runs: no finding then)
+  stopped=$({ find "$work/grow/$name-artifacts" "$work/grow/$name-unrepeated" -type f 2> /dev/null || true; } | wc -l)
   [ "$stopped" -gt 0 ] && [ "${rate:-0}" -gt 0 ] && ran=$((execs / rate))
-  cov=$(grep -o 'cov: [0-9]*' "$log" | tail -1 | grep -o '[0-9]*')
-  ft=$(grep -o 'ft: [0-9]*' "$log" | tail -1 | grep -o '[0-9]*')
+  cov=$(grep -o 'cov: [0-9]*' "$log" | tail -1 | grep -o '[0-9]*' || true)
+  ft=$(grep -o 'ft: [0-9]*' "$log" | tail -1 | grep -o '[0-9]*' || true)
   files=$(find "$work/min" -type f | wc -l)
-  findings=$(find "$work/grow/$name-artifacts" -type f 2> /dev/null | wc -l)
+  findings=$({ find "$work/grow/$name-artifacts" -type f 2> /dev/null || true; } | wc -l)
   [ "$findings" -eq 0 ] || cp "$work/grow/$name-artifacts"/* fuzz/findings/
   echo "| $(date -u +%F) | $name | $ran | ${execs:-?} | ${cov:-?} | ${ft:-?} | $files | $findings |" >> fuzz/CAMPAIGNS.md
 done
