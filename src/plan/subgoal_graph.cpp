@@ -1,9 +1,9 @@
 #include "subgoal_graph.hpp"
 
 #include <algorithm>
-#include <cstdlib>
 
 #include "jump_scanner.hpp"
+#include "search_common.hpp"
 
 namespace gridnav::plan::detail {
 namespace {
@@ -39,9 +39,7 @@ SubgoalGraph::SubgoalGraph(const Grid& grid)
 }
 
 double SubgoalGraph::step(uint32_t a, uint32_t b) const {
-  const int32_t dx = std::abs(cells_[b].x - cells_[a].x), dy = std::abs(cells_[b].y - cells_[a].y);
-  constexpr double kSqrt2 = 1.4142135623730951;
-  return dx > dy ? double(dx - dy) + kSqrt2 * dy : double(dy - dx) + kSqrt2 * dx;
+  return octile(cells_[b].x - cells_[a].x, cells_[b].y - cells_[a].y);
 }
 
 void SubgoalGraph::neighbours(const std::vector<uint32_t>& out_first, const std::vector<uint32_t>& out,
