@@ -96,8 +96,8 @@ void print_table(const std::string& title, const std::vector<Tally>& tallies) {
   for (const Tally& t : tallies) {
     if (t.builds == 0) continue;
     fmt::print("{}: its {} built {} time{} in {:.1f} ms, {:.1f} MiB (not in the query times)\n", t.planner,
-               t.planner == "subgoal" ? "subgoal graph" : "jump table", t.builds, t.builds == 1 ? "" : "s",
-               t.preprocess_us / 1000.0, double(t.preprocess_bytes) / (1 << 20));
+               preprocessing_name(t.planner), t.builds, t.builds == 1 ? "" : "s", t.preprocess_us / 1000.0,
+               double(t.preprocess_bytes) / (1 << 20));
   }
   for (const Tally& t : tallies) {
     if (t.optimum_wrong == 0) continue;

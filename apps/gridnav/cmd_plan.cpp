@@ -221,8 +221,8 @@ nlohmann::json plan_json(const PlanArgs& a, const io::MapData& map, const Frame&
   j["scanned"] = r.stats.scanned;
   j["turns"] = r.stats.turns;
   j["time_us"] = r.stats.search_us;
-  j["preprocess_us"] =
-      r.stats.preprocess_us;  // jps-plus, subgoal: its table or graph built before this query
+  // jps-plus, jps2-plus, subgoal: the table or graph built before this query
+  j["preprocess_us"] = r.stats.preprocess_us;
   j["preprocess_bytes"] = r.stats.preprocess_bytes;
   j["fallback"] = r.stats.fallback;
   j["searches"] = r.stats.searches;
@@ -260,7 +260,7 @@ void print_plan(const plan::PlanResult& r, const io::MapData& map, const Frame& 
   if (r.stats.preprocess_bytes > 0) {
     fmt::print("preprocessing {:.1f} ms, a {:.1f} MiB {} (before the search, not in its time)\n",
                r.stats.preprocess_us / 1000.0, double(r.stats.preprocess_bytes) / (1 << 20),
-               planner == "subgoal" ? "subgoal graph" : "jump table");
+               preprocessing_name(planner));
   }
   if (r.stats.fallback) fmt::print("fallback  yes ({} searches)\n", r.stats.searches);
   std::string pts;

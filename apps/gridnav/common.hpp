@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <functional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -50,6 +51,12 @@ struct PlannerFlags {
 
 /// Peak resident memory of this process [MiB].
 double peak_rss_mib();
+
+/// What a preprocessed planner builds, for the lines that report it: "subgoal graph" for
+/// subgoal, else (jps-plus, jps2-plus) "jump table".
+inline const char* preprocessing_name(std::string_view planner) {
+  return planner == "subgoal" ? "subgoal graph" : "jump table";
+}
 
 /// How the suites run their episodes from the command line: on `jobs` threads with the progress
 /// line, and with `traces` (a directory, or empty) the trace of every episode not reached

@@ -178,8 +178,8 @@ void SubgoalGraph::reachable(Cell c, std::vector<uint32_t>& out) const {
   for (const int dy : {-1, 1}) {
     for (const int dx : {-1, 1}) {
       const int hx = direction_of(dx, 0), hy = direction_of(0, dy);
-      // The straight scans off the diagonal go no farther than the previous ones ended (less one
-      // when a subgoal ended one): a cell beyond is reached as fast through what stopped them.
+      // The straight scans off the diagonal go no farther than the free cells of the one before:
+      // a subgoal beyond is reached as fast through what stopped that scan.
       int32_t max_x = clearance(c, hx), max_y = clearance(c, hy);
       Cell p = c;
       while (diagonal_step_legal(grid_, p, dx, dy)) {
